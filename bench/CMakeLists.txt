@@ -1,0 +1,1 @@
+# Benchmarks: Google Benchmark binaries, run by hand (see docs/benchmarks.md).

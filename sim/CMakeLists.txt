@@ -1,0 +1,1 @@
+# hamr::sim — the RCSS-compatible soccer server, and the hamr-sim program.
