@@ -35,6 +35,7 @@ endif()
 
 add_subdirectory(rcss)
 add_subdirectory(sim)
+add_subdirectory(agent)
 
 if(HAMR_BUILD_TESTS)
   enable_testing()

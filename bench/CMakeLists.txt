@@ -1,1 +1,2 @@
-# Benchmarks: Google Benchmark binaries, run by hand (see docs/benchmarks.md).
+add_subdirectory(core)
+add_subdirectory(match)

@@ -1,2 +1,6 @@
 include(GoogleTest)
+add_subdirectory(support)
 add_subdirectory(rcss)
+add_subdirectory(sim)
+add_subdirectory(agent)
+add_subdirectory(integration)

@@ -1,0 +1,3 @@
+# hamr-agent — one HAMR robot. One library per layer.
+add_subdirectory(controller)
+add_subdirectory(coordinator)

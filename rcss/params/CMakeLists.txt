@@ -1,0 +1,5 @@
+hamr_add_library(rcss_params
+  SOURCES
+    player_type.cpp
+    server_params.cpp
+  DEPS hamr::rcss_core)

@@ -1,0 +1,2 @@
+add_subdirectory(controller)
+add_subdirectory(coordinator)

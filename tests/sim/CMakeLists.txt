@@ -1,0 +1,8 @@
+add_subdirectory(world)
+add_subdirectory(physics)
+add_subdirectory(referee)
+add_subdirectory(sensors)
+add_subdirectory(log)
+add_subdirectory(net)
+add_subdirectory(clock)
+add_subdirectory(match)
