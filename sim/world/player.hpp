@@ -118,6 +118,8 @@ struct Player {
   bool tackle_this_cycle = false;
   int foul_charged_cycles = 0;
   Card card = Card::None;
+  bool sent_off = false;     // red card: out of the game, cannot reconnect
+  bool substituted = false;  // a coach or trainer chose this player's type
   bool kicked_last_cycle = false;  // the `k` flag others see
   int catch_ban_cycles = 0;
   int goalie_moves = 0;            // moves since the last catch

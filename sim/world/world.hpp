@@ -1,6 +1,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -25,6 +27,14 @@ struct Team {
   int say_count = 0;  // every say a player of this team made
 };
 
+// Player-type limits of `player_param` that the simulation enforces
+// (rcssserver PlayerParam subs_max, pt_max, allow_mult_default_type).
+struct SubstitutionRules {
+  int subs_max = 3;
+  int pt_max = 1;
+  bool allow_mult_default_type = false;
+};
+
 // The whole state of a match, and nothing else: no sockets, no clock. The
 // simulation step, the referee rules and the command handlers read and
 // mutate it; sensors and loggers only read. Not thread-safe: one thread owns
@@ -38,11 +48,20 @@ struct World {
   Ball ball;
   std::array<Player, 22> players;
   std::array<Team, 2> teams;
+  SubstitutionRules substitution_rules;
 
   rcss::PlayMode play_mode = rcss::PlayMode::BeforeKickOff;
   int time = 0;           // game cycle
   int stoppage_time = 0;  // cycles spent at this `time` (before kick-off, stoppages)
   int half = 1;           // 1, 2, then extra halves
+
+  // The goalie holding the caught ball (slot index), during the free kick
+  // after a catch; the step keeps the ball in front of that goalie.
+  std::optional<std::size_t> ball_holder;
+  // Ball position before this step's movement (goal-line crossing tests).
+  Eigen::Vector2d ball_prev_pos = Eigen::Vector2d::Zero();
+  // The first kick-off of the match happened (type assignment, subs limits).
+  bool kicked_off = false;
 
   // The one random generator of the match: physics noise, random object
   // order, referee placements. Seeded once, so a seed and the same client
@@ -58,6 +77,10 @@ struct World {
   Team& team(rcss::Side side) { return teams[static_cast<std::size_t>(rcss::side_index(side))]; }
   const Team& team(rcss::Side side) const {
     return teams[static_cast<std::size_t>(rcss::side_index(side))];
+  }
+  Player& player_at(std::size_t index) { return players[index]; }
+  static std::size_t index_of(rcss::Side side, int unum) {
+    return static_cast<std::size_t>(rcss::side_index(side) * 11 + unum - 1);
   }
   const rcss::params::PlayerType& type_of(const Player& p) const {
     return player_types[static_cast<std::size_t>(p.type)];

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include "rcss/side.hpp"
+
+// Areas of the pitch the referee tests and the ball placements it makes
+// (rcssserver Referee::truncateToPitch, moveOutOfPenalty, …). `side` always
+// names the team whose goal the area belongs to (Left: the area at x < 0).
+namespace hamr::sim::referee::pitch_areas {
+
+// Inside the pitch proper (|x| ≤ 52.5, |y| ≤ 34).
+bool in_pitch(const Eigen::Vector2d& pos);
+// Inside the penalty area of `side`'s goal.
+bool in_penalty_area(rcss::Side side, const Eigen::Vector2d& pos, double margin = 0.0);
+// Inside the goal area of `side`'s goal.
+bool in_goal_area(rcss::Side side, const Eigen::Vector2d& pos);
+// The nearest point of the pitch.
+Eigen::Vector2d truncate_to_pitch(const Eigen::Vector2d& pos);
+// Out of `side`'s penalty area: to the area's edge line (x) if inside.
+Eigen::Vector2d move_out_of_penalty(rcss::Side side, const Eigen::Vector2d& pos);
+// Out of `side`'s goal area: to the goal-area corner on the ball's side.
+Eigen::Vector2d move_out_of_goal_area(rcss::Side side, const Eigen::Vector2d& pos);
+
+}  // namespace hamr::sim::referee::pitch_areas
