@@ -1,3 +1,4 @@
 # hamr-agent — one HAMR robot. One library per layer.
+add_subdirectory(world)
 add_subdirectory(controller)
 add_subdirectory(coordinator)

@@ -1,0 +1,58 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+#include <optional>
+
+namespace hamr::agent::world {
+
+// What a robot believes about one player. Positions are in the robot's own
+// team frame (our goal at x = -52.5, as the server reports it to either side).
+struct PlayerEstimate {
+  Eigen::Vector2d position{0.0, 0.0};
+  // Heterogeneous player type id (0 = the default type).
+  int type = 0;
+  // Current stamina; meaningful for team-mates (ours from sense_body, others
+  // as last told), left at the default for opponents.
+  double stamina = 0.0;
+  // Cycle of the newest information; -1 when nothing is known.
+  int seen_cycle = -1;
+
+  [[nodiscard]] bool known() const { return seen_cycle >= 0; }
+};
+
+// What a robot believes about the ball, in the same frame.
+struct BallEstimate {
+  Eigen::Vector2d position{0.0, 0.0};
+  Eigen::Vector2d velocity{0.0, 0.0};
+  int seen_cycle = -1;
+
+  [[nodiscard]] bool known() const { return seen_cycle >= 0; }
+};
+
+// The minimal view of the world that the Controller's behaviors and the
+// Coordinator's utilities read: positions, types, stamina, ball and cycle.
+// The full world model (see/sense_body/hear parsing, HLWM) fills one of these
+// each cycle. A plain value: copyable, no ownership, not synchronised.
+struct WorldState {
+  static constexpr int kTeamSize = 11;
+
+  int cycle = 0;
+  // Our own uniform number, 1..11.
+  int self_unum = 1;
+  double stamina_max = 8000.0;
+  // Indexed by unum - 1; teammates[self_unum - 1] is ourselves.
+  std::array<PlayerEstimate, kTeamSize> teammates{};
+  std::array<PlayerEstimate, kTeamSize> opponents{};
+  BallEstimate ball{};
+
+  // The estimate of team-mate or opponent `unum`, or nullopt when `unum` is
+  // not in 1..11.
+  [[nodiscard]] std::optional<PlayerEstimate> teammate(int unum) const;
+  [[nodiscard]] std::optional<PlayerEstimate> opponent(int unum) const;
+  // Our own estimate (self_unum must be in 1..11).
+  [[nodiscard]] const PlayerEstimate& self() const;
+};
+
+}  // namespace hamr::agent::world
