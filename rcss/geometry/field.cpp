@@ -1,7 +1,5 @@
 #include "rcss/geometry/field.hpp"
 
-#include <cmath>
-
 namespace hamr::rcss::geometry {
 namespace {
 
@@ -50,7 +48,7 @@ Eigen::Vector2d goal_center(Side side) {
 Eigen::Vector2d corner_kick_spot(const Eigen::Vector2d& p, double margin) {
   const double x = kPitchHalfLength - margin;
   const double y = kPitchHalfWidth - margin;
-  return {std::copysign(x, p.x()), std::copysign(y, p.y())};
+  return {p.x() > 0.0 ? x : -x, p.y() > 0.0 ? y : -y};
 }
 
 }  // namespace hamr::rcss::geometry

@@ -54,8 +54,9 @@ bool in_goal(Side side, const Eigen::Vector2d& p, double goal_width = kGoalWidth
 // Centre of the goal of `side`: (−52.5, 0) for the left team.
 Eigen::Vector2d goal_center(Side side);
 
-// The corner kick spot nearest to `p` (corner of the pitch moved `margin`
-// inside both lines).
+// The corner kick spot nearest to `p`: the corner of the pitch moved
+// `margin` (the ckick_margin parameter) inside both lines. As rcssserver's
+// Referee::awardCornerKick, y = 0 counts as the top (y < 0) side.
 Eigen::Vector2d corner_kick_spot(const Eigen::Vector2d& p, double margin = kCornerKickMargin);
 
 }  // namespace hamr::rcss::geometry

@@ -17,7 +17,7 @@ namespace hamr::rcss::params {
 struct PlayerType {
   // √(105² + 68²): the pitch diagonal, rcssserver's default for the
   // "max observation" and team lengths.
-  static constexpr double kPitchDiagonal = 125.09596316824432;
+  static constexpr double kPitchDiagonal = 125.0959631642844;
 
   int id = 0;
   double player_speed_max = 1.05;

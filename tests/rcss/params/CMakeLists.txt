@@ -1,3 +1,7 @@
 hamr_add_test(rcss_params_test
-  SOURCES server_params_test.cpp
+  SOURCES
+    hetero_generator_test.cpp
+    player_params_test.cpp
+    player_type_test.cpp
+    server_params_test.cpp
   DEPS hamr::rcss_params)
