@@ -1,0 +1,74 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <variant>
+
+namespace hamr::agent::coordinator {
+
+// The messages Coordinators exchange through `say` (thesis §4.2.4), as
+// values. `cycle` is the full cycle the sender said it in: the wire carries
+// only cycle % 10 and the receiver resolves it (see MessageCodec). Positions
+// are in the team's own frame (our goal at x = -52.5), so every team-mate
+// reads them the same way. See docs/messages.md for the wire formats.
+
+// World-model update: the deepest opponent attacker and the offside line.
+struct OpponentAttackerMessage {
+  int cycle = 0;
+  // Offside line in whole metres, 0..51 (the wire truncates and clamps).
+  int offside_line = 0;
+  // Opponent uniform number, 1..11.
+  int opponent = 1;
+  // On the wire to 0.1 m, truncated toward zero.
+  Eigen::Vector2d position{0.0, 0.0};
+};
+
+// World-model update: where the ball is and how it moves.
+struct BallStatusMessage {
+  int cycle = 0;
+  int offside_line = 0;
+  Eigen::Vector2d position{0.0, 0.0};
+  // Metres per cycle.
+  Eigen::Vector2d velocity{0.0, 0.0};
+};
+
+// Coverage assignment: team-mate `unum` marks opponent `opponent`.
+struct CoverageMessage {
+  int cycle = 0;
+  int unum = 1;
+  int opponent = 1;
+};
+
+// Marking utility: team-mate `unum` would gain `utility` (0..99) by marking
+// opponent `target`.
+struct UtilityMessage {
+  int cycle = 0;
+  int unum = 1;
+  int target = 1;
+  int utility = 0;
+};
+
+// Auction bid: team-mate `unum` bids `utility` (0..99) for injected task
+// `task` (0..99).
+struct BidMessage {
+  int cycle = 0;
+  int unum = 1;
+  int task = 0;
+  int utility = 0;
+};
+
+// How an assignee's work on a task ended.
+enum class TaskOutcome { Completed, Failed };
+
+// Task report: team-mate `unum` finished (or gave up) task `task`.
+struct TaskReportMessage {
+  int cycle = 0;
+  int unum = 1;
+  int task = 0;
+  TaskOutcome outcome = TaskOutcome::Completed;
+};
+
+using Message = std::variant<OpponentAttackerMessage, BallStatusMessage, CoverageMessage,
+                             UtilityMessage, BidMessage, TaskReportMessage>;
+
+}  // namespace hamr::agent::coordinator
