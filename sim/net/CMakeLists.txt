@@ -1,1 +1,6 @@
-# (to be filled in)
+# hamr::sim_net — the simulator's UDP sockets (Boost.Asio), one per client.
+hamr_add_library(sim_net
+  SOURCES
+    network.cpp
+    udp_socket.cpp
+  DEPS hamr::sim_clock Boost::boost Threads::Threads fmt::fmt)

@@ -1,1 +1,5 @@
-# (to be filled in)
+# hamr::test_support — test doubles and a small scripted RCSS client library.
+hamr_add_library(test_support
+  SOURCES
+    udp_client.cpp
+  DEPS Boost::boost Threads::Threads)

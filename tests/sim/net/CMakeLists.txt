@@ -1,1 +1,4 @@
-# (to be filled in)
+hamr_add_test(sim_net_test
+  SOURCES
+    network_test.cpp
+  DEPS hamr::sim_net hamr::test_support)
