@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <ctime>
 #include <string>
 #include <string_view>
@@ -55,7 +56,7 @@ class GameLog {
 
  private:
   GameLog(LogFile file, const rcss::params::ServerParams& params, const std::tm& start);
-  void write_team_if_changed(const world::World& world, bool force);
+  void write_step(const world::World& world);
 
   LogFile file_;
   int version_ = 6;
@@ -67,10 +68,9 @@ class GameLog {
   std::string line_;
 
   rcss::PlayMode last_mode_ = rcss::PlayMode::Null;
-  bool team_written_ = false;
-  std::string last_names_[2];
-  int last_scores_[2] = {0, 0};
-  int last_penalties_[2] = {0, 0};  // taken (scored + missed)
+  std::array<std::string, 2> last_names_;
+  std::array<int, 2> last_scores_{};
+  std::array<int, 2> last_penalties_{};  // taken (scored + missed)
   bool time_over_written_ = false;
 };
 
