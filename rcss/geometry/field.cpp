@@ -45,6 +45,10 @@ Eigen::Vector2d goal_center(Side side) {
   return {side == Side::Left ? -kPitchHalfLength : kPitchHalfLength, 0.0};
 }
 
+Eigen::Vector2d side_frame(Side side, const Eigen::Vector2d& p) {
+  return side == Side::Left ? p : Eigen::Vector2d(-p.x(), -p.y());
+}
+
 Eigen::Vector2d corner_kick_spot(const Eigen::Vector2d& p, double margin) {
   const double x = kPitchHalfLength - margin;
   const double y = kPitchHalfWidth - margin;

@@ -26,6 +26,8 @@ inline constexpr double kPenaltyAreaWidth = 40.32;
 inline constexpr double kGoalAreaLength = 5.5;
 inline constexpr double kGoalAreaWidth = 18.32;
 inline constexpr double kCenterCircleRadius = 9.15;
+// Opponents must stay this far from the ball at kick-off.
+inline constexpr double kKickOffClearDistance = kCenterCircleRadius;
 inline constexpr double kPenaltySpotDistance = 11.0;
 inline constexpr double kCornerArcRadius = 1.0;
 // The corner kick spot is this far inside both the goal line and the touch
@@ -53,6 +55,11 @@ bool in_goal(Side side, const Eigen::Vector2d& p, double goal_width = kGoalWidth
 
 // Centre of the goal of `side`: (−52.5, 0) for the left team.
 Eigen::Vector2d goal_center(Side side);
+
+// `p` seen from the team of `side`: unchanged for the left team, both
+// coordinates negated for the right team (rcssserver mirrors absolute
+// client inputs such as `(move X Y)` this way). Its own inverse.
+Eigen::Vector2d side_frame(Side side, const Eigen::Vector2d& p);
 
 // The corner kick spot nearest to `p`: the corner of the pitch moved
 // `margin` (the ckick_margin parameter) inside both lines. As rcssserver's

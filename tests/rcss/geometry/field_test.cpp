@@ -58,6 +58,13 @@ TEST(FieldTest, InGoalFollowsRcssserversBallCheck) {
   EXPECT_TRUE(in_goal(Side::Left, Vector2d(-53.0, 7.5), 15.0, kBallSize));
 }
 
+TEST(FieldTest, SideFrameMirrorsForTheRightTeam) {
+  EXPECT_EQ(side_frame(Side::Left, Vector2d(-10.0, 5.0)), Vector2d(-10.0, 5.0));
+  EXPECT_EQ(side_frame(Side::Right, Vector2d(-10.0, 5.0)), Vector2d(10.0, -5.0));
+  EXPECT_EQ(side_frame(Side::Right, side_frame(Side::Right, Vector2d(3.0, -4.0))),
+            Vector2d(3.0, -4.0));
+}
+
 TEST(FieldTest, GoalCentresAndCornerKickSpots) {
   EXPECT_EQ(goal_center(Side::Left), Vector2d(-52.5, 0.0));
   EXPECT_EQ(goal_center(Side::Right), Vector2d(52.5, 0.0));
