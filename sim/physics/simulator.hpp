@@ -104,6 +104,11 @@ class Simulator {
                                                                 int type, bool enforce_limits);
   // Resolves overlapping objects (§5.9) right now.
   void resolve_collisions();
+  // Ends the cycle after monitors, logs and sensors have read the step's
+  // result: clears the per-cycle state bits (kick, tackle, catch, faults,
+  // collisions — kept while a tackle or foul charge lasts) and the kick flag.
+  // The match server calls it once per step, after its output.
+  void finish_cycle();
 
   referee::Referee& referee() { return referee_; }
   world::World& world() { return world_; }
@@ -113,7 +118,11 @@ class Simulator {
   bool body_slot_free(const world::Player& player) const;
   void apply_dash(world::Player& player);
   void move_objects();
+  void move_object(Eigen::Vector2d& pos, Eigen::Vector2d& vel, Eigen::Vector2d& accel,
+                   double size, double accel_max, double speed_max, double rand, double decay,
+                   bool* hit_post);
   void assign_player_types();
+  bool is_active(const world::Player& player) const;
 
   world::World& world_;
   referee::Referee referee_;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include <Eigen/Core>
 
 #include "rcss/side.hpp"
@@ -11,15 +13,18 @@ namespace hamr::sim::referee::pitch_areas {
 
 // Inside the pitch proper (|x| ≤ 52.5, |y| ≤ 34).
 bool in_pitch(const Eigen::Vector2d& pos);
-// Inside the penalty area of `side`'s goal.
-bool in_penalty_area(rcss::Side side, const Eigen::Vector2d& pos, double margin = 0.0);
+// Inside the penalty area of `side`'s goal (either, if empty), enlarged by
+// `margin` on every edge (the referee uses the ball size).
+bool in_penalty_area(std::optional<rcss::Side> side, const Eigen::Vector2d& pos,
+                     double margin = 0.0);
 // Inside the goal area of `side`'s goal.
 bool in_goal_area(rcss::Side side, const Eigen::Vector2d& pos);
 // The nearest point of the pitch.
 Eigen::Vector2d truncate_to_pitch(const Eigen::Vector2d& pos);
-// Out of `side`'s penalty area: to the area's edge line (x) if inside.
-Eigen::Vector2d move_out_of_penalty(rcss::Side side, const Eigen::Vector2d& pos);
-// Out of `side`'s goal area: to the goal-area corner on the ball's side.
-Eigen::Vector2d move_out_of_goal_area(rcss::Side side, const Eigen::Vector2d& pos);
+// Out of `side`'s penalty area (either, if empty): a point inside is moved to
+// the area's outer corner on its side of the pitch.
+Eigen::Vector2d move_out_of_penalty(std::optional<rcss::Side> side, const Eigen::Vector2d& pos);
+// Out of `side`'s goal area (either, if empty): x moved to the area's edge.
+Eigen::Vector2d move_out_of_goal_area(std::optional<rcss::Side> side, const Eigen::Vector2d& pos);
 
 }  // namespace hamr::sim::referee::pitch_areas

@@ -60,26 +60,45 @@ class Referee {
   void award_goal(rcss::Side side);
   // Ball at `pos` at rest; releases a held ball.
   void place_ball(const Eigen::Vector2d& pos);
-  // Moves every connected player of `side` that is closer than `radius` to
-  // the ball onto the circle of that radius (+ its size) around the ball.
-  void clear_players_from_ball(rcss::Side side, double radius);
+  // Moves every connected player of `side` (both sides if empty) that is
+  // closer than the clearance distance (+ its size) to the ball onto that
+  // circle, kept within the pitch margin (rcssserver clearPlayersFromBall):
+  // 5.5 m for illegal defense, back pass and fouls in a penalty area, else
+  // 9.15 m.
+  void clear_players_from_ball(std::optional<rcss::Side> side);
   // Keeps every connected player within the pitch plus margin.
   void place_players_in_field();
-  // Moves players in the opponent's half (x beyond ∓player_size) to random
-  // positions in their own half (half time, before kick-off).
+  // Moves players in the opponent's half back into their own: onto
+  // x = ∓player_size during a kick-off with forbid_kick_off_offside, else to
+  // a random point of their half; players of the side not kicking off are
+  // kept out of the centre circle.
   void place_players_in_their_field();
-  // Drop ball at `pos` (truncated to the pitch): announce drop_ball, then
-  // play_on.
+  // Drop ball at `pos` (truncated to the pitch, out of the penalty areas):
+  // drop_ball, players cleared, then play_on.
   void drop_ball(const Eigen::Vector2d& pos);
+  // Free kick for `side` at `pos` (truncated, out of the opponent's penalty
+  // area), goal kick for `side` on the goal-area corner nearest `pos`,
+  // kick-in for `side` at `pos`, corner kick for `side` on `pos`'s half.
+  void award_free_kick(rcss::Side side, const Eigen::Vector2d& pos);
+  void award_goal_kick(rcss::Side side, const Eigen::Vector2d& pos);
+  void award_kick_in(rcss::Side side, const Eigen::Vector2d& pos);
+  void award_corner_kick(rcss::Side side, const Eigen::Vector2d& pos);
+  // Places the ball at `pos` and switches to `mode` (no switch to play_on or
+  // drop_ball while a penalty shoot-out runs).
+  void place_ball_and_change_mode(rcss::PlayMode mode, const Eigen::Vector2d& pos);
   // A yellow card (second yellow → red) / a red card; announced and the
   // player is sent off for red.
   void yellow_card(world::Player& player);
   void red_card(world::Player& player);
 
+  // Tells the listener that `player` has a new type.
+  void player_type_changed(const world::Player& player);
+
   // Side that takes the current set play (kick_off_x, kick_in_x, …), if any.
   std::optional<rcss::Side> set_play_side() const { return set_play_side_; }
-  // The last kick, tackle or touch of the ball, if any since the last reset.
-  const world::Player* last_toucher() const { return last_toucher_; }
+  // Sets it where a placement decides it without a mode change (the kick-off
+  // side at half time, the conceding side after a goal).
+  void set_set_play_side(std::optional<rcss::Side> side) { set_play_side_ = side; }
   bool enabled() const;
 
   world::World& world() { return world_; }
@@ -91,7 +110,6 @@ class Referee {
   RefereeListener& listener_;
   std::vector<std::unique_ptr<Rule>> rules_;
   std::optional<rcss::Side> set_play_side_;
-  const world::Player* last_toucher_ = nullptr;
 };
 
 }  // namespace hamr::sim::referee

@@ -23,8 +23,10 @@ struct Team {
   int score = 0;
   int penalty_scored = 0;
   int penalty_missed = 0;
-  int substitutions = 0;
+  int substitutions = 0;  // substitutions made after the first kick-off
   int say_count = 0;  // every say a player of this team made
+  // Per type id: how many players of this type entered the match (pt_max).
+  std::vector<int> type_uses;
 };
 
 // Player-type limits of `player_param` that the simulation enforces
@@ -58,8 +60,6 @@ struct World {
   // The goalie holding the caught ball (slot index), during the free kick
   // after a catch; the step keeps the ball in front of that goalie.
   std::optional<std::size_t> ball_holder;
-  // Ball position before this step's movement (goal-line crossing tests).
-  Eigen::Vector2d ball_prev_pos = Eigen::Vector2d::Zero();
   // The first kick-off of the match happened (type assignment, subs limits).
   bool kicked_off = false;
 
