@@ -26,6 +26,12 @@ void Scanner::skip_space() {
   }
 }
 
+void Scanner::skip_to(char c) {
+  while (pos_ < text_.size() && text_[pos_] != c) {
+    ++pos_;
+  }
+}
+
 bool Scanner::consume(std::string_view prefix) {
   if (text_.substr(pos_).starts_with(prefix)) {
     pos_ += prefix.size();

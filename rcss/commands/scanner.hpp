@@ -22,6 +22,8 @@ class Scanner {
 
   // Skips isspace() characters (a space in a scanf format).
   void skip_space();
+  // Advances to the next `c`, or to the end if there is none.
+  void skip_to(char c);
   // True, and consumes it, if the text continues with `prefix` (no skipping).
   bool consume(std::string_view prefix);
   // Skips space, then consumes `c` if it comes next (" (" in a format).
