@@ -1,4 +1,8 @@
 hamr_add_test(agent_coordinator_test
   SOURCES
+    auction_test.cpp
+    marking_test.cpp
     message_codec_test.cpp
+    task_test.cpp
+    utility_test.cpp
   DEPS hamr::agent_coordinator)

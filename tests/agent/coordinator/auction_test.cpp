@@ -1,0 +1,348 @@
+#include "agent/coordinator/auction.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace hamr::agent::coordinator {
+namespace {
+
+constexpr AuctionParams kParams{2, 10};
+
+Task make_task(int id, int robots_needed = 1, int priority = 0, int deadline = 0) {
+  Task task;
+  task.id = id;
+  task.kind = TaskKind::Goto;
+  task.params.point = {-20.0, 10.0};
+  task.priority = priority;
+  task.deadline_cycles = deadline;
+  task.robots_needed = robots_needed;
+  return task;
+}
+
+// Renders events as compact text so a whole history compares at once.
+std::string render(const std::vector<TaskEvent>& events) {
+  std::string out;
+  for (const TaskEvent& e : events) {
+    out += std::to_string(e.cycle) + ":t" + std::to_string(e.task) + ' ';
+    out += e.from ? std::string(to_string(*e.from)) : "new";
+    out += "->";
+    out += to_string(e.to);
+    for (const int unum : e.assignees) {
+      out += ' ' + std::to_string(unum);
+    }
+    if (e.reassigned) {
+      out += " reassigned";
+    }
+    out += " (" + e.reason + ");";
+  }
+  return out;
+}
+
+// A team of Auctions on a perfect channel: every robot hears every bid and
+// report of every other live robot.
+class Team {
+ public:
+  explicit Team(const std::vector<int>& unums) {
+    for (const int unum : unums) {
+      robots_.emplace(unum, Auction(unum, kParams));
+    }
+  }
+
+  Auction& robot(int unum) { return robots_.at(unum); }
+
+  // The robot dies: it no longer speaks, steps or counts in agree().
+  void kill(int unum) { robots_.erase(unum); }
+
+  void add_task(const Task& task, int cycle) {
+    for (auto& [unum, auction] : robots_) {
+      ASSERT_TRUE(auction.add_task(task, cycle));
+    }
+  }
+
+  void bid(int unum, int task, int utility, int cycle) {
+    for (auto& [listener, auction] : robots_) {
+      auction.record_bid(task, unum, utility, cycle);
+    }
+  }
+
+  void report(int unum, int task, TaskOutcome outcome, int cycle) {
+    for (auto& [listener, auction] : robots_) {
+      auction.record_report(task, unum, outcome, cycle);
+    }
+  }
+
+  // Everyone in `speakers` says something at `cycle`; everyone hears it.
+  void chatter(const std::vector<int>& speakers, int cycle) {
+    for (auto& [listener, auction] : robots_) {
+      for (const int unum : speakers) {
+        auction.record_heard(unum, cycle);
+      }
+    }
+  }
+
+  // Steps every robot; returns robot `witness`'s events.
+  std::vector<TaskEvent> step(int cycle, int witness) {
+    std::vector<TaskEvent> seen;
+    for (auto& [unum, auction] : robots_) {
+      auto events = auction.step(cycle);
+      if (unum == witness) {
+        seen = std::move(events);
+      }
+    }
+    return seen;
+  }
+
+  // True when every robot agrees on `task`'s state and assignees.
+  bool agree(int task) {
+    const Auction& first = robots_.begin()->second;
+    for (const auto& [unum, auction] : robots_) {
+      if (auction.state(task) != first.state(task) || auction.assignees(task) != first.assignees(task)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  std::map<int, Auction> robots_;
+};
+
+TEST(AuctionTest, FullLifecycleToCompletion) {
+  Team team({2, 3, 4});
+  team.add_task(make_task(5), 100);
+  std::string history = render(team.step(100, 2));
+  EXPECT_EQ(team.robot(2).tasks_needing_bid(), std::vector<int>{5});
+  team.bid(2, 5, 40, 100);
+  team.bid(3, 5, 55, 100);
+  team.bid(4, 5, 12, 101);
+  EXPECT_TRUE(team.robot(2).tasks_needing_bid().empty());
+  history += render(team.step(101, 2));
+  history += render(team.step(102, 2));
+  EXPECT_EQ(team.robot(3).own_tasks(), std::vector<int>{5});
+  EXPECT_TRUE(team.robot(2).own_tasks().empty());
+  team.chatter({3}, 103);
+  history += render(team.step(103, 2));
+  team.report(3, 5, TaskOutcome::Completed, 120);
+  history += render(team.step(120, 2));
+  EXPECT_EQ(history,
+            "100:t5 new->queued (queued);100:t5 queued->bidding (bidding);"
+            "102:t5 bidding->awarded 3 (awarded);"
+            "103:t5 awarded->underway 3 (started);"
+            "120:t5 underway->completed (completed by 3);");
+  EXPECT_TRUE(team.agree(5));
+  EXPECT_EQ(team.robot(4).state(5), TaskState::Completed);
+  EXPECT_TRUE(team.robot(3).own_tasks().empty());
+}
+
+TEST(AuctionTest, SelfAssigneeIsUnderwayAtTheNextStep) {
+  Auction auction(7, kParams);
+  ASSERT_TRUE(auction.add_task(make_task(1), 0));
+  (void)auction.step(0);
+  auction.record_bid(1, 7, 30, 0);
+  EXPECT_EQ(render(auction.step(2)), "2:t1 bidding->awarded 7 (awarded);");
+  EXPECT_EQ(render(auction.step(3)), "3:t1 awarded->underway 7 (started);");
+}
+
+TEST(AuctionTest, EveryRobotComputesTheSameAllocationAndTiesGoToTheLowerNumber) {
+  Team team({2, 3, 4, 5});
+  team.add_task(make_task(8), 10);
+  (void)team.step(10, 2);
+  // 5 and 3 tie for the best bid; 3 has the lower number.
+  team.bid(5, 8, 60, 10);
+  team.bid(4, 8, 20, 10);
+  team.bid(3, 8, 60, 11);
+  team.bid(2, 8, 59, 11);
+  (void)team.step(12, 2);
+  EXPECT_TRUE(team.agree(8));
+  EXPECT_EQ(team.robot(5).assignees(8), std::vector<int>{3});
+  EXPECT_EQ(team.robot(5).state(8), TaskState::Awarded);
+}
+
+TEST(AuctionTest, RobotsNeededTwoAwardsTheTwoBestBids) {
+  Team team({1, 2, 3, 4});
+  team.add_task(make_task(3, 2), 0);
+  (void)team.step(0, 1);
+  team.bid(1, 3, 10, 0);
+  team.bid(2, 3, 80, 0);
+  team.bid(3, 3, 0, 0);
+  team.bid(4, 3, 45, 0);
+  EXPECT_EQ(render(team.step(2, 1)), "2:t3 bidding->awarded 2 4 (awarded);");
+  EXPECT_TRUE(team.agree(3));
+}
+
+TEST(AuctionTest, MarkTaskForTwoRobotsDoubleTeamsTheOpponent) {
+  Team team({2, 5, 6});
+  Task mark = make_task(4, 2);
+  mark.kind = TaskKind::Mark;
+  mark.params.unum = 9;
+  team.add_task(mark, 0);
+  (void)team.step(0, 2);
+  team.bid(2, 4, 20, 0);
+  team.bid(5, 4, 33, 0);
+  team.bid(6, 4, 33, 1);
+  EXPECT_EQ(render(team.step(2, 2)), "2:t4 bidding->awarded 5 6 (awarded);");
+  EXPECT_TRUE(team.agree(4));
+  EXPECT_EQ(team.robot(6).own_tasks(), std::vector<int>{4});
+}
+
+TEST(AuctionTest, UnderstaffedAwardThenFailureReauctionsWithoutTheFailedRobot) {
+  // Only one positive bid for a two-robot task: it goes to that one. When it
+  // fails, the task is re-auctioned and the failed robot is not eligible.
+  Team team({2, 6});
+  team.add_task(make_task(4, 2), 0);
+  (void)team.step(0, 2);
+  team.bid(6, 4, 33, 0);
+  team.bid(2, 4, 0, 0);
+  EXPECT_EQ(render(team.step(2, 2)), "2:t4 bidding->awarded 6 (awarded);");
+  team.report(6, 4, TaskOutcome::Failed, 5);
+  team.bid(2, 4, 20, 5);
+  team.bid(6, 4, 33, 5);
+  EXPECT_EQ(render(team.step(5, 2)), "5:t4 awarded->bidding (assignee 6 failed);");
+  EXPECT_EQ(render(team.step(7, 2)), "7:t4 bidding->awarded 2 reassigned (awarded);");
+  EXPECT_TRUE(team.agree(4));
+}
+
+TEST(AuctionTest, SilentAssigneeIsReplacedByTheNextBest) {
+  Team team({2, 3, 4});
+  team.add_task(make_task(6), 0);
+  (void)team.step(0, 2);
+  team.bid(3, 6, 70, 0);
+  team.bid(4, 6, 50, 0);
+  team.bid(2, 6, 10, 0);
+  (void)team.step(2, 2);
+  team.chatter({3, 4}, 3);
+  (void)team.step(3, 2);
+  ASSERT_EQ(team.robot(2).state(6), TaskState::Underway);
+  // Robot 3 dies after cycle 3; the others keep talking.
+  team.kill(3);
+  std::string history;
+  for (int cycle = 4; cycle <= 16; ++cycle) {
+    team.chatter({2, 4}, cycle);
+    history += render(team.step(cycle, 2));
+  }
+  // 3 was last heard at 3; with silence_cycles 10 it is presumed dead at 14
+  // and the task is awarded again two cycles later, to 4.
+  EXPECT_EQ(history,
+            "14:t6 underway->bidding (assignee 3 silent);"
+            "16:t6 bidding->awarded 4 reassigned (awarded);");
+  EXPECT_EQ(team.robot(4).own_tasks(), std::vector<int>{6});
+  EXPECT_TRUE(team.agree(6));
+}
+
+TEST(AuctionTest, ASilentBidderCannotWin) {
+  Auction auction(2, kParams);
+  ASSERT_TRUE(auction.add_task(make_task(1), 0));
+  (void)auction.step(0);
+  auction.record_bid(1, 9, 90, 0);
+  auction.record_bid(1, 2, 5, 0);
+  EXPECT_EQ(render(auction.step(20)), "20:t1 bidding->awarded 2 (awarded);");
+}
+
+TEST(AuctionTest, FailsWhenNoOtherRobotCanTakeIt) {
+  Team team({2, 3});
+  team.add_task(make_task(2), 0);
+  (void)team.step(0, 2);
+  team.bid(3, 2, 40, 0);
+  team.bid(2, 2, 0, 0);
+  (void)team.step(2, 2);
+  team.report(3, 2, TaskOutcome::Failed, 4);
+  std::string history = render(team.step(4, 2));
+  history += render(team.step(6, 2));
+  EXPECT_EQ(history,
+            "4:t2 awarded->bidding (assignee 3 failed);"
+            "6:t2 bidding->failed (no robot left);");
+  EXPECT_TRUE(team.agree(2));
+}
+
+TEST(AuctionTest, ExpiresAtTheDeadlineAndIgnoresLateInput) {
+  Auction auction(2, kParams);
+  ASSERT_TRUE(auction.add_task(make_task(1, 1, 0, 30), 100));
+  (void)auction.step(100);
+  // No one bids anything positive.
+  auction.record_bid(1, 2, 0, 100);
+  EXPECT_EQ(render(auction.step(129)), "");
+  EXPECT_EQ(render(auction.step(130)), "130:t1 bidding->expired (deadline);");
+  auction.record_bid(1, 2, 50, 131);
+  auction.record_report(1, 2, TaskOutcome::Completed, 131);
+  EXPECT_EQ(render(auction.step(140)), "");
+  EXPECT_EQ(auction.state(1), TaskState::Expired);
+}
+
+TEST(AuctionTest, HigherPriorityTaskPreemptsABusyRobot) {
+  Team team({2, 3});
+  team.add_task(make_task(1, 1, 0), 0);
+  (void)team.step(0, 2);
+  team.bid(2, 1, 50, 0);
+  team.bid(3, 1, 40, 0);
+  (void)team.step(2, 2);
+  ASSERT_EQ(team.robot(2).assignees(1), std::vector<int>{2});
+  // An urgent task that 2 is best at arrives; 2 takes it and task 1 goes to 3.
+  team.add_task(make_task(9, 1, 5), 3);
+  std::string history = render(team.step(3, 2));
+  team.bid(2, 9, 90, 3);
+  team.bid(3, 9, 10, 3);
+  for (int cycle = 4; cycle <= 7; ++cycle) {
+    team.chatter({2, 3}, cycle);
+    history += render(team.step(cycle, 2));
+  }
+  // Tasks are stepped in rank order, so the urgent task 9 comes first.
+  EXPECT_EQ(history,
+            "3:t9 new->queued (queued);3:t9 queued->bidding (bidding);"
+            "3:t1 awarded->underway 2 (started);"
+            "5:t9 bidding->awarded 2 (awarded);5:t1 underway->bidding (assignee 2 preempted);"
+            "6:t9 awarded->underway 2 (started);"
+            "7:t1 bidding->awarded 3 reassigned (awarded);");
+  EXPECT_EQ(team.robot(2).own_tasks(), std::vector<int>{9});
+  EXPECT_EQ(team.robot(3).own_tasks(), std::vector<int>{1});
+  EXPECT_TRUE(team.agree(1));
+  EXPECT_TRUE(team.agree(9));
+}
+
+TEST(AuctionTest, CancelFailsTheTask) {
+  Auction auction(2, kParams);
+  ASSERT_TRUE(auction.add_task(make_task(1), 0));
+  auction.cancel(1, 1);
+  EXPECT_EQ(render(auction.step(1)), "0:t1 new->queued (queued);1:t1 queued->failed (cancelled);");
+}
+
+TEST(AuctionTest, RefusesDuplicateAndInvalidTasks) {
+  Auction auction(2, kParams);
+  ASSERT_TRUE(auction.add_task(make_task(1), 0));
+  const auto duplicate = auction.add_task(make_task(1), 0);
+  ASSERT_FALSE(duplicate);
+  EXPECT_EQ(duplicate.error(), AuctionError::DuplicateTask);
+  for (const Task& bad : {make_task(100), make_task(-1), make_task(2, 0), make_task(3, 1, 0, -5)}) {
+    const auto result = auction.add_task(bad, 0);
+    ASSERT_FALSE(result);
+    EXPECT_EQ(result.error(), AuctionError::InvalidTask);
+  }
+  EXPECT_EQ(to_string(AuctionError::InvalidTask), "invalid_task");
+  EXPECT_EQ(to_string(AuctionError::DuplicateTask), "duplicate_task");
+  EXPECT_EQ(auction.task(1)->id, 1);
+  EXPECT_EQ(auction.task(2), nullptr);
+  EXPECT_EQ(auction.state(2), std::nullopt);
+  EXPECT_EQ(auction.bid(1, 2), std::nullopt);
+}
+
+TEST(AuctionTest, LatestBidCountsAndReBiddingIsAskedForAfterAReopen) {
+  Team team({2, 3});
+  team.add_task(make_task(1), 0);
+  (void)team.step(0, 2);
+  team.bid(2, 1, 10, 0);
+  team.bid(2, 1, 30, 1);
+  team.bid(3, 1, 20, 1);
+  EXPECT_EQ(team.robot(3).bid(1, 2), 30);
+  (void)team.step(2, 2);
+  EXPECT_EQ(team.robot(3).assignees(1), std::vector<int>{2});
+  team.report(2, 1, TaskOutcome::Failed, 3);
+  (void)team.step(3, 2);
+  EXPECT_EQ(team.robot(3).tasks_needing_bid(), std::vector<int>{1});
+  team.bid(3, 1, 25, 3);
+  EXPECT_TRUE(team.robot(3).tasks_needing_bid().empty());
+}
+
+}  // namespace
+}  // namespace hamr::agent::coordinator
