@@ -234,26 +234,41 @@ void Simulator::move_object(Eigen::Vector2d& pos, Eigen::Vector2d& vel, Eigen::V
   const double noise = uniform(world_.rng, 0.0, rand * vel.norm());
   vel += model::polar(noise, uniform(world_.rng, -kPi, kPi));
 
-  pos += vel;
-  // Goal posts: an object that ends inside a post (enlarged by its size) is
-  // put back on the post's edge and its velocity mirrored at the normal.
-  const Eigen::Vector2d post = nearest_post(world_.params, pos);
+  // Goal posts (circles enlarged by the object's size): an object starting
+  // inside one is pushed out; a path that enters one stops at the contact
+  // point, and the rest of the path and the velocity are mirrored at the
+  // contact normal.
   const double radius = world::kGoalPostRadius + size;
-  Eigen::Vector2d diff = pos - post;
-  if (diff.norm() < radius) {
-    if (diff.norm() < kEpsilon) {
-      diff = -vel;
-      if (diff.norm() < kEpsilon) diff = Eigen::Vector2d(1.0, 0.0);
-    }
-    const Eigen::Vector2d normal = diff.normalized();
-    pos = post + normal * (radius * 1.0001);
-    const double along = vel.dot(normal);
-    if (along < 0.0) {
-      vel -= 2.0 * along * normal;
-    }
-    if (hit_post != nullptr) {
-      *hit_post = true;
-    }
+  const Eigen::Vector2d start_post = nearest_post(world_.params, pos);
+  if ((pos - start_post).norm() < radius) {
+    Eigen::Vector2d out = pos - start_post;
+    if (out.norm() < kEpsilon) out = model::polar(1.0, uniform(world_.rng, -kPi, kPi));
+    const Eigen::Vector2d normal = out.normalized();
+    pos = start_post + normal * radius * 1.01;
+    if (vel.dot(normal) < 0.0) vel -= 2.0 * vel.dot(normal) * normal;
+    if (hit_post != nullptr) *hit_post = true;
+  }
+  const Eigen::Vector2d path = vel;
+  const Eigen::Vector2d post = nearest_post(world_.params, pos + path);
+  const Eigen::Vector2d from_post = pos - post;
+  const double a = path.squaredNorm();
+  const double b = 2.0 * from_post.dot(path);
+  const double c = from_post.squaredNorm() - radius * radius;
+  const double disc = b * b - 4.0 * a * c;
+  double t = -1.0;
+  if (a > kEpsilon && disc >= 0.0) {
+    t = (-b - std::sqrt(disc)) / (2.0 * a);
+  }
+  if (t >= 0.0 && t <= 1.0) {
+    const Eigen::Vector2d contact = pos + t * path;
+    const Eigen::Vector2d normal = (contact - post).normalized();
+    Eigen::Vector2d rest = (1.0 - t) * path;
+    rest -= 2.0 * rest.dot(normal) * normal;
+    vel -= 2.0 * vel.dot(normal) * normal;
+    pos = contact + normal * 1.0e-6 + rest;
+    if (hit_post != nullptr) *hit_post = true;
+  } else {
+    pos += path;
   }
   vel *= decay;
   accel.setZero();

@@ -1,1 +1,4 @@
-# (to be filled in)
+hamr_add_test(sim_world_test
+  SOURCES
+    world_factory_test.cpp
+  DEPS hamr::sim_world)
