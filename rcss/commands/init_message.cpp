@@ -5,33 +5,11 @@
 namespace hamr::rcss::commands {
 namespace {
 
-bool is_team_char(char c) {
-  return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '+' ||
-         c == '-' || c == '_';
-}
-
-// rcssserver's trainer command-name scan set `[-0-9a-zA-Z.+*/?<>_]`.
-bool is_command_char(char c) {
-  return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '-' ||
-         c == '.' || c == '+' || c == '*' || c == '/' || c == '?' || c == '<' || c == '>' ||
-         c == '_';
-}
-
 // After a scanned field, rcssserver accepts only `(`, `)` or space.
 bool is_field_end(char c) { return c == '(' || c == ')' || is_c_space(c); }
 
 tl::unexpected<CommandError> error(const char* token, const Scanner& scanner) {
   return tl::unexpected(CommandError{token, scanner.offset()});
-}
-
-// The received text as rcssserver sees it: a C string, one trailing newline
-// chopped.
-std::string_view init_text(std::string_view text) {
-  const std::size_t nul = text.find('\0');
-  if (nul != std::string_view::npos) {
-    text = text.substr(0, nul);
-  }
-  return trim_datagram(text, true);
 }
 
 // `" ( version %lf ) %n "`: the option at the scanner's `(`.
@@ -131,7 +109,7 @@ bool is_valid_team_name(std::string_view name) {
 }
 
 tl::expected<PlayerPortInit, CommandError> parse_player_port_init(std::string_view text) {
-  text = init_text(text);
+  text = trim_datagram(text, true);
   if (auto monitor = parse_monitor_init(text)) {
     return *monitor;
   }
@@ -146,7 +124,7 @@ tl::expected<PlayerPortInit, CommandError> parse_player_port_init(std::string_vi
 }
 
 tl::expected<std::optional<TrainerInit>, CommandError> parse_trainer_init(std::string_view text) {
-  text = init_text(text);
+  text = trim_datagram(text, true);
   Scanner scanner(text);
   if (!scanner.expect('(')) {
     return error(kIllegalCommandForm, scanner);
@@ -191,7 +169,7 @@ tl::expected<std::optional<TrainerInit>, CommandError> parse_trainer_init(std::s
 }
 
 tl::expected<OnlineCoachInit, CommandError> parse_online_coach_init(std::string_view text) {
-  text = init_text(text);
+  text = trim_datagram(text, true);
   Scanner scanner(text);
   if (!text.starts_with("(init")) {
     return error(kIllegalCommandForm, scanner);

@@ -52,7 +52,10 @@ using OnlineCoachCommand = std::variant<Look, CheckBall, TeamNames, Eye, CoachSa
 
 // Parses one online coach datagram (trailing NULs ignored). Errors carry
 // rcssserver's tokens: illegal_command_form, could_not_parse_say (say
-// without a readable CLANG message), unknown_command.
+// without a readable CLANG message: one of the seven message heads with
+// arguments, freeform with exactly one string; deeper CLANG syntax is not
+// checked), invalid_xpm_data (team_graphic whose tile is not a list of
+// strings), unknown_command. Pre-v7 coaches' plain-text say is not read.
 [[nodiscard]] tl::expected<OnlineCoachCommand, CommandError> parse_online_coach_command(
     std::string_view text);
 
@@ -60,5 +63,6 @@ using OnlineCoachCommand = std::variant<Look, CheckBall, TeamNames, Eye, CoachSa
 [[nodiscard]] std::string to_string(const OnlineCoachCommand& command);
 
 inline constexpr const char* kCouldNotParseSay = "could_not_parse_say";
+inline constexpr const char* kInvalidXpmData = "invalid_xpm_data";
 
 }  // namespace hamr::rcss::commands

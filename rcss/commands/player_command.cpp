@@ -11,6 +11,8 @@
 #include <fmt/format.h>
 #include <tl/expected.hpp>
 
+#include "rcss/commands/scanner.hpp"
+
 namespace hamr::rcss::commands {
 namespace {
 
@@ -124,27 +126,6 @@ bool is_alnum(char c) {
 
 // `[\-\_a-zA-Z0-9]`: a bare string character.
 bool is_bare_char(char c) { return is_alnum(c) || c == '-' || c == '_'; }
-
-// `[0-9A-Za-z\(\)\.\+\-\*\/\?\<\>\_ ]`: a say message character.
-bool is_say_char(char c) {
-  switch (c) {
-    case '(':
-    case ')':
-    case '.':
-    case '+':
-    case '-':
-    case '*':
-    case '/':
-    case '?':
-    case '<':
-    case '>':
-    case '_':
-    case ' ':
-      return true;
-    default:
-      return is_alnum(c);
-  }
-}
 
 struct Token {
   Tok tok = Tok::End;

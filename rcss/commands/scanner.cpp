@@ -10,9 +10,39 @@ bool is_c_space(char c) {
   return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
 }
 
+namespace {
+
+bool is_alnum(char c) {
+  return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+}
+
+}  // namespace
+
+bool is_team_char(char c) { return is_alnum(c) || c == '+' || c == '-' || c == '_'; }
+
+bool is_command_char(char c) {
+  switch (c) {
+    case '-':
+    case '.':
+    case '+':
+    case '*':
+    case '/':
+    case '?':
+    case '<':
+    case '>':
+    case '_':
+      return true;
+    default:
+      return is_alnum(c);
+  }
+}
+
+bool is_say_char(char c) { return c == ' ' || c == '(' || c == ')' || is_command_char(c); }
+
 std::string_view trim_datagram(std::string_view text, bool chop_newline) {
-  while (!text.empty() && text.back() == '\0') {
-    text.remove_suffix(1);
+  const std::size_t nul = text.find('\0');
+  if (nul != std::string_view::npos) {
+    text = text.substr(0, nul);
   }
   if (chop_newline && !text.empty() && text.back() == '\n') {
     text.remove_suffix(1);

@@ -58,9 +58,16 @@ class Scanner {
 
 // isspace() in the C locale.
 bool is_c_space(char c);
+// Team name characters: letters, digits, `+`, `-`, `_` (spec §0.3).
+bool is_team_char(char c);
+// rcssserver's command-name scan set `[-0-9a-zA-Z.+*/?<>_]`.
+bool is_command_char(char c);
+// rcssserver's say scan set `[-0-9a-zA-Z ().+*/?<>_]`.
+bool is_say_char(char c);
 
-// The text without trailing NUL bytes and, if `chop_newline`, one trailing
-// newline before them (rcssserver chops it on init ports).
+// The datagram as rcssserver's C-string handling sees it: up to the first
+// NUL and, if `chop_newline` (first datagrams on init ports), without one
+// trailing newline.
 std::string_view trim_datagram(std::string_view text, bool chop_newline = false);
 
 }  // namespace hamr::rcss::commands

@@ -127,4 +127,18 @@ using TrainerCommand =
 // The canonical text of `command`, e.g. `(move (player TeamA 1) -10 0 90)`.
 [[nodiscard]] std::string to_string(const TrainerCommand& command);
 
+// The move of a trainer or coach-mode monitor: `(move (ball) …)` or
+// `(move (player TEAM UNUM) …)`.
+using TrainerMove = std::variant<MoveBall, MovePlayer>;
+
+// Reads a `(move …)` datagram as rcssserver's Coach::parse_move does
+// (`" ( move ( %127[^)] ) %lf %lf %lf %lf %lf )"`: up to five numbers, junk
+// after them ignored). Errors: illegal_object_form (fewer than two numbers,
+// unknown object, UNUM outside 1…11), illegal_command_form (five numbers).
+[[nodiscard]] tl::expected<TrainerMove, CommandError> parse_trainer_move(std::string_view text);
+
+// Reads a `(change_mode MODE)` datagram. Errors: illegal_command_form,
+// illegal_mode.
+[[nodiscard]] tl::expected<ChangeMode, CommandError> parse_change_mode(std::string_view text);
+
 }  // namespace hamr::rcss::commands

@@ -1,0 +1,82 @@
+#include "rcss/commands/monitor_command.hpp"
+
+#include <gtest/gtest.h>
+
+namespace hamr::rcss::commands {
+namespace {
+
+MonitorCommand parsed(std::string_view text) {
+  auto command = parse_monitor_command(text);
+  EXPECT_TRUE(command) << text << " -> " << (command ? "" : command.error().token);
+  return command ? *command : MonitorCommand{DispBye{}};
+}
+
+std::string error_token(std::string_view text) {
+  auto command = parse_monitor_command(text);
+  EXPECT_FALSE(command) << text;
+  return command ? "" : command.error().token;
+}
+
+TEST(MonitorCommandTest, ParsesDispCommands) {
+  EXPECT_EQ(parsed("(dispstart)"), MonitorCommand(DispStart{}));
+  EXPECT_EQ(parsed("(dispbye)"), MonitorCommand(DispBye{}));
+  EXPECT_EQ(parsed("(dispfoul 160 -320 1)"), MonitorCommand(DispFoul{160, -320, 1}));
+  EXPECT_EQ(parsed("(dispfoul 0 0 0)"), MonitorCommand(DispFoul{0, 0, 0}));
+  EXPECT_EQ(parsed("(dispplayer -1 5 800 16 90)"), MonitorCommand(DispPlayer{-1, 5, 800, 16, 90}));
+  EXPECT_EQ(parsed("(dispdiscard 1 7)"), MonitorCommand(DispDiscard{1, 7}));
+  EXPECT_EQ(parsed("(dispcard 1 7 yellow)"), MonitorCommand(DispCard{1, 7, Card::Yellow}));
+  EXPECT_EQ(parsed("(dispcard -1 2 red)"), MonitorCommand(DispCard{-1, 2, Card::Red}));
+  EXPECT_EQ(parsed("(compression 6)"), MonitorCommand(Compression{6}));
+}
+
+TEST(MonitorCommandTest, ParsesCoachModeCommands) {
+  EXPECT_EQ(parsed("(start)"), MonitorCommand(Start{}));
+  EXPECT_EQ(parsed("(change_mode play_on)"), MonitorCommand(ChangeMode{PlayMode::PlayOn}));
+  EXPECT_EQ(parsed("(move (ball) 1 2)"),
+            MonitorCommand(MoveBall{1, 2, std::nullopt, std::nullopt, std::nullopt}));
+  EXPECT_EQ(parsed("(recover)"), MonitorCommand(Recover{}));
+  EXPECT_EQ(parsed("(check_ball)"), MonitorCommand(CheckBall{}));
+  EXPECT_EQ(error_token("(change_mode nonsense)"), "illegal_mode");
+  EXPECT_EQ(error_token("(move (goal r) 1 2)"), "illegal_object_form");
+}
+
+TEST(MonitorCommandTest, RefusesMalformedCommands) {
+  EXPECT_EQ(error_token("(dispstart) "), "illegal_command_form");
+  EXPECT_EQ(error_token("(dispfoul 1.5 0 1)"), "illegal_command_form");
+  EXPECT_EQ(error_token("(dispplayer 1 5 800 16)"), "illegal_command_form");
+  EXPECT_EQ(error_token("(dispdiscard 1)"), "illegal_command_form");
+  EXPECT_EQ(error_token("(dispcard 1 7 green)"), "illegal_command_form");
+  EXPECT_EQ(error_token("(dispcard 1 7 red )"), "illegal_command_form");
+  EXPECT_EQ(error_token("(compression 10)"), "illegal_command_form");
+  EXPECT_EQ(error_token("(change_player_type TeamA 1 2)"), "illegal_command_form");
+  EXPECT_EQ(error_token("(look)"), "illegal_command_form");
+  EXPECT_EQ(error_token(""), "illegal_command_form");
+}
+
+TEST(MonitorCommandTest, RendersAndRoundTrips) {
+  EXPECT_EQ(to_string(DispFoul{160, 0, -1}), "(dispfoul 160 0 -1)");
+  EXPECT_EQ(to_string(DispCard{1, 3, Card::Red}), "(dispcard 1 3 red)");
+  EXPECT_EQ(to_string(MonitorCommand{MoveBall{0, 0, std::nullopt, std::nullopt, std::nullopt}}),
+            "(move (ball) 0 0)");
+  const std::vector<MonitorCommand> commands = {
+      DispStart{},
+      DispFoul{-16, 32, 0},
+      DispPlayer{1, 11, -840, 544, -180},
+      DispDiscard{-1, 1},
+      DispCard{1, 9, Card::Yellow},
+      DispBye{},
+      Compression{-1},
+      Start{},
+      ChangeMode{PlayMode::DropBall},
+      MoveBall{3, 4, 0.0, 1.0, 2.0},
+      MovePlayer{"TeamA", 3, 1, 2, 45.0, std::nullopt, std::nullopt},
+      Recover{},
+      CheckBall{},
+  };
+  for (const auto& command : commands) {
+    EXPECT_EQ(parsed(to_string(command)), command) << to_string(command);
+  }
+}
+
+}  // namespace
+}  // namespace hamr::rcss::commands
