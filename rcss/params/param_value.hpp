@@ -8,7 +8,7 @@
 namespace hamr::rcss::params {
 
 // Reading and printing one parameter value, shared by the parameter tables
-// (PlayerParams; ServerParams has its own copy). Stateless functions.
+// (ServerParams, PlayerParams). Stateless functions.
 
 // Parses `text` into `target` (bool: true/false/on/off/1/0; int: decimal
 // digits within int range; double: an RCSS number; string: anything, one

@@ -6,66 +6,11 @@
 
 #include <fmt/format.h>
 
-#include "rcss/format/number.hpp"
+#include "rcss/params/param_value.hpp"
 #include "rcss/sexpr/reader.hpp"
 
 namespace hamr::rcss::params {
 namespace {
-
-tl::expected<void, std::string> bad_value(std::string_view name, std::string_view value,
-                                          std::string_view expected) {
-  return tl::unexpected(fmt::format("bad value '{}' for {} (expects {})", value, name, expected));
-}
-
-tl::expected<void, std::string> assign(bool& target, std::string_view name, std::string_view value) {
-  if (value == "true" || value == "on" || value == "1") {
-    target = true;
-    return {};
-  }
-  if (value == "false" || value == "off" || value == "0") {
-    target = false;
-    return {};
-  }
-  return bad_value(name, value, "a boolean");
-}
-
-tl::expected<void, std::string> assign(int& target, std::string_view name, std::string_view value) {
-  const auto parsed = sexpr::parse_integer(value);
-  if (!parsed || *parsed < std::numeric_limits<int>::min() ||
-      *parsed > std::numeric_limits<int>::max()) {
-    return bad_value(name, value, "an integer");
-  }
-  target = static_cast<int>(*parsed);
-  return {};
-}
-
-tl::expected<void, std::string> assign(double& target, std::string_view name,
-                                       std::string_view value) {
-  const auto parsed = sexpr::parse_real(value);
-  if (!parsed) {
-    return bad_value(name, value, "a number");
-  }
-  target = *parsed;
-  return {};
-}
-
-tl::expected<void, std::string> assign(std::string& target, std::string_view,
-                                       std::string_view value) {
-  if (value.size() >= 2 && value.front() == '"' && value.back() == '"') {
-    value = value.substr(1, value.size() - 2);
-  }
-  target.assign(value);
-  return {};
-}
-
-void append_value(std::string& out, bool value) { out += value ? '1' : '0'; }
-void append_value(std::string& out, int value) { format::append_integer(out, value); }
-void append_value(std::string& out, double value) { format::append_number(out, value); }
-void append_value(std::string& out, const std::string& value) {
-  out += '"';
-  out += value;
-  out += '"';
-}
 
 constexpr std::array kNames = {
 #define HAMR_PARAM_NAME(type, name, default_value, since) std::string_view(#name),
@@ -78,7 +23,7 @@ constexpr std::array kNames = {
 tl::expected<void, std::string> ServerParams::set(std::string_view name, std::string_view value) {
 #define HAMR_SET_PARAM(type, param, default_value, since) \
   if (name == #param) {                                   \
-    return assign(param, name, value);                    \
+    return assign_value(param, name, value);              \
   }
   HAMR_SERVER_PARAMS(HAMR_SET_PARAM)
 #undef HAMR_SET_PARAM
