@@ -11,4 +11,4 @@ hamr_add_library(agent_controller
     behavior_set.cpp
     channel.cpp
     composite.cpp
-  DEPS hamr::agent_world hamr::rcss_core)
+  DEPS hamr::agent_world hamr::rcss_commands hamr::rcss_core)

@@ -1,65 +1,6 @@
 #include "agent/controller/action.hpp"
 
-#include "rcss/format/number.hpp"
-
-#include <type_traits>
-
 namespace hamr::agent::controller {
-
-namespace {
-
-using rcss::format::append_number;
-
-void append_body(std::string& out, const BodyCommand& command) {
-  std::visit(
-      [&out](const auto& c) {
-        using T = std::decay_t<decltype(c)>;
-        if constexpr (std::is_same_v<T, Dash>) {
-          out += "(dash ";
-          append_number(out, c.power);
-          out += ' ';
-          append_number(out, c.direction);
-        } else if constexpr (std::is_same_v<T, Turn>) {
-          out += "(turn ";
-          append_number(out, c.moment);
-        } else if constexpr (std::is_same_v<T, Kick>) {
-          out += "(kick ";
-          append_number(out, c.power);
-          out += ' ';
-          append_number(out, c.direction);
-        } else if constexpr (std::is_same_v<T, Tackle>) {
-          out += "(tackle ";
-          append_number(out, c.direction);
-          if (c.foul) {
-            out += " on";
-          }
-        } else if constexpr (std::is_same_v<T, Catch>) {
-          out += "(catch ";
-          append_number(out, c.direction);
-        } else {
-          out += "(move ";
-          append_number(out, c.x);
-          out += ' ';
-          append_number(out, c.y);
-        }
-        out += ')';
-      },
-      command);
-}
-
-std::string_view width_name(ViewWidth width) {
-  switch (width) {
-    case ViewWidth::Narrow:
-      return "narrow";
-    case ViewWidth::Normal:
-      return "normal";
-    case ViewWidth::Wide:
-      return "wide";
-  }
-  return "normal";
-}
-
-}  // namespace
 
 bool Action::has(Channel channel) const {
   switch (channel) {
@@ -106,36 +47,30 @@ void Action::take(Channel channel, const Action& other) {
   }
 }
 
-std::string Action::to_rcss() const {
-  std::string out;
+std::vector<rcss::commands::PlayerCommand> Action::commands() const {
+  std::vector<rcss::commands::PlayerCommand> out;
   if (body) {
-    append_body(out, *body);
+    std::visit([&out](const auto& command) { out.emplace_back(command); }, *body);
   }
   if (neck) {
-    out += "(turn_neck ";
-    append_number(out, neck->angle);
-    out += ')';
+    out.emplace_back(*neck);
   }
   if (view) {
-    out += "(change_view ";
-    out += width_name(view->width);
-    out += view->quality == ViewQuality::High ? " high)" : " low)";
-  }
-  if (point) {
-    if (const auto* to = std::get_if<PointTo>(&*point)) {
-      out += "(pointto ";
-      append_number(out, to->distance);
-      out += ' ';
-      append_number(out, to->direction);
-      out += ')';
-    } else {
-      out += "(pointto off)";
-    }
+    out.emplace_back(*view);
   }
   if (say) {
-    out += "(say \"";
-    out += say->text;
-    out += "\")";
+    out.emplace_back(*say);
+  }
+  if (point) {
+    out.emplace_back(*point);
+  }
+  return out;
+}
+
+std::string Action::to_rcss() const {
+  std::string out;
+  for (const auto& command : commands()) {
+    out += rcss::commands::to_string(command);
   }
   return out;
 }

@@ -5,6 +5,19 @@
 namespace hamr::agent::controller {
 namespace {
 
+using rcss::commands::Catch;
+using rcss::commands::ChangeView;
+using rcss::commands::Dash;
+using rcss::commands::Kick;
+using rcss::commands::Move;
+using rcss::commands::PointTo;
+using rcss::commands::Say;
+using rcss::commands::Tackle;
+using rcss::commands::Turn;
+using rcss::commands::TurnNeck;
+using rcss::commands::ViewQuality;
+using rcss::commands::ViewWidth;
+
 TEST(ActionTest, EmptyActionRendersNothing) {
   const Action action;
   EXPECT_TRUE(action.empty());
@@ -17,12 +30,12 @@ TEST(ActionTest, EmptyActionRendersNothing) {
 TEST(ActionTest, RendersEveryChannelInChannelOrder) {
   Action action;
   action.say = Say{"eBj403-33"};
-  action.point = PointTo{10.5, -20};
+  action.point = PointTo{PointTo::Target{10.5, -20}};
   action.view = ChangeView{ViewWidth::Wide, ViewQuality::High};
   action.neck = TurnNeck{30};
   action.body = Dash{80, 0};
   EXPECT_EQ(action.to_rcss(),
-            "(dash 80 0)(turn_neck 30)(change_view wide high)(pointto 10.5 -20)(say \"eBj403-33\")");
+            "(dash 80 0)(turn_neck 30)(change_view wide high)(say \"eBj403-33\")(pointto 10.5 -20)");
   EXPECT_FALSE(action.empty());
 }
 
@@ -34,16 +47,16 @@ TEST(ActionTest, RendersEachBodyCommand) {
   };
   EXPECT_EQ(render(Turn{-45.25}), "(turn -45.25)");
   EXPECT_EQ(render(Kick{100, 12.5}), "(kick 100 12.5)");
-  EXPECT_EQ(render(Tackle{30, false}), "(tackle 30)");
+  EXPECT_EQ(render(Tackle{30, std::nullopt}), "(tackle 30)");
   EXPECT_EQ(render(Tackle{-90, true}), "(tackle -90 on)");
   EXPECT_EQ(render(Catch{-15}), "(catch -15)");
-  EXPECT_EQ(render(Move{-10, 0.333333333}), "(move -10 0.333333)");
+  EXPECT_EQ(render(Move{-10, 0.333333333}), "(move -10 0.333333333)");
 }
 
 TEST(ActionTest, RendersViewQualityAndPointOff) {
   Action action;
   action.view = ChangeView{ViewWidth::Narrow, ViewQuality::Low};
-  action.point = PointOff{};
+  action.point = PointTo{};
   EXPECT_EQ(action.to_rcss(), "(change_view narrow low)(pointto off)");
 }
 

@@ -35,13 +35,13 @@ inline Action body(BodyCommand command) {
 
 inline Action neck(double angle) {
   Action action;
-  action.neck = TurnNeck{angle};
+  action.neck = rcss::commands::TurnNeck{angle};
   return action;
 }
 
-inline Action view(ViewWidth width) {
+inline Action view(rcss::commands::ViewWidth width) {
   Action action;
-  action.view = ChangeView{width, ViewQuality::High};
+  action.view = rcss::commands::ChangeView{width, rcss::commands::ViewQuality::High};
   return action;
 }
 
