@@ -13,17 +13,9 @@
 namespace hamr::agent::controller {
 namespace {
 
-using rcss::commands::Catch;
-using rcss::commands::ChangeView;
 using rcss::commands::Dash;
 using rcss::commands::Kick;
-using rcss::commands::Move;
-using rcss::commands::PointTo;
-using rcss::commands::Say;
-using rcss::commands::Tackle;
 using rcss::commands::Turn;
-using rcss::commands::TurnNeck;
-using rcss::commands::ViewQuality;
 using rcss::commands::ViewWidth;
 
 using testing::FixedLeaf;
