@@ -35,19 +35,22 @@ inline int rounded_degrees(double radians) {
   return static_cast<int>(std::nearbyint(radians * rcss::geometry::kRadToDeg));
 }
 
-inline void append_number(std::string& out, double value) {
-  rcss::format::append_number(out, value);
-}
-inline void append_int(std::string& out, int value) { rcss::format::append_integer(out, value); }
+// Appends `value` exactly as rcssserver's ostreams print it (`%g`, 6
+// significant digits; the same text as rcss::format::append_number), with a
+// fast path for the short decimals sensors print most.
+void append_number(std::string& out, double value);
+
+// Appends an integer in decimal.
+void append_int(std::string& out, int value);
 
 // Appends ' ' then the number.
 inline void append_sp(std::string& out, double value) {
   out.push_back(' ');
-  rcss::format::append_number(out, value);
+  append_number(out, value);
 }
 inline void append_sp_int(std::string& out, int value) {
   out.push_back(' ');
-  rcss::format::append_integer(out, value);
+  append_int(out, value);
 }
 
 // The view-width word of sense_body/fullstate: narrow, normal, wide.

@@ -169,8 +169,12 @@ class SeeContext {
       }
       return;
     }
+    const bool visible = std::fabs(ang) < half_angle_ && actual < type_.flag_max_observation_length;
+    if (!visible && actual > world_.params.visible_distance && !gaussian_) {
+      return;  // unseen; only the Gaussian model must still draw its noise
+    }
     const double noisy = noisy_distance(actual, (lm.position - focus_).norm(), true);
-    if (std::fabs(ang) < half_angle_ && actual < type_.flag_max_observation_length) {
+    if (visible) {
       const double prob = v18_ ? far_prob(noisy, type_.flag_chg_far_length,
                                           type_.flag_chg_too_far_length)
                                : far_prob(noisy, kOldUnumFar, kOldUnumTooFar);
@@ -206,8 +210,12 @@ class SeeContext {
       }
       return;
     }
+    const bool visible = std::fabs(ang) < half_angle_ && actual < type_.ball_max_observation_length;
+    if (!visible && actual > world_.params.visible_distance && !gaussian_) {
+      return;
+    }
     const double noisy = noisy_distance(actual, (b.pos - focus_).norm(), false);
-    if (std::fabs(ang) < half_angle_ && actual < type_.ball_max_observation_length) {
+    if (visible) {
       const double prob =
           v18_ ? far_prob(noisy, type_.ball_vel_far_length, type_.ball_vel_too_far_length)
                : far_prob(noisy, kOldUnumFar, kOldUnumTooFar);
@@ -288,6 +296,9 @@ class SeeContext {
         append_sp_int(out_, deg(ang));
         close_object();
       }
+      return;
+    }
+    if (!visible && actual > world_.params.visible_distance && !gaussian_) {
       return;
     }
     const double noisy = noisy_distance(actual, (p.pos - focus_).norm(), false);
