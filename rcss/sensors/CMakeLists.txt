@@ -2,6 +2,7 @@
 # fullstate, replies) for agents and test clients.
 hamr_add_library(rcss_sensors
   SOURCES
+    fields.cpp
     fullstate.cpp
     hear.cpp
     see.cpp
