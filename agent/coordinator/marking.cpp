@@ -36,6 +36,13 @@ std::optional<MarkChoice> Marking::choose(const world::PlayerEstimate& self, dou
   return best_free ? best_free : best_any;
 }
 
+bool Marking::yields(int self_unum, int target, int utility, std::span<const UtilityMessage> claims) {
+  return std::any_of(claims.begin(), claims.end(), [&](const UtilityMessage& claim) {
+    return claim.unum != self_unum && claim.target == target &&
+           (claim.utility > utility || (claim.utility == utility && claim.unum < self_unum));
+  });
+}
+
 std::vector<MarkCandidate> Marking::candidates(const world::WorldState& world, int max_age) {
   const Eigen::Vector2d our_goal(-52.5, 0.0);
   std::vector<MarkCandidate> out;

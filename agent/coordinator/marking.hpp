@@ -1,5 +1,6 @@
 #pragma once
 
+#include "agent/coordinator/messages.hpp"
 #include "agent/world/world_state.hpp"
 
 #include <Eigen/Core>
@@ -55,6 +56,14 @@ class Marking {
                                                  double stamina_max,
                                                  std::span<const MarkCandidate> candidates,
                                                  std::span<const int> marked) const;
+
+  // Whether robot `self_unum`, claiming `target` with wire utility
+  // `utility`, must give way to a team-mate's claim in `claims` (their Ut
+  // messages): one for the same target with a higher utility, or an equal
+  // one from a lower number. Every robot applies the same rule, so exactly
+  // one claimant keeps each target; the others choose again with it marked.
+  [[nodiscard]] static bool yields(int self_unum, int target, int utility,
+                                   std::span<const UtilityMessage> claims);
 
   // The candidate list the soccer Coordinator uses: the known opponents in
   // our half (x < 0) seen within `max_age` cycles of `world.cycle`, nearest

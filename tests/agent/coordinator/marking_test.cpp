@@ -79,6 +79,20 @@ TEST(MarkingTest, NoCandidatesNoChoice) {
   EXPECT_FALSE(marking.choose(defender(0, 0, 3, kStaminaMax), kStaminaMax, {}, {}));
 }
 
+TEST(MarkingTest, ContestedTargetGoesToTheHigherUtilityThenTheLowerNumber) {
+  const std::vector<UtilityMessage> claims = {
+      {100, 3, 9, 40},  // robot 3 wants 9 at 40
+      {100, 6, 7, 55},  // robot 6 wants 7 at 55
+      {100, 5, 9, 40},  // our own message echoed back is ignored
+  };
+  EXPECT_TRUE(Marking::yields(5, 9, 40, claims));    // tie, 3 < 5
+  EXPECT_FALSE(Marking::yields(2, 9, 40, claims));   // tie, 2 < 3
+  EXPECT_FALSE(Marking::yields(5, 9, 41, claims));   // better utility
+  EXPECT_TRUE(Marking::yields(5, 7, 54, claims));
+  EXPECT_FALSE(Marking::yields(5, 11, 1, claims));   // nobody else wants 11
+  EXPECT_FALSE(Marking::yields(3, 9, 40, claims));   // robot 3 itself keeps it
+}
+
 TEST(MarkingTest, CandidatesAreFreshOpponentsInOurHalfNearestOurGoalFirst) {
   world::WorldState world;
   world.cycle = 100;
