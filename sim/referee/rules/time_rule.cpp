@@ -60,6 +60,7 @@ void TimeRule::analyse(Referee& referee) {
   const int extra = p.extra_half_time_cycles();
   const int maximum_time = normal_time + extra * p.nr_extra_halfs;
   const bool tied = world.teams[0].score == world.teams[1].score;
+  int halves_done = world.half - 1;
   const auto time_up = [&](std::string_view message) {
     referee.announce(message);
     referee.change_play_mode(rcss::PlayMode::TimeOver);
@@ -68,7 +69,7 @@ void TimeRule::analyse(Referee& referee) {
   if (world.time >= maximum_time) {
     time_up("time_up");
   } else if (world.time >= normal_time) {
-    const int extra_count = halves_done_ + 1 - p.nr_normal_halfs;
+    const int extra_count = halves_done + 1 - p.nr_normal_halfs;
     if (!team_present(world, rcss::Side::Left) || !team_present(world, rcss::Side::Right)) {
       time_up("time_up_without_a_team");
     } else if (p.golden_goal && !tied) {
@@ -77,15 +78,15 @@ void TimeRule::analyse(Referee& referee) {
       if (extra_count == 0 && !tied) {
         time_up("time_up");
       } else {
-        ++halves_done_;
+        ++halves_done;
         referee.announce("time_extended");
-        call_half_time(referee, halves_done_);
+        call_half_time(referee, halves_done);
       }
     }
-  } else if (world.time >= half * (halves_done_ + 1)) {
-    ++halves_done_;
+  } else if (world.time >= half * (halves_done + 1)) {
+    ++halves_done;
     referee.announce("half_time");
-    call_half_time(referee, halves_done_);
+    call_half_time(referee, halves_done);
   }
 }
 
