@@ -14,6 +14,7 @@ namespace {
 constexpr std::string_view kIncompleteName = "incomplete";
 constexpr std::string_view kSuffix = ".rcg";
 constexpr int kMessageBoard = 1;
+constexpr int kLogBoard = 2;
 
 std::string open_path(const std::string& dir, bool fixed, const std::string& fixed_name) {
   std::string path = dir;
@@ -31,6 +32,7 @@ GameLog::GameLog(LogFile file, const rcss::params::ServerParams& params, const s
     : file_(std::move(file)),
       version_(params.game_log_version),
       fixed_(params.game_log_fixed),
+      record_messages_(params.record_messages),
       dated_(params.game_log_dated),
       dir_(params.game_log_dir),
       date_format_(params.log_date_format),
@@ -111,6 +113,12 @@ void GameLog::write_msg(int time, int board, std::string_view text) {
   std::replace(out.begin() + static_cast<std::ptrdiff_t>(text_start), out.end(), '\n', ' ');
   out.push_back('\n');
   file_.commit();
+}
+
+void GameLog::record_message(const world::World& world, std::string_view text) {
+  if (record_messages_ && world.play_mode != rcss::PlayMode::TimeOver) {
+    write_msg(world.time, kLogBoard, text);
+  }
 }
 
 void GameLog::flush() { file_.flush(); }

@@ -43,6 +43,11 @@ class GameLog {
   // `(msg TIME BOARD "TEXT")`.
   void write_msg(int time, int board, std::string_view text);
 
+  // With record_messages on and outside time_over: `(msg TIME 2 "TEXT")` for
+  // a received command or a substitution (TEXT as in the RCL, e.g.
+  // `Recv TeamA_1: (dash 100)`). Otherwise nothing.
+  void record_message(const world::World& world, std::string_view text);
+
   // Writes everything buffered to disk.
   void flush();
 
@@ -61,6 +66,7 @@ class GameLog {
   LogFile file_;
   int version_ = 6;
   bool fixed_ = false;
+  bool record_messages_ = false;
   bool dated_ = true;
   std::string dir_;
   std::string date_format_;

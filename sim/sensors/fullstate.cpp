@@ -78,10 +78,63 @@ void append_player(std::string& out, const world::Player& p, int version) {
   out.push_back(')');
 }
 
+// The v5–v7 form (rcssserver FullStateSenderPlayerV5): values quantised to
+// 0.001, stamina as an integer, no counts or arm, players as `(l_1 …)`.
+void render_v5(std::string& out, const world::World& world, const world::Player& player) {
+  constexpr double kStep = 0.001;
+  out += "(fullstate ";
+  append_int(out, world.time);
+  out += " (pmode ";
+  out += rcss::to_string(world.play_mode);
+  out += ") (vmode ";
+  out += view_quality_name(player.view_quality);
+  out.push_back(' ');
+  out += view_width_name(player.view_width);
+  out.push_back(')');
+  // rcssserver's v5 sender reports the right team's score as the left
+  // one and 0 for the right; kept for byte compatibility.
+  out += " (score ";
+  append_int(out, world.teams[0].name.empty() ? 0 : world.teams[1].score);
+  out += " 0)";
+  out += " (ball ";
+  append_number(out, quantize(world.ball.pos.x(), kStep));
+  append_sp(out, quantize(world.ball.pos.y(), kStep));
+  append_sp(out, quantize(world.ball.vel.x(), kStep));
+  append_sp(out, quantize(world.ball.vel.y(), kStep));
+  out.push_back(')');
+  for (const world::Player& p : world.players) {
+    if (!p.connected) {
+      continue;
+    }
+    out += " (";
+    out.push_back(rcss::side_char(p.side));
+    out.push_back('_');
+    append_int(out, p.unum);
+    append_sp(out, quantize(p.pos.x(), kStep));
+    append_sp(out, quantize(p.pos.y(), kStep));
+    append_sp(out, quantize(p.vel.x(), kStep));
+    append_sp(out, quantize(p.vel.y(), kStep));
+    append_sp(out, quantize(rad_to_deg(p.body), kStep));
+    append_sp(out, quantize(rad_to_deg(p.neck), kStep));
+    append_sp_int(out, static_cast<int>(p.stamina));
+    append_sp(out, quantize(p.effort, 0.0001));
+    append_sp(out, quantize(p.recovery, 0.0001));
+    out.push_back(')');
+  }
+  out.push_back(')');
+}
+
 }  // namespace
 
 void render_fullstate(std::string& out, const world::World& world, const world::Player& player) {
   const int version = player.version;
+  if (version < 5) {
+    return;
+  }
+  if (version < 8) {
+    render_v5(out, world, player);
+    return;
+  }
   out += "(fullstate ";
   append_int(out, world.time);
   out += " (pmode ";

@@ -158,6 +158,30 @@ TEST(GameLogTest, RejectsBinaryVersionsAndUnwritableDirectories) {
   EXPECT_NE(log.error().find("sub"), std::string::npos) << log.error();
 }
 
+TEST(GameLogTest, RecordsMessagesOnlyWhenAskedAndNotAfterTimeOver) {
+  TempDir dir;
+  world::World w = make_test_world();
+  w.params.game_log_dir = dir.str();
+  w.params.game_log_fixed = true;
+  w.time = 8;
+  {
+    auto log = GameLog::open(w.params, start_time());
+    ASSERT_TRUE(log);
+    log->record_message(w, "Recv TeamA_1: (dash 100)");
+    log->flush();
+    EXPECT_TRUE(read_lines(log->path()).empty());
+  }
+  w.params.record_messages = true;
+  auto log = GameLog::open(w.params, start_time());
+  ASSERT_TRUE(log);
+  log->record_message(w, "Recv TeamA_1: (dash 100)");
+  w.play_mode = rcss::PlayMode::TimeOver;
+  log->record_message(w, "Recv TeamA_1: (dash 50)");
+  log->flush();
+  EXPECT_EQ(read_lines(log->path()),
+            std::vector<std::string>{"(msg 8 2 \"Recv TeamA_1: (dash 100)\")"});
+}
+
 TEST(GameLogTest, BuffersUntilFlushed) {
   TempDir dir;
   world::World w = make_test_world();

@@ -50,5 +50,26 @@ TEST(FullstateTest, ListsOwnScoreFirstAndFlags) {
       << out;
 }
 
+TEST(FullstateTest, OldClientsGetTheV5Form) {
+  world::World w = make_test_world();
+  w.time = 50;
+  w.play_mode = rcss::PlayMode::PlayOn;
+  w.teams[0].score = 1;
+  w.teams[1].score = 2;
+  w.ball.pos = {1.23456, -0.5};
+  world::Player& p = join(w, rcss::Side::Left, 4, {-10.00049, 3.0}, 90.0, 7);
+  p.stamina = 7999.9;
+  p.effort = 0.87654;
+  std::string out;
+  render_fullstate(out, w, p);
+  EXPECT_EQ(out,
+            "(fullstate 50 (pmode play_on) (vmode high normal) (score 2 0) (ball 1.235 -0.5 0 0) "
+            "(l_4 -10 3 0 0 90 0 7999 0.8765 1))");
+  p.version = 4;
+  out.clear();
+  render_fullstate(out, w, p);
+  EXPECT_TRUE(out.empty());
+}
+
 }  // namespace
 }  // namespace hamr::sim::sensors
