@@ -510,37 +510,51 @@ void Simulator::assign_player_types() {
 
 tl::expected<void, std::string_view> Simulator::substitute(rcss::Side side, int unum, int type,
                                                            bool enforce_limits) {
-  if (type < 0 || static_cast<std::size_t>(type) >= world_.player_types.size()) {
-    return tl::unexpected(std::string_view("out_of_range_player_type"));
-  }
-  if (unum < 1 || unum > 11 || !world_.player(side, unum).connected) {
-    return tl::unexpected(std::string_view("no_such_player"));
-  }
-  world::Player& player = world_.player(side, unum);
+  using Error = tl::unexpected<std::string_view>;
   world::Team& team = world_.team(side);
   const world::SubstitutionRules& rules = world_.substitution_rules;
   if (team.type_uses.size() < world_.player_types.size()) {
     team.type_uses.resize(world_.player_types.size(), 0);
   }
+  const bool in_range = type >= 0 && static_cast<std::size_t>(type) < world_.player_types.size();
+  const bool unlimited_default = type == 0 && rules.allow_mult_default_type;
   if (enforce_limits) {
+    const rcss::params::ServerParams& p = world_.params;
+    const int last_cycle = p.half_time_cycles() * p.nr_normal_halfs +
+                           p.extra_half_time_cycles() * p.nr_extra_halfs;
     if (world_.play_mode == rcss::PlayMode::PlayOn) {
-      return tl::unexpected(std::string_view("cannot_sub_while_playon"));
+      return Error("cannot_sub_while_playon");
+    }
+    if (p.half_time >= 0 && world_.time >= last_cycle) {
+      return Error("cannot_sub_while_penalty_shootouts");
     }
     if (world_.kicked_off && team.substitutions >= rules.subs_max) {
-      return tl::unexpected(std::string_view("no_subs_left"));
+      return Error("no_subs_left");
     }
-    const bool unlimited_default = type == 0 && rules.allow_mult_default_type;
-    if (!unlimited_default) {
-      int on_field = 0;
-      for (int u = 1; u <= 11; ++u) {
-        const world::Player& other = world_.player(side, u);
-        if (other.connected && other.type == type && (other.substituted || world_.kicked_off)) {
-          ++on_field;
-        }
+    if (!in_range) {
+      return Error("out_of_range_player_type");
+    }
+    if (!unlimited_default && team.type_uses[static_cast<std::size_t>(type)] >= rules.pt_max) {
+      return Error("no_left_of_that_type");
+    }
+  }
+  if (!in_range) {
+    return Error("out_of_range_player_type");
+  }
+  if (unum < 1 || unum > 11 || !world_.player(side, unum).connected) {
+    return Error("no_such_player");
+  }
+  world::Player& player = world_.player(side, unum);
+  if (enforce_limits && !unlimited_default) {
+    int on_field = 0;
+    for (int u = 1; u <= 11; ++u) {
+      const world::Player& other = world_.player(side, u);
+      if (other.connected && other.type == type && (other.substituted || world_.kicked_off)) {
+        ++on_field;
       }
-      if (on_field >= rules.pt_max && !(player.substituted && player.type == type)) {
-        return tl::unexpected(std::string_view("max_of_that_type_on_field"));
-      }
+    }
+    if (on_field >= rules.pt_max && !(player.substituted && player.type == type)) {
+      return Error("max_of_that_type_on_field");
     }
   }
   player.type = type;
@@ -554,6 +568,27 @@ tl::expected<void, std::string_view> Simulator::substitute(rcss::Side side, int 
     ++team.type_uses[static_cast<std::size_t>(type)];
   }
   referee_.player_type_changed(player);
+  return {};
+}
+
+tl::expected<void, std::string_view> Simulator::make_goalie(rcss::Side side, int unum,
+                                                            bool enforce_limits) {
+  using Error = tl::unexpected<std::string_view>;
+  if (enforce_limits && world_.play_mode == rcss::PlayMode::PlayOn) {
+    return Error("cannot_change_goalie_while_playon");
+  }
+  for (int u = 1; u <= 11; ++u) {
+    const world::Player& other = world_.player(side, u);
+    if (other.connected && !other.sent_off && other.goalie) {
+      return Error("goalie_already_exists");
+    }
+  }
+  if (unum < 1 || unum > 11 || !world_.player(side, unum).connected) {
+    return Error("no_such_player");
+  }
+  world::Player& player = world_.player(side, unum);
+  player.goalie = true;
+  player.state |= world::state_bits::kGoalie;
   return {};
 }
 

@@ -96,12 +96,21 @@ class Simulator {
   void move_player(world::Player& player, const Eigen::Vector2d& pos,
                    std::optional<double> body_deg, std::optional<Eigen::Vector2d> vel);
   // Changes the type of `side`/`unum` to `type`. With `enforce_limits`
-  // (online coach) the limits of §5.12.2 apply; the trainer skips them.
-  // On success the player is fully recovered and the listener told.
-  // Errors (rcssserver's tokens): out_of_range_player_type, no_such_player,
-  // cannot_sub_while_playon, no_subs_left, max_of_that_type_on_field.
+  // (online coach) the limits of §5.12.2 apply, checked in rcssserver's
+  // order; the trainer skips them. On success the player is fully
+  // recovered, its card cleared and the listener told. Errors (rcssserver's
+  // tokens, sent as warnings except out_of_range_player_type):
+  // cannot_sub_while_playon, cannot_sub_while_penalty_shootouts,
+  // no_subs_left, out_of_range_player_type, no_left_of_that_type,
+  // no_such_player, max_of_that_type_on_field.
   [[nodiscard]] tl::expected<void, std::string_view> substitute(rcss::Side side, int unum,
                                                                 int type, bool enforce_limits);
+  // Online coach / trainer `(change_player_type … goalie)` (v16+): makes
+  // the player its team's goalie. The caller broadcasts the change. Errors:
+  // cannot_change_goalie_while_playon (online coach only), goalie_already_exists,
+  // no_such_player.
+  [[nodiscard]] tl::expected<void, std::string_view> make_goalie(rcss::Side side, int unum,
+                                                                 bool enforce_limits);
   // Resolves overlapping objects (§5.9) right now.
   void resolve_collisions();
   // Ends the cycle after monitors, logs and sensors have read the step's

@@ -476,18 +476,44 @@ TEST_F(SimulatorTypesTest, SubstitutionLimits) {
   place(world_, Side::Left, 5, {-10.0, 12.0});
   EXPECT_EQ(sim_.substitute(Side::Left, 2, 18, true).error(), "out_of_range_player_type");
   EXPECT_EQ(sim_.substitute(Side::Left, 9, 3, true).error(), "no_such_player");
+  // Before the kick-off substitutions are free, but pt_max still holds.
+  EXPECT_TRUE(sim_.substitute(Side::Left, 2, 12, true).has_value());
+  EXPECT_EQ(sim_.substitute(Side::Left, 3, 12, true).error(), "max_of_that_type_on_field");
+  EXPECT_EQ(world_.team(Side::Left).substitutions, 0);
   sim_.kick_off();
   world_.play_mode = PlayMode::PlayOn;
   EXPECT_EQ(sim_.substitute(Side::Left, 2, 7, true).error(), "cannot_sub_while_playon");
   world_.play_mode = PlayMode::KickInL;
   EXPECT_TRUE(sim_.substitute(Side::Left, 2, 7, true).has_value());
   EXPECT_EQ(world_.player(Side::Left, 2).type, 7);
-  EXPECT_EQ(sim_.substitute(Side::Left, 3, 7, true).error(), "max_of_that_type_on_field");
+  EXPECT_EQ(sim_.substitute(Side::Left, 3, 7, true).error(), "no_left_of_that_type");
   EXPECT_TRUE(sim_.substitute(Side::Left, 3, 8, true).has_value());
   EXPECT_TRUE(sim_.substitute(Side::Left, 4, 9, true).has_value());
   EXPECT_EQ(sim_.substitute(Side::Left, 5, 10, true).error(), "no_subs_left");
   EXPECT_TRUE(sim_.substitute(Side::Left, 5, 10, false).has_value());  // the trainer may
   EXPECT_EQ(world_.team(Side::Left).substitutions, 4);
+}
+
+TEST_F(SimulatorTypesTest, TypeUsedOnceCannotComeBack) {
+  place(world_, Side::Left, 2, {-10.0, 0.0});
+  place(world_, Side::Left, 3, {-10.0, 5.0});
+  sim_.kick_off();  // l2 → type 0, l3 → type 1
+  world_.play_mode = PlayMode::KickInL;
+  EXPECT_EQ(sim_.substitute(Side::Left, 3, 0, true).error(), "no_left_of_that_type");
+  EXPECT_TRUE(sim_.substitute(Side::Left, 3, 4, true).has_value());
+  EXPECT_EQ(sim_.substitute(Side::Left, 2, 1, true).error(), "no_left_of_that_type");
+}
+
+TEST_F(SimulatorTest, MakeGoalieOnlyWithoutAnotherGoalie) {
+  place(world_, Side::Left, 2, {-10.0, 0.0});
+  place(world_, Side::Left, 3, {-10.0, 5.0});
+  EXPECT_EQ(sim_.make_goalie(Side::Left, 9, true).error(), "no_such_player");
+  EXPECT_TRUE(sim_.make_goalie(Side::Left, 2, true).has_value());
+  EXPECT_TRUE(world_.player(Side::Left, 2).goalie);
+  EXPECT_NE(world_.player(Side::Left, 2).state & world::state_bits::kGoalie, 0U);
+  EXPECT_EQ(sim_.make_goalie(Side::Left, 3, true).error(), "goalie_already_exists");
+  world_.play_mode = PlayMode::PlayOn;
+  EXPECT_EQ(sim_.make_goalie(Side::Right, 3, true).error(), "cannot_change_goalie_while_playon");
 }
 
 // Two matches from the same seed and the same command script end in the
