@@ -17,6 +17,8 @@ constexpr int kMaxTask = 99;
 constexpr int kMaxUtility = 99;
 constexpr int kMaxOffside = 51;
 constexpr long kMaxTenths = 999;
+// The say charset besides letters and digits.
+constexpr std::string_view kSaySymbols = "- ().+*/?<>_";
 // Ball fields use 0..98 with 49 as zero, so 0 is carried exactly.
 constexpr int kBallHalfSteps = 49;
 
@@ -346,9 +348,8 @@ bool MessageCodec::is_say_text(std::string_view text, std::size_t max_length) {
   if (text.empty() || text.size() > max_length) {
     return false;
   }
-  constexpr std::string_view kSymbols = "- ().+*/?<>_";
-  return std::all_of(text.begin(), text.end(), [kSymbols](char c) {
-    return is_digit(c) || is_letter(c) || kSymbols.find(c) != std::string_view::npos;
+  return std::all_of(text.begin(), text.end(), [](char c) {
+    return is_digit(c) || is_letter(c) || kSaySymbols.find(c) != std::string_view::npos;
   });
 }
 
