@@ -1,5 +1,14 @@
-# hamr::test_support — test doubles and a small scripted RCSS client library.
+# hamr::test_support — test doubles and a small scripted RCSS client library;
+# hamr-test-team connects a scripted team to a server.
 hamr_add_library(test_support
   SOURCES
+    child_process.cpp
+    scripted_player.cpp
+    test_team.cpp
     udp_client.cpp
-  DEPS Boost::boost Threads::Threads)
+  DEPS $<TARGET_NAME_IF_EXISTS:hamr_rcss_sensors> hamr::rcss_core Boost::boost Threads::Threads
+       fmt::fmt)
+
+hamr_add_executable(hamr-test-team
+  SOURCES test_team_main.cpp
+  DEPS hamr::test_support)

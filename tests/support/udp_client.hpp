@@ -36,6 +36,8 @@ class UdpClient {
   // The server's dedicated port once a reply came (else the init port).
   std::uint16_t server_port() const { return server_.port(); }
   std::uint16_t local_port() const;
+  // The socket's descriptor, for poll(2) over many clients.
+  int native_handle() { return socket_.native_handle(); }
 
  private:
   boost::asio::io_context io_;

@@ -1,0 +1,67 @@
+// hamr-sim: the RCSS-compatible soccer simulator. Parses the command line,
+// runs one match and reports its result (see docs/simulator.md).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "sim/clock/time_source.hpp"
+#include "sim/match/options.hpp"
+#include "sim/match/server.hpp"
+
+namespace {
+
+// Where the result JSON goes: hamr::result_file, else next to the game log
+// (same name, .json), else game_log_dir/hamr-result.json.
+std::string result_path(const hamr::sim::match::Options& options,
+                        const hamr::sim::match::MatchResult& result) {
+  if (!options.result_file.empty()) {
+    return options.result_file;
+  }
+  if (!result.game_log.empty()) {
+    return std::filesystem::path(result.game_log).replace_extension(".json").string();
+  }
+  return (std::filesystem::path(options.server.game_log_dir) / "hamr-result.json").string();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace hamr::sim;
+  auto options = match::parse_options(std::vector<std::string>(argv + 1, argv + argc));
+  if (!options) {
+    std::cerr << "hamr-sim: " << options.error() << '\n';
+    return 2;
+  }
+  if (options->help) {
+    std::cout << match::options_help();
+    return 0;
+  }
+  clock::SteadyTimeSource time;
+  auto server = match::Server::create(*options, time);
+  if (!server) {
+    std::cerr << "hamr-sim: " << server.error() << '\n';
+    return 1;
+  }
+  std::cout << "hamr-sim: players on port " << (*server)->player_port() << ", trainer on "
+            << (*server)->coach_port() << ", online coaches on " << (*server)->olcoach_port()
+            << ", seed " << (*server)->seed() << std::endl;
+  auto result = (*server)->run(true);
+  if (!result) {
+    std::cerr << "hamr-sim: " << result.error() << '\n';
+    return 1;
+  }
+  std::cout << '\t' << result->score_line() << '\n';
+  const std::string json = result->to_json();
+  std::cout << json << std::endl;
+  const std::string path = result_path(*options, *result);
+  std::ofstream file(path);
+  file << json << '\n';
+  if (!file) {
+    std::cerr << "hamr-sim: cannot write " << path << '\n';
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,130 @@
+#include "tests/support/scripted_player.hpp"
+
+#include <cmath>
+#include <utility>
+#include <variant>
+
+#include <fmt/format.h>
+
+#include "rcss/sensors/server_message.hpp"
+
+namespace hamr::test_support {
+
+namespace sensors = rcss::sensors;
+
+namespace {
+
+// The player's own kickable distance with default parameters and type 0:
+// player_size + ball_size + kickable_margin, less a little for noise.
+constexpr double kKickable = 0.3 + 0.085 + 0.7 - 0.05;
+
+// Formation spots in the own-team frame (x < 0 is the own half).
+constexpr double kSpots[11][2] = {{-50, 0},  {-35, -20}, {-35, -7}, {-35, 7}, {-35, 20},
+                                  {-20, -15}, {-20, 0},  {-20, 15}, {-8, -20}, {-8, 0},
+                                  {-8, 20}};
+
+const sensors::SeenObject* find(const sensors::See& see, std::string_view name) {
+  for (const auto& object : see.objects) {
+    if (!object.close && object.name == name && object.direction) {
+      return &object;
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+ScriptedPlayer::ScriptedPlayer(std::string team, bool goalie)
+    : team_(std::move(team)), goalie_(goalie) {}
+
+std::string ScriptedPlayer::init_message() const {
+  return fmt::format("(init {} (version 19){})", team_, goalie_ ? " (goalie)" : "");
+}
+
+bool ScriptedPlayer::may_move() const {
+  return play_mode_ == "before_kick_off" || play_mode_.starts_with("goal_l") ||
+         play_mode_.starts_with("goal_r");
+}
+
+std::optional<std::string> ScriptedPlayer::on_message(std::string_view text) {
+  auto message = sensors::parse_server_message(text);
+  if (!message) {
+    return std::nullopt;
+  }
+  if (const auto* init = std::get_if<sensors::PlayerInitReply>(&*message)) {
+    unum_ = init->unum;
+    side_ = init->side;
+    play_mode_ = init->play_mode_name;
+    return std::nullopt;
+  }
+  if (const auto* hear = std::get_if<sensors::Hear>(&*message)) {
+    if (hear->source == sensors::HearSource::Referee) {
+      play_mode_ = hear->message;
+      moved_ = false;
+      if (play_mode_ == "time_over") {
+        finished_ = true;
+        return std::string("(bye)");
+      }
+    }
+    return std::nullopt;
+  }
+  if (const auto* body = std::get_if<sensors::SenseBody>(&*message)) {
+    last_time_ = body->time;
+    fresh_see_ = false;
+    return std::nullopt;
+  }
+  if (auto* see = std::get_if<sensors::See>(&*message)) {
+    see_ = std::move(*see);
+    fresh_see_ = true;
+    return std::nullopt;
+  }
+  if (std::holds_alternative<sensors::Think>(*message)) {
+    std::string reply = decide();
+    // The goalie greets its team every 100 cycles of play (say counts).
+    if (goalie_ && last_time_ > 0 && last_time_ % 100 == 0 && last_said_ != last_time_) {
+      last_said_ = last_time_;
+      reply += "(say \"hamr\")";
+    }
+    return reply + "(done)";
+  }
+  return std::nullopt;
+}
+
+std::string ScriptedPlayer::decide() {
+  if (may_move() && !moved_ && unum_ > 0) {
+    moved_ = true;
+    const auto& spot = kSpots[unum_ - 1];
+    return last_command_ = fmt::format("(move {} {})", spot[0], spot[1]);
+  }
+  if (play_mode_ == "before_kick_off" || play_mode_.starts_with("goal_") || !see_) {
+    return {};
+  }
+  if (!fresh_see_) {
+    // Between two sees keep running, but never repeat a turn or a kick.
+    return last_command_.starts_with("(dash") ? last_command_ : std::string();
+  }
+  fresh_see_ = false;
+  const auto* ball = find(*see_, "b");
+  if (ball == nullptr) {
+    return last_command_ = "(turn 60)";
+  }
+  const double distance = ball->distance.value_or(100.0);
+  if (distance < kKickable) {
+    const auto* goal = find(*see_, side_ == rcss::Side::Left ? "g r" : "g l");
+    if (goal == nullptr) {
+      // The goal is behind us: knock the ball round to the side and follow.
+      return last_command_ = "(kick 20 90)";
+    }
+    return last_command_ = fmt::format("(kick 100 {})", *goal->direction);
+  }
+  // The goalie guards its area instead of chasing across the pitch.
+  if (goalie_ && distance > 20.0) {
+    return last_command_ = std::string();
+  }
+  if (std::abs(*ball->direction) > 10.0) {
+    return last_command_ = fmt::format("(turn {})", *ball->direction);
+  }
+  return last_command_ = "(dash 100)";
+}
+
+}  // namespace hamr::test_support
