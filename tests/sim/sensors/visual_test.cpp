@@ -1,6 +1,7 @@
 #include "sim/sensors/visual.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -256,6 +257,49 @@ TEST(VisualTest, FocusPointShiftsTheQuantisation) {
   EXPECT_NE(see(w, self).find(" ((b) 2.3 0"), std::string::npos) << see(w, self);
   self.focus_dist = 0.0;
   EXPECT_NE(see(w, self).find(" ((b) 2.2 0"), std::string::npos);
+}
+
+TEST(VisualTest, VersionsBeforeSevenTruncateAndBeforeSixUseLongNames) {
+  world::World w = make_test_world();
+  world::Player& self = join(w, rcss::Side::Left, 1, {0.0, 0.0}, 0.0, 7);
+  w.ball.pos = polar(10.0, deg_to_rad(20.7));
+  EXPECT_NE(see(w, self).find(" ((b) 10 21 "), std::string::npos);
+  self.version = 6;
+  EXPECT_NE(see(w, self).find(" ((b) 10 20 "), std::string::npos);
+  self.version = 5;
+  const std::string text = see(w, self);
+  EXPECT_NE(text.find(" ((ball) 10 20 "), std::string::npos) << text;
+  EXPECT_NE(text.find(" ((flag r t) "), std::string::npos) << text;
+  EXPECT_NE(text.find(" ((line r) 52.5 90))"), std::string::npos) << text;
+}
+
+TEST(VisualTest, OldVersionsHaveNoBodyOrHeadDirections) {
+  world::World w = make_test_world();
+  world::Player& self = join(w, rcss::Side::Left, 1, {0.0, 0.0}, 0.0, 4);
+  join(w, rcss::Side::Left, 2, {5.0, 0.0}, 30.0).neck = deg_to_rad(10.0);
+  // Before v7 degrees are truncated: 30° → 29.999… → 29.
+  EXPECT_NE(see(w, self).find(" ((player TeamA 2) 5 0 0 0 29)"), std::string::npos) << see(w, self);
+  self.version = 3;
+  EXPECT_NE(see(w, self).find(" ((player TeamA 2) 5 0 0 0)"), std::string::npos);
+  self.version = 7;
+  EXPECT_NE(see(w, self).find(" ((p \"TeamA\" 2) 5 0 0 0 30 40)"), std::string::npos);
+}
+
+TEST(VisualTest, GaussianVelocityScalesWithTheNoisyDistance) {
+  world::World w = make_test_world(9);
+  world::Player& self = join(w, rcss::Side::Left, 1, {0.0, 0.0});
+  self.gaussian_see = true;
+  w.ball.pos = {10.0, 0.0};
+  w.ball.vel = {-1.0, 0.0};
+  const std::string text = see(w, self);
+  const std::size_t at = text.find(" ((b) ");
+  ASSERT_NE(at, std::string::npos);
+  double dist = 0.0;
+  double dir = 0.0;
+  double dist_chg = 0.0;
+  ASSERT_EQ(std::sscanf(text.c_str() + at, " ((b) %lf %lf %lf", &dist, &dir, &dist_chg), 3) << text;
+  // DISTCHG = round₀.₀₁(−1 · DIST/10).
+  EXPECT_NEAR(dist_chg, std::round(-dist / 10.0 * 100.0) / 100.0, 1e-9) << text;
 }
 
 }  // namespace
