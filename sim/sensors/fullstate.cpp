@@ -23,6 +23,20 @@ Eigen::Vector2d arm_relative(const world::Player& p) {
           rel.x() * std::sin(angle) + rel.y() * std::cos(angle)};
 }
 
+// The pmode word: the play mode, or goalie_catch_ball_l|r during the free
+// kick after a catch.
+std::string_view pmode_name(const world::World& world) {
+  if (world.ball_holder) {
+    if (world.play_mode == rcss::PlayMode::FreeKickL) {
+      return "goalie_catch_ball_l";
+    }
+    if (world.play_mode == rcss::PlayMode::FreeKickR) {
+      return "goalie_catch_ball_r";
+    }
+  }
+  return rcss::to_string(world.play_mode);
+}
+
 void append_player(std::string& out, const world::Player& p, int version) {
   out += " ((p ";
   out.push_back(rcss::side_char(p.side));
@@ -85,7 +99,7 @@ void render_v5(std::string& out, const world::World& world, const world::Player&
   out += "(fullstate ";
   append_int(out, world.time);
   out += " (pmode ";
-  out += rcss::to_string(world.play_mode);
+  out += pmode_name(world);
   out += ") (vmode ";
   out += view_quality_name(player.view_quality);
   out.push_back(' ');
@@ -138,7 +152,7 @@ void render_fullstate(std::string& out, const world::World& world, const world::
   out += "(fullstate ";
   append_int(out, world.time);
   out += " (pmode ";
-  out += rcss::to_string(world.play_mode);
+  out += pmode_name(world);
   out += ") (vmode ";
   out += view_quality_name(player.view_quality);
   out.push_back(' ');

@@ -50,6 +50,19 @@ TEST(FullstateTest, ListsOwnScoreFirstAndFlags) {
       << out;
 }
 
+TEST(FullstateTest, NamesTheFreeKickAfterACatch) {
+  world::World w = make_test_world();
+  world::Player& g = join(w, rcss::Side::Right, 1, {50.0, 0.0});
+  w.play_mode = rcss::PlayMode::FreeKickR;
+  std::string out;
+  render_fullstate(out, w, g);
+  EXPECT_NE(out.find("(pmode free_kick_r)"), std::string::npos) << out;
+  w.ball_holder = 11;
+  out.clear();
+  render_fullstate(out, w, g);
+  EXPECT_NE(out.find("(pmode goalie_catch_ball_r)"), std::string::npos) << out;
+}
+
 TEST(FullstateTest, OldClientsGetTheV5Form) {
   world::World w = make_test_world();
   w.time = 50;
