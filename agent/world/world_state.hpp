@@ -2,6 +2,9 @@
 
 #include <Eigen/Core>
 
+#include "rcss/play_mode.hpp"
+#include "rcss/side.hpp"
+
 #include <array>
 #include <optional>
 
@@ -46,6 +49,20 @@ struct WorldState {
   std::array<PlayerEstimate, kTeamSize> teammates{};
   std::array<PlayerEstimate, kTeamSize> opponents{};
   BallEstimate ball{};
+
+  // Own body and match facts the Controller's behaviors and the Sequencer
+  // read (added by agent-play; the world model fills them each cycle).
+  // Body direction in degrees in the team frame, 0 = towards the opponents'
+  // goal (+x), as the server measures angles.
+  double self_body_deg = 0.0;
+  // Neck angle relative to the body, degrees.
+  double self_neck_deg = 0.0;
+  Eigen::Vector2d self_velocity{0.0, 0.0};
+  // True when this robot plays as our goalie.
+  bool self_goalie = false;
+  // The side we play on; the play mode's L/R suffix is resolved with it.
+  rcss::Side side = rcss::Side::Left;
+  rcss::PlayMode play_mode = rcss::PlayMode::BeforeKickOff;
 
   // The estimate of team-mate or opponent `unum`, or nullopt when `unum` is
   // not in 1..11.
