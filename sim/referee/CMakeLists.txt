@@ -10,6 +10,7 @@ hamr_add_library(sim_referee
     rules/foul_rule.cpp
     rules/free_kick_fault_rule.cpp
     rules/goal_rule.cpp
+    rules/illegal_defense_rule.cpp
     rules/kick_off_rule.cpp
     rules/offside_rule.cpp
     rules/out_of_bounds_rule.cpp

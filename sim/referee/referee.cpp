@@ -13,6 +13,7 @@
 #include "sim/referee/rules/foul_rule.hpp"
 #include "sim/referee/rules/free_kick_fault_rule.hpp"
 #include "sim/referee/rules/goal_rule.hpp"
+#include "sim/referee/rules/illegal_defense_rule.hpp"
 #include "sim/referee/rules/kick_off_rule.hpp"
 #include "sim/referee/rules/offside_rule.hpp"
 #include "sim/referee/rules/out_of_bounds_rule.hpp"
@@ -101,6 +102,7 @@ std::vector<std::unique_ptr<Rule>> Referee::default_rules() {
   rules.push_back(std::make_unique<rules::BackPassRule>());
   rules.push_back(std::make_unique<rules::CatchRule>());
   rules.push_back(std::make_unique<rules::FoulRule>());
+  rules.push_back(std::make_unique<rules::IllegalDefenseRule>());
   return rules;
 }
 

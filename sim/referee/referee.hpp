@@ -34,9 +34,10 @@ class Referee {
   Referee(const Referee&) = delete;
   Referee& operator=(const Referee&) = delete;
 
-  // The rules of rcssserver in their order: time, kick-off positioning, ball
-  // stuck, offside, set play (play_on transition, clearance, not taken),
-  // free-kick fault, goal and out of bounds, catch, back pass, foul.
+  // The rules in rcssserver's order: time, ball stuck, kick-off
+  // positioning, offside, free-kick fault, set-play clearance, play_on
+  // transition, set play not taken, goal, out of bounds, back pass, catch,
+  // foul, illegal defense.
   static std::vector<std::unique_ptr<Rule>> default_rules();
 
   // --- events from the simulation (forwarded to every rule in order) ---

@@ -8,6 +8,7 @@ hamr_add_test(sim_referee_test
     rules/foul_rule_test.cpp
     rules/free_kick_fault_rule_test.cpp
     rules/goal_rule_test.cpp
+    rules/illegal_defense_rule_test.cpp
     rules/kick_off_rule_test.cpp
     rules/offside_rule_test.cpp
     rules/out_of_bounds_rule_test.cpp
