@@ -276,14 +276,43 @@ class Lexer {
   std::size_t say_run_last_close_ = std::string_view::npos;
 };
 
-// atof() of an INT or REAL token.
+// True when a real text that from_chars found out of range is too large
+// (rather than too small): its first significant digit's decimal place plus
+// the exponent is positive.
+bool overflows(std::string_view text) {
+  const std::size_t e = text.find_first_of("eE");
+  const std::string_view mantissa = text.substr(0, e);
+  long exponent = 0;
+  if (e != std::string_view::npos) {
+    std::string_view digits = text.substr(e + 1);
+    if (!digits.empty() && digits.front() == '+') {
+      digits.remove_prefix(1);
+    }
+    const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), exponent);
+    if (error == std::errc::result_out_of_range) {
+      return digits.front() != '-';
+    }
+  }
+  const std::size_t dot = std::min(mantissa.find('.'), mantissa.size());
+  const std::size_t first = mantissa.find_first_of("123456789");
+  const long place = first < dot ? static_cast<long>(dot - first) : -static_cast<long>(first - dot);
+  return place + exponent > 0;
+}
+
+// atof() of an INT or REAL token: overflow gives ±infinity, underflow 0.
 double token_real(const Token& token) {
   std::string_view text = token.text;
   if (!text.empty() && text.front() == '+') {
     text.remove_prefix(1);
   }
+  const bool negative = !text.empty() && text.front() == '-';
   double value = 0.0;
-  std::from_chars(text.data(), text.data() + text.size(), value);
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error == std::errc::result_out_of_range) {
+    const double magnitude =
+        overflows(text.substr(negative ? 1 : 0)) ? std::numeric_limits<double>::infinity() : 0.0;
+    return negative ? -magnitude : magnitude;
+  }
   return value;
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace hamr::rcss::commands {
 namespace {
 
@@ -207,6 +209,20 @@ TEST(PlayerCommandTest, ReadsHugeIntegersWithoutOverflow) {
             PlayerCommand(Compression{-2147483647 - 1}));
   EXPECT_EQ(only("(dash 12345678901234567890)"),
             PlayerCommand(Dash{12345678901234567890.0, std::nullopt}));
+  // Like atof: out-of-range reals become infinities or zero; the simulator
+  // clamps them.
+  EXPECT_EQ(only("(dash 1e999)"), PlayerCommand(Dash{std::numeric_limits<double>::infinity(),
+                                                     std::nullopt}));
+  EXPECT_EQ(only("(turn -1.5e400)"), PlayerCommand(Turn{-std::numeric_limits<double>::infinity()}));
+  EXPECT_EQ(only("(turn 1e-400)"), PlayerCommand(Turn{0.0}));
+  EXPECT_EQ(only("(turn 0.000000000000000000000000000000000000000000000000000000000000000000000000"
+                 "00000000000000000000000000000000000000000000000000000000000000000000000000000000"
+                 "00000000000000000000000000000000000000000000000000000000000000000000000000000000"
+                 "00000000000000000000000000000000000000000000000000000000000000000000000000000000"
+                 "000000000000000000000000000000000000000000000000000000000000000000000000000001)"),
+            PlayerCommand(Turn{0.0}));
+  EXPECT_EQ(only("(turn 0.1e99999999999999999999)"),
+            PlayerCommand(Turn{std::numeric_limits<double>::infinity()}));
 }
 
 TEST(PlayerCommandTest, RendersCanonicalText) {
