@@ -2,3 +2,5 @@
 add_subdirectory(world)
 add_subdirectory(controller)
 add_subdirectory(coordinator)
+add_subdirectory(net)
+add_subdirectory(controller/behaviors)

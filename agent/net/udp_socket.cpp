@@ -1,0 +1,165 @@
+#include "agent/net/udp_socket.hpp"
+
+#include <arpa/inet.h>
+#include <netdb.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <utility>
+
+namespace hamr::agent::net {
+namespace {
+
+// Larger than any RCSS datagram (rcssserver's MaxMesg is 8192).
+constexpr std::size_t kReceiveBuffer = 65536;
+
+}  // namespace
+
+std::string_view to_string(SocketError error) {
+  switch (error) {
+    case SocketError::Resolve:
+      return "resolve";
+    case SocketError::System:
+      return "system";
+    case SocketError::Timeout:
+      return "timeout";
+    case SocketError::Interrupted:
+      return "interrupted";
+  }
+  return "unknown";
+}
+
+tl::expected<UdpSocket, SocketError> UdpSocket::open(const std::string& host,
+                                                      std::uint16_t port) {
+  addrinfo hints{};
+  hints.ai_family = AF_INET;
+  hints.ai_socktype = SOCK_DGRAM;
+  addrinfo* found = nullptr;
+  if (::getaddrinfo(host.c_str(), nullptr, &hints, &found) != 0 || found == nullptr) {
+    return tl::make_unexpected(SocketError::Resolve);
+  }
+  sockaddr_in init{};
+  std::memcpy(&init, found->ai_addr, sizeof(init));
+  ::freeaddrinfo(found);
+  init.sin_port = htons(port);
+
+  const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) {
+    return tl::make_unexpected(SocketError::System);
+  }
+  sockaddr_in local{};
+  local.sin_family = AF_INET;
+  local.sin_addr.s_addr = htonl(INADDR_ANY);
+  local.sin_port = 0;
+  if (::bind(fd, reinterpret_cast<const sockaddr*>(&local), sizeof(local)) != 0) {
+    ::close(fd);
+    return tl::make_unexpected(SocketError::System);
+  }
+  return UdpSocket(fd, init);
+}
+
+UdpSocket::UdpSocket(int fd, sockaddr_in init) : fd_(fd), init_(init), server_(init) {
+  buffer_.resize(kReceiveBuffer);
+}
+
+UdpSocket::UdpSocket(UdpSocket&& other) noexcept
+    : fd_(std::exchange(other.fd_, -1)),
+      init_(other.init_),
+      server_(other.server_),
+      buffer_(std::move(other.buffer_)) {}
+
+UdpSocket& UdpSocket::operator=(UdpSocket&& other) noexcept {
+  if (this != &other) {
+    if (fd_ >= 0) {
+      ::close(fd_);
+    }
+    fd_ = std::exchange(other.fd_, -1);
+    init_ = other.init_;
+    server_ = other.server_;
+    buffer_ = std::move(other.buffer_);
+  }
+  return *this;
+}
+
+UdpSocket::~UdpSocket() {
+  if (fd_ >= 0) {
+    ::close(fd_);
+  }
+}
+
+tl::expected<void, SocketError> UdpSocket::send(std::string_view text) {
+  return send_to(text, server_);
+}
+
+tl::expected<void, SocketError> UdpSocket::send_to_init_port(std::string_view text) {
+  return send_to(text, init_);
+}
+
+tl::expected<void, SocketError> UdpSocket::send_to(std::string_view text, const sockaddr_in& to) {
+  std::string datagram(text);
+  datagram.push_back('\0');
+  const auto sent = ::sendto(fd_, datagram.data(), datagram.size(), 0,
+                             reinterpret_cast<const sockaddr*>(&to), sizeof(to));
+  if (sent < 0) {
+    return tl::make_unexpected(SocketError::System);
+  }
+  return {};
+}
+
+tl::expected<std::string, SocketError> UdpSocket::receive(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (true) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    pollfd entry{fd_, POLLIN, 0};
+    // Block in the kernel until a datagram or the deadline: no busy polling.
+    const int ready = ::poll(&entry, 1, static_cast<int>(std::max<long>(0, left.count())));
+    if (ready < 0) {
+      if (errno == EINTR) {
+        // A signal (SIGTERM) woke us: let the caller look at its flags.
+        return tl::make_unexpected(SocketError::Interrupted);
+      }
+      return tl::make_unexpected(SocketError::System);
+    }
+    if (ready == 0) {
+      return tl::make_unexpected(SocketError::Timeout);
+    }
+    sockaddr_in from{};
+    socklen_t from_size = sizeof(from);
+    const auto got = ::recvfrom(fd_, buffer_.data(), buffer_.size(), 0,
+                                reinterpret_cast<sockaddr*>(&from), &from_size);
+    if (got < 0) {
+      if (errno == EINTR || errno == EAGAIN) {
+        continue;
+      }
+      // ECONNREFUSED and friends from an earlier send: the next datagram
+      // may still come, so keep waiting until the deadline.
+      continue;
+    }
+    if (from.sin_addr.s_addr != init_.sin_addr.s_addr) {
+      continue;
+    }
+    server_ = from;
+    std::string text(buffer_.data(), static_cast<std::size_t>(got));
+    while (!text.empty() && text.back() == '\0') {
+      text.pop_back();
+    }
+    return text;
+  }
+}
+
+std::uint16_t UdpSocket::server_port() const { return ntohs(server_.sin_port); }
+
+std::uint16_t UdpSocket::local_port() const {
+  sockaddr_in local{};
+  socklen_t size = sizeof(local);
+  if (::getsockname(fd_, reinterpret_cast<sockaddr*>(&local), &size) != 0) {
+    return 0;
+  }
+  return ntohs(local.sin_port);
+}
+
+}  // namespace hamr::agent::net

@@ -1,0 +1,76 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <netinet/in.h>
+
+#include <tl/expected.hpp>
+
+namespace hamr::agent::net {
+
+// Why a socket operation failed.
+enum class SocketError {
+  // The host name did not resolve to an IPv4 address.
+  Resolve,
+  // socket(2), bind(2), sendto(2) or poll(2) failed.
+  System,
+  // Nothing arrived within the timeout.
+  Timeout,
+  // A signal interrupted the wait (the caller checks its stop flag).
+  Interrupted,
+};
+
+std::string_view to_string(SocketError error);
+
+// A connectionless IPv4 UDP socket talking to one RCSS server. It sends to
+// the server's well-known port until a datagram comes back, then to the port
+// that datagram came from (rcssserver answers every client from a socket of
+// its own). receive() waits in poll(2), so an idle robot uses no CPU.
+// Owns its descriptor (closed by the destructor); movable, not copyable;
+// not thread-safe.
+class UdpSocket {
+ public:
+  // Opens a socket bound to an ephemeral local port, aimed at host:port.
+  [[nodiscard]] static tl::expected<UdpSocket, SocketError> open(const std::string& host,
+                                                                  std::uint16_t port);
+
+  UdpSocket(UdpSocket&& other) noexcept;
+  UdpSocket& operator=(UdpSocket&& other) noexcept;
+  UdpSocket(const UdpSocket&) = delete;
+  UdpSocket& operator=(const UdpSocket&) = delete;
+  ~UdpSocket();
+
+  // Sends `text` followed by a NUL byte (as rcssserver's own clients do) to
+  // the current server endpoint.
+  [[nodiscard]] tl::expected<void, SocketError> send(std::string_view text);
+  // As send(), but always to the well-known port given to open().
+  [[nodiscard]] tl::expected<void, SocketError> send_to_init_port(std::string_view text);
+
+  // Waits up to `timeout` for one datagram and returns its text without
+  // trailing NULs. The sender becomes the server endpoint. Timeout when
+  // nothing arrived; datagrams from other hosts are dropped.
+  [[nodiscard]] tl::expected<std::string, SocketError> receive(std::chrono::milliseconds timeout);
+
+  // The port replies currently go to (the well-known port until a reply).
+  [[nodiscard]] std::uint16_t server_port() const;
+  [[nodiscard]] std::uint16_t local_port() const;
+  // Points sends at the well-known port again (before a reconnect).
+  void reset_server_endpoint() { server_ = init_; }
+
+ private:
+  UdpSocket(int fd, sockaddr_in init);
+
+  [[nodiscard]] tl::expected<void, SocketError> send_to(std::string_view text,
+                                                        const sockaddr_in& to);
+
+  int fd_ = -1;
+  sockaddr_in init_{};
+  sockaddr_in server_{};
+  std::string buffer_;
+};
+
+}  // namespace hamr::agent::net
