@@ -2,6 +2,7 @@
 # run in a fixed order by Referee, announcing through RefereeListener.
 hamr_add_library(sim_referee
   SOURCES
+    foul_judge.cpp
     pitch_areas.cpp
     referee.cpp
     rules/back_pass_rule.cpp
@@ -14,6 +15,7 @@ hamr_add_library(sim_referee
     rules/kick_off_rule.cpp
     rules/offside_rule.cpp
     rules/out_of_bounds_rule.cpp
+    rules/penalty_rule.cpp
     rules/play_on_rule.cpp
     rules/set_play_clearance_rule.cpp
     rules/set_play_timeout_rule.cpp

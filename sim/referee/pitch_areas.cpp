@@ -79,4 +79,22 @@ Eigen::Vector2d move_out_of_goal_area(std::optional<rcss::Side> side, const Eige
   return out;
 }
 
+bool crossed_goal_line(rcss::Side goal, const Eigen::Vector2d& prev, const Eigen::Vector2d& ball,
+                       double ball_size, double goal_width) {
+  const double line = kPitchHalfLength + ball_size;
+  const double half_mouth = goal_width * 0.5 + world::kGoalPostRadius;
+  const double s = rcss::sign(goal);
+  if (prev.x() == ball.x() || std::fabs(ball.x()) <= line || std::fabs(prev.x()) > line ||
+      s * ball.x() >= 0.0) {
+    return false;
+  }
+  if (std::fabs(prev.y()) > half_mouth && std::fabs(prev.x()) > kPitchHalfLength) {
+    return false;
+  }
+  const double gradient = (ball.y() - prev.y()) / (ball.x() - prev.x());
+  const double offset = prev.y() - gradient * prev.x();
+  const double y = gradient * (line * -s) + offset;
+  return std::fabs(y) <= half_mouth;
+}
+
 }  // namespace hamr::sim::referee::pitch_areas

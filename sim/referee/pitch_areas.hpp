@@ -27,4 +27,11 @@ Eigen::Vector2d move_out_of_penalty(std::optional<rcss::Side> side, const Eigen:
 // Out of `side`'s goal area (either, if empty): x moved to the area's edge.
 Eigen::Vector2d move_out_of_goal_area(std::optional<rcss::Side> side, const Eigen::Vector2d& pos);
 
+// The ball went from `prev` to `ball` over the goal line of `goal`'s side
+// between the posts (rcssserver Referee::crossGoalLine): it was on the pitch
+// side of the line (+ ball size) before and is beyond it now, and the line
+// through both points meets the goal line within goal_width/2 + post radius.
+bool crossed_goal_line(rcss::Side goal, const Eigen::Vector2d& prev, const Eigen::Vector2d& ball,
+                       double ball_size, double goal_width);
+
 }  // namespace hamr::sim::referee::pitch_areas

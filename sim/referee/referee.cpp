@@ -17,6 +17,7 @@
 #include "sim/referee/rules/kick_off_rule.hpp"
 #include "sim/referee/rules/offside_rule.hpp"
 #include "sim/referee/rules/out_of_bounds_rule.hpp"
+#include "sim/referee/rules/penalty_rule.hpp"
 #include "sim/referee/rules/play_on_rule.hpp"
 #include "sim/referee/rules/set_play_clearance_rule.hpp"
 #include "sim/referee/rules/set_play_timeout_rule.hpp"
@@ -103,6 +104,7 @@ std::vector<std::unique_ptr<Rule>> Referee::default_rules() {
   rules.push_back(std::make_unique<rules::CatchRule>());
   rules.push_back(std::make_unique<rules::FoulRule>());
   rules.push_back(std::make_unique<rules::IllegalDefenseRule>());
+  rules.push_back(std::make_unique<rules::PenaltyRule>());
   return rules;
 }
 
@@ -167,6 +169,12 @@ void Referee::award_goal(rcss::Side side) {
   ++team.score;
   listener_.score_changed();
   announce(fmt::format("goal_{}_{}", rcss::side_char(side), team.score));
+}
+
+void Referee::record_penalty(rcss::Side side, bool scored) {
+  world::Team& team = world_.team(side);
+  ++(scored ? team.penalty_scored : team.penalty_missed);
+  listener_.score_changed();
 }
 
 void Referee::player_type_changed(const world::Player& player) {

@@ -37,7 +37,7 @@ class Referee {
   // The rules in rcssserver's order: time, ball stuck, kick-off
   // positioning, offside, free-kick fault, set-play clearance, play_on
   // transition, set play not taken, goal, out of bounds, back pass, catch,
-  // foul, illegal defense.
+  // foul, illegal defense, penalty shoot-out.
   static std::vector<std::unique_ptr<Rule>> default_rules();
 
   // --- events from the simulation (forwarded to every rule in order) ---
@@ -92,6 +92,9 @@ class Referee {
   void yellow_card(world::Player& player);
   void red_card(world::Player& player);
 
+  // Counts a penalty of the shoot-out for `side` as scored or missed and
+  // notifies score_changed.
+  void record_penalty(rcss::Side side, bool scored);
   // Tells the listener that `player` has a new type.
   void player_type_changed(const world::Player& player);
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sim/referee/modes.hpp"
+#include "sim/referee/pitch_areas.hpp"
 #include "sim/referee/referee.hpp"
 #include "sim/world/field.hpp"
 
@@ -11,26 +12,6 @@ namespace hamr::sim::referee::rules {
 namespace {
 
 using rcss::PlayMode;
-
-// The ball went from `prev` over the goal line of `goal`'s side between the
-// posts this step (rcssserver Referee::crossGoalLine).
-bool crossed_goal_line(const world::World& world, rcss::Side goal, const Eigen::Vector2d& prev) {
-  const Eigen::Vector2d ball = world.ball.pos;
-  const double line = world::kPitchHalfLength + world.params.ball_size;
-  const double half_mouth = world.params.goal_width * 0.5 + world::kGoalPostRadius;
-  const double s = rcss::sign(goal);
-  if (prev.x() == ball.x() || std::fabs(ball.x()) <= line || std::fabs(prev.x()) > line ||
-      s * ball.x() >= 0.0) {
-    return false;
-  }
-  if (std::fabs(prev.y()) > half_mouth && std::fabs(prev.x()) > world::kPitchHalfLength) {
-    return false;
-  }
-  const double gradient = (ball.y() - prev.y()) / (ball.x() - prev.x());
-  const double offset = prev.y() - gradient * prev.x();
-  const double y = gradient * (line * -s) + offset;
-  return std::fabs(y) <= half_mouth;
-}
 
 }  // namespace
 
@@ -69,7 +50,8 @@ bool GoalRule::check_goal(Referee& referee) {
   const world::Player* holder =
       world.ball_holder ? &world.players[*world.ball_holder] : nullptr;
   for (const rcss::Side goal : {rcss::Side::Left, rcss::Side::Right}) {
-    if ((holder != nullptr && holder->side != goal) || !crossed_goal_line(world, goal, prev_ball_)) {
+    if ((holder != nullptr && holder->side != goal) || !pitch_areas::crossed_goal_line(goal, prev_ball_, world.ball.pos, world.params.ball_size,
+                                        world.params.goal_width)) {
       continue;
     }
     const rcss::Side scorer = rcss::opposite(goal);

@@ -67,7 +67,9 @@ void TimeRule::analyse(Referee& referee) {
   };
 
   if (world.time >= maximum_time) {
-    time_up("time_up");
+    if (!(p.penalty_shoot_outs && tied)) {
+      time_up("time_up");  // otherwise PenaltyRule starts the shoot-out
+    }
   } else if (world.time >= normal_time) {
     const int extra_count = halves_done + 1 - p.nr_normal_halfs;
     if (!team_present(world, rcss::Side::Left) || !team_present(world, rcss::Side::Right)) {

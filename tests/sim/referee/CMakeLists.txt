@@ -12,6 +12,7 @@ hamr_add_test(sim_referee_test
     rules/kick_off_rule_test.cpp
     rules/offside_rule_test.cpp
     rules/out_of_bounds_rule_test.cpp
+    rules/penalty_rule_test.cpp
     rules/play_on_rule_test.cpp
     rules/set_play_clearance_rule_test.cpp
     rules/set_play_timeout_rule_test.cpp

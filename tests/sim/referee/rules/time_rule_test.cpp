@@ -70,8 +70,20 @@ TEST_F(TimeRuleTest, EndOfExtraTimeIsTimeUp) {
   world_.play_mode = PlayMode::PlayOn;
   world_.time = 7999;
   world_.half = 4;
+  world_.team(Side::Left).score = 2;
+  world_.team(Side::Right).score = 1;
   steps(1);
   EXPECT_EQ(listener_.messages.front(), "time_up");
+}
+
+TEST_F(TimeRuleTest, TieWithoutShootOutIsTimeUp) {
+  world_.params.penalty_shoot_outs = false;
+  world_.play_mode = PlayMode::PlayOn;
+  world_.time = 7999;
+  world_.half = 4;
+  steps(1);
+  EXPECT_EQ(listener_.messages.front(), "time_up");
+  EXPECT_EQ(world_.play_mode, PlayMode::TimeOver);
 }
 
 }  // namespace
