@@ -1,4 +1,6 @@
-# hamr::agent_world — the minimal world view behaviors and utilities read.
+# hamr::agent_world — the State layer: the world view behaviors and utilities read.
 hamr_add_library(agent_world
-  SOURCES world_state.cpp
-  DEPS hamr::rcss_core Eigen3::Eigen)
+  SOURCES
+    high_level_state.cpp
+    world_state.cpp
+  DEPS hamr::rcss_core hamr::rcss_commands Eigen3::Eigen)

@@ -2,16 +2,20 @@
 
 #include <Eigen/Core>
 
+#include "agent/world/high_level_state.hpp"
+#include "rcss/commands/view_mode.hpp"
 #include "rcss/play_mode.hpp"
 #include "rcss/side.hpp"
 
 #include <array>
 #include <optional>
+#include <vector>
 
 namespace hamr::agent::world {
 
 // What a robot believes about one player. Positions are in the robot's own
-// team frame (our goal at x = -52.5, as the server reports it to either side).
+// team frame: our goal at x = -52.5 whichever side we play on (global
+// coordinates negated for the right team).
 struct PlayerEstimate {
   Eigen::Vector2d position{0.0, 0.0};
   // Heterogeneous player type id (0 = the default type).
@@ -21,6 +25,14 @@ struct PlayerEstimate {
   double stamina = 0.0;
   // Cycle of the newest information; -1 when nothing is known.
   int seen_cycle = -1;
+  // Velocity (m/cycle) in the team frame, from the see's distance/direction
+  // changes or from successive sightings; zero when unknown.
+  Eigen::Vector2d velocity{0.0, 0.0};
+  // Body direction in degrees in the team frame, when it was seen.
+  std::optional<double> body_deg;
+  bool goalie = false;
+  // 1 when seen this cycle, decaying towards 0 with every cycle unseen.
+  double confidence = 0.0;
 
   [[nodiscard]] bool known() const { return seen_cycle >= 0; }
 };
@@ -30,14 +42,17 @@ struct BallEstimate {
   Eigen::Vector2d position{0.0, 0.0};
   Eigen::Vector2d velocity{0.0, 0.0};
   int seen_cycle = -1;
+  // 1 when seen this cycle, decaying towards 0 with every cycle unseen.
+  double confidence = 0.0;
 
   [[nodiscard]] bool known() const { return seen_cycle >= 0; }
 };
 
-// The minimal view of the world that the Controller's behaviors and the
-// Coordinator's utilities read: positions, types, stamina, ball and cycle.
-// The full world model (see/sense_body/hear parsing, HLWM) fills one of these
-// each cycle. A plain value: copyable, no ownership, not synchronised.
+// The view of the world that the Controller's behaviors, the Sequencer and
+// the Coordinator's utilities read: positions, types, stamina, ball, cycle,
+// our own body, the play mode and the high-level facts. WorldModel fills
+// one of these each cycle (WorldModel::state()). A plain value: copyable, no
+// ownership, not synchronised.
 struct WorldState {
   static constexpr int kTeamSize = 11;
 
@@ -63,6 +78,23 @@ struct WorldState {
   // The side we play on; the play mode's L/R suffix is resolved with it.
   rcss::Side side = rcss::Side::Left;
   rcss::PlayMode play_mode = rcss::PlayMode::BeforeKickOff;
+
+  // Own body state from sense_body and self-localisation (agent-world).
+  double self_effort = 1.0;
+  double self_stamina_capacity = 130600.0;
+  // Confidence in our own position: 1 right after a see with landmarks.
+  double self_confidence = 0.0;
+  rcss::commands::ViewWidth view_width = rcss::commands::ViewWidth::Normal;
+  rcss::commands::ViewQuality view_quality = rcss::commands::ViewQuality::High;
+  // Distance between our centre and the ball's at which we can kick.
+  double kickable_area = 1.085;
+  int our_score = 0;
+  int their_score = 0;
+  // Players seen without a number and not matched to a numbered estimate.
+  std::vector<PlayerEstimate> unknown_teammates;
+  std::vector<PlayerEstimate> unknown_opponents;
+  // The high-level world model's conclusions for this cycle.
+  HighLevelState high_level{};
 
   // The estimate of team-mate or opponent `unum`, or nullopt when `unum` is
   // not in 1..11.
