@@ -45,10 +45,13 @@ int main(int argc, char** argv) {
     std::cerr << "hamr-sim: " << server.error() << '\n';
     return 1;
   }
+  // Catch signals before announcing the ports, so whoever reads the banner
+  // can already stop the match cleanly.
+  (*server)->handle_signals();
   std::cout << "hamr-sim: players on port " << (*server)->player_port() << ", trainer on "
             << (*server)->coach_port() << ", online coaches on " << (*server)->olcoach_port()
             << ", seed " << (*server)->seed() << std::endl;
-  auto result = (*server)->run(true);
+  auto result = (*server)->run();
   if (!result) {
     std::cerr << "hamr-sim: " << result.error() << '\n';
     return 1;

@@ -207,21 +207,23 @@ tl::expected<void, std::string> Server::open_logs() {
 // ---------------------------------------------------------------------------
 // The loop
 
-tl::expected<MatchResult, std::string> Server::run(bool handle_signals) {
+void Server::handle_signals() {
+  if (signals_) {
+    return;
+  }
+  signals_.emplace(network_.context(), SIGINT, SIGTERM);
+  signals_->async_wait([this](const boost::system::error_code& error, int) {
+    if (!error) {
+      std::cout << "\nServer Killed. Exiting..." << std::endl;
+      stop_requested_ = true;
+    }
+  });
+}
+
+tl::expected<MatchResult, std::string> Server::run() {
   if (auto opened = open_logs(); !opened) {
     return tl::make_unexpected(opened.error());
   }
-  std::optional<boost::asio::signal_set> signals;
-  if (handle_signals) {
-    signals.emplace(network_.context(), SIGINT, SIGTERM);
-    signals->async_wait([this](const boost::system::error_code& error, int) {
-      if (!error) {
-        std::cout << "\nServer Killed. Exiting..." << std::endl;
-        stop_requested_ = true;
-      }
-    });
-  }
-
   clock_->begin_cycle(time_.now());
   while (!finished()) {
     wait_for_step();
@@ -234,18 +236,20 @@ tl::expected<MatchResult, std::string> Server::run(bool handle_signals) {
     }
     send_cycle_messages();
     if (auto* synchronous = dynamic_cast<clock::SynchronousClock*>(clock_.get())) {
-      const bool pace = world_.time == 0 && world_.play_mode == rcss::PlayMode::BeforeKickOff &&
-                        connected_players() < 22;
+      // Idle cycles are paced instead of spun: waiting for players before
+      // the first kick-off, and after time_over when no auto mode will end
+      // the process.
+      const bool waiting_for_players = world_.time == 0 &&
+                                       world_.play_mode == rcss::PlayMode::BeforeKickOff &&
+                                       connected_players() < 22;
+      const bool pace = waiting_for_players || (world_.play_mode == rcss::PlayMode::TimeOver &&
+                                                !options_.server.auto_mode);
       synchronous->set_minimum_cycle(pace ? clock::Duration(kConnectPace) : clock::Duration(0));
     }
     clock_->begin_cycle(time_.now());
     if (options_.server.synch_mode) {
       send_think();
     }
-  }
-  if (signals) {
-    boost::system::error_code ignored;
-    signals->cancel(ignored);
   }
 
   MatchResult result = MatchResult::from_world(world_, seed_);
@@ -311,8 +315,9 @@ void Server::step() {
   execute_pending_player_commands();
   simulator_->step();
   ++cycles_run_;
-  check_auto_mode();
 
+  // Monitors and the game log see the step's result before auto mode acts
+  // on it (rcssserver's order: step, sendDisp, then checkAutoMode).
   out_.clear();
   log::render_show(out_, world_, kMaxMonitorVersion);
   for (const auto& [id, client] : clients_) {
@@ -329,6 +334,7 @@ void Server::step() {
   if (game_log_) {
     game_log_->record_step(world_);
   }
+  check_auto_mode();
 }
 
 void Server::check_auto_mode() {
@@ -347,7 +353,7 @@ void Server::check_auto_mode() {
       --connect_wait_;
     }
     if (kick_off_wait_ <= 0 || connect_wait_ <= 0) {
-      simulator_->kick_off();
+      kick_off();
     }
   } else {
     kick_off_wait_ = std::max(0, params.kick_off_wait);
@@ -365,6 +371,20 @@ void Server::check_auto_mode() {
   } else {
     game_over_wait_ = params.game_over_wait;
   }
+}
+
+void Server::kick_off() {
+  // The match proper starts from the seed's random state and with every
+  // player's see counter at zero, however many before-kick-off cycles the
+  // clients took to connect: the same seed and the same commands then give
+  // the same match.
+  if (!world_.kicked_off) {
+    world_.rng.seed(seed_);
+    for (int slot = 0; slot < 22; ++slot) {
+      see_schedule_.reset(slot);
+    }
+  }
+  simulator_->kick_off();
 }
 
 void Server::send_cycle_messages() {
@@ -604,7 +624,7 @@ void Server::receive_on_coach_port(const net::Datagram& datagram) {
   Client* trainer = add_client(Client::Kind::Trainer, datagram.from, 3, coach_socket_);
   if (trainer != nullptr) {
     trainer_ = trainer->id;
-    simulator_->kick_off();
+    kick_off();
     execute_trainer(*trainer, text);
   }
 }
@@ -1126,7 +1146,7 @@ void Server::execute_trainer(Client& client, std::string_view text) {
   std::visit(
       Overloaded{
           [&](const cmd::Start&) {
-            simulator_->kick_off();
+            kick_off();
             send(client, "(ok start)");
           },
           [&](const cmd::ChangeMode& c) {
@@ -1281,7 +1301,7 @@ void Server::execute_monitor(Client& client, std::string_view text) {
   };
   std::visit(
       Overloaded{
-          [&](const cmd::DispStart&) { simulator_->kick_off(); },
+          [&](const cmd::DispStart&) { kick_off(); },
           [&](const cmd::DispFoul& c) {
             const Eigen::Vector2d pos(c.x / 16.0, c.y / 16.0);
             if (c.side == 0) {
@@ -1320,7 +1340,7 @@ void Server::execute_monitor(Client& client, std::string_view text) {
           [&](const cmd::Compression&) { reply("(warning compression_unsupported)"); },
           [&](const cmd::Start&) {
             if (coach_mode) {
-              simulator_->kick_off();
+              kick_off();
               reply("(ok start)");
             } else {
               send(client, "(error illegal_command_form)");

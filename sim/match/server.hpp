@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include <boost/asio/signal_set.hpp>
 #include <tl/expected.hpp>
 
 #include "rcss/commands/player_command.hpp"
@@ -38,7 +39,7 @@ namespace hamr::sim::match {
 // Owns the World, the Simulator, the sockets, the clock and the logs. All
 // work happens on the thread that calls run(); the only members safe to
 // call from another thread are request_stop() and the port getters (fixed
-// once create() returned).
+// once create() returned). handle_signals() makes SIGINT/SIGTERM stop it.
 class Server final : public referee::RefereeListener, public sensors::AudioSink {
  public:
   // Binds the three well-known ports (server::port, coach_port,
@@ -52,11 +53,14 @@ class Server final : public referee::RefereeListener, public sensors::AudioSink 
   Server(const Server&) = delete;
   Server& operator=(const Server&) = delete;
 
+  // From now on SIGINT and SIGTERM end run() cleanly (they are caught on
+  // the server's own io_context, so no handler runs asynchronously).
+  void handle_signals();
+
   // Runs the match until auto_mode ends it (game_over_wait cycles after
-  // time_over), request_stop() or, with `handle_signals`, SIGINT/SIGTERM.
-  // Closes the logs and returns the result; error: a log could not be
-  // opened or closed.
-  [[nodiscard]] tl::expected<MatchResult, std::string> run(bool handle_signals = false);
+  // time_over), request_stop() or a signal (see handle_signals). Closes the
+  // logs and returns the result; error: a log could not be opened or closed.
+  [[nodiscard]] tl::expected<MatchResult, std::string> run();
 
   // Ends run() at its next wake-up. Thread-safe.
   void request_stop();
@@ -125,6 +129,7 @@ class Server final : public referee::RefereeListener, public sensors::AudioSink 
   void wait_for_step();
   void step();
   void check_auto_mode();
+  void kick_off();
   void send_cycle_messages();
   void send_think();
   bool finished() const { return finished_ || stop_requested_.load(); }
@@ -169,6 +174,7 @@ class Server final : public referee::RefereeListener, public sensors::AudioSink 
   long cycles_run_ = 0;          // steps taken (the lcm clock of async sees)
   bool finished_ = false;
   std::atomic<bool> stop_requested_{false};
+  std::optional<boost::asio::signal_set> signals_;
   std::string out_;  // reused message buffer
 };
 
