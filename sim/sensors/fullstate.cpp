@@ -9,7 +9,6 @@ namespace hamr::sim::sensors {
 namespace {
 
 using rcss::geometry::angle_of;
-using rcss::geometry::normalize_rad;
 using rcss::geometry::rad_to_deg;
 
 // The pointing target relative to the player's head, zero when not pointing.

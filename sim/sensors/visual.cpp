@@ -1,9 +1,9 @@
 #include "sim/sensors/visual.hpp"
 
 #include <cmath>
-#include <limits>
 
 #include "rcss/geometry/angles.hpp"
+#include "rcss/geometry/field.hpp"
 #include "rcss/geometry/landmarks.hpp"
 #include "sim/sensors/see_schedule.hpp"
 #include "sim/sensors/text_format.hpp"
@@ -14,12 +14,10 @@ namespace {
 
 using rcss::geometry::angle_of;
 using rcss::geometry::kPi;
+using rcss::geometry::kPitchHalfLength;
+using rcss::geometry::kPitchHalfWidth;
 using rcss::geometry::normalize_rad;
 using rcss::geometry::polar;
-using rcss::geometry::rad_to_deg;
-
-constexpr double kPitchHalfLength = 52.5;
-constexpr double kPitchHalfWidth = 34.0;
 // rcssserver Player's own (pre-v18) far lengths for numbers/velocities and
 // for team names.
 constexpr double kOldUnumFar = 20.0;
