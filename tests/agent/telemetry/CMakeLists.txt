@@ -1,0 +1,6 @@
+hamr_add_test(agent_telemetry_test
+  SOURCES
+    control_message_test.cpp
+    control_reader_test.cpp
+    telemetry_test.cpp
+  DEPS hamr::agent_telemetry)

@@ -1,0 +1,164 @@
+#include "agent/telemetry/telemetry.hpp"
+
+#include <gtest/gtest.h>
+
+#include <condition_variable>
+#include <mutex>
+#include <sstream>
+#include <streambuf>
+#include <string>
+#include <vector>
+
+namespace hamr::agent::telemetry {
+namespace {
+
+using nlohmann::json;
+
+std::vector<json> parse_lines(const std::string& text) {
+  std::vector<json> events;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    events.push_back(json::parse(line));
+  }
+  return events;
+}
+
+// A stream buffer that holds the first write until released, standing in
+// for a pipe nobody reads: the writer thread blocks, the buffer fills.
+class GatedBuffer : public std::stringbuf {
+ public:
+  void wait_until_blocked() {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [this] { return blocked_; });
+  }
+  void release() {
+    std::lock_guard lock(mutex_);
+    open_ = true;
+    changed_.notify_all();
+  }
+
+ protected:
+  std::streamsize xsputn(const char* text, std::streamsize count) override {
+    {
+      std::unique_lock lock(mutex_);
+      blocked_ = true;
+      changed_.notify_all();
+      changed_.wait(lock, [this] { return open_; });
+    }
+    return std::stringbuf::xsputn(text, count);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  bool blocked_ = false;
+  bool open_ = false;
+};
+
+TEST(TelemetryTest, WritesOneStampedJsonLinePerEventAndAFinalCount) {
+  std::ostringstream out;
+  {
+    Telemetry telemetry(out, "HAMR");
+    telemetry.set_robot(7);
+    EXPECT_TRUE(telemetry.emit("utility", 12, {{"task", 3}, {"utility", 41}}));
+    EXPECT_TRUE(telemetry.emit("say", 12, {{"text", "eBj403-33"}, {"layer", "coordinator"}}));
+    telemetry.finish(13);
+  }
+  EXPECT_EQ(out.str(),
+            R"({"cycle":12,"event":"utility","robot":7,"task":3,"team":"HAMR","utility":41})"
+            "\n"
+            R"({"cycle":12,"event":"say","layer":"coordinator","robot":7,"team":"HAMR","text":"eBj403-33"})"
+            "\n"
+            R"({"cycle":13,"dropped":0,"event":"telemetry_end","robot":7,"sent":2,"team":"HAMR"})"
+            "\n");
+}
+
+TEST(TelemetryTest, StampsOverwriteTheCallersFieldsAndNonObjectsBecomeEmpty) {
+  std::ostringstream out;
+  Telemetry telemetry(out, "T");
+  telemetry.emit("play", 5, {{"cycle", 99}, {"event", "fake"}, {"name", "drive"}});
+  telemetry.emit("replan", 6, json::array({1, 2}));
+  telemetry.finish(6);
+  const auto events = parse_lines(out.str());
+  ASSERT_EQ(events.size(), 3U);
+  EXPECT_EQ(events[0]["event"], "play");
+  EXPECT_EQ(events[0]["cycle"], 5);
+  EXPECT_EQ(events[0]["name"], "drive");
+  EXPECT_EQ(events[1], (json{{"event", "replan"}, {"cycle", 6}, {"team", "T"}, {"robot", 0}}));
+}
+
+TEST(TelemetryTest, AFullBufferDropsCountsAndReportsTheOverflow) {
+  GatedBuffer gate;
+  std::ostream out(&gate);
+  Telemetry telemetry(out, "HAMR", 4);
+  // The writer takes the first event and blocks writing it.
+  ASSERT_TRUE(telemetry.emit("heard", 1));
+  gate.wait_until_blocked();
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_TRUE(telemetry.emit("heard", 2));
+  }
+  // Full: these three are dropped without waiting.
+  EXPECT_FALSE(telemetry.emit("heard", 3));
+  EXPECT_FALSE(telemetry.emit("heard", 3));
+  EXPECT_FALSE(telemetry.emit("heard", 3));
+  EXPECT_EQ(telemetry.counts().dropped, 3U);
+  gate.release();
+  telemetry.finish(4);
+
+  const auto events = parse_lines(gate.str());
+  ASSERT_EQ(events.size(), 6U);
+  const json& end = events.back();
+  EXPECT_EQ(end["event"], "telemetry_end");
+  EXPECT_EQ(end["sent"], 5);
+  EXPECT_EQ(end["dropped"], 3);
+  // The reader got exactly `sent` events before the final one.
+  EXPECT_EQ(events.size() - 1, end["sent"].get<std::size_t>());
+}
+
+TEST(TelemetryTest, TheNextEventWithRoomCarriesAnOverflowReport) {
+  GatedBuffer gate;
+  std::ostream out(&gate);
+  Telemetry telemetry(out, "HAMR", 3);
+  ASSERT_TRUE(telemetry.emit("say", 1));
+  gate.wait_until_blocked();
+  for (int i = 0; i < 3; ++i) {
+    telemetry.emit("say", 2);
+  }
+  EXPECT_FALSE(telemetry.emit("say", 2));
+  EXPECT_FALSE(telemetry.emit("say", 2));
+  gate.release();
+  // Wait for the writer to drain by finishing after one more event would
+  // fit: emit until accepted (the writer empties the queue quickly).
+  while (!telemetry.emit("say", 9)) {
+  }
+  telemetry.finish(10);
+  const auto events = parse_lines(gate.str());
+  std::vector<json> overflow;
+  for (const auto& event : events) {
+    if (event["event"] == "telemetry_overflow") {
+      overflow.push_back(event);
+    }
+  }
+  ASSERT_FALSE(overflow.empty());
+  EXPECT_EQ(overflow.front()["cycle"], 9);
+  std::uint64_t reported = 0;
+  for (const auto& event : overflow) {
+    reported += event["dropped"].get<std::uint64_t>();
+  }
+  EXPECT_EQ(reported, telemetry.counts().dropped);
+  EXPECT_EQ(events.back()["sent"].get<std::size_t>(), events.size() - 1);
+  EXPECT_EQ(events.back()["dropped"], telemetry.counts().dropped);
+}
+
+TEST(TelemetryTest, NothingIsAcceptedAfterFinish) {
+  std::ostringstream out;
+  Telemetry telemetry(out, "HAMR");
+  telemetry.finish(0);
+  EXPECT_FALSE(telemetry.emit("say", 1));
+  telemetry.finish(2);
+  EXPECT_EQ(parse_lines(out.str()).size(), 1U);
+  EXPECT_EQ(telemetry.counts().dropped, 0U);
+}
+
+}  // namespace
+}  // namespace hamr::agent::telemetry
