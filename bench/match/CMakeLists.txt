@@ -1,1 +1,5 @@
-# (to be filled in)
+# The whole-match benchmark: a synchronous 6000-cycle match with 22 trivial
+# UDP clients (see docs/simulator.md for the figures).
+hamr_add_benchmark(match_bench
+  SOURCES match_bench.cpp
+  DEPS hamr::sim_match hamr::test_support)
