@@ -301,6 +301,116 @@ TEST(ServerTest, MonitorGetsParametersThenAShowEveryStep) {
   EXPECT_TRUE(first->starts_with("(show 0 (pm 1) (tm null null 0 0)")) << *first;
 }
 
+// The time of a `(show T …)` frame.
+int show_time(const std::string& show) { return std::stoi(show.substr(6)); }
+
+TEST(ServerTest, SynchModeStepsAsSoonAsEveryPlayerIsDone) {
+  auto options = test_options();
+  options.server.coach_w_referee = true;
+  options.synch_timeout_ms = 10000;  // a missed (done) would take 10 s
+  RunningServer running(options);
+  UdpClient player(running.server().player_port());
+  player.send("(init TeamA (version 19))");
+  ASSERT_TRUE(player.receive(kWait).has_value());
+  UdpClient trainer(running.server().coach_port());
+  trainer.send("(init (version 19))");
+  ASSERT_EQ(receive_starting(trainer, "(init"), "(init ok)");
+  trainer.send("(start)");
+  ASSERT_EQ(receive_starting(trainer, "(ok start"), "(ok start)");
+
+  // Answer 30 (think)s; each must come right after the last (done).
+  const auto start = std::chrono::steady_clock::now();
+  int last_time = -1;
+  for (int i = 0; i < 30; ++i) {
+    const auto body = receive_starting(player, "(sense_body ");
+    ASSERT_TRUE(body.has_value());
+    last_time = std::stoi(body->substr(12));
+    ASSERT_TRUE(receive_starting(player, "(think)").has_value());
+    player.send("(turn 10)(done)");
+  }
+  EXPECT_GE(last_time, 28);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+}
+
+TEST(ServerTest, SilentPlayerCostsOneTimeoutNotOnePerCycle) {
+  auto options = test_options();
+  options.server.coach_w_referee = true;
+  options.synch_timeout_ms = 300;
+  RunningServer running(options);
+  UdpClient silent(running.server().player_port());
+  silent.send("(init TeamA (version 19))");
+  ASSERT_TRUE(silent.receive(kWait).has_value());
+  UdpClient monitor(running.server().player_port());
+  monitor.send("(dispinit version 5)");
+  ASSERT_TRUE(monitor.receive(kWait).has_value());
+  UdpClient trainer(running.server().coach_port());
+  trainer.send("(init (version 19))");
+  ASSERT_EQ(receive_starting(trainer, "(init"), "(init ok)");
+  trainer.send("(start)");
+  ASSERT_EQ(receive_starting(trainer, "(ok start"), "(ok start)");
+
+  // 40 cycles waiting 300 ms each would take 12 s.
+  const auto start = std::chrono::steady_clock::now();
+  int time = 0;
+  while (time < 40) {
+    const auto show = receive_starting(monitor, "(show ");
+    ASSERT_TRUE(show.has_value());
+    time = show_time(*show);
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(4));
+}
+
+TEST(ServerTest, RealTimeModeStepsOnTheClock) {
+  auto options = test_options();
+  options.server.synch_mode = false;
+  options.server.coach_w_referee = true;
+  options.server.simulator_step = 20;  // 50 cycles a second
+  RunningServer running(options);
+  UdpClient monitor(running.server().player_port());
+  monitor.send("(dispinit version 5)");
+  ASSERT_TRUE(monitor.receive(kWait).has_value());
+  UdpClient trainer(running.server().coach_port());
+  trainer.send("(init (version 19))");
+  ASSERT_EQ(receive_starting(trainer, "(init"), "(init ok)");
+  trainer.send("(start)");
+  ASSERT_EQ(receive_starting(trainer, "(ok start"), "(ok start)");
+
+  const auto first = receive_starting(monitor, "(show ");
+  ASSERT_TRUE(first.has_value());
+  const auto start = std::chrono::steady_clock::now();
+  int time = show_time(*first);
+  const int target = time + 10;
+  while (time < target) {
+    const auto show = receive_starting(monitor, "(show ");
+    ASSERT_TRUE(show.has_value());
+    time = show_time(*show);
+  }
+  // Ten 20 ms cycles: not faster than the clock allows (one cycle of
+  // slack for the first frame's phase), and not stalled.
+  const auto elapsed = std::chrono::steady_clock::now() - start;
+  EXPECT_GE(elapsed, milliseconds(9 * 20));
+  EXPECT_LT(elapsed, milliseconds(2000));
+}
+
+TEST(ServerTest, OnlineCoachInitNeedsItsTeam) {
+  RunningServer running(test_options());
+  UdpClient early(running.server().olcoach_port());
+  early.send("(init TeamA (version 19))");
+  EXPECT_EQ(early.receive(kWait), "(error no_such_team)");
+
+  UdpClient player(running.server().player_port());
+  player.send("(init TeamA (version 19))");
+  ASSERT_TRUE(player.receive(kWait).has_value());
+  UdpClient coach(running.server().olcoach_port());
+  coach.send("(init TeamA (version 19))");
+  EXPECT_EQ(coach.receive(kWait), "(init l ok)");
+  EXPECT_EQ(coach.receive(kWait), running.options().server.to_message(19));
+  EXPECT_NE(coach.server_port(), running.server().olcoach_port());
+  UdpClient second(running.server().olcoach_port());
+  second.send("(init TeamA (version 19))");
+  EXPECT_EQ(second.receive(kWait), "(error already_have_coach)");
+}
+
 TEST(ServerTest, RequestStopEndsRunWithTheResult) {
   RunningServer running(test_options());
   UdpClient player(running.server().player_port());
