@@ -224,9 +224,15 @@ TEST(ServerTest, RandomBytesOnEveryPortNeitherCrashNorStallTheServer) {
     }
   }
   // Still serving: a new player connects and the connected one is answered.
+  // The junk may have filled the port's receive buffer, and UDP drops what
+  // does not fit, so the newcomer retries as real clients do.
   UdpClient late(running.server().player_port());
-  late.send("(init TeamA (version 19))");
-  EXPECT_EQ(receive_starting(late, "(init"), "(init l 2 before_kick_off)");
+  std::optional<std::string> welcome;
+  for (int attempt = 0; attempt < 10 && !welcome; ++attempt) {
+    late.send("(init TeamA (version 19))");
+    welcome = late.receive(milliseconds(200));
+  }
+  EXPECT_EQ(welcome, "(init l 2 before_kick_off)");
   // The junk's error replies may have overflowed the player's socket; a
   // (think) means the burst is over and the server moved on to a new cycle.
   ASSERT_TRUE(receive_starting(player, "(think)").has_value());
