@@ -138,7 +138,14 @@ void Simulator::apply_dash(world::Player& player) {
   player.stamina = std::max(0.0, player.stamina - total);
 }
 
+void Simulator::open_cycle() {
+  if (!cycle_open_) {
+    finish_cycle();
+  }
+}
+
 void Simulator::step() {
+  open_cycle();
   for (world::Player& player : world_.players) {
     if (!player.connected) {
       continue;
@@ -199,9 +206,11 @@ void Simulator::step() {
         std::min(p.hear_max, player.hear_capacity_opponent + p.hear_inc);
     if (player.catch_ban_cycles > 0) --player.catch_ban_cycles;
   }
+  cycle_open_ = false;
 }
 
 void Simulator::finish_cycle() {
+  cycle_open_ = true;
   for (world::Player& player : world_.players) {
     unsigned keep = ~world::state_bits::kPerCycle;
     if (player.tackle_cycles > 0) {
@@ -443,6 +452,7 @@ void Simulator::recover() {
 void Simulator::change_play_mode(rcss::PlayMode mode) { referee_.change_play_mode(mode); }
 
 void Simulator::move_ball(const Eigen::Vector2d& pos, const Eigen::Vector2d& vel) {
+  open_cycle();
   world_.ball_holder.reset();
   world_.ball.pos = pos;
   world_.ball.vel = vel;
@@ -451,6 +461,7 @@ void Simulator::move_ball(const Eigen::Vector2d& pos, const Eigen::Vector2d& vel
 
 void Simulator::move_player(world::Player& player, const Eigen::Vector2d& pos,
                             std::optional<double> body_deg, std::optional<Eigen::Vector2d> vel) {
+  open_cycle();
   player.pos = pos;
   if (body_deg) {
     player.body = model::normalize_angle(*body_deg * kDegToRad);

@@ -113,10 +113,12 @@ class Simulator {
                                                                  bool enforce_limits);
   // Resolves overlapping objects (§5.9) right now.
   void resolve_collisions();
-  // Ends the cycle after monitors, logs and sensors have read the step's
-  // result: clears the per-cycle state bits (kick, tackle, catch, faults,
-  // collisions — kept while a tackle or foul charge lasts) and the kick flag.
-  // The match server calls it once per step, after its output.
+  // Ends the cycle whose step monitors, logs and sensors have read: clears
+  // the per-cycle state bits (kick, tackle, catch, faults, collisions — kept
+  // while a tackle or foul charge lasts) and the kick flag. Happens by
+  // itself before the first command or step that follows a step, so the
+  // bits stay visible from the end of a step until the next cycle's first
+  // command; calling it explicitly only clears them earlier.
   void finish_cycle();
 
   referee::Referee& referee() { return referee_; }
@@ -124,6 +126,9 @@ class Simulator {
   const world::World& world() const { return world_; }
 
  private:
+  // Clears the last step's per-cycle bits once, before this cycle's first
+  // command or step.
+  void open_cycle();
   bool body_slot_free(const world::Player& player) const;
   void apply_dash(world::Player& player);
   void move_objects();
@@ -135,6 +140,7 @@ class Simulator {
 
   world::World& world_;
   referee::Referee referee_;
+  bool cycle_open_ = true;  // false from the end of a step to the next command
 };
 
 }  // namespace hamr::sim::physics

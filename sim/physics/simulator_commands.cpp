@@ -72,6 +72,7 @@ CommandResult Simulator::dash(world::Player& player, double power, double direct
 
 CommandResult Simulator::dash_legs(world::Player& player, std::optional<LegDashCommand> left,
                                    std::optional<LegDashCommand> right) {
+  open_cycle();
   if (!body_slot_free(player) || (!left && !right)) {
     return CommandResult::ignored();
   }
@@ -88,6 +89,7 @@ CommandResult Simulator::dash_legs(world::Player& player, std::optional<LegDashC
 }
 
 CommandResult Simulator::turn(world::Player& player, double moment) {
+  open_cycle();
   if (!body_slot_free(player)) {
     return CommandResult::ignored();
   }
@@ -102,6 +104,7 @@ CommandResult Simulator::turn(world::Player& player, double moment) {
 }
 
 CommandResult Simulator::turn_neck(world::Player& player, double moment) {
+  open_cycle();
   if (!player.connected || player.sent_off || player.turn_neck_done) {
     return CommandResult::ignored();
   }
@@ -114,6 +117,7 @@ CommandResult Simulator::turn_neck(world::Player& player, double moment) {
 }
 
 CommandResult Simulator::kick(world::Player& player, double power, double direction) {
+  open_cycle();
   if (!body_slot_free(player)) {
     return CommandResult::ignored();
   }
@@ -153,6 +157,7 @@ CommandResult Simulator::kick(world::Player& player, double power, double direct
 }
 
 CommandResult Simulator::tackle(world::Player& player, double direction, bool foul) {
+  open_cycle();
   if (!body_slot_free(player)) {
     return CommandResult::ignored();
   }
@@ -216,6 +221,7 @@ CommandResult Simulator::tackle(world::Player& player, double direction, bool fo
 }
 
 CommandResult Simulator::catch_ball(world::Player& player, double direction) {
+  open_cycle();
   if (!body_slot_free(player)) {
     return CommandResult::ignored();
   }
@@ -274,6 +280,7 @@ CommandResult Simulator::catch_ball(world::Player& player, double direction) {
 }
 
 CommandResult Simulator::move(world::Player& player, double x, double y) {
+  open_cycle();
   if (!body_slot_free(player)) {
     return CommandResult::ignored();
   }
@@ -306,6 +313,7 @@ CommandResult Simulator::move(world::Player& player, double x, double y) {
 
 CommandResult Simulator::change_view(world::Player& player, world::ViewWidth width,
                                      world::ViewQuality quality) {
+  open_cycle();
   if (!player.connected || (player.synch_see && quality == world::ViewQuality::Low)) {
     return CommandResult::ignored();
   }
@@ -316,6 +324,7 @@ CommandResult Simulator::change_view(world::Player& player, world::ViewWidth wid
 }
 
 CommandResult Simulator::pointto(world::Player& player, double dist, double direction) {
+  open_cycle();
   if (!player.connected || player.arm_movable_cycles > 0) {
     return CommandResult::ignored();
   }
@@ -327,6 +336,7 @@ CommandResult Simulator::pointto(world::Player& player, double dist, double dire
 }
 
 CommandResult Simulator::pointto_off(world::Player& player) {
+  open_cycle();
   if (!player.connected || player.arm_movable_cycles > 0) {
     return CommandResult::ignored();
   }
@@ -337,6 +347,7 @@ CommandResult Simulator::pointto_off(world::Player& player) {
 }
 
 CommandResult Simulator::attentionto(world::Player& player, rcss::Side side, int unum) {
+  open_cycle();
   if (!player.connected || unum < 1 || unum > 11 ||
       (side == player.side && unum == player.unum) || !world_.player(side, unum).connected) {
     return CommandResult::ignored();
@@ -348,6 +359,7 @@ CommandResult Simulator::attentionto(world::Player& player, rcss::Side side, int
 }
 
 CommandResult Simulator::attentionto_off(world::Player& player) {
+  open_cycle();
   if (!player.connected) {
     return CommandResult::ignored();
   }
@@ -359,6 +371,7 @@ CommandResult Simulator::attentionto_off(world::Player& player) {
 
 CommandResult Simulator::change_focus(world::Player& player, double dist_moment,
                                       double dir_moment) {
+  open_cycle();
   if (!player.connected) {
     return CommandResult::ignored();
   }
@@ -371,6 +384,7 @@ CommandResult Simulator::change_focus(world::Player& player, double dist_moment,
 }
 
 CommandResult Simulator::say(world::Player& player) {
+  open_cycle();
   if (!player.connected) {
     return CommandResult::ignored();
   }

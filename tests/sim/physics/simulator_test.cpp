@@ -438,6 +438,24 @@ TEST_F(SimulatorTest, FinishCycleClearsPerCycleBitsButKeepsTackle) {
   EXPECT_NE(q.state & world::state_bits::kEnabled, 0U);
 }
 
+TEST_F(SimulatorTest, PerCycleBitsLastUntilTheNextCyclesFirstCommand) {
+  world::Player& p = place(world_, Side::Left, 2, {0.0, 0.0});
+  world::Player& other = place(world_, Side::Left, 3, {-20.0, 0.0});
+  world_.play_mode = PlayMode::PlayOn;
+  world_.ball.pos = {0.5, 0.0};
+  sim_.kick(p, 10.0, 0.0);
+  sim_.step();
+  EXPECT_NE(p.state & world::state_bits::kKick, 0U);  // what monitors and logs see
+  sim_.turn(other, 10.0);  // the next cycle starts
+  EXPECT_EQ(p.state & world::state_bits::kKick, 0U);
+  world_.ball.pos = p.pos + Eigen::Vector2d(0.5, 0.0);
+  sim_.kick(p, 10.0, 0.0);
+  sim_.step();
+  EXPECT_NE(p.state & world::state_bits::kKick, 0U);
+  sim_.step();  // a cycle without commands
+  EXPECT_EQ(p.state & world::state_bits::kKick, 0U);
+}
+
 class SimulatorTypesTest : public SimulatorTest {
  protected:
   SimulatorTypesTest() : SimulatorTest(noiseless_params(), 18) {}
