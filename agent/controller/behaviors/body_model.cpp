@@ -1,0 +1,195 @@
+#include "agent/controller/behaviors/body_model.hpp"
+
+#include "rcss/geometry/angles.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace hamr::agent::controller::behaviors {
+
+namespace geo = rcss::geometry;
+
+namespace {
+
+// A turn is needed when the target is off the body by more than this much
+// (or than the angle the tolerance circle subtends, whichever is larger).
+constexpr double kMaxDashOffDeg = 90.0;
+constexpr double kMinTurnDeg = 5.0;
+// Cycles beyond which a reach estimate stops counting.
+constexpr int kReachLimit = 200;
+
+}  // namespace
+
+BodyModel::BodyModel(rcss::params::ServerParams server, rcss::params::PlayerType type)
+    : server_(std::move(server)), type_(std::move(type)) {}
+
+double BodyModel::kickable_area() const { return type_.kickable_area(server_); }
+
+bool BodyModel::kickable(const State& state) const {
+  return state.ball.known() && (state.ball.position - state.self().position).norm() <= kickable_area();
+}
+
+bool BodyModel::catchable(const State& state) const {
+  if (!state.self_goalie || !state.ball.known()) {
+    return false;
+  }
+  const double reach = server_.catchable_area_l * type_.catchable_area_l_stretch;
+  return (state.ball.position - state.self().position).norm() <= reach;
+}
+
+double BodyModel::relative_angle(const State& state, const Eigen::Vector2d& point) const {
+  const double global = geo::rad_to_deg(geo::angle_of(point - state.self().position));
+  return geo::normalize_deg(global - state.self_body_deg);
+}
+
+double BodyModel::kick_rate(const State& state) const {
+  if (!kickable(state)) {
+    return 0.0;
+  }
+  const double dir_diff = std::fabs(relative_angle(state, state.ball.position));
+  const double dist_ball = (state.ball.position - state.self().position).norm() - type_.player_size -
+                           server_.ball_size;
+  return type_.kick_power_rate *
+         (1.0 - 0.25 * dir_diff / 180.0 - 0.25 * dist_ball / type_.kickable_margin);
+}
+
+std::optional<KickPlan> BodyModel::kick_for_velocity(const State& state,
+                                                     const Eigen::Vector2d& velocity) const {
+  const double rate = kick_rate(state);
+  if (rate <= 0.0) {
+    return std::nullopt;
+  }
+  const Eigen::Vector2d wanted_accel = velocity - state.ball.velocity;
+  const double wanted = wanted_accel.norm();
+  const double accel = std::min({wanted, server_.ball_accel_max, server_.maxpower * rate});
+  const double direction = geo::angle_of(wanted_accel);
+  KickPlan plan;
+  plan.kick.power = accel / rate;
+  plan.kick.direction = geo::normalize_deg(geo::rad_to_deg(direction) - state.self_body_deg);
+  plan.ball_velocity = state.ball.velocity + geo::polar(accel, direction);
+  if (plan.ball_velocity.norm() > server_.ball_speed_max) {
+    plan.ball_velocity *= server_.ball_speed_max / plan.ball_velocity.norm();
+  }
+  plan.reaches = (plan.ball_velocity - velocity).norm() < 1e-6;
+  return plan;
+}
+
+double BodyModel::first_speed(double distance, double end_speed) const {
+  return std::min(server_.ball_speed_max, distance * (1.0 - server_.ball_decay) + end_speed);
+}
+
+double BodyModel::ball_travel(double speed, int cycles) const {
+  return speed * (1.0 - std::pow(server_.ball_decay, cycles)) / (1.0 - server_.ball_decay);
+}
+
+Eigen::Vector2d BodyModel::ball_after(const State& state, int cycles) const {
+  const double speed = state.ball.velocity.norm();
+  if (speed <= 0.0) {
+    return state.ball.position;
+  }
+  return state.ball.position + state.ball.velocity / speed * ball_travel(speed, cycles);
+}
+
+double BodyModel::turn_moment(const State& state, double degrees) const {
+  const double moment = degrees * (1.0 + type_.inertia_moment * state.self_velocity.norm());
+  return std::clamp(moment, server_.minmoment, server_.maxmoment);
+}
+
+double BodyModel::dash_power_for_speed(const State& state, double speed) const {
+  const Eigen::Vector2d heading = geo::polar(1.0, geo::deg_to_rad(state.self_body_deg));
+  const double forward = state.self_velocity.dot(heading);
+  const double power = (speed - forward) / (type_.dash_power_rate * type_.effort_max);
+  return std::clamp(power, server_.min_dash_power, server_.max_dash_power);
+}
+
+namespace {
+
+// Cycles a body of `type` needs to cover `distance` from rest after turning
+// `turn_deg`, dashing at full power.
+int reach_cycles(const rcss::params::ServerParams& server, const rcss::params::PlayerType& type,
+                 double speed, double turn_deg, double distance) {
+  int cycles = 0;
+  double remaining = std::fabs(turn_deg);
+  while (remaining > 1e-9 && cycles < kReachLimit) {
+    remaining -= server.maxmoment / (1.0 + type.inertia_moment * speed);
+    speed *= type.player_decay;
+    ++cycles;
+  }
+  const double accel = server.max_dash_power * type.dash_power_rate * type.effort_max;
+  speed = 0.0;
+  double covered = 0.0;
+  while (covered < distance && cycles < kReachLimit) {
+    speed = std::min(speed + accel, type.player_speed_max);
+    covered += speed;
+    speed *= type.player_decay;
+    ++cycles;
+  }
+  return cycles;
+}
+
+// The turn needed before dashing `distance` to a point `angle_deg` off the
+// body, when a circle of `radius` around it is the goal.
+double needed_turn(double angle_deg, double distance, double radius) {
+  if (distance <= 0.0) {
+    return 0.0;
+  }
+  const double slack = geo::rad_to_deg(std::atan2(radius, distance));
+  return std::fabs(angle_deg) <= slack ? 0.0 : std::fabs(angle_deg) - slack;
+}
+
+}  // namespace
+
+int BodyModel::cycles_to_reach(const State& state, const Eigen::Vector2d& target,
+                               double radius) const {
+  const double distance = (target - state.self().position).norm() - radius;
+  if (distance <= 0.0) {
+    return 0;
+  }
+  const double turn = needed_turn(relative_angle(state, target), distance + radius, radius);
+  return reach_cycles(server_, type_, state.self_velocity.norm(), turn, distance);
+}
+
+std::optional<InterceptPlan> BodyModel::intercept(const State& state, int horizon) const {
+  if (!state.ball.known()) {
+    return std::nullopt;
+  }
+  for (int n = 0; n <= horizon; ++n) {
+    const Eigen::Vector2d ball = ball_after(state, n);
+    if (cycles_to_reach(state, ball, kickable_area()) <= n) {
+      return InterceptPlan{n, ball};
+    }
+  }
+  return std::nullopt;
+}
+
+int BodyModel::opponent_cycles_to_ball(const State& state, const Eigen::Vector2d& from,
+                                       int horizon) const {
+  const auto other = rcss::params::PlayerType::from_defaults(server_);
+  for (int n = 0; n <= horizon; ++n) {
+    const Eigen::Vector2d ball = ball_after(state, n);
+    const double distance = (ball - from).norm() - other.kickable_area(server_);
+    if (distance <= 0.0 || reach_cycles(server_, other, 0.0, 0.0, distance) <= n) {
+      return n;
+    }
+  }
+  return horizon + 1;
+}
+
+std::optional<BodyCommand> BodyModel::go_to(const State& state, const Eigen::Vector2d& target,
+                                            double tolerance, double max_power) const {
+  const double distance = (target - state.self().position).norm();
+  if (distance <= tolerance) {
+    return std::nullopt;
+  }
+  const double angle = relative_angle(state, target);
+  const double slack = std::max(geo::rad_to_deg(std::atan2(tolerance, distance)), kMinTurnDeg);
+  if (std::fabs(angle) > std::min(slack, kMaxDashOffDeg)) {
+    return rcss::commands::Turn{turn_moment(state, angle)};
+  }
+  const double speed = std::min(distance, type_.player_speed_max);
+  const double power = std::min(dash_power_for_speed(state, speed), max_power);
+  return rcss::commands::Dash{power, std::nullopt};
+}
+
+}  // namespace hamr::agent::controller::behaviors

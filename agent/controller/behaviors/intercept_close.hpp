@@ -1,0 +1,21 @@
+#pragma once
+
+#include "agent/controller/behaviors/soccer_behavior.hpp"
+
+namespace hamr::agent::controller::behaviors {
+
+// InterceptClose: the ball can be under control within two cycles: one
+// turn or dash to the reachable ball position, utility 0.95 (above the
+// positional behaviors, below catching). Declines otherwise, and when the
+// ball is already kickable.
+class InterceptClose : public SoccerBehavior {
+ public:
+  using SoccerBehavior::SoccerBehavior;
+
+  static constexpr int kHorizon = 2;
+
+ protected:
+  Vote do_gen_action(const State& state) override;
+};
+
+}  // namespace hamr::agent::controller::behaviors
