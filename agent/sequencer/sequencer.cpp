@@ -1,0 +1,362 @@
+#include "agent/sequencer/sequencer.hpp"
+
+#include "agent/controller/arbiters/utility_fusion.hpp"
+#include "agent/controller/behaviors/situation.hpp"
+#include "rcss/geometry/field.hpp"
+
+#include <cmath>
+#include <memory>
+#include <set>
+#include <utility>
+
+namespace hamr::agent::sequencer {
+
+namespace beh = controller::behaviors;
+using controller::State;
+using controller::Vote;
+using world::PlaySituation;
+using world::Possession;
+
+namespace {
+
+// Stand this far from the ball in their set plays (a little beyond the
+// kick-off clear distance the referee enforces).
+constexpr double kSetPlayClearance = rcss::geometry::kKickOffClearDistance + 1.0;
+// In a Trap the back four step up this far.
+constexpr double kTrapStepUp = 6.0;
+// Weights that tilt the self-rated behaviors towards the play's purpose.
+constexpr double kPlayBias = 1.2;
+
+const std::set<std::string, std::less<>>& movement_names() {
+  static const std::set<std::string, std::less<>> kNames = {
+      "go_to",           "go_to_ball", "move_to_pos", "move_to_pos_along_line", "intercept",
+      "mark",            "task_mark",  "defend_goal_line", "search_ball"};
+  return kNames;
+}
+
+}  // namespace
+
+Sequencer::Sequencer(beh::BodyModel model)
+    : model_(std::move(model)),
+      go_to_(set_.emplace<beh::GoTo>("go_to", model_, 0.5, 1.0)),
+      go_to_ball_(set_.emplace<beh::GoTo>("go_to_ball", model_, 0.9, 0.5)),
+      move_to_pos_(set_.emplace<beh::MoveToPos>("move_to_pos", model_)),
+      along_line_(set_.emplace<beh::MoveToPosAlongLine>("move_to_pos_along_line", model_)),
+      teleport_(set_.emplace<beh::TeleportToPos>("teleport_to_pos", model_)),
+      search_ball_(set_.emplace<beh::SearchBall>("search_ball", model_)),
+      turn_neck_(set_.emplace<beh::TurnNeckToObject>("turn_neck_to_object", model_)),
+      align_neck_(set_.emplace<beh::AlignNeckWithBody>("align_neck_with_body", model_)),
+      intercept_(set_.emplace<beh::Intercept>("intercept", model_)),
+      intercept_close_(set_.emplace<beh::InterceptClose>("intercept_close", model_)),
+      shoot_(set_.emplace<beh::KickTo>("kick_to", model_)),
+      close_to_body_(set_.emplace<beh::KickBallCloseToBody>("kick_ball_close_to_body", model_)),
+      turn_with_ball_(set_.emplace<beh::TurnWithBallTo>("turn_with_ball_to", model_)),
+      hold_ball_(set_.emplace<beh::HoldBall>("hold_ball", model_)),
+      freeze_ball_(set_.emplace<beh::FreezeBall>("freeze_ball", model_)),
+      dribble_(set_.emplace<beh::Dribble>("dribble", model_)),
+      direct_pass_(set_.emplace<beh::DirectPass>("direct_pass", model_)),
+      leading_pass_(set_.emplace<beh::LeadingPass>("leading_pass", model_)),
+      through_pass_(set_.emplace<beh::ThroughPass>("through_pass", model_)),
+      outplay_(set_.emplace<beh::OutplayOpponent>("outplay_opponent", model_)),
+      clear_ball_(set_.emplace<beh::ClearBall>("clear_ball", model_)),
+      mark_(set_.emplace<beh::Mark>("mark", model_)),
+      task_mark_(set_.emplace<beh::Mark>("task_mark", model_)),
+      defend_goal_line_(set_.emplace<beh::DefendGoalLine>("defend_goal_line", model_)),
+      intercept_shot_(set_.emplace<beh::InterceptScoringAttempt>("intercept_scoring_attempt", model_)),
+      catch_ball_(set_.emplace<beh::CatchBall>("catch_ball", model_)),
+      tackle_(set_.emplace<beh::Tackle>("tackle", model_)),
+      communicate_(set_.emplace<beh::Communicate>("communicate", model_)) {
+  root_ = &set_.emplace<controller::Composite>(
+      "sequencer", std::make_unique<controller::arbiters::UtilityFusion>());
+  static_cast<void>(set_.set_root(*root_));
+}
+
+void Sequencer::set_play(const Play& play) {
+  play_ = play;
+  history_.clear();
+}
+
+std::optional<ReplanReason> Sequencer::check(const State& state) {
+  if (!play_) {
+    return ReplanReason::NoPlay;
+  }
+  if (!fits(play_->type, state)) {
+    return ReplanReason::PlayTypeChanged;
+  }
+  if (play_->update_done(state)) {
+    return ReplanReason::PlayDone;
+  }
+  if (play_->deadline_cycle > 0 && state.cycle > play_->deadline_cycle) {
+    return ReplanReason::DeadlinePassed;
+  }
+  if (stuck()) {
+    history_.clear();
+    return ReplanReason::Stuck;
+  }
+  if (looping()) {
+    history_.clear();
+    return ReplanReason::Looping;
+  }
+  return std::nullopt;
+}
+
+Eigen::Vector2d Sequencer::home(const State& state, int unum) const {
+  const auto kind = play_ ? play_->formation : FormationKind::Kickoff;
+  const Eigen::Vector2d ball = state.ball.known() ? state.ball.position : Eigen::Vector2d::Zero();
+  Eigen::Vector2d at = Formation::of(kind).home(unum, ball, beh::offside_line(state));
+  if (play_ && play_->type == PlayType::Trap && unum >= 2 && unum <= 5) {
+    at.x() = std::min(at.x() + kTrapStepUp, std::max(ball.x(), at.x()));
+  }
+  return at;
+}
+
+void Sequencer::add(controller::Behavior& behavior, double weight) {
+  // Every behavior is added at most once per cycle and none contains the
+  // root, so add() cannot fail here.
+  static_cast<void>(root_->add(behavior, weight));
+}
+
+int Sequencer::taker(const State& state) const {
+  if (play_ && play_->preferred_handler != 0) {
+    return play_->preferred_handler;
+  }
+  if (state.high_level.fastest_teammate != 0) {
+    return state.high_level.fastest_teammate;
+  }
+  return state.self_unum;
+}
+
+Eigen::Vector2d Sequencer::clear_of_ball(const State& state, const Eigen::Vector2d& at) const {
+  const Eigen::Vector2d away = at - state.ball.position;
+  if (!state.ball.known() || away.norm() >= kSetPlayClearance) {
+    return at;
+  }
+  const Eigen::Vector2d direction =
+      away.norm() > 1e-6 ? Eigen::Vector2d(away.normalized()) : Eigen::Vector2d(-1.0, 0.0);
+  return state.ball.position + direction * kSetPlayClearance;
+}
+
+void Sequencer::add_with_ball(const State& state, bool set_play) {
+  const PlayType type = play_ ? play_->type : PlayType::Drive;
+  const double scoring = type == PlayType::Scoring ? kPlayBias : 1.0;
+  const double driving = type == PlayType::Drive ? kPlayBias : 1.0;
+  const int preferred = play_ ? play_->preferred_handler : 0;
+  for (beh::Pass* pass : {static_cast<beh::Pass*>(&direct_pass_),
+                          static_cast<beh::Pass*>(&leading_pass_),
+                          static_cast<beh::Pass*>(&through_pass_)}) {
+    pass->set_preferred(preferred == state.self_unum ? 0 : preferred);
+  }
+  if (task_ && task_->kind == coordinator::TaskKind::PassTo) {
+    direct_pass_.set_preferred(task_->params.unum);
+  }
+  add(shoot_, scoring);
+  add(direct_pass_);
+  add(leading_pass_, driving);
+  add(through_pass_, scoring);
+  add(clear_ball_);
+  if (set_play) {
+    return;
+  }
+  add(dribble_, driving);
+  add(outplay_, driving);
+  add(close_to_body_);
+  add(freeze_ball_);
+  if (std::fabs(state.self_body_deg) > 90.0) {
+    turn_with_ball_.set_direction(0.0);
+    add(turn_with_ball_);
+  }
+}
+
+void Sequencer::add_goalie(const State& state) {
+  add(catch_ball_);
+  add(intercept_shot_);
+  add(defend_goal_line_);
+  if (state.ball.known() && rcss::geometry::in_penalty_area(rcss::Side::Left, state.ball.position)) {
+    add(intercept_close_);
+    if (state.high_level.fastest_teammate == state.self_unum ||
+        state.high_level.fastest_teammate == 0) {
+      add(intercept_);
+    }
+  }
+}
+
+void Sequencer::add_set_play(const State& state, PlayType type) {
+  const bool ours = type == PlayType::KickoffUs || type == PlayType::CornerKickUs ||
+                    type == PlayType::PenaltyUs || type == PlayType::GoalKickUs ||
+                    type == PlayType::FreekickUs;
+  if (ours && taker(state) == state.self_unum) {
+    if (model_.kickable(state)) {
+      if (state.self_goalie) {
+        add(hold_ball_);
+      }
+      add_with_ball(state, true);
+    } else if (state.ball.known()) {
+      go_to_ball_.set_target(state.ball.position);
+      add(go_to_ball_);
+    }
+    return;
+  }
+  if (state.self_goalie) {
+    add(defend_goal_line_);
+    if (type == PlayType::PenaltyThem) {
+      add(catch_ball_);
+      add(intercept_shot_);
+    }
+    return;
+  }
+  const Eigen::Vector2d at = home(state, state.self_unum);
+  move_to_pos_.set_home(ours ? at : clear_of_ball(state, at));
+  add(move_to_pos_);
+  if (!ours) {
+    add(mark_);
+  }
+}
+
+void Sequencer::add_open_play(const State& state) {
+  const PlayType type = play_ ? play_->type : PlayType::ReclaimBall;
+  const auto& hl = state.high_level;
+  if (model_.kickable(state)) {
+    add_with_ball(state, false);
+    return;
+  }
+  if (state.self_goalie) {
+    add_goalie(state);
+    return;
+  }
+  add(intercept_close_);
+  const bool fastest = hl.fastest_teammate == 0 || hl.fastest_teammate == state.self_unum ||
+                       hl.self_cycles <= hl.teammate_cycles;
+  const bool presser = type == PlayType::ReclaimBall && hl.self_cycles <= hl.teammate_cycles + 3;
+  if (fastest || presser) {
+    add(intercept_, type == PlayType::ReclaimBall ? kPlayBias : 1.0);
+  }
+  if (hl.possession != Possession::Us) {
+    add(tackle_, type == PlayType::ReclaimBall ? kPlayBias : 1.0);
+    add(mark_);
+    add(intercept_shot_);
+    const bool defending_goal = task_ && task_->kind == coordinator::TaskKind::DefendGoal;
+    if (!defending_goal && state.self_unum >= 2 && state.self_unum <= 5 && state.ball.known() &&
+        state.ball.position.x() < 0.0) {
+      along_line_.set_line(beh::our_goal(), state.ball.position,
+                           std::max(5.0, home(state, state.self_unum).x() - beh::our_goal().x()));
+      add(along_line_);
+    }
+  }
+  move_to_pos_.set_home(home(state, state.self_unum));
+  add(move_to_pos_);
+}
+
+void Sequencer::add_task(const State& state) {
+  if (!task_) {
+    return;
+  }
+  const auto& params = task_->params;
+  switch (task_->kind) {
+    case coordinator::TaskKind::Mark:
+      task_mark_.set_opponent(params.unum);
+      add(task_mark_, kTaskWeight);
+      break;
+    case coordinator::TaskKind::Goto:
+      go_to_.set_target(params.point);
+      add(go_to_, kTaskWeight);
+      break;
+    case coordinator::TaskKind::Guard:
+      if ((state.self().position - params.point).norm() > params.radius) {
+        go_to_.set_target(params.point);
+        add(go_to_, kTaskWeight);
+      }
+      break;
+    case coordinator::TaskKind::Intercept:
+      add(intercept_, kTaskWeight);
+      break;
+    case coordinator::TaskKind::DefendGoal:
+      if (state.ball.known()) {
+        along_line_.set_line(beh::our_goal(), state.ball.position, 3.0);
+        add(along_line_, kTaskWeight);
+      }
+      break;
+    case coordinator::TaskKind::PassTo:
+    case coordinator::TaskKind::Formation:
+    case coordinator::TaskKind::Play:
+      break;
+  }
+}
+
+Vote Sequencer::run_play(const State& state) {
+  root_->clear();
+  if (!play_) {
+    return {};
+  }
+  add(communicate_);
+  add(turn_neck_);
+  add(align_neck_);
+  add(search_ball_);
+  if (beh::TeleportToPos::move_allowed(state.play_mode)) {
+    teleport_.set_position(Formation::of(FormationKind::Kickoff).base(state.self_unum));
+    add(teleport_);
+  } else if (const auto set_play = set_play_for(state)) {
+    add_set_play(state, *set_play);
+  } else {
+    add_task(state);
+    add_open_play(state);
+  }
+  Vote vote = set_.gen_action(state);
+  record(state);
+  return vote;
+}
+
+std::vector<std::string> Sequencer::candidate_names() const {
+  std::vector<std::string> names;
+  for (const auto& candidate : root_->candidates()) {
+    names.push_back(candidate.behavior->name());
+  }
+  return names;
+}
+
+void Sequencer::record(const State& state) {
+  const controller::Behavior* winner = root_->last_arbitration().source(controller::Channel::Body);
+  Step step;
+  step.cycle = state.cycle;
+  step.position = state.self().position;
+  step.winner = winner != nullptr ? winner->name() : "";
+  step.movement = state.play_mode == rcss::PlayMode::PlayOn &&
+                  movement_names().contains(step.winner);
+  history_.push_back(std::move(step));
+  while (history_.size() > static_cast<std::size_t>(std::max(kStuckCycles, kLoopCycles))) {
+    history_.pop_front();
+  }
+}
+
+bool Sequencer::stuck() const {
+  if (history_.size() < static_cast<std::size_t>(kStuckCycles)) {
+    return false;
+  }
+  const Step& first = history_.front();
+  for (const Step& step : history_) {
+    if (!step.movement || step.winner != first.winner) {
+      return false;
+    }
+  }
+  return (history_.back().position - first.position).norm() < kStuckDistance;
+}
+
+bool Sequencer::looping() const {
+  if (history_.size() < static_cast<std::size_t>(kLoopCycles)) {
+    return false;
+  }
+  const auto begin = history_.end() - kLoopCycles;
+  const std::string& a = begin->winner;
+  const std::string& b = (begin + 1)->winner;
+  if (a == b || a.empty() || b.empty()) {
+    return false;
+  }
+  for (auto it = begin; it != history_.end(); ++it) {
+    const auto index = it - begin;
+    if (!it->movement || it->winner != (index % 2 == 0 ? a : b)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace hamr::agent::sequencer

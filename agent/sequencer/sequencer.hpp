@@ -1,0 +1,165 @@
+#pragma once
+
+#include "agent/controller/behavior_set.hpp"
+#include "agent/controller/behaviors/align_neck_with_body.hpp"
+#include "agent/controller/behaviors/body_model.hpp"
+#include "agent/controller/behaviors/catch_ball.hpp"
+#include "agent/controller/behaviors/clear_ball.hpp"
+#include "agent/controller/behaviors/communicate.hpp"
+#include "agent/controller/behaviors/defend_goal_line.hpp"
+#include "agent/controller/behaviors/direct_pass.hpp"
+#include "agent/controller/behaviors/dribble.hpp"
+#include "agent/controller/behaviors/freeze_ball.hpp"
+#include "agent/controller/behaviors/go_to.hpp"
+#include "agent/controller/behaviors/hold_ball.hpp"
+#include "agent/controller/behaviors/intercept.hpp"
+#include "agent/controller/behaviors/intercept_close.hpp"
+#include "agent/controller/behaviors/intercept_scoring_attempt.hpp"
+#include "agent/controller/behaviors/kick_ball_close_to_body.hpp"
+#include "agent/controller/behaviors/kick_to.hpp"
+#include "agent/controller/behaviors/leading_pass.hpp"
+#include "agent/controller/behaviors/mark.hpp"
+#include "agent/controller/behaviors/move_to_pos.hpp"
+#include "agent/controller/behaviors/move_to_pos_along_line.hpp"
+#include "agent/controller/behaviors/outplay_opponent.hpp"
+#include "agent/controller/behaviors/search_ball.hpp"
+#include "agent/controller/behaviors/tackle.hpp"
+#include "agent/controller/behaviors/teleport_to_pos.hpp"
+#include "agent/controller/behaviors/through_pass.hpp"
+#include "agent/controller/behaviors/turn_neck_to_object.hpp"
+#include "agent/controller/behaviors/turn_with_ball_to.hpp"
+#include "agent/controller/composite.hpp"
+#include "agent/coordinator/task.hpp"
+#include "agent/sequencer/play.hpp"
+#include "agent/sequencer/replan_reason.hpp"
+
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hamr::agent::sequencer {
+
+// The Sequencer layer (thesis §4.2.2): the container of every behavior and
+// the one who picks which of them are candidates. Each cycle check() looks
+// for replanning triggers (to alert the Deliberator) and run_play() fills
+// the root Composite (utility fusion per channel) with the candidates the
+// current Play and situation call for, runs it and returns the merged vote.
+//
+// Owns the robot's BodyModel, the behaviors (in a BehaviorSet) and the
+// current Play; neither copyable nor movable (the behaviors point at the
+// model). Not thread-safe: it runs on the agent's decision thread.
+class Sequencer {
+ public:
+  // Cycles of one movement behavior winning without 0.5 m of progress that
+  // count as stuck, and the alternation length that counts as looping.
+  static constexpr int kStuckCycles = 30;
+  static constexpr double kStuckDistance = 0.5;
+  static constexpr int kLoopCycles = 12;
+  // Weight of the behavior executing an awarded task.
+  static constexpr double kTaskWeight = 1.5;
+
+  explicit Sequencer(controller::behaviors::BodyModel model);
+  Sequencer(const Sequencer&) = delete;
+  Sequencer& operator=(const Sequencer&) = delete;
+
+  // The robot's physics; assign a new one when the player type changes.
+  [[nodiscard]] controller::behaviors::BodyModel& model() { return model_; }
+
+  // Makes `play` the current play (from the Deliberator) and forgets the
+  // stuck/loop history.
+  void set_play(const Play& play);
+  [[nodiscard]] const std::optional<Play>& play() const { return play_; }
+
+  // The opponent the Coordinator's marking assignment gave us (0 = none).
+  void set_mark(int opponent_unum) { mark_.set_opponent(opponent_unum); }
+  // The injected task this robot was awarded and now executes (nothing when
+  // none): mark, guard, goto, intercept, defend_goal, pass_to. Team goals
+  // (formation, play) are the Deliberator's and are ignored here.
+  void set_task(std::optional<coordinator::Task> task) { task_ = std::move(task); }
+  [[nodiscard]] const std::optional<coordinator::Task>& task() const { return task_; }
+  // The message the Coordinator wants said this cycle.
+  void set_message(std::string message) { communicate_.set_message(std::move(message)); }
+
+  // The replanning trigger in `state`, checked in this order: no play, play
+  // type no longer fits the situation, play done, deadline passed, stuck,
+  // looping; nothing when the play can go on. Updates the play's done flag.
+  [[nodiscard]] std::optional<ReplanReason> check(const controller::State& state);
+
+  // Fills the root with this cycle's candidates, runs it and returns the
+  // merged vote (the empty vote without a play). Records the body winner
+  // for stuck and loop detection.
+  controller::Vote run_play(const controller::State& state);
+
+  // The home position of `unum` in the current play's formation for
+  // `state`'s ball and offside line (the kickoff formation without a play).
+  [[nodiscard]] Eigen::Vector2d home(const controller::State& state, int unum) const;
+
+  // Names of the candidates of the last run_play, in insertion order.
+  [[nodiscard]] std::vector<std::string> candidate_names() const;
+  // The tree with each node's last vote (BehaviorSet::describe).
+  [[nodiscard]] std::string describe() const { return set_.describe(); }
+  // The root composite, for inspection.
+  [[nodiscard]] const controller::Composite& root() const { return *root_; }
+
+ private:
+  struct Step {
+    int cycle = 0;
+    Eigen::Vector2d position{0.0, 0.0};
+    std::string winner;
+    bool movement = false;
+  };
+
+  void add(controller::Behavior& behavior, double weight = 1.0);
+  void add_with_ball(const controller::State& state, bool set_play);
+  void add_goalie(const controller::State& state);
+  void add_set_play(const controller::State& state, PlayType type);
+  void add_open_play(const controller::State& state);
+  void add_task(const controller::State& state);
+  [[nodiscard]] int taker(const controller::State& state) const;
+  // `home` kept clear of the ball by the kick-off distance during their
+  // set plays.
+  [[nodiscard]] Eigen::Vector2d clear_of_ball(const controller::State& state,
+                                              const Eigen::Vector2d& home) const;
+  void record(const controller::State& state);
+  [[nodiscard]] bool stuck() const;
+  [[nodiscard]] bool looping() const;
+
+  controller::behaviors::BodyModel model_;
+  controller::BehaviorSet set_;
+  controller::Composite* root_ = nullptr;
+  controller::behaviors::GoTo& go_to_;
+  controller::behaviors::GoTo& go_to_ball_;
+  controller::behaviors::MoveToPos& move_to_pos_;
+  controller::behaviors::MoveToPosAlongLine& along_line_;
+  controller::behaviors::TeleportToPos& teleport_;
+  controller::behaviors::SearchBall& search_ball_;
+  controller::behaviors::TurnNeckToObject& turn_neck_;
+  controller::behaviors::AlignNeckWithBody& align_neck_;
+  controller::behaviors::Intercept& intercept_;
+  controller::behaviors::InterceptClose& intercept_close_;
+  controller::behaviors::KickTo& shoot_;
+  controller::behaviors::KickBallCloseToBody& close_to_body_;
+  controller::behaviors::TurnWithBallTo& turn_with_ball_;
+  controller::behaviors::HoldBall& hold_ball_;
+  controller::behaviors::FreezeBall& freeze_ball_;
+  controller::behaviors::Dribble& dribble_;
+  controller::behaviors::DirectPass& direct_pass_;
+  controller::behaviors::LeadingPass& leading_pass_;
+  controller::behaviors::ThroughPass& through_pass_;
+  controller::behaviors::OutplayOpponent& outplay_;
+  controller::behaviors::ClearBall& clear_ball_;
+  controller::behaviors::Mark& mark_;
+  controller::behaviors::Mark& task_mark_;
+  controller::behaviors::DefendGoalLine& defend_goal_line_;
+  controller::behaviors::InterceptScoringAttempt& intercept_shot_;
+  controller::behaviors::CatchBall& catch_ball_;
+  controller::behaviors::Tackle& tackle_;
+  controller::behaviors::Communicate& communicate_;
+
+  std::optional<Play> play_;
+  std::optional<coordinator::Task> task_;
+  std::deque<Step> history_;
+};
+
+}  // namespace hamr::agent::sequencer
