@@ -42,6 +42,10 @@ struct Client {
   int clang_min = 0;                   // Player: declared CLANG range
   int clang_max = 0;
 
+  // zlib level after `(compression L)`, −1 for none: every datagram both
+  // ways is then a zlib stream (sim/net/compression.hpp).
+  int compression = -1;
+
   // Synch mode: missed a (done) deadline and is not waited for until it
   // sends something again.
   bool lagging = false;

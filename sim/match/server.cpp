@@ -24,6 +24,7 @@
 #include "sim/clock/realtime_clock.hpp"
 #include "sim/clock/synchronous_clock.hpp"
 #include "sim/log/show.hpp"
+#include "sim/net/compression.hpp"
 #include "sim/sensors/coach_visual.hpp"
 #include "sim/sensors/fullstate.hpp"
 #include "sim/sensors/sense_body.hpp"
@@ -530,7 +531,17 @@ Client* Server::client_from(const net::Endpoint& from, Client::Kind kind) {
   return nullptr;
 }
 
-void Server::receive_from_client(Client& client, std::string_view text) {
+void Server::receive_from_client(Client& client, std::string_view received) {
+  std::string inflated;
+  std::string_view text = received;
+  if (client.compression >= 0) {
+    auto plain = net::decompress(received);
+    if (!plain) {
+      return;  // not compressed although it should be: ignored
+    }
+    inflated = std::move(*plain);
+    text = inflated;
+  }
   client.lagging = false;
   switch (client.kind) {
     case Client::Kind::Player: {
@@ -616,7 +627,7 @@ void Server::receive_on_coach_port(const net::Datagram& datagram) {
     return;
   }
   if (*init) {
-    init_trainer(datagram.from, (*init)->version);
+    init_trainer(datagram.from, (*init)->version, text);
     return;
   }
   // Not an init: rcssserver connects a v3 trainer, kicks off and executes
@@ -845,7 +856,7 @@ void Server::init_monitor(const net::Endpoint& from, double version) {
   send_parameters(*client);
 }
 
-void Server::init_trainer(const net::Endpoint& from, double version) {
+void Server::init_trainer(const net::Endpoint& from, double version, std::string_view text) {
   Client* client = add_client(Client::Kind::Trainer, from, static_cast<int>(version), coach_socket_);
   if (client == nullptr) {
     return;
@@ -856,7 +867,7 @@ void Server::init_trainer(const net::Endpoint& from, double version) {
   send_parameters(*client);
   std::cout << "A new (v" << client->version << ") offline coach connected." << std::endl;
   if (text_log_) {
-    text_log_->recv_trainer(world_, "(init)");
+    text_log_->recv_trainer(world_, text);
   }
 }
 
@@ -1111,7 +1122,7 @@ void Server::execute_player_command(Client& client, world::Player& player,
                                player.unum, c.min, c.max));
             }
           },
-          [&](const cmd::Compression&) { send(client, "(warning compression_unsupported)"); },
+          [&](const cmd::Compression& c) { set_compression(client, c.level); },
           [&](const cmd::Done&) {},
           [&](const cmd::Bye&) { remove_client(client.id); },
       },
@@ -1222,7 +1233,7 @@ void Server::execute_trainer(Client& client, std::string_view text) {
             }
           },
           [&](const cmd::Done&) { clock_->done(client.id); },
-          [&](const cmd::Compression&) { send(client, "(warning compression_unsupported)"); },
+          [&](const cmd::Compression& c) { set_compression(client, c.level); },
       },
       *parsed);
 }
@@ -1280,7 +1291,7 @@ void Server::execute_online_coach(Client& client, std::string_view text) {
           [&](const cmd::TeamGraphic& c) {
             send(client, fmt::format("(ok team_graphic {} {})", c.x, c.y));
           },
-          [&](const cmd::Compression&) { send(client, "(warning compression_unsupported)"); },
+          [&](const cmd::Compression& c) { set_compression(client, c.level); },
           [&](const cmd::Done&) { clock_->done(client.id); },
           [&](const cmd::Bye&) { remove_client(client.id); },
       },
@@ -1337,7 +1348,7 @@ void Server::execute_monitor(Client& client, std::string_view text) {
             }
           },
           [&](const cmd::DispBye&) { remove_client(client.id); },
-          [&](const cmd::Compression&) { reply("(warning compression_unsupported)"); },
+          [&](const cmd::Compression& c) { set_compression(client, c.level); },
           [&](const cmd::Start&) {
             if (coach_mode) {
               kick_off();
@@ -1449,7 +1460,33 @@ void Server::to_online_coach(Side side, std::string_view message) {
 }
 
 void Server::send(const Client& client, std::string_view text) {
-  network_.send(client.socket, client.endpoint, text);
+  if (client.compression < 0) {
+    network_.send(client.socket, client.endpoint, text);
+    return;
+  }
+  std::string plain(text);
+  plain.push_back('\0');
+  network_.send_raw(client.socket, client.endpoint, net::compress(plain, client.compression));
+}
+
+void Server::set_compression(Client& client, int level) {
+  // rcssserver answers before switching, so the reply is never compressed.
+  if (level > 9) {
+    return;
+  }
+  const std::string ok = fmt::format("(ok compression {})", level);
+  if (client.kind == Client::Kind::Monitor) {
+    monitor_msg_to(client, ok);
+  } else {
+    send(client, ok);
+  }
+  client.compression = level < 0 ? -1 : level;
+}
+
+void Server::monitor_msg_to(const Client& monitor, std::string_view text) {
+  std::string msg;
+  log::render_msg(msg, world_.time, 1, text);
+  send(monitor, msg);
 }
 
 void Server::monitor_msg(std::string_view text) {

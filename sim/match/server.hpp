@@ -95,7 +95,7 @@ class Server final : public referee::RefereeListener, public sensors::AudioSink 
   void receive_on_player_port(const net::Datagram& datagram);
   void receive_on_coach_port(const net::Datagram& datagram);
   void receive_on_olcoach_port(const net::Datagram& datagram);
-  void receive_from_client(Client& client, std::string_view text);
+  void receive_from_client(Client& client, std::string_view received);
   Client* client_at(net::SocketId socket, const net::Endpoint& from);
   Client* client_from(const net::Endpoint& from, Client::Kind kind);
 
@@ -105,7 +105,7 @@ class Server final : public referee::RefereeListener, public sensors::AudioSink 
   void reconnect_player(const net::Endpoint& from, const std::string& team, int unum,
                         std::string_view text);
   void init_monitor(const net::Endpoint& from, double version);
-  void init_trainer(const net::Endpoint& from, double version);
+  void init_trainer(const net::Endpoint& from, double version, std::string_view text);
   void init_online_coach(const net::Endpoint& from, std::string_view text);
   Client* add_client(Client::Kind kind, const net::Endpoint& from, int version,
                      net::SocketId reply_socket);
@@ -137,6 +137,8 @@ class Server final : public referee::RefereeListener, public sensors::AudioSink 
   sensors::CoachListeners coach_listeners() const;
 
   void send(const Client& client, std::string_view text);
+  void set_compression(Client& client, int level);
+  void monitor_msg_to(const Client& monitor, std::string_view text);
   void send_to_monitors(std::string_view text);
   void monitor_msg(std::string_view text);
 

@@ -1,6 +1,7 @@
 # hamr::sim_net — the simulator's UDP sockets (Boost.Asio), one per client.
 hamr_add_library(sim_net
   SOURCES
+    compression.cpp
     network.cpp
     udp_socket.cpp
-  DEPS hamr::sim_clock Boost::boost Threads::Threads fmt::fmt)
+  DEPS hamr::sim_clock Boost::boost Threads::Threads ZLIB::ZLIB fmt::fmt)

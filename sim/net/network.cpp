@@ -41,6 +41,13 @@ void Network::send(SocketId socket, const Endpoint& to, std::string_view text) {
   }
 }
 
+void Network::send_raw(SocketId socket, const Endpoint& to, std::string_view bytes) {
+  const auto it = sockets_.find(socket);
+  if (it != sockets_.end()) {
+    it->second->send_raw(to, bytes);
+  }
+}
+
 void Network::close(SocketId socket) {
   const auto it = sockets_.find(socket);
   if (it != sockets_.end()) {

@@ -42,6 +42,10 @@ class Network {
   // socket.
   void send(SocketId socket, const Endpoint& to, std::string_view text);
 
+  // Sends `bytes` exactly as given (compressed datagrams carry their NUL
+  // inside).
+  void send_raw(SocketId socket, const Endpoint& to, std::string_view bytes);
+
   // Closes `socket`; datagrams already queued for it are still handed out.
   void close(SocketId socket);
 

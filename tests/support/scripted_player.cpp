@@ -6,11 +6,14 @@
 
 #include <fmt/format.h>
 
+#include "rcss/commands/player_command.hpp"
 #include "rcss/sensors/server_message.hpp"
 
 namespace hamr::test_support {
 
 namespace sensors = rcss::sensors;
+namespace commands = rcss::commands;
+using commands::to_string;
 
 namespace {
 
@@ -63,7 +66,7 @@ std::optional<std::string> ScriptedPlayer::on_message(std::string_view text) {
       moved_ = false;
       if (play_mode_ == "time_over") {
         finished_ = true;
-        return std::string("(bye)");
+        return to_string(commands::Bye{});
       }
     }
     return std::nullopt;
@@ -83,9 +86,9 @@ std::optional<std::string> ScriptedPlayer::on_message(std::string_view text) {
     // The goalie greets its team every 100 cycles of play (say counts).
     if (goalie_ && last_time_ > 0 && last_time_ % 100 == 0 && last_said_ != last_time_) {
       last_said_ = last_time_;
-      reply += "(say \"hamr\")";
+      reply += to_string(commands::Say{"hamr"});
     }
-    return reply + "(done)";
+    return reply + to_string(commands::Done{});
   }
   return std::nullopt;
 }
@@ -94,7 +97,7 @@ std::string ScriptedPlayer::decide() {
   if (may_move() && !moved_ && unum_ > 0) {
     moved_ = true;
     const auto& spot = kSpots[unum_ - 1];
-    return last_command_ = fmt::format("(move {} {})", spot[0], spot[1]);
+    return last_command_ = to_string(commands::Move{spot[0], spot[1]});
   }
   if (play_mode_ == "before_kick_off" || play_mode_.starts_with("goal_") || !see_) {
     return {};
@@ -106,25 +109,25 @@ std::string ScriptedPlayer::decide() {
   fresh_see_ = false;
   const auto* ball = find(*see_, "b");
   if (ball == nullptr) {
-    return last_command_ = "(turn 60)";
+    return last_command_ = to_string(commands::Turn{60.0});
   }
   const double distance = ball->distance.value_or(100.0);
   if (distance < kKickable) {
     const auto* goal = find(*see_, side_ == rcss::Side::Left ? "g r" : "g l");
     if (goal == nullptr) {
       // The goal is behind us: knock the ball round to the side and follow.
-      return last_command_ = "(kick 20 90)";
+      return last_command_ = to_string(commands::Kick{20.0, 90.0});
     }
-    return last_command_ = fmt::format("(kick 100 {})", *goal->direction);
+    return last_command_ = to_string(commands::Kick{100.0, *goal->direction});
   }
   // The goalie guards its area instead of chasing across the pitch.
   if (goalie_ && distance > 20.0) {
     return last_command_ = std::string();
   }
   if (std::abs(*ball->direction) > 10.0) {
-    return last_command_ = fmt::format("(turn {})", *ball->direction);
+    return last_command_ = to_string(commands::Turn{*ball->direction});
   }
-  return last_command_ = "(dash 100)";
+  return last_command_ = to_string(commands::Dash{100.0, std::nullopt});
 }
 
 }  // namespace hamr::test_support

@@ -12,6 +12,7 @@
 #include "rcss/params/player_params.hpp"
 #include "rcss/params/server_params.hpp"
 #include "sim/clock/time_source.hpp"
+#include "sim/net/compression.hpp"
 #include "tests/support/udp_client.hpp"
 
 namespace hamr::sim::match {
@@ -184,8 +185,34 @@ TEST(ServerTest, MalformedCommandsAreAnsweredInBand) {
   client.send_raw("(score)");  // no NUL: warned, still executed
   EXPECT_EQ(receive_starting(client, "(warning"), "(warning message_not_null_terminated)");
   EXPECT_EQ(receive_starting(client, "(score"), "(score 0 0 0)");
-  client.send("(compression 3)");
-  EXPECT_EQ(receive_starting(client, "(warning"), "(warning compression_unsupported)");
+}
+
+TEST(ServerTest, CompressionDeflatesBothWaysAfterThePlainOk) {
+  RunningServer running(test_options());
+  UdpClient client(running.server().player_port());
+  client.send("(init TeamA (version 19))");
+  ASSERT_TRUE(client.receive(kWait).has_value());
+  client.send("(compression 6)");
+  EXPECT_EQ(receive_starting(client, "(ok compression"), "(ok compression 6)");
+
+  // Everything from now on is zlib, both ways.
+  const auto next = client.receive_raw(kWait);
+  ASSERT_TRUE(next.has_value());
+  const auto inflated = net::decompress(*next);
+  ASSERT_TRUE(inflated.has_value());
+  EXPECT_EQ(inflated->back(), '\0');
+  client.send_raw(net::compress(std::string("(score)\0", 8), 6));
+  std::optional<std::string> score;
+  for (int i = 0; i < 50 && !score; ++i) {
+    const auto raw = client.receive_raw(kWait);
+    ASSERT_TRUE(raw.has_value());
+    const auto text = net::decompress(*raw);
+    ASSERT_TRUE(text.has_value()) << "an uncompressed datagram";
+    if (text->starts_with("(score")) {
+      score = *text;
+    }
+  }
+  EXPECT_EQ(score, std::string("(score 0 0 0)\0", 14));
 }
 
 TEST(ServerTest, RandomBytesOnEveryPortNeitherCrashNorStallTheServer) {
