@@ -1,0 +1,289 @@
+#include "agent/world/high_level_world_model.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "rcss/geometry/angles.hpp"
+
+namespace hamr::agent::world {
+
+namespace {
+
+using rcss::PlayMode;
+
+bool usable(const PlayerEstimate& player) {
+  return player.known() && player.confidence >= HighLevelWorldModel::kMinConfidence;
+}
+
+bool usable(const BallEstimate& ball) {
+  return ball.known() && ball.confidence >= HighLevelWorldModel::kMinConfidence;
+}
+
+// The second element of `xs` in the order `before` (the second-last
+// defender), or the only one, or nothing.
+template <typename Before>
+std::optional<double> second(std::vector<double> xs, Before before) {
+  if (xs.empty()) {
+    return std::nullopt;
+  }
+  std::sort(xs.begin(), xs.end(), before);
+  return xs.size() >= 2 ? xs[1] : xs[0];
+}
+
+}  // namespace
+
+HighLevelWorldModel::HighLevelWorldModel(const rcss::params::ServerParams& server,
+                                         std::span<const rcss::params::PlayerType> types)
+    : server_(server), types_(types),
+      default_type_(rcss::params::PlayerType::from_defaults(server)) {}
+
+const rcss::params::PlayerType& HighLevelWorldModel::type(int id) const {
+  if (id >= 0 && static_cast<std::size_t>(id) < types_.size()) {
+    return types_[static_cast<std::size_t>(id)];
+  }
+  return types_.empty() ? default_type_ : types_[0];
+}
+
+HighLevelWorldModel::Interception HighLevelWorldModel::intercept(
+    const Eigen::Vector2d& position, const Eigen::Vector2d& velocity, std::optional<double> body,
+    const rcss::params::PlayerType& type, const BallEstimate& ball) const {
+  const double kickable = type.kickable_area(server_);
+  Interception result;
+  if ((ball.position - position).norm() <= kickable) {
+    result.cycles = 0;
+    result.point = ball.position;
+    return result;
+  }
+  const double accel = std::min(server_.max_dash_power * type.dash_power_rate * type.effort_max,
+                                server_.player_accel_max);
+  const double max_turn =
+      rcss::geometry::kPi / (1.0 + type.inertia_moment * velocity.norm());
+  // dash_reach[n]: distance covered by n full-power dashes from rest.
+  std::array<double, HighLevelState::kUnreachable> dash_reach{};
+  double speed = 0.0;
+  for (std::size_t n = 1; n < dash_reach.size(); ++n) {
+    speed = std::min(speed + accel, type.player_speed_max);
+    dash_reach[n] = dash_reach[n - 1] + speed;
+    speed *= type.player_decay;
+  }
+  Eigen::Vector2d ball_position = ball.position;
+  Eigen::Vector2d ball_velocity = ball.velocity;
+  Eigen::Vector2d drift = position;
+  Eigen::Vector2d player_velocity = velocity;
+  for (int k = 1; k < HighLevelState::kUnreachable; ++k) {
+    ball_position += ball_velocity;
+    ball_velocity *= server_.ball_decay;
+    drift += player_velocity;
+    player_velocity *= type.player_decay;
+    const Eigen::Vector2d to_ball = ball_position - drift;
+    const double distance = to_ball.norm();
+    int turns = 0;
+    if (body && distance > kickable) {
+      const double off = std::fabs(
+          rcss::geometry::normalize_rad(rcss::geometry::angle_of(to_ball) - *body));
+      if (off > std::asin(std::min(1.0, kickable / distance))) {
+        turns = off > max_turn ? 2 : 1;
+      }
+    }
+    const int dashes = k - turns;
+    if (dashes >= 0 && distance - kickable <= dash_reach[static_cast<std::size_t>(dashes)]) {
+      result.cycles = k;
+      result.point = ball_position;
+      return result;
+    }
+  }
+  return result;
+}
+
+PlaySituation HighLevelWorldModel::situation(PlayMode mode, rcss::Side side) {
+  const auto pick = [side](rcss::Side taker, PlaySituation us, PlaySituation them) {
+    return taker == side ? us : them;
+  };
+  constexpr rcss::Side kL = rcss::Side::Left;
+  constexpr rcss::Side kR = rcss::Side::Right;
+  using S = PlaySituation;
+  switch (mode) {
+    case PlayMode::BeforeKickOff:
+    case PlayMode::FirstHalfOver:
+      return S::BeforeKickOff;
+    case PlayMode::TimeOver:
+      return S::TimeOver;
+    case PlayMode::KickOffL:
+    case PlayMode::KickOffR:
+      return pick(mode == PlayMode::KickOffL ? kL : kR, S::KickOffUs, S::KickOffThem);
+    case PlayMode::KickInL:
+    case PlayMode::KickInR:
+      return pick(mode == PlayMode::KickInL ? kL : kR, S::KickInUs, S::KickInThem);
+    case PlayMode::FreeKickL:
+    case PlayMode::IndirectFreeKickL:
+      return pick(kL, S::FreeKickUs, S::FreeKickThem);
+    case PlayMode::FreeKickR:
+    case PlayMode::IndirectFreeKickR:
+      return pick(kR, S::FreeKickUs, S::FreeKickThem);
+    case PlayMode::CornerKickL:
+    case PlayMode::CornerKickR:
+      return pick(mode == PlayMode::CornerKickL ? kL : kR, S::CornerKickUs, S::CornerKickThem);
+    case PlayMode::GoalKickL:
+    case PlayMode::GoalKickR:
+      return pick(mode == PlayMode::GoalKickL ? kL : kR, S::GoalKickUs, S::GoalKickThem);
+    case PlayMode::GoalL:
+    case PlayMode::GoalR:
+      return pick(mode == PlayMode::GoalL ? kL : kR, S::GoalUs, S::GoalThem);
+    case PlayMode::PenaltyKickL:
+    case PlayMode::PenaltySetupL:
+    case PlayMode::PenaltyReadyL:
+    case PlayMode::PenaltyTakenL:
+    case PlayMode::PenaltyMissL:
+    case PlayMode::PenaltyScoreL:
+      return pick(kL, S::PenaltyUs, S::PenaltyThem);
+    case PlayMode::PenaltyKickR:
+    case PlayMode::PenaltySetupR:
+    case PlayMode::PenaltyReadyR:
+    case PlayMode::PenaltyTakenR:
+    case PlayMode::PenaltyMissR:
+    case PlayMode::PenaltyScoreR:
+      return pick(kR, S::PenaltyUs, S::PenaltyThem);
+    // Infringements name the offender; the other side gets the free kick.
+    case PlayMode::OffsideL:
+    case PlayMode::FoulChargeL:
+    case PlayMode::FoulPushL:
+    case PlayMode::FoulMultipleAttackL:
+    case PlayMode::FoulBallOutL:
+    case PlayMode::BackPassL:
+    case PlayMode::FreeKickFaultL:
+    case PlayMode::CatchFaultL:
+    case PlayMode::IllegalDefenseL:
+      return pick(kL, S::FreeKickThem, S::FreeKickUs);
+    case PlayMode::OffsideR:
+    case PlayMode::FoulChargeR:
+    case PlayMode::FoulPushR:
+    case PlayMode::FoulMultipleAttackR:
+    case PlayMode::FoulBallOutR:
+    case PlayMode::BackPassR:
+    case PlayMode::FreeKickFaultR:
+    case PlayMode::CatchFaultR:
+    case PlayMode::IllegalDefenseR:
+      return pick(kR, S::FreeKickThem, S::FreeKickUs);
+    case PlayMode::Null:
+    case PlayMode::PlayOn:
+    case PlayMode::DropBall:
+    case PlayMode::Pause:
+    case PlayMode::HumanJudge:
+      return S::PlayOn;
+  }
+  return S::PlayOn;
+}
+
+double HighLevelWorldModel::offside_line(const WorldState& state) {
+  std::vector<double> xs;
+  for (const PlayerEstimate& opponent : state.opponents) {
+    if (usable(opponent)) {
+      xs.push_back(opponent.position.x());
+    }
+  }
+  for (const PlayerEstimate& opponent : state.unknown_opponents) {
+    if (usable(opponent)) {
+      xs.push_back(opponent.position.x());
+    }
+  }
+  double line = second(std::move(xs), std::greater<>()).value_or(0.0);
+  if (usable(state.ball)) {
+    line = std::max(line, state.ball.position.x());
+  }
+  return std::max(line, 0.0);
+}
+
+double HighLevelWorldModel::defense_line(const WorldState& state) {
+  std::vector<double> xs;
+  for (std::size_t i = 0; i < state.teammates.size(); ++i) {
+    const bool self = static_cast<int>(i) + 1 == state.self_unum;
+    if (self || usable(state.teammates[i])) {
+      xs.push_back(state.teammates[i].position.x());
+    }
+  }
+  for (const PlayerEstimate& teammate : state.unknown_teammates) {
+    if (usable(teammate)) {
+      xs.push_back(teammate.position.x());
+    }
+  }
+  double line = second(std::move(xs), std::less<>()).value_or(0.0);
+  if (usable(state.ball)) {
+    line = std::min(line, state.ball.position.x());
+  }
+  return std::min(line, 0.0);
+}
+
+int HighLevelWorldModel::deepest_attacker(const WorldState& state) {
+  int deepest = 0;
+  double x = 0.0;
+  for (std::size_t i = 0; i < state.opponents.size(); ++i) {
+    const PlayerEstimate& opponent = state.opponents[i];
+    if (usable(opponent) && !opponent.goalie && (deepest == 0 || opponent.position.x() < x)) {
+      deepest = static_cast<int>(i) + 1;
+      x = opponent.position.x();
+    }
+  }
+  return deepest;
+}
+
+HighLevelState HighLevelWorldModel::analyse(const WorldState& state) const {
+  HighLevelState result;
+  result.situation = situation(state.play_mode, state.side);
+  result.offside_line = offside_line(state);
+  result.defense_line = defense_line(state);
+  result.deepest_attacker = deepest_attacker(state);
+  if (!usable(state.ball)) {
+    return result;
+  }
+  const PlayerEstimate& self = state.self();
+  result.ball_kickable = (state.ball.position - self.position).norm() <= state.kickable_area;
+
+  const Interception own =
+      intercept(self.position, state.self_velocity,
+                rcss::geometry::deg_to_rad(state.self_body_deg), type(self.type), state.ball);
+  result.self_cycles = own.cycles;
+  result.self_intercept = own.point;
+  result.fastest_teammate = state.self_unum;
+  result.teammate_cycles = own.cycles;
+  for (std::size_t i = 0; i < state.teammates.size(); ++i) {
+    const int unum = static_cast<int>(i) + 1;
+    const PlayerEstimate& mate = state.teammates[i];
+    if (unum == state.self_unum || !usable(mate)) {
+      continue;
+    }
+    const std::optional<double> body =
+        mate.body_deg ? std::optional(rcss::geometry::deg_to_rad(*mate.body_deg)) : std::nullopt;
+    const Interception mine = intercept(mate.position, mate.velocity, body, type(mate.type),
+                                        state.ball);
+    if (mine.cycles < result.teammate_cycles) {
+      result.teammate_cycles = mine.cycles;
+      result.fastest_teammate = unum;
+    }
+  }
+  for (std::size_t i = 0; i < state.opponents.size(); ++i) {
+    const PlayerEstimate& opponent = state.opponents[i];
+    if (!usable(opponent)) {
+      continue;
+    }
+    // The server does not tell opponents' types (type 0 unless a team-mate
+    // knows better); their body is ignored, so no turn is charged.
+    const Interception theirs = intercept(opponent.position, opponent.velocity, std::nullopt,
+                                          type(opponent.type), state.ball);
+    if (theirs.cycles < result.opponent_cycles) {
+      result.opponent_cycles = theirs.cycles;
+      result.fastest_opponent = static_cast<int>(i) + 1;
+    }
+  }
+  if (result.teammate_cycles < result.opponent_cycles) {
+    result.possession = Possession::Us;
+  } else if (result.opponent_cycles < result.teammate_cycles) {
+    result.possession = Possession::Them;
+  }
+  return result;
+}
+
+}  // namespace hamr::agent::world

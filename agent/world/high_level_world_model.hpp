@@ -1,0 +1,76 @@
+#pragma once
+
+#include <optional>
+#include <span>
+
+#include <Eigen/Core>
+
+#include "agent/world/high_level_state.hpp"
+#include "agent/world/world_state.hpp"
+#include "rcss/params/player_type.hpp"
+#include "rcss/params/server_params.hpp"
+#include "rcss/play_mode.hpp"
+#include "rcss/side.hpp"
+
+namespace hamr::agent::world {
+
+// The high-level world model (thesis' HLWM): facts derived from a
+// WorldState — possession, the offside lines, the deepest attacker, who is
+// fastest to the ball (cycles to intercept with the dash model), the play
+// situation and whether we can kick. Holds references to the parameters and
+// player types it is built with (they must outlive it); analyse() is a pure
+// function of its argument, so one instance may be shared by threads.
+class HighLevelWorldModel {
+ public:
+  // Estimates with less confidence than this are ignored.
+  static constexpr double kMinConfidence = 0.1;
+
+  // How a player would meet the ball.
+  struct Interception {
+    int cycles = HighLevelState::kUnreachable;
+    Eigen::Vector2d point{0.0, 0.0};
+  };
+
+  // `types[id]` is player type `id`; unknown ids use types[0] (or the
+  // defaults of `server` when `types` is empty).
+  HighLevelWorldModel(const rcss::params::ServerParams& server,
+                      std::span<const rcss::params::PlayerType> types);
+
+  // Every fact of HighLevelState for `state` (its high_level member is not
+  // read).
+  [[nodiscard]] HighLevelState analyse(const WorldState& state) const;
+
+  // The first cycle k (0 when the ball is kickable now) at which a player at
+  // `position` moving with `velocity`, facing `body` (radians, nullopt when
+  // unknown: no turn is charged), can have the ball of `ball` (predicted
+  // with ball_decay) within its kickable area: one turn cycle if the ball is
+  // off its body line, then full-power dashes (max_dash_power ·
+  // dash_power_rate · effort_max, capped by player_accel_max and
+  // player_speed_max, decaying by player_decay). kUnreachable if not within
+  // kUnreachable − 1 cycles.
+  [[nodiscard]] Interception intercept(const Eigen::Vector2d& position,
+                                       const Eigen::Vector2d& velocity,
+                                       std::optional<double> body,
+                                       const rcss::params::PlayerType& type,
+                                       const BallEstimate& ball) const;
+
+  // The play mode as seen by the team playing on `side`.
+  [[nodiscard]] static PlaySituation situation(rcss::PlayMode mode, rcss::Side side);
+
+  // max(second-last opponent x, ball x, 0) over the opponents (numbered and
+  // unnumbered) and ball known with at least kMinConfidence.
+  [[nodiscard]] static double offside_line(const WorldState& state);
+  // min(our second-last player x, ball x, 0), ourselves included.
+  [[nodiscard]] static double defense_line(const WorldState& state);
+  // The known opponent with the smallest x, not a goalie; 0 if none.
+  [[nodiscard]] static int deepest_attacker(const WorldState& state);
+
+ private:
+  const rcss::params::PlayerType& type(int id) const;
+
+  const rcss::params::ServerParams& server_;
+  std::span<const rcss::params::PlayerType> types_;
+  rcss::params::PlayerType default_type_;
+};
+
+}  // namespace hamr::agent::world
