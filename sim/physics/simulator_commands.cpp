@@ -4,10 +4,10 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <string>
 
 #include "sim/physics/model.hpp"
 #include "sim/physics/simulator.hpp"
-#include "sim/world/field.hpp"
 
 namespace hamr::sim::physics {
 

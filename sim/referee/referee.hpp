@@ -113,7 +113,7 @@ class Referee {
   world::World& world_;
   RefereeListener& listener_;
   std::vector<std::unique_ptr<Rule>> rules_;
-  std::optional<rcss::Side> set_play_side_;
+  std::optional<rcss::Side> set_play_side_ = rcss::Side::Left;  // rcssserver starts with left
 };
 
 }  // namespace hamr::sim::referee

@@ -21,6 +21,14 @@ TEST_F(KickOffRuleTest, BeforeKickOffPlayersReturnToTheirHalf) {
   EXPECT_GE(r.pos.x(), 0.0);
 }
 
+TEST_F(KickOffRuleTest, BeforeTheFirstKickOffOnlyTheRightTeamLeavesTheCircle) {
+  world::Player& l = place(world_, Side::Left, 9, {-0.5, 0.0});
+  world::Player& r = place(world_, Side::Right, 9, {1.0, 0.0});
+  steps(1);
+  EXPECT_EQ(l.pos, Eigen::Vector2d(-0.5, 0.0));
+  EXPECT_NEAR(r.pos.norm(), 9.15 + 0.3, 1e-9);
+}
+
 TEST_F(KickOffRuleTest, AtKickOffAttackersStopOnTheLineAndDefendersLeaveTheCircle) {
   world::Player& l = place(world_, Side::Left, 4, {-5.0, 5.0});
   world::Player& r = place(world_, Side::Right, 4, {3.0, 0.0});
