@@ -51,23 +51,24 @@ std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
-MatchRun play_match(const fs::path& dir, int seed) {
+MatchRun play_match(const fs::path& dir, int seed, bool synchronous = true,
+                    std::vector<std::string> extra = {}) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   MatchRun run;
-  auto sim = ChildProcess::spawn({HAMR_SIM_PATH, "server::synch_mode=true",
-                                  "server::auto_mode=true", "server::port=0",
-                                  "server::coach_port=0", "server::olcoach_port=0",
-                                  "server::half_time=" + std::to_string(kHalfTimeSeconds),
-                                  "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false",
-                                  "server::kick_off_wait=10", "server::game_over_wait=1",
-                                  "server::game_log_dir=" + dir.string(),
-                                  "server::text_log_dir=" + dir.string(),
-                                  "server::game_log_dated=false", "server::text_log_dated=false",
-                                  // Generous: a missed (done) would make the match
-                                  // depend on the machine's load.
-                                  "server::synch_timeout_ms=5000",
-                                  "hamr::seed=" + std::to_string(seed)});
+  std::vector<std::string> args = {
+      HAMR_SIM_PATH, std::string("server::synch_mode=") + (synchronous ? "true" : "false"),
+      "server::auto_mode=true", "server::port=0", "server::coach_port=0",
+      "server::olcoach_port=0", "server::half_time=" + std::to_string(kHalfTimeSeconds),
+      "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false",
+      "server::kick_off_wait=10", "server::game_over_wait=1",
+      "server::game_log_dir=" + dir.string(), "server::text_log_dir=" + dir.string(),
+      "server::game_log_dated=false", "server::text_log_dated=false",
+      // Generous: a missed (done) would make the match depend on the
+      // machine's load.
+      "server::synch_timeout_ms=5000", "hamr::seed=" + std::to_string(seed)};
+  args.insert(args.end(), extra.begin(), extra.end());
+  auto sim = ChildProcess::spawn(args);
   if (!sim) {
     ADD_FAILURE() << "cannot start " << HAMR_SIM_PATH;
     return run;
@@ -220,6 +221,24 @@ TEST(MatchTest, SameSeedGivesTheSameGameLog) {
     EXPECT_EQ(first.result[side], second.result[side]) << side;
   }
   EXPECT_EQ(first.result["cycles"], second.result["cycles"]);
+  fs::remove_all(dir);
+}
+
+TEST(MatchTest, RealTimeMatchPlaysToTimeOverOnTheClock) {
+  // 20 ms cycles and 1 s halves (later options win): 50 cycles a half.
+  const auto dir = test_dir("real-time");
+  const auto start = std::chrono::steady_clock::now();
+  const MatchRun run = play_match(dir, 5, false,
+                                  {"server::simulator_step=20", "server::half_time=1"});
+  const auto elapsed = std::chrono::steady_clock::now() - start;
+  EXPECT_EQ(run.sim_status, 0) << run.sim_stdout;
+  EXPECT_EQ(run.left_status, 0);
+  EXPECT_EQ(run.right_status, 0);
+  ASSERT_TRUE(run.result.is_object()) << run.sim_stdout;
+  EXPECT_EQ(run.result["cycles"], 100);
+  // 100 cycles of play plus the 10 kick-off cycles cannot take less than
+  // 110 × 20 ms on a real-time clock.
+  EXPECT_GE(elapsed, milliseconds(110 * 20));
   fs::remove_all(dir);
 }
 

@@ -6,7 +6,7 @@ hamr_add_library(test_support
     scripted_player.cpp
     test_team.cpp
     udp_client.cpp
-  DEPS hamr::rcss_sensors hamr::rcss_core Boost::boost Threads::Threads
+  DEPS hamr::rcss_sensors hamr::rcss_params hamr::rcss_core Boost::boost Threads::Threads
        fmt::fmt)
 
 hamr_add_executable(hamr-test-team

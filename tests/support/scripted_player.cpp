@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "rcss/commands/player_command.hpp"
+#include "rcss/params/server_params.hpp"
 #include "rcss/sensors/server_message.hpp"
 
 namespace hamr::test_support {
@@ -76,9 +77,22 @@ std::optional<std::string> ScriptedPlayer::on_message(std::string_view text) {
     fresh_see_ = false;
     return std::nullopt;
   }
+  if (const auto* params = std::get_if<sensors::ServerParamMessage>(&*message)) {
+    if (auto server = rcss::params::ServerParams::from_message(params->value)) {
+      synchronous_ = server->synch_mode;
+    }
+    return std::nullopt;
+  }
   if (auto* see = std::get_if<sensors::See>(&*message)) {
     see_ = std::move(*see);
     fresh_see_ = true;
+    // Without (think) (a real-time server) act on every see.
+    if (!synchronous_) {
+      auto command = decide();
+      if (!command.empty()) {
+        return command;
+      }
+    }
     return std::nullopt;
   }
   if (std::holds_alternative<sensors::Think>(*message)) {

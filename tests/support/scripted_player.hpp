@@ -14,7 +14,8 @@ namespace hamr::test_support {
 // any. It moves to a fixed formation spot whenever the rules allow a move,
 // chases the ball, kicks it towards the opponent goal, and in synch mode
 // sends its one command of the cycle together with (done) on (think); the
-// goalie says "hamr" every 100 cycles.
+// goalie says "hamr" every 100 cycles. Against a real-time server (no
+// think) it acts on every see instead.
 // A plain object; not thread-safe.
 class ScriptedPlayer {
  public:
@@ -50,6 +51,7 @@ class ScriptedPlayer {
   int last_time_ = 0;
   int last_said_ = -1;
   bool finished_ = false;
+  bool synchronous_ = true;  // from server_param's synch_mode
 };
 
 }  // namespace hamr::test_support
