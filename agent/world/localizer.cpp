@@ -127,18 +127,11 @@ std::optional<Localizer::Fix> Localizer::locate(const rcss::sensors::See& see, r
     return std::nullopt;
   }
 
-  // Initial head: the lines, else the prior, else a pair of flags (the
-  // rotation that maps their relative offset onto their global offset).
-  const Eigen::Vector2d side_hint = prior ? prior->position : Eigen::Vector2d::Zero();
-  std::vector<double> line_heads;
-  for (const auto& [line, direction] : seen_lines) {
-    line_heads.push_back(head_from_line(*line, side, direction, side_hint));
-  }
-  std::optional<double> head;
-  if (!line_heads.empty()) {
-    head = mean_angle(line_heads);
-  } else if (prior) {
-    head = prior->head;
+  // A reference head: the prior's, else the rotation that maps the relative
+  // offset of the widest pair of flags onto their global offset.
+  std::optional<double> reference;
+  if (prior) {
+    reference = prior->head;
   } else {
     double best = 0.0;
     for (std::size_t i = 0; i < flags.size(); ++i) {
@@ -151,10 +144,25 @@ std::optional<Localizer::Fix> Localizer::locate(const rcss::sensors::See& see, r
                                          polar(*flags[i].distance, flags[i].direction);
         if (global.norm() > best && relative.norm() > 1e-6) {
           best = global.norm();
-          head = normalize_rad(angle_of(global) - angle_of(relative));
+          reference = normalize_rad(angle_of(global) - angle_of(relative));
         }
       }
     }
+  }
+  // Each line gives the head up to which side of the line we stand on: of
+  // the two, the one nearer the reference (inside the pitch without one).
+  const Eigen::Vector2d side_hint = prior ? prior->position : Eigen::Vector2d::Zero();
+  std::vector<double> line_heads;
+  for (const auto& [line, direction] : seen_lines) {
+    double line_head = head_from_line(*line, side, direction, side_hint);
+    if (reference && std::fabs(normalize_rad(line_head - *reference)) > kPi * 0.5) {
+      line_head = normalize_rad(line_head + kPi);
+    }
+    line_heads.push_back(line_head);
+  }
+  std::optional<double> head = reference;
+  if (!line_heads.empty()) {
+    head = mean_angle(line_heads);
   }
   if (!head) {
     return std::nullopt;

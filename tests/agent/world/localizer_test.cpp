@@ -1,7 +1,10 @@
 #include "agent/world/localizer.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <random>
 #include <variant>
 
 #include <gtest/gtest.h>
@@ -28,7 +31,12 @@ struct Pose {
 };
 
 // Poses all over the pitch, looking every way, with the neck turned.
-constexpr std::array<Pose, 10> kPoses{{
+constexpr std::array<Pose, 13> kPoses{{
+    // Where a player stands when it connects: outside the top touch line.
+    {-6.0, -37.0, 90.0, 0.0},
+    {-33.0, -37.0, 0.0, 45.0},
+    // Behind the right goal line, looking back in.
+    {54.0, 10.0, 170.0, 0.0},
     {-10.0, 0.0, 0.0, 0.0},
     {0.0, 0.0, 90.0, 0.0},
     {25.3, -17.8, 135.0, -45.0},
@@ -92,6 +100,61 @@ TEST(LocalizerTest, LeastSquaresBeatsTheNearestFlagAlone) {
     total += (fix->position - Eigen::Vector2d(pose.x, pose.y)).norm();
   }
   EXPECT_LT(total / static_cast<double>(kPoses.size()), 0.2);
+}
+
+TEST(LocalizerTest, FixesPosesUnderTheGaussianSeeModel) {
+  const rcss::params::ServerParams params;
+  for (const Pose& pose : kPoses) {
+    sim::world::World w = sim::sensors::testing::make_test_world(13);
+    sim::world::Player& self =
+        sim::sensors::testing::join(w, rcss::Side::Left, 1, {pose.x, pose.y}, pose.body_deg);
+    self.neck = deg_to_rad(pose.neck_deg);
+    self.gaussian_see = true;
+    const See see = std::get<See>(testing::see_of(w, self));
+    const auto fix = Localizer::locate(see, rcss::Side::Left, params, std::nullopt);
+    ASSERT_TRUE(fix.has_value()) << pose.x << "," << pose.y;
+    EXPECT_LE((fix->position - Eigen::Vector2d(pose.x, pose.y)).norm(), 0.5)
+        << pose.x << "," << pose.y << " got " << fix->position.transpose();
+    EXPECT_LE(angle_error_deg(fix->head, pose.body_deg + pose.neck_deg), 2.0);
+  }
+}
+
+TEST(LocalizerTest, ErrorBoundsOverRandomPosesBothSides) {
+  // 400 poses drawn with a fixed seed over the pitch, any body and neck
+  // angle, either side, no prior: every fix within 0.3 m and 1° (the issue
+  // asks for 0.5 m and 2°), about 0.05 m and 0.07° on average.
+  const rcss::params::ServerParams params;
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> x(-52.0, 52.0);
+  std::uniform_real_distribution<double> y(-33.5, 33.5);
+  std::uniform_real_distribution<double> angle(-180.0, 180.0);
+  std::uniform_real_distribution<double> neck(-90.0, 90.0);
+  double position_sum = 0.0;
+  double head_sum = 0.0;
+  double position_max = 0.0;
+  double head_max = 0.0;
+  constexpr int kCount = 400;
+  for (int i = 0; i < kCount; ++i) {
+    const rcss::Side side = i % 2 == 0 ? rcss::Side::Left : rcss::Side::Right;
+    const Pose pose{x(rng), y(rng), angle(rng), neck(rng)};
+    const See see = see_at(side, pose, static_cast<unsigned>(i));
+    const auto fix = Localizer::locate(see, side, params, std::nullopt);
+    ASSERT_TRUE(fix.has_value()) << pose.x << "," << pose.y << " " << pose.body_deg;
+    const Eigen::Vector2d truth = rcss::geometry::side_frame(side, {pose.x, pose.y});
+    const double head = pose.body_deg + pose.neck_deg + (side == rcss::Side::Left ? 0.0 : 180.0);
+    const double position_error = (fix->position - truth).norm();
+    const double head_error = angle_error_deg(fix->head, head);
+    position_sum += position_error;
+    head_sum += head_error;
+    position_max = std::max(position_max, position_error);
+    head_max = std::max(head_max, head_error);
+  }
+  EXPECT_LE(position_max, 0.3);
+  EXPECT_LE(head_max, 1.0);
+  EXPECT_LE(position_sum / kCount, 0.1);
+  EXPECT_LE(head_sum / kCount, 0.2);
+  std::printf("localisation: mean %.3f m / %.3f deg, max %.3f m / %.3f deg\n",
+              position_sum / kCount, head_sum / kCount, position_max, head_max);
 }
 
 TEST(LocalizerTest, ReadsTheSpecExampleSee) {

@@ -252,6 +252,44 @@ TEST(WorldModelTest, PredictsItsOwnMotionBetweenSees) {
   EXPECT_LE((model.state().self_velocity - self.vel).norm(), 0.02);
 }
 
+TEST(WorldModelTest, TracksAMovingOpponentAndTheBallBetweenSees) {
+  // An opponent runs flat out (1 m per step: velocity 0.4 after decay) and
+  // the ball rolls; sees every other cycle (normal width in synch mode).
+  // Between sees the model predicts by the movement equations (the runner
+  // is assumed to stop dashing: 0.4 m instead of 1 m), so everything stays
+  // within a metre of the truth; velocities within 0.15.
+  sim::world::World w = make_test_world(12);
+  w.play_mode = rcss::PlayMode::PlayOn;
+  sim::world::Player& self = join(w, rcss::Side::Left, 2, {-15.0, 0.0}, 0.0);
+  sim::world::Player& runner = join(w, rcss::Side::Right, 8, {-3.0, 4.0}, -90.0);
+  w.ball.pos = {-8.0, -3.0};
+  w.ball.vel = {1.5, 0.4};
+  WorldModel model = robot("TeamA", rcss::Side::Left, 2);
+  model.update(parse("(hear 0 referee play_on)"));
+  const Eigen::Vector2d run{0.0, -0.4};
+  for (int t = 0; t <= 8; ++t) {
+    if (t > 0) {
+      runner.pos += run / w.player_types[0].player_decay;
+      w.ball.pos += w.ball.vel;
+      w.ball.vel *= w.params.ball_decay;
+    }
+    runner.vel = run;
+    w.time = t;
+    model.update(testing::sense_body_of(w, self));
+    if (t % 2 == 0) {
+      model.update(testing::see_of(w, self));
+    }
+    const WorldState s = model.state();
+    EXPECT_LE((s.opponent(8)->position - runner.pos).norm(), 1.0) << "cycle " << t;
+    EXPECT_LE((s.ball.position - w.ball.pos).norm(), 1.0) << "cycle " << t;
+  }
+  const WorldState s = model.state();
+  EXPECT_LE((s.opponent(8)->velocity - run).norm(), 0.15) << s.opponent(8)->velocity.transpose();
+  EXPECT_LE((s.ball.velocity - w.ball.vel).norm(), 0.15);
+  EXPECT_NEAR(*s.opponent(8)->body_deg, -90.0, 2.0);
+  EXPECT_EQ(s.opponent(8)->seen_cycle, 8);
+}
+
 TEST(WorldModelTest, TurnsAndNeckFollowTheCommandsSent) {
   WorldModel model = robot("TeamA", rcss::Side::Left, 1);
   model.update(parse("(see 0 ((f c) 10 0) ((l r) 62.5 90))"));
