@@ -257,11 +257,28 @@ void WorldModel::on_see(const rcss::sensors::See& see) {
   const double head = body_ + neck_;
   unknown_teammates_.clear();
   unknown_opponents_.clear();
+  bool ball_seen = false;
   for (const rcss::sensors::SeenObject& object : see.objects) {
     if (object.kind == rcss::sensors::ObjectKind::Ball) {
+      ball_seen = true;
       see_ball(object, head);
     } else if (object.kind == rcss::sensors::ObjectKind::Player) {
       see_player(object, head);
+    }
+  }
+  if (!ball_seen && ball_.seen_time >= 0 && last_fix_) {
+    // The server shows the ball whenever it is in the view cone or within
+    // visible_distance: if we expected it there, it is not where we think.
+    const Eigen::Vector2d to_ball = ball_.position - position_;
+    double cone = deg_to_rad(server_.visible_angle) * 0.5;
+    if (view_width_ == rcss::commands::ViewWidth::Narrow) {
+      cone *= 0.5;
+    } else if (view_width_ == rcss::commands::ViewWidth::Wide) {
+      cone *= 2.0;
+    }
+    const double off = std::fabs(normalize_rad(angle_of(to_ball) - head));
+    if (to_ball.norm() < server_.visible_distance * 0.8 || off < cone - deg_to_rad(5.0)) {
+      ball_lost_ = true;
     }
   }
 }
@@ -292,6 +309,7 @@ void WorldModel::see_ball(const rcss::sensors::SeenObject& seen, double head) {
   ball_.velocity = velocity;
   ball_.seen_time = time_;
   ball_.seen_step = steps_;
+  ball_lost_ = false;
   ball_observed_ = position;
   ball_observed_step_ = steps_;
 }
@@ -438,6 +456,7 @@ bool WorldModel::receive_ball(int cycle, const Eigen::Vector2d& position,
   ball_.velocity = v;
   ball_.seen_time = cycle;
   ball_.seen_step = steps_ - (time_ - cycle);
+  ball_lost_ = false;
   return true;
 }
 
@@ -500,7 +519,7 @@ WorldState WorldModel::state() const {
   s.ball.position = ball_.position;
   s.ball.velocity = ball_.velocity;
   s.ball.seen_cycle = ball_.seen_time;
-  s.ball.confidence = confidence(ball_.seen_step);
+  s.ball.confidence = ball_lost_ ? 0.0 : confidence(ball_.seen_step);
 
   s.self_body_deg = rad_to_deg(body_);
   s.self_neck_deg = rad_to_deg(neck_);

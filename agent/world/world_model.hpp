@@ -164,6 +164,9 @@ class WorldModel {
   // difference.
   Eigen::Vector2d ball_observed_{0.0, 0.0};
   long ball_observed_step_ = -1;
+  // A see showed no ball where we expected one: confidence 0 until seen or
+  // told again.
+  bool ball_lost_ = false;
   std::array<Track, 11> teammates_{};
   std::array<Track, 11> opponents_{};
   std::vector<Track> unknown_teammates_;

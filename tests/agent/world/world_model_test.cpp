@@ -181,6 +181,21 @@ TEST(WorldModelTest, ConfidenceDecaysWithEveryUnseenStep) {
   EXPECT_DOUBLE_EQ(s.opponent(6)->confidence, 0.0);
 }
 
+TEST(WorldModelTest, ABallMissingFromTheViewConeIsLost) {
+  WorldModel model = robot("TeamA", rcss::Side::Left, 1);
+  // At (−10, 0) facing 0: the ball 5 m ahead, then a see without it.
+  model.update(parse("(see 0 ((f c) 10 0) ((l r) 62.5 90) ((b) 5 0))"));
+  EXPECT_DOUBLE_EQ(model.state().ball.confidence, 1.0);
+  model.update(parse("(see 0 ((f c) 10 0) ((l r) 62.5 90))"));
+  EXPECT_DOUBLE_EQ(model.state().ball.confidence, 0.0);
+  EXPECT_EQ(model.state().ball.seen_cycle, 0);
+  EXPECT_EQ(model.state().high_level.possession, Possession::Nobody);
+  // Behind us it is merely out of sight: the confidence stays.
+  model.update(parse("(see 0 ((f c) 10 0) ((l r) 62.5 90) ((b) 5 0))"));
+  model.update(parse("(see 0 ((f c) 10 180) ((l l) 42.5 90))"));
+  EXPECT_DOUBLE_EQ(model.state().ball.confidence, 1.0);
+}
+
 TEST(WorldModelTest, MatchesPlayersSeenWithoutNumbersToTheNearestTrack) {
   WorldModel model = robot("Us", rcss::Side::Left, 2);
   // At (−10, 0) facing 0 (centre flag 10 m ahead, right line straight on).
