@@ -26,6 +26,18 @@ constexpr long kDifferenceSteps = 3;
 
 bool valid_unum(int unum) { return unum >= 1 && unum <= WorldState::kTeamSize; }
 
+// No object a player sees is farther than this.
+constexpr double kMaxSeenDistance = 200.0;
+
+// A see entry with a usable distance and direction (finite, in range).
+bool placeable(const rcss::sensors::SeenObject& seen) {
+  return seen.distance && seen.direction && *seen.distance >= 0.0 &&
+         *seen.distance <= kMaxSeenDistance && std::isfinite(*seen.direction);
+}
+
+// Distance/direction changes and body directions that are finite.
+bool finite(const std::optional<double>& value) { return value && std::isfinite(*value); }
+
 // The velocity an object seen at `relative` (from us) with the see's
 // distance and direction changes has, given our own velocity: the radial
 // part is DISTCHG, the tangential part DIRCHG (deg/cycle) times distance.
@@ -113,14 +125,23 @@ void WorldModel::on_init(rcss::Side side, int unum, std::optional<rcss::PlayMode
 
 void WorldModel::on_command_sent(const rcss::commands::PlayerCommand& command) {
   namespace c = rcss::commands;
+  // The server rejects what is not a number; so does the prediction.
   if (const auto* turn = std::get_if<c::Turn>(&command)) {
-    pending_turn_ = turn->moment;
+    if (std::isfinite(turn->moment)) {
+      pending_turn_ = turn->moment;
+    }
   } else if (const auto* neck = std::get_if<c::TurnNeck>(&command)) {
-    pending_neck_ = neck->moment;
+    if (std::isfinite(neck->moment)) {
+      pending_neck_ = neck->moment;
+    }
   } else if (const auto* move = std::get_if<c::Move>(&command)) {
-    pending_move_ = Eigen::Vector2d(move->x, move->y);
+    if (std::isfinite(move->x) && std::isfinite(move->y)) {
+      pending_move_ = Eigen::Vector2d(move->x, move->y);
+    }
   } else if (const auto* kick = std::get_if<c::Kick>(&command)) {
-    pending_kick_ = *kick;
+    if (std::isfinite(kick->power) && std::isfinite(kick->direction)) {
+      pending_kick_ = *kick;
+    }
   } else if (const auto* view = std::get_if<c::ChangeView>(&command)) {
     view_width_ = view->width;
     view_quality_ = view->quality.value_or(c::ViewQuality::High);
@@ -148,9 +169,11 @@ void WorldModel::on_sense_body(const rcss::sensors::SenseBody& body) {
   time_ = body.time;
   view_width_ = body.view_width;
   view_quality_ = body.view_quality;
-  stamina_ = body.stamina;
-  effort_ = body.effort;
-  if (body.stamina_capacity) {
+  if (std::isfinite(body.stamina) && std::isfinite(body.effort)) {
+    stamina_ = body.stamina;
+    effort_ = body.effort;
+  }
+  if (finite(body.stamina_capacity)) {
     capacity_ = *body.stamina_capacity;
   }
   Track& self = teammates_[static_cast<std::size_t>(unum_ - 1)];
@@ -194,12 +217,16 @@ void WorldModel::predict_self(const rcss::sensors::SenseBody& body) {
   // round trip may drop just below an integer): keep our own value while it
   // is within a degree of the report.
   if (body.head_angle && std::fabs(neck - *body.head_angle) > 1.0 + 1e-6) {
-    neck = *body.head_angle;
+    neck = std::clamp(*body.head_angle, server_.minneckang,
+                      server_.maxneckang);
   }
   neck_ = deg_to_rad(neck);
 
   const double head = body_ + neck_;
-  velocity_ = polar(body.speed, head + deg_to_rad(body.speed_direction.value_or(0.0)));
+  const double speed_direction = finite(body.speed_direction) ? *body.speed_direction : 0.0;
+  velocity_ = std::isfinite(body.speed) && std::fabs(body.speed) <= kMaxSeenDistance
+                  ? polar(body.speed, head + deg_to_rad(speed_direction))
+                  : Eigen::Vector2d::Zero();
   if (pending_move_ && move_allowed()) {
     position_ = *pending_move_;
     self_seen_step_ = steps_;
@@ -284,13 +311,13 @@ void WorldModel::on_see(const rcss::sensors::See& see) {
 }
 
 void WorldModel::see_ball(const rcss::sensors::SeenObject& seen, double head) {
-  if (!seen.distance || !seen.direction) {
+  if (!placeable(seen)) {
     return;
   }
   const Eigen::Vector2d relative = polar(*seen.distance, head + deg_to_rad(*seen.direction));
   const Eigen::Vector2d position = position_ + relative;
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
-  if (seen.dist_change && seen.dir_change) {
+  if (finite(seen.dist_change) && finite(seen.dir_change)) {
     velocity = velocity_from_changes(relative, *seen.dist_change, *seen.dir_change, velocity_);
   } else if (ball_observed_step_ >= 0 && steps_ > ball_observed_step_ &&
              steps_ - ball_observed_step_ <= kDifferenceSteps) {
@@ -348,7 +375,7 @@ WorldModel::Track* WorldModel::match_track(std::optional<bool> ours,
 }
 
 void WorldModel::see_player(const rcss::sensors::SeenObject& seen, double head) {
-  if (!seen.distance || !seen.direction) {
+  if (!placeable(seen)) {
     return;
   }
   const Eigen::Vector2d relative = polar(*seen.distance, head + deg_to_rad(*seen.direction));
@@ -376,13 +403,13 @@ void WorldModel::see_player(const rcss::sensors::SeenObject& seen, double head) 
     }
     return;
   }
-  if (seen.dist_change && seen.dir_change) {
+  if (finite(seen.dist_change) && finite(seen.dir_change)) {
     track->velocity =
         velocity_from_changes(relative, *seen.dist_change, *seen.dir_change, velocity_);
   } else if ((track->position - position).norm() > config_.match_distance) {
     track->velocity.setZero();
   }
-  if (seen.body_direction) {
+  if (finite(seen.body_direction)) {
     track->body = normalize_rad(head + deg_to_rad(*seen.body_direction));
   }
   if (seen.goalie) {
@@ -443,7 +470,8 @@ void WorldModel::on_type_change(const rcss::sensors::ChangePlayerType& change) {
 
 bool WorldModel::receive_ball(int cycle, const Eigen::Vector2d& position,
                               const Eigen::Vector2d& velocity) {
-  if (cycle <= ball_.seen_time || cycle > time_) {
+  if (cycle <= ball_.seen_time || cycle > time_ || !position.allFinite() ||
+      !velocity.allFinite()) {
     return false;
   }
   Eigen::Vector2d p = position;
@@ -462,7 +490,8 @@ bool WorldModel::receive_ball(int cycle, const Eigen::Vector2d& position,
 
 bool WorldModel::receive_player(bool teammate, int unum, int cycle,
                                 const Eigen::Vector2d& position) {
-  if (!valid_unum(unum) || (teammate && unum == unum_) || cycle > time_) {
+  if (!valid_unum(unum) || (teammate && unum == unum_) || cycle > time_ ||
+      !position.allFinite()) {
     return false;
   }
   Track& track = (teammate ? teammates_ : opponents_)[static_cast<std::size_t>(unum - 1)];

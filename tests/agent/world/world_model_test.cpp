@@ -1,6 +1,9 @@
 #include "agent/world/world_model.hpp"
 
+#include <array>
 #include <cmath>
+#include <limits>
+#include <random>
 #include <string>
 #include <variant>
 
@@ -440,6 +443,99 @@ TEST(WorldModelTest, BadInputNeverCrashes) {
   EXPECT_DOUBLE_EQ(model.state().kickable_area, 1.085);
   model.update(parse("(think)"));
   model.update(parse("(error unknown_command)"));
+}
+
+bool finite_state(const WorldState& s) {
+  bool ok = s.ball.position.allFinite() && s.ball.velocity.allFinite() &&
+            std::isfinite(s.self_body_deg) && std::isfinite(s.self_neck_deg) &&
+            s.self_velocity.allFinite() && s.ball.confidence >= 0.0 && s.ball.confidence <= 1.0;
+  for (const auto* team : {&s.teammates, &s.opponents}) {
+    for (const PlayerEstimate& p : *team) {
+      ok = ok && p.position.allFinite() && p.velocity.allFinite() &&
+           (!p.body_deg || std::isfinite(*p.body_deg)) && p.confidence >= 0.0 &&
+           p.confidence <= 1.0;
+    }
+  }
+  return ok && std::isfinite(s.high_level.offside_line) &&
+         std::isfinite(s.high_level.defense_line) && s.high_level.self_intercept.allFinite();
+}
+
+TEST(WorldModelTest, RandomParsedInputKeepsTheStateFinite) {
+  // Whatever the parser lets through — odd names, zero, negative, huge,
+  // infinite or NaN numbers — the model never crashes and never exports a
+  // non-finite number.
+  std::mt19937 rng(99);
+  const std::array<double, 8> special{0.0, -1.0, 1e300, -1e300,
+                                      std::numeric_limits<double>::infinity(),
+                                      std::numeric_limits<double>::quiet_NaN(), 0.5, 180.0};
+  const std::array<const char*, 8> names{"f c", "g r", "f r t 30", "l t", "b", "p", "F", "junk"};
+  const auto number = [&]() -> double {
+    if (rng() % 3 == 0) {
+      return special[rng() % special.size()];
+    }
+    return std::uniform_real_distribution<double>(-200.0, 200.0)(rng);
+  };
+  const auto maybe = [&]() -> std::optional<double> {
+    return rng() % 2 == 0 ? std::optional<double>(number()) : std::nullopt;
+  };
+  WorldModel model = robot("TeamA", rcss::Side::Right, 3);
+  for (int i = 0; i < 3000; ++i) {
+    switch (rng() % 4) {
+      case 0: {
+        See see;
+        see.time = static_cast<int>(rng() % 100);
+        const auto count = rng() % 12;
+        for (unsigned j = 0; j < count; ++j) {
+          SeenObject o;
+          const char* name = names[rng() % names.size()];
+          o.name = name;
+          o.kind = o.name == "b"   ? rcss::sensors::ObjectKind::Ball
+                   : o.name == "p" ? rcss::sensors::ObjectKind::Player
+                   : o.name == "l t" ? rcss::sensors::ObjectKind::Line
+                                     : rcss::sensors::ObjectKind::Flag;
+          if (o.kind == rcss::sensors::ObjectKind::Player && rng() % 2 == 0) {
+            o.team = rng() % 2 == 0 ? "TeamA" : "TeamB";
+            if (rng() % 2 == 0) {
+              o.unum = static_cast<int>(rng() % 14) - 1;
+            }
+          }
+          o.distance = maybe();
+          o.direction = maybe();
+          o.dist_change = maybe();
+          o.dir_change = maybe();
+          o.body_direction = maybe();
+          see.objects.push_back(o);
+        }
+        model.update(see);
+        break;
+      }
+      case 1: {
+        rcss::sensors::SenseBody body;
+        body.time = static_cast<int>(rng() % 100);
+        body.speed = number();
+        body.speed_direction = maybe();
+        body.head_angle = maybe();
+        body.stamina = number();
+        body.effort = number();
+        body.stamina_capacity = maybe();
+        model.update(body);
+        break;
+      }
+      case 2:
+        model.on_command_sent(rcss::commands::Turn{number()});
+        model.on_command_sent(rcss::commands::Kick{number(), number()});
+        model.on_command_sent(rcss::commands::TurnNeck{number()});
+        model.on_command_sent(rcss::commands::Move{number(), number()});
+        break;
+      default:
+        model.receive_ball(static_cast<int>(rng() % 100), {number(), number()},
+                           {number(), number()});
+        model.receive_player(rng() % 2 == 0, static_cast<int>(rng() % 13),
+                             static_cast<int>(rng() % 100), {number(), number()});
+        break;
+    }
+    ASSERT_TRUE(finite_state(model.state())) << "step " << i;
+  }
 }
 
 }  // namespace
