@@ -3,8 +3,10 @@
 hamr_add_library(agent_coordinator
   SOURCES
     auction.cpp
+    coordinator.cpp
     marking.cpp
     message_codec.cpp
+    outbound_queue.cpp
     task.cpp
     utility.cpp
-  DEPS hamr::agent_world Eigen3::Eigen fmt::fmt)
+  DEPS hamr::agent_world hamr::rcss_sensors Eigen3::Eigen fmt::fmt)

@@ -50,8 +50,11 @@ std::string_view to_string(NetErrorKind kind) {
   return "unknown";
 }
 
-ServerConnection::ServerConnection(UdpSocket socket, Welcome welcome)
-    : socket_(std::move(socket)), welcome_(welcome) {}
+ServerConnection::ServerConnection(UdpSocket socket, Welcome welcome,
+                                   rcss::sensors::ServerMessage reply)
+    : socket_(std::move(socket)), welcome_(welcome) {
+  init_messages_.push_back(std::move(reply));
+}
 
 tl::expected<ServerConnection, NetError> ServerConnection::connect(const ConnectOptions& options) {
   auto socket = UdpSocket::open(options.host, options.port);
@@ -62,15 +65,15 @@ tl::expected<ServerConnection, NetError> ServerConnection::connect(const Connect
   if (!welcome) {
     return tl::make_unexpected(welcome.error());
   }
-  ServerConnection connection(std::move(*socket), *welcome);
+  ServerConnection connection(std::move(*socket), welcome->first, std::move(welcome->second));
   if (auto gathered = connection.gather_init_sequence(options.init_sequence_timeout); !gathered) {
     return tl::make_unexpected(gathered.error());
   }
   return connection;
 }
 
-tl::expected<Welcome, NetError> ServerConnection::handshake(UdpSocket& socket,
-                                                            const ConnectOptions& options) {
+tl::expected<std::pair<Welcome, rcss::sensors::ServerMessage>, NetError>
+ServerConnection::handshake(UdpSocket& socket, const ConnectOptions& options) {
   const std::string text = init_text(options);
   for (int attempt = 0; attempt < options.attempts; ++attempt) {
     socket.reset_server_endpoint();
@@ -96,10 +99,12 @@ tl::expected<Welcome, NetError> ServerConnection::handshake(UdpSocket& socket,
         continue;
       }
       if (const auto* init = std::get_if<sensors::PlayerInitReply>(&*message)) {
-        return Welcome{init->side, init->unum, init->play_mode, false};
+        return std::pair{Welcome{init->side, init->unum, init->play_mode, false}, *message};
       }
       if (const auto* again = std::get_if<sensors::ReconnectReply>(&*message)) {
-        return Welcome{again->side, options.reconnect_unum.value_or(0), again->play_mode, true};
+        return std::pair{
+            Welcome{again->side, options.reconnect_unum.value_or(0), again->play_mode, true},
+            *message};
       }
       if (std::holds_alternative<sensors::Error>(*message) ||
           std::holds_alternative<sensors::Warning>(*message)) {
@@ -137,6 +142,7 @@ tl::expected<void, NetError> ServerConnection::gather_init_sequence(
         return tl::make_unexpected(NetError{NetErrorKind::IncompleteInitSequence, taken.error()});
       }
       if (*taken) {
+        init_messages_.push_back(std::move(*incoming.message));
         continue;
       }
     }

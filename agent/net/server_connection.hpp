@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include <tl/expected.hpp>
 
@@ -92,6 +94,11 @@ class ServerConnection {
 
   [[nodiscard]] const Welcome& welcome() const { return welcome_; }
   [[nodiscard]] const ServerInfo& info() const { return info_; }
+  // The init (or reconnect) reply and the parameter messages, as received,
+  // so a world model can be fed the whole conversation.
+  [[nodiscard]] const std::vector<rcss::sensors::ServerMessage>& init_messages() const {
+    return init_messages_;
+  }
 
   // The next datagram, waiting up to `silence`. Parameter messages that
   // come later (a server may resend them) update info(). Errors: Silent,
@@ -110,15 +117,17 @@ class ServerConnection {
   [[nodiscard]] std::uint16_t server_port() const { return socket_.server_port(); }
 
  private:
-  ServerConnection(UdpSocket socket, Welcome welcome);
+  ServerConnection(UdpSocket socket, Welcome welcome, rcss::sensors::ServerMessage reply);
 
-  [[nodiscard]] static tl::expected<Welcome, NetError> handshake(UdpSocket& socket,
+  [[nodiscard]] static tl::expected<std::pair<Welcome, rcss::sensors::ServerMessage>, NetError>
+  handshake(UdpSocket& socket,
                                                                  const ConnectOptions& options);
   [[nodiscard]] tl::expected<void, NetError> gather_init_sequence(std::chrono::milliseconds timeout);
 
   UdpSocket socket_;
   Welcome welcome_;
   ServerInfo info_;
+  std::vector<rcss::sensors::ServerMessage> init_messages_;
   std::deque<Incoming> pending_;
 };
 

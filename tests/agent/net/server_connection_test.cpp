@@ -69,6 +69,12 @@ TEST(ServerConnectionTest, SendsInitLearnsThePortAndGathersTheInitSequence) {
   EXPECT_TRUE(connection->info().server()->synch_mode);
   EXPECT_EQ(connection->info().server()->say_msg_size, 12);
   EXPECT_EQ(connection->info().types().size(), 3U);
+  // The reply and the five parameter messages, for the world model.
+  ASSERT_EQ(connection->init_messages().size(), 6U);
+  EXPECT_TRUE(std::holds_alternative<rcss::sensors::PlayerInitReply>(
+      connection->init_messages().front()));
+  EXPECT_TRUE(std::holds_alternative<rcss::sensors::PlayerTypeMessage>(
+      connection->init_messages().back()));
 
   // The sense_body that came after the parameters is still there.
   auto first = connection->receive(kWait);

@@ -1,0 +1,441 @@
+#include "agent/coordinator/coordinator.hpp"
+
+#include <algorithm>
+#include <map>
+#include <utility>
+
+#include "agent/coordinator/utility.hpp"
+
+namespace hamr::agent::coordinator {
+namespace {
+
+// Say priorities: a report closes a task for everyone, a bid decides one,
+// coverage and utility settle marking, world-model updates fill the rest.
+constexpr int kReportPriority = 50;
+constexpr int kBidPriority = 40;
+constexpr int kCoveragePriority = 30;
+constexpr int kUtilityPriority = 20;
+constexpr int kWorldPriority = 10;
+// A marking choice held this long is announced as coverage.
+constexpr int kCoverageAfterCycles = 3;
+// Where our goal is, in the team frame.
+const Eigen::Vector2d kOwnGoal{-52.5, 0.0};
+constexpr double kDefendGoalRadius = 12.0;
+// Metres assumed for a target we have not seen.
+constexpr double kUnknownDistance = 60.0;
+constexpr double kPassReceivedDistance = 2.0;
+
+std::string kind_of(const Message& message) {
+  struct Visitor {
+    std::string operator()(const OpponentAttackerMessage&) const { return "opponent_attacker"; }
+    std::string operator()(const BallStatusMessage&) const { return "ball_status"; }
+    std::string operator()(const CoverageMessage&) const { return "coverage"; }
+    std::string operator()(const UtilityMessage&) const { return "utility"; }
+    std::string operator()(const BidMessage&) const { return "bid"; }
+    std::string operator()(const TaskReportMessage&) const { return "task_report"; }
+  };
+  return std::visit(Visitor{}, message);
+}
+
+bool valid_unum(int unum) { return unum >= 1 && unum <= world::WorldState::kTeamSize; }
+
+}  // namespace
+
+Coordinator::Coordinator(int self_unum, bool goalie, CoordinatorParams params)
+    : self_(self_unum),
+      goalie_(goalie),
+      params_(params),
+      auction_(self_unum, params.auction),
+      marking_(params.marking) {}
+
+tl::expected<void, AuctionError> Coordinator::inject(const Task& task, int cycle) {
+  auto added = auction_.add_task(task, cycle);
+  if (added) {
+    tasks_.insert(task.id);
+  }
+  return added;
+}
+
+void Coordinator::cancel(int task, int cycle) { auction_.cancel(task, cycle); }
+
+std::optional<Message> Coordinator::hear(const rcss::sensors::Hear& hear, int cycle) {
+  if (hear.source != rcss::sensors::HearSource::Teammate || hear.partial || !hear.unum ||
+      !valid_unum(*hear.unum) || *hear.unum == self_) {
+    return std::nullopt;
+  }
+  const int from = *hear.unum;
+  // Any message from a team-mate, even one we cannot read, proves it alive.
+  teammates_[static_cast<std::size_t>(from - 1)].last_heard = cycle;
+  auction_.record_heard(from, cycle);
+  auto decoded = MessageCodec::decode(hear.message, cycle);
+  if (!decoded) {
+    report_.heard.push_back({from, hear.message, std::string(to_string(decoded.error())), false});
+    return std::nullopt;
+  }
+  report_.heard.push_back({from, hear.message, kind_of(*decoded), true});
+  std::optional<Message> for_world;
+  std::visit(
+      [&](const auto& message) {
+        using T = std::decay_t<decltype(message)>;
+        if constexpr (std::is_same_v<T, CoverageMessage>) {
+          if (valid_unum(message.unum) && message.unum != self_) {
+            auto& mate = teammates_[static_cast<std::size_t>(message.unum - 1)];
+            mate.marking = message.opponent;
+            mate.marking_cycle = message.cycle;
+          }
+        } else if constexpr (std::is_same_v<T, UtilityMessage>) {
+          if (valid_unum(message.unum) && message.unum != self_) {
+            teammates_[static_cast<std::size_t>(message.unum - 1)].claim = message;
+          }
+        } else if constexpr (std::is_same_v<T, BidMessage>) {
+          auction_.record_bid(message.task, message.unum, message.utility, cycle);
+          report_.bids.push_back({message.task, message.unum, message.utility, false});
+        } else if constexpr (std::is_same_v<T, TaskReportMessage>) {
+          auction_.record_report(message.task, message.unum, message.outcome, cycle);
+        } else {
+          for_world = message;
+        }
+      },
+      *decoded);
+  return for_world;
+}
+
+void Coordinator::gen_utility(const world::WorldState& world) {
+  cycle_ = world.cycle;
+  for (TaskEvent& event : auction_.step(cycle_)) {
+    for (auto& mate : teammates_) {
+      std::erase(mate.tasks, event.task);
+    }
+    for (const int unum : event.assignees) {
+      if (valid_unum(unum)) {
+        teammates_[static_cast<std::size_t>(unum - 1)].tasks.push_back(event.task);
+      }
+    }
+    const auto& reason = event.reason;
+    const bool lost = reason.find("silent") != std::string::npos ||
+                      reason.find("failed") != std::string::npos ||
+                      reason.find("preempted") != std::string::npos;
+    if (lost || event.to == TaskState::Expired || reason == "cancelled" || event.reassigned ||
+        reason == "no robot left") {
+      report_.alerts.push_back({event.reassigned ? "reassigned: " + reason : reason, event.task});
+    }
+    if (is_terminal(event.to)) {
+      own_.erase(event.task);
+    }
+    report_.task_events.push_back(std::move(event));
+  }
+  update_marking(world);
+  update_bids(world);
+  update_own_tasks(world);
+}
+
+void Coordinator::update_marking(const world::WorldState& world) {
+  if (goalie_) {
+    mark_.reset();
+    return;
+  }
+  const auto candidates = Marking::candidates(world, params_.mark_candidate_max_age);
+  std::vector<int> marked;
+  std::vector<UtilityMessage> claims;
+  for (int unum = 1; unum <= world::WorldState::kTeamSize; ++unum) {
+    if (unum == self_) {
+      continue;
+    }
+    const auto& mate = teammates_[static_cast<std::size_t>(unum - 1)];
+    if (mate.marking && cycle_ - mate.marking_cycle <= params_.claim_max_age) {
+      marked.push_back(*mate.marking);
+    }
+    if (mate.claim && cycle_ - mate.claim->cycle <= params_.claim_max_age) {
+      claims.push_back(*mate.claim);
+    }
+  }
+  std::optional<MarkChoice> choice;
+  // Give way to stronger claims one target at a time; at most one round per
+  // candidate, after which everything is marked and we double-team.
+  for (std::size_t round = 0; round <= candidates.size(); ++round) {
+    choice = marking_.choose(world.self(), world.stamina_max, candidates, marked);
+    if (!choice || choice->double_team) {
+      break;
+    }
+    const int wire = MessageCodec::quantize_utility(choice->utility);
+    if (!Marking::yields(self_, choice->opponent, wire, claims)) {
+      break;
+    }
+    marked.push_back(choice->opponent);
+  }
+  if (!choice) {
+    mark_.reset();
+    return;
+  }
+  if (!mark_ || mark_->opponent != choice->opponent) {
+    mark_since_ = cycle_;
+    ut_said_ = -1000;
+    mark_said_ = -1000;
+  }
+  mark_ = choice;
+  const int wire = MessageCodec::quantize_utility(choice->utility);
+  const std::pair<int, int> reported{choice->opponent, wire};
+  if (last_utility_reported_ != reported) {
+    report_.utilities.push_back({"mark", choice->opponent, choice->utility, wire});
+    last_utility_reported_ = reported;
+  }
+}
+
+void Coordinator::update_bids(const world::WorldState& world) {
+  for (const int id : auction_.tasks_needing_bid()) {
+    const Task* task = auction_.task(id);
+    if (task == nullptr) {
+      continue;
+    }
+    const double utility = task_utility_for(*task, world);
+    const int wire = MessageCodec::quantize_utility(utility);
+    report_.utilities.push_back({"task", id, utility, wire});
+    auction_.record_bid(id, self_, wire, cycle_);
+    report_.bids.push_back({id, self_, wire, true});
+    // Not said yet in this round: gen_msg says it first chance it gets.
+    last_bid_said_[id] = -1000;
+  }
+}
+
+bool Coordinator::beaten(int task) const {
+  const int own = auction_.bid(task, self_).value_or(0);
+  for (int unum = 1; unum <= world::WorldState::kTeamSize; ++unum) {
+    if (unum == self_) {
+      continue;
+    }
+    const auto other = auction_.bid(task, unum);
+    const int heard = teammates_[static_cast<std::size_t>(unum - 1)].last_heard;
+    if (!other || heard < 0 || cycle_ - heard > params_.auction.silence_cycles) {
+      continue;
+    }
+    if (*other > own || (*other == own && unum < self_)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+void Coordinator::update_own_tasks(const world::WorldState& world) {
+  const auto& self = world.self();
+  for (const int id : auction_.own_tasks()) {
+    const Task* task = auction_.task(id);
+    if (task == nullptr) {
+      continue;
+    }
+    auto [entry, fresh] = own_.try_emplace(id);
+    OwnTask& own = entry->second;
+    if (fresh) {
+      own.last_target_seen = cycle_;
+    }
+    std::optional<TaskOutcome> outcome;
+    switch (task->kind) {
+      case TaskKind::Mark: {
+        const auto target = world.opponent(task->params.unum);
+        if (target && target->known() && cycle_ - target->seen_cycle <= 5) {
+          own.last_target_seen = cycle_;
+          const bool near = (target->position - self.position).norm() <= params_.near_distance;
+          own.hold = near ? own.hold + 1 : 0;
+        } else {
+          own.hold = 0;
+        }
+        if (own.hold >= params_.hold_cycles) {
+          outcome = TaskOutcome::Completed;
+        } else if (cycle_ - own.last_target_seen > params_.lost_target_cycles) {
+          outcome = TaskOutcome::Failed;
+        }
+        break;
+      }
+      case TaskKind::Goto:
+        if ((task->params.point - self.position).norm() <= params_.near_distance) {
+          outcome = TaskOutcome::Completed;
+        }
+        break;
+      case TaskKind::Guard: {
+        const bool inside = (task->params.point - self.position).norm() <= task->params.radius;
+        own.hold = inside ? own.hold + 1 : 0;
+        if (own.hold >= params_.hold_cycles) {
+          outcome = TaskOutcome::Completed;
+        }
+        break;
+      }
+      case TaskKind::Intercept:
+        if (world.high_level.ball_kickable) {
+          outcome = TaskOutcome::Completed;
+        }
+        break;
+      case TaskKind::DefendGoal: {
+        const bool inside = (kOwnGoal - self.position).norm() <= kDefendGoalRadius;
+        own.hold = inside ? own.hold + 1 : 0;
+        if (own.hold >= params_.hold_cycles) {
+          outcome = TaskOutcome::Completed;
+        }
+        break;
+      }
+      case TaskKind::PassTo: {
+        const auto mate = world.teammate(task->params.unum);
+        if (mate && mate->known() && world.ball.known() &&
+            (mate->position - world.ball.position).norm() <= kPassReceivedDistance) {
+          outcome = TaskOutcome::Completed;
+        }
+        break;
+      }
+      case TaskKind::Formation:
+      case TaskKind::Play:
+        // Team goals are the Deliberator's; holding one means it is set.
+        outcome = TaskOutcome::Completed;
+        break;
+    }
+    if (outcome) {
+      finish_task(id, *outcome, cycle_);
+    }
+  }
+}
+
+void Coordinator::finish_task(int task, TaskOutcome outcome, int cycle) {
+  auction_.record_report(task, self_, outcome, cycle);
+  reports_.push_back({TaskReportMessage{cycle, self_, task, outcome}, params_.report_repeats});
+  own_.erase(task);
+}
+
+double Coordinator::task_utility_for(const Task& task, const world::WorldState& world) const {
+  if (goalie_ && task.kind != TaskKind::DefendGoal) {
+    return 0.0;
+  }
+  const auto& self = world.self();
+  const double stamina_used =
+      std::max(0.0, world.stamina_max - self.stamina) * params_.marking.stamina_cost_per_unit;
+  double distance = kUnknownDistance;
+  switch (task.kind) {
+    case TaskKind::Mark: {
+      const auto target = world.opponent(task.params.unum);
+      if (target && target->known()) {
+        distance = (target->position - self.position).norm();
+      }
+      break;
+    }
+    case TaskKind::Guard:
+    case TaskKind::Goto:
+      distance = (task.params.point - self.position).norm();
+      break;
+    case TaskKind::Intercept:
+    case TaskKind::PassTo:
+      if (task.kind == TaskKind::PassTo && task.params.unum == self_) {
+        return 0.0;
+      }
+      if (world.ball.known()) {
+        distance = (world.ball.position - self.position).norm();
+      }
+      break;
+    case TaskKind::DefendGoal:
+      distance = (kOwnGoal - self.position).norm();
+      break;
+    case TaskKind::Formation:
+    case TaskKind::Play:
+      distance = 0.0;
+      break;
+  }
+  return task_utility(params_.task_fitness, distance + stamina_used);
+}
+
+void Coordinator::queue(int priority, std::string kind, const Message& message) {
+  auto text = MessageCodec::encode(message);
+  if (text) {
+    outbound_.push({Layer::Coordinator, priority, std::move(kind), std::move(*text)});
+  }
+}
+
+OutboundPick Coordinator::gen_msg(const world::WorldState& world) {
+  cycle_ = world.cycle;
+  std::map<std::string, int> bid_texts;
+  std::optional<std::string> report_text;
+  if (!reports_.empty()) {
+    TaskReportMessage message = reports_.front().message;
+    message.cycle = cycle_;
+    if (auto text = MessageCodec::encode(message)) {
+      report_text = *text;
+      outbound_.push({Layer::Coordinator, kReportPriority, "task_report", *text});
+    }
+  }
+  bool quiet = false;
+  for (const int id : tasks_) {
+    if (auction_.state(id) != TaskState::Bidding) {
+      continue;
+    }
+    const int own = auction_.bid(id, self_).value_or(0);
+    const bool lost = beaten(id);
+    quiet = quiet || lost;
+    const int said = last_bid_said_.contains(id) ? last_bid_said_[id] : -1000;
+    if (own <= 0 || (lost && said >= 0) || cycle_ - said < params_.bid_period) {
+      continue;
+    }
+    if (auto text = MessageCodec::encode(BidMessage{cycle_, self_, id, own})) {
+      bid_texts[*text] = id;
+      outbound_.push({Layer::Coordinator, kBidPriority, "bid", *text});
+    }
+  }
+  if (mark_) {
+    const int wire = MessageCodec::quantize_utility(mark_->utility);
+    if (cycle_ - mark_since_ >= kCoverageAfterCycles &&
+        cycle_ - mark_said_ >= params_.utility_period) {
+      queue(kCoveragePriority, "coverage", CoverageMessage{cycle_, self_, mark_->opponent});
+    }
+    if (cycle_ - ut_said_ >= params_.utility_period) {
+      queue(kUtilityPriority, "utility", UtilityMessage{cycle_, self_, mark_->opponent, wire});
+    }
+  }
+  // While an auction we lost is open, leave the channel to the bids that
+  // still count.
+  if (!quiet) {
+    const auto& high = world.high_level;
+    const bool ball_fresh = world.ball.known() && world.ball.seen_cycle == cycle_;
+    const auto attacker = world.opponent(high.deepest_attacker);
+    const bool attacker_fresh = attacker && attacker->known() && attacker->seen_cycle == cycle_;
+    const int offside = static_cast<int>(std::clamp(high.offside_line, 0.0, 51.0));
+    // Alternate the two updates so team-mates get both.
+    const int ball_bonus = cycle_ % 2 == 0 ? 1 : 0;
+    if (ball_fresh) {
+      queue(kWorldPriority + ball_bonus, "ball_status",
+            BallStatusMessage{cycle_, offside, world.ball.position, world.ball.velocity});
+    }
+    if (attacker_fresh) {
+      queue(kWorldPriority + 1 - ball_bonus, "opponent_attacker",
+            OpponentAttackerMessage{cycle_, offside, high.deepest_attacker, attacker->position});
+    }
+  }
+
+  OutboundPick pick = outbound_.pick();
+  if (pick.said && pick.said->layer == Layer::Coordinator) {
+    const auto& said = *pick.said;
+    if (said.kind == "task_report" && report_text && said.text == *report_text) {
+      if (--reports_.front().repeats_left <= 0) {
+        reports_.erase(reports_.begin());
+      }
+    } else if (said.kind == "bid") {
+      if (const auto it = bid_texts.find(said.text); it != bid_texts.end()) {
+        last_bid_said_[it->second] = cycle_;
+      }
+    } else if (said.kind == "coverage") {
+      mark_said_ = cycle_;
+    } else if (said.kind == "utility") {
+      ut_said_ = cycle_;
+    }
+  }
+  return pick;
+}
+
+CoordinatorReport Coordinator::take_report() { return std::exchange(report_, {}); }
+
+std::optional<Task> Coordinator::current_task() const {
+  const auto own = auction_.own_tasks();
+  if (own.empty()) {
+    return std::nullopt;
+  }
+  const Task* task = auction_.task(own.front());
+  return task ? std::optional<Task>(*task) : std::nullopt;
+}
+
+const TeammateInfo& Coordinator::teammate(int unum) const {
+  return teammates_[static_cast<std::size_t>(std::clamp(unum, 1, world::WorldState::kTeamSize) - 1)];
+}
+
+}  // namespace hamr::agent::coordinator

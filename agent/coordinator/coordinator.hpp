@@ -1,0 +1,191 @@
+#pragma once
+
+#include <array>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <tl/expected.hpp>
+
+#include "agent/coordinator/auction.hpp"
+#include "agent/coordinator/marking.hpp"
+#include "agent/coordinator/message_codec.hpp"
+#include "agent/coordinator/messages.hpp"
+#include "agent/coordinator/outbound_queue.hpp"
+#include "agent/coordinator/task.hpp"
+#include "agent/world/world_state.hpp"
+#include "rcss/sensors/hear.hpp"
+
+namespace hamr::agent::coordinator {
+
+struct CoordinatorParams {
+  // Long rounds: with hear_max 1 a robot hears one team-mate a cycle, so
+  // bids need time to spread (only robots still in the running repeat them).
+  AuctionParams auction{20, 50};
+  MarkingParams marking{};
+  // Opponents seen within this many cycles are marking candidates.
+  int mark_candidate_max_age = 30;
+  // A team-mate's Ut or Mark message counts for this many cycles.
+  int claim_max_age = 30;
+  // An unchanged Ut or Mark is said again at most this often.
+  int utility_period = 10;
+  // A still-competitive bid is said again this often during a round.
+  int bid_period = 3;
+  // Task utility = task_fitness − cost (cost: metres to run + stamina used).
+  double task_fitness = 100.0;
+  // How a task we hold is finished: mark within `near_distance` of the
+  // opponent (guard: within the radius; defend_goal: within 12 m of our
+  // goal) for `hold_cycles` cycles in a row; goto within `near_distance`;
+  // intercept once the ball is kickable.
+  double near_distance = 3.0;
+  int hold_cycles = 30;
+  // A Done/Fail report is said this many times (hearing is lossy).
+  int report_repeats = 3;
+  // A mark task whose opponent is unseen this long fails.
+  int lost_target_cycles = 100;
+};
+
+// What the Coordinator did in the cycles since the last take_report(), for
+// telemetry.
+struct CoordinatorReport {
+  struct Utility {
+    // "mark" (target = opponent) or "task" (target = task id).
+    std::string what;
+    int target = 0;
+    double utility = 0.0;
+    int wire = 0;
+  };
+  struct Bid {
+    int task = 0;
+    int unum = 0;
+    int utility = 0;
+    bool own = false;
+  };
+  struct Heard {
+    int unum = 0;
+    std::string text;
+    // The message kind, or the decode error ("unknown_format"…).
+    std::string kind;
+    bool decoded = false;
+  };
+  // An appreciable change the Deliberator must hear about.
+  struct Alert {
+    std::string reason;
+    std::optional<int> task;
+  };
+  std::vector<Utility> utilities;
+  std::vector<Bid> bids;
+  std::vector<TaskEvent> task_events;
+  std::vector<Heard> heard;
+  std::vector<Alert> alerts;
+};
+
+// What the Coordinator knows of one team-mate.
+struct TeammateInfo {
+  int last_heard = -1;
+  // The opponent it says it marks (Mark message) and when.
+  std::optional<int> marking;
+  int marking_cycle = -1;
+  // Its latest marking utility claim (Ut message).
+  std::optional<UtilityMessage> claim;
+  // The injected tasks it holds, as our auction sees them.
+  std::vector<int> tasks;
+};
+
+// The Coordinator layer of one robot (thesis §3, §4.2.4): it computes the
+// robot's utilities for marking and for every open injected task
+// (gen_utility), runs the decentralised auction and the marking assignment
+// from what team-mates said, keeps the model of team-mates (last heard,
+// marking, claims, tasks), decides when a task it holds is done, alerts the
+// Deliberator on appreciable change (assignee silent or failed, task
+// cancelled or expired, reassignment), and picks the one say of the cycle
+// (gen_msg) from the robot's outbound queue, which other layers may also
+// feed. Heard world-model facts (ball, opponent attacker) are handed back to
+// the caller, who keeps them only if newer than local sensing.
+//
+// Call order per cycle: hear() for each heard message, gen_utility(world),
+// then gen_msg(world). All time is in cycles. Owns its Auction, Marking and
+// queue; not thread-safe (the robot's decision thread drives it).
+class Coordinator {
+ public:
+  explicit Coordinator(int self_unum, bool goalie = false, CoordinatorParams params = {});
+
+  // A task from the manager; it enters our auction at `cycle`.
+  [[nodiscard]] tl::expected<void, AuctionError> inject(const Task& task, int cycle);
+  // The manager withdrew `task`.
+  void cancel(int task, int cycle);
+
+  // A heard message at `cycle`. Team-mates' messages feed the auction,
+  // the marking claims and the team-mate model; a decoded ball status or
+  // opponent attacker message is returned for the world model. Anything
+  // else (referee, opponents, garbage) is reported and otherwise ignored.
+  std::optional<Message> hear(const rcss::sensors::Hear& hear, int cycle);
+
+  // The thesis' GenUtility: marking choice and its utility, bids for the
+  // open tasks, progress of the task we hold, the auction step, alerts.
+  void gen_utility(const world::WorldState& world);
+
+  // The thesis' GenMsg: queues this cycle's candidate messages (reports,
+  // bids, coverage, utility, then the world-model updates) and returns the
+  // queue's pick — the one message to say, the others counted as blocked.
+  [[nodiscard]] OutboundPick gen_msg(const world::WorldState& world);
+
+  // Where every layer pushes what it wants to say.
+  [[nodiscard]] OutboundQueue& outbound() { return outbound_; }
+
+  // Everything since the last call, then cleared.
+  [[nodiscard]] CoordinatorReport take_report();
+
+  // The task this robot works on now (highest rank of those awarded to
+  // it), for the Sequencer.
+  [[nodiscard]] std::optional<Task> current_task() const;
+  // The opponent this robot should mark, if any.
+  [[nodiscard]] std::optional<MarkChoice> mark_choice() const { return mark_; }
+
+  [[nodiscard]] const TeammateInfo& teammate(int unum) const;
+  [[nodiscard]] const Auction& auction() const { return auction_; }
+  [[nodiscard]] int self_unum() const { return self_; }
+
+  // This robot's utility for `task` given `world` (fitness − cost, 0 when
+  // not positive; always 0 for a goalie except defend_goal).
+  [[nodiscard]] double task_utility_for(const Task& task, const world::WorldState& world) const;
+
+ private:
+  struct OwnTask {
+    int hold = 0;
+    int last_target_seen = -1;
+  };
+  struct PendingReport {
+    TaskReportMessage message;
+    int repeats_left = 0;
+  };
+
+  void update_marking(const world::WorldState& world);
+  void update_bids(const world::WorldState& world);
+  void update_own_tasks(const world::WorldState& world);
+  void finish_task(int task, TaskOutcome outcome, int cycle);
+  void queue(int priority, std::string kind, const Message& message);
+  [[nodiscard]] bool beaten(int task) const;
+
+  int self_;
+  bool goalie_;
+  CoordinatorParams params_;
+  Auction auction_;
+  Marking marking_;
+  OutboundQueue outbound_;
+  std::array<TeammateInfo, world::WorldState::kTeamSize> teammates_{};
+  std::set<int> tasks_;
+  std::map<int, OwnTask> own_;
+  std::map<int, int> last_bid_said_;
+  std::vector<PendingReport> reports_;
+  std::optional<MarkChoice> mark_;
+  int mark_since_ = -1;
+  int ut_said_ = -1000;
+  int mark_said_ = -1000;
+  std::optional<std::pair<int, int>> last_utility_reported_;
+  CoordinatorReport report_;
+  int cycle_ = 0;
+};
+
+}  // namespace hamr::agent::coordinator
