@@ -39,7 +39,7 @@ Vote Dribble::do_gen_action(const State& state) {
       continue;
     }
     const double lane = lane_clearance(state, from, from + geo::polar(kLane, dir));
-    const double utility = 0.35 + 0.35 * ramp(lane, 2.0, 8.0) - 0.1 * std::fabs(offset) / 30.0;
+    const double utility = 0.35 + 0.35 * ramp(lane, 1.0, 5.0) - 0.05 * std::fabs(offset) / 30.0;
     if (utility > best_utility) {
       best_utility = utility;
       best_target = target;

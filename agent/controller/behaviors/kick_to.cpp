@@ -9,6 +9,8 @@ namespace hamr::agent::controller::behaviors {
 namespace {
 
 constexpr double kIncompleteKick = 0.7;
+// Sideways ball speed (per cycle) beyond which a kick is off line.
+constexpr double kOffLine = 0.1;
 // Aim this far inside the posts.
 constexpr double kPostMargin = 0.8;
 
@@ -28,7 +30,16 @@ Vote kick_vote(const BodyModel& model, const State& state, const Eigen::Vector2d
   if (!plan) {
     return {};
   }
-  return body_vote(plan->kick, plan->reaches ? utility : kIncompleteKick * utility);
+  // The kick serves if the ball leaves on the line to the target fast
+  // enough to roll there, even when the asked-for speed was cut.
+  bool serves = distance <= 0.0;
+  if (!serves) {
+    const Eigen::Vector2d direction = line / distance;
+    const double along = plan->ball_velocity.dot(direction);
+    const double across = (plan->ball_velocity - along * direction).norm();
+    serves = across < kOffLine && along / (1.0 - model.server().ball_decay) >= distance;
+  }
+  return body_vote(plan->kick, serves ? utility : kIncompleteKick * utility);
 }
 
 void KickTo::set_target(const Eigen::Vector2d& target, double end_speed, double utility) {

@@ -10,8 +10,9 @@ namespace hamr::agent::controller::behaviors {
 // caller's utility. Without one it shoots: it aims at the point of the
 // opponents' goal mouth with the widest lane and rates the shot
 // 0.95·ramp(lane, 0.5 m, 3 m)·(1 − ramp(distance, 20 m, 35 m)), end speed
-// ball_speed_max. A kick one kick cannot complete is proposed at 0.7× the
-// utility. Declines when the ball is not kickable.
+// ball_speed_max. A kick that cannot get the ball there (too weak for the
+// distance, or off the line because of the ball's own motion) is proposed
+// at 0.7× the utility. Declines when the ball is not kickable.
 class KickTo : public SoccerBehavior {
  public:
   using SoccerBehavior::SoccerBehavior;
@@ -38,8 +39,8 @@ class KickTo : public SoccerBehavior {
 };
 
 // The vote that kicks the ball from where it is to `target`, arriving at
-// `end_speed`, with `utility` (0.7× when one kick cannot do it); the empty
-// vote when the ball is not kickable.
+// `end_speed`, with `utility` (0.7× when the kick cannot get it there);
+// the empty vote when the ball is not kickable.
 [[nodiscard]] Vote kick_vote(const BodyModel& model, const State& state,
                              const Eigen::Vector2d& target, double end_speed, double utility);
 

@@ -1,0 +1,32 @@
+hamr_add_test(agent_behaviors_test
+  SOURCES
+    accelerate_ball_to_velocity_test.cpp
+    align_neck_with_body_test.cpp
+    body_model_test.cpp
+    catch_ball_test.cpp
+    clear_ball_test.cpp
+    communicate_test.cpp
+    defend_goal_line_test.cpp
+    direct_pass_test.cpp
+    dribble_test.cpp
+    freeze_ball_test.cpp
+    go_to_test.cpp
+    hold_ball_test.cpp
+    intercept_close_test.cpp
+    intercept_scoring_attempt_test.cpp
+    intercept_test.cpp
+    kick_ball_close_to_body_test.cpp
+    kick_to_test.cpp
+    leading_pass_test.cpp
+    mark_test.cpp
+    move_to_pos_along_line_test.cpp
+    move_to_pos_test.cpp
+    outplay_opponent_test.cpp
+    search_ball_test.cpp
+    situation_test.cpp
+    tackle_test.cpp
+    teleport_to_pos_test.cpp
+    through_pass_test.cpp
+    turn_neck_to_object_test.cpp
+    turn_with_ball_to_test.cpp
+  DEPS hamr::agent_behaviors)

@@ -1,0 +1,115 @@
+#include "agent/controller/behaviors/body_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/agent/controller/behaviors/crafted_state.hpp"
+
+namespace hamr::agent::controller::behaviors {
+namespace {
+
+using testing::crafted_state;
+using testing::default_model;
+
+// Ball 0.5 m straight ahead: 0.115 m beyond the player and ball radii.
+constexpr double kRateAhead = 0.027 * (1.0 - 0.25 * 0.115 / 0.7);
+
+TEST(BodyModelTest, KickableAreaAndKickableBall) {
+  const BodyModel model = default_model();
+  EXPECT_DOUBLE_EQ(model.kickable_area(), 0.3 + 0.085 + 0.7);
+  EXPECT_TRUE(model.kickable(crafted_state({0, 0}, 0.0, {1.08, 0})));
+  EXPECT_FALSE(model.kickable(crafted_state({0, 0}, 0.0, {1.09, 0})));
+}
+
+TEST(BodyModelTest, KickRateFollowsDistanceAndDirection) {
+  const BodyModel model = default_model();
+  EXPECT_NEAR(model.kick_rate(crafted_state({0, 0}, 0.0, {0.5, 0})), kRateAhead, 1e-12);
+  // Ball straight behind: the direction term costs another quarter.
+  EXPECT_NEAR(model.kick_rate(crafted_state({0, 0}, 0.0, {-0.5, 0})),
+              0.027 * (1.0 - 0.25 - 0.25 * 0.115 / 0.7), 1e-12);
+  EXPECT_EQ(model.kick_rate(crafted_state({0, 0}, 0.0, {3, 0})), 0.0);
+}
+
+TEST(BodyModelTest, KickForVelocityGivesPowerFromTheKickRate) {
+  const BodyModel model = default_model();
+  const auto plan = model.kick_for_velocity(crafted_state({0, 0}, 0.0, {0.5, 0}), {1.7, 0.0});
+  ASSERT_TRUE(plan);
+  EXPECT_NEAR(plan->kick.power, 1.7 / kRateAhead, 1e-9);
+  EXPECT_NEAR(plan->kick.direction, 0.0, 1e-9);
+  EXPECT_TRUE(plan->reaches);
+  EXPECT_NEAR(plan->ball_velocity.x(), 1.7, 1e-12);
+}
+
+TEST(BodyModelTest, KickDirectionIsRelativeToTheBody) {
+  const BodyModel model = default_model();
+  // Body faces +y (90°); a kick towards +x is 90° to the right: −90.
+  const auto plan = model.kick_for_velocity(crafted_state({0, 0}, 90.0, {0, 0.5}), {1.0, 0.0});
+  ASSERT_TRUE(plan);
+  EXPECT_NEAR(plan->kick.direction, -90.0, 1e-9);
+}
+
+TEST(BodyModelTest, KickTooStrongIsCutAtMaxPower) {
+  const BodyModel model = default_model();
+  const auto plan = model.kick_for_velocity(crafted_state({0, 0}, 0.0, {0.5, 0}), {3.0, 0.0});
+  ASSERT_TRUE(plan);
+  EXPECT_DOUBLE_EQ(plan->kick.power, 100.0);
+  EXPECT_NEAR(plan->ball_velocity.x(), 100.0 * kRateAhead, 1e-9);
+  EXPECT_FALSE(plan->reaches);
+}
+
+TEST(BodyModelTest, BallMotionDecays) {
+  const BodyModel model = default_model();
+  EXPECT_NEAR(model.first_speed(20.0, 0.5), 20.0 * 0.06 + 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(model.first_speed(60.0, 1.0), 3.0);
+  EXPECT_NEAR(model.ball_travel(1.7, 10), 1.7 * (1.0 - std::pow(0.94, 10)) / 0.06, 1e-12);
+  const State state = crafted_state({0, 0}, 0.0, {10, 0}, {1.0, 0.0});
+  EXPECT_NEAR(model.ball_after(state, 2).x(), 10.0 + 1.0 + 0.94, 1e-12);
+}
+
+TEST(BodyModelTest, TurnMomentUndoesInertia) {
+  const BodyModel model = default_model();
+  State state = crafted_state({0, 0}, 0.0, {10, 0});
+  state.self_velocity = {0.5, 0.0};
+  EXPECT_DOUBLE_EQ(model.turn_moment(state, 30.0), 30.0 * (1.0 + 5.0 * 0.5));
+  EXPECT_DOUBLE_EQ(model.turn_moment(state, 60.0), 180.0);
+  EXPECT_DOUBLE_EQ(model.turn_moment(state, -60.0), -180.0);
+}
+
+TEST(BodyModelTest, DashPowerForSpeed) {
+  const BodyModel model = default_model();
+  State state = crafted_state({0, 0}, 0.0, {10, 0});
+  EXPECT_NEAR(model.dash_power_for_speed(state, 0.3), 50.0, 1e-9);
+  EXPECT_DOUBLE_EQ(model.dash_power_for_speed(state, 1.05), 100.0);
+  state.self_velocity = {0.24, 0.0};
+  EXPECT_NEAR(model.dash_power_for_speed(state, 0.6), 60.0, 1e-9);
+}
+
+TEST(BodyModelTest, InterceptOfAStillBallFiveMetresAhead) {
+  const BodyModel model = default_model();
+  // 5 − 1.085 = 3.915 m to cover; full dashes cover 0.6, 1.44, 2.376,
+  // 3.3504, 4.34 m: five cycles.
+  const auto plan = model.intercept(crafted_state({0, 0}, 0.0, {5, 0}), 50);
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(plan->cycles, 5);
+  EXPECT_NEAR(plan->point.x(), 5.0, 1e-12);
+  // Facing away costs the turns first: 180° at rest is one turn.
+  EXPECT_EQ(model.cycles_to_reach(crafted_state({0, 0}, 180.0, {5, 0}), {5, 0}, 1.085), 6);
+}
+
+TEST(BodyModelTest, GoToTurnsThenDashes) {
+  const BodyModel model = default_model();
+  const State state = crafted_state({0, 0}, 0.0, {5, 0});
+  const auto ahead = model.go_to(state, {10, 0}, 1.0, 100.0);
+  ASSERT_TRUE(ahead);
+  EXPECT_EQ(std::get<rcss::commands::Dash>(*ahead).power, 100.0);
+  const auto left = model.go_to(state, {0, 10}, 1.0, 100.0);
+  ASSERT_TRUE(left);
+  EXPECT_DOUBLE_EQ(std::get<rcss::commands::Turn>(*left).moment, 90.0);
+  // Close to the target the dash does not overshoot: 0.5 m → power 83.33.
+  const auto near = model.go_to(state, {0.5, 0}, 0.1, 100.0);
+  ASSERT_TRUE(near);
+  EXPECT_NEAR(std::get<rcss::commands::Dash>(*near).power, 0.5 / 0.006, 1e-9);
+  EXPECT_FALSE(model.go_to(state, {0.5, 0}, 1.0, 100.0));
+}
+
+}  // namespace
+}  // namespace hamr::agent::controller::behaviors

@@ -1,0 +1,66 @@
+#include "agent/controller/behaviors/direct_pass.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/agent/controller/behaviors/crafted_state.hpp"
+
+namespace hamr::agent::controller::behaviors {
+namespace {
+
+using testing::body_as;
+using testing::crafted_state;
+using testing::default_model;
+using testing::put_opponent;
+using testing::put_teammate;
+namespace cmd = rcss::commands;
+
+// Ball 0.5 m straight ahead: 0.115 m beyond the player and ball radii.
+constexpr double kRateAhead = 0.027 * (1.0 - 0.25 * 0.115 / 0.7);
+
+// We (7) hold the ball at the centre; their goalie and a defender set the
+// offside line at x = 30.
+State pass_state() {
+  State state = crafted_state({0, 0}, 0.0, {0.5, 0});
+  put_opponent(state, 1, {50, 0});
+  put_opponent(state, 2, {30, -20});
+  return state;
+}
+
+TEST(DirectPassTest, RatesAnOpenForwardPass) {
+  const BodyModel model = default_model();
+  DirectPass pass("direct_pass", model);
+  State state = pass_state();
+  put_teammate(state, 9, {15.5, 0});
+  const Vote vote = pass.gen_action(state);
+  // 0.3 + 0.25·(open lane) + 0.25·(15 + 10)/30.
+  EXPECT_NEAR(vote.utility, 0.3 + 0.25 + 0.25 * 25.0 / 30.0, 1e-12);
+  // 15 m arriving at 1.0: first speed 1.9.
+  EXPECT_NEAR(body_as<cmd::Kick>(vote).power, 1.9 / kRateAhead, 1e-9);
+}
+
+TEST(DirectPassTest, SkipsOffsideTeamMatesAndPrefersTheHandler) {
+  const BodyModel model = default_model();
+  DirectPass pass("direct_pass", model);
+  State state = pass_state();
+  put_teammate(state, 9, {31, 0});
+  EXPECT_FALSE(pass.choose(state));
+  put_teammate(state, 8, {10.5, 5});
+  put_teammate(state, 10, {10.5, -5});
+  EXPECT_EQ(pass.choose(state)->receiver, 8);
+  pass.set_preferred(10);
+  EXPECT_EQ(pass.choose(state)->receiver, 10);
+}
+
+TEST(DirectPassTest, ABlockedLaneLosesItsBonus) {
+  const BodyModel model = default_model();
+  DirectPass pass("direct_pass", model);
+  State state = pass_state();
+  put_teammate(state, 9, {15.5, 0});
+  put_opponent(state, 5, {8, 0.5});
+  const auto choice = pass.choose(state);
+  ASSERT_TRUE(choice);
+  EXPECT_NEAR(choice->utility, 0.3 + 0.25 * 25.0 / 30.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace hamr::agent::controller::behaviors

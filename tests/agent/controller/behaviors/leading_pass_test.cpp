@@ -1,0 +1,56 @@
+#include "agent/controller/behaviors/leading_pass.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/agent/controller/behaviors/crafted_state.hpp"
+
+namespace hamr::agent::controller::behaviors {
+namespace {
+
+using testing::body_as;
+using testing::crafted_state;
+using testing::default_model;
+using testing::put_opponent;
+using testing::put_teammate;
+namespace cmd = rcss::commands;
+
+// Ball 0.5 m straight ahead: 0.115 m beyond the player and ball radii.
+constexpr double kRateAhead = 0.027 * (1.0 - 0.25 * 0.115 / 0.7);
+
+// We (7) hold the ball at the centre; their goalie and a defender set the
+// offside line at x = 30.
+State pass_state() {
+  State state = crafted_state({0, 0}, 0.0, {0.5, 0});
+  put_opponent(state, 1, {50, 0});
+  put_opponent(state, 2, {30, -20});
+  return state;
+}
+
+TEST(LeadingPassTest, PlaysAheadOfTheReceiver) {
+  const BodyModel model = default_model();
+  LeadingPass pass("leading_pass", model);
+  State state = pass_state();
+  put_teammate(state, 9, {15.5, 0});
+  const auto choice = pass.choose(state);
+  ASSERT_TRUE(choice);
+  EXPECT_NEAR(choice->point.x(), 18.5, 1e-12);
+  EXPECT_NEAR(choice->utility, 0.28 + 0.25 + 0.25 * 28.0 / 30.0, 1e-12);
+  EXPECT_NEAR(body_as<cmd::Kick>(pass.gen_action(state)).power, (18.0 * 0.06 + 0.8) / kRateAhead,
+              1e-9);
+}
+
+TEST(LeadingPassTest, HalvedWhenAnOpponentIsNearerTheSpot) {
+  const BodyModel model = default_model();
+  LeadingPass pass("leading_pass", model);
+  State state = pass_state();
+  put_teammate(state, 9, {15.5, 0});
+  put_opponent(state, 5, {19, 2});
+  const auto choice = pass.choose(state);
+  ASSERT_TRUE(choice);
+  const double lane = std::hypot(0.5, 2.0);
+  EXPECT_NEAR(choice->utility,
+              0.5 * (0.28 + 0.25 * (lane - 1.0) / 5.0 + 0.25 * 28.0 / 30.0), 1e-12);
+}
+
+}  // namespace
+}  // namespace hamr::agent::controller::behaviors

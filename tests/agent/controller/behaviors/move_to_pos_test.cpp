@@ -1,0 +1,32 @@
+#include "agent/controller/behaviors/move_to_pos.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/agent/controller/behaviors/crafted_state.hpp"
+
+namespace hamr::agent::controller::behaviors {
+namespace {
+
+using testing::body_as;
+using testing::crafted_state;
+using testing::default_model;
+using testing::put_opponent;
+using testing::put_teammate;
+namespace cmd = rcss::commands;
+
+TEST(MoveToPosTest, UtilityGrowsWithDistanceFromHome) {
+  const BodyModel model = default_model();
+  MoveToPos move("move_to_pos", model);
+  move.set_home({-10.5, 0});
+  // 10.5 m out: 0.2 + 0.3·(9.5/19); beyond 10 m it dashes at full power.
+  const Vote far = move.gen_action(crafted_state({0, 0}, 180.0, {0, 0}));
+  EXPECT_NEAR(far.utility, 0.2 + 0.3 * 9.5 / 19.0, 1e-12);
+  EXPECT_EQ(body_as<cmd::Dash>(far).power, 100.0);
+  // 5 m out: the stamina-saving 60.
+  const Vote near = move.gen_action(crafted_state({-5.5, 0}, 180.0, {0, 0}));
+  EXPECT_EQ(body_as<cmd::Dash>(near).power, 60.0);
+  EXPECT_EQ(move.gen_action(crafted_state({-10, 0}, 180.0, {0, 0})).utility, 0.0);
+}
+
+}  // namespace
+}  // namespace hamr::agent::controller::behaviors

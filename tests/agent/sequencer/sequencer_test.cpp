@@ -1,0 +1,226 @@
+#include "agent/sequencer/sequencer.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/agent/controller/behaviors/crafted_state.hpp"
+
+namespace hamr::agent::sequencer {
+namespace {
+
+using controller::State;
+using controller::behaviors::testing::crafted_state;
+using controller::behaviors::testing::default_model;
+using controller::behaviors::testing::put_opponent;
+using controller::behaviors::testing::put_teammate;
+using world::PlaySituation;
+using world::Possession;
+using Names = std::vector<std::string>;
+
+Play make_play(PlayType type, FormationKind formation, int handler = 0) {
+  Play play;
+  play.type = type;
+  play.formation = formation;
+  play.preferred_handler = handler;
+  return play;
+}
+
+// Open play: we are number 7 at `self` facing +x, ball at `ball`, team-mate
+// 9 is fastest to it unless `fastest`.
+State open_state(const Eigen::Vector2d& self, const Eigen::Vector2d& ball, Possession possession,
+                 bool fastest = false) {
+  State state = crafted_state(self, 0.0, ball);
+  state.high_level.situation = PlaySituation::PlayOn;
+  state.high_level.possession = possession;
+  state.high_level.fastest_teammate = fastest ? 7 : 9;
+  state.high_level.self_cycles = fastest ? 3 : 40;
+  state.high_level.teammate_cycles = 3;
+  return state;
+}
+
+const Names kAlways = {"communicate", "turn_neck_to_object", "align_neck_with_body", "search_ball"};
+
+Names with_always(const Names& rest) {
+  Names names = kAlways;
+  names.insert(names.end(), rest.begin(), rest.end());
+  return names;
+}
+
+TEST(SequencerTest, NothingToRunWithoutAPlay) {
+  Sequencer sequencer(default_model());
+  const State state = open_state({0, 0}, {10, 0}, Possession::Us);
+  EXPECT_EQ(sequencer.check(state), ReplanReason::NoPlay);
+  EXPECT_EQ(sequencer.run_play(state).utility, 0.0);
+}
+
+TEST(SequencerTest, BeforeKickOffTeleportsToTheKickoffFormation) {
+  Sequencer sequencer(default_model());
+  sequencer.set_play(make_play(PlayType::KickoffUs, FormationKind::Kickoff));
+  State state = crafted_state({-30, 20}, 0.0, {0, 0});
+  state.play_mode = rcss::PlayMode::BeforeKickOff;
+  state.high_level.situation = PlaySituation::BeforeKickOff;
+  EXPECT_FALSE(sequencer.check(state));
+  const auto vote = sequencer.run_play(state);
+  EXPECT_EQ(sequencer.candidate_names(), with_always({"teleport_to_pos"}));
+  ASSERT_TRUE(vote.action.body);
+  EXPECT_EQ(std::get<rcss::commands::Move>(*vote.action.body), (rcss::commands::Move{-20, 8}));
+}
+
+TEST(SequencerTest, WithTheBallTheKickingBehaviorsCompete) {
+  Sequencer sequencer(default_model());
+  sequencer.set_play(make_play(PlayType::Drive, FormationKind::F433));
+  State state = open_state({0, 0}, {0.5, 0}, Possession::Us, true);
+  static_cast<void>(sequencer.run_play(state));
+  EXPECT_EQ(sequencer.candidate_names(),
+            with_always({"kick_to", "direct_pass", "leading_pass", "through_pass", "clear_ball",
+                         "dribble", "outplay_opponent", "kick_ball_close_to_body",
+                         "freeze_ball"}));
+  // Drive favours carrying the ball: the open dribble (0.7 × 1.2) wins.
+  const auto* winner = sequencer.root().last_arbitration().source(controller::Channel::Body);
+  ASSERT_NE(winner, nullptr);
+  EXPECT_EQ(winner->name(), "dribble");
+}
+
+TEST(SequencerTest, DefendingWithoutBeingFastest) {
+  Sequencer sequencer(default_model());
+  sequencer.set_play(make_play(PlayType::ReclaimBall, FormationKind::F442));
+  State state = open_state({-10, 0}, {20, 0}, Possession::Them);
+  static_cast<void>(sequencer.run_play(state));
+  EXPECT_EQ(sequencer.candidate_names(),
+            with_always({"intercept_close", "tackle", "mark", "intercept_scoring_attempt",
+                         "move_to_pos"}));
+  // The fastest team-mate (or a presser within 3 cycles) also intercepts.
+  state.high_level.self_cycles = 5;
+  static_cast<void>(sequencer.run_play(state));
+  EXPECT_EQ(sequencer.candidate_names(),
+            with_always({"intercept_close", "intercept", "tackle", "mark",
+                         "intercept_scoring_attempt", "move_to_pos"}));
+}
+
+TEST(SequencerTest, DefendersCoverTheGoalWhenTheBallIsInOurHalf) {
+  Sequencer sequencer(default_model());
+  sequencer.set_play(make_play(PlayType::ReclaimBall, FormationKind::F442));
+  State state = open_state({-30, 0}, {-20, 10}, Possession::Them);
+  state.self_unum = 3;
+  put_teammate(state, 3, {-30, 0});
+  static_cast<void>(sequencer.run_play(state));
+  EXPECT_EQ(sequencer.candidate_names(),
+            with_always({"intercept_close", "tackle", "mark", "intercept_scoring_attempt",
+                         "move_to_pos_along_line", "move_to_pos"}));
+}
+
+TEST(SequencerTest, GoalieKeepsGoal) {
+  Sequencer sequencer(default_model());
+  sequencer.set_play(make_play(PlayType::ReclaimBall, FormationKind::F442));
+  State state = open_state({-50, 0}, {-20, 0}, Possession::Them);
+  state.self_goalie = true;
+  static_cast<void>(sequencer.run_play(state));
+  EXPECT_EQ(sequencer.candidate_names(),
+            with_always({"catch_ball", "intercept_scoring_attempt", "defend_goal_line"}));
+  // The ball in the box: the goalie comes out for it.
+  state.ball.position = {-45, 5};
+  state.high_level.fastest_teammate = 7;
+  static_cast<void>(sequencer.run_play(state));
+  EXPECT_EQ(sequencer.candidate_names(),
+            with_always({"catch_ball", "intercept_scoring_attempt", "defend_goal_line",
+                         "intercept_close", "intercept"}));
+}
+
+TEST(SequencerTest, OurFreeKickTakerGoesToTheBallAndPasses) {
+  Sequencer sequencer(default_model());
+  sequencer.set_play(make_play(PlayType::FreekickUs, FormationKind::F433, 7));
+  State state = open_state({0, 0}, {5, 0}, Possession::Us);
+  state.play_mode = rcss::PlayMode::FreeKickL;
+  state.high_level.situation = PlaySituation::FreeKickUs;
+  static_cast<void>(sequencer.run_play(state));
+  EXPECT_EQ(sequencer.candidate_names(), with_always({"go_to_ball"}));
+  state.ball.position = {0.5, 0};
+  static_cast<void>(sequencer.run_play(state));
+  // No dribbling: the taker may not play the ball twice.
+  EXPECT_EQ(sequencer.candidate_names(),
+            with_always({"kick_to", "direct_pass", "leading_pass", "through_pass", "clear_ball"}));
+}
+
+TEST(SequencerTest, TheirSetPlayKeepsTheKickOffDistance) {
+  Sequencer sequencer(default_model());
+  sequencer.set_play(make_play(PlayType::FreekickThem, FormationKind::F442));
+  State state = open_state({-20, 0}, {-25, -5}, Possession::Them);
+  state.play_mode = rcss::PlayMode::FreeKickR;
+  state.high_level.situation = PlaySituation::FreeKickThem;
+  static_cast<void>(sequencer.run_play(state));
+  EXPECT_EQ(sequencer.candidate_names(), with_always({"move_to_pos", "mark"}));
+  // Home (−17 − 12.5, −7 − 1.25) is 5.5 m from the ball: pushed out to 10.15.
+  EXPECT_EQ(sequencer.home(state, 7), Eigen::Vector2d(-29.5, -8.25));
+  const auto* move = dynamic_cast<const controller::behaviors::MoveToPos*>(
+      sequencer.root().candidates()[4].behavior);
+  ASSERT_NE(move, nullptr);
+  ASSERT_TRUE(move->home());
+  EXPECT_NEAR((*move->home() - state.ball.position).norm(), 9.15 + 1.0, 1e-12);
+}
+
+TEST(SequencerTest, AnAwardedTaskRunsWithTheTaskWeight) {
+  Sequencer sequencer(default_model());
+  sequencer.set_play(make_play(PlayType::ReclaimBall, FormationKind::F442));
+  coordinator::Task task;
+  task.id = 4;
+  task.kind = coordinator::TaskKind::Mark;
+  task.params.unum = 9;
+  sequencer.set_task(task);
+  State state = open_state({-10, 0}, {20, 0}, Possession::Them);
+  put_opponent(state, 9, {-25, 10});
+  const auto vote = sequencer.run_play(state);
+  const auto& candidates = sequencer.root().candidates();
+  ASSERT_GE(candidates.size(), 5U);
+  EXPECT_EQ(candidates[4].behavior->name(), "task_mark");
+  EXPECT_DOUBLE_EQ(candidates[4].weight, Sequencer::kTaskWeight);
+  EXPECT_DOUBLE_EQ(vote.utility, 0.6 * Sequencer::kTaskWeight);
+}
+
+TEST(SequencerTest, TriggersTypeChangedDoneAndDeadline) {
+  Sequencer sequencer(default_model());
+  Play drive = make_play(PlayType::Drive, FormationKind::F433);
+  drive.deadline_cycle = 150;
+  sequencer.set_play(drive);
+  State state = open_state({0, 0}, {10, 0}, Possession::Us);
+  EXPECT_FALSE(sequencer.check(state));
+  state.high_level.possession = Possession::Them;
+  EXPECT_EQ(sequencer.check(state), ReplanReason::PlayTypeChanged);
+  state.high_level.possession = Possession::Us;
+  state.cycle = 151;
+  EXPECT_EQ(sequencer.check(state), ReplanReason::DeadlinePassed);
+  state.ball.position = {25, 0};
+  EXPECT_EQ(sequencer.check(state), ReplanReason::PlayDone);
+  ASSERT_TRUE(sequencer.play());
+  EXPECT_TRUE(sequencer.play()->done);
+}
+
+TEST(SequencerTest, StuckWhenTheSameMovementGetsNowhere) {
+  Sequencer sequencer(default_model());
+  sequencer.set_play(make_play(PlayType::Drive, FormationKind::F433));
+  State state = open_state({-30, 0}, {10, 0}, Possession::Us);
+  for (int i = 0; i < Sequencer::kStuckCycles; ++i) {
+    EXPECT_FALSE(sequencer.check(state)) << i;
+    static_cast<void>(sequencer.run_play(state));
+    ++state.cycle;
+    state.ball.seen_cycle = state.cycle;
+  }
+  EXPECT_EQ(sequencer.check(state), ReplanReason::Stuck);
+  // The history starts again after the alert.
+  EXPECT_FALSE(sequencer.check(state));
+}
+
+TEST(SequencerTest, LoopingWhenTwoMovementsTakeTurns) {
+  Sequencer sequencer(default_model());
+  sequencer.set_play(make_play(PlayType::Drive, FormationKind::F433));
+  State state = open_state({-30, 0}, {10, 0}, Possession::Us);
+  for (int i = 0; i < Sequencer::kLoopCycles; ++i) {
+    // Every other cycle the ball is lost: search_ball and move_to_pos alternate.
+    state.ball.seen_cycle = i % 2 == 0 ? state.cycle : -1;
+    static_cast<void>(sequencer.run_play(state));
+    state.teammates[6].position.x() += 0.5;
+    ++state.cycle;
+  }
+  EXPECT_EQ(sequencer.check(state), ReplanReason::Looping);
+}
+
+}  // namespace
+}  // namespace hamr::agent::sequencer
