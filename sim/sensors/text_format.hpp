@@ -35,13 +35,11 @@ inline int rounded_degrees(double radians) {
   return static_cast<int>(std::nearbyint(radians * rcss::geometry::kRadToDeg));
 }
 
-// Appends `value` exactly as rcssserver's ostreams print it (`%g`, 6
-// significant digits; the same text as rcss::format::append_number), with a
-// fast path for the short decimals sensors print most.
-void append_number(std::string& out, double value);
+// Numbers exactly as rcssserver's ostreams print them (rcss::format).
+using rcss::format::append_number;
 
 // Appends an integer in decimal.
-void append_int(std::string& out, int value);
+inline void append_int(std::string& out, int value) { rcss::format::append_integer(out, value); }
 
 // Appends ' ' then the number.
 inline void append_sp(std::string& out, double value) {
