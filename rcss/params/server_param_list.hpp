@@ -3,8 +3,8 @@
 // The table of every rcssserver server parameter (v19): C++ type, name,
 // built-in default and the lowest client protocol version that receives it
 // in `(server_param …)`; 999 marks the two that only monitors and game logs
-// get, 1000 our own options that rcssserver never sends (random_seed: the
-// seed of the match's random generator, −1 = from the clock). Sorted by name, which is also the order they are sent in. Expand it
+// get. The match seed is not here: rcssserver has none; hamr-sim takes
+// hamr::seed. Sorted by name, which is also the order they are sent in. Expand it
 // with an X(type, name, default, since) macro.
 //
 // clang-format off
@@ -156,7 +156,6 @@
   X(bool, proper_goal_kicks, false, 8) \
   X(double, quantize_step, 0.1, 7) \
   X(double, quantize_step_l, 0.01, 7) \
-  X(int, random_seed, -1, 1000) \
   X(bool, record_messages, false, 8) \
   X(double, recover_dec, 0.002, 7) \
   X(double, recover_dec_thr, 0.3, 7) \
