@@ -179,6 +179,25 @@ void WorldModel::on_sense_body(const rcss::sensors::SenseBody& body) {
   Track& self = teammates_[static_cast<std::size_t>(unum_ - 1)];
   self.stamina = stamina_;
 
+  // Drop the commands the server's counters say it did not execute.
+  if (last_body_) {
+    const auto executed = [](int now, int before) { return now > before; };
+    if (!executed(body.turn_count, last_body_->turn_count)) {
+      pending_turn_.reset();
+    }
+    if (!executed(body.kick_count, last_body_->kick_count)) {
+      pending_kick_.reset();
+    }
+    if (body.turn_neck_count && last_body_->turn_neck_count &&
+        !executed(*body.turn_neck_count, *last_body_->turn_neck_count)) {
+      pending_neck_.reset();
+    }
+    if (body.move_count && last_body_->move_count &&
+        !executed(*body.move_count, *last_body_->move_count)) {
+      pending_move_.reset();
+    }
+  }
+
   // Predict the ball first: our kick uses the pose we kicked from.
   predict_ball();
   predict_self(body);
@@ -197,6 +216,7 @@ void WorldModel::on_sense_body(const rcss::sensors::SenseBody& body) {
   pending_move_.reset();
   pending_kick_.reset();
   sensed_body_ = true;
+  last_body_ = body;
 }
 
 void WorldModel::predict_self(const rcss::sensors::SenseBody& body) {
@@ -564,6 +584,19 @@ WorldState WorldModel::state() const {
   s.kickable_area = self_type().kickable_area(server_);
   s.our_score = our_score_;
   s.their_score = their_score_;
+  if (last_body_) {
+    const rcss::sensors::SenseBody& b = *last_body_;
+    s.counters = {b.kick_count,
+                  b.dash_count,
+                  b.turn_count,
+                  b.say_count,
+                  b.turn_neck_count.value_or(-1),
+                  b.catch_count.value_or(-1),
+                  b.move_count.value_or(-1),
+                  b.change_view_count.value_or(-1)};
+    s.tackle_expires = b.tackle ? b.tackle->expires : 0;
+    s.collided = b.collision && (b.collision->ball || b.collision->player || b.collision->post);
+  }
   for (const Track& track : unknown_teammates_) {
     s.unknown_teammates.push_back(export_track(track));
   }

@@ -58,9 +58,11 @@ class WorldModel {
   // message with a malformed value is ignored as a whole.
   void update(const rcss::sensors::ServerMessage& message);
 
-  // The robot sent `command` this cycle (after the last sense_body): dash,
-  // turn, turn_neck, kick, move and change_view feed the prediction of the
-  // next step. Other commands are ignored.
+  // The robot sent `command` this cycle (after the last sense_body): turn,
+  // turn_neck, kick, move and change_view feed the prediction of the next
+  // step — each only if the next sense_body's counter shows the server
+  // executed it (a command lost or late in real-time mode is not
+  // predicted). Other commands are ignored.
   void on_command_sent(const rcss::commands::PlayerCommand& command);
 
   // A team-mate told us where the ball was at `cycle` (team frame). Kept,
@@ -90,6 +92,10 @@ class WorldModel {
   // Simulation steps seen (sense_body messages), also while the clock stands.
   [[nodiscard]] long steps() const { return steps_; }
   [[nodiscard]] rcss::PlayMode play_mode() const { return play_mode_; }
+  // The newest sense_body, if any.
+  [[nodiscard]] const std::optional<rcss::sensors::SenseBody>& last_sense_body() const {
+    return last_body_;
+  }
   // The fix of the newest see, if it had landmarks.
   [[nodiscard]] const std::optional<Localizer::Fix>& last_fix() const { return last_fix_; }
 
@@ -152,6 +158,7 @@ class WorldModel {
   long self_seen_step_ = -1;
   std::optional<Localizer::Fix> last_fix_;
   bool sensed_body_ = false;
+  std::optional<rcss::sensors::SenseBody> last_body_;
 
   // Commands sent since the last sense_body.
   std::optional<double> pending_turn_;  // degrees

@@ -48,6 +48,19 @@ struct BallEstimate {
   [[nodiscard]] bool known() const { return seen_cycle >= 0; }
 };
 
+// Our executed-command counters as the last sense_body reported them
+// (cumulative; -1 for counters the protocol version does not send).
+struct CommandCounters {
+  int kick = 0;
+  int dash = 0;
+  int turn = 0;
+  int say = 0;
+  int turn_neck = -1;
+  int catch_ = -1;
+  int move = -1;
+  int change_view = -1;
+};
+
 // The view of the world that the Controller's behaviors, the Sequencer and
 // the Coordinator's utilities read: positions, types, stamina, ball, cycle,
 // our own body, the play mode and the high-level facts. WorldModel fills
@@ -90,6 +103,11 @@ struct WorldState {
   double kickable_area = 1.085;
   int our_score = 0;
   int their_score = 0;
+  CommandCounters counters{};
+  // Cycles our tackle still blocks body commands (sense_body tackle expires).
+  int tackle_expires = 0;
+  // We collided with the ball, a player or a post in the last step.
+  bool collided = false;
   // Players seen without a number and not matched to a numbered estimate.
   std::vector<PlayerEstimate> unknown_teammates;
   std::vector<PlayerEstimate> unknown_opponents;

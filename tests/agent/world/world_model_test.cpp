@@ -321,6 +321,35 @@ TEST(WorldModelTest, TurnsAndNeckFollowTheCommandsSent) {
   EXPECT_NEAR(model.state().self_neck_deg, 30.0, 1e-9);
 }
 
+TEST(WorldModelTest, PredictsOnlyCommandsTheCountersShowExecuted) {
+  WorldModel model = robot("TeamA", rcss::Side::Left, 1);
+  const auto body = [](int time, int turns, int necks) {
+    return parse("(sense_body " + std::to_string(time) +
+                 " (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle " +
+                 std::to_string(10 * necks) + ") (kick 0) (dash 2) (turn " +
+                 std::to_string(turns) + ") (say 0) (turn_neck " + std::to_string(necks) +
+                 ") (catch 0) (move 0) (change_view 0) (tackle (expires 3) (count 1)) "
+                 "(collision (player)))");
+  };
+  model.update(body(0, 0, 0));
+  // The turn arrived too late for step 1: the counter stays, no turn.
+  model.on_command_sent(rcss::commands::Turn{60.0});
+  model.update(body(1, 0, 0));
+  EXPECT_NEAR(model.state().self_body_deg, 0.0, 1e-9);
+  model.on_command_sent(rcss::commands::Turn{60.0});
+  model.on_command_sent(rcss::commands::TurnNeck{10.0});
+  model.update(body(2, 1, 1));
+  const WorldState s = model.state();
+  EXPECT_NEAR(s.self_body_deg, 60.0, 1e-9);
+  EXPECT_NEAR(s.self_neck_deg, 10.0, 1e-9);
+  EXPECT_EQ(s.counters.turn, 1);
+  EXPECT_EQ(s.counters.dash, 2);
+  EXPECT_EQ(s.counters.turn_neck, 1);
+  EXPECT_EQ(s.counters.move, 0);
+  EXPECT_EQ(s.tackle_expires, 3);
+  EXPECT_TRUE(s.collided);
+}
+
 TEST(WorldModelTest, MoveBeforeKickOffTeleportsInTheTeamFrame) {
   WorldModel model = robot("TeamB", rcss::Side::Right, 3);
   model.on_command_sent(rcss::commands::Move{-15.0, 7.0});
