@@ -215,12 +215,18 @@ void Sequencer::add_set_play(const State& state, PlayType type) {
 void Sequencer::add_open_play(const State& state) {
   const PlayType type = play_ ? play_->type : PlayType::ReclaimBall;
   const auto& hl = state.high_level;
-  if (model_.kickable(state)) {
-    add_with_ball(state, false);
+  if (state.self_goalie) {
+    // A goalie catches what it can and never dribbles in front of its goal.
+    if (model_.kickable(state)) {
+      add(catch_ball_);
+      add_with_ball(state, true);
+    } else {
+      add_goalie(state);
+    }
     return;
   }
-  if (state.self_goalie) {
-    add_goalie(state);
+  if (model_.kickable(state)) {
+    add_with_ball(state, false);
     return;
   }
   add(intercept_close_);
@@ -294,6 +300,11 @@ Vote Sequencer::run_play(const State& state) {
   if (beh::TeleportToPos::move_allowed(state.play_mode)) {
     teleport_.set_position(Formation::of(FormationKind::Kickoff).base(state.self_unum));
     add(teleport_);
+  } else if (rcss::ignores_kicks(state.play_mode)) {
+    // A stoppage (offside, foul, back pass…): the ball is dead, take up
+    // position clear of it for the free kick that follows.
+    move_to_pos_.set_home(clear_of_ball(state, home(state, state.self_unum)));
+    add(move_to_pos_);
   } else if (const auto set_play = set_play_for(state)) {
     add_set_play(state, *set_play);
   } else {

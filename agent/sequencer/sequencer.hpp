@@ -87,8 +87,16 @@ class Sequencer {
   [[nodiscard]] std::optional<ReplanReason> check(const controller::State& state);
 
   // Fills the root with this cycle's candidates, runs it and returns the
-  // merged vote (the empty vote without a play). Records the body winner
-  // for stuck and loop detection.
+  // merged vote (the empty vote without a play). Always: communicate, the
+  // two neck behaviors and search_ball; then before kick-off and after a
+  // goal teleport_to_pos; in stoppages (rcss::ignores_kicks) move_to_pos
+  // clear of the ball; in set plays the taker's go_to_ball or kicks (no
+  // dribbling), the others' move_to_pos (clear of the ball in theirs) and
+  // mark; in open play the awarded task's behavior (weight kTaskWeight),
+  // then for a goalie catching and keeping goal, with the ball the kicking
+  // behaviors, without it intercepting (the fastest, or a presser in
+  // RECLAIM_BALL), defending and move_to_pos. Records the body winner for
+  // stuck and loop detection.
   controller::Vote run_play(const controller::State& state);
 
   // The home position of `unum` in the current play's formation for

@@ -6,3 +6,8 @@ hamr_add_test(agent_sequencer_test
     replan_reason_test.cpp
     sequencer_test.cpp
   DEPS hamr::agent_sequencer)
+
+hamr_add_test(agent_sequencer_sim_test
+  SOURCES sequencer_sim_test.cpp
+  DEPS hamr::agent_deliberator hamr::agent_sequencer hamr::sim_physics
+  LABELS integration)
