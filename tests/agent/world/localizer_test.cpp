@@ -51,7 +51,8 @@ constexpr std::array<Pose, 13> kPoses{{
 
 See see_at(rcss::Side side, const Pose& pose, unsigned seed) {
   sim::world::World w = sim::sensors::testing::make_test_world(seed);
-  sim::world::Player& self = sim::sensors::testing::join(w, side, 1, {pose.x, pose.y}, pose.body_deg);
+  sim::world::Player& self =
+      sim::sensors::testing::join(w, side, 1, {pose.x, pose.y}, pose.body_deg);
   self.neck = deg_to_rad(pose.neck_deg);
   return std::get<See>(testing::see_of(w, self));
 }
@@ -218,11 +219,11 @@ TEST(LocalizerTest, NothingToGoOnGivesNoFix) {
   for (const char* text : {"(see 3)", "(see 3 ((b) 2 10) ((p \"X\" 4) 5 5))",
                            "(see 3 ((l t) 20 -45))", "(see 3 ((F) 2 100) ((G) 1 -120))",
                            "(see 3 ((f x y z) 5 5))"}) {
-    const See& see = std::get<See>(testing::parse(text));
+    const See see = std::get<See>(testing::parse(text));
     EXPECT_FALSE(Localizer::locate(see, rcss::Side::Left, params, prior).has_value()) << text;
   }
   // Absurd distances do not yield a pose off the pitch.
-  const See& far = std::get<See>(testing::parse("(see 3 ((f c) 900 0) ((f r t) 900 -29))"));
+  const See far = std::get<See>(testing::parse("(see 3 ((f c) 900 0) ((f r t) 900 -29))"));
   EXPECT_FALSE(Localizer::locate(far, rcss::Side::Left, params, std::nullopt).has_value());
 }
 
