@@ -185,6 +185,17 @@ TEST(LocalizerTest, OneFlagAndALineSufficeWithoutPrior) {
   EXPECT_NEAR(rad_to_deg(fix->head), 0.0, 0.6);
 }
 
+TEST(LocalizerTest, ReadsTheLongNamesOfOldProtocolVersions) {
+  const auto message =
+      testing::parse("(see 0 ((flag c) 10 0) ((goal r) 62.5 0) ((line r) 62.5 90))");
+  const auto fix = Localizer::locate(std::get<See>(message), rcss::Side::Left,
+                                     rcss::params::ServerParams{}, std::nullopt);
+  ASSERT_TRUE(fix.has_value());
+  EXPECT_NEAR(fix->position.x(), -10.0, 0.1);
+  EXPECT_NEAR(fix->position.y(), 0.0, 0.1);
+  EXPECT_EQ(fix->landmarks, 3);
+}
+
 TEST(LocalizerTest, UsesThePriorHeadWhenOnlyOneFlagIsSeen) {
   const auto message = testing::parse("(see 5 ((f c) 10 0))");
   const See& see = std::get<See>(message);
