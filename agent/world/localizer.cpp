@@ -1,7 +1,10 @@
 #include "agent/world/localizer.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>

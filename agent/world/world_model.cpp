@@ -6,6 +6,7 @@
 #include <string_view>
 #include <type_traits>
 #include <utility>
+#include <variant>
 
 #include "agent/world/high_level_world_model.hpp"
 #include "rcss/geometry/angles.hpp"
@@ -23,6 +24,10 @@ using rcss::geometry::rad_to_deg;
 // Sightings of the ball this many steps apart or closer give a velocity by
 // difference when the see carried no distance/direction change.
 constexpr long kDifferenceSteps = 3;
+// A player that collided with the ball or another player leaves the step
+// with its velocity multiplied by this (spec §5.9; fixed in rcssserver, not
+// a parameter).
+constexpr double kCollisionVelocityFactor = -0.1;
 
 bool valid_unum(int unum) { return unum >= 1 && unum <= WorldState::kTeamSize; }
 
@@ -252,8 +257,10 @@ void WorldModel::predict_self(const rcss::sensors::SenseBody& body) {
     self_seen_step_ = steps_;
   } else {
     // The reported velocity is the one after decay: the step moved us by
-    // velocity / player_decay.
-    position_ += velocity_ / own.player_decay;
+    // velocity / player_decay — unless a collision then reversed and damped
+    // it (the push apart is not modelled).
+    const bool collided = body.collision && (body.collision->ball || body.collision->player);
+    position_ += velocity_ / (own.player_decay * (collided ? kCollisionVelocityFactor : 1.0));
   }
 }
 

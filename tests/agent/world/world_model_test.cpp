@@ -350,6 +350,20 @@ TEST(WorldModelTest, PredictsOnlyCommandsTheCountersShowExecuted) {
   EXPECT_TRUE(s.collided);
 }
 
+TEST(WorldModelTest, ACollisionReversesTheReportedVelocity) {
+  WorldModel model = robot("TeamA", rcss::Side::Left, 1);
+  model.update(parse("(hear 0 referee play_on)"));
+  model.update(parse("(see 0 ((f c) 10 0) ((l r) 62.5 90))"));
+  const Eigen::Vector2d start = model.state().self().position;
+  // Ran 1 m forward into the ball: v = 1·0.4 after decay, then ×(−0.1).
+  model.update(parse("(sense_body 1 (view_mode high normal) (stamina 8000 1 130600) "
+                     "(speed 0.04 180) (head_angle 0) (kick 0) (dash 1) (turn 0) (say 0) "
+                     "(collision (ball)))"));
+  const WorldState s = model.state();
+  EXPECT_NEAR(s.self().position.x() - start.x(), 1.0, 1e-6);
+  EXPECT_NEAR(s.self_velocity.x(), -0.04, 1e-6);
+}
+
 TEST(WorldModelTest, MoveBeforeKickOffTeleportsInTheTeamFrame) {
   WorldModel model = robot("TeamB", rcss::Side::Right, 3);
   model.on_command_sent(rcss::commands::Move{-15.0, 7.0});
