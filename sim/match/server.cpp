@@ -1436,9 +1436,6 @@ void Server::player_type_changed(Side side, int unum, int type) {
   const std::string text =
       fmt::format("(change_player_type {} {} {})", rcss::side_char(side), unum, type);
   monitor_msg(text);
-  if (game_log_) {
-    game_log_->write_msg(world_.time, 1, text);
-  }
 }
 
 void Server::to_player(int slot, std::string_view message) {
