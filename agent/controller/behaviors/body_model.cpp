@@ -16,6 +16,9 @@ namespace {
 // (or than the angle the tolerance circle subtends, whichever is larger).
 constexpr double kMaxDashOffDeg = 90.0;
 constexpr double kMinTurnDeg = 5.0;
+// Stamina kept above the recovery-decrease threshold, as a share of
+// stamina_max.
+constexpr double kStaminaReserve = 0.1;
 // Cycles beyond which a reach estimate stops counting.
 constexpr int kReachLimit = 200;
 
@@ -99,8 +102,14 @@ double BodyModel::turn_moment(const State& state, double degrees) const {
 double BodyModel::dash_power_for_speed(const State& state, double speed) const {
   const Eigen::Vector2d heading = geo::polar(1.0, geo::deg_to_rad(state.self_body_deg));
   const double forward = state.self_velocity.dot(heading);
-  const double power = (speed - forward) / (type_.dash_power_rate * type_.effort_max);
+  const double effort = state.self_effort > 0.0 ? state.self_effort : type_.effort_max;
+  const double power = (speed - forward) / (type_.dash_power_rate * effort);
   return std::clamp(power, server_.min_dash_power, server_.max_dash_power);
+}
+
+double BodyModel::sustainable_power(const State& state) const {
+  const double threshold = (server_.recover_dec_thr + kStaminaReserve) * server_.stamina_max;
+  return state.self().stamina > threshold ? server_.max_dash_power : type_.stamina_inc_max;
 }
 
 namespace {

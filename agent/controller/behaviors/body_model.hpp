@@ -75,9 +75,15 @@ class BodyModel {
   // degrees·(1 + inertia_moment·speed), clamped to [minmoment, maxmoment].
   [[nodiscard]] double turn_moment(const State& state, double degrees) const;
   // The forward dash power that makes our speed along the body `speed` next
-  // cycle (accel = power·dash_power_rate·effort_max), clamped to
-  // [min_dash_power, max_dash_power].
+  // cycle (accel = power·dash_power_rate·effort, our effort from
+  // sense_body), clamped to [min_dash_power, max_dash_power].
   [[nodiscard]] double dash_power_for_speed(const State& state, double speed) const;
+  // The highest dash power worth spending on a move that is not urgent:
+  // max_dash_power while our stamina is above the recovery/effort decrease
+  // threshold (recover_dec_thr·stamina_max) plus a reserve of 10% of
+  // stamina_max, else stamina_inc_max (what one cycle recovers), so running
+  // back to position never wears the robot down.
+  [[nodiscard]] double sustainable_power(const State& state) const;
   // Cycles to get within `radius` of `target` from where we are: the turns
   // the inertia model needs, then full-power dashes (speed capped at
   // player_speed_max, decaying by player_decay). 0 when already there.

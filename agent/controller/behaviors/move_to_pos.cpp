@@ -2,6 +2,7 @@
 
 #include "agent/controller/behaviors/situation.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace hamr::agent::controller::behaviors {
@@ -21,7 +22,9 @@ Vote MoveToPos::do_gen_action(const State& state) {
     return {};
   }
   const double distance = (*home_ - state.self().position).norm();
-  const double power = distance > kFarOut ? model().server().max_dash_power : max_power_;
+  const double power =
+      std::min(distance > kFarOut ? model().server().max_dash_power : max_power_,
+               model().sustainable_power(state));
   const auto command = model().go_to(state, *home_, kTolerance, power);
   if (!command) {
     return {};

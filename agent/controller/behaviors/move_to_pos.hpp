@@ -8,7 +8,7 @@ namespace hamr::agent::controller::behaviors {
 // (set by the Sequencer each cycle). Utility grows with the distance from
 // home: 0.2 + 0.3·ramp(distance, 1 m, 20 m); declines within 1 m. Dashes at
 // no more than the stamina-saving `max_power` unless the robot is more than
-// 10 m out.
+// 10 m out, and never more than BodyModel::sustainable_power.
 class MoveToPos : public SoccerBehavior {
  public:
   MoveToPos(std::string name, const BodyModel& model, double max_power = 60.0);

@@ -37,6 +37,7 @@ State true_state(const sim::world::World& world, const sim::world::Player& me) {
   state.self_body_deg = geo::rad_to_deg(me.body);
   state.self_neck_deg = geo::rad_to_deg(me.neck);
   state.self_velocity = me.vel;
+  state.self_effort = me.effort;
   for (const auto& player : world.players) {
     if (!player.connected) {
       continue;
@@ -46,6 +47,7 @@ State true_state(const sim::world::World& world, const sim::world::Player& me) {
     estimate.position = player.pos;
     estimate.velocity = player.vel;
     estimate.seen_cycle = world.time;
+    estimate.stamina = player.stamina;
   }
   state.ball.position = world.ball.pos;
   state.ball.velocity = world.ball.vel;

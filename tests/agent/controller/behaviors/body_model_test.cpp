@@ -81,6 +81,9 @@ TEST(BodyModelTest, DashPowerForSpeed) {
   EXPECT_DOUBLE_EQ(model.dash_power_for_speed(state, 1.05), 100.0);
   state.self_velocity = {0.24, 0.0};
   EXPECT_NEAR(model.dash_power_for_speed(state, 0.6), 60.0, 1e-9);
+  // A tired robot (effort 0.8) needs more power for the same speed.
+  state.self_effort = 0.8;
+  EXPECT_NEAR(model.dash_power_for_speed(state, 0.6), 75.0, 1e-9);
 }
 
 TEST(BodyModelTest, InterceptOfAStillBallFiveMetresAhead) {

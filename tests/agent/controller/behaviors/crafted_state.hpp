@@ -18,7 +18,7 @@ inline BodyModel default_model() {
 }
 
 // A play-on state at cycle 100: we are number 7 at `self`, facing
-// `body_deg`, at rest, the ball at `ball` (seen now) with `ball_velocity`.
+// `body_deg`, at rest with full stamina, the ball at `ball` (seen now) with `ball_velocity`.
 inline State crafted_state(const Eigen::Vector2d& self, double body_deg, const Eigen::Vector2d& ball,
                            const Eigen::Vector2d& ball_velocity = Eigen::Vector2d::Zero()) {
   State state;
@@ -26,6 +26,7 @@ inline State crafted_state(const Eigen::Vector2d& self, double body_deg, const E
   state.self_unum = 7;
   state.teammates[6].position = self;
   state.teammates[6].seen_cycle = 100;
+  state.teammates[6].stamina = 8000.0;
   state.self_body_deg = body_deg;
   state.play_mode = rcss::PlayMode::PlayOn;
   state.ball.position = ball;

@@ -28,5 +28,17 @@ TEST(MoveToPosTest, UtilityGrowsWithDistanceFromHome) {
   EXPECT_EQ(move.gen_action(crafted_state({-10, 0}, 180.0, {0, 0})).utility, 0.0);
 }
 
+TEST(MoveToPosTest, TiredRobotsWalkBackAtTheRecoveryRate) {
+  const BodyModel model = default_model();
+  MoveToPos move("move_to_pos", model);
+  move.set_home({-20.5, 0});
+  State state = crafted_state({0, 0}, 180.0, {0, 0});
+  // Threshold (0.3 + 0.1)·8000 = 3200.
+  state.teammates[6].stamina = 3300.0;
+  EXPECT_EQ(body_as<cmd::Dash>(move.gen_action(state)).power, 100.0);
+  state.teammates[6].stamina = 3100.0;
+  EXPECT_EQ(body_as<cmd::Dash>(move.gen_action(state)).power, 45.0);
+}
+
 }  // namespace
 }  // namespace hamr::agent::controller::behaviors
