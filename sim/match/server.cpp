@@ -335,6 +335,8 @@ void Server::step() {
   if (game_log_) {
     game_log_->record_step(world_);
   }
+  // rcssserver clears the per-cycle state bits right after the show.
+  simulator_->finish_cycle();
   check_auto_mode();
 }
 
