@@ -269,6 +269,10 @@ StepResult Deliberator::step(const State& state) {
   drop_expired(state.cycle);
   StepResult result;
   result.replan = sequencer_.check(state);
+  if (!result.replan && alerted_) {
+    result.replan = ReplanReason::CoordinatorAlert;
+  }
+  alerted_ = false;
   if (result.replan) {
     result.play = gen_play(state, *result.replan);
     sequencer_.set_play(*result.play);

@@ -85,8 +85,13 @@ class Deliberator {
   // The task the Coordinator awarded this robot (nothing when none).
   void set_awarded_task(std::optional<coordinator::Task> task) { awarded_ = std::move(task); }
 
-  // One decision cycle: asks the Sequencer for a trigger, makes a new play
-  // when there is one, hands the Sequencer the task to execute (the awarded
+  // An appreciable change the Coordinator noticed (assignee silent, task
+  // cancelled…): the next step() makes a new play even if the Sequencer
+  // has no trigger (reason CoordinatorAlert).
+  void alert() { alerted_ = true; }
+
+  // One decision cycle: asks the Sequencer for a trigger (or takes a
+  // pending alert), makes a new play when there is one, hands the Sequencer the task to execute (the awarded
   // one or this robot's own sub-task, higher priority first; awarded wins
   // ties) and runs the play.
   StepResult step(const controller::State& state);
@@ -100,6 +105,7 @@ class Deliberator {
   std::vector<SubTask> own_tasks_;
   std::vector<coordinator::Task> help_requests_;
   std::optional<coordinator::Task> awarded_;
+  bool alerted_ = false;
 };
 
 }  // namespace hamr::agent::deliberator

@@ -16,6 +16,8 @@ std::string_view to_string(ReplanReason reason) {
       return "stuck";
     case ReplanReason::Looping:
       return "looping";
+    case ReplanReason::CoordinatorAlert:
+      return "coordinator_alert";
   }
   return "";
 }

@@ -12,10 +12,11 @@ enum class ReplanReason {
   DeadlinePassed,   // the play outlived its deadline
   Stuck,            // the same movement won for long without getting anywhere
   Looping,          // two body behaviors took turns for many cycles
+  CoordinatorAlert, // the Coordinator saw an appreciable change (Deliberator::alert)
 };
 
 // "no_play", "play_done", "play_type_changed", "deadline_passed", "stuck",
-// "looping" (the `replan` telemetry event's reason).
+// "looping", "coordinator_alert" (the `replan` telemetry event's reason).
 std::string_view to_string(ReplanReason reason);
 
 }  // namespace hamr::agent::sequencer

@@ -221,6 +221,13 @@ TEST(DeliberatorTest, StepCascadesPlayAndTaskToTheSequencer) {
   static_cast<void>(deliberator.step(state));
   EXPECT_EQ(deliberator.sequencer().task()->kind, TaskKind::Mark);
 
+  // A Coordinator alert replans once, with the play otherwise unchanged.
+  deliberator.alert();
+  result = deliberator.step(state);
+  EXPECT_EQ(result.replan, ReplanReason::CoordinatorAlert);
+  EXPECT_EQ(result.play->type, PlayType::ReclaimBall);
+  EXPECT_FALSE(deliberator.step(state).replan);
+
   // Possession changes: the Sequencer asks for a new play.
   state.high_level.possession = Possession::Us;
   result = deliberator.step(state);

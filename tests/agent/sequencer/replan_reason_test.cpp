@@ -12,6 +12,7 @@ TEST(ReplanReasonTest, TelemetryNames) {
   EXPECT_EQ(to_string(ReplanReason::DeadlinePassed), "deadline_passed");
   EXPECT_EQ(to_string(ReplanReason::Stuck), "stuck");
   EXPECT_EQ(to_string(ReplanReason::Looping), "looping");
+  EXPECT_EQ(to_string(ReplanReason::CoordinatorAlert), "coordinator_alert");
 }
 
 }  // namespace
