@@ -1280,7 +1280,7 @@ void Server::execute_online_coach(Client& client, std::string_view text) {
           },
           [&](const cmd::CoachChangePlayerType& c) {
             if (!c.type) {
-              send(client, "(warning cannot_change_goalie_while_playon)");
+              make_goalie(client, c.unum);
               return;
             }
             if (auto done = simulator_->substitute(client.side, c.unum, *c.type, true); !done) {
@@ -1298,6 +1298,25 @@ void Server::execute_online_coach(Client& client, std::string_view text) {
           [&](const cmd::Bye&) { remove_client(client.id); },
       },
       *parsed);
+}
+
+void Server::make_goalie(Client& coach, int unum) {
+  if (auto done = simulator_->make_goalie(coach.side, unum, true); !done) {
+    const bool is_error = done.error() == "goalie_already_exists";
+    send(coach, fmt::format("({} {})", is_error ? "error" : "warning", done.error()));
+    return;
+  }
+  const std::string change =
+      fmt::format("(change_player_type {} {} goalie)", rcss::side_char(coach.side), unum);
+  for (const auto& [id, client] : clients_) {
+    const bool listens = client.kind == Client::Kind::Player ||
+                         client.kind == Client::Kind::OnlineCoach;
+    if (listens && client.version >= 16) {
+      send(client, change);
+    }
+  }
+  monitor_msg(change);
+  send(coach, fmt::format("(ok change_player_type {} goalie)", unum));
 }
 
 void Server::execute_monitor(Client& client, std::string_view text) {

@@ -121,6 +121,9 @@ class Server final : public referee::RefereeListener, public sensors::AudioSink 
                               const rcss::commands::PlayerCommand& command);
   void execute_trainer(Client& client, std::string_view text);
   void execute_online_coach(Client& client, std::string_view text);
+  // Online coach `(change_player_type UNUM goalie)` (v16+): makes the player
+  // the goalie and tells every v16+ player and coach and the monitors.
+  void make_goalie(Client& coach, int unum);
   void execute_monitor(Client& client, std::string_view text);
   void reply_result(const Client& client, const physics::CommandResult& result);
   std::optional<rcss::Side> side_of_team(std::string_view name) const;

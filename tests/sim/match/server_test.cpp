@@ -444,6 +444,24 @@ TEST(ServerTest, OnlineCoachInitNeedsItsTeam) {
   EXPECT_EQ(second.receive(kWait), "(error already_have_coach)");
 }
 
+TEST(ServerTest, OnlineCoachNamesTheGoalieBeforeKickOff) {
+  RunningServer running(test_options());
+  UdpClient player(running.server().player_port());
+  player.send("(init TeamA (version 19))");
+  ASSERT_EQ(player.receive(kWait), "(init l 1 before_kick_off)");
+  UdpClient coach(running.server().olcoach_port());
+  coach.send("(init TeamA (version 19))");
+  ASSERT_EQ(coach.receive(kWait), "(init l ok)");
+
+  coach.send("(change_player_type 9 goalie)");
+  EXPECT_EQ(receive_starting(coach, "(warning"), "(warning no_such_player)");
+  coach.send("(change_player_type 1 goalie)");
+  EXPECT_EQ(receive_starting(coach, "(ok change_player_type"), "(ok change_player_type 1 goalie)");
+  EXPECT_EQ(receive_starting(player, "(change_player_type"), "(change_player_type l 1 goalie)");
+  coach.send("(change_player_type 1 goalie)");
+  EXPECT_EQ(receive_starting(coach, "(error"), "(error goalie_already_exists)");
+}
+
 TEST(ServerTest, RequestStopEndsRunWithTheResult) {
   RunningServer running(test_options());
   UdpClient player(running.server().player_port());
