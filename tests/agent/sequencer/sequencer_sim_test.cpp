@@ -1,5 +1,6 @@
 #include "agent/sequencer/sequencer.hpp"
 
+#include "agent/controller/behaviors/situation.hpp"
 #include "agent/deliberator/deliberator.hpp"
 
 #include <gtest/gtest.h>
@@ -8,12 +9,17 @@
 #include "sim/physics/simulator.hpp"
 #include "tests/sim/physics/sim_fixture.hpp"
 
+#include <algorithm>
+#include <array>
+#include <memory>
 #include <variant>
+#include <vector>
 
 // The Sequencer and its behaviors in closed loop with hamr-sim's simulation
 // core: the robot reads the true state of a crafted sim World (as a perfect
 // world model would give it), its vote's commands are executed by the
-// Simulator, and the outcome is checked against the model's promises.
+// Simulator, and the outcome is checked against the model's promises —
+// up to a half of eleven robots against eleven ball chasers.
 
 namespace hamr::agent::sequencer {
 namespace {
@@ -152,6 +158,156 @@ TEST(SequencerSimTest, GoalieCatchesAShotAndKicksOut) {
   EXPECT_EQ(world.team(rcss::Side::Right).score, 0);
   // Kicked out of our third after the catch.
   EXPECT_GT(world.ball.pos.x(), -30.0);
+}
+
+
+// The HLWM facts a perfect world model would derive, from distances to the
+// ball (a stand-in for cycles).
+void fill_high_level(const sim::world::World& world, const sim::world::Player& me, State& state) {
+  using controller::behaviors::ModeOwner;
+  using PS = world::PlaySituation;
+  const ModeOwner owner = controller::behaviors::mode_owner(state);
+  const bool us = owner == ModeOwner::Us;
+  PS situation = PS::PlayOn;
+  switch (world.play_mode) {
+    case rcss::PlayMode::BeforeKickOff:
+      situation = PS::BeforeKickOff;
+      break;
+    case rcss::PlayMode::KickOffL:
+    case rcss::PlayMode::KickOffR:
+      situation = us ? PS::KickOffUs : PS::KickOffThem;
+      break;
+    case rcss::PlayMode::KickInL:
+    case rcss::PlayMode::KickInR:
+      situation = us ? PS::KickInUs : PS::KickInThem;
+      break;
+    case rcss::PlayMode::CornerKickL:
+    case rcss::PlayMode::CornerKickR:
+      situation = us ? PS::CornerKickUs : PS::CornerKickThem;
+      break;
+    case rcss::PlayMode::GoalKickL:
+    case rcss::PlayMode::GoalKickR:
+      situation = us ? PS::GoalKickUs : PS::GoalKickThem;
+      break;
+    case rcss::PlayMode::GoalL:
+    case rcss::PlayMode::GoalR:
+      situation = us ? PS::GoalThem : PS::GoalUs;
+      break;
+    default:
+      situation = owner == ModeOwner::None ? PS::PlayOn : (us ? PS::FreeKickUs : PS::FreeKickThem);
+      break;
+  }
+  state.high_level.situation = situation;
+  double ours = 1e9;
+  double theirs = 1e9;
+  for (const auto& player : world.players) {
+    if (!player.connected) {
+      continue;
+    }
+    const double distance = (player.pos - world.ball.pos).norm();
+    if (player.side != me.side) {
+      theirs = std::min(theirs, distance);
+    } else if (distance < ours) {
+      ours = distance;
+      state.high_level.fastest_teammate = player.unum;
+    }
+  }
+  state.high_level.possession = ours < theirs ? world::Possession::Us : world::Possession::Them;
+  state.high_level.teammate_cycles = static_cast<int>(ours);
+  state.high_level.opponent_cycles = static_cast<int>(theirs);
+  state.high_level.self_cycles = static_cast<int>((me.pos - world.ball.pos).norm());
+}
+
+// The spot of a right-team chaser in its own frame: three lines of three.
+Eigen::Vector2d chaser_spot(int unum) {
+  return {-30.0 + 6.0 * ((unum - 1) / 3), -20.0 + 20.0 * ((unum - 1) % 3)};
+}
+
+// A chaser of the right team (the "chase the ball, kick at goal" baseline):
+// the one nearest the ball runs to it and kicks it at the left goal at full
+// power; the others go back to their spots. Returns true when it kicked.
+bool chase(sim::physics::Simulator& sim, const sim::world::World& world, sim::world::Player& p,
+           bool nearest) {
+  const Eigen::Vector2d ball = world.ball.pos;
+  const Eigen::Vector2d target = nearest ? ball : Eigen::Vector2d(-chaser_spot(p.unum));
+  const Eigen::Vector2d rel = target - p.pos;
+  const double turn = geo::rad_to_deg(geo::normalize_rad(geo::angle_of(rel) - p.body));
+  if (nearest && (ball - p.pos).norm() < 1.0) {
+    const double goal = geo::angle_of(Eigen::Vector2d(-52.5, 0.0) - ball);
+    sim.kick(p, 100.0, geo::rad_to_deg(geo::normalize_rad(goal - p.body)));
+    return true;
+  }
+  if (rel.norm() > 1.0) {
+    if (std::abs(turn) > 10.0) {
+      sim.turn(p, turn * (1.0 + 5.0 * p.vel.norm()));
+    } else {
+      sim.dash(p, 100.0);
+    }
+  }
+  return false;
+}
+
+bool chasers_may_play(rcss::PlayMode mode) {
+  return mode == rcss::PlayMode::PlayOn || mode == rcss::PlayMode::KickOffR ||
+         mode == rcss::PlayMode::KickInR || mode == rcss::PlayMode::FreeKickR ||
+         mode == rcss::PlayMode::CornerKickR || mode == rcss::PlayMode::GoalKickR;
+}
+
+// One half (3000 steps) of eleven robots against eleven chasers with the
+// server's default noise, seeded with `seed`; returns {our goals, theirs,
+// chaser kicks}.
+std::array<int, 3> play_half(unsigned seed) {
+  auto world = make_test_world(rcss::params::ServerParams{}, 1, seed);
+  RecordingListener listener;
+  sim::physics::Simulator sim(world, listener);
+  std::vector<std::unique_ptr<deliberator::Deliberator>> robots;
+  for (int unum = 1; unum <= 11; ++unum) {
+    place(world, rcss::Side::Left, unum, {-52.0 + unum, -34.0}, 0.0, unum == 1);
+    auto& chaser = place(world, rcss::Side::Right, unum, {52.0 - unum, 34.0}, geo::kPi, unum == 1);
+    sim.move(chaser, chaser_spot(unum).x(), chaser_spot(unum).y());
+    robots.push_back(std::make_unique<deliberator::Deliberator>(model_for(world)));
+  }
+  int chaser_kicks = 0;
+  for (int step = 0; step < 3000; ++step) {
+    if (step == 5) {
+      sim.kick_off();
+    }
+    int nearest = 0;
+    double best = 1e9;
+    for (int unum = 1; unum <= 11; ++unum) {
+      const double distance = (world.player(rcss::Side::Right, unum).pos - world.ball.pos).norm();
+      if (distance < best) {
+        best = distance;
+        nearest = unum;
+      }
+    }
+    for (int unum = 1; unum <= 11; ++unum) {
+      auto& me = world.player(rcss::Side::Left, unum);
+      State state = true_state(world, me);
+      fill_high_level(world, me, state);
+      const auto vote = robots[static_cast<std::size_t>(unum - 1)]->step(state).vote;
+      if (vote.action.body && std::holds_alternative<rcss::commands::Move>(*vote.action.body)) {
+        const auto& move = std::get<rcss::commands::Move>(*vote.action.body);
+        sim.move(me, move.x, move.y);
+      } else {
+        execute(sim, me, vote);
+      }
+      if (chasers_may_play(world.play_mode)) {
+        chaser_kicks += chase(sim, world, world.player(rcss::Side::Right, unum), unum == nearest) ? 1 : 0;
+      }
+    }
+    sim.step();
+  }
+  return {world.team(rcss::Side::Left).score, world.team(rcss::Side::Right).score, chaser_kicks};
+}
+
+TEST(SequencerSimTest, ElevenRobotsOutscoreElevenChasersOverAHalf) {
+  for (const unsigned seed : {1U, 2U, 3U}) {
+    const auto [ours, theirs, chaser_kicks] = play_half(seed);
+    // The chasers did play (they kicked), but the robots scored more.
+    EXPECT_GT(chaser_kicks, 0) << seed;
+    EXPECT_GT(ours, theirs) << seed;
+  }
 }
 
 }  // namespace
