@@ -60,7 +60,7 @@ function(hamr_add_benchmark name)
 endfunction()
 
 # hamr_add_fuzzer(NAME SOURCES … [DEPS …] [SECONDS N] [CORPUS DIR]) — a
-# libFuzzer target (clang only) and a ctest entry that fuzzes it for a
+# libFuzzer target (clang only), part of the `hamr_fuzzers` target, and a ctest entry that fuzzes it for a
 # bounded time with a fixed seed, so the suite stays deterministic in length.
 function(hamr_add_fuzzer name)
   cmake_parse_arguments(ARG "" "SECONDS;CORPUS" "SOURCES;DEPS" ${ARGN})
@@ -68,6 +68,10 @@ function(hamr_add_fuzzer name)
     set(ARG_SECONDS 20)
   endif()
   add_executable(${name} ${ARG_SOURCES})
+  if(NOT TARGET hamr_fuzzers)
+    add_custom_target(hamr_fuzzers)
+  endif()
+  add_dependencies(hamr_fuzzers ${name})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
