@@ -7,3 +7,10 @@ add_subdirectory(controller/behaviors)
 add_subdirectory(telemetry)
 add_subdirectory(sequencer)
 add_subdirectory(deliberator)
+add_subdirectory(robot)
+
+# hamr-agent — the robot program (thin main around hamr::agent_robot).
+find_package(CLI11 REQUIRED)
+hamr_add_executable(hamr-agent
+  SOURCES main.cpp
+  DEPS hamr::agent_robot CLI11::CLI11)

@@ -80,6 +80,42 @@ void Auction::cancel(int task, int cycle) {
   }
 }
 
+void Auction::revise(int task, int cycle) {
+  const auto it = tasks_.find(task);
+  if (it == tasks_.end()) {
+    return;
+  }
+  Entry& entry = it->second;
+  if (entry.state != TaskState::Awarded && entry.state != TaskState::Underway) {
+    return;
+  }
+  std::vector<std::pair<int, int>> eligible;  // (utility, unum)
+  for (const auto& [unum, bid] : entry.bids) {
+    if (bid.utility > 0 && !entry.failed.contains(unum) && alive(unum, cycle)) {
+      eligible.emplace_back(bid.utility, unum);
+    }
+  }
+  // The same order as try_award, so every robot revises to the same winners.
+  std::sort(eligible.begin(), eligible.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first > b.first : a.second < b.second;
+  });
+  const auto count = std::min(eligible.size(), static_cast<std::size_t>(entry.task.robots_needed));
+  std::vector<int> winners;
+  for (std::size_t i = 0; i < count; ++i) {
+    winners.push_back(eligible[i].second);
+  }
+  std::vector<int> sorted_winners = winners;
+  std::vector<int> sorted_current = entry.assignees;
+  std::sort(sorted_winners.begin(), sorted_winners.end());
+  std::sort(sorted_current.begin(), sorted_current.end());
+  if (winners.empty() || sorted_winners == sorted_current) {
+    return;
+  }
+  entry.assignees = winners;
+  entry.award_cycle = cycle;
+  transition(entry, TaskState::Awarded, cycle, "revised", true);
+}
+
 std::vector<TaskEvent> Auction::step(int cycle) {
   // Robots holding a task of higher rank than the one being processed.
   std::set<int> busy;

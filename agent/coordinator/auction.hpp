@@ -83,6 +83,12 @@ class Auction {
   void record_report(int task, int unum, TaskOutcome outcome, int cycle);
   // Withdraws `task` (manager's cancel_task): it fails as "cancelled".
   void cancel(int task, int cycle);
+  // A bid heard after the round closed can show that an award was wrong (a
+  // robot that missed the best bid awarded the task to itself or to a
+  // weaker bidder): re-runs the award of an awarded or underway `task` with
+  // the bids known now and, if the winners differ, re-awards it (event
+  // reason "revised", reassigned). No effect on other states.
+  void revise(int task, int cycle);
 
   // Advances every task to `cycle`, in rank order, and returns all events
   // since the last step (in the order they happened).

@@ -14,6 +14,7 @@ namespace {
 constexpr int kReportPriority = 50;
 constexpr int kBidPriority = 40;
 constexpr int kCoveragePriority = 30;
+constexpr int kHeldBidPriority = 25;
 constexpr int kUtilityPriority = 20;
 constexpr int kWorldPriority = 10;
 // A marking choice held this long is announced as coverage.
@@ -89,6 +90,8 @@ std::optional<Message> Coordinator::hear(const rcss::sensors::Hear& hear, int cy
           }
         } else if constexpr (std::is_same_v<T, BidMessage>) {
           auction_.record_bid(message.task, message.unum, message.utility, cycle);
+          // A bid that arrives after the award may correct it.
+          auction_.revise(message.task, cycle);
           report_.bids.push_back({message.task, message.unum, message.utility, false});
         } else if constexpr (std::is_same_v<T, TaskReportMessage>) {
           auction_.record_report(message.task, message.unum, message.outcome, cycle);
@@ -371,6 +374,18 @@ OutboundPick Coordinator::gen_msg(const world::WorldState& world) {
     if (auto text = MessageCodec::encode(BidMessage{cycle_, self_, id, own})) {
       bid_texts[*text] = id;
       outbound_.push({Layer::Coordinator, kBidPriority, "bid", *text});
+    }
+  }
+  // A holder repeats its winning bid now and then, so a robot that missed
+  // it during the round revises a wrong award.
+  for (const int id : auction_.own_tasks()) {
+    const int own = auction_.bid(id, self_).value_or(0);
+    const int said = last_bid_said_.contains(id) ? last_bid_said_[id] : -1000;
+    if (own > 0 && cycle_ - said >= params_.utility_period) {
+      if (auto text = MessageCodec::encode(BidMessage{cycle_, self_, id, own})) {
+        bid_texts[*text] = id;
+        outbound_.push({Layer::Coordinator, kHeldBidPriority, "bid", *text});
+      }
     }
   }
   if (mark_) {

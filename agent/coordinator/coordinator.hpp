@@ -22,7 +22,9 @@ namespace hamr::agent::coordinator {
 struct CoordinatorParams {
   // Long rounds: with hear_max 1 a robot hears one team-mate a cycle, so
   // bids need time to spread (only robots still in the running repeat them).
-  AuctionParams auction{20, 50};
+  // With ten team-mates talking, one goes unheard by a given robot for 100
+  // cycles with probability 0.9^100 ≈ 3e-5, hence the silence limit.
+  AuctionParams auction{20, 100};
   MarkingParams marking{};
   // Opponents seen within this many cycles are marking candidates.
   int mark_candidate_max_age = 30;

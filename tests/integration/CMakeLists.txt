@@ -10,3 +10,14 @@ target_compile_definitions(integration_match_test PRIVATE
   HAMR_SIM_PATH="$<TARGET_FILE:hamr-sim>"
   HAMR_TEST_TEAM_PATH="$<TARGET_FILE:hamr-test-team>")
 add_dependencies(integration_match_test hamr-sim hamr-test-team)
+
+# HAMR robots (hamr-agent) against the scripted test team on hamr-sim.
+hamr_add_test(integration_agent_match_test
+  SOURCES agent_match_test.cpp
+  DEPS hamr::test_support nlohmann_json::nlohmann_json
+  LABELS integration)
+target_compile_definitions(integration_agent_match_test PRIVATE
+  HAMR_SIM_PATH="$<TARGET_FILE:hamr-sim>"
+  HAMR_TEST_TEAM_PATH="$<TARGET_FILE:hamr-test-team>"
+  HAMR_AGENT_PATH="$<TARGET_FILE:hamr-agent>")
+add_dependencies(integration_agent_match_test hamr-sim hamr-test-team hamr-agent)

@@ -117,6 +117,29 @@ TEST(CoordinatorTest, ABeatenBidderFallsQuietAndTheBestBidWins) {
   EXPECT_EQ(coordinator.teammate(6).tasks, std::vector<int>{3});
 }
 
+TEST(CoordinatorTest, ALateBetterBidRevisesAWrongSelfAward) {
+  CoordinatorParams params;
+  params.auction.bidding_cycles = 1;
+  Coordinator coordinator(4, false, params);
+  ASSERT_TRUE(coordinator.inject(mark_task(3, 9), 0));
+  auto world = world_at(4, 0, {-20.0, 0.0});
+  coordinator.gen_utility(world);
+  world.cycle = 1;
+  coordinator.gen_utility(world);  // nobody else heard: we win with 40
+  ASSERT_TRUE(coordinator.current_task());
+  (void)coordinator.take_report();
+  // Team-mate 6 had bid 80; we hear it only now.
+  coordinator.hear(teammate_says(6, "c6Bid380", 2), 2);
+  EXPECT_FALSE(coordinator.current_task());
+  EXPECT_EQ(coordinator.auction().assignees(3), std::vector<int>{6});
+  world.cycle = 2;
+  coordinator.gen_utility(world);
+  const auto report = coordinator.take_report();
+  ASSERT_FALSE(report.task_events.empty());
+  EXPECT_EQ(report.task_events[0].reason, "revised");
+  EXPECT_TRUE(report.task_events[0].reassigned);
+}
+
 TEST(CoordinatorTest, HoldsAMarkTaskUntilDoneThenReportsIt) {
   CoordinatorParams params;
   params.auction.bidding_cycles = 1;

@@ -1,0 +1,130 @@
+// hamr-agent: one HAMR robot on an RCSS server (hamr-sim or rcssserver).
+// Control JSON lines on stdin, telemetry JSON lines on stdout, logs on
+// stderr. See docs/agent.md.
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "agent/net/server_connection.hpp"
+#include "agent/robot/reactive_layers.hpp"
+#include "agent/robot/robot.hpp"
+#include "agent/robot/robot_loop.hpp"
+#include "agent/telemetry/control_reader.hpp"
+#include "agent/telemetry/telemetry.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_signal(int /*signal*/) { g_stop.store(true); }
+
+constexpr int kExitServerSilent = 2;
+constexpr int kExitNoConnection = 3;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace hamr::agent;
+  CLI::App app{"hamr-agent: one HAMR robot speaking the RCSS player protocol"};
+  net::ConnectOptions connect;
+  std::string arch = "hamr";
+  unsigned seed = 1;
+  int silence_ms = 10000;
+  std::size_t telemetry_capacity = telemetry::Telemetry::kDefaultCapacity;
+  bool no_control = false;
+  std::string control_path;
+  std::string log_level = "info";
+  int reconnect = 0;
+  app.add_option("--host", connect.host, "Server host")->capture_default_str();
+  app.add_option("--port", connect.port, "Server player port")->capture_default_str();
+  app.add_option("--team", connect.team, "Team name (1-15 of [A-Za-z0-9+_-])")
+      ->capture_default_str();
+  app.add_flag("--goalie", connect.goalie, "Connect as the goalie");
+  app.add_option("--arch", arch, "Architecture: hamr or reactive")
+      ->check(CLI::IsMember({"hamr", "reactive"}))
+      ->capture_default_str();
+  app.add_option("--seed", seed, "Seed for anything random in the robot")->capture_default_str();
+  app.add_option("--version", connect.version, "Player protocol version")->capture_default_str();
+  app.add_option("--reconnect", reconnect, "Reconnect as this uniform number (1-11)")
+      ->check(CLI::Range(1, 11));
+  app.add_option("--silence-timeout-ms", silence_ms,
+                 "Exit when the server has been silent this long")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--telemetry-capacity", telemetry_capacity,
+                 "Events buffered before telemetry drops (counted)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_flag("--no-control", no_control, "Do not read control messages from stdin");
+  app.add_option("--control", control_path,
+                 "Read control messages from this file or FIFO instead of stdin");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  auto logger = spdlog::stderr_color_mt("hamr-agent");
+  spdlog::set_default_logger(logger);
+  spdlog::set_level(spdlog::level::from_str(log_level));
+  if (reconnect > 0) {
+    connect.reconnect_unum = reconnect;
+  }
+
+  struct sigaction action {};
+  action.sa_handler = on_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGTERM, &action, nullptr);
+  sigaction(SIGINT, &action, nullptr);
+
+  auto connection = net::ServerConnection::connect(connect);
+  if (!connection) {
+    spdlog::error("cannot join {}:{}: {} ({})", connect.host, connect.port,
+                  net::to_string(connection.error().kind), connection.error().detail);
+    return kExitNoConnection;
+  }
+  spdlog::info("joined as {} {} on server port {}",
+               connection->welcome().side == hamr::rcss::Side::Left ? "left" : "right",
+               connection->welcome().unum, connection->server_port());
+
+  telemetry::Telemetry telemetry(std::cout, connect.team, telemetry_capacity);
+  robot::RobotConfig config;
+  config.team = connect.team;
+  config.goalie = connect.goalie;
+  if (arch == "reactive") {
+    config.talking.clear();
+  }
+  const auto params = connection->info().server().value_or(hamr::rcss::params::ServerParams{});
+  robot::Robot player(config, std::make_unique<robot::ReactiveLayers>(params), telemetry);
+  std::unique_ptr<telemetry::ControlReader> control;
+  int control_fd = -1;
+  if (!control_path.empty()) {
+    // Non-blocking so that opening a FIFO nobody writes to yet does not hang.
+    control_fd = ::open(control_path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (control_fd < 0) {
+      spdlog::error("cannot open control file {}", control_path);
+      return kExitNoConnection;
+    }
+    control = std::make_unique<telemetry::ControlReader>(control_fd);
+  } else if (!no_control) {
+    control = std::make_unique<telemetry::ControlReader>(STDIN_FILENO);
+  }
+  const auto reason = robot::run_robot(
+      *connection, player, control.get(), g_stop,
+      robot::LoopOptions{std::chrono::milliseconds(silence_ms), std::chrono::milliseconds(100)});
+  telemetry.emit("exit", player.world_model().time(), {{"reason", robot::to_string(reason)}});
+  telemetry.finish(player.world_model().time());
+  control.reset();
+  if (control_fd >= 0) {
+    ::close(control_fd);
+  }
+  spdlog::info("left: {} after {} cycles", robot::to_string(reason), player.cycles_decided());
+  return reason == robot::ExitReason::ServerSilent ? kExitServerSilent : 0;
+}

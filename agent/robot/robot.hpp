@@ -1,0 +1,86 @@
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+
+#include "agent/coordinator/coordinator.hpp"
+#include "agent/robot/decision_layers.hpp"
+#include "agent/telemetry/telemetry.hpp"
+#include "agent/world/world_model.hpp"
+#include "rcss/sensors/server_message.hpp"
+
+namespace hamr::agent::robot {
+
+// How a robot is set up.
+struct RobotConfig {
+  std::string team = "HAMR";
+  bool goalie = false;
+  coordinator::CoordinatorParams coordinator{};
+  // Which layers may talk at start (HAMR: the Coordinator only; the
+  // reactive baseline: none).
+  std::set<coordinator::Layer> talking{coordinator::Layer::Coordinator};
+};
+
+// What one decision cycle produced.
+struct CycleOutput {
+  // The datagram to send: the action's commands (at most one body command)
+  // and the Coordinator's say, in canonical text; "" when there is nothing.
+  std::string commands;
+  // Wall time of the decision (world model export to commands).
+  std::chrono::nanoseconds decision_time{0};
+};
+
+// One HAMR robot without its network: server messages go in (absorb), a
+// cycle's commands come out (decide). Inside: the world model (State), the
+// Coordinator (gen_utility, auction, marking, gen_msg), and the deciding
+// layers (Deliberator, Sequencer, Controller). Every decision and message
+// goes to telemetry. Control lines from the manager are applied between
+// cycles (control). The Coordinator is created when the init reply tells
+// our uniform number; tasks that arrive before are refused.
+// Owns the world model, Coordinator and layers; writes to a Telemetry it
+// does not own. Not thread-safe: one robot thread.
+class Robot {
+ public:
+  Robot(RobotConfig config, std::unique_ptr<DecisionLayers> layers,
+        telemetry::Telemetry& telemetry);
+
+  // Feeds one server message (init reply, parameters, sensors, hear…).
+  void absorb(const rcss::sensors::ServerMessage& message);
+
+  // Applies one control line (JSON); invalid lines are reported as a
+  // `control_error` event, never thrown.
+  void control(std::string_view line);
+
+  // One decision cycle at the world model's current time.
+  [[nodiscard]] CycleOutput decide();
+
+  [[nodiscard]] bool shutdown_requested() const { return shutdown_; }
+  // True once the referee announced time_over.
+  [[nodiscard]] bool time_over() const;
+  [[nodiscard]] const world::WorldModel& world_model() const { return world_; }
+  // Nullptr before the init reply.
+  [[nodiscard]] const coordinator::Coordinator* coordinator() const {
+    return coordinator_ ? &*coordinator_ : nullptr;
+  }
+  [[nodiscard]] int cycles_decided() const { return cycles_; }
+
+ private:
+  void ensure_coordinator();
+  void report(const coordinator::CoordinatorReport& report, int cycle);
+  void control_error(std::string code, std::string message, int cycle);
+
+  RobotConfig config_;
+  std::unique_ptr<DecisionLayers> layers_;
+  telemetry::Telemetry& telemetry_;
+  world::WorldModel world_;
+  std::optional<coordinator::Coordinator> coordinator_;
+  bool initialised_ = false;
+  bool shutdown_ = false;
+  int cycles_ = 0;
+};
+
+}  // namespace hamr::agent::robot

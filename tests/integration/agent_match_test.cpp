@@ -1,0 +1,364 @@
+// HAMR robots on hamr-sim: 11 hamr-agent processes against the scripted
+// test team, in synchronous mode, over loopback UDP. The robots' telemetry
+// (stdout) is read while the match runs; control lines go through a FIFO
+// per robot (--control).
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/child_process.hpp"
+
+namespace hamr::integration {
+namespace {
+
+using nlohmann::json;
+using std::chrono::milliseconds;
+using test_support::ChildProcess;
+namespace fs = std::filesystem;
+
+constexpr int kTeamSize = 11;
+
+struct Robot {
+  std::optional<ChildProcess> process;
+  int control = -1;
+  std::vector<json> events;
+  bool closed = false;
+  bool killed = false;
+  int exit_status = -1;
+};
+
+// One match: hamr-sim, 11 robots of team HAMR (left, goalie first), the
+// test team Beta (right). `on_event(robot, event)` sees every telemetry
+// event as it arrives and may write control lines or kill robots.
+class AgentMatch {
+ public:
+  AgentMatch(std::string name, int half_time, int seed) : dir_(fs::temp_directory_path() /
+      ("hamr-agent-match-" + std::to_string(::getpid()) + "-" + name)) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    half_time_ = half_time;
+    seed_ = seed;
+  }
+  ~AgentMatch() {
+    for (auto& robot : robots_) {
+      if (robot.control >= 0) {
+        ::close(robot.control);
+      }
+    }
+    fs::remove_all(dir_);
+  }
+
+  std::function<void(int, const json&)> on_event;
+
+  // Plays the match; false (with a test failure) when something could not
+  // start.
+  bool play() {
+    start(sim_,
+        {HAMR_SIM_PATH, "server::synch_mode=true", "server::auto_mode=true", "server::port=0",
+         "server::coach_port=0", "server::olcoach_port=0",
+         "server::half_time=" + std::to_string(half_time_), "server::nr_extra_halfs=0",
+         "server::penalty_shoot_outs=false", "server::kick_off_wait=10",
+         "server::game_over_wait=1", "server::game_log_dir=" + dir_.string(),
+         "server::text_log_dir=" + dir_.string(), "server::game_log_dated=false",
+         "server::text_log_dated=false", "server::synch_timeout_ms=2000",
+         "hamr::seed=" + std::to_string(seed_)});
+    if (!sim_) {
+      ADD_FAILURE() << "cannot start " << HAMR_SIM_PATH;
+      return false;
+    }
+    const auto banner = sim_->read_line(milliseconds(10000));
+    if (!banner || banner->find("players on port ") == std::string::npos) {
+      ADD_FAILURE() << "no banner from hamr-sim";
+      return false;
+    }
+    const std::string port =
+        std::to_string(std::stoi(banner->substr(banner->find("players on port ") + 16)));
+    robots_.resize(kTeamSize);
+    for (int n = 1; n <= kTeamSize; ++n) {
+      Robot& robot = robots_[static_cast<std::size_t>(n - 1)];
+      const auto fifo = dir_ / ("control-" + std::to_string(n));
+      ::mkfifo(fifo.c_str(), 0600);
+      // Read-write, so neither side blocks on open and the robot never sees
+      // end of file while we live.
+      robot.control = ::open(fifo.c_str(), O_RDWR | O_CLOEXEC);
+      std::vector<std::string> argv = {HAMR_AGENT_PATH, "--port", port, "--team", "HAMR",
+                                       "--seed", std::to_string(seed_ + n), "--control",
+                                       fifo.string(), "--log-level", "warn"};
+      if (n == 1) {
+        argv.push_back("--goalie");
+      }
+      start(robot.process, argv);
+      if (!robot.process) {
+        ADD_FAILURE() << "cannot start " << HAMR_AGENT_PATH;
+        return false;
+      }
+      // Wait for the server to take it, so robot n is uniform number n.
+      const std::string connected = "(HAMR " + std::to_string(n) + ") connected";
+      bool joined = false;
+      while (auto line = sim_->read_line(milliseconds(10000))) {
+        if (line->find(connected) != std::string::npos) {
+          joined = true;
+          break;
+        }
+      }
+      if (!joined) {
+        ADD_FAILURE() << "robot " << n << " did not connect";
+        return false;
+      }
+    }
+    start(beta_, {HAMR_TEST_TEAM_PATH, "Beta", port});
+    if (!beta_) {
+      ADD_FAILURE() << "cannot start " << HAMR_TEST_TEAM_PATH;
+      return false;
+    }
+    // Drain every robot's telemetry until all of them closed stdout.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(240);
+    while (std::chrono::steady_clock::now() < deadline) {
+      bool open = false;
+      for (int n = 1; n <= kTeamSize; ++n) {
+        Robot& robot = robots_[static_cast<std::size_t>(n - 1)];
+        if (robot.closed) {
+          continue;
+        }
+        open = true;
+        // A short receive wait per robot: the pipes are drained in turn, so
+        // no robot's telemetry writer ever blocks for long.
+        for (int burst = 0; burst < 64; ++burst) {
+          auto line = robot.process->read_line(milliseconds(burst == 0 ? 2 : 0));
+          if (!line) {
+            if (robot.process->wait(milliseconds(10))) {
+              const std::string rest = robot.process->read_rest(milliseconds(200));
+              std::size_t start = 0;
+              while (start < rest.size()) {
+                const auto end = rest.find('\n', start);
+                take(n, rest.substr(start, end - start));
+                if (end == std::string::npos) {
+                  break;
+                }
+                start = end + 1;
+              }
+              robot.closed = true;
+            }
+            break;
+          }
+          take(n, *line);
+        }
+      }
+      if (!open) {
+        break;
+      }
+    }
+    sim_status_ = sim_->wait(milliseconds(20000)).value_or(-1);
+    sim_stdout_ = sim_->read_rest(milliseconds(100));
+    beta_status_ = beta_->wait(milliseconds(10000)).value_or(-1);
+    for (auto& robot : robots_) {
+      robot.exit_status = robot.process->wait(milliseconds(5000)).value_or(-1);
+    }
+    for (const auto& entry : fs::directory_iterator(dir_)) {
+      if (entry.path().extension() == ".json") {
+        std::ifstream in(entry.path());
+        result_ = json::parse(std::string(std::istreambuf_iterator<char>(in), {}), nullptr, false);
+      }
+    }
+    return true;
+  }
+
+  // Writes one control line to robot `n`.
+  void control(int n, const std::string& line) {
+    const std::string text = line + "\n";
+    ASSERT_EQ(::write(robots_[static_cast<std::size_t>(n - 1)].control, text.data(), text.size()),
+              static_cast<ssize_t>(text.size()));
+  }
+  void control_all(const std::string& line) {
+    for (int n = 1; n <= kTeamSize; ++n) {
+      if (!robots_[static_cast<std::size_t>(n - 1)].killed) {
+        control(n, line);
+      }
+    }
+  }
+  void kill(int n) {
+    Robot& robot = robots_[static_cast<std::size_t>(n - 1)];
+    robot.killed = true;
+    robot.process->signal(SIGKILL);
+  }
+
+  [[nodiscard]] const Robot& robot(int n) const { return robots_[static_cast<std::size_t>(n - 1)]; }
+  [[nodiscard]] const json& result() const { return result_; }
+  [[nodiscard]] int sim_status() const { return sim_status_; }
+  [[nodiscard]] int beta_status() const { return beta_status_; }
+  [[nodiscard]] const std::string& sim_stdout() const { return sim_stdout_; }
+
+ private:
+  // ChildProcess moves but does not assign: construct in place.
+  static void start(std::optional<ChildProcess>& slot, const std::vector<std::string>& argv) {
+    if (auto spawned = ChildProcess::spawn(argv)) {
+      slot.emplace(std::move(*spawned));
+    }
+  }
+
+  void take(int n, const std::string& line) {
+    if (line.empty()) {
+      return;
+    }
+    json event = json::parse(line, nullptr, false);
+    if (event.is_discarded()) {
+      ADD_FAILURE() << "robot " << n << " wrote a line that is not JSON: " << line;
+      return;
+    }
+    robots_[static_cast<std::size_t>(n - 1)].events.push_back(event);
+    if (on_event) {
+      on_event(n, event);
+    }
+  }
+
+  fs::path dir_;
+  int half_time_ = 30;
+  int seed_ = 1;
+  std::optional<ChildProcess> sim_;
+  std::optional<ChildProcess> beta_;
+  std::vector<Robot> robots_;
+  json result_;
+  int sim_status_ = -1;
+  int beta_status_ = -1;
+  std::string sim_stdout_;
+};
+
+// Every robot's stream ends with telemetry_end, whose `sent` is the number
+// of events before it.
+void expect_complete_telemetry(const Robot& robot, int n) {
+  ASSERT_FALSE(robot.events.empty()) << "robot " << n;
+  const json& end = robot.events.back();
+  ASSERT_EQ(end["event"], "telemetry_end") << "robot " << n;
+  EXPECT_EQ(end["sent"].get<std::size_t>(), robot.events.size() - 1) << "robot " << n;
+  EXPECT_EQ(end["robot"], n);
+}
+
+std::string exit_reason(const Robot& robot) {
+  for (auto it = robot.events.rbegin(); it != robot.events.rend(); ++it) {
+    if ((*it)["event"] == "exit") {
+      return (*it)["reason"];
+    }
+  }
+  return "";
+}
+
+TEST(AgentMatchTest, ElevenRobotsPlayTheTestTeamToTimeOverAndAccountForEveryEvent) {
+  AgentMatch match("full", 30, 5);
+  ASSERT_TRUE(match.play());
+  EXPECT_EQ(match.sim_status(), 0) << match.sim_stdout();
+  EXPECT_EQ(match.beta_status(), 0);
+  ASSERT_TRUE(match.result().is_object()) << match.sim_stdout();
+  EXPECT_EQ(match.result()["cycles"], 600);
+  EXPECT_EQ(match.result()["left"]["name"], "HAMR");
+  const int ours = match.result()["left"]["score"];
+  const int theirs = match.result()["right"]["score"];
+  EXPECT_GT(ours, theirs) << "HAMR " << ours << " - " << theirs << " Beta";
+  EXPECT_GT(match.result()["left"]["says"].get<int>(), 600);
+  for (int n = 1; n <= kTeamSize; ++n) {
+    const Robot& robot = match.robot(n);
+    EXPECT_EQ(robot.exit_status, 0) << "robot " << n;
+    EXPECT_EQ(exit_reason(robot), "time_over") << "robot " << n;
+    expect_complete_telemetry(robot, n);
+    std::set<std::string> kinds;
+    for (const auto& event : robot.events) {
+      kinds.insert(event["event"].get<std::string>());
+    }
+    for (const char* kind : {"cycle_stats", "say", "heard", "play"}) {
+      EXPECT_TRUE(kinds.contains(kind)) << "robot " << n << " sent no " << kind;
+    }
+  }
+}
+
+TEST(AgentMatchTest, AnInjectedMarkTaskIsAwardedToOneRobotDoneAndReawardedWhenItsRobotDies) {
+  AgentMatch match("task", 60, 9);
+  bool injected = false;
+  bool second_injected = false;
+  std::map<int, std::set<int>> completers;   // task → robots named "completed by"
+  std::map<int, std::vector<int>> last_view;  // robot → its last award of task 1
+  std::optional<int> victim;
+  int victim_cycle = -1;
+  std::set<int> reawarded_to;  // task 2, after the kill, as its new owners see it
+  match.on_event = [&](int n, const json& event) {
+    const std::string kind = event["event"];
+    const int cycle = event["cycle"];
+    if (!injected && kind == "cycle_stats" && cycle >= 20) {
+      injected = true;
+      match.control_all(
+          R"({"type":"inject_task","id":1,"kind":"mark","params":{"unum":9},"priority":1})");
+    }
+    if (kind == "award" && event["task"] == 1) {
+      last_view[n] = event["assignees"].get<std::vector<int>>();
+    }
+    if (kind == "award" && event["self"] == true && event["task"] == 2) {
+      if (victim && n != *victim) {
+        reawarded_to.insert(n);
+      }
+      if (!victim) {
+        victim = n;
+        victim_cycle = cycle;
+        match.kill(n);
+      }
+    }
+    if (kind == "task_state" && event["to"] == "completed") {
+      const std::string reason = event["reason"];
+      completers[event["task"].get<int>()].insert(std::stoi(reason.substr(reason.rfind(' ') + 1)));
+      if (event["task"] == 1 && !second_injected) {
+        second_injected = true;
+        // Far up the pitch and held for a while, so the first owner is
+        // killed long before it could finish.
+        match.control_all(
+            R"({"type":"inject_task","id":2,"kind":"guard","params":{"x":40,"y":-25,"radius":2}})");
+      }
+    }
+  };
+  ASSERT_TRUE(match.play());
+  EXPECT_EQ(match.sim_status(), 0) << match.sim_stdout();
+  EXPECT_TRUE(injected);
+  // Task 1: every robot's last word on it names the same single robot, and
+  // that one completed it.
+  std::set<std::vector<int>> views;
+  for (const auto& [robot, assignees] : last_view) {
+    views.insert(assignees);
+  }
+  ASSERT_EQ(views.size(), 1U) << "robots disagree on who holds task 1";
+  ASSERT_EQ(views.begin()->size(), 1U);
+  EXPECT_EQ(completers[1], std::set<int>{views.begin()->front()});
+  // Task 2: its first owner was killed, another robot took it over.
+  ASSERT_TRUE(victim) << "task 2 was never awarded";
+  std::string history;
+  const int witness = *victim == 2 ? 3 : 2;
+  for (const auto& event : match.robot(witness).events) {
+    if ((event["event"] == "task_state" || event["event"] == "bid") && event["task"] == 2) {
+      history += event.dump() + "\n";
+    }
+  }
+  EXPECT_FALSE(reawarded_to.empty()) << "task 2 not re-awarded after robot " << *victim
+                                     << " died at cycle " << victim_cycle << "; robot "
+                                     << witness << " saw:\n" << history;
+  for (int n = 1; n <= kTeamSize; ++n) {
+    if (victim && n == *victim) {
+      continue;
+    }
+    const Robot& robot = match.robot(n);
+    EXPECT_EQ(robot.exit_status, 0) << "robot " << n;
+    expect_complete_telemetry(robot, n);
+  }
+}
+
+}  // namespace
+}  // namespace hamr::integration
