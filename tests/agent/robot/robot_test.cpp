@@ -1,0 +1,120 @@
+#include "agent/robot/robot.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "agent/robot/reactive_layers.hpp"
+#include "rcss/sensors/server_message.hpp"
+
+namespace hamr::agent::robot {
+namespace {
+
+using nlohmann::json;
+
+rcss::sensors::ServerMessage parse(const std::string& text) {
+  auto message = rcss::sensors::parse_server_message(text);
+  EXPECT_TRUE(message) << text;
+  return *message;
+}
+
+std::string sense_body(int time) {
+  return "(sense_body " + std::to_string(time) +
+         " (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) "
+         "(dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0))";
+}
+
+std::vector<json> events_of(const std::string& text) {
+  std::vector<json> events;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    events.push_back(json::parse(line));
+  }
+  return events;
+}
+
+struct Fixture {
+  std::ostringstream out;
+  telemetry::Telemetry telemetry{out, "HAMR"};
+  Robot robot{RobotConfig{}, std::make_unique<ReactiveLayers>(rcss::params::ServerParams{}),
+              telemetry};
+
+  explicit Fixture(int unum) {
+    robot.absorb(parse("(init l " + std::to_string(unum) + " before_kick_off)"));
+    robot.absorb(parse(sense_body(0)));
+  }
+  std::vector<json> finish() {
+    telemetry.finish(robot.world_model().time());
+    return events_of(out.str());
+  }
+};
+
+TEST(RobotTest, BeforeKickOffItMovesToItsSpot) {
+  Fixture fixture(7);
+  const auto output = fixture.robot.decide();
+  EXPECT_EQ(output.commands, "(move -15 -7)");
+  EXPECT_EQ(fixture.robot.cycles_decided(), 1);
+  const auto events = fixture.finish();
+  ASSERT_GE(events.size(), 3U);
+  EXPECT_EQ(events[0]["event"], "play");
+  EXPECT_EQ(events[0]["situation"], "before_kick_off");
+  EXPECT_EQ(events[0]["robot"], 7);
+  EXPECT_EQ(events[1]["event"], "cycle_stats");
+  EXPECT_TRUE(events[1]["decision_us"].is_number_integer());
+}
+
+TEST(RobotTest, AnInjectedTaskIsBidForAndSaidInTheSameDatagram) {
+  Fixture fixture(7);
+  fixture.robot.control(R"({"type":"inject_task","id":1,"kind":"goto","params":{"x":-15,"y":-7}})");
+  const auto output = fixture.robot.decide();
+  // The move, then the bid: robot 7, task 1, cycle 0 ('a').
+  EXPECT_EQ(output.commands.rfind("(move -15 -7)(say \"a7Bid1", 0), 0U) << output.commands;
+  const auto events = fixture.finish();
+  std::vector<std::string> kinds;
+  for (const auto& event : events) {
+    kinds.push_back(event["event"]);
+  }
+  for (const char* kind : {"task_state", "utility", "bid", "say"}) {
+    EXPECT_NE(std::find(kinds.begin(), kinds.end(), kind), kinds.end()) << kind;
+  }
+}
+
+TEST(RobotTest, BadControlLinesBecomeTelemetryAndShutdownIsHonoured) {
+  Fixture fixture(3);
+  fixture.robot.control("not json");
+  fixture.robot.control(R"({"type":"inject_task","id":1,"kind":"dance"})");
+  fixture.robot.control(R"({"type":"inject_task","id":2,"kind":"intercept"})");
+  fixture.robot.control(R"({"type":"inject_task","id":2,"kind":"intercept"})");
+  EXPECT_FALSE(fixture.robot.shutdown_requested());
+  fixture.robot.control(R"({"type":"shutdown"})");
+  EXPECT_TRUE(fixture.robot.shutdown_requested());
+  const auto events = fixture.finish();
+  std::vector<std::string> codes;
+  for (const auto& event : events) {
+    if (event["event"] == "control_error") {
+      codes.push_back(event["code"]);
+    }
+  }
+  EXPECT_EQ(codes, (std::vector<std::string>{"control.bad_json", "control.bad_field",
+                                             "control.task_refused"}));
+}
+
+TEST(RobotTest, SetCommSilencesTheCoordinator) {
+  Fixture fixture(7);
+  fixture.robot.control(R"({"type":"set_comm","layers":[]})");
+  fixture.robot.control(R"({"type":"inject_task","id":1,"kind":"goto","params":{"x":0,"y":0}})");
+  const auto output = fixture.robot.decide();
+  EXPECT_EQ(output.commands.find("(say"), std::string::npos) << output.commands;
+}
+
+TEST(RobotTest, TimeOverIsNoticedFromTheReferee) {
+  Fixture fixture(2);
+  EXPECT_FALSE(fixture.robot.time_over());
+  fixture.robot.absorb(parse("(hear 6000 referee time_over)"));
+  EXPECT_TRUE(fixture.robot.time_over());
+}
+
+}  // namespace
+}  // namespace hamr::agent::robot
