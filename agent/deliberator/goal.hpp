@@ -13,8 +13,6 @@ namespace hamr::agent::deliberator {
 struct SubTask {
   coordinator::Task task;
   int owner = 0;
-
-  friend bool operator==(const SubTask&, const SubTask&) = default;
 };
 
 // A team goal as the Deliberator keeps it: the injected task (kind

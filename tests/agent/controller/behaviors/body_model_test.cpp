@@ -9,9 +9,7 @@ namespace {
 
 using testing::crafted_state;
 using testing::default_model;
-
-// Ball 0.5 m straight ahead: 0.115 m beyond the player and ball radii.
-constexpr double kRateAhead = 0.027 * (1.0 - 0.25 * 0.115 / 0.7);
+using testing::kRateAhead;
 
 TEST(BodyModelTest, KickableAreaAndKickableBall) {
   const BodyModel model = default_model();

@@ -11,6 +11,10 @@
 
 namespace hamr::agent::controller::behaviors::testing {
 
+// The kick rate of the default type for a ball 0.5 m straight ahead:
+// 0.115 m beyond the player and ball radii.
+inline constexpr double kRateAhead = 0.027 * (1.0 - 0.25 * 0.115 / 0.7);
+
 // The default-type model for the v19 default server parameters.
 inline BodyModel default_model() {
   const rcss::params::ServerParams server;

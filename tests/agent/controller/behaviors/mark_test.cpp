@@ -14,9 +14,6 @@ using testing::put_opponent;
 using testing::put_teammate;
 namespace cmd = rcss::commands;
 
-// Ball 0.5 m straight ahead: 0.115 m beyond the player and ball radii.
-constexpr double kRateAhead = 0.027 * (1.0 - 0.25 * 0.115 / 0.7);
-
 TEST(MarkTest, StandsGoalSideOfTheOpponent) {
   const BodyModel model = default_model();
   Mark mark("mark", model);
