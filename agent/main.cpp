@@ -15,6 +15,7 @@
 #include <spdlog/spdlog.h>
 
 #include "agent/net/server_connection.hpp"
+#include "agent/robot/hamr_layers.hpp"
 #include "agent/robot/reactive_layers.hpp"
 #include "agent/robot/robot.hpp"
 #include "agent/robot/robot_loop.hpp"
@@ -98,11 +99,16 @@ int main(int argc, char** argv) {
   robot::RobotConfig config;
   config.team = connect.team;
   config.goalie = connect.goalie;
-  if (arch == "reactive") {
-    config.talking.clear();
-  }
   const auto params = connection->info().server().value_or(hamr::rcss::params::ServerParams{});
-  robot::Robot player(config, std::make_unique<robot::ReactiveLayers>(params), telemetry);
+  std::unique_ptr<robot::DecisionLayers> layers;
+  if (arch == "hamr") {
+    const auto& types = connection->info().types();
+    const auto type = types.contains(0) ? types.at(0) : hamr::rcss::params::PlayerType{};
+    layers = std::make_unique<robot::HamrLayers>(params, type);
+  } else {
+    layers = std::make_unique<robot::ReactiveLayers>(params);
+  }
+  robot::Robot player(config, std::move(layers), telemetry);
   std::unique_ptr<telemetry::ControlReader> control;
   int control_fd = -1;
   if (!control_path.empty()) {

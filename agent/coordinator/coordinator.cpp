@@ -14,7 +14,9 @@ namespace {
 constexpr int kReportPriority = 50;
 constexpr int kBidPriority = 40;
 constexpr int kCoveragePriority = 30;
-constexpr int kHeldBidPriority = 25;
+constexpr int kHeldBidPriority = 35;
+// Cycles after an award during which the holder repeats its bid every cycle.
+constexpr int kFreshAwardCycles = 30;
 constexpr int kUtilityPriority = 20;
 constexpr int kWorldPriority = 10;
 // A marking choice held this long is announced as coverage.
@@ -229,6 +231,7 @@ void Coordinator::update_own_tasks(const world::WorldState& world) {
     OwnTask& own = entry->second;
     if (fresh) {
       own.last_target_seen = cycle_;
+      own.since = cycle_;
     }
     std::optional<TaskOutcome> outcome;
     switch (task->kind) {
@@ -376,12 +379,15 @@ OutboundPick Coordinator::gen_msg(const world::WorldState& world) {
       outbound_.push({Layer::Coordinator, kBidPriority, "bid", *text});
     }
   }
-  // A holder repeats its winning bid now and then, so a robot that missed
-  // it during the round revises a wrong award.
+  // A holder repeats its winning bid — every cycle just after the award,
+  // then now and then — so a robot that missed it during the round (and
+  // may believe it won) revises the award.
   for (const int id : auction_.own_tasks()) {
     const int own = auction_.bid(id, self_).value_or(0);
     const int said = last_bid_said_.contains(id) ? last_bid_said_[id] : -1000;
-    if (own > 0 && cycle_ - said >= params_.utility_period) {
+    const auto held = own_.find(id);
+    const bool fresh = held != own_.end() && cycle_ - held->second.since < kFreshAwardCycles;
+    if (own > 0 && cycle_ - said >= (fresh ? 1 : params_.utility_period)) {
       if (auto text = MessageCodec::encode(BidMessage{cycle_, self_, id, own})) {
         bid_texts[*text] = id;
         outbound_.push({Layer::Coordinator, kHeldBidPriority, "bid", *text});

@@ -157,6 +157,8 @@ class Coordinator {
   struct OwnTask {
     int hold = 0;
     int last_target_seen = -1;
+    // When this robot took the task.
+    int since = 0;
   };
   struct PendingReport {
     TaskReportMessage message;

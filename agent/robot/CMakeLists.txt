@@ -5,8 +5,9 @@ find_package(spdlog REQUIRED)
 
 hamr_add_library(agent_robot
   SOURCES
+    hamr_layers.cpp
     reactive_layers.cpp
     robot.cpp
     robot_loop.cpp
-  DEPS hamr::agent_world hamr::agent_controller hamr::agent_coordinator hamr::agent_telemetry
+  DEPS hamr::agent_deliberator hamr::agent_world hamr::agent_controller hamr::agent_coordinator hamr::agent_telemetry
        hamr::agent_net hamr::rcss_geometry spdlog::spdlog fmt::fmt)

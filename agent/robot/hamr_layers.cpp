@@ -1,0 +1,59 @@
+#include "agent/robot/hamr_layers.hpp"
+
+#include <utility>
+
+#include "agent/sequencer/formation.hpp"
+#include "agent/sequencer/play_type.hpp"
+#include "agent/sequencer/replan_reason.hpp"
+
+namespace hamr::agent::robot {
+
+HamrLayers::HamrLayers(rcss::params::ServerParams server, rcss::params::PlayerType type)
+    : deliberator_(controller::behaviors::BodyModel(std::move(server), std::move(type))) {}
+
+void HamrLayers::set_goal(const telemetry::SetGoal& goal) { pending_goals_.push_back(goal); }
+
+void HamrLayers::alert(const coordinator::CoordinatorReport::Alert& /*alert*/) {
+  deliberator_.alert();
+}
+
+controller::Action HamrLayers::decide(const world::WorldState& world,
+                                      coordinator::Coordinator& coordinator,
+                                      std::vector<LayerEvent>& events) {
+  for (const auto& goal : pending_goals_) {
+    coordinator::Task task;
+    // Goal ids only name the goal inside this robot's Deliberator.
+    task.id = goal_ids_++ % 50;
+    task.kind = goal.kind == telemetry::SetGoal::Kind::Formation ? coordinator::TaskKind::Formation
+                                                                 : coordinator::TaskKind::Play;
+    task.params.name = goal.name;
+    if (auto set = deliberator_.set_goal(task, world); !set) {
+      events.push_back({"control_error", {{"code", "control.bad_goal"}, {"message", set.error()}}});
+    }
+  }
+  pending_goals_.clear();
+
+  deliberator_.set_awarded_task(coordinator.current_task());
+  const auto mark = coordinator.mark_choice();
+  deliberator_.sequencer().set_mark(mark ? mark->opponent : 0);
+  auto result = deliberator_.step(world);
+  if (result.replan) {
+    events.push_back({"replan",
+                      {{"reason", sequencer::to_string(*result.replan)}, {"layer", "sequencer"}}});
+  }
+  if (result.play) {
+    events.push_back({"play",
+                      {{"type", sequencer::to_string(result.play->type)},
+                       {"formation", sequencer::to_string(result.play->formation)},
+                       {"handler", result.play->preferred_handler},
+                       {"deadline", result.play->deadline_cycle}}});
+  }
+  for (const auto& help : deliberator_.take_help_requests()) {
+    // Every robot decomposes the same goal into the same ids; a duplicate
+    // just means a team-mate's request reached our auction first.
+    (void)coordinator.inject(help, world.cycle);
+  }
+  return result.vote.action;
+}
+
+}  // namespace hamr::agent::robot
