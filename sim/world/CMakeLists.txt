@@ -3,4 +3,4 @@
 hamr_add_library(sim_world
   SOURCES
     world_factory.cpp
-  DEPS hamr::rcss_core hamr::rcss_params Eigen3::Eigen)
+  DEPS hamr::rcss_core hamr::rcss_params hamr::rcss_geometry Eigen3::Eigen)

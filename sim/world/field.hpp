@@ -2,24 +2,26 @@
 
 #include <Eigen/Core>
 
+#include "rcss/geometry/field.hpp"
+
 namespace hamr::sim::world {
 
-// Hard-coded pitch geometry of rcssserver (not server parameters, §6.1).
-// Global frame: origin at the centre spot, +x towards the right goal.
-inline constexpr double kPitchLength = 105.0;
-inline constexpr double kPitchWidth = 68.0;
-inline constexpr double kPitchHalfLength = kPitchLength / 2.0;
-inline constexpr double kPitchHalfWidth = kPitchWidth / 2.0;
-inline constexpr double kPitchMargin = 5.0;
-inline constexpr double kGoalDepth = 2.44;
-inline constexpr double kPenaltyAreaLength = 16.5;
-inline constexpr double kPenaltyAreaHalfWidth = 40.32 / 2.0;
-inline constexpr double kGoalAreaLength = 5.5;
-inline constexpr double kGoalAreaHalfWidth = 18.32 / 2.0;
-inline constexpr double kCentreCircleRadius = 9.15;
-inline constexpr double kKickOffClearDistance = 9.15;
-inline constexpr double kCornerKickMargin = 1.0;
-inline constexpr double kGoalPostRadius = 0.06;
+// The pitch geometry (rcss::geometry, §6.1) under the names the simulator
+// uses. Global frame: origin at the centre spot, +x towards the right goal.
+using rcss::geometry::kCornerKickMargin;
+using rcss::geometry::kGoalAreaLength;
+using rcss::geometry::kGoalDepth;
+using rcss::geometry::kGoalPostRadius;
+using rcss::geometry::kKickOffClearDistance;
+using rcss::geometry::kPenaltyAreaLength;
+using rcss::geometry::kPitchHalfLength;
+using rcss::geometry::kPitchHalfWidth;
+using rcss::geometry::kPitchLength;
+using rcss::geometry::kPitchMargin;
+using rcss::geometry::kPitchWidth;
+inline constexpr double kPenaltyAreaHalfWidth = rcss::geometry::kPenaltyAreaWidth / 2.0;
+inline constexpr double kGoalAreaHalfWidth = rcss::geometry::kGoalAreaWidth / 2.0;
+inline constexpr double kCentreCircleRadius = rcss::geometry::kCenterCircleRadius;
 
 // Cycles the referee waits after a goal before the next kick-off.
 inline constexpr int kAfterGoalWait = 50;
