@@ -12,7 +12,7 @@ port="${2:-6700}"
 
 "$build/sim/match/hamr-sim" server::synch_mode=true server::auto_mode=true \
   server::kick_off_wait=1 server::game_over_wait=1 \
-  server::game_logging=false server::text_logging=false hamr::seed=1 \
+  server::game_logging=false server::text_logging=false hamr::seed=1 hamr::result_file=/dev/null \
   server::port="$port" server::coach_port=$((port + 1)) server::olcoach_port=$((port + 2)) \
   | grep --line-buffered -E '^\{"left"' &
 sim=$!
