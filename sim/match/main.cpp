@@ -14,7 +14,7 @@
 namespace {
 
 // Where the result JSON goes: hamr::result_file, else next to the game log
-// (same name, .json), else game_log_dir/hamr-result.json.
+// (same name, .json); empty without either (stdout only).
 std::string result_path(const hamr::sim::match::Options& options,
                         const hamr::sim::match::MatchResult& result) {
   if (!options.result_file.empty()) {
@@ -23,7 +23,7 @@ std::string result_path(const hamr::sim::match::Options& options,
   if (!result.game_log.empty()) {
     return std::filesystem::path(result.game_log).replace_extension(".json").string();
   }
-  return (std::filesystem::path(options.server.game_log_dir) / "hamr-result.json").string();
+  return {};
 }
 
 }  // namespace
@@ -60,6 +60,9 @@ int main(int argc, char** argv) {
   const std::string json = result->to_json();
   std::cout << json << std::endl;
   const std::string path = result_path(*options, *result);
+  if (path.empty()) {
+    return 0;
+  }
   std::ofstream file(path);
   file << json << '\n';
   if (!file) {

@@ -28,7 +28,7 @@ struct Options {
   // missing (done)s. rcssserver hard-codes 1250 ms; it has no such option.
   int synch_timeout_ms = 200;
   // hamr::result_file — where the result JSON is written; empty: into the
-  // game log folder as <log name>.json (or hamr-result.json).
+  // game log folder as <log name>.json (nowhere but stdout without a game log).
   std::string result_file;
   // --help / -h was given.
   bool help = false;
