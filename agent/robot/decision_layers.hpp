@@ -9,6 +9,8 @@
 #include "agent/coordinator/coordinator.hpp"
 #include "agent/telemetry/control_message.hpp"
 #include "agent/world/world_state.hpp"
+#include "rcss/params/player_type.hpp"
+#include "rcss/params/server_params.hpp"
 
 namespace hamr::agent::robot {
 
@@ -42,6 +44,12 @@ class DecisionLayers {
   // An appreciable change the Coordinator noticed (assignee silent, task
   // cancelled…): the Deliberator replans at the next decide().
   virtual void alert(const coordinator::CoordinatorReport::Alert& alert) = 0;
+
+  // The robot's heterogeneous player type became known or changed (the
+  // automatic assignment at the first kick-off, a substitution). Layers that
+  // model the robot's body rebuild that model; the default ignores it.
+  virtual void set_player_type(const rcss::params::ServerParams& /*server*/,
+                               const rcss::params::PlayerType& /*type*/) {}
 };
 
 }  // namespace hamr::agent::robot

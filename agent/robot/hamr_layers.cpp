@@ -17,6 +17,11 @@ void HamrLayers::alert(const coordinator::CoordinatorReport::Alert& /*alert*/) {
   deliberator_.alert();
 }
 
+void HamrLayers::set_player_type(const rcss::params::ServerParams& server,
+                                 const rcss::params::PlayerType& type) {
+  deliberator_.sequencer().model() = controller::behaviors::BodyModel(server, type);
+}
+
 controller::Action HamrLayers::decide(const world::WorldState& world,
                                       coordinator::Coordinator& coordinator,
                                       std::vector<LayerEvent>& events) {

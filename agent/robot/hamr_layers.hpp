@@ -25,6 +25,8 @@ class HamrLayers : public DecisionLayers {
   // Applied at the next decide(), when there is a state to decompose with.
   void set_goal(const telemetry::SetGoal& goal) override;
   void alert(const coordinator::CoordinatorReport::Alert& alert) override;
+  void set_player_type(const rcss::params::ServerParams& server,
+                       const rcss::params::PlayerType& type) override;
 
  private:
   deliberator::Deliberator deliberator_;

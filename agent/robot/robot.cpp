@@ -173,6 +173,10 @@ CycleOutput Robot::decide() {
   coordinator_->gen_utility(world);
   report(coordinator_->take_report(), cycle);
 
+  if (world_.self_type().id != layers_type_id_) {
+    layers_type_id_ = world_.self_type().id;
+    layers_->set_player_type(world_.server_params(), world_.self_type());
+  }
   std::vector<LayerEvent> events;
   controller::Action action = layers_->decide(world, *coordinator_, events);
   // Only the outbound queue talks: the Controller's say channel is not used.

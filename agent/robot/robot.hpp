@@ -81,6 +81,8 @@ class Robot {
   bool initialised_ = false;
   bool shutdown_ = false;
   int cycles_ = 0;
+  // The player type id the layers were last told about (-1: none yet).
+  int layers_type_id_ = -1;
 };
 
 }  // namespace hamr::agent::robot

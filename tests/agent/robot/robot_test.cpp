@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "agent/robot/reactive_layers.hpp"
+#include "rcss/params/player_type.hpp"
 #include "rcss/sensors/server_message.hpp"
 
 namespace hamr::agent::robot {
@@ -50,6 +51,45 @@ struct Fixture {
     return events_of(out.str());
   }
 };
+
+// Deciding layers that only record which player types they were told about.
+class TypeRecordingLayers : public DecisionLayers {
+ public:
+  explicit TypeRecordingLayers(std::vector<int>& types) : types_(types) {}
+  controller::Action decide(const world::WorldState&, coordinator::Coordinator&,
+                            std::vector<LayerEvent>&) override {
+    return {};
+  }
+  void set_goal(const telemetry::SetGoal&) override {}
+  void alert(const coordinator::CoordinatorReport::Alert&) override {}
+  void set_player_type(const rcss::params::ServerParams&,
+                       const rcss::params::PlayerType& type) override {
+    types_.push_back(type.id);
+  }
+
+ private:
+  std::vector<int>& types_;
+};
+
+TEST(RobotTest, LayersLearnThePlayerTypeOnceAndWhenItChanges) {
+  std::vector<int> types;
+  std::ostringstream out;
+  telemetry::Telemetry telemetry{out, "HAMR"};
+  Robot robot{RobotConfig{}, std::make_unique<TypeRecordingLayers>(types), telemetry};
+  robot.absorb(parse("(init l 7 before_kick_off)"));
+  rcss::params::PlayerType heavy;
+  heavy.id = 3;
+  heavy.player_decay = 0.45;
+  robot.absorb(parse(heavy.to_message(19)));
+  robot.absorb(parse(sense_body(0)));
+  (void)robot.decide();
+  (void)robot.decide();
+  robot.absorb(parse("(change_player_type 7 3)"));
+  robot.absorb(parse(sense_body(1)));
+  (void)robot.decide();
+  EXPECT_EQ(types, (std::vector<int>{0, 3}));
+  telemetry.finish(1);
+}
 
 TEST(RobotTest, BeforeKickOffItMovesToItsSpot) {
   Fixture fixture(7);
