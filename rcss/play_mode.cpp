@@ -104,4 +104,72 @@ bool ignores_kicks(PlayMode mode) {
   return mode == PlayMode::BeforeKickOff || mode == PlayMode::TimeOver || is_stoppage(mode);
 }
 
+std::optional<ModeSide> mode_side(PlayMode mode) {
+  // No default: a new mode must be classified here (-Wswitch).
+  switch (mode) {
+    case PlayMode::Null:
+    case PlayMode::BeforeKickOff:
+    case PlayMode::TimeOver:
+    case PlayMode::PlayOn:
+    case PlayMode::DropBall:
+    case PlayMode::FirstHalfOver:
+    case PlayMode::Pause:
+    case PlayMode::HumanJudge:
+      return std::nullopt;
+    case PlayMode::KickOffL:
+    case PlayMode::KickInL:
+    case PlayMode::FreeKickL:
+    case PlayMode::CornerKickL:
+    case PlayMode::GoalKickL:
+    case PlayMode::PenaltyKickL:
+    case PlayMode::IndirectFreeKickL:
+    case PlayMode::PenaltySetupL:
+    case PlayMode::PenaltyReadyL:
+    case PlayMode::PenaltyTakenL:
+      return ModeSide{Side::Left, ModeRole::Taker};
+    case PlayMode::KickOffR:
+    case PlayMode::KickInR:
+    case PlayMode::FreeKickR:
+    case PlayMode::CornerKickR:
+    case PlayMode::GoalKickR:
+    case PlayMode::PenaltyKickR:
+    case PlayMode::IndirectFreeKickR:
+    case PlayMode::PenaltySetupR:
+    case PlayMode::PenaltyReadyR:
+    case PlayMode::PenaltyTakenR:
+      return ModeSide{Side::Right, ModeRole::Taker};
+    case PlayMode::OffsideL:
+    case PlayMode::FoulChargeL:
+    case PlayMode::FoulPushL:
+    case PlayMode::FoulMultipleAttackL:
+    case PlayMode::FoulBallOutL:
+    case PlayMode::BackPassL:
+    case PlayMode::FreeKickFaultL:
+    case PlayMode::CatchFaultL:
+    case PlayMode::IllegalDefenseL:
+      return ModeSide{Side::Left, ModeRole::Offender};
+    case PlayMode::OffsideR:
+    case PlayMode::FoulChargeR:
+    case PlayMode::FoulPushR:
+    case PlayMode::FoulMultipleAttackR:
+    case PlayMode::FoulBallOutR:
+    case PlayMode::BackPassR:
+    case PlayMode::FreeKickFaultR:
+    case PlayMode::CatchFaultR:
+    case PlayMode::IllegalDefenseR:
+      return ModeSide{Side::Right, ModeRole::Offender};
+    case PlayMode::GoalL:
+      return ModeSide{Side::Left, ModeRole::Scorer};
+    case PlayMode::GoalR:
+      return ModeSide{Side::Right, ModeRole::Scorer};
+    case PlayMode::PenaltyMissL:
+    case PlayMode::PenaltyScoreL:
+      return ModeSide{Side::Left, ModeRole::Kicker};
+    case PlayMode::PenaltyMissR:
+    case PlayMode::PenaltyScoreR:
+      return ModeSide{Side::Right, ModeRole::Kicker};
+  }
+  return std::nullopt;
+}
+
 }  // namespace hamr::rcss

@@ -3,6 +3,8 @@
 #include <optional>
 #include <string_view>
 
+#include "rcss/side.hpp"
+
 namespace hamr::rcss {
 
 // The referee's play modes with the ids monitors and game logs use
@@ -79,5 +81,31 @@ bool is_stoppage(PlayMode mode);
 
 // Modes in which kicks and tackles have no effect on the ball.
 bool ignores_kicks(PlayMode mode);
+
+// What the side named by a mode's _l/_r suffix did or is about to do.
+enum class ModeRole {
+  // Takes the set play: kick_off, kick_in, free_kick, indirect_free_kick,
+  // corner_kick, goal_kick, penalty_kick, penalty_setup/ready/taken.
+  Taker,
+  // Committed the infringement; the other side takes the free kick:
+  // offside, foul_*, back_pass, free_kick_fault, catch_fault, illegal_defense.
+  Offender,
+  // Scored (goal); the other side kicks off next.
+  Scorer,
+  // Took the penalty kick whose outcome is announced (penalty_miss,
+  // penalty_score); neither side has a restart to take yet.
+  Kicker,
+};
+
+// The side a mode's suffix names and that side's role.
+struct ModeSide {
+  Side side = Side::Left;
+  ModeRole role = ModeRole::Taker;
+};
+
+// The side named by `mode`'s _l/_r suffix and its role; nothing for modes
+// without a side (null, before_kick_off, time_over, play_on, drop_ball,
+// first_half_over, pause, human_judge).
+std::optional<ModeSide> mode_side(PlayMode mode);
 
 }  // namespace hamr::rcss

@@ -100,11 +100,12 @@ HighLevelWorldModel::Interception HighLevelWorldModel::intercept(
 }
 
 PlaySituation HighLevelWorldModel::situation(PlayMode mode, rcss::Side side) {
-  const auto pick = [side](rcss::Side taker, PlaySituation us, PlaySituation them) {
-    return taker == side ? us : them;
-  };
-  constexpr rcss::Side kL = rcss::Side::Left;
-  constexpr rcss::Side kR = rcss::Side::Right;
+  const auto named = rcss::mode_side(mode);
+  // The side the suffix names is us, except that infringements name the
+  // offender and the other side gets the free kick.
+  const bool ours =
+      named && (named->side == side) != (named->role == rcss::ModeRole::Offender);
+  const auto pick = [ours](PlaySituation us, PlaySituation them) { return ours ? us : them; };
   using S = PlaySituation;
   switch (mode) {
     case PlayMode::BeforeKickOff:
@@ -114,60 +115,56 @@ PlaySituation HighLevelWorldModel::situation(PlayMode mode, rcss::Side side) {
       return S::TimeOver;
     case PlayMode::KickOffL:
     case PlayMode::KickOffR:
-      return pick(mode == PlayMode::KickOffL ? kL : kR, S::KickOffUs, S::KickOffThem);
+      return pick(S::KickOffUs, S::KickOffThem);
     case PlayMode::KickInL:
     case PlayMode::KickInR:
-      return pick(mode == PlayMode::KickInL ? kL : kR, S::KickInUs, S::KickInThem);
+      return pick(S::KickInUs, S::KickInThem);
     case PlayMode::FreeKickL:
-    case PlayMode::IndirectFreeKickL:
-      return pick(kL, S::FreeKickUs, S::FreeKickThem);
     case PlayMode::FreeKickR:
+    case PlayMode::IndirectFreeKickL:
     case PlayMode::IndirectFreeKickR:
-      return pick(kR, S::FreeKickUs, S::FreeKickThem);
+      return pick(S::FreeKickUs, S::FreeKickThem);
     case PlayMode::CornerKickL:
     case PlayMode::CornerKickR:
-      return pick(mode == PlayMode::CornerKickL ? kL : kR, S::CornerKickUs, S::CornerKickThem);
+      return pick(S::CornerKickUs, S::CornerKickThem);
     case PlayMode::GoalKickL:
     case PlayMode::GoalKickR:
-      return pick(mode == PlayMode::GoalKickL ? kL : kR, S::GoalKickUs, S::GoalKickThem);
+      return pick(S::GoalKickUs, S::GoalKickThem);
     case PlayMode::GoalL:
     case PlayMode::GoalR:
-      return pick(mode == PlayMode::GoalL ? kL : kR, S::GoalUs, S::GoalThem);
+      return pick(S::GoalUs, S::GoalThem);
     case PlayMode::PenaltyKickL:
-    case PlayMode::PenaltySetupL:
-    case PlayMode::PenaltyReadyL:
-    case PlayMode::PenaltyTakenL:
-    case PlayMode::PenaltyMissL:
-    case PlayMode::PenaltyScoreL:
-      return pick(kL, S::PenaltyUs, S::PenaltyThem);
     case PlayMode::PenaltyKickR:
+    case PlayMode::PenaltySetupL:
     case PlayMode::PenaltySetupR:
+    case PlayMode::PenaltyReadyL:
     case PlayMode::PenaltyReadyR:
+    case PlayMode::PenaltyTakenL:
     case PlayMode::PenaltyTakenR:
+    case PlayMode::PenaltyMissL:
     case PlayMode::PenaltyMissR:
+    case PlayMode::PenaltyScoreL:
     case PlayMode::PenaltyScoreR:
-      return pick(kR, S::PenaltyUs, S::PenaltyThem);
-    // Infringements name the offender; the other side gets the free kick.
+      return pick(S::PenaltyUs, S::PenaltyThem);
     case PlayMode::OffsideL:
-    case PlayMode::FoulChargeL:
-    case PlayMode::FoulPushL:
-    case PlayMode::FoulMultipleAttackL:
-    case PlayMode::FoulBallOutL:
-    case PlayMode::BackPassL:
-    case PlayMode::FreeKickFaultL:
-    case PlayMode::CatchFaultL:
-    case PlayMode::IllegalDefenseL:
-      return pick(kL, S::FreeKickThem, S::FreeKickUs);
     case PlayMode::OffsideR:
+    case PlayMode::FoulChargeL:
     case PlayMode::FoulChargeR:
+    case PlayMode::FoulPushL:
     case PlayMode::FoulPushR:
+    case PlayMode::FoulMultipleAttackL:
     case PlayMode::FoulMultipleAttackR:
+    case PlayMode::FoulBallOutL:
     case PlayMode::FoulBallOutR:
+    case PlayMode::BackPassL:
     case PlayMode::BackPassR:
+    case PlayMode::FreeKickFaultL:
     case PlayMode::FreeKickFaultR:
+    case PlayMode::CatchFaultL:
     case PlayMode::CatchFaultR:
+    case PlayMode::IllegalDefenseL:
     case PlayMode::IllegalDefenseR:
-      return pick(kR, S::FreeKickThem, S::FreeKickUs);
+      return pick(S::FreeKickUs, S::FreeKickThem);
     case PlayMode::Null:
     case PlayMode::PlayOn:
     case PlayMode::DropBall:

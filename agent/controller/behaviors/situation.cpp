@@ -1,83 +1,22 @@
 #include "agent/controller/behaviors/situation.hpp"
 
 #include "rcss/geometry/field.hpp"
+#include "rcss/play_mode.hpp"
 
 #include <algorithm>
-#include <optional>
 
 namespace hamr::agent::controller::behaviors {
 
-namespace {
-
-using rcss::PlayMode;
-using rcss::Side;
-
-// The side named by the mode's suffix and whether that side is the taker
-// (true) or the offender (false); nothing for modes without a side.
-struct ModeSide {
-  Side side = Side::Left;
-  bool taker = true;
-};
-
-std::optional<ModeSide> mode_side(PlayMode mode) {
-  switch (mode) {
-    case PlayMode::KickOffL:
-    case PlayMode::KickInL:
-    case PlayMode::FreeKickL:
-    case PlayMode::CornerKickL:
-    case PlayMode::GoalKickL:
-    case PlayMode::PenaltyKickL:
-    case PlayMode::IndirectFreeKickL:
-    case PlayMode::PenaltySetupL:
-    case PlayMode::PenaltyReadyL:
-    case PlayMode::PenaltyTakenL:
-      return ModeSide{Side::Left, true};
-    case PlayMode::KickOffR:
-    case PlayMode::KickInR:
-    case PlayMode::FreeKickR:
-    case PlayMode::CornerKickR:
-    case PlayMode::GoalKickR:
-    case PlayMode::PenaltyKickR:
-    case PlayMode::IndirectFreeKickR:
-    case PlayMode::PenaltySetupR:
-    case PlayMode::PenaltyReadyR:
-    case PlayMode::PenaltyTakenR:
-      return ModeSide{Side::Right, true};
-    case PlayMode::GoalL:
-    case PlayMode::OffsideL:
-    case PlayMode::FoulChargeL:
-    case PlayMode::FoulPushL:
-    case PlayMode::FoulMultipleAttackL:
-    case PlayMode::FoulBallOutL:
-    case PlayMode::BackPassL:
-    case PlayMode::FreeKickFaultL:
-    case PlayMode::CatchFaultL:
-    case PlayMode::IllegalDefenseL:
-      return ModeSide{Side::Left, false};
-    case PlayMode::GoalR:
-    case PlayMode::OffsideR:
-    case PlayMode::FoulChargeR:
-    case PlayMode::FoulPushR:
-    case PlayMode::FoulMultipleAttackR:
-    case PlayMode::FoulBallOutR:
-    case PlayMode::BackPassR:
-    case PlayMode::FreeKickFaultR:
-    case PlayMode::CatchFaultR:
-    case PlayMode::IllegalDefenseR:
-      return ModeSide{Side::Right, false};
-    default:
-      return std::nullopt;
-  }
-}
-
-}  // namespace
-
 ModeOwner mode_owner(const State& state) {
-  const auto named = mode_side(state.play_mode);
-  if (!named) {
+  const auto named = rcss::mode_side(state.play_mode);
+  // A decided penalty kick leaves no restart to own yet.
+  if (!named || named->role == rcss::ModeRole::Kicker) {
     return ModeOwner::None;
   }
-  const bool ours = (named->side == state.side) == named->taker;
+  // Set plays name the taker; infringements the offender and goals the
+  // scorer, whose opponents restart.
+  const bool taker = named->role == rcss::ModeRole::Taker;
+  const bool ours = (named->side == state.side) == taker;
   return ours ? ModeOwner::Us : ModeOwner::Them;
 }
 
