@@ -1,26 +1,11 @@
 #include "agent/controller/arbiters/highest_utility.hpp"
 
+#include "agent/controller/arbiters/winner_take_all.hpp"
+
 namespace hamr::agent::controller::arbiters {
 
 Arbitration HighestUtility::arbitrate(std::span<const Ballot> ballots) const {
-  const Ballot* best = nullptr;
-  for (const Ballot& ballot : ballots) {
-    if (best == nullptr || ballot.utility > best->utility ||
-        (ballot.utility == best->utility && ballot.order < best->order)) {
-      best = &ballot;
-    }
-  }
-  Arbitration result;
-  if (best == nullptr) {
-    return result;
-  }
-  result.vote = Vote{best->vote.action, best->utility};
-  for (const Channel channel : kChannels) {
-    if (best->vote.action.has(channel)) {
-      result.sources[channel_index(channel)] = best->behavior;
-    }
-  }
-  return result;
+  return winner_take_all(ballots, [](const Ballot& ballot) { return ballot.utility; });
 }
 
 }  // namespace hamr::agent::controller::arbiters
