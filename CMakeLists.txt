@@ -36,6 +36,8 @@ endif()
 add_subdirectory(rcss)
 add_subdirectory(sim)
 add_subdirectory(agent)
+add_subdirectory(server)
+add_subdirectory(cli)
 
 if(HAMR_BUILD_TESTS)
   enable_testing()

@@ -1,3 +1,5 @@
 add_subdirectory(core)
 add_subdirectory(match)
 add_subdirectory(agent)
+add_subdirectory(store)
+add_subdirectory(server)

@@ -12,3 +12,4 @@ hamr_add_library(test_support
 hamr_add_executable(hamr-test-team
   SOURCES test_team_main.cpp
   DEPS hamr::test_support)
+add_subdirectory(http)

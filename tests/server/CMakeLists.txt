@@ -1,0 +1,6 @@
+add_subdirectory(store)
+add_subdirectory(supervisor)
+add_subdirectory(match)
+add_subdirectory(net)
+add_subdirectory(api)
+add_subdirectory(app)
