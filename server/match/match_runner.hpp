@@ -1,0 +1,189 @@
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <boost/asio/strand.hpp>
+#include <tl/expected.hpp>
+
+#include "server/match/frame.hpp"
+#include "server/match/match_config.hpp"
+#include "server/match/match_observer.hpp"
+#include "server/match/match_state.hpp"
+#include "server/match/monitor_client.hpp"
+#include "server/match/trainer_client.hpp"
+#include "server/supervisor/port_pool.hpp"
+#include "server/supervisor/process.hpp"
+
+namespace hamr::server::match {
+
+// Why a runner command was refused. The codes map onto the contract's
+// error codes (robot.not_found, match.not_running, server.busy, internal).
+struct MatchError {
+  enum class Code { RobotNotFound, NotRunning, Busy, Internal };
+  Code code = Code::Internal;
+  std::string message;
+};
+
+// Where the runner finds its programs and puts its files.
+struct RunnerOptions {
+  std::filesystem::path sim_path;    // hamr-sim (embedded kind)
+  std::filesystem::path agent_path;  // hamr-agent
+  // The match directory: game logs, result JSON, <robot id>.log stderr logs
+  // and server.log. Created by start().
+  std::filesystem::path match_dir;
+  // How long the server may take to become ready, and each robot to send
+  // its first telemetry line, before the match fails.
+  std::chrono::milliseconds ready_timeout{20000};
+  // SIGTERM -> SIGKILL grace for stop() and for robots left after the
+  // server ended.
+  std::chrono::milliseconds grace{2000};
+};
+
+// One match's life on the io_context: leases ports, starts the server
+// (hamr-sim or rcssserver; none for an external server), waits until it is
+// ready, connects a monitor and a trainer, starts the robots one by one (the
+// goalie first, the left team first, each after the previous one sent its
+// first telemetry line, so robot `left-N` is uniform number N), kicks off
+// with the trainer's `(start)` once everyone is in, and follows the match to
+// its end: finished (the server exited after time_over; score from
+// hamr-sim's result line or the last frame), failed (the server died
+// otherwise, or something could not start: every robot is killed) or stopped
+// (stop()). Robots that outlive the server are terminated. Commands: control
+// lines to a robot or a side, kill (SIGKILL + disconnect_player, recorded as
+// requested), restart (a fresh hamr-agent with --reconnect UNUM).
+//
+// Ownership: create() returns a shared_ptr; the processes and clients it
+// owns die with it (their groups are killed). The PortPool must outlive it.
+//
+// Thread-safety: all I/O handlers and observer calls run on the runner's own
+// strand. The public methods are safe from any thread (a mutex guards the
+// state they read or change; observer calls are posted, never made under it).
+class MatchRunner : public std::enable_shared_from_this<MatchRunner> {
+ public:
+  using Executor = boost::asio::strand<boost::asio::io_context::executor_type>;
+
+  static std::shared_ptr<MatchRunner> create(boost::asio::io_context& io, long long id,
+                                             MatchConfig config, RunnerOptions options,
+                                             supervisor::PortPool* ports,
+                                             std::shared_ptr<MatchObserver> observer);
+  ~MatchRunner();
+  MatchRunner(const MatchRunner&) = delete;
+  MatchRunner& operator=(const MatchRunner&) = delete;
+
+  // Starts the match. Fails at once (status failed) with Busy when no port
+  // block is free, Internal when the match directory cannot be made; later
+  // failures are reported through the observer and the status.
+  [[nodiscard]] tl::expected<void, MatchError> start();
+
+  long long id() const { return id_; }
+  const MatchConfig& config() const { return config_; }
+  MatchInfo info() const;
+  std::vector<RobotInfo> robots() const;
+  [[nodiscard]] tl::expected<RobotInfo, MatchError> robot(const std::string& robot_id) const;
+
+  // Writes one control line (a JSON object, no newline) to a live robot.
+  [[nodiscard]] tl::expected<void, MatchError> send_control(const std::string& robot_id,
+                                                            const std::string& line);
+  // Writes it to every live robot of `side`; returns how many got it.
+  [[nodiscard]] tl::expected<int, MatchError> send_control_side(rcss::Side side,
+                                                                const std::string& line);
+  // SIGKILL to the robot's process group and `(disconnect_player TEAM UNUM)`
+  // to the server; the exit is recorded as killed_by_request. NotRunning
+  // when the match is over or the robot is not alive.
+  [[nodiscard]] tl::expected<RobotInfo, MatchError> kill_robot(const std::string& robot_id);
+  // Starts a fresh hamr-agent that reconnects as that robot's unum (the old
+  // one is killed first if it still runs). NotRunning when the match is over.
+  [[nodiscard]] tl::expected<RobotInfo, MatchError> restart_robot(const std::string& robot_id);
+  // Sends shutdown to every robot, terminates the server and the robots;
+  // status stopped. No-op once the match is over.
+  void stop();
+
+  // True when the status is final and every process is gone.
+  bool done() const;
+  // Calls `handler` (on the runner's strand) once done() holds; at once
+  // (posted) when it already does.
+  void when_done(std::function<void()> handler);
+
+  struct Token {};
+  MatchRunner(Token, boost::asio::io_context& io, long long id, MatchConfig config,
+              RunnerOptions options, supervisor::PortPool* ports,
+              std::shared_ptr<MatchObserver> observer);
+
+ private:
+  struct Robot {
+    RobotInfo info;
+    std::shared_ptr<supervisor::Process> process;
+    // Which spawn of this robot the process is, so late callbacks of a
+    // replaced process are told apart.
+    int generation = 0;
+    bool kill_requested = false;
+    bool seen_line = false;
+  };
+
+  // All private functions run on the strand with mutex_ held unless noted.
+  void begin();
+  tl::expected<void, std::string> spawn_server();
+  void on_server_line(std::string_view line);
+  void on_server_exit(const supervisor::ExitStatus& status);
+  void server_ready();
+  void on_monitor_connect(const std::string& error);
+  void on_frame(const Frame& frame);
+  void start_next_robot();
+  tl::expected<void, std::string> spawn_robot(Robot& robot, bool reconnect);
+  void on_robot_line(std::size_t index, int generation, std::string_view line);
+  void on_robot_exit(std::size_t index, int generation, const supervisor::ExitStatus& status);
+  void on_ready_timeout(const boost::system::error_code& error);
+  void all_robots_in();
+  void fail(const std::string& why);
+  void finish(MatchStatus status);
+  void terminate_robots();
+  void set_status(MatchStatus status);
+  void check_done();
+  std::vector<std::string> server_argv() const;
+  std::vector<std::string> robot_argv(const Robot& robot, bool reconnect) const;
+  Robot* find(const std::string& robot_id);
+  const Robot* find(const std::string& robot_id) const;
+  bool over() const;
+  bool server_alive() const;
+
+  // Observer calls, posted to the strand so they never run under mutex_.
+  void notify_status();
+  void notify_process(const Robot& robot);
+  void notify_log(std::string kind, std::string text);
+
+  boost::asio::io_context& io_;
+  Executor strand_;
+  const long long id_;
+  const MatchConfig config_;
+  const RunnerOptions options_;
+  supervisor::PortPool* ports_;
+  std::shared_ptr<MatchObserver> observer_;
+
+  mutable std::mutex mutex_;
+  MatchInfo info_;
+  std::optional<supervisor::PortLease> lease_;
+  std::string host_;
+  std::shared_ptr<supervisor::Process> server_;
+  bool server_exited_ = false;
+  std::shared_ptr<MonitorClient> monitor_;
+  std::shared_ptr<TrainerClient> trainer_;
+  std::vector<Robot> robots_;
+  std::size_t next_robot_ = 0;
+  bool kicked_off_ = false;
+  bool time_over_seen_ = false;
+  bool result_seen_ = false;
+  bool stop_requested_ = false;
+  boost::asio::steady_timer ready_timer_;
+  std::vector<std::function<void()>> done_handlers_;
+};
+
+}  // namespace hamr::server::match

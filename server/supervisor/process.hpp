@@ -1,0 +1,141 @@
+#pragma once
+
+#include <sys/types.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <deque>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/posix/stream_descriptor.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <boost/asio/strand.hpp>
+#include <boost/asio/streambuf.hpp>
+#include <tl/expected.hpp>
+
+namespace hamr::server::supervisor {
+
+// What to run. `argv[0]` is the program (a path; PATH is not searched).
+struct ProcessSpec {
+  std::vector<std::string> argv;
+  // Added to (or replacing in) the manager's environment.
+  std::vector<std::pair<std::string, std::string>> env;
+  // Working directory; empty keeps the manager's.
+  std::filesystem::path cwd;
+  // stderr is appended to this file (created 0644); empty sends it to /dev/null.
+  std::filesystem::path stderr_log;
+  // stdout lines longer than this are counted and skipped.
+  std::size_t max_line = 64 * 1024;
+};
+
+// How a process ended: exactly one of code (normal exit) and signal is set.
+struct ExitStatus {
+  std::optional<int> code;
+  std::optional<int> signal;
+};
+
+// Why a process could not be started.
+struct SpawnError {
+  std::string message;
+  int error_number = 0;
+};
+
+// One supervised child process: fork+exec in its own process group, killed
+// with the manager (PR_SET_PDEATHSIG SIGKILL), every descriptor but its three
+// standard ones closed. stdin is a pipe fed by queued asynchronous writes
+// (a reader that went away costs an EPIPE, never a SIGPIPE); stdout is read
+// line by line; stderr goes to a log file. The exit is observed through a
+// pidfd (no global SIGCHLD handler) and reported exactly once, after the
+// stdout lines the process wrote (a short drain after the exit bounds the
+// wait when a grandchild keeps stdout open).
+//
+// Ownership: created by spawn() as a shared_ptr; asynchronous operations
+// keep it alive until the exit is reported. Destroying the last reference
+// while the process runs kills its group (RAII: no orphans).
+//
+// Thread-safety: every handler, including the line and exit callbacks, runs
+// on the strand passed to spawn(). The public methods may be called from any
+// thread: they post their work to that strand.
+class Process : public std::enable_shared_from_this<Process> {
+ public:
+  using Executor = boost::asio::strand<boost::asio::io_context::executor_type>;
+  using LineHandler = std::function<void(std::string_view line)>;
+  using ExitHandler = std::function<void(const ExitStatus& status)>;
+
+  // Starts `spec`. `on_line` gets every stdout line (without the newline);
+  // `on_exit` is called once when the process is gone. Fails when the pipes,
+  // the log file, the fork or the exec fail (an exec failure is reported
+  // here, not as an exit).
+  [[nodiscard]] static tl::expected<std::shared_ptr<Process>, SpawnError> spawn(
+      Executor executor, ProcessSpec spec, LineHandler on_line, ExitHandler on_exit);
+
+  ~Process();
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+
+  pid_t pid() const { return pid_; }
+  // True until the exit was observed.
+  bool running() const { return running_.load(); }
+
+  // Queues `line` plus a newline for stdin. Ignored once stdin is closed or
+  // the reader is gone.
+  void write_line(std::string line);
+  // Closes stdin after the queued lines are written (end of file for the child).
+  void close_stdin();
+  // SIGKILL to the whole process group.
+  void kill();
+  // SIGTERM to the process group, then SIGKILL to it after `grace` unless it
+  // exited first.
+  void terminate(std::chrono::milliseconds grace);
+
+  // stdout lines skipped because they exceeded ProcessSpec::max_line.
+  std::size_t overlong_lines() const { return overlong_lines_.load(); }
+
+  // Private: use spawn().
+  struct Token {};
+  Process(Token, Executor executor, pid_t pid, int pidfd, int stdin_fd, int stdout_fd,
+          std::size_t max_line, LineHandler on_line, ExitHandler on_exit);
+
+ private:
+  void start();
+  void do_read();
+  void on_read(const boost::system::error_code& error, std::size_t bytes);
+  void do_wait_exit();
+  void on_exit_ready(const boost::system::error_code& error);
+  void do_write();
+  void on_write(const boost::system::error_code& error);
+  void finish_if_done();
+  void signal_group(int signal);
+
+  Executor executor_;
+  pid_t pid_;
+  boost::asio::posix::stream_descriptor pidfd_;
+  boost::asio::posix::stream_descriptor stdin_;
+  boost::asio::posix::stream_descriptor stdout_;
+  boost::asio::steady_timer kill_timer_;
+  boost::asio::steady_timer drain_timer_;
+  boost::asio::streambuf read_buffer_;
+  std::size_t max_line_;
+  bool skipping_ = false;
+  std::deque<std::string> write_queue_;
+  bool writing_ = false;
+  bool stdin_closing_ = false;
+  bool stdout_done_ = false;
+  std::optional<ExitStatus> status_;
+  bool reported_ = false;
+  LineHandler on_line_;
+  ExitHandler on_exit_;
+  std::atomic<bool> running_{true};
+  std::atomic<std::size_t> overlong_lines_{0};
+};
+
+}  // namespace hamr::server::supervisor
