@@ -1,0 +1,118 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "server/store/database.hpp"
+#include "server/store/store_error.hpp"
+
+namespace hamr::server::store {
+
+// Paging of a list: limit 1..1000, offset >= 0 (the API validates).
+struct Page {
+  int limit = 100;
+  std::int64_t offset = 0;
+};
+
+// GET /matches filters; unset = any.
+struct MatchFilter {
+  std::optional<std::string> status;
+  std::optional<std::string> team;          // either side's name
+  std::optional<std::string> architecture;  // either side's architecture
+};
+
+// GET /matches/{id}/tasks filters; unset = any.
+struct TaskFilter {
+  std::optional<std::string> side;
+  std::optional<std::string> status;
+};
+
+// The history lists of a match.
+enum class HistoryKind { Events, Utilities, Bids, Awards, Messages };
+
+// History filters; unset = any. from/to are inclusive cycles; kind is the
+// event kind (events) or the message kind (messages); direction only
+// applies to messages.
+struct HistoryFilter {
+  std::optional<std::string> robot;  // "left-4"
+  std::optional<int> from;
+  std::optional<int> to;
+  std::optional<std::string> kind;
+  std::optional<std::string> direction;
+};
+
+// The read side of the store: every query the API serves, returning JSON in
+// the exact shapes of the manager's contract (docs/database.md lists them).
+//
+// Thread-safe: any number of HTTP threads call it concurrently, also while
+// the TelemetryWriter writes. Each call borrows a read-only connection from a
+// pool (WAL lets readers and the one writer run together); the pool grows to
+// the number of concurrent callers. Never throws.
+class Queries {
+ public:
+  // Prepares read access to the database at `uri` (a TelemetryWriter::uri(),
+  // so it exists and is migrated). Errors as Database::open.
+  [[nodiscard]] static Result<std::unique_ptr<Queries>> open(const std::string& uri);
+
+  explicit Queries(std::string uri);
+
+  // {"items":[match...],"total":N,"limit":L,"offset":O}, newest first.
+  [[nodiscard]] Result<nlohmann::json> list_matches(const MatchFilter& filter, Page page);
+
+  // The match object. kMatchNotFound.
+  [[nodiscard]] Result<nlohmann::json> match(std::int64_t id);
+
+  // How many matches are "starting" or "running" (for /health).
+  [[nodiscard]] Result<std::int64_t> matches_running();
+
+  // {"items":[robot...]} ordered left 1..11 then right 1..11. kMatchNotFound.
+  [[nodiscard]] Result<nlohmann::json> robots(std::int64_t match);
+
+  // One robot object. kMatchNotFound, kRobotNotFound (also for a bad id).
+  [[nodiscard]] Result<nlohmann::json> robot(std::int64_t match, const std::string& robot);
+
+  // {"items":[task...],"total":N,"limit":L,"offset":O}, by id; each task with
+  // its events. kMatchNotFound.
+  [[nodiscard]] Result<nlohmann::json> tasks(std::int64_t match, const TaskFilter& filter,
+                                             Page page);
+
+  // One task object with its events. kMatchNotFound, kTaskNotFound.
+  [[nodiscard]] Result<nlohmann::json> task(std::int64_t match, int task);
+
+  // {"items":[...],"total":N,"limit":L,"offset":O} of one history kind,
+  // ordered by cycle then insertion. kMatchNotFound; kRobotNotFound for a
+  // robot filter that is not "side-unum".
+  [[nodiscard]] Result<nlohmann::json> history(std::int64_t match, HistoryKind kind,
+                                               const HistoryFilter& filter, Page page);
+
+  // The same page rendered as CSV (RFC 4180: header row, CRLF line ends,
+  // fields with , " CR LF quoted; JSON values such as data/assignees as
+  // their compact JSON text; null as an empty field).
+  [[nodiscard]] Result<std::string> history_csv(std::int64_t match, HistoryKind kind,
+                                                const HistoryFilter& filter, Page page);
+
+  // The match summary (score, cycles, messages per side per layer, task
+  // counts, kills with reawarded_after_cycles, telemetry stored/dropped).
+  // kMatchNotFound.
+  [[nodiscard]] Result<nlohmann::json> summary(std::int64_t match);
+
+  // The column names of a history kind, in item and CSV order.
+  [[nodiscard]] static std::vector<std::string> history_columns(HistoryKind kind);
+
+ private:
+  class Lease;
+  [[nodiscard]] Result<std::unique_ptr<Database>> acquire();
+  void release(std::unique_ptr<Database> db);
+
+  std::string uri_;
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<Database>> idle_;
+};
+
+}  // namespace hamr::server::store

@@ -1,0 +1,91 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "server/store/database.hpp"
+#include "server/store/records.hpp"
+#include "server/store/robot_id.hpp"
+#include "server/store/store_error.hpp"
+
+namespace hamr::server::store {
+
+// The write side of the store: every INSERT/UPDATE the manager makes, plus
+// the mapping of agent telemetry lines onto tables (docs/database.md).
+//
+// Works on a Database it borrows (the writer thread's connection) and runs
+// no transactions of its own: the TelemetryWriter wraps each batch in one.
+// Not thread-safe; only the writer thread holds a Recorder. No method throws:
+// SQLite failures come back as kInternal.
+class Recorder {
+ public:
+  explicit Recorder(Database& db) : db_(db) {}
+
+  // Inserts a match (status "starting") and returns its id.
+  [[nodiscard]] Result<std::int64_t> create_match(const NewMatch& match);
+
+  // Applies the set fields of `update`. kMatchNotFound for an unknown id.
+  [[nodiscard]] Result<void> update_match(std::int64_t match, const MatchUpdate& update);
+
+  // Creates the robot slot (state "starting"), or renames team/goalie of an
+  // existing one. kMatchNotFound for an unknown match.
+  [[nodiscard]] Result<void> add_robot(std::int64_t match, const NewRobot& robot);
+
+  // A process for the robot started: state "running", pid set, exit fields
+  // cleared, a robot_runs row, and an event robot_started (first run) or
+  // robot_restarted (restarts + 1). kRobotNotFound when add_robot was not called.
+  [[nodiscard]] Result<void> robot_started(std::int64_t match, const RobotId& robot, int pid,
+                                           int cycle);
+
+  // The robot's process ended: state "killed" (killed_by_request) or
+  // "exited", exit fields, pid cleared, its run closed, and an event
+  // robot_killed (data: signal, tasks it held) or robot_exited (code/signal).
+  [[nodiscard]] Result<void> robot_exited(std::int64_t match, const RobotId& robot,
+                                          const ProcessExit& exit);
+
+  // Picks the lowest free id of the side's range (left 1..49, right 51..99),
+  // stores the task as "queued" and returns the id. kTaskLimit when the
+  // range is used up, kMatchNotFound for an unknown match.
+  [[nodiscard]] Result<int> create_task(std::int64_t match, const NewTask& task);
+
+  // The manager cancelled the task: a task_events row (robot null) and status
+  // "cancelled" with ended_cycle = cycle, unless the task already ended.
+  // kTaskNotFound for an unknown task.
+  [[nodiscard]] Result<void> cancel_task(std::int64_t match, int task, int cycle);
+
+  // Appends a history event. kMatchNotFound for an unknown match.
+  [[nodiscard]] Result<void> add_event(std::int64_t match, const NewEvent& event);
+
+  // Start-up repair: every match still "starting"/"running" becomes
+  // "aborted" (ended_at now, error "manager restarted", an event
+  // match_aborted) and its robots that were not exited/killed become
+  // "exited" with pid cleared. Returns how many matches were aborted.
+  [[nodiscard]] Result<int> mark_interrupted_matches();
+
+  // Maps one telemetry line of robot `robot` ("left-7") to its table:
+  // utility → utilities, bid → bids, award → awards, task_state →
+  // task_events + tasks, say/heard/blocked → messages, cycle_stats →
+  // cycle_stats + robots (last_cycle, task), telemetry_end → robots
+  // (agent_sent, agent_dropped) and events, telemetry_overflow → events and
+  // robots (agent_dropped), everything else → events. Also counts the line
+  // (robots.lines_received) and advances robots.last_cycle.
+  // A line that is not a telemetry JSON object is counted (robots.bad_lines)
+  // and stored as an event "bad_telemetry" with the line (truncated) and the
+  // reason; that still returns success. Errors: kRobotNotFound (bad id),
+  // kInternal.
+  [[nodiscard]] Result<void> ingest(std::int64_t match, std::string_view robot,
+                                    std::string_view line);
+
+  // Adds `count` to the lines the manager's queue dropped for the robot
+  // (robots.manager_dropped) and for the match (matches.telemetry_dropped).
+  [[nodiscard]] Result<void> add_manager_dropped(std::int64_t match, std::string_view robot,
+                                                 std::uint64_t count);
+
+ private:
+  Database& db_;
+};
+
+}  // namespace hamr::server::store

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <string>
+
+#include <tl/expected.hpp>
+
+namespace hamr::server::store {
+
+// Why a store operation failed: a stable code the API maps to its HTTP error
+// (the codes of the manager's contract) and a human-readable message.
+// A plain value type.
+struct StoreError {
+  // "match.not_found", "robot.not_found", "task.not_found", "task.limit",
+  // "store.schema_too_new", "store.open_failed", "store.bad_request",
+  // "internal".
+  std::string code;
+  std::string message;
+  friend bool operator==(const StoreError&, const StoreError&) = default;
+};
+
+template <class T>
+using Result = tl::expected<T, StoreError>;
+
+inline constexpr const char* kMatchNotFound = "match.not_found";
+inline constexpr const char* kRobotNotFound = "robot.not_found";
+inline constexpr const char* kTaskNotFound = "task.not_found";
+inline constexpr const char* kTaskLimit = "task.limit";
+inline constexpr const char* kSchemaTooNew = "store.schema_too_new";
+inline constexpr const char* kOpenFailed = "store.open_failed";
+inline constexpr const char* kBadRequest = "store.bad_request";
+inline constexpr const char* kInternal = "internal";
+
+}  // namespace hamr::server::store

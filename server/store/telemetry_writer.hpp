@@ -1,0 +1,150 @@
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <future>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <type_traits>
+#include <utility>
+#include <variant>
+
+#include "server/store/database.hpp"
+#include "server/store/recorder.hpp"
+#include "server/store/store_error.hpp"
+
+namespace hamr::server::store {
+
+// How the writer batches and bounds its queue.
+struct WriterOptions {
+  // Telemetry lines waiting at most; submit() drops (and counts) beyond it.
+  // Manager work (post/call) is never dropped and does not count here.
+  std::size_t queue_capacity = 65536;
+  // A batch (one transaction) is committed when it holds this many records...
+  std::size_t batch_records = 512;
+  // ...or when this much time has passed since its first record.
+  std::chrono::milliseconds batch_window{50};
+};
+
+// Counters since the writer started (all records, every match).
+struct WriterStats {
+  std::uint64_t submitted = 0;  // telemetry lines accepted by submit()
+  std::uint64_t dropped = 0;    // telemetry lines submit() refused: queue full
+  std::uint64_t stored = 0;     // telemetry lines committed (bad lines included)
+  std::uint64_t bad_lines = 0;  // lines that were not telemetry JSON
+  std::uint64_t failed = 0;     // lines or work SQLite refused (logged)
+  std::uint64_t batches = 0;    // transactions committed
+};
+
+// The store's single writer: ONE thread owns the write connection; every
+// INSERT/UPDATE of the manager goes through it, in submission order.
+//
+// Producers on any thread call submit() (telemetry lines, never blocks:
+// a full queue drops the line and counts it per match and robot; the counts
+// reach robots.manager_dropped and matches.telemetry_dropped with the next
+// batch) and post()/call() (manager writes, run on the writer thread with a
+// Recorder, never dropped). The thread takes up to batch_records records
+// and commits them in one transaction, waiting at most batch_window for a
+// batch to fill. flush() waits until everything submitted before it is
+// committed.
+//
+// Thread-safe: every public method may be called from any thread, except
+// that post()/call() work must not call back into the writer's flush() or
+// call() (it runs on the writer thread). The destructor commits what is
+// queued and joins the thread.
+class TelemetryWriter {
+ public:
+  // Opens (and migrates) the database at `path` (file or ":memory:") and
+  // starts the writer thread. Errors as Database::open.
+  [[nodiscard]] static Result<std::unique_ptr<TelemetryWriter>> open(const std::string& path,
+                                                                     WriterOptions options = {});
+
+  TelemetryWriter(Database db, WriterOptions options);
+  TelemetryWriter(const TelemetryWriter&) = delete;
+  TelemetryWriter& operator=(const TelemetryWriter&) = delete;
+  ~TelemetryWriter();
+
+  // The path other connections (Queries) open to read the same database.
+  [[nodiscard]] const std::string& uri() const { return uri_; }
+
+  // Queues one raw telemetry line of robot `robot` ("left-7") of `match`.
+  // Returns false when the queue is full: the line is dropped and counted.
+  // Never blocks on the database.
+  bool submit(std::int64_t match, std::string_view robot, std::string line);
+
+  // Queues manager work; it runs on the writer thread inside the current
+  // batch's transaction, after everything queued before it. Work reports
+  // failures as values (Recorder's Results); an exception it throws anyway
+  // is caught, logged and counted in WriterStats::failed.
+  void post(std::function<void(Recorder&)> work);
+
+  // Queues manager work and returns a future of its result, ready once the
+  // batch holding it is committed (so a reader sees its effect).
+  template <class F>
+  auto call(F&& work) -> std::future<std::invoke_result_t<F&, Recorder&>> {
+    using R = std::invoke_result_t<F&, Recorder&>;
+    auto promise = std::make_shared<std::promise<R>>();
+    auto future = promise->get_future();
+    enqueue_work(
+        [work = std::forward<F>(work), promise](Recorder& recorder) mutable
+        -> std::function<void()> {
+          if constexpr (std::is_void_v<R>) {
+            work(recorder);
+            return [promise] { promise->set_value(); };
+          } else {
+            auto result = std::make_shared<R>(work(recorder));
+            return [promise, result] { promise->set_value(std::move(*result)); };
+          }
+        });
+    return future;
+  }
+
+  // Blocks until every record and every piece of work queued before this call
+  // is committed. Must not be called from the writer thread.
+  void flush();
+
+  // A snapshot of the counters.
+  [[nodiscard]] WriterStats stats() const;
+
+ private:
+  // Work run on the writer thread; returns what to do once committed.
+  using Work = std::function<std::function<void()>(Recorder&)>;
+  struct Line {
+    std::int64_t match = 0;
+    std::string robot;
+    std::string text;
+  };
+  struct Flush {
+    std::shared_ptr<std::promise<void>> done;
+  };
+  using Item = std::variant<Line, Work, Flush>;
+
+  void enqueue_work(Work work);
+  void run();
+  void write_batch(std::deque<Item>& batch,
+                   std::map<std::pair<std::int64_t, std::string>, std::uint64_t>& drops);
+
+  Database db_;
+  std::string uri_;
+  WriterOptions options_;
+
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<Item> queue_;
+  std::size_t queued_lines_ = 0;
+  std::map<std::pair<std::int64_t, std::string>, std::uint64_t> pending_drops_;
+  WriterStats stats_;
+  bool stopping_ = false;
+
+  std::thread thread_;
+};
+
+}  // namespace hamr::server::store
