@@ -1,0 +1,36 @@
+// Number and time formatting with units, shared by every page. The simulator
+// runs 10 cycles per simulated second (rcssserver's default).
+
+export const kCyclesPerSecond = 10;
+
+const na = '—';
+
+export const cycles = (n) => (n === null || n === undefined ? na : `${n} cycles`);
+
+// seconds_of(cycles) formats a cycle count as simulated seconds.
+export const seconds_of = (n) => (n === null || n === undefined ? na : `${(n / kCyclesPerSecond).toFixed(1)} s`);
+
+// cycle_span(n) "14 cycles (1.4 s)".
+export const cycle_span = (n) => (n === null || n === undefined ? na : `${cycles(n)} (${seconds_of(n)})`);
+
+export const metres = (v) => (v === null || v === undefined ? na : `${Number(v).toFixed(1)} m`);
+
+export const degrees = (v) => (v === null || v === undefined ? na : `${Math.round(v)}°`);
+
+export const stamina = (v) => (v === null || v === undefined ? na : `${Math.round(v)} (of 8000)`);
+
+export const utility = (v) => (v === null || v === undefined ? na : Number(v).toFixed(1));
+
+export const ms = (v) => `${Math.round(v)} ms`;
+
+// when(iso) shows an ISO time stamp in the person's locale, '—' for null.
+export function when(iso) {
+  if (!iso) return na;
+  const date = new Date(iso);
+  return Number.isNaN(date.getTime()) ? iso : date.toLocaleString();
+}
+
+// score(match) "2 – 0".
+export const score = (match) => `${match.left?.score ?? 0} – ${match.right?.score ?? 0}`;
+
+export const play_mode = (mode) => (mode ? String(mode).replaceAll('_', ' ') : na);

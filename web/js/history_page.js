@@ -1,0 +1,212 @@
+// History of one match from the stored data: summary (score, cycles, task
+// counts, kills and time to re-award, telemetry stored/dropped), the events
+// timeline and list, tasks with time-to-award and time-to-complete, the
+// messages per layer, and CSV downloads of the history kinds.
+
+import { get, get_text } from './api.js';
+import { traffic_chart } from './charts.js';
+import { el, replace, svg } from './dom.js';
+import { show_error } from './errors.js';
+import * as fmt from './format.js';
+import { kOkabeIto, kStatusClass } from './palette.js';
+
+const kEventPage = 100;
+const kCsvPage = 1000;
+const kCsvKinds = ['utilities', 'bids', 'awards', 'messages', 'events'];
+const kTimelineKinds = {
+  goal: { color: kOkabeIto.green, shape: 'diamond' },
+  play_mode: { color: kOkabeIto.sky_blue, shape: 'tick' },
+  robot_killed: { color: kOkabeIto.vermillion, shape: 'cross' },
+  robot_exited: { color: kOkabeIto.purple, shape: 'cross' },
+  robot_restarted: { color: kOkabeIto.blue, shape: 'circle' },
+  robot_started: { color: kOkabeIto.blue, shape: 'tick' },
+  replan: { color: kOkabeIto.orange, shape: 'tick' },
+};
+
+function facts(rows) {
+  return el('dl', { class: 'facts' }, rows.map(([k, v]) => [el('dt', {}, k), el('dd', {}, v)]));
+}
+
+// timeline(events, cycles) draws one lane per event kind along the match's
+// cycles, each event a mark with its description as tooltip.
+function timeline(events, cycles) {
+  const kinds = [...new Set(events.map((e) => e.kind))].filter((k) => k in kTimelineKinds);
+  const width = 900;
+  const lane = 22;
+  const left = 130;
+  const height = kinds.length * lane + 30;
+  const end = Math.max(1, cycles, ...events.map((e) => e.cycle));
+  const sx = (c) => left + (c / end) * (width - left - 10);
+  if (!kinds.length) return el('p', { class: 'empty' }, 'No goal, play mode or process event recorded.');
+  const marks = [];
+  kinds.forEach((kind, i) => {
+    const y = 10 + i * lane + lane / 2;
+    const style = kTimelineKinds[kind];
+    marks.push(svg('text', { x: left - 8, y: y + 4, 'text-anchor': 'end', class: 'label', text: kind.replace('_', ' ') }));
+    marks.push(svg('line', { x1: left, y1: y, x2: width - 10, y2: y, class: 'lane' }));
+    for (const e of events.filter((ev) => ev.kind === kind)) {
+      const x = sx(e.cycle);
+      const tip = svg('title', { text: `cycle ${e.cycle}${e.robot ? ` ${e.robot}` : ''} ${kind} ${JSON.stringify(e.data || {})}` });
+      let shape;
+      if (style.shape === 'diamond') shape = svg('path', { d: `M${x} ${y - 6}L${x + 6} ${y}L${x} ${y + 6}L${x - 6} ${y}Z`, fill: style.color }, tip);
+      else if (style.shape === 'cross') shape = svg('path', { d: `M${x - 5} ${y - 5}L${x + 5} ${y + 5}M${x + 5} ${y - 5}L${x - 5} ${y + 5}`, stroke: style.color, 'stroke-width': 2.5 }, tip);
+      else if (style.shape === 'circle') shape = svg('circle', { cx: x, cy: y, r: 5, fill: style.color }, tip);
+      else shape = svg('line', { x1: x, y1: y - 7, x2: x, y2: y + 7, stroke: style.color, 'stroke-width': 2 }, tip);
+      marks.push(shape);
+    }
+  });
+  marks.push(svg('text', { x: left, y: height - 4, class: 'tick', text: '0' }));
+  marks.push(svg('text', { x: width - 10, y: height - 4, 'text-anchor': 'end', class: 'tick', text: `${end} cycles` }));
+  return svg('svg', { viewBox: `0 0 ${width} ${height}`, class: 'timeline', role: 'img',
+    'aria-label': `Events timeline over ${end} cycles; the table below lists the same events` }, marks);
+}
+
+// download_csv(match, kind, link) fetches every page of a history kind as
+// CSV (pages of 1000 rows; the header row kept once) and saves it.
+async function download_csv(match, kind, status) {
+  status.textContent = `Preparing ${kind}.csv…`;
+  const head = await get(`/matches/${match}/${kind}`, { limit: 1 });
+  const parts = [];
+  for (let offset = 0; offset < Math.max(1, head.total); offset += kCsvPage) {
+    const text = await get_text(`/matches/${match}/${kind}`, { format: 'csv', limit: kCsvPage, offset }, 'text/csv');
+    parts.push(offset === 0 ? text : text.slice(text.indexOf('\n') + 1));
+    status.textContent = `Preparing ${kind}.csv… ${Math.min(head.total, offset + kCsvPage)} of ${head.total} rows`;
+  }
+  const blob = new Blob(parts, { type: 'text/csv' });
+  const link = el('a', { href: URL.createObjectURL(blob), download: `match-${match}-${kind}.csv` });
+  document.body.append(link);
+  link.click();
+  link.remove();
+  setTimeout(() => URL.revokeObjectURL(link.href), 10000);
+  status.textContent = `Saved match-${match}-${kind}.csv (${head.total} rows).`;
+}
+
+export function mount(main, [id_text]) {
+  const match_id = Number(id_text);
+  const title = el('h2', {}, `History of match #${match_id}`);
+  const summary_host = el('section', { 'aria-labelledby': 'sum-title' }, el('h3', { id: 'sum-title' }, 'Summary'), el('p', {}, 'Loading…'));
+  const timeline_host = el('div', {});
+  const events_host = el('div', { class: 'table-host' });
+  const tasks_host = el('div', { class: 'table-host' });
+  const traffic_host = el('div', {});
+  const csv_status = el('p', { class: 'notice', 'aria-live': 'polite' });
+  const event_filter = { kind: el('input', { id: 'ev-kind', placeholder: 'e.g. goal' }),
+    robot: el('input', { id: 'ev-robot', placeholder: 'e.g. left-4' }) };
+  let event_offset = 0;
+  let match = null;
+
+  const names = () => ({ left: match?.left?.name || 'left', right: match?.right?.name || 'right' });
+
+  const csv_links = el('ul', { class: 'csv-links' }, kCsvKinds.map((kind) => el('li', {},
+    el('a', { href: `/api/v1/matches/${match_id}/${kind}?format=csv&limit=${kCsvPage}`, 'data-csv': kind,
+      on: { click: (event) => {
+        event.preventDefault();
+        download_csv(match_id, kind, csv_status).catch((error) => {
+          csv_status.textContent = '';
+          show_error(`Downloading ${kind}.csv`, error);
+        });
+      } } }, `${kind}.csv`))));
+
+  replace(main, title,
+    el('p', {}, el('a', { href: `#/matches/${match_id}` }, 'Live view'), ' · ', el('a', { href: '#/matches' }, 'All matches')),
+    summary_host,
+    el('section', { 'aria-labelledby': 'tl-title' }, el('h3', { id: 'tl-title' }, 'Events'), timeline_host,
+      el('form', { class: 'filters', 'aria-label': 'Filter events', on: { submit: (e) => { e.preventDefault(); event_offset = 0; load_events(); } } },
+        el('label', { for: 'ev-kind' }, 'Kind'), event_filter.kind,
+        el('label', { for: 'ev-robot' }, 'Robot'), event_filter.robot,
+        el('button', { type: 'submit' }, 'Apply')),
+      events_host),
+    el('section', { 'aria-labelledby': 'tasks-title' }, el('h3', { id: 'tasks-title' }, 'Tasks'), tasks_host),
+    el('section', { 'aria-labelledby': 'msg-title' }, el('h3', { id: 'msg-title' }, 'Messages per layer'), traffic_host),
+    el('section', { 'aria-labelledby': 'csv-title' }, el('h3', { id: 'csv-title' }, 'Download as CSV'), csv_links, csv_status));
+
+  function render_summary(m, s) {
+    const team = (side) => `${m[side]?.name ?? side} (${m[side]?.architecture ?? '?'})`;
+    const t = s.tasks || {};
+    replace(summary_host, el('h3', { id: 'sum-title' }, 'Summary'),
+      el('p', { class: 'final', 'data-status': s.status },
+        el('span', { class: `status ${kStatusClass[s.status] || ''}` }, s.status), ' ',
+        `${team('left')} ${s.score?.left ?? 0} – ${s.score?.right ?? 0} ${team('right')}`),
+      facts([
+        ['Length', fmt.cycle_span(s.cycles)],
+        ['Started', fmt.when(m.started_at)], ['Ended', fmt.when(m.ended_at)],
+        ['Seed', String(m.config?.server?.seed ?? '—')],
+        ['Error', m.error || 'none'],
+        ['Tasks', `${t.injected ?? 0} injected, ${t.completed ?? 0} completed, ${t.failed ?? 0} failed, ${t.expired ?? 0} expired, ${t.cancelled ?? 0} cancelled`],
+        ['Telemetry', `${s.telemetry?.stored ?? 0} events stored, ${s.telemetry?.dropped ?? 0} dropped`],
+      ]),
+      el('h4', {}, 'Kills'),
+      (s.kills || []).length ? el('table', {},
+        el('thead', {}, el('tr', {}, ['Robot', 'Cycle', 'Tasks held', 'Re-awarded after'].map((h) => el('th', { scope: 'col' }, h)))),
+        el('tbody', {}, s.kills.map((k) => el('tr', {},
+          el('th', { scope: 'row' }, k.robot), el('td', { class: 'num' }, fmt.cycles(k.cycle)),
+          el('td', {}, (k.tasks || []).map((x) => `#${x}`).join(', ') || 'none'),
+          el('td', { class: 'num' }, k.reawarded_after_cycles === null || k.reawarded_after_cycles === undefined
+            ? 'not re-awarded' : fmt.cycle_span(k.reawarded_after_cycles))))))
+        : el('p', { class: 'empty' }, 'No robot was killed.'));
+    replace(traffic_host, traffic_chart(s.messages, names()));
+  }
+
+  function render_tasks(items) {
+    if (!items.length) {
+      replace(tasks_host, el('p', { class: 'empty' }, 'No task was injected.'));
+      return;
+    }
+    const span = (from, to) => (from === null || from === undefined || to === null || to === undefined ? '—' : fmt.cycle_span(to - from));
+    replace(tasks_host, el('table', { class: 'tasks' },
+      el('thead', {}, el('tr', {}, ['Task', 'Team', 'Kind', 'Params', 'Outcome', 'Held by', 'Created', 'Time to award', 'Time to complete', 'Reassigned']
+        .map((h) => el('th', { scope: 'col' }, h)))),
+      el('tbody', {}, items.map((t) => el('tr', { 'data-task': t.id, 'data-status': t.status },
+        el('th', { scope: 'row' }, `#${t.id}`), el('td', {}, names()[t.side] || t.side), el('td', {}, t.kind),
+        el('td', {}, Object.entries(t.params || {}).map(([k, v]) => `${k}=${v}`).join(', ')),
+        el('td', {}, el('span', { class: `task-status ts-${t.status}` }, t.status)),
+        el('td', {}, (t.assignees || []).map((u) => `#${u}`).join(', ') || '—'),
+        el('td', { class: 'num' }, fmt.cycles(t.created_cycle)),
+        el('td', { class: 'num' }, span(t.created_cycle, t.awarded_cycle)),
+        el('td', { class: 'num' }, t.status === 'completed' ? span(t.created_cycle, t.ended_cycle) : `— (${t.status})`),
+        el('td', { class: 'num' }, String(t.reassignments ?? 0)))))));
+  }
+
+  async function load_events() {
+    try {
+      const page = await get(`/matches/${match_id}/events`, { kind: event_filter.kind.value.trim(),
+        robot: event_filter.robot.value.trim(), limit: kEventPage, offset: event_offset });
+      const end = Math.min(page.offset + page.items.length, page.total);
+      replace(events_host,
+        page.items.length ? el('table', { class: 'events' },
+          el('caption', {}, `Events ${page.total ? page.offset + 1 : 0}–${end} of ${page.total}`),
+          el('thead', {}, el('tr', {}, ['Cycle', 'Robot', 'Kind', 'Data'].map((h) => el('th', { scope: 'col' }, h)))),
+          el('tbody', {}, page.items.map((e) => el('tr', { 'data-kind': e.kind },
+            el('td', { class: 'num' }, String(e.cycle)), el('td', {}, e.robot ?? '—'), el('td', {}, e.kind),
+            el('td', {}, el('code', {}, JSON.stringify(e.data ?? {})))))))
+          : el('p', { class: 'empty' }, 'No event matches.'),
+        el('div', { class: 'pager' },
+          el('button', { type: 'button', disabled: event_offset === 0,
+            on: { click: () => { event_offset = Math.max(0, event_offset - kEventPage); load_events(); } } }, '← Earlier'),
+          el('button', { type: 'button', disabled: end >= page.total,
+            on: { click: () => { event_offset += kEventPage; load_events(); } } }, 'Later →')));
+    } catch (error) {
+      show_error('Loading events', error);
+    }
+  }
+
+  async function load() {
+    try {
+      const [m, s, tasks] = await Promise.all([get(`/matches/${match_id}`), get(`/matches/${match_id}/summary`),
+        get(`/matches/${match_id}/tasks`, { limit: 1000 })]);
+      match = m;
+      title.textContent = `History of match #${m.id}: ${m.left?.name} vs ${m.right?.name}`;
+      render_summary(m, s);
+      render_tasks(tasks.items);
+      const kinds = Object.keys(kTimelineKinds).filter((k) => k !== 'play_mode' && k !== 'replan');
+      const lists = await Promise.all([...kinds, 'play_mode'].map((kind) => get(`/matches/${match_id}/events`, { kind, limit: 1000 })));
+      replace(timeline_host, timeline(lists.flatMap((l) => l.items), s.cycles ?? m.cycle ?? 0));
+    } catch (error) {
+      show_error(`Loading the history of match #${match_id}`, error);
+    }
+  }
+
+  load();
+  load_events();
+  return () => {};
+}

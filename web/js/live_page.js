@@ -1,0 +1,612 @@
+// Live view of one match: the pitch from the WebSocket stream, the robots
+// (selectable on the pitch or from a list, with kill and restart), task
+// injection (pitch clicks or the form), the task list, and the Coordinator
+// panels. Everything it shows comes from the stream or the REST API; every
+// failure goes to the error region.
+
+import { del, get, get_text, post } from './api.js';
+import { CoordinatorLog } from './coordinator_log.js';
+import { line_chart, traffic_chart } from './charts.js';
+import { el, replace } from './dom.js';
+import { show_error } from './errors.js';
+import * as fmt from './format.js';
+import { kStatusClass } from './palette.js';
+import { Pitch } from './pitch.js';
+import { RenderLoop } from './render_loop.js';
+import { MatchStream } from './stream.js';
+
+const kPanelMs = 1000;
+const kPollMs = 3000;
+const kTerminal = new Set(['finished', 'failed', 'aborted', 'stopped']);
+const kTaskDone = new Set(['completed', 'failed', 'expired', 'cancelled']);
+const kTaskKinds = ['goto', 'guard', 'mark', 'intercept', 'defend_goal', 'pass_to'];
+const kProcessKinds = ['robot_started', 'robot_exited', 'robot_killed', 'robot_restarted'];
+const kKeep = 200;
+
+const robot_key = (side, unum) => `${side}-${unum}`;
+const other = (side) => (side === 'left' ? 'right' : 'left');
+
+// team_frame(side, x, y): a point of the global (monitor) frame in the frame
+// a team's robots use (each attacks +x, so the right team's is mirrored).
+function team_frame(side, x, y) {
+  const r = (v) => Math.round(v * 10) / 10 + 0;
+  return side === 'right' ? { x: r(-x), y: r(-y) } : { x: r(x), y: r(y) };
+}
+
+function params_text(task) {
+  return Object.entries(task.params || {}).map(([k, v]) => `${k}=${v}`).join(', ') || '—';
+}
+
+export function mount(main, [id_text]) {
+  const match_id = Number(id_text);
+  const log = new CoordinatorLog();
+  const robots = new Map();
+  const tasks = new Map();
+  const process_events = [];
+  const timers = [];
+  let match = null;
+  let frame = null;
+  let selected = null;
+  let panels_dirty = true;
+  let closed = false;
+
+  // ---- layout ---------------------------------------------------------
+  const title = el('h2', {}, `Match #${match_id}`);
+  const status_badge = el('span', { class: 'status' }, '…');
+  const scoreboard = {
+    left: el('span', { class: 'team left' }, 'left'),
+    score: el('output', { class: 'score', 'aria-live': 'off' }, '0 – 0'),
+    right: el('span', { class: 'team right' }, 'right'),
+    mode: el('output', { class: 'mode' }, '—'),
+    cycle: el('output', { class: 'cycle' }, '—'),
+    stream: el('span', { class: 'stream-state' }, 'stream: connecting'),
+  };
+  const stop_button = el('button', { type: 'button', on: { click: stop_match } }, 'Stop match');
+  const banner = el('p', { class: 'banner', hidden: true, 'aria-live': 'polite' });
+  const canvas = el('canvas', { id: 'pitch', class: 'pitch', tabindex: 0, role: 'img',
+    'aria-label': 'The pitch. Robots are also listed beside it; click a robot to select it, the grass to inject the chosen task there.',
+    dataset: { robots: 0, cycle: -1 } });
+  const notice = el('p', { class: 'notice', 'aria-live': 'polite' });
+  const robot_lists = { left: el('ul', { class: 'robot-list', 'aria-label': 'Left team robots' }),
+    right: el('ul', { class: 'robot-list', 'aria-label': 'Right team robots' }) };
+  const robot_list_titles = { left: el('h4', {}, 'Left'), right: el('h4', {}, 'Right') };
+  const robot_panel = el('section', { class: 'robot-panel', 'aria-labelledby': 'robot-title', 'aria-live': 'polite' });
+  const task_host = el('div', { class: 'table-host' });
+  const utility_host = el('div', {});
+  const auction_host = el('div', {});
+  const traffic_host = el('div', {});
+  const process_host = el('ol', { class: 'process-log', reversed: true });
+  const stats_host = el('output', { class: 'stats', id: 'render-stats' });
+
+  // Injection form: the pitch fills and submits it; keyboard users use it directly.
+  const inject = {
+    side: el('select', { id: 'inj-side', name: 'side' },
+      el('option', { value: 'left' }, 'left'), el('option', { value: 'right' }, 'right')),
+    kind: el('select', { id: 'inj-kind', name: 'kind' }, kTaskKinds.map((k) => el('option', { value: k }, k))),
+    x: el('input', { id: 'inj-x', type: 'number', step: 0.1, value: 0, 'aria-describedby': 'inj-frame' }),
+    y: el('input', { id: 'inj-y', type: 'number', step: 0.1, value: 0, 'aria-describedby': 'inj-frame' }),
+    radius: el('input', { id: 'inj-radius', type: 'number', step: 0.5, min: 0.5, value: 5 }),
+    unum: el('input', { id: 'inj-unum', type: 'number', min: 1, max: 11, value: 9 }),
+    priority: el('input', { id: 'inj-priority', type: 'number', value: 0 }),
+    deadline: el('input', { id: 'inj-deadline', type: 'number', min: 0, value: 0 }),
+    needed: el('input', { id: 'inj-needed', type: 'number', min: 1, max: 11, value: 1 }),
+    robot: el('select', { id: 'inj-robot' }, el('option', { value: '' }, 'every live robot of the side')),
+  };
+  const click_kind = el('select', { id: 'click-kind' },
+    el('option', { value: 'goto' }, 'goto'), el('option', { value: 'guard' }, 'guard'));
+  const inject_errors = el('ul', { class: 'form-errors', 'aria-live': 'polite' });
+  const inject_form = el('form', { class: 'inject', novalidate: true, 'aria-labelledby': 'inject-title',
+    on: { submit: (event) => { event.preventDefault(); inject_from_form(); } } },
+  el('h3', { id: 'inject-title' }, 'Inject a task'),
+  el('div', { class: 'row' },
+    el('label', { for: 'inj-side' }, 'Team'), inject.side,
+    el('label', { for: 'click-kind' }, 'Pitch click injects'), click_kind),
+  el('p', { class: 'hint' }, 'Click the grass to inject the chosen task there; click an opponent of the team to inject ',
+    el('code', {}, 'mark'), ' on it; click a team-mate to select it.'),
+  el('div', { class: 'row' },
+    el('label', { for: 'inj-kind' }, 'Kind'), inject.kind,
+    el('label', { for: 'inj-x' }, 'x (m)'), inject.x,
+    el('label', { for: 'inj-y' }, 'y (m)'), inject.y,
+    el('label', { for: 'inj-radius' }, 'radius (m)'), inject.radius,
+    el('label', { for: 'inj-unum' }, 'unum'), inject.unum),
+  el('div', { class: 'row' },
+    el('label', { for: 'inj-priority' }, 'Priority'), inject.priority,
+    el('label', { for: 'inj-deadline' }, 'Deadline (cycles, 0 = none)'), inject.deadline,
+    el('label', { for: 'inj-needed' }, 'Robots needed'), inject.needed,
+    el('label', { for: 'inj-robot' }, 'Hand to'), inject.robot),
+  el('p', { class: 'hint', id: 'inj-frame' }, 'x, y in the pitch frame shown (metres, +x to the right goal, +y down); converted to the team\'s own frame when sent.'),
+  inject_errors,
+  el('button', { type: 'submit', class: 'primary' }, 'Inject'));
+
+  const utility_side = el('select', { id: 'util-side' },
+    el('option', { value: 'left' }, 'left'), el('option', { value: 'right' }, 'right'));
+  const utility_target = el('select', { id: 'util-target' }, el('option', { value: '' }, 'best of any target'));
+  const auction_task = el('select', { id: 'auction-task' }, el('option', { value: '' }, 'all tasks'));
+  for (const control of [utility_side, utility_target, auction_task]) {
+    control.addEventListener('change', () => { panels_dirty = true; render_panels(); });
+  }
+
+  replace(main,
+    el('div', { class: 'live-head' }, title, status_badge,
+      el('a', { href: `#/matches/${match_id}/history` }, 'History'), stop_button),
+    el('div', { class: 'scoreboard' }, scoreboard.left, scoreboard.score, scoreboard.right,
+      el('span', {}, 'Play mode: ', scoreboard.mode), el('span', {}, 'Cycle: ', scoreboard.cycle),
+      scoreboard.stream),
+    banner,
+    el('div', { class: 'live-grid' },
+      el('div', { class: 'pitch-col' }, canvas, notice, inject_form),
+      el('aside', { class: 'side-col' },
+        el('section', { 'aria-labelledby': 'robots-title' }, el('h3', { id: 'robots-title' }, 'Robots'),
+          el('div', { class: 'robot-lists' },
+            el('div', {}, robot_list_titles.left, robot_lists.left),
+            el('div', {}, robot_list_titles.right, robot_lists.right))),
+        robot_panel)),
+    el('section', { 'aria-labelledby': 'tasks-title' }, el('h3', { id: 'tasks-title' }, 'Tasks'), task_host),
+    el('h3', {}, 'Coordinators'),
+    el('div', { class: 'panels' },
+      el('section', { class: 'panel' }, el('h4', {}, 'Utilities per robot'),
+        el('div', { class: 'row' }, el('label', { for: 'util-side' }, 'Team'), utility_side,
+          el('label', { for: 'util-target' }, 'Target'), utility_target), utility_host),
+      el('section', { class: 'panel' }, el('h4', {}, 'Auction log (newest first)'),
+        el('div', { class: 'row' }, el('label', { for: 'auction-task' }, 'Task'), auction_task), auction_host),
+      el('section', { class: 'panel' }, el('h4', {}, 'Message traffic'), traffic_host),
+      el('section', { class: 'panel' }, el('h4', {}, 'Process events (newest first)'), process_host)),
+    el('details', { class: 'stats-box' }, el('summary', {}, 'Rendering statistics'), stats_host));
+
+  const pitch = new Pitch(canvas);
+  const loop = new RenderLoop(draw_frame, 22);
+
+  // ---- drawing ----------------------------------------------------------
+  function set_text(node, text) {
+    if (node.textContent !== text) node.textContent = text;
+  }
+
+  function draw_frame(f) {
+    pitch.set_frame(f);
+    pitch.draw();
+    canvas.dataset.robots = f.players.length;
+    canvas.dataset.cycle = f.cycle;
+    if (f.ball) {
+      canvas.dataset.ballX = f.ball.x;
+      canvas.dataset.ballY = f.ball.y;
+    }
+    set_text(scoreboard.score, `${f.score?.left ?? 0} – ${f.score?.right ?? 0}`);
+    set_text(scoreboard.mode, fmt.play_mode(f.play_mode));
+    set_text(scoreboard.cycle, `${f.cycle} (${fmt.seconds_of(f.cycle)})`);
+  }
+
+  window.hamr_console = {
+    stats: () => loop.stats(),
+    frame: () => frame && { cycle: frame.cycle, robots: frame.players.length, ball: frame.ball,
+      players: frame.players.map((p) => robot_key(p.side, p.unum)) },
+    robot_at: (id) => {
+      const p = frame?.players.find((q) => robot_key(q.side, q.unum) === id);
+      if (!p) return null;
+      const [x, y] = pitch.to_px(p.x, p.y);
+      return { x, y };
+    },
+    point_at: (x, y) => {
+      const [px, py] = pitch.to_px(x, y);
+      return { x: px, y: py };
+    },
+  };
+
+  function on_resize() {
+    pitch.resize();
+    loop.redraw();
+  }
+  window.addEventListener('resize', on_resize);
+
+  // ---- match and robots -------------------------------------------------
+  function team_name(side) {
+    return match?.[side]?.name || side;
+  }
+
+  function show_match(m) {
+    match = m;
+    set_text(title, `Match #${m.id}: ${team_name('left')} vs ${team_name('right')}`);
+    set_text(status_badge, m.status);
+    status_badge.className = `status ${kStatusClass[m.status] || ''}`;
+    status_badge.dataset.status = m.status;
+    set_text(scoreboard.left, `${team_name('left')} (${m.left?.architecture ?? '?'})`);
+    set_text(scoreboard.right, `${team_name('right')} (${m.right?.architecture ?? '?'})`);
+    set_text(robot_list_titles.left, `Left: ${team_name('left')}`);
+    set_text(robot_list_titles.right, `Right: ${team_name('right')}`);
+    for (const option of inject.side.options) option.textContent = `${option.value}: ${team_name(option.value)}`;
+    for (const option of utility_side.options) option.textContent = team_name(option.value);
+    if (!frame) {
+      set_text(scoreboard.score, fmt.score(m));
+      set_text(scoreboard.mode, fmt.play_mode(m.play_mode));
+      set_text(scoreboard.cycle, `${m.cycle ?? 0} (${fmt.seconds_of(m.cycle ?? 0)})`);
+    }
+    const players = (m.config?.left?.players ?? 11) + (m.config?.right?.players ?? 11);
+    loop.set_expected(players);
+    stop_button.disabled = kTerminal.has(m.status);
+    if (kTerminal.has(m.status)) {
+      stream.finished();
+      banner.hidden = false;
+      replace(banner, `The match is ${m.status}${m.error ? ` (${m.error})` : ''}. `,
+        el('a', { href: `#/matches/${m.id}/history` }, 'Open its history.'));
+    }
+  }
+
+  function robot_state(id) {
+    return robots.get(id)?.state || (frame?.players.some((p) => robot_key(p.side, p.unum) === id) ? 'on pitch' : 'unknown');
+  }
+
+  function render_robot_lists() {
+    const on_pitch = new Set((frame?.players || []).map((p) => robot_key(p.side, p.unum)));
+    for (const side of ['left', 'right']) {
+      const ids = new Set([...robots.keys()].filter((k) => k.startsWith(`${side}-`)));
+      for (const k of on_pitch) if (k.startsWith(`${side}-`)) ids.add(k);
+      const sorted = [...ids].sort((a, b) => Number(a.split('-')[1]) - Number(b.split('-')[1]));
+      const focused = document.activeElement?.dataset?.robot;
+      replace(robot_lists[side], sorted.map((id) => {
+        const state = robot_state(id);
+        return el('li', {}, el('button', { type: 'button', class: `robot ${side}`, 'data-robot': id,
+          'data-state': state, 'aria-pressed': String(id === selected),
+          'aria-label': `${team_name(side)} robot ${id.split('-')[1]}, ${state}${on_pitch.has(id) ? '' : ', off the pitch'}`,
+          on: { click: () => select(id) } },
+        id.split('-')[1], el('span', { class: 'robot-state' }, on_pitch.has(id) ? '' : ' ✕')));
+      }));
+      if (focused) robot_lists[side].querySelector(`[data-robot="${focused}"]`)?.focus();
+    }
+    const options = [el('option', { value: '' }, 'every live robot of the side')];
+    for (const id of [...robots.keys()].filter((k) => k.startsWith(`${inject.side.value}-`))) {
+      options.push(el('option', { value: id }, id));
+    }
+    const keep = inject.robot.value;
+    replace(inject.robot, options);
+    inject.robot.value = [...inject.robot.options].some((o) => o.value === keep) ? keep : '';
+  }
+
+  function held_task(id) {
+    const [side, unum] = id.split('-');
+    for (const task of tasks.values()) {
+      if (task.side === side && !kTaskDone.has(task.status) && (task.assignees || []).includes(Number(unum))) return task;
+    }
+    const robot = robots.get(id);
+    return robot?.task ? [...tasks.values()].find((t) => t.id === robot.task) || { id: robot.task } : null;
+  }
+
+  function render_robot_panel() {
+    if (!selected) {
+      replace(robot_panel, el('h3', { id: 'robot-title' }, 'Selected robot'),
+        el('p', { class: 'empty' }, 'Select a robot on the pitch or in the list.'));
+      return;
+    }
+    const [side, unum_text] = selected.split('-');
+    const unum = Number(unum_text);
+    const robot = robots.get(selected) || {};
+    const player = frame?.players.find((p) => p.side === side && p.unum === unum);
+    const task = held_task(selected);
+    const utility = log.last_utility(selected);
+    const stamina = player?.stamina ?? robot.stamina;
+    const exit = robot.exit ? `code ${robot.exit.code ?? '—'}, signal ${robot.exit.signal ?? '—'}, at cycle ${robot.exit.cycle ?? '—'}` : '—';
+    const alive = robot.state === 'running' || robot.state === 'starting';
+    const command_side = inject.side.value;
+    const rows = [
+      ['Process', `${robot.state ?? 'unknown'}${robot.pid ? `, pid ${robot.pid}` : ''}${robot.killed_by_request ? ', killed on request' : ''}`],
+      ['Restarts', String(robot.restarts ?? 0)],
+      ['Exit', exit],
+      ['Task', task ? `#${task.id}${task.kind ? ` ${task.kind} (${task.status})` : ''}` : 'none'],
+      ['Last utility', utility ? `${fmt.utility(utility.utility)} for ${utility.what} ${utility.target} at cycle ${utility.cycle}` : '—'],
+      ['Stamina', fmt.stamina(stamina)],
+      ['Position', player ? `x ${fmt.metres(player.x)}, y ${fmt.metres(player.y)}, body ${fmt.degrees(player.body)}` : 'not on the pitch'],
+      ['Last cycle', fmt.cycles(robot.last_cycle)],
+    ];
+    replace(robot_panel,
+      el('h3', { id: 'robot-title' }, `${team_name(side)} #${unum}${robot.goalie || player?.goalie ? ' (goalie)' : ''}`),
+      el('dl', { class: 'facts', 'data-robot': selected }, rows.map(([k, v]) => [el('dt', {}, k), el('dd', {}, v)])),
+      el('div', { class: 'actions' },
+        el('button', { type: 'button', class: 'danger', id: 'kill-robot', disabled: !alive,
+          on: { click: () => robot_action(selected, 'kill') } }, 'Kill'),
+        el('button', { type: 'button', id: 'restart-robot', disabled: alive || kTerminal.has(match?.status),
+          on: { click: () => robot_action(selected, 'restart') } }, 'Restart'),
+        side !== command_side ? el('button', { type: 'button', id: 'mark-robot',
+          on: { click: () => inject_task(command_side, 'mark', { unum }) } },
+        `${team_name(command_side)}: mark #${unum}`) : null),
+      el('details', {}, el('summary', {}, 'Last log lines'), el('pre', { class: 'log', id: 'robot-log' }, '…')));
+    const details = robot_panel.querySelector('details');
+    details.addEventListener('toggle', () => { if (details.open) load_log(selected); });
+  }
+
+  async function load_log(id) {
+    try {
+      const text = await get_text(`/matches/${match_id}/robots/${id}/log`, { tail: 200 });
+      const pre = robot_panel.querySelector('#robot-log');
+      if (pre) pre.textContent = text || '(empty)';
+    } catch (error) {
+      show_error(`Reading the log of ${id}`, error);
+    }
+  }
+
+  function select(id) {
+    selected = id;
+    pitch.select(id);
+    loop.redraw();
+    render_robot_lists();
+    render_robot_panel();
+  }
+
+  async function robot_action(id, action) {
+    try {
+      const robot = await post(`/matches/${match_id}/robots/${id}/${action}`);
+      robots.set(robot.id, robot);
+      set_text(notice, action === 'kill' ? `Kill requested for ${id}.` : `Restart requested for ${id}.`);
+    } catch (error) {
+      show_error(`${action === 'kill' ? 'Killing' : 'Restarting'} ${id}`, error);
+    }
+    render_robot_lists();
+    render_robot_panel();
+  }
+
+  async function stop_match() {
+    try {
+      show_match(await post(`/matches/${match_id}/stop`));
+      set_text(notice, 'Stop requested.');
+    } catch (error) {
+      show_error('Stopping the match', error);
+    }
+  }
+
+  // ---- tasks ----------------------------------------------------------
+  function upsert_task(task) {
+    tasks.set(`${task.side}-${task.id}`, task);
+    panels_dirty = true;
+  }
+
+  function render_tasks() {
+    const list = [...tasks.values()].sort((a, b) => b.id - a.id);
+    if (!list.length) {
+      replace(task_host, el('p', { class: 'empty' }, 'No task injected yet.'));
+      return;
+    }
+    const now = frame?.cycle ?? match?.cycle ?? null;
+    replace(task_host, el('table', { class: 'tasks' },
+      el('thead', {}, el('tr', {}, ['Task', 'Team', 'Kind', 'Params', 'Status', 'Held by', 'Created', 'Awarded after', 'Reassigned', '']
+        .map((h) => el('th', { scope: 'col' }, h)))),
+      el('tbody', {}, list.map((t) => el('tr', { 'data-task': t.id, 'data-status': t.status },
+        el('th', { scope: 'row' }, `#${t.id}`),
+        el('td', {}, team_name(t.side)),
+        el('td', {}, t.kind),
+        el('td', {}, params_text(t)),
+        el('td', {}, el('span', { class: `task-status ts-${t.status}` }, t.status)),
+        el('td', {}, (t.assignees || []).length ? t.assignees.map((u) => `#${u}`).join(', ') : '—'),
+        el('td', { class: 'num' }, fmt.cycles(t.created_cycle)),
+        el('td', { class: 'num' }, t.awarded_cycle !== null && t.awarded_cycle !== undefined
+          ? fmt.cycle_span(t.awarded_cycle - t.created_cycle)
+          : (now !== null && t.created_cycle !== null && !kTaskDone.has(t.status) ? `waiting ${fmt.cycles(now - t.created_cycle)}` : '—')),
+        el('td', { class: 'num' }, String(t.reassignments ?? 0)),
+        el('td', {}, kTaskDone.has(t.status) ? null : el('button', { type: 'button',
+          'aria-label': `Cancel task ${t.id}`, on: { click: () => cancel_task(t) } }, 'Cancel')))))));
+  }
+
+  async function cancel_task(task) {
+    try {
+      upsert_task(await del(`/matches/${match_id}/tasks/${task.id}`));
+    } catch (error) {
+      show_error(`Cancelling task #${task.id}`, error);
+    }
+    render_tasks();
+  }
+
+  async function inject_task(side, kind, params, extra = {}) {
+    inject_errors.replaceChildren();
+    const body = { side, kind, params, priority: Number(inject.priority.value) || 0,
+      deadline_cycles: Number(inject.deadline.value) || 0, robots_needed: Number(inject.needed.value) || 1,
+      robot: inject.robot.value || null, ...extra };
+    try {
+      const task = await post(`/matches/${match_id}/tasks`, body);
+      upsert_task(task);
+      render_tasks();
+      set_text(notice, `Injected ${kind} task #${task.id} for ${team_name(side)} (${params_text(task)}).`);
+      return task;
+    } catch (error) {
+      if (error.details?.length) {
+        for (const d of error.details) inject_errors.append(el('li', {}, `${d.field}: ${d.message}`));
+      }
+      show_error(`Injecting a ${kind} task`, error);
+      return null;
+    }
+  }
+
+  function inject_from_form() {
+    const side = inject.side.value;
+    const kind = inject.kind.value;
+    const point = team_frame(side, Number(inject.x.value), Number(inject.y.value));
+    const params = {};
+    if (kind === 'goto' || kind === 'guard') Object.assign(params, point);
+    if (kind === 'guard') params.radius = Number(inject.radius.value);
+    if (kind === 'mark' || kind === 'pass_to') params.unum = Number(inject.unum.value);
+    if (kind === 'goto' || kind === 'guard') {
+      pitch.mark({ x: Number(inject.x.value), y: Number(inject.y.value), radius: kind === 'guard' ? params.radius : 0 });
+      loop.redraw();
+    }
+    return inject_task(side, kind, params);
+  }
+
+  canvas.addEventListener('click', (event) => {
+    const box = canvas.getBoundingClientRect();
+    const hit = pitch.hit(event.clientX - box.left, event.clientY - box.top);
+    const side = inject.side.value;
+    if (hit.robot) {
+      const [robot_side, unum] = hit.robot.split('-');
+      select(hit.robot);
+      if (robot_side !== side) inject_task(side, 'mark', { unum: Number(unum) });
+      return;
+    }
+    inject.kind.value = click_kind.value;
+    inject.x.value = Math.round(hit.x * 10) / 10;
+    inject.y.value = Math.round(hit.y * 10) / 10;
+    inject_from_form();
+  });
+  inject.side.addEventListener('change', () => { render_robot_lists(); render_robot_panel(); });
+
+  // ---- coordinator panels -------------------------------------------------
+  function sync_options(select_node, values, label) {
+    const have = [...select_node.options].slice(1).map((o) => o.value);
+    const want = values.map(String);
+    if (have.join('|') === want.join('|')) return;
+    const keep = select_node.value;
+    replace(select_node, select_node.options[0], want.map((v) => el('option', { value: v }, label(v))));
+    select_node.value = want.includes(keep) ? keep : '';
+  }
+
+  let traffic = null;
+  function render_panels() {
+    if (!panels_dirty) return;
+    panels_dirty = false;
+    const side = utility_side.value;
+    sync_options(utility_target, log.targets(side), (v) => v);
+    sync_options(auction_task, log.auction_tasks(), (v) => `task ${v}`);
+    replace(utility_host, line_chart({ title: `Utility per robot, ${team_name(side)}`,
+      series: log.series(side, utility_target.value), x_label: 'cycle', y_label: 'utility' }));
+    const task = auction_task.value === '' ? null : Number(auction_task.value);
+    const rows = log.auction(task).slice(0, 100);
+    replace(auction_host, rows.length ? el('ol', { class: 'auction-log' }, rows.map((r) => el('li', { class: r.type },
+      el('span', { class: 'cyc' }, `c${r.cycle}`), ' ',
+      r.type === 'bid'
+        ? `${r.robot} heard bid on task ${r.task}: #${r.bidder} utility ${r.utility}${r.own ? ' (own)' : ''}`
+        : `${r.robot} awards task ${r.task} to ${(r.assignees || []).map((u) => `#${u}`).join(', ') || 'nobody'}${r.reassigned ? ' (reassigned)' : ''}${r.self ? ' (itself)' : ''}`)))
+      : el('p', { class: 'empty' }, 'No bid or award yet.'));
+    if (traffic) {
+      replace(traffic_host, traffic_chart(traffic, { left: team_name('left'), right: team_name('right') }));
+    }
+    replace(process_host, process_events.slice(0, kKeep).map((e) => el('li', { class: e.kind }, e.text)));
+    render_tasks();
+    if (selected) render_robot_panel();
+    const s = loop.stats();
+    set_text(stats_host, `frames received ${s.frames_received}, drawn ${s.frames_drawn}, superseded ${s.frames_superseded}; `
+      + `animation frames ${s.animation_frames}, dropped ${s.animation_frames_dropped}; draw ${s.draw_ms_mean.toFixed(2)} ms mean, `
+      + `${s.draw_ms_max.toFixed(2)} ms max; first full render ${s.first_full_render_ms === null ? '—' : fmt.ms(s.first_full_render_ms)} after page start`);
+  }
+
+  function add_process_event(kind, text) {
+    process_events.unshift({ kind, text });
+    if (process_events.length > kKeep) process_events.length = kKeep;
+    panels_dirty = true;
+  }
+
+  // ---- stream ---------------------------------------------------------
+  const stream = new MatchStream(match_id, {
+    frame: (message) => {
+      const first = !frame;
+      const count_changed = frame && frame.players.length !== message.players.length;
+      frame = message;
+      loop.offer(message);
+      if (first || count_changed) render_robot_lists();
+    },
+    telemetry: (message) => {
+      if (log.from_telemetry(message.robot, message.event)) panels_dirty = true;
+      if (message.event?.event === 'replan') {
+        add_process_event('replan', `c${message.event.cycle} ${message.robot} replans: ${message.event.reason}`);
+      }
+    },
+    process: (message) => {
+      const robot = robots.get(message.robot) || { id: message.robot };
+      robots.set(message.robot, { ...robot, state: message.state, pid: message.pid ?? robot.pid,
+        killed_by_request: message.killed_by_request ?? robot.killed_by_request });
+      const how = [message.code !== null && message.code !== undefined ? `code ${message.code}` : '',
+        message.signal ? `signal ${message.signal}` : '', message.killed_by_request ? 'on request' : '']
+        .filter(Boolean).join(', ');
+      add_process_event(message.state, `${new Date().toLocaleTimeString()} ${message.robot} ${message.state}${how ? ` (${how})` : ''}`);
+      render_robot_lists();
+    },
+    status: (message) => {
+      show_match({ ...(match || {}), status: message.status, cycle: message.cycle,
+        left: { ...(match?.left || {}), score: message.score?.left }, right: { ...(match?.right || {}), score: message.score?.right } });
+    },
+    task: (message) => upsert_task(message.task),
+  }, (state) => set_text(scoreboard.stream, `stream: ${state}`),
+  (error) => show_error('Live stream', error));
+
+  // ---- loading and polling ----------------------------------------------
+  async function load_match() {
+    try {
+      show_match(await get(`/matches/${match_id}`));
+    } catch (error) {
+      show_error(`Loading match #${match_id}`, error);
+    }
+  }
+
+  async function load_robots() {
+    try {
+      const page = await get(`/matches/${match_id}/robots`);
+      for (const robot of page.items) robots.set(robot.id, robot);
+      render_robot_lists();
+      panels_dirty = true;
+    } catch (error) {
+      show_error('Loading robots', error);
+    }
+  }
+
+  async function load_tasks() {
+    try {
+      const page = await get(`/matches/${match_id}/tasks`, { limit: 1000 });
+      for (const task of page.items) upsert_task(task);
+    } catch (error) {
+      show_error('Loading tasks', error);
+    }
+  }
+
+  async function load_summary() {
+    try {
+      const summary = await get(`/matches/${match_id}/summary`);
+      traffic = summary.messages;
+      panels_dirty = true;
+    } catch (error) {
+      show_error('Loading message counts', error);
+    }
+  }
+
+  // latest(kind) reads the newest page (up to 1000 rows) of a history kind.
+  async function latest(kind, query = {}) {
+    const head = await get(`/matches/${match_id}/${kind}`, { ...query, limit: 1 });
+    const offset = Math.max(0, head.total - 1000);
+    return (await get(`/matches/${match_id}/${kind}`, { ...query, limit: 1000, offset })).items;
+  }
+
+  async function load_history() {
+    try {
+      const [utilities, bids, awards] = await Promise.all([latest('utilities'), latest('bids'), latest('awards')]);
+      for (const row of utilities) log.add_utility(row);
+      const auction = [...bids.map((r) => ({ ...r, type: 'bid' })), ...awards.map((r) => ({ ...r, type: 'award' }))]
+        .sort((a, b) => a.cycle - b.cycle);
+      for (const row of auction) (row.type === 'bid' ? log.add_bid(row) : log.add_award(row));
+      const events = (await Promise.all(kProcessKinds.map((kind) => latest('events', { kind })))).flat()
+        .sort((a, b) => a.cycle - b.cycle);
+      for (const e of events) {
+        add_process_event(e.kind, `c${e.cycle} ${e.robot ?? ''} ${e.kind.replace('robot_', '')}${e.data && Object.keys(e.data).length ? ` ${JSON.stringify(e.data)}` : ''}`);
+      }
+      panels_dirty = true;
+    } catch (error) {
+      show_error('Loading the Coordinator history', error);
+    }
+  }
+
+  function every(ms, fn) {
+    timers.push(setInterval(() => { if (!document.hidden && !closed) fn(); }, ms));
+  }
+
+  render_robot_panel();
+  loop.start();
+  stream.open();
+  load_match();
+  load_robots();
+  load_tasks();
+  load_summary();
+  load_history();
+  every(kPanelMs, render_panels);
+  every(kPollMs, () => { load_robots(); load_summary(); });
+  every(5000, () => { if (!match || !kTerminal.has(match.status)) load_match(); });
+
+  return () => {
+    closed = true;
+    stream.close();
+    loop.stop();
+    for (const t of timers) clearInterval(t);
+    window.removeEventListener('resize', on_resize);
+    delete window.hamr_console;
+  };
+}
