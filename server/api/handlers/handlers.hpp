@@ -1,0 +1,24 @@
+#pragma once
+
+#include <vector>
+
+#include "server/api/match_service.hpp"
+#include "server/api/route.hpp"
+
+namespace hamr::server::api::handlers {
+
+// The routes of each handler family, bound to `service` (which must outlive
+// the routes). Paths are the contract's, under /api/v1.
+
+// GET /health, GET /openapi.json.
+[[nodiscard]] std::vector<Route> health_routes(MatchService& service);
+// POST/GET /matches, GET /matches/{id}, POST /matches/{id}/stop.
+[[nodiscard]] std::vector<Route> match_routes(MatchService& service);
+// GET /matches/{id}/robots, POST .../{robot}/kill, .../restart, GET .../log.
+[[nodiscard]] std::vector<Route> robot_routes(MatchService& service);
+// POST/GET /matches/{id}/tasks, GET/DELETE /matches/{id}/tasks/{task}.
+[[nodiscard]] std::vector<Route> task_routes(MatchService& service);
+// GET /matches/{id}/{events,utilities,bids,awards,messages,summary}.
+[[nodiscard]] std::vector<Route> history_routes(MatchService& service);
+
+}  // namespace hamr::server::api::handlers

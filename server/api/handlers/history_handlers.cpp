@@ -1,0 +1,62 @@
+#include <string>
+#include <utility>
+
+#include "server/api/handlers/handlers.hpp"
+#include "server/api/handlers/request_context.hpp"
+#include "server/net/responses.hpp"
+
+namespace hamr::server::api::handlers {
+
+namespace http = boost::beast::http;
+
+namespace {
+
+net::RouteHandler history_handler(MatchService& service, store::HistoryKind kind) {
+  return [&service, kind](const net::RouteContext& context) {
+    auto id = match_id(context);
+    if (!id) {
+      return error_response(id.error());
+    }
+    auto history = parse_history_query(query(context), kind);
+    if (!history) {
+      return error_response(history.error());
+    }
+    if (history->csv) {
+      auto csv = service.history_csv(*id, kind, *history);
+      if (!csv) {
+        return error_response(csv.error());
+      }
+      return net::text_response(http::status::ok, std::move(*csv), "text/csv; charset=utf-8");
+    }
+    return render(service.history(*id, kind, *history), http::status::ok);
+  };
+}
+
+}  // namespace
+
+std::vector<Route> history_routes(MatchService& service) {
+  const std::pair<const char*, store::HistoryKind> kinds[] = {
+      {"events", store::HistoryKind::Events},     {"utilities", store::HistoryKind::Utilities},
+      {"bids", store::HistoryKind::Bids},         {"awards", store::HistoryKind::Awards},
+      {"messages", store::HistoryKind::Messages},
+  };
+  std::vector<Route> routes;
+  for (const auto& [name, kind] : kinds) {
+    routes.push_back({http::verb::get, std::string("/api/v1/matches/{id}/") + name, Access::Read,
+                      history_handler(service, kind)});
+  }
+  routes.push_back({http::verb::get, "/api/v1/matches/{id}/summary", Access::Read,
+                    [&service](const net::RouteContext& context) {
+                      auto id = match_id(context);
+                      if (!id) {
+                        return error_response(id.error());
+                      }
+                      if (auto none = parse_no_query(query(context)); !none) {
+                        return error_response(none.error());
+                      }
+                      return render(service.summary(*id), http::status::ok);
+                    }});
+  return routes;
+}
+
+}  // namespace hamr::server::api::handlers

@@ -1,0 +1,188 @@
+#include "server/api/list_query.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <initializer_list>
+#include <limits>
+#include <vector>
+
+#include "server/store/robot_id.hpp"
+
+namespace hamr::server::api {
+namespace {
+
+// Collects the problems of one query string.
+class QueryReader {
+ public:
+  explicit QueryReader(const QueryParams& params) : params_(params) {}
+
+  std::optional<std::string> text(std::string_view name) const {
+    const auto found = params_.find(name);
+    if (found == params_.end()) {
+      return std::nullopt;
+    }
+    return found->second;
+  }
+
+  std::optional<int> integer(std::string_view name, long long low, long long high) {
+    const auto value = text(name);
+    if (!value) {
+      return std::nullopt;
+    }
+    long long number = 0;
+    const auto [end, error] = std::from_chars(value->data(), value->data() + value->size(), number);
+    if (value->empty() || error != std::errc() || end != value->data() + value->size() ||
+        number < low || number > high) {
+      fail(name, fmt::format("must be an integer in {}..{}", low, high));
+      return std::nullopt;
+    }
+    return static_cast<int>(number);
+  }
+
+  std::optional<std::string> one_of(std::string_view name,
+                                    std::initializer_list<std::string_view> allowed) {
+    auto value = text(name);
+    if (value && std::find(allowed.begin(), allowed.end(), *value) == allowed.end()) {
+      std::string list;
+      for (const auto item : allowed) {
+        list += list.empty() ? "" : ", ";
+        list += item;
+      }
+      fail(name, fmt::format("must be one of {}", list));
+      return std::nullopt;
+    }
+    return value;
+  }
+
+  store::Page page() {
+    store::Page page;
+    if (auto limit = integer("limit", 1, 1000)) {
+      page.limit = *limit;
+    }
+    if (auto offset = integer("offset", 0, std::numeric_limits<int>::max())) {
+      page.offset = *offset;
+    }
+    return page;
+  }
+
+  void fail(std::string_view name, std::string message) {
+    errors_.push_back({std::string(name), std::move(message)});
+  }
+
+  void reject_unknown(std::initializer_list<std::string_view> known) {
+    for (const auto& [key, value] : params_) {
+      if (key != "token" && std::find(known.begin(), known.end(), key) == known.end()) {
+        fail(key, "unknown query parameter");
+      }
+    }
+  }
+
+  template <typename T>
+  tl::expected<T, ApiError> finish(T value) {
+    if (!errors_.empty()) {
+      return tl::make_unexpected(ApiError::invalid(std::move(errors_)));
+    }
+    return value;
+  }
+
+  tl::expected<void, ApiError> finish() {
+    if (!errors_.empty()) {
+      return tl::make_unexpected(ApiError::invalid(std::move(errors_)));
+    }
+    return {};
+  }
+
+ private:
+  const QueryParams& params_;
+  std::vector<FieldError> errors_;
+};
+
+}  // namespace
+
+QueryParams make_query_params(const std::vector<std::pair<std::string, std::string>>& query) {
+  QueryParams params;
+  for (const auto& [key, value] : query) {
+    params.emplace(key, value);
+  }
+  return params;
+}
+
+tl::expected<MatchListQuery, ApiError> parse_match_list_query(const QueryParams& params) {
+  QueryReader reader(params);
+  reader.reject_unknown({"limit", "offset", "status", "team", "architecture"});
+  MatchListQuery query;
+  query.page = reader.page();
+  query.filter.status = reader.one_of(
+      "status", {"starting", "running", "finished", "failed", "aborted", "stopped"});
+  query.filter.team = reader.text("team");
+  query.filter.architecture = reader.one_of("architecture", {"hamr", "reactive"});
+  return reader.finish(std::move(query));
+}
+
+tl::expected<TaskListQuery, ApiError> parse_task_list_query(const QueryParams& params) {
+  QueryReader reader(params);
+  reader.reject_unknown({"limit", "offset", "side", "status"});
+  TaskListQuery query;
+  query.page = reader.page();
+  query.filter.side = reader.one_of("side", {"left", "right"});
+  query.filter.status = reader.one_of("status", {"queued", "bidding", "awarded", "underway",
+                                                 "completed", "failed", "expired", "cancelled"});
+  return reader.finish(std::move(query));
+}
+
+tl::expected<HistoryQuery, ApiError> parse_history_query(const QueryParams& params,
+                                                         store::HistoryKind kind) {
+  QueryReader reader(params);
+  const bool messages = kind == store::HistoryKind::Messages;
+  if (messages) {
+    reader.reject_unknown({"limit", "offset", "robot", "from", "to", "kind", "direction", "format"});
+  } else {
+    reader.reject_unknown({"limit", "offset", "robot", "from", "to", "kind", "format"});
+  }
+  HistoryQuery query;
+  query.page = reader.page();
+  if (auto robot = reader.text("robot")) {
+    if (store::RobotId::parse(*robot)) {
+      query.filter.robot = *robot;
+    } else {
+      reader.fail("robot", "must be left-N or right-N with N in 1..11");
+    }
+  }
+  constexpr int kMaxCycle = std::numeric_limits<int>::max();
+  query.filter.from = reader.integer("from", 0, kMaxCycle);
+  query.filter.to = reader.integer("to", 0, kMaxCycle);
+  if (query.filter.from && query.filter.to && *query.filter.from > *query.filter.to) {
+    reader.fail("to", "must not be less than from");
+  }
+  if (auto what = reader.text("kind")) {
+    if (what->empty()) {
+      reader.fail("kind", "must not be empty");
+    } else {
+      query.filter.kind = *what;
+    }
+  }
+  if (messages) {
+    query.filter.direction = reader.one_of("direction", {"sent", "heard", "blocked"});
+  }
+  if (auto format = reader.one_of("format", {"json", "csv"})) {
+    query.csv = *format == "csv";
+  }
+  return reader.finish(std::move(query));
+}
+
+tl::expected<int, ApiError> parse_log_tail(const QueryParams& params) {
+  QueryReader reader(params);
+  reader.reject_unknown({"tail"});
+  const int tail = reader.integer("tail", 1, 10000).value_or(200);
+  return reader.finish(tail);
+}
+
+tl::expected<void, ApiError> parse_no_query(const QueryParams& params) {
+  QueryReader reader(params);
+  reader.reject_unknown({});
+  return reader.finish();
+}
+
+}  // namespace hamr::server::api

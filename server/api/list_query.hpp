@@ -1,0 +1,60 @@
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <tl/expected.hpp>
+
+#include "server/api/api_error.hpp"
+#include "server/store/queries.hpp"
+
+namespace hamr::server::api {
+
+// Query parameters of a request target, already percent-decoded.
+using QueryParams = std::map<std::string, std::string, std::less<>>;
+
+// The parameters of a parsed target's query (net::Target::query); a repeated
+// name keeps its first value, as net::Target::query_value reads it.
+[[nodiscard]] QueryParams make_query_params(
+    const std::vector<std::pair<std::string, std::string>>& query);
+
+// GET /matches: paging (limit 1..1000, default 100; offset >= 0, default 0),
+// status, team, architecture.
+struct MatchListQuery {
+  store::Page page;
+  store::MatchFilter filter;
+};
+
+// GET /matches/{id}/tasks: paging, side, status.
+struct TaskListQuery {
+  store::Page page;
+  store::TaskFilter filter;
+};
+
+// GET /matches/{id}/{events,utilities,bids,awards,messages}: paging, robot
+// (left-N/right-N), cycle range from..to (inclusive, from <= to), kind,
+// direction (messages only) and format (json or csv).
+struct HistoryQuery {
+  store::Page page;
+  store::HistoryFilter filter;
+  bool csv = false;
+};
+
+// Each parser checks every parameter it knows and refuses unknown ones
+// ("token", the WebSocket credential, is always allowed); all problems are
+// details of one 400 request.invalid error.
+[[nodiscard]] tl::expected<MatchListQuery, ApiError> parse_match_list_query(
+    const QueryParams& params);
+[[nodiscard]] tl::expected<TaskListQuery, ApiError> parse_task_list_query(
+    const QueryParams& params);
+[[nodiscard]] tl::expected<HistoryQuery, ApiError> parse_history_query(const QueryParams& params,
+                                                                       store::HistoryKind kind);
+// GET .../log: tail 1..10000 lines (default 200).
+[[nodiscard]] tl::expected<int, ApiError> parse_log_tail(const QueryParams& params);
+// A query with no parameters but the token.
+[[nodiscard]] tl::expected<void, ApiError> parse_no_query(const QueryParams& params);
+
+}  // namespace hamr::server::api

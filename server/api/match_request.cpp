@@ -1,0 +1,270 @@
+#include "server/api/match_request.hpp"
+
+#include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string_view>
+
+#include "agent/sequencer/formation.hpp"
+#include "server/api/field_reader.hpp"
+#include "agent/telemetry/control_message.hpp"
+
+namespace hamr::server::api {
+namespace {
+
+using nlohmann::json;
+
+constexpr std::string_view kTeamNameRule = "must be 1-15 characters of [A-Za-z0-9_-]";
+// Ports are leased by the manager, so a body may not pick them.
+constexpr std::array<std::string_view, 3> kManagedOptions{"server::port", "server::coach_port",
+                                                          "server::olcoach_port"};
+
+bool valid_team_name(std::string_view name) {
+  if (name.empty() || name.size() > 15) {
+    return false;
+  }
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+           c == '_' || c == '-';
+  });
+}
+
+// A host name or dotted address: letters, digits, '.', '-', at most 253.
+bool valid_host(std::string_view host) {
+  if (host.empty() || host.size() > 253 || host.front() == '.' || host.front() == '-') {
+    return false;
+  }
+  return std::all_of(host.begin(), host.end(), [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+           c == '.' || c == '-';
+  });
+}
+
+// `server::name` or `player::name`, name of [a-z0-9_].
+bool valid_option_key(std::string_view key) {
+  std::string_view name;
+  if (key.starts_with("server::")) {
+    name = key.substr(8);
+  } else if (key.starts_with("player::")) {
+    name = key.substr(8);
+  } else {
+    return false;
+  }
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  });
+}
+
+bool is_executable_file(const std::string& path) {
+  struct stat info {};
+  return ::stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode) &&
+         ::access(path.c_str(), X_OK) == 0;
+}
+
+void parse_server(FieldReader& body, match::MatchConfig& server, std::vector<FieldError>& errors) {
+  const json* object = body.object("server");
+  if (object == nullptr) {
+    return;
+  }
+  FieldReader reader(*object, "server", errors);
+  reader.reject_unknown(
+      {"kind", "binary", "host", "port", "synch_mode", "half_time", "seed", "options"});
+  if (auto kind = reader.string("kind")) {
+    if (auto parsed = match::server_kind_from_string(*kind)) {
+      server.kind = *parsed;
+    } else {
+      reader.fail("kind", "must be one of embedded, rcssserver, external");
+    }
+  }
+  const auto binary = reader.string("binary");
+  if (server.kind == match::ServerKind::Rcssserver) {
+    if (!binary) {
+      if (!reader.has("binary")) {
+        reader.fail("binary", "required for kind rcssserver");
+      }
+    } else if (!is_executable_file(*binary)) {
+      reader.fail("binary", fmt::format("{} is not an executable file", *binary));
+    } else {
+      server.binary = *binary;
+    }
+  } else if (binary) {
+    reader.fail("binary", "only for kind rcssserver");
+  }
+  const auto host = reader.string("host");
+  const auto port = reader.integer("port", 1, 65535);
+  if (server.kind == match::ServerKind::External) {
+    if (host) {
+      if (valid_host(*host)) {
+        server.host = *host;
+      } else {
+        reader.fail("host", "must be a host name or IPv4 address");
+      }
+    }
+    if (port) {
+      server.port = static_cast<std::uint16_t>(*port);
+    }
+  } else {
+    if (host) {
+      reader.fail("host", "only for kind external");
+    }
+    if (port) {
+      reader.fail("port", "only for kind external (the manager leases ports)");
+    }
+  }
+  if (auto synch = reader.boolean("synch_mode")) {
+    server.synch_mode = *synch;
+  }
+  if (auto half_time = reader.integer("half_time", 1, kMaxHalfTime)) {
+    server.half_time = static_cast<int>(*half_time);
+  }
+  if (auto seed = reader.integer("seed", 0, kMaxSeed)) {
+    server.seed = static_cast<std::uint32_t>(*seed);
+  }
+  if (const json* options = reader.object("options")) {
+    for (const auto& [key, value] : options->items()) {
+      const std::string field = fmt::format("options.{}", key);
+      if (!valid_option_key(key)) {
+        reader.fail(field, "must be server::NAME or player::NAME with NAME of [a-z0-9_]");
+      } else if (std::find(kManagedOptions.begin(), kManagedOptions.end(), key) !=
+                 kManagedOptions.end()) {
+        reader.fail(field, "is set by the manager");
+      } else if (!value.is_primitive() || value.is_null()) {
+        reader.fail(field, fmt::format("must be a string, number or boolean, not {}",
+                                       value.type_name()));
+      } else if (value.is_number_float() && !std::isfinite(value.get<double>())) {
+        reader.fail(field, "must be finite");
+      } else {
+        server.options.emplace(key, value.is_string() ? value.get<std::string>() : value.dump());
+      }
+    }
+  }
+}
+
+void parse_team(FieldReader& body, std::string_view side, match::TeamConfig& team,
+                std::vector<FieldError>& errors) {
+  const json* object = body.object(side);
+  if (object == nullptr) {
+    return;
+  }
+  FieldReader reader(*object, std::string(side), errors);
+  reader.reject_unknown({"name", "architecture", "players", "options"});
+  if (auto name = reader.string("name")) {
+    if (valid_team_name(*name)) {
+      team.name = *name;
+    } else {
+      reader.fail("name", std::string(kTeamNameRule));
+    }
+  }
+  if (auto architecture = reader.string("architecture")) {
+    if (auto parsed = match::architecture_from_string(*architecture)) {
+      team.architecture = *parsed;
+    } else {
+      reader.fail("architecture", "must be hamr or reactive");
+    }
+  }
+  if (auto players = reader.integer("players", 1, 11)) {
+    team.players = static_cast<int>(*players);
+  }
+  const json* options = reader.object("options");
+  if (options == nullptr) {
+    return;
+  }
+  FieldReader option_reader(*options, reader.path("options"), errors);
+  option_reader.reject_unknown({"formation", "comm_layers"});
+  if (auto formation = option_reader.string("formation")) {
+    if (agent::sequencer::formation_from_string(*formation)) {
+      team.formation = *formation;
+    } else {
+      option_reader.fail("formation", "must be one of 4-2-4, 4-4-2, 4-3-3, 3-3-4, 2-4-4");
+    }
+  }
+  if (const json* layers = option_reader.array("comm_layers")) {
+    std::vector<std::string> names;
+    bool ok = true;
+    for (const auto& layer : *layers) {
+      const auto& known = agent::telemetry::kLayers;
+      if (!layer.is_string() ||
+          std::find(std::begin(known), std::end(known), layer.get<std::string>()) ==
+              std::end(known)) {
+        ok = false;
+        continue;
+      }
+      if (std::find(names.begin(), names.end(), layer.get<std::string>()) == names.end()) {
+        names.push_back(layer.get<std::string>());
+      }
+    }
+    if (ok) {
+      team.comm_layers = std::move(names);
+    } else {
+      option_reader.fail("comm_layers",
+                         "must list layers of controller, sequencer, deliberator, coordinator");
+    }
+  }
+}
+
+json team_json(const match::TeamConfig& team) {
+  json options = json::object();
+  if (team.formation) {
+    options["formation"] = *team.formation;
+  }
+  if (team.comm_layers) {
+    options["comm_layers"] = *team.comm_layers;
+  }
+  return {{"name", team.name},
+          {"architecture", match::to_string(team.architecture)},
+          {"players", team.players},
+          {"options", std::move(options)}};
+}
+
+}  // namespace
+
+json config_to_json(const match::MatchConfig& config) {
+  json options = json::object();
+  for (const auto& [key, value] : config.options) {
+    options[key] = value;
+  }
+  json server = {{"kind", match::to_string(config.kind)},
+                 {"synch_mode", config.synch_mode},
+                 {"half_time", config.half_time},
+                 {"seed", config.seed},
+                 {"options", std::move(options)}};
+  if (config.kind == match::ServerKind::Rcssserver) {
+    server["binary"] = config.binary;
+  }
+  if (config.kind == match::ServerKind::External) {
+    server["host"] = config.host;
+    server["port"] = config.port;
+  }
+  return {{"server", std::move(server)},
+          {"left", team_json(config.left)},
+          {"right", team_json(config.right)}};
+}
+
+tl::expected<match::MatchConfig, ApiError> parse_match_request(const json& body,
+                                                               std::uint32_t default_seed) {
+  if (!body.is_object()) {
+    return tl::make_unexpected(
+        ApiError::invalid({{"body", fmt::format("must be an object, not {}", body.type_name())}}));
+  }
+  std::vector<FieldError> errors;
+  FieldReader reader(body, "", errors);
+  reader.reject_unknown({"server", "left", "right"});
+  match::MatchConfig request;
+  request.seed = default_seed;
+  parse_server(reader, request, errors);
+  parse_team(reader, "left", request.left, errors);
+  parse_team(reader, "right", request.right, errors);
+  if (request.left.name == request.right.name) {
+    errors.push_back({"right.name", "must differ from left.name"});
+  }
+  if (!errors.empty()) {
+    return tl::make_unexpected(ApiError::invalid(std::move(errors)));
+  }
+  return request;
+}
+
+}  // namespace hamr::server::api
