@@ -51,15 +51,14 @@ CREATE TABLE robots (
   last_cycle        INTEGER NOT NULL DEFAULT 0,
   task              INTEGER,
   stamina           REAL,
-  lines_received    INTEGER NOT NULL DEFAULT 0,  -- well-formed lines stored
+  lines_received    INTEGER NOT NULL DEFAULT 0,  -- telemetry lines stored (bad ones included)
   bad_lines         INTEGER NOT NULL DEFAULT 0,  -- lines that were not telemetry JSON
-  agent_sent        INTEGER,                     -- telemetry_end.sent (summed over runs)
-  agent_dropped     INTEGER NOT NULL DEFAULT 0,  -- the agent's own drops (summed over runs)
   manager_dropped   INTEGER NOT NULL DEFAULT 0,  -- lines the manager's queue dropped
   PRIMARY KEY (match_id, side, unum)
 ) WITHOUT ROWID;
 
--- One row per process started for a robot slot.
+-- One row per process started for a robot slot, with the counts that
+-- process reported itself (telemetry_overflow, cycle_stats, telemetry_end).
 CREATE TABLE robot_runs (
   id                INTEGER PRIMARY KEY,
   match_id          INTEGER NOT NULL REFERENCES matches (id) ON DELETE CASCADE,
@@ -72,7 +71,9 @@ CREATE TABLE robot_runs (
   exit_code         INTEGER,
   exit_signal       INTEGER,
   exit_cycle        INTEGER,
-  killed_by_request INTEGER NOT NULL DEFAULT 0
+  killed_by_request INTEGER NOT NULL DEFAULT 0,
+  agent_sent        INTEGER,                     -- telemetry_end.sent; NULL: no telemetry_end
+  agent_dropped     INTEGER NOT NULL DEFAULT 0   -- the agent's own drops, latest report
 );
 CREATE INDEX robot_runs_by_robot ON robot_runs (match_id, side, unum, id);
 

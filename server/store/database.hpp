@@ -53,6 +53,11 @@ class Database {
   // programming error; callers in the store catch it at their boundary).
   SQLite::Statement& statement(std::string_view sql);
 
+  // Resets every cached statement. A statement stopped before SQLITE_DONE
+  // keeps its read snapshot open (stale reads, a WAL that cannot be
+  // checkpointed), so users call this when they finish a unit of work.
+  void reset_statements();
+
  private:
   Database(std::unique_ptr<SQLite::Database> db, std::string uri);
 

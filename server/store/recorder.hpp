@@ -1,7 +1,10 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <set>
 #include <string>
+#include <tuple>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
@@ -18,11 +21,14 @@ namespace hamr::server::store {
 //
 // Works on a Database it borrows (the writer thread's connection) and runs
 // no transactions of its own: the TelemetryWriter wraps each batch in one.
+// Robots must be created (add_robot) before their telemetry is ingested.
 // Not thread-safe; only the writer thread holds a Recorder. No method throws:
 // SQLite failures come back as kInternal.
 class Recorder {
  public:
   explicit Recorder(Database& db) : db_(db) {}
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
 
   // Inserts a match (status "starting") and returns its id.
   [[nodiscard]] Result<std::int64_t> create_match(const NewMatch& match);
@@ -68,16 +74,27 @@ class Recorder {
   // Maps one telemetry line of robot `robot` ("left-7") to its table:
   // utility → utilities, bid → bids, award → awards, task_state →
   // task_events + tasks, say/heard/blocked → messages, cycle_stats →
-  // cycle_stats + robots (last_cycle, task), telemetry_end → robots
-  // (agent_sent, agent_dropped) and events, telemetry_overflow → events and
-  // robots (agent_dropped), everything else → events. Also counts the line
-  // (robots.lines_received) and advances robots.last_cycle.
-  // A line that is not a telemetry JSON object is counted (robots.bad_lines)
-  // and stored as an event "bad_telemetry" with the line (truncated) and the
-  // reason; that still returns success. Errors: kRobotNotFound (bad id),
-  // kInternal.
-  [[nodiscard]] Result<void> ingest(std::int64_t match, std::string_view robot,
+  // cycle_stats + robots.task (+ the run's agent_dropped), telemetry_end →
+  // the run's agent_sent/agent_dropped + events, telemetry_overflow → the
+  // run's agent_dropped + events, every other kind → events (data: the line
+  // without cycle/event/robot/team). Counts the line for the robot and
+  // advances its last_cycle (written by apply_counters()).
+  // Returns true for a telemetry line, false for a line that is not a
+  // telemetry JSON object (no integer "cycle" or string "event", or fields of
+  // the wrong type): that one is counted (robots.bad_lines) and stored as an
+  // event "bad_telemetry" {"line": first 512 bytes, "reason": ...}.
+  // Errors: kRobotNotFound (bad id, or a robot add_robot never created; the
+  // line is not stored), kInternal.
+  [[nodiscard]] Result<bool> ingest(std::int64_t match, std::string_view robot,
                                     std::string_view line);
+
+  // Writes the per-robot line counts and last cycles ingest() gathered since
+  // the last call. The writer calls it once per batch, before the commit.
+  [[nodiscard]] Result<void> apply_counters();
+
+  // The robot's stamina as the monitor last showed it.
+  [[nodiscard]] Result<void> set_robot_stamina(std::int64_t match, const RobotId& robot,
+                                               double stamina);
 
   // Adds `count` to the lines the manager's queue dropped for the robot
   // (robots.manager_dropped) and for the match (matches.telemetry_dropped).
@@ -85,7 +102,24 @@ class Recorder {
                                                  std::uint64_t count);
 
  private:
+  using RobotKey = std::tuple<std::int64_t, std::string, int>;
+  struct Counters {
+    std::int64_t lines = 0;
+    std::int64_t bad = 0;
+    int last_cycle = 0;
+  };
+
+  [[nodiscard]] bool robot_exists(const RobotKey& key);
+  [[nodiscard]] bool match_exists(std::int64_t match);
+  void store_bad_line(std::int64_t match, const RobotId& robot, std::string_view line,
+                      std::string_view reason);
+  void store_event(std::int64_t match, const RobotId& robot, const std::string& kind,
+                   int cycle, const nlohmann::json& data);
+  void update_run_dropped(std::int64_t match, const RobotId& robot, std::int64_t dropped);
+
   Database& db_;
+  std::set<RobotKey> known_robots_;
+  std::map<RobotKey, Counters> counters_;
 };
 
 }  // namespace hamr::server::store

@@ -135,11 +135,14 @@ class TelemetryWriter {
   Database db_;
   std::string uri_;
   WriterOptions options_;
+  Recorder recorder_;  // used on the writer thread only
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<Item> queue_;
   std::size_t queued_lines_ = 0;
+  std::size_t urgent_ = 0;  // Work and Flush items queued: commit without waiting
+  std::size_t wanted_ = 1;  // queue size at which producers wake the writer
   std::map<std::pair<std::int64_t, std::string>, std::uint64_t> pending_drops_;
   WriterStats stats_;
   bool stopping_ = false;

@@ -1,0 +1,118 @@
+#include "server/store/database.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <exception>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "server/store/migrations.hpp"
+
+namespace hamr::server::store {
+
+namespace {
+
+constexpr int kBusyTimeoutMs = 5000;
+constexpr std::string_view kMemoryPrefix = "file:hamr-memory-";
+
+bool is_memory_uri(std::string_view path) { return path.starts_with(kMemoryPrefix); }
+
+std::string fresh_memory_uri() {
+  static std::atomic<unsigned> counter{0};
+  return fmt::format("{}{}-{}?mode=memory&cache=shared", kMemoryPrefix, ::getpid(),
+                     counter.fetch_add(1));
+}
+
+}  // namespace
+
+Database::Database(std::unique_ptr<SQLite::Database> db, std::string uri)
+    : db_(std::move(db)), uri_(std::move(uri)) {}
+
+Database::Database(Database&&) noexcept = default;
+Database& Database::operator=(Database&& other) noexcept {
+  if (this != &other) {
+    statements_.clear();
+    db_ = std::move(other.db_);
+    uri_ = std::move(other.uri_);
+    statements_ = std::move(other.statements_);
+  }
+  return *this;
+}
+
+Database::~Database() {
+  // Statements must be finalised before their connection closes.
+  statements_.clear();
+}
+
+Result<Database> Database::open(const std::string& path, Mode mode) {
+  const std::string uri = path == ":memory:" ? fresh_memory_uri() : path;
+  const bool memory = is_memory_uri(uri);
+  if (mode == Mode::Read && !memory && !std::filesystem::exists(uri)) {
+    return tl::unexpected(StoreError{kOpenFailed, fmt::format("no database at {}", uri)});
+  }
+  int flags = mode == Mode::Write ? SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE
+                                  : SQLite::OPEN_READONLY;
+  if (memory) flags |= SQLite::OPEN_URI;
+  std::unique_ptr<SQLite::Database> db;
+  try {
+    db = std::make_unique<SQLite::Database>(uri, flags, kBusyTimeoutMs);
+    if (memory) {
+      // Shared-cache connections lock whole tables; reading uncommitted data
+      // keeps readers from failing with SQLITE_LOCKED while the writer works.
+      db->exec("PRAGMA read_uncommitted = ON");
+    }
+    if (mode == Mode::Write) {
+      if (!memory) db->exec("PRAGMA journal_mode = WAL");
+      db->exec("PRAGMA synchronous = NORMAL");
+      db->exec("PRAGMA foreign_keys = ON");
+    }
+  } catch (const std::exception& e) {
+    return tl::unexpected(
+        StoreError{kOpenFailed, fmt::format("cannot open database {}: {}", uri, e.what())});
+  }
+  if (mode == Mode::Write) {
+    if (auto migrated = apply_migrations(*db); !migrated) {
+      return tl::unexpected(migrated.error());
+    }
+  } else {
+    try {
+      const int version = db->execAndGet("PRAGMA user_version").getInt();
+      if (version > latest_schema_version()) {
+        return tl::unexpected(StoreError{
+            kSchemaTooNew, fmt::format("database schema version {} is newer than this binary "
+                                       "knows ({})",
+                                       version, latest_schema_version())});
+      }
+    } catch (const std::exception& e) {
+      return tl::unexpected(StoreError{kOpenFailed, fmt::format("not a database: {}", e.what())});
+    }
+  }
+  return Database(std::move(db), uri);
+}
+
+SQLite::Statement& Database::statement(std::string_view sql) {
+  const std::string key(sql);
+  auto it = statements_.find(key);
+  if (it == statements_.end()) {
+    it = statements_.emplace(key, std::make_unique<SQLite::Statement>(*db_, key)).first;
+  } else {
+    it->second->reset();
+    it->second->clearBindings();
+  }
+  return *it->second;
+}
+
+void Database::reset_statements() {
+  for (auto& [sql, statement] : statements_) {
+    try {
+      statement->reset();
+    } catch (const SQLite::Exception&) {
+      // reset() reports the statement's last step error again; that error
+      // was already reported to whoever ran it.
+    }
+  }
+}
+
+}  // namespace hamr::server::store

@@ -1,0 +1,671 @@
+#include "server/store/queries.hpp"
+
+#include <algorithm>
+#include <exception>
+#include <map>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "server/store/csv.hpp"
+#include "server/store/robot_id.hpp"
+
+namespace hamr::server::store {
+
+namespace {
+
+using nlohmann::json;
+
+StoreError internal(const std::exception& e) { return StoreError{kInternal, e.what()}; }
+
+StoreError match_not_found(std::int64_t match) {
+  return StoreError{kMatchNotFound, fmt::format("no match {}", match)};
+}
+
+json nullable_text(const SQLite::Column& column) {
+  return column.isNull() ? json(nullptr) : json(column.getString());
+}
+
+json nullable_int(const SQLite::Column& column) {
+  return column.isNull() ? json(nullptr) : json(column.getInt64());
+}
+
+json json_text(const SQLite::Column& column) {
+  return json::parse(column.getString(), nullptr, false);
+}
+
+json robot_name(const SQLite::Column& side, const SQLite::Column& unum) {
+  if (side.isNull() || unum.isNull()) return nullptr;
+  return side.getString() + "-" + std::to_string(unum.getInt());
+}
+
+json page_of(json items, std::int64_t total, Page page) {
+  return json{{"items", std::move(items)},
+              {"total", total},
+              {"limit", page.limit},
+              {"offset", page.offset}};
+}
+
+constexpr const char* kMatchColumns =
+    "id, status, created_at, started_at, ended_at, config, left_name, left_architecture, "
+    "left_score, right_name, right_architecture, right_score, cycle, play_mode, error, "
+    "player_port, trainer_port, coach_port";
+
+json match_row(SQLite::Statement& row) {
+  return json{
+      {"id", row.getColumn(0).getInt64()},
+      {"status", row.getColumn(1).getString()},
+      {"created_at", row.getColumn(2).getString()},
+      {"started_at", nullable_text(row.getColumn(3))},
+      {"ended_at", nullable_text(row.getColumn(4))},
+      {"config", json_text(row.getColumn(5))},
+      {"left",
+       {{"name", row.getColumn(6).getString()},
+        {"architecture", row.getColumn(7).getString()},
+        {"score", row.getColumn(8).getInt()}}},
+      {"right",
+       {{"name", row.getColumn(9).getString()},
+        {"architecture", row.getColumn(10).getString()},
+        {"score", row.getColumn(11).getInt()}}},
+      {"cycle", row.getColumn(12).getInt()},
+      {"play_mode", row.getColumn(13).getString()},
+      {"error", nullable_text(row.getColumn(14))},
+      {"ports",
+       {{"player", nullable_int(row.getColumn(15))},
+        {"trainer", nullable_int(row.getColumn(16))},
+        {"coach", nullable_int(row.getColumn(17))}}},
+  };
+}
+
+constexpr const char* kRobotColumns =
+    "side, unum, team, goalie, state, pid, restarts, killed_by_request, exit_code, exit_signal, "
+    "exit_cycle, last_cycle, task, stamina";
+
+json robot_row(SQLite::Statement& row) {
+  const auto side = row.getColumn(0).getString();
+  const int unum = row.getColumn(1).getInt();
+  json exit = nullptr;
+  if (!row.getColumn(8).isNull() || !row.getColumn(9).isNull() || !row.getColumn(10).isNull()) {
+    exit = json{{"code", nullable_int(row.getColumn(8))},
+                {"signal", nullable_int(row.getColumn(9))},
+                {"cycle", nullable_int(row.getColumn(10))}};
+  }
+  return json{
+      {"id", side + "-" + std::to_string(unum)},
+      {"side", side},
+      {"unum", unum},
+      {"team", row.getColumn(2).getString()},
+      {"goalie", row.getColumn(3).getInt() != 0},
+      {"state", row.getColumn(4).getString()},
+      {"pid", nullable_int(row.getColumn(5))},
+      {"restarts", row.getColumn(6).getInt()},
+      {"killed_by_request", row.getColumn(7).getInt() != 0},
+      {"exit", std::move(exit)},
+      {"last_cycle", row.getColumn(11).getInt()},
+      {"task", nullable_int(row.getColumn(12))},
+      {"stamina", row.getColumn(13).isNull() ? json(nullptr) : json(row.getColumn(13).getDouble())},
+  };
+}
+
+constexpr const char* kTaskColumns =
+    "id, side, kind, params, priority, deadline_cycles, robots_needed, robot, status, assignees, "
+    "created_cycle, awarded_cycle, ended_cycle, reassignments";
+
+json task_row(SQLite::Statement& row, std::int64_t match) {
+  return json{
+      {"id", row.getColumn(0).getInt()},
+      {"match", match},
+      {"side", row.getColumn(1).getString()},
+      {"kind", row.getColumn(2).getString()},
+      {"params", json_text(row.getColumn(3))},
+      {"priority", row.getColumn(4).getInt()},
+      {"deadline_cycles", row.getColumn(5).getInt()},
+      {"robots_needed", row.getColumn(6).getInt()},
+      {"robot", nullable_text(row.getColumn(7))},
+      {"status", row.getColumn(8).getString()},
+      {"assignees", json_text(row.getColumn(9))},
+      {"created_cycle", row.getColumn(10).getInt()},
+      {"awarded_cycle", nullable_int(row.getColumn(11))},
+      {"ended_cycle", nullable_int(row.getColumn(12))},
+      {"reassignments", row.getColumn(13).getInt()},
+      {"events", json::array()},
+  };
+}
+
+void add_task_events(Database& db, std::int64_t match, json& task) {
+  auto& events = db.statement(
+      "SELECT cycle, side, unum, from_state, to_state, assignees, reassigned, reason "
+      "FROM task_events WHERE match_id = ? AND task = ? ORDER BY cycle, id");
+  events.bind(1, match);
+  events.bind(2, task["id"].get<int>());
+  auto& list = task["events"];
+  while (events.executeStep()) {
+    list.push_back(json{{"cycle", events.getColumn(0).getInt()},
+                        {"robot", robot_name(events.getColumn(1), events.getColumn(2))},
+                        {"from", nullable_text(events.getColumn(3))},
+                        {"to", events.getColumn(4).getString()},
+                        {"assignees", json_text(events.getColumn(5))},
+                        {"reassigned", events.getColumn(6).getInt() != 0},
+                        {"reason", events.getColumn(7).getString()}});
+  }
+}
+
+bool match_exists(Database& db, std::int64_t match) {
+  auto& query = db.statement("SELECT 1 FROM matches WHERE id = ?");
+  query.bind(1, match);
+  return query.executeStep();
+}
+
+// One read transaction, so the statements of a query see one snapshot; on
+// the way out the statements are reset first, so none keeps it open.
+class ReadSnapshot {
+ public:
+  explicit ReadSnapshot(Database& db) : db_(db) { db_.sqlite().exec("BEGIN"); }
+  ReadSnapshot(const ReadSnapshot&) = delete;
+  ReadSnapshot& operator=(const ReadSnapshot&) = delete;
+  ~ReadSnapshot() {
+    db_.reset_statements();
+    try {
+      db_.sqlite().exec("COMMIT");
+    } catch (const SQLite::Exception&) {
+      // A read transaction holds no changes; failing to end it only means
+      // SQLite already ended it.
+    }
+  }
+
+ private:
+  Database& db_;
+};
+
+// One history table: its name, the SELECT list after "cycle, side, unum",
+// the column a kind filter applies to (empty: none), and how a row becomes
+// an item.
+struct HistoryTable {
+  const char* table;
+  const char* columns;
+  const char* kind_column;
+  std::vector<std::string> names;
+};
+
+const HistoryTable& history_table(HistoryKind kind) {
+  static const HistoryTable kEvents{"events", "kind, data", "kind",
+                                    {"cycle", "robot", "kind", "data"}};
+  static const HistoryTable kUtilities{"utilities", "what, target, utility, wire", "what",
+                                       {"cycle", "robot", "what", "target", "utility", "wire"}};
+  static const HistoryTable kBids{"bids", "task, bidder, utility, own", "",
+                                  {"cycle", "robot", "task", "bidder", "utility", "own"}};
+  static const HistoryTable kAwards{"awards", "task, assignees, reassigned, self", "",
+                                    {"cycle", "robot", "task", "assignees", "reassigned", "self"}};
+  static const HistoryTable kMessages{
+      "messages", "direction, layer, kind, text, from_unum", "kind",
+      {"cycle", "robot", "direction", "layer", "kind", "text", "from"}};
+  switch (kind) {
+    case HistoryKind::Events: return kEvents;
+    case HistoryKind::Utilities: return kUtilities;
+    case HistoryKind::Bids: return kBids;
+    case HistoryKind::Awards: return kAwards;
+    case HistoryKind::Messages: return kMessages;
+  }
+  return kEvents;
+}
+
+json history_row(HistoryKind kind, SQLite::Statement& row) {
+  json item{{"cycle", row.getColumn(0).getInt()},
+            {"robot", robot_name(row.getColumn(1), row.getColumn(2))}};
+  switch (kind) {
+    case HistoryKind::Events:
+      item["kind"] = row.getColumn(3).getString();
+      item["data"] = json_text(row.getColumn(4));
+      break;
+    case HistoryKind::Utilities:
+      item["what"] = row.getColumn(3).getString();
+      item["target"] = row.getColumn(4).getInt();
+      item["utility"] = row.getColumn(5).getDouble();
+      item["wire"] = row.getColumn(6).getInt();
+      break;
+    case HistoryKind::Bids:
+      item["task"] = row.getColumn(3).getInt();
+      item["bidder"] = row.getColumn(4).getInt();
+      item["utility"] = row.getColumn(5).getDouble();
+      item["own"] = row.getColumn(6).getInt() != 0;
+      break;
+    case HistoryKind::Awards:
+      item["task"] = row.getColumn(3).getInt();
+      item["assignees"] = json_text(row.getColumn(4));
+      item["reassigned"] = row.getColumn(5).getInt() != 0;
+      item["self"] = row.getColumn(6).getInt() != 0;
+      break;
+    case HistoryKind::Messages:
+      item["direction"] = row.getColumn(3).getString();
+      item["layer"] = nullable_text(row.getColumn(4));
+      item["kind"] = row.getColumn(5).getString();
+      item["text"] = row.getColumn(6).getString();
+      item["from"] = nullable_int(row.getColumn(7));
+      break;
+  }
+  return item;
+}
+
+}  // namespace
+
+// Returns a pooled connection to its Queries when the call ends.
+class Queries::Lease {
+ public:
+  Lease(Queries& owner, std::unique_ptr<Database> db) : owner_(owner), db_(std::move(db)) {}
+  Lease(const Lease&) = delete;
+  Lease& operator=(const Lease&) = delete;
+  ~Lease() {
+    db_->reset_statements();
+    owner_.release(std::move(db_));
+  }
+  Database& operator*() { return *db_; }
+
+ private:
+  Queries& owner_;
+  std::unique_ptr<Database> db_;
+};
+
+Result<std::unique_ptr<Queries>> Queries::open(const std::string& uri) {
+  auto queries = std::make_unique<Queries>(uri);
+  auto db = queries->acquire();
+  if (!db) return tl::unexpected(db.error());
+  queries->release(std::move(*db));
+  return queries;
+}
+
+Queries::Queries(std::string uri) : uri_(std::move(uri)) {}
+
+Result<std::unique_ptr<Database>> Queries::acquire() {
+  {
+    std::lock_guard lock(mutex_);
+    if (!idle_.empty()) {
+      auto db = std::move(idle_.back());
+      idle_.pop_back();
+      return db;
+    }
+  }
+  auto db = Database::open(uri_, Database::Mode::Read);
+  if (!db) return tl::unexpected(db.error());
+  return std::make_unique<Database>(std::move(*db));
+}
+
+void Queries::release(std::unique_ptr<Database> db) {
+  if (!db) return;
+  std::lock_guard lock(mutex_);
+  idle_.push_back(std::move(db));
+}
+
+Result<nlohmann::json> Queries::list_matches(const MatchFilter& filter, Page page) {
+  auto leased = acquire();
+  if (!leased) return tl::unexpected(leased.error());
+  Lease lease(*this, std::move(*leased));
+  auto& db = *lease;
+  try {
+    // Read both statements from one snapshot, so total matches the page.
+    ReadSnapshot snapshot(db);
+    const std::string where =
+        " WHERE (:status IS NULL OR status = :status) "
+        "AND (:team IS NULL OR left_name = :team OR right_name = :team) "
+        "AND (:arch IS NULL OR left_architecture = :arch OR right_architecture = :arch)";
+    auto bind = [&](SQLite::Statement& statement) {
+      if (filter.status) statement.bind(":status", *filter.status);
+      if (filter.team) statement.bind(":team", *filter.team);
+      if (filter.architecture) statement.bind(":arch", *filter.architecture);
+    };
+    auto& count = db.statement("SELECT COUNT(*) FROM matches" + where);
+    bind(count);
+    count.executeStep();
+    const std::int64_t total = count.getColumn(0).getInt64();
+    auto& rows = db.statement(fmt::format("SELECT {} FROM matches{} ORDER BY id DESC "
+                                          "LIMIT :limit OFFSET :offset",
+                                          kMatchColumns, where));
+    bind(rows);
+    rows.bind(":limit", page.limit);
+    rows.bind(":offset", page.offset);
+    json items = json::array();
+    while (rows.executeStep()) items.push_back(match_row(rows));
+    return page_of(std::move(items), total, page);
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+Result<nlohmann::json> Queries::match(std::int64_t id) {
+  auto leased = acquire();
+  if (!leased) return tl::unexpected(leased.error());
+  Lease lease(*this, std::move(*leased));
+  auto& db = *lease;
+  try {
+    auto& row = db.statement(fmt::format("SELECT {} FROM matches WHERE id = ?", kMatchColumns));
+    row.bind(1, id);
+    if (!row.executeStep()) return tl::unexpected(match_not_found(id));
+    return match_row(row);
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+Result<std::int64_t> Queries::matches_running() {
+  auto leased = acquire();
+  if (!leased) return tl::unexpected(leased.error());
+  Lease lease(*this, std::move(*leased));
+  auto& db = *lease;
+  try {
+    auto& count =
+        db.statement("SELECT COUNT(*) FROM matches WHERE status IN ('starting', 'running')");
+    count.executeStep();
+    return count.getColumn(0).getInt64();
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+Result<nlohmann::json> Queries::robots(std::int64_t match) {
+  auto leased = acquire();
+  if (!leased) return tl::unexpected(leased.error());
+  Lease lease(*this, std::move(*leased));
+  auto& db = *lease;
+  try {
+    ReadSnapshot snapshot(db);
+    if (!match_exists(db, match)) return tl::unexpected(match_not_found(match));
+    auto& rows = db.statement(fmt::format(
+        "SELECT {} FROM robots WHERE match_id = ? ORDER BY side = 'right', unum", kRobotColumns));
+    rows.bind(1, match);
+    json items = json::array();
+    while (rows.executeStep()) items.push_back(robot_row(rows));
+    return json{{"items", std::move(items)}};
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+Result<nlohmann::json> Queries::robot(std::int64_t match, const std::string& robot) {
+  auto leased = acquire();
+  if (!leased) return tl::unexpected(leased.error());
+  Lease lease(*this, std::move(*leased));
+  auto& db = *lease;
+  try {
+    ReadSnapshot snapshot(db);
+    if (!match_exists(db, match)) return tl::unexpected(match_not_found(match));
+    const auto id = RobotId::parse(robot);
+    const StoreError not_found{kRobotNotFound,
+                               fmt::format("no robot {} in match {}", robot, match)};
+    if (!id) return tl::unexpected(not_found);
+    auto& row = db.statement(fmt::format(
+        "SELECT {} FROM robots WHERE match_id = ? AND side = ? AND unum = ?", kRobotColumns));
+    row.bind(1, match);
+    row.bind(2, id->side);
+    row.bind(3, id->unum);
+    if (!row.executeStep()) return tl::unexpected(not_found);
+    return robot_row(row);
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+Result<nlohmann::json> Queries::tasks(std::int64_t match, const TaskFilter& filter, Page page) {
+  auto leased = acquire();
+  if (!leased) return tl::unexpected(leased.error());
+  Lease lease(*this, std::move(*leased));
+  auto& db = *lease;
+  try {
+    ReadSnapshot snapshot(db);
+    if (!match_exists(db, match)) return tl::unexpected(match_not_found(match));
+    const std::string where =
+        " WHERE match_id = :match AND (:side IS NULL OR side = :side) "
+        "AND (:status IS NULL OR status = :status)";
+    auto bind = [&](SQLite::Statement& statement) {
+      statement.bind(":match", match);
+      if (filter.side) statement.bind(":side", *filter.side);
+      if (filter.status) statement.bind(":status", *filter.status);
+    };
+    auto& count = db.statement("SELECT COUNT(*) FROM tasks" + where);
+    bind(count);
+    count.executeStep();
+    const std::int64_t total = count.getColumn(0).getInt64();
+    auto& rows = db.statement(fmt::format(
+        "SELECT {} FROM tasks{} ORDER BY id LIMIT :limit OFFSET :offset", kTaskColumns, where));
+    bind(rows);
+    rows.bind(":limit", page.limit);
+    rows.bind(":offset", page.offset);
+    json items = json::array();
+    while (rows.executeStep()) items.push_back(task_row(rows, match));
+    for (auto& task : items) add_task_events(db, match, task);
+    return page_of(std::move(items), total, page);
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+Result<nlohmann::json> Queries::task(std::int64_t match, int task) {
+  auto leased = acquire();
+  if (!leased) return tl::unexpected(leased.error());
+  Lease lease(*this, std::move(*leased));
+  auto& db = *lease;
+  try {
+    ReadSnapshot snapshot(db);
+    if (!match_exists(db, match)) return tl::unexpected(match_not_found(match));
+    auto& row = db.statement(
+        fmt::format("SELECT {} FROM tasks WHERE match_id = ? AND id = ?", kTaskColumns));
+    row.bind(1, match);
+    row.bind(2, task);
+    if (!row.executeStep()) {
+      return tl::unexpected(
+          StoreError{kTaskNotFound, fmt::format("no task {} in match {}", task, match)});
+    }
+    json item = task_row(row, match);
+    add_task_events(db, match, item);
+    return item;
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+std::vector<std::string> Queries::history_columns(HistoryKind kind) {
+  return history_table(kind).names;
+}
+
+Result<nlohmann::json> Queries::history(std::int64_t match, HistoryKind kind,
+                                        const HistoryFilter& filter, Page page) {
+  std::optional<RobotId> robot;
+  if (filter.robot) {
+    robot = RobotId::parse(*filter.robot);
+    if (!robot) {
+      return tl::unexpected(
+          StoreError{kRobotNotFound, fmt::format("no robot {} in match {}", *filter.robot, match)});
+    }
+  }
+  auto leased = acquire();
+  if (!leased) return tl::unexpected(leased.error());
+  Lease lease(*this, std::move(*leased));
+  auto& db = *lease;
+  try {
+    ReadSnapshot snapshot(db);
+    if (!match_exists(db, match)) return tl::unexpected(match_not_found(match));
+    const auto& table = history_table(kind);
+    // Only the filters given appear in the SQL, so SQLite can pick the index
+    // that fits (by robot, by kind, by cycle); each combination is prepared
+    // once per connection.
+    std::string where = " WHERE match_id = :match";
+    if (robot) where += " AND side = :side AND unum = :unum";
+    if (filter.from) where += " AND cycle >= :from";
+    if (filter.to) where += " AND cycle <= :to";
+    const bool by_kind = filter.kind && *table.kind_column != '\0';
+    if (by_kind) where += fmt::format(" AND {} = :kind", table.kind_column);
+    const bool by_direction = filter.direction && kind == HistoryKind::Messages;
+    if (by_direction) where += " AND direction = :direction";
+    auto bind = [&](SQLite::Statement& statement) {
+      statement.bind(":match", match);
+      if (robot) {
+        statement.bind(":side", robot->side);
+        statement.bind(":unum", robot->unum);
+      }
+      if (filter.from) statement.bind(":from", *filter.from);
+      if (filter.to) statement.bind(":to", *filter.to);
+      if (by_kind) statement.bind(":kind", *filter.kind);
+      if (by_direction) statement.bind(":direction", *filter.direction);
+    };
+    auto& count = db.statement(fmt::format("SELECT COUNT(*) FROM {}{}", table.table, where));
+    bind(count);
+    count.executeStep();
+    const std::int64_t total = count.getColumn(0).getInt64();
+    auto& rows = db.statement(
+        fmt::format("SELECT cycle, side, unum, {} FROM {}{} ORDER BY cycle, id "
+                    "LIMIT :limit OFFSET :offset",
+                    table.columns, table.table, where));
+    bind(rows);
+    rows.bind(":limit", page.limit);
+    rows.bind(":offset", page.offset);
+    json items = json::array();
+    while (rows.executeStep()) items.push_back(history_row(kind, rows));
+    return page_of(std::move(items), total, page);
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+Result<std::string> Queries::history_csv(std::int64_t match, HistoryKind kind,
+                                         const HistoryFilter& filter, Page page) {
+  auto list = history(match, kind, filter, page);
+  if (!list) return tl::unexpected(list.error());
+  return to_csv(history_columns(kind), (*list)["items"]);
+}
+
+Result<nlohmann::json> Queries::summary(std::int64_t match) {
+  auto leased = acquire();
+  if (!leased) return tl::unexpected(leased.error());
+  Lease lease(*this, std::move(*leased));
+  auto& db = *lease;
+  try {
+    ReadSnapshot snapshot(db);
+    auto& head = db.statement(
+        "SELECT status, left_score, right_score, cycle, telemetry_dropped FROM matches "
+        "WHERE id = ?");
+    head.bind(1, match);
+    if (!head.executeStep()) return tl::unexpected(match_not_found(match));
+    json out{{"match", match},
+             {"status", head.getColumn(0).getString()},
+             {"score", {{"left", head.getColumn(1).getInt()}, {"right", head.getColumn(2).getInt()}}},
+             {"cycles", head.getColumn(3).getInt()}};
+    const std::int64_t manager_dropped = head.getColumn(4).getInt64();
+
+    // Messages per side and layer. A heard message carries no layer: it
+    // counts under the layer of the team-mate's say it repeats (same text,
+    // said at most two cycles earlier), else under "unknown".
+    json messages{{"left", json::object()}, {"right", json::object()}};
+    auto add = [&](const std::string& side, const std::string& layer, const std::string& what,
+                   std::int64_t n) {
+      auto& counts = messages[side][layer];
+      if (counts.is_null()) counts = json{{"sent", 0}, {"heard", 0}, {"blocked", 0}};
+      counts[what] = counts[what].get<std::int64_t>() + n;
+    };
+    auto& said = db.statement(
+        "SELECT side, layer, direction, COUNT(*) FROM messages WHERE match_id = ? "
+        "AND direction IN ('sent', 'blocked') GROUP BY side, layer, direction");
+    said.bind(1, match);
+    while (said.executeStep()) {
+      add(said.getColumn(0).getString(),
+          said.getColumn(1).isNull() ? "unknown" : said.getColumn(1).getString(),
+          said.getColumn(2).getString(), said.getColumn(3).getInt64());
+    }
+    auto& heard = db.statement(
+        "SELECT h.side, (SELECT s.layer FROM messages s WHERE s.match_id = h.match_id "
+        "AND s.side = h.side AND s.unum = h.from_unum AND s.cycle BETWEEN h.cycle - 2 AND h.cycle "
+        "AND s.direction = 'sent' AND s.text = h.text ORDER BY s.cycle DESC LIMIT 1) AS layer, "
+        "COUNT(*) FROM messages h WHERE h.match_id = ? AND h.direction = 'heard' "
+        "GROUP BY 1, 2");
+    heard.bind(1, match);
+    while (heard.executeStep()) {
+      add(heard.getColumn(0).getString(),
+          heard.getColumn(1).isNull() ? "unknown" : heard.getColumn(1).getString(), "heard",
+          heard.getColumn(2).getInt64());
+    }
+    out["messages"] = std::move(messages);
+
+    json tasks{{"injected", 0}, {"completed", 0}, {"failed", 0}, {"expired", 0},
+               {"cancelled", 0}};
+    auto& statuses = db.statement(
+        "SELECT status, COUNT(*) FROM tasks WHERE match_id = ? GROUP BY status");
+    statuses.bind(1, match);
+    std::int64_t injected = 0;
+    while (statuses.executeStep()) {
+      const auto status = statuses.getColumn(0).getString();
+      const auto n = statuses.getColumn(1).getInt64();
+      injected += n;
+      if (tasks.contains(status)) tasks[status] = n;
+    }
+    tasks["injected"] = injected;
+    out["tasks"] = std::move(tasks);
+
+    // Kills: the tasks the robot held (recorded with the kill) and the first
+    // award of one of them to other robots at or after the kill cycle.
+    json kills = json::array();
+    auto& killed = db.statement(
+        "SELECT cycle, side, unum, data FROM events WHERE match_id = ? AND kind = 'robot_killed' "
+        "ORDER BY cycle, id");
+    killed.bind(1, match);
+    struct Kill {
+      int cycle;
+      std::string side;
+      int unum;
+      json tasks;
+    };
+    std::vector<Kill> found;
+    while (killed.executeStep()) {
+      if (killed.getColumn(1).isNull()) continue;
+      json data = json_text(killed.getColumn(3));
+      json held = data.is_object() && data.contains("tasks") && data["tasks"].is_array()
+                      ? data["tasks"]
+                      : json::array();
+      found.push_back({killed.getColumn(0).getInt(), killed.getColumn(1).getString(),
+                       killed.getColumn(2).getInt(), std::move(held)});
+    }
+    for (const auto& kill : found) {
+      json after = nullptr;
+      for (const auto& task : kill.tasks) {
+        if (!task.is_number_integer()) continue;
+        auto& award = db.statement(
+            "SELECT MIN(cycle) FROM ("
+            "SELECT cycle FROM awards a WHERE a.match_id = :match AND a.side = :side "
+            "AND a.task = :task AND a.cycle >= :cycle AND a.unum != :unum "
+            "AND NOT EXISTS (SELECT 1 FROM json_each(a.assignees) WHERE value = :unum) "
+            "UNION ALL "
+            "SELECT cycle FROM task_events e WHERE e.match_id = :match AND e.side = :side "
+            "AND e.task = :task AND e.to_state = 'awarded' AND e.cycle >= :cycle "
+            "AND e.unum IS NOT :unum "
+            "AND NOT EXISTS (SELECT 1 FROM json_each(e.assignees) WHERE value = :unum))");
+        award.bind(":match", match);
+        award.bind(":side", kill.side);
+        award.bind(":task", task.get<int>());
+        award.bind(":cycle", kill.cycle);
+        award.bind(":unum", kill.unum);
+        if (award.executeStep() && !award.getColumn(0).isNull()) {
+          const int cycles = award.getColumn(0).getInt() - kill.cycle;
+          if (after.is_null() || cycles < after.get<int>()) after = cycles;
+        }
+      }
+      kills.push_back(json{{"robot", kill.side + "-" + std::to_string(kill.unum)},
+                           {"cycle", kill.cycle},
+                           {"tasks", kill.tasks},
+                           {"reawarded_after_cycles", after}});
+    }
+    out["kills"] = std::move(kills);
+
+    auto& stored = db.statement(
+        "SELECT COALESCE(SUM(lines_received), 0) FROM robots WHERE match_id = ?");
+    stored.bind(1, match);
+    stored.executeStep();
+    auto& agent_dropped = db.statement(
+        "SELECT COALESCE(SUM(agent_dropped), 0) FROM robot_runs WHERE match_id = ?");
+    agent_dropped.bind(1, match);
+    agent_dropped.executeStep();
+    out["telemetry"] = json{
+        {"stored", stored.getColumn(0).getInt64()},
+        {"dropped", manager_dropped + agent_dropped.getColumn(0).getInt64()}};
+    return out;
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+}  // namespace hamr::server::store

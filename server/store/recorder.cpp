@@ -1,0 +1,772 @@
+#include "server/store/recorder.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+#include <SQLiteCpp/Statement.h>
+
+namespace hamr::server::store {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr std::size_t kBadLineKeep = 512;
+constexpr int kLeftFirstTask = 1;
+constexpr int kLeftLastTask = 49;
+constexpr int kRightFirstTask = 51;
+constexpr int kRightLastTask = 99;
+
+std::string now_utc() {
+  const auto now = std::chrono::floor<std::chrono::seconds>(std::chrono::system_clock::now());
+  return fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", now);
+}
+
+std::string stamp(const std::string& value) { return value == "now" ? now_utc() : value; }
+
+StoreError internal(const std::exception& e) { return StoreError{kInternal, e.what()}; }
+
+// Binds the value, or NULL when unset; `key` is a 1-based index or a ":name".
+template <class Key, class T>
+void bind_optional(SQLite::Statement& statement, Key key, const std::optional<T>& value) {
+  if (value) {
+    statement.bind(key, *value);
+  } else {
+    statement.bind(key);
+  }
+}
+
+// A telemetry field of the wrong shape (json::exception covers the rest).
+struct BadField : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+bool ended(std::string_view status) {
+  return status == "completed" || status == "failed" || status == "expired" ||
+         status == "cancelled";
+}
+
+// The fields of a telemetry line that are not the common stamp.
+json payload(const json& event) {
+  json data = json::object();
+  for (const auto& [key, value] : event.items()) {
+    if (key != "cycle" && key != "event" && key != "robot" && key != "team") data[key] = value;
+  }
+  return data;
+}
+
+int int_field(const json& event, const char* key) { return event.at(key).get<int>(); }
+double real_field(const json& event, const char* key) { return event.at(key).get<double>(); }
+bool bool_field(const json& event, const char* key) { return event.at(key).get<bool>(); }
+std::string text_field(const json& event, const char* key) {
+  return event.at(key).get<std::string>();
+}
+
+// assignees must be an array of integers; returned as its compact JSON text.
+std::string assignees_field(const json& event) {
+  const auto& list = event.at("assignees");
+  if (!list.is_array()) throw BadField("assignees must be an array");
+  for (const auto& unum : list) {
+    if (!unum.is_number_integer()) {
+      throw BadField("assignees must hold integers");
+    }
+  }
+  return list.dump();
+}
+
+}  // namespace
+
+bool Recorder::match_exists(std::int64_t match) {
+  auto& query = db_.statement("SELECT 1 FROM matches WHERE id = ?");
+  query.bind(1, match);
+  return query.executeStep();
+}
+
+bool Recorder::robot_exists(const RobotKey& key) {
+  if (known_robots_.contains(key)) return true;
+  auto& query = db_.statement("SELECT 1 FROM robots WHERE match_id = ? AND side = ? AND unum = ?");
+  query.bind(1, std::get<0>(key));
+  query.bind(2, std::get<1>(key));
+  query.bind(3, std::get<2>(key));
+  if (!query.executeStep()) return false;
+  known_robots_.insert(key);
+  return true;
+}
+
+Result<std::int64_t> Recorder::create_match(const NewMatch& match) {
+  try {
+    auto& insert = db_.statement(
+        "INSERT INTO matches (status, created_at, config, seed, left_name, left_architecture, "
+        "right_name, right_architecture, player_port, trainer_port, coach_port) "
+        "VALUES ('starting', ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    insert.bind(1, match.created_at.empty() ? now_utc() : match.created_at);
+    insert.bind(2, match.config.dump());
+    insert.bind(3, match.seed);
+    insert.bind(4, match.left_name);
+    insert.bind(5, match.left_architecture);
+    insert.bind(6, match.right_name);
+    insert.bind(7, match.right_architecture);
+    insert.bind(8, match.player_port);
+    insert.bind(9, match.trainer_port);
+    insert.bind(10, match.coach_port);
+    insert.exec();
+    return db_.sqlite().getLastInsertRowid();
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+Result<void> Recorder::update_match(std::int64_t match, const MatchUpdate& update) {
+  try {
+    auto& statement = db_.statement(
+        "UPDATE matches SET status = COALESCE(:status, status), "
+        "started_at = COALESCE(:started_at, started_at), "
+        "ended_at = COALESCE(:ended_at, ended_at), "
+        "left_score = COALESCE(:left_score, left_score), "
+        "right_score = COALESCE(:right_score, right_score), "
+        "cycle = COALESCE(:cycle, cycle), play_mode = COALESCE(:play_mode, play_mode), "
+        "error = COALESCE(:error, error) WHERE id = :id");
+    bind_optional(statement, ":status", update.status);
+    bind_optional(statement, ":started_at",
+                  update.started_at ? std::optional(stamp(*update.started_at)) : std::nullopt);
+    bind_optional(statement, ":ended_at",
+                  update.ended_at ? std::optional(stamp(*update.ended_at)) : std::nullopt);
+    bind_optional(statement, ":left_score", update.left_score);
+    bind_optional(statement, ":right_score", update.right_score);
+    bind_optional(statement, ":cycle", update.cycle);
+    bind_optional(statement, ":play_mode", update.play_mode);
+    bind_optional(statement, ":error", update.error);
+    statement.bind(":id", match);
+    if (statement.exec() == 0) {
+      return tl::unexpected(StoreError{kMatchNotFound, fmt::format("no match {}", match)});
+    }
+    return {};
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+Result<void> Recorder::add_robot(std::int64_t match, const NewRobot& robot) {
+  try {
+    if (!match_exists(match)) {
+      return tl::unexpected(StoreError{kMatchNotFound, fmt::format("no match {}", match)});
+    }
+    auto& upsert = db_.statement(
+        "INSERT INTO robots (match_id, side, unum, team, goalie) VALUES (?, ?, ?, ?, ?) "
+        "ON CONFLICT (match_id, side, unum) DO UPDATE SET team = excluded.team, "
+        "goalie = excluded.goalie");
+    upsert.bind(1, match);
+    upsert.bind(2, robot.id.side);
+    upsert.bind(3, robot.id.unum);
+    upsert.bind(4, robot.team);
+    upsert.bind(5, robot.goalie ? 1 : 0);
+    upsert.exec();
+    known_robots_.insert({match, robot.id.side, robot.id.unum});
+    return {};
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+Result<void> Recorder::robot_started(std::int64_t match, const RobotId& robot, int pid,
+                                     int cycle) {
+  try {
+    if (!robot_exists({match, robot.side, robot.unum})) {
+      return tl::unexpected(
+          StoreError{kRobotNotFound, fmt::format("no robot {} in match {}", robot.str(), match)});
+    }
+    auto& runs = db_.statement(
+        "SELECT COUNT(*) FROM robot_runs WHERE match_id = ? AND side = ? AND unum = ?");
+    runs.bind(1, match);
+    runs.bind(2, robot.side);
+    runs.bind(3, robot.unum);
+    runs.executeStep();
+    const bool restart = runs.getColumn(0).getInt64() > 0;
+
+    auto& update = db_.statement(
+        "UPDATE robots SET state = 'running', pid = ?, exit_code = NULL, exit_signal = NULL, "
+        "exit_cycle = NULL, killed_by_request = 0, restarts = restarts + ? "
+        "WHERE match_id = ? AND side = ? AND unum = ?");
+    update.bind(1, pid);
+    update.bind(2, restart ? 1 : 0);
+    update.bind(3, match);
+    update.bind(4, robot.side);
+    update.bind(5, robot.unum);
+    update.exec();
+
+    auto& run = db_.statement(
+        "INSERT INTO robot_runs (match_id, side, unum, pid, started_at, started_cycle) "
+        "VALUES (?, ?, ?, ?, ?, ?)");
+    run.bind(1, match);
+    run.bind(2, robot.side);
+    run.bind(3, robot.unum);
+    run.bind(4, pid);
+    run.bind(5, now_utc());
+    run.bind(6, cycle);
+    run.exec();
+
+    store_event(match, robot, restart ? "robot_restarted" : "robot_started", cycle,
+                json{{"pid", pid}});
+    return {};
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+Result<void> Recorder::robot_exited(std::int64_t match, const RobotId& robot,
+                                    const ProcessExit& exit) {
+  try {
+    if (!robot_exists({match, robot.side, robot.unum})) {
+      return tl::unexpected(
+          StoreError{kRobotNotFound, fmt::format("no robot {} in match {}", robot.str(), match)});
+    }
+    auto& update = db_.statement(
+        "UPDATE robots SET state = :state, pid = NULL, exit_code = :code, exit_signal = :signal, "
+        "exit_cycle = :cycle, killed_by_request = :killed "
+        "WHERE match_id = :match AND side = :side AND unum = :unum");
+    update.bind(":state", exit.killed_by_request ? "killed" : "exited");
+    bind_optional(update, ":code", exit.code);
+    bind_optional(update, ":signal", exit.signal);
+    update.bind(":cycle", exit.cycle);
+    update.bind(":killed", exit.killed_by_request ? 1 : 0);
+    update.bind(":match", match);
+    update.bind(":side", robot.side);
+    update.bind(":unum", robot.unum);
+    update.exec();
+
+    auto& run = db_.statement(
+        "UPDATE robot_runs SET ended_at = :now, exit_code = :code, exit_signal = :signal, "
+        "exit_cycle = :cycle, killed_by_request = :killed WHERE id = "
+        "(SELECT MAX(id) FROM robot_runs WHERE match_id = :match AND side = :side "
+        "AND unum = :unum) AND ended_at IS NULL");
+    run.bind(":now", now_utc());
+    bind_optional(run, ":code", exit.code);
+    bind_optional(run, ":signal", exit.signal);
+    run.bind(":cycle", exit.cycle);
+    run.bind(":killed", exit.killed_by_request ? 1 : 0);
+    run.bind(":match", match);
+    run.bind(":side", robot.side);
+    run.bind(":unum", robot.unum);
+    run.exec();
+
+    json data{{"code", exit.code ? json(*exit.code) : json(nullptr)},
+              {"signal", exit.signal ? json(*exit.signal) : json(nullptr)}};
+    if (exit.killed_by_request) {
+      // The tasks the robot held when it died, for the summary's time to
+      // re-award: those awarded to it by the latest task_state, plus the task
+      // its last cycle_stats named.
+      auto& held = db_.statement(
+          "SELECT id FROM tasks t WHERE match_id = :match AND side = :side "
+          "AND status IN ('awarded', 'underway') "
+          "AND EXISTS (SELECT 1 FROM json_each(t.assignees) WHERE value = :unum) "
+          "UNION SELECT task FROM robots WHERE match_id = :match AND side = :side "
+          "AND unum = :unum AND task IS NOT NULL ORDER BY 1");
+      held.bind(":match", match);
+      held.bind(":side", robot.side);
+      held.bind(":unum", robot.unum);
+      json tasks = json::array();
+      while (held.executeStep()) tasks.push_back(held.getColumn(0).getInt());
+      data["tasks"] = std::move(tasks);
+    }
+    store_event(match, robot, exit.killed_by_request ? "robot_killed" : "robot_exited",
+                exit.cycle, data);
+    return {};
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+Result<int> Recorder::create_task(std::int64_t match, const NewTask& task) {
+  try {
+    if (!match_exists(match)) {
+      return tl::unexpected(StoreError{kMatchNotFound, fmt::format("no match {}", match)});
+    }
+    if (task.side != "left" && task.side != "right") {
+      return tl::unexpected(StoreError{kBadRequest, fmt::format("no side {}", task.side)});
+    }
+    const bool left = task.side == "left";
+    const int first = left ? kLeftFirstTask : kRightFirstTask;
+    const int last = left ? kLeftLastTask : kRightLastTask;
+    auto& used = db_.statement(
+        "SELECT id FROM tasks WHERE match_id = ? AND id BETWEEN ? AND ? ORDER BY id");
+    used.bind(1, match);
+    used.bind(2, first);
+    used.bind(3, last);
+    int id = first;
+    while (used.executeStep() && used.getColumn(0).getInt() == id) ++id;
+    if (id > last) {
+      return tl::unexpected(StoreError{
+          kTaskLimit, fmt::format("match {} used all {} task ids of the {} side", match,
+                                  last - first + 1, task.side)});
+    }
+    auto& insert = db_.statement(
+        "INSERT INTO tasks (match_id, id, side, kind, params, priority, deadline_cycles, "
+        "robots_needed, robot, status, status_cycle, created_cycle) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, 'queued', ?, ?)");
+    insert.bind(1, match);
+    insert.bind(2, id);
+    insert.bind(3, task.side);
+    insert.bind(4, task.kind);
+    insert.bind(5, task.params.dump());
+    insert.bind(6, task.priority);
+    insert.bind(7, task.deadline_cycles);
+    insert.bind(8, task.robots_needed);
+    bind_optional(insert, 9, task.robot);
+    insert.bind(10, task.created_cycle);
+    insert.bind(11, task.created_cycle);
+    insert.exec();
+    return id;
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+Result<void> Recorder::cancel_task(std::int64_t match, int task, int cycle) {
+  try {
+    auto& find = db_.statement("SELECT side, status, assignees FROM tasks WHERE match_id = ? AND id = ?");
+    find.bind(1, match);
+    find.bind(2, task);
+    if (!find.executeStep()) {
+      return tl::unexpected(
+          StoreError{kTaskNotFound, fmt::format("no task {} in match {}", task, match)});
+    }
+    const std::string side = find.getColumn(0).getString();
+    const std::string status = find.getColumn(1).getString();
+    const std::string assignees = find.getColumn(2).getString();
+    auto& event = db_.statement(
+        "INSERT INTO task_events (match_id, task, side, unum, cycle, from_state, to_state, "
+        "assignees, reassigned, reason) VALUES (?, ?, ?, NULL, ?, ?, 'cancelled', ?, 0, "
+        "'cancelled by request')");
+    event.bind(1, match);
+    event.bind(2, task);
+    event.bind(3, side);
+    event.bind(4, cycle);
+    event.bind(5, status);
+    event.bind(6, assignees);
+    event.exec();
+    if (!ended(status)) {
+      auto& update = db_.statement(
+          "UPDATE tasks SET status = 'cancelled', status_cycle = MAX(status_cycle, ?), "
+          "ended_cycle = ? WHERE match_id = ? AND id = ?");
+      update.bind(1, cycle);
+      update.bind(2, cycle);
+      update.bind(3, match);
+      update.bind(4, task);
+      update.exec();
+    }
+    return {};
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+void Recorder::store_event(std::int64_t match, const RobotId& robot, const std::string& kind,
+                           int cycle, const json& data) {
+  auto& insert = db_.statement(
+      "INSERT INTO events (match_id, cycle, side, unum, kind, data) VALUES (?, ?, ?, ?, ?, ?)");
+  insert.bind(1, match);
+  insert.bind(2, cycle);
+  insert.bind(3, robot.side);
+  insert.bind(4, robot.unum);
+  insert.bind(5, kind);
+  insert.bind(6, data.dump());
+  insert.exec();
+}
+
+Result<void> Recorder::add_event(std::int64_t match, const NewEvent& event) {
+  try {
+    if (!match_exists(match)) {
+      return tl::unexpected(StoreError{kMatchNotFound, fmt::format("no match {}", match)});
+    }
+    if (event.robot) {
+      store_event(match, *event.robot, event.kind, event.cycle, event.data);
+      return {};
+    }
+    auto& insert = db_.statement(
+        "INSERT INTO events (match_id, cycle, side, unum, kind, data) "
+        "VALUES (?, ?, NULL, NULL, ?, ?)");
+    insert.bind(1, match);
+    insert.bind(2, event.cycle);
+    insert.bind(3, event.kind);
+    insert.bind(4, event.data.dump());
+    insert.exec();
+    return {};
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+Result<int> Recorder::mark_interrupted_matches() {
+  try {
+    struct Interrupted {
+      std::int64_t id;
+      std::string status;
+      int cycle;
+    };
+    std::vector<Interrupted> matches;
+    auto& find = db_.statement(
+        "SELECT id, status, cycle FROM matches WHERE status IN ('starting', 'running') "
+        "ORDER BY id");
+    while (find.executeStep()) {
+      matches.push_back({find.getColumn(0).getInt64(), find.getColumn(1).getString(),
+                         find.getColumn(2).getInt()});
+    }
+    const std::string now = now_utc();
+    for (const auto& match : matches) {
+      auto& update = db_.statement(
+          "UPDATE matches SET status = 'aborted', ended_at = ?, "
+          "error = COALESCE(error, 'manager restarted') WHERE id = ?");
+      update.bind(1, now);
+      update.bind(2, match.id);
+      update.exec();
+      auto& robots = db_.statement(
+          "UPDATE robots SET state = 'exited', pid = NULL "
+          "WHERE match_id = ? AND state IN ('starting', 'running')");
+      robots.bind(1, match.id);
+      robots.exec();
+      auto& runs = db_.statement(
+          "UPDATE robot_runs SET ended_at = ? WHERE match_id = ? AND ended_at IS NULL");
+      runs.bind(1, now);
+      runs.bind(2, match.id);
+      runs.exec();
+      auto& event = db_.statement(
+          "INSERT INTO events (match_id, cycle, side, unum, kind, data) "
+          "VALUES (?, ?, NULL, NULL, 'match_aborted', ?)");
+      event.bind(1, match.id);
+      event.bind(2, match.cycle);
+      event.bind(3, json{{"reason", "manager restarted"}, {"status", match.status}}.dump());
+      event.exec();
+    }
+    return static_cast<int>(matches.size());
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+void Recorder::store_bad_line(std::int64_t match, const RobotId& robot, std::string_view line,
+                              std::string_view reason) {
+  auto& counters = counters_[{match, robot.side, robot.unum}];
+  ++counters.lines;
+  ++counters.bad;
+  const json data{{"line", std::string(line.substr(0, kBadLineKeep))}, {"reason", reason}};
+  auto& insert = db_.statement(
+      "INSERT INTO events (match_id, cycle, side, unum, kind, data) "
+      "VALUES (?, ?, ?, ?, 'bad_telemetry', ?)");
+  insert.bind(1, match);
+  insert.bind(2, counters.last_cycle);
+  insert.bind(3, robot.side);
+  insert.bind(4, robot.unum);
+  // The line may hold invalid UTF-8 (or be cut inside a character): replace
+  // it rather than let dump() throw.
+  insert.bind(5, data.dump(-1, ' ', false, json::error_handler_t::replace));
+  insert.exec();
+}
+
+void Recorder::update_run_dropped(std::int64_t match, const RobotId& robot, std::int64_t dropped) {
+  auto& update = db_.statement(
+      "UPDATE robot_runs SET agent_dropped = MAX(agent_dropped, ?) WHERE id = "
+      "(SELECT MAX(id) FROM robot_runs WHERE match_id = ? AND side = ? AND unum = ?)");
+  update.bind(1, dropped);
+  update.bind(2, match);
+  update.bind(3, robot.side);
+  update.bind(4, robot.unum);
+  update.exec();
+}
+
+Result<bool> Recorder::ingest(std::int64_t match, std::string_view robot_text,
+                              std::string_view line) {
+  const auto robot = RobotId::parse(robot_text);
+  if (!robot) {
+    return tl::unexpected(StoreError{kRobotNotFound, fmt::format("bad robot id {}", robot_text)});
+  }
+  try {
+    const RobotKey key{match, robot->side, robot->unum};
+    if (!robot_exists(key)) {
+      return tl::unexpected(
+          StoreError{kRobotNotFound, fmt::format("no robot {} in match {}", robot_text, match)});
+    }
+    const json event = json::parse(line, nullptr, false);
+    if (event.is_discarded()) {
+      store_bad_line(match, *robot, line, "not JSON");
+      return false;
+    }
+    if (!event.is_object()) {
+      store_bad_line(match, *robot, line, "not a JSON object");
+      return false;
+    }
+    const auto cycle_it = event.find("cycle");
+    const auto kind_it = event.find("event");
+    if (cycle_it == event.end() || !cycle_it->is_number_integer() || kind_it == event.end() ||
+        !kind_it->is_string()) {
+      store_bad_line(match, *robot, line, "no integer cycle or string event");
+      return false;
+    }
+    const int cycle = cycle_it->get<int>();
+    const std::string kind = kind_it->get<std::string>();
+    try {
+      if (kind == "utility") {
+        const auto what = text_field(event, "what");
+        const int target = int_field(event, "target");
+        const double utility = real_field(event, "utility");
+        const int wire = int_field(event, "wire");
+        auto& insert = db_.statement(
+            "INSERT INTO utilities (match_id, cycle, side, unum, what, target, utility, wire) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+        insert.bind(1, match);
+        insert.bind(2, cycle);
+        insert.bind(3, robot->side);
+        insert.bind(4, robot->unum);
+        insert.bind(5, what);
+        insert.bind(6, target);
+        insert.bind(7, utility);
+        insert.bind(8, wire);
+        insert.exec();
+      } else if (kind == "bid") {
+        const int task = int_field(event, "task");
+        const int bidder = int_field(event, "unum");
+        const double utility = real_field(event, "utility");
+        const bool own = bool_field(event, "own");
+        auto& insert = db_.statement(
+            "INSERT INTO bids (match_id, cycle, side, unum, task, bidder, utility, own) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+        insert.bind(1, match);
+        insert.bind(2, cycle);
+        insert.bind(3, robot->side);
+        insert.bind(4, robot->unum);
+        insert.bind(5, task);
+        insert.bind(6, bidder);
+        insert.bind(7, utility);
+        insert.bind(8, own ? 1 : 0);
+        insert.exec();
+      } else if (kind == "award") {
+        const int task = int_field(event, "task");
+        const auto assignees = assignees_field(event);
+        const bool reassigned = bool_field(event, "reassigned");
+        const bool self = bool_field(event, "self");
+        auto& insert = db_.statement(
+            "INSERT INTO awards (match_id, cycle, side, unum, task, assignees, reassigned, self) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+        insert.bind(1, match);
+        insert.bind(2, cycle);
+        insert.bind(3, robot->side);
+        insert.bind(4, robot->unum);
+        insert.bind(5, task);
+        insert.bind(6, assignees);
+        insert.bind(7, reassigned ? 1 : 0);
+        insert.bind(8, self ? 1 : 0);
+        insert.exec();
+      } else if (kind == "task_state") {
+        const int task = int_field(event, "task");
+        const auto& from = event.at("from");
+        if (!from.is_null() && !from.is_string()) {
+          throw BadField("from must be a string or null");
+        }
+        const auto to = text_field(event, "to");
+        const auto assignees = assignees_field(event);
+        const bool reassigned = bool_field(event, "reassigned");
+        const auto reason = event.contains("reason") ? text_field(event, "reason") : "";
+        auto& insert = db_.statement(
+            "INSERT INTO task_events (match_id, task, side, unum, cycle, from_state, to_state, "
+            "assignees, reassigned, reason) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        insert.bind(1, match);
+        insert.bind(2, task);
+        insert.bind(3, robot->side);
+        insert.bind(4, robot->unum);
+        insert.bind(5, cycle);
+        if (from.is_null()) {
+          insert.bind(6);
+        } else {
+          insert.bind(6, from.get<std::string>());
+        }
+        insert.bind(7, to);
+        insert.bind(8, assignees);
+        insert.bind(9, reassigned ? 1 : 0);
+        insert.bind(10, reason);
+        insert.exec();
+        // SET expressions see the row's old values, so every CASE compares
+        // with the status_cycle before this report: the latest cycle wins,
+        // a later report of the same cycle too.
+        auto& update = db_.statement(
+            "UPDATE tasks SET "
+            "status = CASE WHEN :cycle >= status_cycle THEN :to ELSE status END, "
+            "assignees = CASE WHEN :cycle >= status_cycle THEN :assignees ELSE assignees END, "
+            "status_cycle = MAX(status_cycle, :cycle), "
+            "awarded_cycle = CASE WHEN :to = 'awarded' AND (awarded_cycle IS NULL OR "
+            ":cycle < awarded_cycle) THEN :cycle ELSE awarded_cycle END, "
+            "ended_cycle = CASE WHEN :to IN ('completed', 'failed', 'expired', 'cancelled') AND "
+            "(ended_cycle IS NULL OR :cycle < ended_cycle) THEN :cycle ELSE ended_cycle END, "
+            "reassignments = CASE WHEN :reassigned THEN (SELECT COUNT(DISTINCT cycle) FROM "
+            "task_events e WHERE e.match_id = :match AND e.task = :task AND e.side = :side AND "
+            "e.reassigned = 1) ELSE reassignments END "
+            "WHERE match_id = :match AND id = :task AND side = :side");
+        update.bind(":cycle", cycle);
+        update.bind(":to", to);
+        update.bind(":assignees", assignees);
+        update.bind(":reassigned", reassigned ? 1 : 0);
+        update.bind(":match", match);
+        update.bind(":task", task);
+        update.bind(":side", robot->side);
+        update.exec();
+      } else if (kind == "say" || kind == "blocked" || kind == "heard") {
+        const auto text = text_field(event, "text");
+        const auto message_kind = text_field(event, "kind");
+        std::optional<std::string> layer;
+        std::optional<int> from;
+        if (kind == "heard") {
+          from = int_field(event, "from");
+        } else {
+          layer = text_field(event, "layer");
+        }
+        auto& insert = db_.statement(
+            "INSERT INTO messages (match_id, cycle, side, unum, direction, layer, kind, text, "
+            "from_unum) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        insert.bind(1, match);
+        insert.bind(2, cycle);
+        insert.bind(3, robot->side);
+        insert.bind(4, robot->unum);
+        insert.bind(5, kind == "say" ? "sent" : kind);
+        bind_optional(insert, 6, layer);
+        insert.bind(7, message_kind);
+        insert.bind(8, text);
+        bind_optional(insert, 9, from);
+        insert.exec();
+      } else if (kind == "cycle_stats") {
+        const int decision_us = int_field(event, "decision_us");
+        const auto& task = event.at("task");
+        if (!task.is_null() && !task.is_number_integer()) {
+          throw BadField("task must be an integer or null");
+        }
+        const std::int64_t dropped =
+            event.contains("dropped") ? event.at("dropped").get<std::int64_t>() : 0;
+        auto& insert = db_.statement(
+            "INSERT INTO cycle_stats (match_id, side, unum, cycle, decision_us) "
+            "VALUES (?, ?, ?, ?, ?)");
+        insert.bind(1, match);
+        insert.bind(2, robot->side);
+        insert.bind(3, robot->unum);
+        insert.bind(4, cycle);
+        insert.bind(5, decision_us);
+        insert.exec();
+        auto& held = db_.statement(
+            "UPDATE robots SET task = ? WHERE match_id = ? AND side = ? AND unum = ? "
+            "AND task IS NOT ?1");
+        if (task.is_null()) {
+          held.bind(1);
+        } else {
+          held.bind(1, task.get<int>());
+        }
+        held.bind(2, match);
+        held.bind(3, robot->side);
+        held.bind(4, robot->unum);
+        held.exec();
+        if (dropped > 0) update_run_dropped(match, *robot, dropped);
+      } else if (kind == "telemetry_end") {
+        const std::int64_t sent = event.at("sent").get<std::int64_t>();
+        const std::int64_t dropped = event.at("dropped").get<std::int64_t>();
+        auto& update = db_.statement(
+            "UPDATE robot_runs SET agent_sent = ?, agent_dropped = ? WHERE id = "
+            "(SELECT MAX(id) FROM robot_runs WHERE match_id = ? AND side = ? AND unum = ?)");
+        update.bind(1, sent);
+        update.bind(2, dropped);
+        update.bind(3, match);
+        update.bind(4, robot->side);
+        update.bind(5, robot->unum);
+        update.exec();
+        store_event(match, *robot, kind, cycle, payload(event));
+      } else if (kind == "telemetry_overflow") {
+        const std::int64_t total = event.at("dropped_total").get<std::int64_t>();
+        update_run_dropped(match, *robot, total);
+        store_event(match, *robot, kind, cycle, payload(event));
+      } else {
+        store_event(match, *robot, kind, cycle, payload(event));
+      }
+    } catch (const BadField& e) {
+      store_bad_line(match, *robot, line, fmt::format("{}: {}", kind, e.what()));
+      return false;
+    } catch (const json::exception& e) {
+      store_bad_line(match, *robot, line, fmt::format("{}: {}", kind, e.what()));
+      return false;
+    }
+    auto& counters = counters_[key];
+    ++counters.lines;
+    counters.last_cycle = std::max(counters.last_cycle, cycle);
+    return true;
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+Result<void> Recorder::apply_counters() {
+  try {
+    for (const auto& [key, counters] : counters_) {
+      auto& update = db_.statement(
+          "UPDATE robots SET lines_received = lines_received + ?, bad_lines = bad_lines + ?, "
+          "last_cycle = MAX(last_cycle, ?) WHERE match_id = ? AND side = ? AND unum = ?");
+      update.bind(1, counters.lines);
+      update.bind(2, counters.bad);
+      update.bind(3, counters.last_cycle);
+      update.bind(4, std::get<0>(key));
+      update.bind(5, std::get<1>(key));
+      update.bind(6, std::get<2>(key));
+      update.exec();
+    }
+    counters_.clear();
+    return {};
+  } catch (const std::exception& e) {
+    counters_.clear();
+    return tl::unexpected(internal(e));
+  }
+}
+
+Result<void> Recorder::set_robot_stamina(std::int64_t match, const RobotId& robot,
+                                         double stamina) {
+  try {
+    auto& update = db_.statement(
+        "UPDATE robots SET stamina = ? WHERE match_id = ? AND side = ? AND unum = ?");
+    update.bind(1, stamina);
+    update.bind(2, match);
+    update.bind(3, robot.side);
+    update.bind(4, robot.unum);
+    if (update.exec() == 0) {
+      return tl::unexpected(
+          StoreError{kRobotNotFound, fmt::format("no robot {} in match {}", robot.str(), match)});
+    }
+    return {};
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+Result<void> Recorder::add_manager_dropped(std::int64_t match, std::string_view robot_text,
+                                           std::uint64_t count) {
+  try {
+    if (const auto robot = RobotId::parse(robot_text)) {
+      auto& update = db_.statement(
+          "UPDATE robots SET manager_dropped = manager_dropped + ? "
+          "WHERE match_id = ? AND side = ? AND unum = ?");
+      update.bind(1, static_cast<std::int64_t>(count));
+      update.bind(2, match);
+      update.bind(3, robot->side);
+      update.bind(4, robot->unum);
+      update.exec();
+    }
+    auto& total = db_.statement(
+        "UPDATE matches SET telemetry_dropped = telemetry_dropped + ? WHERE id = ?");
+    total.bind(1, static_cast<std::int64_t>(count));
+    total.bind(2, match);
+    if (total.exec() == 0) {
+      return tl::unexpected(StoreError{kMatchNotFound, fmt::format("no match {}", match)});
+    }
+    return {};
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+}  // namespace hamr::server::store

@@ -1,0 +1,200 @@
+#include "server/store/telemetry_writer.hpp"
+
+#include <exception>
+#include <vector>
+
+#include <SQLiteCpp/Transaction.h>
+#include <spdlog/spdlog.h>
+
+namespace hamr::server::store {
+
+Result<std::unique_ptr<TelemetryWriter>> TelemetryWriter::open(const std::string& path,
+                                                               WriterOptions options) {
+  auto db = Database::open(path, Database::Mode::Write);
+  if (!db) return tl::unexpected(db.error());
+  return std::make_unique<TelemetryWriter>(std::move(*db), options);
+}
+
+TelemetryWriter::TelemetryWriter(Database db, WriterOptions options)
+    : db_(std::move(db)), uri_(db_.uri()), options_(options), recorder_(db_) {
+  if (options_.batch_records == 0) options_.batch_records = 1;
+  thread_ = std::thread([this] { run(); });
+}
+
+TelemetryWriter::~TelemetryWriter() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+bool TelemetryWriter::submit(std::int64_t match, std::string_view robot, std::string line) {
+  {
+    std::lock_guard lock(mutex_);
+    if (queued_lines_ >= options_.queue_capacity) {
+      ++pending_drops_[{match, std::string(robot)}];
+      ++stats_.dropped;
+      return false;
+    }
+    queue_.push_back(Line{match, std::string(robot), std::move(line)});
+    ++queued_lines_;
+    ++stats_.submitted;
+    // Wake the writer only when it has enough to do, not on every line.
+    if (queue_.size() < wanted_) return true;
+  }
+  wake_.notify_one();
+  return true;
+}
+
+void TelemetryWriter::enqueue_work(Work work) {
+  {
+    std::lock_guard lock(mutex_);
+    queue_.push_back(std::move(work));
+    ++urgent_;
+  }
+  wake_.notify_one();
+}
+
+void TelemetryWriter::post(std::function<void(Recorder&)> work) {
+  enqueue_work([work = std::move(work)](Recorder& recorder) -> std::function<void()> {
+    work(recorder);
+    return {};
+  });
+}
+
+void TelemetryWriter::flush() {
+  auto done = std::make_shared<std::promise<void>>();
+  auto future = done->get_future();
+  {
+    std::lock_guard lock(mutex_);
+    queue_.push_back(Flush{std::move(done)});
+    ++urgent_;
+  }
+  wake_.notify_one();
+  future.wait();
+}
+
+WriterStats TelemetryWriter::stats() const {
+  std::lock_guard lock(mutex_);
+  return stats_;
+}
+
+void TelemetryWriter::run() {
+  for (;;) {
+    std::deque<Item> batch;
+    std::map<std::pair<std::int64_t, std::string>, std::uint64_t> drops;
+    {
+      std::unique_lock lock(mutex_);
+      wanted_ = 1;
+      wake_.wait(lock, [this] { return stopping_ || !queue_.empty() || !pending_drops_.empty(); });
+      if (stopping_ && queue_.empty() && pending_drops_.empty()) return;
+
+      // Collect one batch: up to batch_records items, waiting at most the
+      // window after the first one. Manager work and flushes end the wait at
+      // once, so nobody blocked on a result waits for telemetry to pile up.
+      const auto deadline = std::chrono::steady_clock::now() + options_.batch_window;
+      bool urgent = false;
+      for (;;) {
+        while (!queue_.empty() && batch.size() < options_.batch_records) {
+          Item item = std::move(queue_.front());
+          queue_.pop_front();
+          if (std::holds_alternative<Line>(item)) {
+            --queued_lines_;
+          } else {
+            --urgent_;
+            urgent = true;
+          }
+          batch.push_back(std::move(item));
+        }
+        if (urgent || stopping_ || batch.size() >= options_.batch_records) break;
+        wanted_ = options_.batch_records - batch.size();
+        const bool more = wake_.wait_until(lock, deadline, [this] {
+          return stopping_ || urgent_ > 0 || queue_.size() >= wanted_;
+        });
+        if (!more) {
+          // Window over: take what arrived without a wake-up, then commit.
+          while (!queue_.empty() && batch.size() < options_.batch_records &&
+                 std::holds_alternative<Line>(queue_.front())) {
+            batch.push_back(std::move(queue_.front()));
+            queue_.pop_front();
+            --queued_lines_;
+          }
+          break;
+        }
+      }
+      wanted_ = 1;
+      drops.swap(pending_drops_);
+    }
+    write_batch(batch, drops);
+  }
+}
+
+void TelemetryWriter::write_batch(
+    std::deque<Item>& batch, std::map<std::pair<std::int64_t, std::string>, std::uint64_t>& drops) {
+  std::vector<std::function<void()>> completions;
+  std::vector<std::shared_ptr<std::promise<void>>> flushes;
+  std::uint64_t stored = 0;
+  std::uint64_t bad = 0;
+  std::uint64_t failed = 0;
+  bool committed = false;
+  try {
+    SQLite::Transaction transaction(db_.sqlite());
+    for (const auto& [key, count] : drops) {
+      if (auto done = recorder_.add_manager_dropped(key.first, key.second, count); !done) {
+        spdlog::warn("store: cannot count {} dropped lines of {} in match {}: {}", count,
+                     key.second, key.first, done.error().message);
+      }
+    }
+    for (auto& item : batch) {
+      if (auto* line = std::get_if<Line>(&item)) {
+        auto result = recorder_.ingest(line->match, line->robot, line->text);
+        if (!result) {
+          ++failed;
+          spdlog::warn("store: telemetry of {} in match {} not stored: {}", line->robot,
+                       line->match, result.error().message);
+        } else {
+          ++stored;
+          if (!*result) ++bad;
+        }
+      } else if (auto* work = std::get_if<Work>(&item)) {
+        try {
+          if (auto completion = (*work)(recorder_)) completions.push_back(std::move(completion));
+        } catch (const std::exception& e) {
+          ++failed;
+          spdlog::error("store: manager write failed: {}", e.what());
+        }
+      } else {
+        flushes.push_back(std::get<Flush>(item).done);
+      }
+    }
+    if (auto counted = recorder_.apply_counters(); !counted) {
+      spdlog::error("store: robot line counters not written: {}", counted.error().message);
+    }
+    // No statement may keep its snapshot past the commit (the WAL could not
+    // be checkpointed behind it).
+    db_.reset_statements();
+    transaction.commit();
+    committed = true;
+  } catch (const std::exception& e) {
+    spdlog::error("store: batch of {} records lost: {}", batch.size(), e.what());
+  }
+  {
+    std::lock_guard lock(mutex_);
+    if (committed) {
+      stats_.stored += stored;
+      stats_.bad_lines += bad;
+      stats_.failed += failed;
+      ++stats_.batches;
+    } else {
+      stats_.failed += batch.size();
+    }
+  }
+  // Results are handed out only after the commit, so a caller that gets one
+  // finds the change with any reader.
+  for (auto& completion : completions) completion();
+  for (auto& done : flushes) done->set_value();
+}
+
+}  // namespace hamr::server::store
