@@ -80,7 +80,7 @@ export function mount(main) {
     el('option', { value: 'true' }, 'synchronous (as fast as the robots think)'),
     el('option', { value: 'false' }, 'real time (10 cycles/s)'));
   const half_time = el('input', { name: 'server.half_time', type: 'number', min: 1, value: 300 });
-  const seed = el('input', { name: 'server.seed', type: 'number', min: 0, placeholder: 'chosen by the manager' });
+  const seed = el('input', { name: 'server.seed', type: 'number', min: 0, placeholder: 'random' });
   const options = el('textarea', { name: 'server.options', rows: 3,
     placeholder: 'server::drop_ball_time=100' });
   const binary_field = field('server.binary', 'rcssserver binary', binary);

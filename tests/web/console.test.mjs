@@ -1,0 +1,281 @@
+// Browser test of the web console against a real hamr-manager running a real
+// synchronous match: Debian's chromium driven by playwright-core, kept off
+// the network. Starts every process it needs and stops them all.
+//
+//   node tests/web/console.test.mjs --manager build/server/hamr-manager \
+//     --web-root web --artifacts build/test-artifacts/web [--sim PATH] [--agent PATH]
+//
+// Checks: the live view shows 22 robots and a moving ball; killing a robot
+// from the page removes it from the pitch and the API reports it killed; a
+// task injected by clicking the pitch is shown awarded; the start form shows
+// the API's field errors; the history page shows the stopped match.
+// Prints the time to first full render and the frame counters.
+
+import { spawn } from 'node:child_process';
+import { once } from 'node:events';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import readline from 'node:readline';
+import { after, before, describe, it } from 'node:test';
+import assert from 'node:assert/strict';
+import crypto from 'node:crypto';
+
+let chromium;
+try {
+  ({ chromium } = await import('playwright-core'));
+} catch (error) {
+  console.error(`playwright-core is not installed (${error.message}): run npm ci --prefix tests/web`);
+  process.exit(1);
+}
+
+const kStartTimeoutMs = 30000;
+const kWaitMs = 60000;
+const kChromium = process.env.HAMR_CHROMIUM || '/usr/bin/chromium';
+const kChromiumFlags = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+
+function options() {
+  const args = process.argv.slice(2);
+  const out = {};
+  for (let i = 0; i < args.length; i += 2) {
+    if (!args[i].startsWith('--') || args[i + 1] === undefined) throw new Error(`bad argument ${args[i]}`);
+    out[args[i].slice(2)] = args[i + 1];
+  }
+  for (const needed of ['manager', 'web-root', 'artifacts']) {
+    if (!out[needed]) throw new Error(`--${needed} is required`);
+  }
+  return out;
+}
+
+const opts = options();
+const token = crypto.randomBytes(16).toString('hex');
+const temp = fs.mkdtempSync(path.join(os.tmpdir(), 'hamr-web-test-'));
+fs.mkdirSync(opts.artifacts, { recursive: true });
+
+let manager = null;
+let manager_log = [];
+let base = '';
+let context = null;
+let page = null;
+let match = null;
+const page_errors = [];
+
+// api(method, path, body) calls the manager directly (with the token).
+async function api(method, route, body) {
+  const response = await fetch(`${base}api/v1${route}`, {
+    method, headers: { Authorization: `Bearer ${token}`, 'Content-Type': 'application/json' },
+    body: body === undefined ? undefined : JSON.stringify(body),
+  });
+  const text = await response.text();
+  let json = null;
+  try {
+    json = JSON.parse(text);
+  } catch {
+    json = text;
+  }
+  if (!response.ok) throw new Error(`${method} ${route}: ${response.status} ${text}`);
+  return json;
+}
+
+// until(what, fn) polls fn (an async predicate returning a value or
+// falsy) every 100 ms until it gives a value; fails after kWaitMs.
+async function until(what, fn, timeout = kWaitMs) {
+  const end = Date.now() + timeout;
+  let last = null;
+  for (;;) {
+    try {
+      const value = await fn();
+      if (value) return value;
+    } catch (error) {
+      last = error;
+    }
+    if (Date.now() > end) throw new Error(`timed out waiting for ${what}${last ? `: ${last.message}` : ''}`);
+    await new Promise((resolve) => { setTimeout(resolve, 100); });
+  }
+}
+
+async function start_manager() {
+  const args = ['--listen', '127.0.0.1:0', '--db', path.join(temp, 'hamr.db'), '--web-root', opts['web-root'],
+    '--data-dir', path.join(temp, 'data')];
+  if (opts.sim) args.push('--sim', opts.sim);
+  if (opts.agent) args.push('--agent', opts.agent);
+  manager = spawn(opts.manager, args, { env: { ...process.env, HAMR_TOKEN: token }, stdio: ['ignore', 'pipe', 'pipe'] });
+  manager.stderr.on('data', (chunk) => { manager_log.push(chunk.toString()); });
+  const lines = readline.createInterface({ input: manager.stdout });
+  const exited = once(manager, 'exit').then(([code, signal]) => {
+    throw new Error(`hamr-manager exited (code ${code}, signal ${signal}) before listening:\n${manager_log.join('')}`);
+  });
+  const listening = new Promise((resolve) => {
+    lines.on('line', (line) => {
+      manager_log.push(`${line}\n`);
+      const found = line.match(/hamr-manager listening on (http:\/\/\S+\/)/);
+      if (found) resolve(found[1]);
+    });
+  });
+  const timeout = new Promise((_, reject) => {
+    setTimeout(() => reject(new Error(`hamr-manager printed no "listening on" line in ${kStartTimeoutMs} ms`)), kStartTimeoutMs).unref();
+  });
+  base = await Promise.race([listening, exited, timeout]);
+}
+
+async function stop_manager() {
+  if (!manager || manager.exitCode !== null || manager.signalCode !== null) return;
+  const exited = once(manager, 'exit');
+  manager.kill('SIGTERM');
+  const timer = setTimeout(() => manager.kill('SIGKILL'), 15000);
+  await exited;
+  clearTimeout(timer);
+}
+
+async function shot(name) {
+  await page.screenshot({ path: path.join(opts.artifacts, `${name}.png`), fullPage: true });
+}
+
+function module_bytes(dir) {
+  let total = 0;
+  for (const entry of fs.readdirSync(dir, { withFileTypes: true })) {
+    const full = path.join(dir, entry.name);
+    total += entry.isDirectory() ? module_bytes(full) : fs.statSync(full).size;
+  }
+  return total;
+}
+
+describe('web console', { concurrency: false }, () => {
+  before(async () => {
+    await start_manager();
+    match = await api('POST', '/matches', {
+      server: { kind: 'embedded', synch_mode: true, half_time: 900, seed: 5 },
+      left: { name: 'HAMR', architecture: 'hamr', players: 11 },
+      right: { name: 'Reactive', architecture: 'reactive', players: 11 },
+    });
+    await until('22 running robots', async () => {
+      const robots = await api('GET', `/matches/${match.id}/robots`);
+      return robots.items.filter((r) => r.state === 'running').length === 22;
+    });
+    context = await chromium.launchPersistentContext(path.join(temp, 'chromium-profile'), {
+      executablePath: kChromium, headless: true, args: kChromiumFlags, viewport: { width: 1400, height: 1000 },
+    });
+    page = context.pages()[0] || await context.newPage();
+    page.on('pageerror', (error) => page_errors.push(error.message));
+    page.on('console', (message) => { if (message.type() === 'error') page_errors.push(message.text()); });
+  });
+
+  after(async () => {
+    if (context) await context.close();
+    await stop_manager();
+    fs.rmSync(temp, { recursive: true, force: true });
+  });
+
+  it('shows 22 robots and the ball moving in the live view', async () => {
+    await page.goto(`${base}#/matches/${match.id}`);
+    await page.waitForFunction(() => Number(document.getElementById('pitch')?.dataset.robots) === 22, null, { timeout: kWaitMs });
+    await page.reload();
+    await page.waitForFunction(() => window.hamr_console?.stats().first_full_render_ms !== null, null, { timeout: kWaitMs });
+    const load = await page.evaluate(() => {
+      const nav = performance.getEntriesByType('navigation')[0];
+      return { dom_content_loaded_ms: nav.domContentLoadedEventEnd, load_ms: nav.loadEventEnd,
+        first_full_render_ms: window.hamr_console.stats().first_full_render_ms };
+    });
+    console.log(`# page load on loopback: DOMContentLoaded ${load.dom_content_loaded_ms.toFixed(0)} ms, `
+      + `first full render (22 robots) ${load.first_full_render_ms.toFixed(0)} ms after navigation start (target 500 ms); `
+      + `web/ is ${module_bytes(opts['web-root'])} bytes unminified`);
+    const first = await page.evaluate(() => window.hamr_console.frame());
+    assert.equal(first.robots, 22);
+    await page.waitForFunction((start) => {
+      const f = window.hamr_console.frame();
+      return f && f.cycle > start.cycle && (f.ball.x !== start.ball.x || f.ball.y !== start.ball.y);
+    }, first, { timeout: kWaitMs });
+    const before_stats = await page.evaluate(() => window.hamr_console.stats());
+    await page.waitForTimeout(3000);
+    const after_stats = await page.evaluate(() => window.hamr_console.stats());
+    const d = (key) => after_stats[key] - before_stats[key];
+    console.log(`# frames over 3 s: received ${d('frames_received')} (${(d('frames_received') / 3).toFixed(0)}/s), `
+      + `drawn ${d('frames_drawn')}, superseded ${d('frames_superseded')}; animation frames ${d('animation_frames')}, `
+      + `dropped ${d('animation_frames_dropped')}; draw ${after_stats.draw_ms_mean.toFixed(2)} ms mean, ${after_stats.draw_ms_max.toFixed(2)} ms max`);
+    assert.ok(d('frames_received') > 0, 'stream frames arrive');
+    assert.ok(d('frames_drawn') > 0, 'frames are drawn');
+    assert.ok(d('frames_drawn') <= d('animation_frames') + 1, 'at most one draw per animation frame');
+    await shot('live');
+  });
+
+  it('kills a robot from the page: it leaves the pitch and the API reports it killed', async () => {
+    await page.click('button[data-robot="left-7"]');
+    await page.waitForSelector('dl.facts[data-robot="left-7"]');
+    await page.click('#kill-robot');
+    // The kill is the first mutating call of this tab: the page asks for the token.
+    await page.waitForSelector('#token-dialog[open]');
+    await page.fill('#token-input', token);
+    await page.click('#token-dialog button[value="ok"]');
+    const robot = await until('left-7 reported killed', async () => {
+      const robots = await api('GET', `/matches/${match.id}/robots`);
+      const found = robots.items.find((r) => r.id === 'left-7');
+      return found.state === 'killed' && found.killed_by_request ? found : null;
+    });
+    assert.equal(robot.killed_by_request, true);
+    await page.waitForFunction(() => {
+      const f = window.hamr_console.frame();
+      return f && !f.players.includes('left-7') && f.players.length === 21;
+    }, null, { timeout: kWaitMs });
+    await page.waitForSelector('button[data-robot="left-7"][data-state="killed"]', { timeout: kWaitMs });
+    await shot('killed');
+  });
+
+  it('injects a goto task by clicking the pitch and shows it awarded', async () => {
+    await page.selectOption('#inj-side', 'left');
+    await page.selectOption('#click-kind', 'goto');
+    // Find a spot on our half with no robot within 40 px, so the click hits grass.
+    const spot = await page.evaluate(() => {
+      const f = window.hamr_console.frame();
+      const robots = f.players.map((id) => window.hamr_console.robot_at(id)).filter(Boolean);
+      for (let x = -40; x <= 0; x += 5) {
+        for (let y = -25; y <= 25; y += 5) {
+          const p = window.hamr_console.point_at(x, y);
+          if (robots.every((r) => Math.hypot(r.x - p.x, r.y - p.y) > 40)) return { x, y };
+        }
+      }
+      return null;
+    });
+    assert.ok(spot);
+    const box = await page.locator('#pitch').boundingBox();
+    const px = await page.evaluate(({ x, y }) => window.hamr_console.point_at(x, y), spot);
+    await page.mouse.click(box.x + px.x, box.y + px.y);
+    const row = await page.waitForSelector('table.tasks tbody tr[data-task]', { timeout: kWaitMs });
+    const id = Number(await row.getAttribute('data-task'));
+    await page.waitForSelector(`table.tasks tr[data-task="${id}"]:is([data-status="awarded"],[data-status="underway"],[data-status="completed"])`,
+      { timeout: kWaitMs });
+    const task = await api('GET', `/matches/${match.id}/tasks/${id}`);
+    assert.ok(task.events.some((e) => e.to === 'awarded'), `task ${id} went through awarded: ${JSON.stringify(task.events)}`);
+    assert.ok(task.assignees.length >= 1 || task.status === 'completed');
+    await shot('task-awarded');
+  });
+
+  it('shows the API field errors next to the start form fields', async () => {
+    await page.goto(`${base}#/matches/new`);
+    await page.fill('#fld-left-name', 'bad name!');
+    await page.click('form.start button[type="submit"]');
+    const message = await page.waitForSelector('[data-error-for="left.name"]:not(:empty)', { timeout: kWaitMs });
+    assert.match(await message.textContent(), /character/);
+    assert.equal(await page.getAttribute('#fld-left-name', 'aria-invalid'), 'true');
+    await shot('start-form-errors');
+  });
+
+  it('stops the match from the page and shows its history', async () => {
+    await page.goto(`${base}#/matches/${match.id}`);
+    await page.click('.live-head button');
+    await until('match stopped', async () => {
+      const m = await api('GET', `/matches/${match.id}`);
+      return ['stopped', 'finished'].includes(m.status);
+    });
+    await page.goto(`${base}#/matches/${match.id}/history`);
+    const final = await page.waitForSelector('p.final[data-status]', { timeout: kWaitMs });
+    assert.match(await final.getAttribute('data-status'), /^(stopped|finished)$/);
+    assert.match(await final.textContent(), /HAMR .* Reactive/);
+    await page.waitForSelector('table.tasks tbody tr[data-task]');
+    await shot('history');
+    await page.goto(`${base}#/matches`);
+    await page.waitForSelector(`tr[data-match="${match.id}"]`);
+    await shot('matches');
+    assert.deepEqual(page_errors.filter((e) => !/status of 4\d\d/.test(e)), [], 'no script error on the pages');
+  });
+});
