@@ -54,6 +54,13 @@ function team_fieldset(side, defaults) {
   };
 }
 
+// typed(text): "true"/"false" as booleans, decimal numbers as numbers, any
+// other text as the string itself (the API takes all three).
+function typed(text) {
+  if (text === 'true' || text === 'false') return text === 'true';
+  return /^-?\d+(\.\d+)?$/.test(text) ? Number(text) : text;
+}
+
 // options_of(text) parses "server::name=value" lines into an object; blank
 // lines are skipped; a line without '=' is returned as an error string.
 function options_of(text) {
@@ -63,7 +70,7 @@ function options_of(text) {
     if (!line) continue;
     const eq = line.indexOf('=');
     if (eq <= 0) return { error: `line ${index + 1}: expected server::name=value` };
-    options[line.slice(0, eq).trim()] = line.slice(eq + 1).trim();
+    options[line.slice(0, eq).trim()] = typed(line.slice(eq + 1).trim());
   }
   return { options };
 }

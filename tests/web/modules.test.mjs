@@ -1,0 +1,129 @@
+// Unit tests of the console's modules that need no browser: the newest-frame
+// render loop (with a hand-driven requestAnimationFrame) and the Coordinator
+// log behind the utility chart and the auction log.
+//
+//   node --test tests/web/modules.test.mjs
+
+import assert from 'node:assert/strict';
+import { beforeEach, describe, it } from 'node:test';
+
+// A clock the test advances: requestAnimationFrame callbacks run only when
+// tick(ms) is called, with the time stamp it gives.
+const raf = { queue: [], now: 0 };
+globalThis.requestAnimationFrame = (fn) => {
+  raf.queue.push(fn);
+  return raf.queue.length;
+};
+globalThis.cancelAnimationFrame = () => { raf.queue = []; };
+globalThis.document = { hidden: false };
+function tick(ms) {
+  raf.now += ms;
+  const due = raf.queue;
+  raf.queue = [];
+  for (const fn of due) fn(raf.now);
+}
+
+const { RenderLoop } = await import('../../web/js/render_loop.js');
+const { CoordinatorLog } = await import('../../web/js/coordinator_log.js');
+
+const frame = (cycle, robots = 22) => ({ cycle, players: Array.from({ length: robots }, (_, i) => ({ unum: i })) });
+
+describe('RenderLoop', () => {
+  beforeEach(() => {
+    raf.queue = [];
+    raf.now = 1000;
+  });
+
+  it('draws only the newest of the frames offered between two animation frames', () => {
+    const drawn = [];
+    const loop = new RenderLoop((f) => drawn.push(f.cycle), 22);
+    loop.start();
+    tick(16.7);
+    for (let c = 1; c <= 5; c += 1) loop.offer(frame(c));
+    tick(16.7);
+    assert.deepEqual(drawn, [5]);
+    const s = loop.stats();
+    assert.equal(s.frames_received, 5);
+    assert.equal(s.frames_drawn, 1);
+    assert.equal(s.frames_superseded, 4);
+  });
+
+  it('does not draw the same frame twice, and redraw() draws it again', () => {
+    const drawn = [];
+    const loop = new RenderLoop((f) => drawn.push(f.cycle), 22);
+    loop.start();
+    loop.offer(frame(7));
+    tick(16.7);
+    tick(16.7);
+    assert.deepEqual(drawn, [7]);
+    loop.redraw();
+    tick(16.7);
+    assert.deepEqual(drawn, [7, 7]);
+    assert.equal(loop.stats().frames_superseded, 0);
+  });
+
+  it('counts the animation frames a long gap missed', () => {
+    const loop = new RenderLoop(() => {}, 22);
+    loop.start();
+    tick(16.7);
+    tick(16.7);
+    tick(16.7);
+    assert.equal(loop.stats().animation_frames_dropped, 0);
+    tick(16.7 * 4);
+    const s = loop.stats();
+    assert.equal(s.animation_frames_dropped, 3);
+    assert.equal(s.animation_frames, 3);
+  });
+
+  it('records the first full render only for a frame with every robot', () => {
+    const loop = new RenderLoop(() => {}, 22);
+    loop.start();
+    loop.offer(frame(1, 20));
+    tick(16.7);
+    assert.notEqual(loop.stats().first_frame_ms, null);
+    assert.equal(loop.stats().first_full_render_ms, null);
+    loop.offer(frame(2, 22));
+    tick(16.7);
+    assert.notEqual(loop.stats().first_full_render_ms, null);
+  });
+});
+
+describe('CoordinatorLog', () => {
+  it('keeps the best utility per robot and cycle, or one target\'s', () => {
+    const log = new CoordinatorLog();
+    log.from_telemetry('left-4', { event: 'utility', cycle: 10, what: 'mark', target: 9, utility: 40, wire: 40 });
+    log.from_telemetry('left-4', { event: 'utility', cycle: 10, what: 'task', target: 3, utility: 75, wire: 75 });
+    log.from_telemetry('left-4', { event: 'utility', cycle: 11, what: 'mark', target: 9, utility: 50, wire: 50 });
+    log.from_telemetry('left-2', { event: 'utility', cycle: 10, what: 'mark', target: 9, utility: 20, wire: 20 });
+    log.from_telemetry('right-2', { event: 'utility', cycle: 10, what: 'mark', target: 9, utility: 99, wire: 99 });
+    assert.deepEqual(log.series('left', ''), [
+      { label: 'left-2', points: [[10, 20]] },
+      { label: 'left-4', points: [[10, 75], [11, 50]] },
+    ]);
+    assert.deepEqual(log.series('left', 'mark 9')[1].points, [[10, 40], [11, 50]]);
+    assert.deepEqual(log.targets('left'), ['mark 9', 'task 3']);
+    assert.equal(log.last_utility('left-4').utility, 50);
+    assert.equal(log.last_utility('left-9'), null);
+  });
+
+  it('thins a long series to 300 evenly spaced points', () => {
+    const log = new CoordinatorLog();
+    for (let c = 0; c < 1200; c += 1) log.add_utility({ cycle: c, robot: 'left-1', what: 'mark', target: 9, utility: c });
+    const [series] = log.series('left', '');
+    assert.equal(series.points.length, 300);
+    assert.deepEqual(series.points[0], [0, 0]);
+    assert.deepEqual(series.points[1], [4, 4]);
+  });
+
+  it('lists bids and awards newest first, filtered by task', () => {
+    const log = new CoordinatorLog();
+    log.from_telemetry('left-4', { event: 'bid', cycle: 12, task: 3, unum: 6, utility: 80, own: false });
+    log.from_telemetry('left-4', { event: 'bid', cycle: 13, task: 5, unum: 4, utility: 60, own: true });
+    log.from_telemetry('left-4', { event: 'award', cycle: 32, task: 3, assignees: [6], reassigned: false, self: false });
+    assert.equal(log.from_telemetry('left-4', { event: 'say', cycle: 32, text: 'x' }), false);
+    assert.deepEqual(log.auction().map((r) => [r.type, r.cycle]), [['award', 32], ['bid', 13], ['bid', 12]]);
+    assert.deepEqual(log.auction(3).map((r) => r.type), ['award', 'bid']);
+    assert.deepEqual(log.auction(3)[0].assignees, [6]);
+    assert.deepEqual(log.auction_tasks(), [3, 5]);
+  });
+});
