@@ -1,0 +1,46 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <tl/expected.hpp>
+
+namespace hamr::server::app {
+
+// hamr-manager's command line (the contract's options), parsed and with
+// the defaults resolved: programs and the web root default to the build
+// tree's (compile definitions) when those exist, else to files next to the
+// running binary; the data dir defaults to <db dir>/hamr-data.
+struct AppOptions {
+  std::string host = "127.0.0.1";
+  std::uint16_t port = 8080;
+  std::string db_path = "hamr.db";
+  std::filesystem::path web_root;
+  std::optional<std::filesystem::path> token_file;
+  std::filesystem::path data_dir;
+  std::filesystem::path sim_path;
+  std::filesystem::path agent_path;
+  std::uint16_t port_base = 6000;
+  int port_blocks = 32;
+  std::size_t threads = 2;
+};
+
+// What parsing decided when it did not produce options: the exit code
+// (0 after --help) — CLI11 has already printed the message.
+struct ExitRequest {
+  int code = 0;
+};
+
+// Parses argv. Never throws.
+[[nodiscard]] tl::expected<AppOptions, ExitRequest> parse_app_options(int argc, char** argv);
+
+// Splits "HOST:PORT" ("[::1]:8080" for IPv6); nullopt when malformed.
+[[nodiscard]] std::optional<std::pair<std::string, std::uint16_t>> parse_listen(
+    const std::string& text);
+
+// The directory holding the database file ("." for a bare name or :memory:).
+[[nodiscard]] std::filesystem::path db_directory(const std::string& db_path);
+
+}  // namespace hamr::server::app

@@ -1,0 +1,465 @@
+#include "server/app/manager.hpp"
+
+#include <fmt/format.h>
+
+#include <boost/asio/post.hpp>
+
+#include <deque>
+#include <fstream>
+#include <future>
+#include <system_error>
+#include <utility>
+
+#include "server/api/match_request.hpp"
+#include "server/app/match_recorder.hpp"
+#include "server/match/match_state.hpp"
+#include "server/store/recorder.hpp"
+
+namespace hamr::server::app {
+
+using nlohmann::json;
+using api::ApiError;
+
+namespace {
+
+ApiError from_runner(const match::MatchError& error) {
+  switch (error.code) {
+    case match::MatchError::Code::RobotNotFound:
+      return ApiError::not_found("robot.not_found", error.message);
+    case match::MatchError::Code::NotRunning:
+      return ApiError::conflict("match.not_running", error.message);
+    case match::MatchError::Code::Busy:
+      return ApiError::busy(error.message);
+    case match::MatchError::Code::Internal:
+      break;
+  }
+  return ApiError::internal(error.message);
+}
+
+template <typename T>
+tl::expected<T, ApiError> from_store(store::Result<T> result) {
+  if (!result) {
+    return tl::make_unexpected(ApiError::from_store(result.error()));
+  }
+  return std::move(*result);
+}
+
+bool is_over(match::MatchStatus status) {
+  return status != match::MatchStatus::Starting && status != match::MatchStatus::Running;
+}
+
+json optional_int(const std::optional<int>& value) {
+  return value ? json(*value) : json(nullptr);
+}
+
+// Lays the runner's live process state over a stored robot object.
+void overlay_robot(json& robot, const match::RobotInfo& live) {
+  robot["state"] = match::to_string(live.state);
+  robot["pid"] = optional_int(live.pid);
+  robot["restarts"] = live.restarts;
+  robot["killed_by_request"] = live.killed_by_request;
+  if (live.exit) {
+    robot["exit"] = {{"code", optional_int(live.exit->code)},
+                     {"signal", optional_int(live.exit->signal)},
+                     {"cycle", live.exit->cycle}};
+  } else {
+    robot["exit"] = nullptr;
+  }
+  robot["last_cycle"] = std::max(live.last_cycle, robot.value("last_cycle", 0));
+  robot["stamina"] = live.stamina ? json(*live.stamina) : json(nullptr);
+}
+
+// The last `tail` lines of the file at `path` ("" when it does not exist).
+std::string tail_lines(const std::filesystem::path& path, int tail) {
+  std::ifstream in(path);
+  std::deque<std::string> lines;
+  std::string line;
+  while (std::getline(in, line)) {
+    lines.push_back(std::move(line));
+    if (lines.size() > static_cast<std::size_t>(tail)) {
+      lines.pop_front();
+    }
+  }
+  std::string text;
+  for (const auto& kept : lines) {
+    text += kept;
+    text += '\n';
+  }
+  return text;
+}
+
+}  // namespace
+
+tl::expected<std::unique_ptr<Manager>, std::string> Manager::open(ManagerOptions options,
+                                                                  net::EventHub& hub) {
+  auto writer = store::TelemetryWriter::open(options.db_path, options.writer);
+  if (!writer) {
+    return tl::make_unexpected(
+        fmt::format("cannot open {}: {}", options.db_path, writer.error().message));
+  }
+  auto aborted = (*writer)->call([](store::Recorder& recorder) {
+                            return recorder.mark_interrupted_matches();
+                          }).get();
+  if (!aborted) {
+    return tl::make_unexpected(
+        fmt::format("cannot repair interrupted matches: {}", aborted.error().message));
+  }
+  auto queries = store::Queries::open((*writer)->uri());
+  if (!queries) {
+    return tl::make_unexpected(
+        fmt::format("cannot read {}: {}", options.db_path, queries.error().message));
+  }
+  std::error_code error;
+  std::filesystem::create_directories(options.data_dir / "matches", error);
+  if (error) {
+    return tl::make_unexpected(
+        fmt::format("cannot create {}: {}", options.data_dir.string(), error.message()));
+  }
+  return std::make_unique<Manager>(std::move(options), hub, std::move(*writer),
+                                   std::move(*queries), *aborted);
+}
+
+Manager::Manager(ManagerOptions options, net::EventHub& hub,
+                 std::unique_ptr<store::TelemetryWriter> writer,
+                 std::unique_ptr<store::Queries> queries, int aborted_at_start)
+    : options_(std::move(options)),
+      hub_(hub),
+      writer_(std::move(writer)),
+      queries_(std::move(queries)),
+      ports_(options_.port_base, options_.port_blocks),
+      work_(boost::asio::make_work_guard(io_)),
+      aborted_at_start_(aborted_at_start),
+      seed_rng_(std::random_device{}()) {
+  for (std::size_t i = 0; i < std::max<std::size_t>(1, options_.threads); ++i) {
+    threads_.emplace_back([this] { io_.run(); });
+  }
+}
+
+Manager::~Manager() { shutdown(); }
+
+void Manager::shutdown(std::chrono::milliseconds timeout) {
+  std::call_once(shutdown_once_, [this, timeout] {
+    // stop_all's callback runs on a runner strand, i.e. on our io threads,
+    // which keep running until every process is gone.
+    auto stopped = std::make_shared<std::promise<void>>();
+    registry_.stop_all([stopped] { stopped->set_value(); });
+    stopped->get_future().wait_for(timeout);
+    writer_->flush();
+    work_.reset();
+    io_.stop();
+    for (auto& thread : threads_) {
+      thread.join();
+    }
+  });
+}
+
+std::uint32_t Manager::choose_seed() {
+  std::lock_guard lock(seed_mutex_);
+  return std::uniform_int_distribution<std::uint32_t>(
+      0, static_cast<std::uint32_t>(api::kMaxSeed))(seed_rng_);
+}
+
+void Manager::overlay_match(json& object) const {
+  const auto runner = registry_.find(object.value("id", std::int64_t{0}));
+  if (!runner) {
+    return;
+  }
+  const auto info = runner->info();
+  object["status"] = match::to_string(info.status);
+  object["cycle"] = info.cycle;
+  object["play_mode"] = info.play_mode;
+  object["left"]["score"] = info.left_score;
+  object["right"]["score"] = info.right_score;
+  object["error"] = info.error ? json(*info.error) : json(nullptr);
+  object["started_at"] = info.started_at ? json(iso_time(*info.started_at)) : json(nullptr);
+  object["ended_at"] = info.ended_at ? json(iso_time(*info.ended_at)) : json(nullptr);
+  object["ports"] = {{"player", info.player_port},
+                     {"trainer", info.trainer_port},
+                     {"coach", info.coach_port}};
+}
+
+tl::expected<json, ApiError> Manager::create_match(const match::MatchConfig& config) {
+  store::NewMatch row;
+  row.config = api::config_to_json(config);
+  row.seed = config.seed;
+  row.left_name = config.left.name;
+  row.left_architecture = match::to_string(config.left.architecture);
+  row.right_name = config.right.name;
+  row.right_architecture = match::to_string(config.right.architecture);
+  auto created = writer_->call([row, config](store::Recorder& recorder) -> store::Result<std::int64_t> {
+    auto id = recorder.create_match(row);
+    if (!id) {
+      return id;
+    }
+    for (const auto* team : {&config.left, &config.right}) {
+      const std::string side = team == &config.left ? "left" : "right";
+      for (int unum = 1; unum <= team->players; ++unum) {
+        auto added = recorder.add_robot(*id, {store::RobotId{side, unum}, team->name, unum == 1});
+        if (!added) {
+          return tl::make_unexpected(added.error());
+        }
+      }
+    }
+    return id;
+  }).get();
+  if (!created) {
+    return tl::make_unexpected(ApiError::from_store(created.error()));
+  }
+  const std::int64_t id = *created;
+  auto recorder = std::make_shared<MatchRecorder>(
+      id, *writer_, hub_,
+      [this](std::int64_t match, int task) -> std::optional<json> {
+        auto object = queries_->task(match, task);
+        return object ? std::optional<json>(std::move(*object)) : std::nullopt;
+      },
+      [this](std::function<void()> job) { boost::asio::post(io_, std::move(job)); });
+  match::RunnerOptions runner_options;
+  runner_options.sim_path = options_.sim_path;
+  runner_options.agent_path = options_.agent_path;
+  runner_options.match_dir = options_.data_dir / "matches" / std::to_string(id);
+  auto runner = match::MatchRunner::create(io_, id, config, runner_options, &ports_, recorder);
+  registry_.add(runner);
+  if (auto started = runner->start(); !started) {
+    const auto error = from_runner(started.error());
+    store::MatchUpdate update;
+    update.status = "failed";
+    update.ended_at = "now";
+    update.error = error.message;
+    writer_->call([id, update](store::Recorder& r) { return r.update_match(id, update); }).wait();
+    return tl::make_unexpected(error);
+  }
+  return match(id);
+}
+
+tl::expected<json, ApiError> Manager::list_matches(const api::MatchListQuery& query) {
+  auto list = from_store(queries_->list_matches(query.filter, query.page));
+  if (list) {
+    for (auto& item : (*list)["items"]) {
+      overlay_match(item);
+    }
+  }
+  return list;
+}
+
+tl::expected<json, ApiError> Manager::match(std::int64_t id) {
+  auto object = from_store(queries_->match(id));
+  if (object) {
+    overlay_match(*object);
+  }
+  return object;
+}
+
+tl::expected<std::shared_ptr<match::MatchRunner>, ApiError> Manager::live_runner(std::int64_t id) {
+  auto object = match(id);
+  if (!object) {
+    return tl::make_unexpected(object.error());
+  }
+  auto runner = registry_.find(id);
+  if (!runner || is_over(runner->info().status)) {
+    return tl::make_unexpected(ApiError::conflict(
+        "match.not_running",
+        fmt::format("match {} is {}", id, (*object).value("status", std::string("over")))));
+  }
+  return runner;
+}
+
+tl::expected<json, ApiError> Manager::stop_match(std::int64_t id) {
+  auto runner = live_runner(id);
+  if (!runner) {
+    return tl::make_unexpected(runner.error());
+  }
+  (*runner)->stop();
+  return match(id);
+}
+
+tl::expected<std::int64_t, ApiError> Manager::matches_running() { return registry_.running(); }
+
+tl::expected<json, ApiError> Manager::robots(std::int64_t id) {
+  auto list = from_store(queries_->robots(id));
+  if (!list) {
+    return list;
+  }
+  if (auto runner = registry_.find(id)) {
+    for (const auto& live : runner->robots()) {
+      for (auto& item : (*list)["items"]) {
+        if (item.value("id", "") == live.id) {
+          overlay_robot(item, live);
+        }
+      }
+    }
+  }
+  return list;
+}
+
+tl::expected<json, ApiError> Manager::robot_json(std::int64_t id, const store::RobotId& robot) {
+  auto object = from_store(queries_->robot(id, robot.str()));
+  if (!object) {
+    return object;
+  }
+  if (auto runner = registry_.find(id)) {
+    if (auto live = runner->robot(robot.str())) {
+      overlay_robot(*object, *live);
+    }
+  }
+  return object;
+}
+
+tl::expected<json, ApiError> Manager::kill_robot(std::int64_t id, const store::RobotId& robot) {
+  if (auto known = robot_json(id, robot); !known) {
+    return known;
+  }
+  auto runner = live_runner(id);
+  if (!runner) {
+    return tl::make_unexpected(runner.error());
+  }
+  if (auto killed = (*runner)->kill_robot(robot.str()); !killed) {
+    return tl::make_unexpected(from_runner(killed.error()));
+  }
+  return robot_json(id, robot);
+}
+
+tl::expected<json, ApiError> Manager::restart_robot(std::int64_t id, const store::RobotId& robot) {
+  if (auto known = robot_json(id, robot); !known) {
+    return known;
+  }
+  auto runner = live_runner(id);
+  if (!runner) {
+    return tl::make_unexpected(runner.error());
+  }
+  if (auto restarted = (*runner)->restart_robot(robot.str()); !restarted) {
+    return tl::make_unexpected(from_runner(restarted.error()));
+  }
+  return robot_json(id, robot);
+}
+
+tl::expected<std::string, ApiError> Manager::robot_log(std::int64_t id,
+                                                       const store::RobotId& robot, int tail) {
+  if (auto known = robot_json(id, robot); !known) {
+    return tl::make_unexpected(known.error());
+  }
+  std::filesystem::path path =
+      options_.data_dir / "matches" / std::to_string(id) / (robot.str() + ".log");
+  if (auto runner = registry_.find(id)) {
+    if (auto live = runner->robot(robot.str()); live && !live->log.empty()) {
+      path = live->log;
+    }
+  }
+  return tail_lines(path, tail);
+}
+
+tl::expected<json, ApiError> Manager::create_task(std::int64_t id, const api::TaskRequest& task) {
+  auto runner = live_runner(id);
+  if (!runner) {
+    return tl::make_unexpected(runner.error());
+  }
+  if (task.robot) {
+    auto live = (*runner)->robot(task.robot->str());
+    if (!live) {
+      return tl::make_unexpected(from_runner(live.error()));
+    }
+    if (live->state != match::RobotState::Running) {
+      return tl::make_unexpected(ApiError::conflict(
+          "match.not_running", fmt::format("robot {} is not running", task.robot->str())));
+    }
+  }
+  store::NewTask row;
+  row.side = match::side_name(task.side);
+  row.kind = task.kind;
+  row.params = task.params;
+  row.priority = task.priority;
+  row.deadline_cycles = task.deadline_cycles;
+  row.robots_needed = task.robots_needed;
+  if (task.robot) {
+    row.robot = task.robot->str();
+  }
+  row.created_cycle = (*runner)->info().cycle;
+  auto created =
+      writer_->call([id, row](store::Recorder& recorder) { return recorder.create_task(id, row); })
+          .get();
+  if (!created) {
+    return tl::make_unexpected(ApiError::from_store(created.error()));
+  }
+  const std::string line = task.inject_line(*created);
+  if (task.robot) {
+    if (auto sent = (*runner)->send_control(task.robot->str(), line); !sent) {
+      return tl::make_unexpected(from_runner(sent.error()));
+    }
+  } else if (auto sent = (*runner)->send_control_side(task.side, line); !sent) {
+    return tl::make_unexpected(from_runner(sent.error()));
+  }
+  return from_store(queries_->task(id, *created));
+}
+
+tl::expected<json, ApiError> Manager::tasks(std::int64_t id, const api::TaskListQuery& query) {
+  return from_store(queries_->tasks(id, query.filter, query.page));
+}
+
+tl::expected<json, ApiError> Manager::task(std::int64_t id, int task) {
+  return from_store(queries_->task(id, task));
+}
+
+tl::expected<json, ApiError> Manager::cancel_task(std::int64_t id, int task) {
+  auto existing = from_store(queries_->task(id, task));
+  if (!existing) {
+    return existing;
+  }
+  const auto runner = registry_.find(id);
+  const int cycle = runner ? runner->info().cycle : existing->value("created_cycle", 0);
+  auto cancelled = writer_->call([id, task, cycle](store::Recorder& recorder) {
+                            return recorder.cancel_task(id, task, cycle);
+                          }).get();
+  if (!cancelled) {
+    return tl::make_unexpected(ApiError::from_store(cancelled.error()));
+  }
+  if (runner && !is_over(runner->info().status)) {
+    const auto side = existing->value("side", "left") == "left" ? rcss::Side::Left
+                                                                : rcss::Side::Right;
+    (void)runner->send_control_side(side, api::cancel_line(task));
+  }
+  auto object = from_store(queries_->task(id, task));
+  if (object) {
+    hub_.publish(match_topic(id),
+                 net::HubMessage::make(
+                     json{{"type", "task"}, {"match", id}, {"task", *object}}.dump()));
+  }
+  return object;
+}
+
+tl::expected<json, ApiError> Manager::history(std::int64_t id, store::HistoryKind kind,
+                                              const api::HistoryQuery& query) {
+  return from_store(queries_->history(id, kind, query.filter, query.page));
+}
+
+tl::expected<std::string, ApiError> Manager::history_csv(std::int64_t id, store::HistoryKind kind,
+                                                         const api::HistoryQuery& query) {
+  return from_store(queries_->history_csv(id, kind, query.filter, query.page));
+}
+
+tl::expected<json, ApiError> Manager::summary(std::int64_t id) {
+  auto object = from_store(queries_->summary(id));
+  if (object) {
+    if (auto runner = registry_.find(id); runner && !is_over(runner->info().status)) {
+      const auto info = runner->info();
+      (*object)["status"] = match::to_string(info.status);
+      (*object)["score"] = {{"left", info.left_score}, {"right", info.right_score}};
+    }
+  }
+  return object;
+}
+
+tl::expected<net::Subscription, ApiError> Manager::subscribe(std::optional<std::int64_t> id) {
+  net::Subscription subscription;
+  if (!id) {
+    subscription.topics.emplace_back(net::EventHub::kAllTopic);
+    return subscription;
+  }
+  auto object = match(*id);
+  if (!object) {
+    return tl::make_unexpected(object.error());
+  }
+  subscription.topics.push_back(match_topic(*id));
+  subscription.initial.push_back(net::HubMessage::make(status_message(*object).dump()));
+  return subscription;
+}
+
+}  // namespace hamr::server::app

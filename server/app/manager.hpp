@@ -1,0 +1,134 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <chrono>
+
+#include <boost/asio/executor_work_guard.hpp>
+#include <boost/asio/io_context.hpp>
+#include <tl/expected.hpp>
+
+#include "server/api/match_service.hpp"
+#include "server/match/match_registry.hpp"
+#include "server/net/event_hub.hpp"
+#include "server/store/queries.hpp"
+#include "server/store/telemetry_writer.hpp"
+#include "server/supervisor/port_pool.hpp"
+
+namespace hamr::server::app {
+
+// Where the manager keeps its data and finds its programs.
+struct ManagerOptions {
+  std::string db_path = "hamr.db";  // a file or ":memory:"
+  // Match files go to <data_dir>/matches/<id>/.
+  std::filesystem::path data_dir = "hamr-data";
+  std::filesystem::path sim_path;
+  std::filesystem::path agent_path;
+  std::uint16_t port_base = 6000;
+  int port_blocks = 32;
+  // Threads running the match runners' I/O.
+  std::size_t threads = 2;
+  store::WriterOptions writer;
+};
+
+// The manager itself: the one place where the store (single TelemetryWriter,
+// read Queries), the match runners (MatchRegistry, PortPool, an io_context
+// with its own threads) and the stream (the EventHub it borrows) meet. Each
+// match gets a MatchRecorder as its runner's observer. Implements the API's
+// MatchService: reads come from the store, with the live state of a running
+// match (status, cycle, score, robot processes) laid over them.
+//
+// open() migrates the database and marks matches a previous manager left
+// running as aborted. shutdown() stops every match, waits for their
+// processes, flushes the writer and stops the threads; the destructor does
+// it too. Thread-safe: the MatchService calls may come from any thread.
+class Manager : public api::MatchService {
+ public:
+  [[nodiscard]] static tl::expected<std::unique_ptr<Manager>, std::string> open(
+      ManagerOptions options, net::EventHub& hub);
+
+  Manager(ManagerOptions options, net::EventHub& hub,
+          std::unique_ptr<store::TelemetryWriter> writer, std::unique_ptr<store::Queries> queries,
+          int aborted_at_start);
+  Manager(const Manager&) = delete;
+  Manager& operator=(const Manager&) = delete;
+  ~Manager() override;
+
+  // Stops every match and waits (at most `timeout`) until their processes
+  // are gone, then commits everything queued. Idempotent.
+  void shutdown(std::chrono::milliseconds timeout = std::chrono::seconds(15));
+
+  // How many matches a previous manager left running that open() aborted.
+  [[nodiscard]] int aborted_at_start() const { return aborted_at_start_; }
+
+  [[nodiscard]] std::uint32_t choose_seed() override;
+  [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> create_match(
+      const match::MatchConfig& config) override;
+  [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> list_matches(
+      const api::MatchListQuery& query) override;
+  [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> match(std::int64_t id) override;
+  [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> stop_match(std::int64_t id) override;
+  [[nodiscard]] tl::expected<std::int64_t, api::ApiError> matches_running() override;
+  [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> robots(std::int64_t match) override;
+  [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> kill_robot(
+      std::int64_t match, const store::RobotId& robot) override;
+  [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> restart_robot(
+      std::int64_t match, const store::RobotId& robot) override;
+  [[nodiscard]] tl::expected<std::string, api::ApiError> robot_log(std::int64_t match,
+                                                                   const store::RobotId& robot,
+                                                                   int tail) override;
+  [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> create_task(
+      std::int64_t match, const api::TaskRequest& task) override;
+  [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> tasks(
+      std::int64_t match, const api::TaskListQuery& query) override;
+  [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> task(std::int64_t match,
+                                                                 int task) override;
+  [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> cancel_task(std::int64_t match,
+                                                                        int task) override;
+  [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> history(
+      std::int64_t match, store::HistoryKind kind, const api::HistoryQuery& query) override;
+  [[nodiscard]] tl::expected<std::string, api::ApiError> history_csv(
+      std::int64_t match, store::HistoryKind kind, const api::HistoryQuery& query) override;
+  [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> summary(std::int64_t match) override;
+  [[nodiscard]] tl::expected<net::Subscription, api::ApiError> subscribe(
+      std::optional<std::int64_t> match) override;
+
+ private:
+  // The live runner of `id`, or the error for a match that is not running
+  // (match.not_found when there is no such match at all).
+  [[nodiscard]] tl::expected<std::shared_ptr<match::MatchRunner>, api::ApiError> live_runner(
+      std::int64_t id);
+  // The robot object from the store with the runner's live process state.
+  [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> robot_json(
+      std::int64_t match, const store::RobotId& robot);
+  void overlay_match(nlohmann::json& match) const;
+
+  // Declaration order is destruction order in reverse: the runners (in the
+  // registry) go first, while the io_context, the port pool and the writer
+  // their observers use are still there.
+  ManagerOptions options_;
+  net::EventHub& hub_;
+  std::unique_ptr<store::TelemetryWriter> writer_;
+  std::unique_ptr<store::Queries> queries_;
+  supervisor::PortPool ports_;
+  boost::asio::io_context io_;
+  boost::asio::executor_work_guard<boost::asio::io_context::executor_type> work_;
+  match::MatchRegistry registry_;
+  int aborted_at_start_ = 0;
+
+  std::mutex seed_mutex_;
+  std::mt19937 seed_rng_;
+
+  std::vector<std::thread> threads_;
+  std::once_flag shutdown_once_;
+};
+
+}  // namespace hamr::server::app

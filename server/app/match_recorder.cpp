@@ -1,0 +1,242 @@
+#include "server/app/match_recorder.hpp"
+
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+
+#include <ctime>
+#include <utility>
+
+#include "rcss/play_mode.hpp"
+#include "server/match/frame.hpp"
+#include "server/store/recorder.hpp"
+
+namespace hamr::server::app {
+
+using nlohmann::json;
+
+std::string match_topic(std::int64_t match) { return fmt::format("match/{}", match); }
+
+std::string iso_time(std::chrono::system_clock::time_point time) {
+  const std::time_t seconds = std::chrono::system_clock::to_time_t(time);
+  std::tm utc{};
+  gmtime_r(&seconds, &utc);
+  return fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", utc);
+}
+
+json status_message(const json& match) {
+  return {{"type", "status"},
+          {"match", match.value("id", 0)},
+          {"status", match.value("status", "")},
+          {"score",
+           {{"left", match.contains("left") ? match["left"].value("score", 0) : 0},
+            {"right", match.contains("right") ? match["right"].value("score", 0) : 0}}},
+          {"cycle", match.value("cycle", 0)}};
+}
+
+namespace {
+
+bool is_final(match::MatchStatus status) {
+  return status == match::MatchStatus::Finished || status == match::MatchStatus::Failed ||
+         status == match::MatchStatus::Stopped || status == match::MatchStatus::Aborted;
+}
+
+// Work for the writer thread whose failure is logged by the writer: the
+// Recorder reports errors as values, which are not worth more than a log
+// line at this point (the match goes on).
+template <typename F>
+std::function<void(store::Recorder&)> record(F&& work) {
+  return [work = std::forward<F>(work)](store::Recorder& recorder) { (void)work(recorder); };
+}
+
+}  // namespace
+
+MatchRecorder::MatchRecorder(std::int64_t match, store::TelemetryWriter& writer,
+                             net::EventHub& hub, TaskLookup task_lookup, Post post)
+    : match_(match),
+      writer_(writer),
+      hub_(hub),
+      task_lookup_(std::move(task_lookup)),
+      post_(std::move(post)) {}
+
+void MatchRecorder::publish(const json& message, bool droppable) const {
+  hub_.publish(match_topic(match_), net::HubMessage::make(message.dump(), droppable));
+}
+
+void MatchRecorder::on_status(const match::MatchInfo& info) {
+  store::MatchUpdate update;
+  update.status = match::to_string(info.status);
+  update.left_score = info.left_score;
+  update.right_score = info.right_score;
+  update.cycle = info.cycle;
+  update.play_mode = info.play_mode;
+  update.error = info.error;
+  if (info.started_at) {
+    update.started_at = iso_time(*info.started_at);
+  }
+  if (info.ended_at) {
+    update.ended_at = iso_time(*info.ended_at);
+  }
+  const bool changed = last_status_ != info.status;
+  const bool started = changed && info.status == match::MatchStatus::Running;
+  const bool ended = changed && is_final(info.status);
+  last_status_ = info.status;
+  const std::int64_t id = match_;
+  writer_.post(record([id, update, started, ended, info](store::Recorder& recorder) {
+    auto result = recorder.update_match(id, update);
+    if (started) {
+      (void)recorder.add_event(id, {info.cycle, std::nullopt, "match_started",
+                                    {{"player_port", info.player_port},
+                                     {"seed", info.seed}}});
+    }
+    if (ended) {
+      (void)recorder.add_event(
+          id, {info.cycle, std::nullopt, "match_finished",
+               {{"status", match::to_string(info.status)},
+                {"score", {{"left", info.left_score}, {"right", info.right_score}}},
+                {"error", info.error ? json(*info.error) : json(nullptr)}}});
+    }
+    return result;
+  }));
+  const json message = {{"type", "status"},
+                        {"match", match_},
+                        {"status", match::to_string(info.status)},
+                        {"score", {{"left", info.left_score}, {"right", info.right_score}}},
+                        {"cycle", info.cycle}};
+  const auto text = net::HubMessage::make(message.dump());
+  hub_.publish(match_topic(match_), text);
+  hub_.publish(std::string(net::EventHub::kAllTopic), text);
+}
+
+void MatchRecorder::on_frame(long long, const match::Frame& frame) {
+  publish(match::frame_to_json(frame, match_), true);
+  cycle_ = frame.cycle;
+  const std::string play_mode(rcss::to_string(frame.play_mode));
+  const bool mode_changed = last_play_mode_ != play_mode;
+  const bool scored = frame.left_score != left_score_ || frame.right_score != right_score_;
+  std::vector<store::NewEvent> events;
+  if (mode_changed) {
+    events.push_back({frame.cycle, std::nullopt, "play_mode",
+                      {{"from", last_play_mode_ ? json(*last_play_mode_) : json(nullptr)},
+                       {"to", play_mode}}});
+    last_play_mode_ = play_mode;
+  }
+  if (scored) {
+    const char* side = frame.left_score != left_score_ ? "left" : "right";
+    events.push_back({frame.cycle, std::nullopt, "goal",
+                      {{"side", side},
+                       {"team", frame.left_score != left_score_ ? frame.left_team
+                                                                : frame.right_team},
+                       {"score", {{"left", frame.left_score}, {"right", frame.right_score}}}}});
+    left_score_ = frame.left_score;
+    right_score_ = frame.right_score;
+  }
+  if (!mode_changed && !scored && frame.cycle - last_row_cycle_ < kCycleUpdate) {
+    return;
+  }
+  last_row_cycle_ = frame.cycle;
+  store::MatchUpdate update;
+  update.cycle = frame.cycle;
+  update.play_mode = play_mode;
+  update.left_score = frame.left_score;
+  update.right_score = frame.right_score;
+  const std::int64_t id = match_;
+  writer_.post(record([id, update, events = std::move(events)](store::Recorder& recorder) {
+    for (const auto& event : events) {
+      (void)recorder.add_event(id, event);
+    }
+    return recorder.update_match(id, update);
+  }));
+}
+
+void MatchRecorder::on_telemetry(long long, const std::string& robot_id, std::string_view line) {
+  writer_.submit(match_, robot_id, std::string(line));
+  const json event = json::parse(line, nullptr, false);
+  if (!event.is_object()) {
+    return;
+  }
+  const std::string kind = event.value("event", "");
+  if (kind == "cycle_stats" || kind == "heard") {
+    return;
+  }
+  publish({{"type", "telemetry"}, {"match", match_}, {"robot", robot_id}, {"event", event}},
+          false);
+  if (kind != "task_state") {
+    return;
+  }
+  const auto task = event.find("task");
+  const auto to = event.find("to");
+  if (task == event.end() || !task->is_number_integer() || to == event.end() ||
+      !to->is_string()) {
+    return;
+  }
+  {
+    std::lock_guard lock(task_mutex_);
+    auto& last = task_status_[task->get<int>()];
+    if (last == to->get<std::string>()) {
+      return;
+    }
+    last = to->get<std::string>();
+  }
+  publish_task(task->get<int>());
+}
+
+void MatchRecorder::publish_task(int task) {
+  // The task row changes with the writer's next commit, so the lookup waits
+  // for it, off the runner's strand.
+  auto future = std::make_shared<std::future<void>>(writer_.call([](store::Recorder&) {}));
+  post_([self = shared_from_this(), task, future] {
+    future->wait();
+    if (auto object = self->task_lookup_(self->match_, task)) {
+      self->publish({{"type", "task"}, {"match", self->match_}, {"task", *object}}, false);
+    }
+  });
+}
+
+void MatchRecorder::on_process(long long, const match::RobotInfo& robot) {
+  auto id = store::RobotId::parse(robot.id);
+  if (!id) {
+    return;
+  }
+  const std::int64_t match = match_;
+  if (robot.state == match::RobotState::Running && robot.pid) {
+    writer_.post(record([match, id = *id, pid = *robot.pid,
+                         cycle = robot.last_cycle](store::Recorder& recorder) {
+      return recorder.robot_started(match, id, pid, cycle);
+    }));
+  } else if (robot.state == match::RobotState::Exited ||
+             robot.state == match::RobotState::Killed) {
+    store::ProcessExit exit;
+    if (robot.exit) {
+      exit.code = robot.exit->code;
+      exit.signal = robot.exit->signal;
+      exit.cycle = robot.exit->cycle;
+    }
+    exit.killed_by_request = robot.killed_by_request;
+    writer_.post(record([match, id = *id, exit](store::Recorder& recorder) {
+      return recorder.robot_exited(match, id, exit);
+    }));
+  }
+  json message = {{"type", "process"},
+                  {"match", match_},
+                  {"robot", robot.id},
+                  {"state", match::to_string(robot.state)},
+                  {"pid", robot.pid ? json(*robot.pid) : json(nullptr)},
+                  {"code", nullptr},
+                  {"signal", nullptr},
+                  {"killed_by_request", robot.killed_by_request}};
+  if (robot.exit) {
+    message["code"] = robot.exit->code ? json(*robot.exit->code) : json(nullptr);
+    message["signal"] = robot.exit->signal ? json(*robot.exit->signal) : json(nullptr);
+  }
+  publish(message, false);
+}
+
+void MatchRecorder::on_log(long long, const std::string& kind, const std::string& text) {
+  const std::int64_t match = match_;
+  writer_.post(record([match, event = store::NewEvent{cycle_, std::nullopt, kind,
+                                                      {{"text", text}}}](store::Recorder& recorder) {
+    return recorder.add_event(match, event);
+  }));
+}
+
+}  // namespace hamr::server::app

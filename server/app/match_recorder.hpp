@@ -1,0 +1,86 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "server/match/match_observer.hpp"
+#include "server/net/event_hub.hpp"
+#include "server/store/telemetry_writer.hpp"
+
+namespace hamr::server::app {
+
+// The topic of one match's stream messages ("match/7").
+[[nodiscard]] std::string match_topic(std::int64_t match);
+
+// ISO 8601 UTC with seconds, "2026-12-15T02:00:00Z".
+[[nodiscard]] std::string iso_time(std::chrono::system_clock::time_point time);
+
+// The contract's stream status message of a match object (from the store
+// or live).
+[[nodiscard]] nlohmann::json status_message(const nlohmann::json& match);
+
+// The MatchObserver of one match: turns what the runner reports into store
+// writes (through the single TelemetryWriter: telemetry lines, match and
+// robot rows, history events) and stream messages on the EventHub (the
+// match's topic; status messages also on the all-matches topic).
+// From frames it derives the play_mode and goal events and keeps the match
+// row's cycle, play mode and score current (every play-mode change, every
+// goal and every kCycleUpdate cycles). A task_state line publishes the task
+// object once the writer has committed it (looked up through `task_lookup`,
+// run on `post`, off the runner's strand).
+//
+// Create it with std::make_shared (task lookups hold it). Borrows the
+// writer and the hub (both outlive every runner). Called only
+// from its runner's strand; the task-status memory has its own mutex as the
+// lookups run elsewhere.
+class MatchRecorder : public match::MatchObserver,
+                      public std::enable_shared_from_this<MatchRecorder> {
+ public:
+  static constexpr int kCycleUpdate = 100;
+
+  // Fetches the contract's task object of (match, task), or nullopt.
+  using TaskLookup = std::function<std::optional<nlohmann::json>(std::int64_t, int)>;
+  // Runs a job off the runner's strand.
+  using Post = std::function<void(std::function<void()>)>;
+
+  MatchRecorder(std::int64_t match, store::TelemetryWriter& writer, net::EventHub& hub,
+                TaskLookup task_lookup, Post post);
+
+  void on_status(const match::MatchInfo& match) override;
+  void on_frame(long long match_id, const match::Frame& frame) override;
+  void on_telemetry(long long match_id, const std::string& robot_id,
+                    std::string_view line) override;
+  void on_process(long long match_id, const match::RobotInfo& robot) override;
+  void on_log(long long match_id, const std::string& kind, const std::string& text) override;
+
+ private:
+  void publish(const nlohmann::json& message, bool droppable) const;
+  void publish_task(int task);
+
+  const std::int64_t match_;
+  store::TelemetryWriter& writer_;
+  net::EventHub& hub_;
+  TaskLookup task_lookup_;
+  Post post_;
+
+  std::optional<match::MatchStatus> last_status_;
+  std::optional<std::string> last_play_mode_;
+  int left_score_ = 0;
+  int right_score_ = 0;
+  int last_row_cycle_ = -kCycleUpdate;
+  int cycle_ = 0;
+
+  std::mutex task_mutex_;
+  std::map<int, std::string> task_status_;
+};
+
+}  // namespace hamr::server::app
