@@ -33,6 +33,16 @@ function team_frame(side, x, y) {
   return side === 'right' ? { x: r(-x), y: r(-y) } : { x: r(x), y: r(y) };
 }
 
+// keep_focus(container, render) re-renders container's content and gives
+// the focus back to the control (same id or data-key) that had it.
+function keep_focus(container, render) {
+  const active = document.activeElement;
+  const inside = active && container.contains(active);
+  const key = inside ? (active.id ? `#${CSS.escape(active.id)}` : active.dataset.key ? `[data-key="${CSS.escape(active.dataset.key)}"]` : null) : null;
+  render();
+  if (key) container.querySelector(key)?.focus();
+}
+
 function params_text(task) {
   return Object.entries(task.params || {}).map(([k, v]) => `${k}=${v}`).join(', ') || '—';
 }
@@ -63,7 +73,7 @@ export function mount(main, [id_text]) {
   };
   const stop_button = el('button', { type: 'button', on: { click: stop_match } }, 'Stop match');
   const banner = el('p', { class: 'banner', hidden: true, 'aria-live': 'polite' });
-  const canvas = el('canvas', { id: 'pitch', class: 'pitch', tabindex: 0, role: 'img',
+  const canvas = el('canvas', { id: 'pitch', class: 'pitch', role: 'img',
     'aria-label': 'The pitch. Robots are also listed beside it; click a robot to select it, the grass to inject the chosen task there.',
     dataset: { robots: 0, cycle: -1 } });
   const notice = el('p', { class: 'notice', 'aria-live': 'polite' });
@@ -270,6 +280,17 @@ export function mount(main, [id_text]) {
   }
 
   function render_robot_panel() {
+    const open = robot_panel.querySelector('details')?.open;
+    const log_text = robot_panel.querySelector('#robot-log')?.textContent;
+    keep_focus(robot_panel, draw_robot_panel);
+    const details = robot_panel.querySelector('details');
+    if (details && open) {
+      details.open = true;
+      robot_panel.querySelector('#robot-log').textContent = log_text;
+    }
+  }
+
+  function draw_robot_panel() {
     if (!selected) {
       replace(robot_panel, el('h3', { id: 'robot-title' }, 'Selected robot'),
         el('p', { class: 'empty' }, 'Select a robot on the pitch or in the list.'));
@@ -309,6 +330,7 @@ export function mount(main, [id_text]) {
       el('details', {}, el('summary', {}, 'Last log lines'), el('pre', { class: 'log', id: 'robot-log' }, '…')));
     const details = robot_panel.querySelector('details');
     details.addEventListener('toggle', () => { if (details.open) load_log(selected); });
+    robot_panel.dataset.robot = selected;
   }
 
   async function load_log(id) {
@@ -357,6 +379,10 @@ export function mount(main, [id_text]) {
   }
 
   function render_tasks() {
+    keep_focus(task_host, draw_tasks);
+  }
+
+  function draw_tasks() {
     const list = [...tasks.values()].sort((a, b) => b.id - a.id);
     if (!list.length) {
       replace(task_host, el('p', { class: 'empty' }, 'No task injected yet.'));
@@ -378,7 +404,7 @@ export function mount(main, [id_text]) {
           ? fmt.cycle_span(t.awarded_cycle - t.created_cycle)
           : (now !== null && t.created_cycle !== null && !kTaskDone.has(t.status) ? `waiting ${fmt.cycles(now - t.created_cycle)}` : '—')),
         el('td', { class: 'num' }, String(t.reassignments ?? 0)),
-        el('td', {}, kTaskDone.has(t.status) ? null : el('button', { type: 'button',
+        el('td', {}, kTaskDone.has(t.status) ? null : el('button', { type: 'button', 'data-key': `cancel-${t.side}-${t.id}`,
           'aria-label': `Cancel task ${t.id}`, on: { click: () => cancel_task(t) } }, 'Cancel')))))));
   }
 
@@ -455,6 +481,9 @@ export function mount(main, [id_text]) {
 
   let traffic = null;
   function render_panels() {
+    render_tasks();
+    if (selected) render_robot_panel();
+    render_stats();
     if (!panels_dirty) return;
     panels_dirty = false;
     const side = utility_side.value;
@@ -464,6 +493,9 @@ export function mount(main, [id_text]) {
       series: log.series(side, utility_target.value), x_label: 'cycle', y_label: 'utility' }));
     const task = auction_task.value === '' ? null : Number(auction_task.value);
     const rows = log.auction(task).slice(0, 100);
+    const scroll = (host) => host.querySelector('ol')?.scrollTop ?? host.scrollTop;
+    const auction_scroll = scroll(auction_host);
+    const process_scroll = process_host.scrollTop;
     replace(auction_host, rows.length ? el('ol', { class: 'auction-log' }, rows.map((r) => el('li', { class: r.type },
       el('span', { class: 'cyc' }, `c${r.cycle}`), ' ',
       r.type === 'bid'
@@ -474,8 +506,12 @@ export function mount(main, [id_text]) {
       replace(traffic_host, traffic_chart(traffic, { left: team_name('left'), right: team_name('right') }));
     }
     replace(process_host, process_events.slice(0, kKeep).map((e) => el('li', { class: e.kind }, e.text)));
-    render_tasks();
-    if (selected) render_robot_panel();
+    const auction_list = auction_host.querySelector('ol');
+    if (auction_list) auction_list.scrollTop = auction_scroll;
+    process_host.scrollTop = process_scroll;
+  }
+
+  function render_stats() {
     const s = loop.stats();
     set_text(stats_host, `frames received ${s.frames_received}, drawn ${s.frames_drawn}, superseded ${s.frames_superseded}; `
       + `animation frames ${s.animation_frames}, dropped ${s.animation_frames_dropped}; draw ${s.draw_ms_mean.toFixed(2)} ms mean, `
