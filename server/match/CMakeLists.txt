@@ -1,1 +1,14 @@
-# Placeholder: filled in by the folder's owner.
+# hamr::server_match — one match's life: MatchConfig, the monitor and
+# trainer clients of the soccer server, the MatchRunner that starts and
+# follows the server and robot processes, and the MatchRegistry.
+find_package(nlohmann_json 3 REQUIRED)
+hamr_add_library(server_match
+  SOURCES
+    frame.cpp
+    match_config.cpp
+    match_registry.cpp
+    match_runner.cpp
+    match_state.cpp
+    monitor_client.cpp
+    trainer_client.cpp
+  DEPS hamr::server_supervisor hamr::rcss_core nlohmann_json::nlohmann_json Boost::boost)

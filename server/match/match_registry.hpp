@@ -29,7 +29,8 @@ class MatchRegistry {
   int running() const;
 
   // Stops every match and calls `done` once every process of every runner
-  // is gone (on the last runner's strand; posted at once when none runs).
+  // is gone: on the strand of the runner that finished last, or right here
+  // when there are no runners.
   void stop_all(std::function<void()> done);
 
  private:

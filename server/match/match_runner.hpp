@@ -127,6 +127,13 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner> {
     int generation = 0;
     bool kill_requested = false;
     bool seen_line = false;
+    // restart_robot() on a live robot: spawn the new one once the old exited.
+    bool restart_pending = false;
+    // A restarted robot that could not reconnect (rcssserver and hamr-sim
+    // refuse reconnects during play_on) is spawned again on this timer
+    // until the deadline.
+    std::unique_ptr<boost::asio::steady_timer> retry;
+    std::chrono::steady_clock::time_point retry_deadline;
   };
 
   // All private functions run on the strand with mutex_ held unless noted.
@@ -142,6 +149,7 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner> {
   void on_robot_line(std::size_t index, int generation, std::string_view line);
   void on_robot_exit(std::size_t index, int generation, const supervisor::ExitStatus& status);
   void on_ready_timeout(const boost::system::error_code& error);
+  void respawn(std::size_t index);
   void all_robots_in();
   void fail(const std::string& why);
   void finish(MatchStatus status);

@@ -2,6 +2,7 @@
 
 #include <sys/types.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstddef>
@@ -19,7 +20,6 @@
 #include <boost/asio/posix/stream_descriptor.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <boost/asio/strand.hpp>
-#include <boost/asio/streambuf.hpp>
 #include <tl/expected.hpp>
 
 namespace hamr::server::supervisor {
@@ -113,6 +113,7 @@ class Process : public std::enable_shared_from_this<Process> {
   void on_exit_ready(const boost::system::error_code& error);
   void do_write();
   void on_write(const boost::system::error_code& error);
+  void take(std::string_view data);
   void finish_if_done();
   void signal_group(int signal);
 
@@ -123,7 +124,8 @@ class Process : public std::enable_shared_from_this<Process> {
   boost::asio::posix::stream_descriptor stdout_;
   boost::asio::steady_timer kill_timer_;
   boost::asio::steady_timer drain_timer_;
-  boost::asio::streambuf read_buffer_;
+  std::array<char, 4096> chunk_{};
+  std::string line_;
   std::size_t max_line_;
   bool skipping_ = false;
   std::deque<std::string> write_queue_;

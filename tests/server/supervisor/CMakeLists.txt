@@ -1,1 +1,5 @@
-# Placeholder: filled in by the folder's owner.
+hamr_add_test(server_supervisor_test
+  SOURCES
+    port_pool_test.cpp
+    process_test.cpp
+  DEPS hamr::server_supervisor)

@@ -1,0 +1,317 @@
+#include "server/match/monitor_client.hpp"
+
+#include <string>
+#include <utility>
+
+#include <boost/asio/ip/address.hpp>
+#include <boost/asio/post.hpp>
+
+#include "rcss/sexpr/reader.hpp"
+
+namespace hamr::server::match {
+
+namespace asio = boost::asio;
+using rcss::sexpr::Value;
+
+namespace {
+
+tl::unexpected<MonitorParseError> bad(std::string message) {
+  return tl::unexpected(MonitorParseError{std::move(message)});
+}
+
+std::optional<double> number(const Value& value) { return value.as_double(); }
+
+// A show player's state word: "0", or hexadecimal "0x9" as hamr-sim and
+// rcssserver write it.
+std::optional<unsigned long> state_word(const Value& value) {
+  if (!value.is_symbol() || value.text().empty()) {
+    return std::nullopt;
+  }
+  try {
+    std::size_t used = 0;
+    const unsigned long word = std::stoul(value.text(), &used, 0);
+    if (used != value.text().size()) {
+      return std::nullopt;
+    }
+    return word;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::string team_name(const Value& value) {
+  return value.text() == "null" ? std::string() : value.text();
+}
+
+// Monitor state bits (rcssserver's PlayerState): enabled, goalie.
+constexpr unsigned long kStateEnabled = 0x1;
+constexpr unsigned long kStateGoalie = 0x8;
+
+// `((l 7) TYPE STATE X Y VX VY BODY NECK [AX AY] (v ..) (s STAMINA ..) ...)`.
+tl::expected<std::optional<FramePlayer>, MonitorParseError> parse_player(const Value& item) {
+  const Value& id = item[0];
+  if (id.size() != 2 || !id[0].is_symbol() || (id[0].text() != "l" && id[0].text() != "r")) {
+    return bad("bad player id");
+  }
+  const auto unum = id[1].as_int();
+  if (!unum || *unum < 1 || *unum > 11 || item.size() < 9) {
+    return bad("bad player");
+  }
+  const auto state = state_word(item[2]);
+  const auto x = number(item[3]);
+  const auto y = number(item[4]);
+  const auto body = number(item[7]);
+  const auto neck = number(item[8]);
+  if (!state || !x || !y || !body || !neck) {
+    return bad("bad player numbers");
+  }
+  if ((*state & kStateEnabled) == 0) {
+    return std::optional<FramePlayer>();
+  }
+  FramePlayer player;
+  player.side = id[0].text() == "l" ? rcss::Side::Left : rcss::Side::Right;
+  player.unum = static_cast<int>(*unum);
+  player.x = *x;
+  player.y = *y;
+  player.body = *body;
+  player.neck = *neck;
+  player.goalie = (*state & kStateGoalie) != 0;
+  for (std::size_t i = 9; i < item.size(); ++i) {
+    if (item[i].head() == "s" && item[i].size() >= 2) {
+      player.stamina = number(item[i][1]);
+    }
+  }
+  return std::optional<FramePlayer>(player);
+}
+
+}  // namespace
+
+tl::expected<std::optional<Frame>, MonitorParseError> MonitorParser::parse(
+    std::string_view datagram) {
+  while (!datagram.empty() && datagram.back() == '\0') {
+    datagram.remove_suffix(1);
+  }
+  auto read = rcss::sexpr::read_one(datagram);
+  if (!read) {
+    return bad("not an S-expression: " + read.error().message);
+  }
+  const Value& message = *read;
+  const std::string_view head = message.head();
+  if (head == "server_param" || head == "player_param" || head == "player_type" ||
+      head == "msg" || head == "change_player_type" || head == "ok") {
+    return std::optional<Frame>();
+  }
+  if (head == "playmode") {
+    if (message.size() != 3) {
+      return bad("bad playmode");
+    }
+    const auto mode = rcss::play_mode_from_string(message[2].text());
+    if (!mode) {
+      return bad("unknown play mode " + message[2].text());
+    }
+    play_mode_ = *mode;
+    return std::optional<Frame>();
+  }
+  if (head == "team") {
+    if (message.size() < 6 || !message[4].as_int() || !message[5].as_int()) {
+      return bad("bad team");
+    }
+    left_team_ = team_name(message[2]);
+    right_team_ = team_name(message[3]);
+    left_score_ = static_cast<int>(*message[4].as_int());
+    right_score_ = static_cast<int>(*message[5].as_int());
+    return std::optional<Frame>();
+  }
+  if (head != "show") {
+    return bad("unexpected message " + std::string(head.empty() ? "?" : head));
+  }
+  if (message.size() < 2 || !message[1].as_int()) {
+    return bad("show without a time");
+  }
+  Frame frame;
+  frame.cycle = static_cast<int>(*message[1].as_int());
+  bool ball = false;
+  for (std::size_t i = 2; i < message.size(); ++i) {
+    const Value& item = message[i];
+    if (!item.is_list() || item.size() == 0) {
+      return bad("bad show item");
+    }
+    if (item.head() == "pm") {
+      const auto id = item.size() == 2 ? item[1].as_int() : std::nullopt;
+      if (!id || *id < 0 || *id >= rcss::kPlayModeCount) {
+        return bad("bad pm");
+      }
+      play_mode_ = static_cast<rcss::PlayMode>(*id);
+    } else if (item.head() == "tm") {
+      if (item.size() < 5 || !item[3].as_int() || !item[4].as_int()) {
+        return bad("bad tm");
+      }
+      left_team_ = team_name(item[1]);
+      right_team_ = team_name(item[2]);
+      left_score_ = static_cast<int>(*item[3].as_int());
+      right_score_ = static_cast<int>(*item[4].as_int());
+    } else if (item[0].is_list() && item[0].head() == "b") {
+      if (item.size() < 5) {
+        return bad("bad ball");
+      }
+      const auto x = number(item[1]);
+      const auto y = number(item[2]);
+      const auto vx = number(item[3]);
+      const auto vy = number(item[4]);
+      if (!x || !y || !vx || !vy) {
+        return bad("bad ball numbers");
+      }
+      frame.ball_x = *x;
+      frame.ball_y = *y;
+      frame.ball_vx = *vx;
+      frame.ball_vy = *vy;
+      ball = true;
+    } else if (item[0].is_list()) {
+      auto player = parse_player(item);
+      if (!player) {
+        return tl::unexpected(player.error());
+      }
+      if (*player) {
+        frame.players.push_back(**player);
+      }
+    } else {
+      return bad("unexpected show item");
+    }
+  }
+  if (!ball) {
+    return bad("show without a ball");
+  }
+  frame.play_mode = play_mode_;
+  frame.left_team = left_team_;
+  frame.right_team = right_team_;
+  frame.left_score = left_score_;
+  frame.right_score = right_score_;
+  return std::optional<Frame>(std::move(frame));
+}
+
+std::shared_ptr<MonitorClient> MonitorClient::create(Executor executor, Options options,
+                                                     FrameHandler on_frame,
+                                                     ConnectHandler on_connect) {
+  return std::make_shared<MonitorClient>(Token{}, executor, std::move(options),
+                                         std::move(on_frame), std::move(on_connect));
+}
+
+MonitorClient::MonitorClient(Token, Executor executor, Options options, FrameHandler on_frame,
+                             ConnectHandler on_connect)
+    : executor_(executor),
+      options_(std::move(options)),
+      socket_(executor),
+      retry_timer_(executor),
+      on_frame_(std::move(on_frame)),
+      on_connect_(std::move(on_connect)) {}
+
+void MonitorClient::start() {
+  asio::post(executor_, [self = shared_from_this()] {
+    boost::system::error_code error;
+    const auto address = asio::ip::make_address(self->options_.host, error);
+    if (!error) {
+      self->server_ = asio::ip::udp::endpoint(address, self->options_.port);
+      self->socket_.open(self->server_.protocol(), error);
+    }
+    if (error) {
+      self->closed_ = true;
+      if (self->on_connect_) {
+        std::exchange(self->on_connect_, nullptr)("cannot open a monitor socket to " +
+                                                  self->options_.host + ": " + error.message());
+      }
+      return;
+    }
+    self->do_receive();
+    self->do_send_init();
+  });
+}
+
+void MonitorClient::do_send_init() {
+  if (closed_ || connected_) {
+    return;
+  }
+  if (tries_++ >= options_.attempts) {
+    closed_ = true;
+    boost::system::error_code ignored;
+    socket_.close(ignored);
+    if (on_connect_) {
+      std::exchange(on_connect_, nullptr)("the server did not answer the monitor");
+    }
+    return;
+  }
+  boost::system::error_code ignored;
+  static constexpr std::string_view kInit = "(dispinit version 4)";
+  socket_.send_to(asio::buffer(kInit.data(), kInit.size() + 1), server_, 0, ignored);
+  retry_timer_.expires_after(options_.retry);
+  retry_timer_.async_wait([self = shared_from_this()](const boost::system::error_code& error) {
+    self->on_retry(error);
+  });
+}
+
+void MonitorClient::on_retry(const boost::system::error_code& error) {
+  if (error == asio::error::operation_aborted) {
+    return;
+  }
+  do_send_init();
+}
+
+void MonitorClient::do_receive() {
+  socket_.async_receive_from(
+      asio::buffer(buffer_), from_,
+      [self = shared_from_this()](const boost::system::error_code& error, std::size_t bytes) {
+        self->on_receive(error, bytes);
+      });
+}
+
+void MonitorClient::on_receive(const boost::system::error_code& error, std::size_t bytes) {
+  if (closed_ || error == asio::error::operation_aborted) {
+    return;
+  }
+  if (error) {
+    // ICMP port unreachable before the server binds shows up here; the
+    // dispinit retry goes on.
+    do_receive();
+    return;
+  }
+  if (!connected_) {
+    // Every later datagram to the server goes to the port it answered from.
+    connected_ = true;
+    server_ = from_;
+    retry_timer_.cancel();
+    if (on_connect_) {
+      std::exchange(on_connect_, nullptr)(std::string());
+    }
+  }
+  auto frame = parser_.parse(std::string_view(buffer_.data(), bytes));
+  if (!frame) {
+    ++bad_datagrams_;
+  } else if (*frame) {
+    ++frames_;
+    if (on_frame_) {
+      on_frame_(**frame);
+    }
+  }
+  if (!closed_) {
+    do_receive();
+  }
+}
+
+void MonitorClient::close() {
+  asio::post(executor_, [self = shared_from_this()] {
+    if (self->closed_) {
+      return;
+    }
+    self->closed_ = true;
+    boost::system::error_code ignored;
+    if (self->connected_) {
+      static constexpr std::string_view kBye = "(dispbye)";
+      self->socket_.send_to(asio::buffer(kBye.data(), kBye.size() + 1), self->server_, 0, ignored);
+    }
+    self->retry_timer_.cancel();
+    self->socket_.close(ignored);
+    self->on_frame_ = nullptr;
+    self->on_connect_ = nullptr;
+  });
+}
+
+}  // namespace hamr::server::match

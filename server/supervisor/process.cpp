@@ -1,0 +1,446 @@
+#include "server/supervisor/process.hpp"
+
+#include <fcntl.h>
+#include <linux/close_range.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <map>
+#include <mutex>
+
+#include <boost/asio/post.hpp>
+#include <boost/asio/write.hpp>
+
+extern char** environ;
+
+namespace hamr::server::supervisor {
+
+namespace asio = boost::asio;
+
+namespace {
+
+// How long stdout may stay open after the process exited (a grandchild can
+// hold it) before the exit is reported anyway.
+constexpr std::chrono::milliseconds kDrainAfterExit{500};
+
+// A descriptor closed on scope exit unless released.
+class Fd {
+ public:
+  Fd() = default;
+  explicit Fd(int fd) : fd_(fd) {}
+  Fd(Fd&& other) noexcept : fd_(std::exchange(other.fd_, -1)) {}
+  Fd& operator=(Fd&& other) noexcept {
+    if (this != &other) {
+      reset();
+      fd_ = std::exchange(other.fd_, -1);
+    }
+    return *this;
+  }
+  ~Fd() { reset(); }
+  int get() const { return fd_; }
+  int release() { return std::exchange(fd_, -1); }
+  void reset() {
+    if (fd_ >= 0) {
+      ::close(fd_);
+      fd_ = -1;
+    }
+  }
+
+ private:
+  int fd_ = -1;
+};
+
+tl::unexpected<SpawnError> failure(std::string what) {
+  const int error = errno;
+  return tl::unexpected(SpawnError{what + ": " + std::strerror(error), error});
+}
+
+// A pipe whose both ends are close-on-exec; the child dup2()s the end it needs.
+bool make_pipe(Fd& read_end, Fd& write_end) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) {
+    return false;
+  }
+  read_end = Fd(fds[0]);
+  write_end = Fd(fds[1]);
+  return true;
+}
+
+// argv/envp as the exec call wants them, built before fork (the child must
+// not allocate).
+struct ExecImage {
+  std::vector<std::string> env_storage;
+  std::vector<char*> argv;
+  std::vector<char*> envp;
+};
+
+ExecImage build_image(ProcessSpec& spec) {
+  ExecImage image;
+  std::map<std::string, std::string> env;
+  for (char** entry = environ; entry != nullptr && *entry != nullptr; ++entry) {
+    const std::string_view text(*entry);
+    const auto eq = text.find('=');
+    if (eq != std::string_view::npos) {
+      env[std::string(text.substr(0, eq))] = std::string(text.substr(eq + 1));
+    }
+  }
+  for (const auto& [name, value] : spec.env) {
+    env[name] = value;
+  }
+  for (const auto& [name, value] : env) {
+    image.env_storage.push_back(name + "=" + value);
+  }
+  for (auto& arg : spec.argv) {
+    image.argv.push_back(arg.data());
+  }
+  image.argv.push_back(nullptr);
+  for (auto& entry : image.env_storage) {
+    image.envp.push_back(entry.data());
+  }
+  image.envp.push_back(nullptr);
+  return image;
+}
+
+// Tells the parent why the child could not exec, and ends the child.
+[[noreturn]] void child_failed(int error_fd) {
+  const int error = errno;
+  [[maybe_unused]] const auto n = ::write(error_fd, &error, sizeof error);
+  ::_exit(127);
+}
+
+// The child between fork and exec: only async-signal-safe calls. Reports an
+// errno through `error_fd` and exits 127 when it cannot exec.
+[[noreturn]] void run_child(pid_t parent, int stdin_fd, int stdout_fd, int stderr_fd,
+                            int error_fd, const char* cwd, char* const* argv, char* const* envp) {
+  // Own process group, so one kill() reaches everything the child starts.
+  ::setpgid(0, 0);
+  // Die with the manager; if it already died before prctl, the parent is no
+  // longer `parent` and the signal would never come.
+  if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) {
+    ::_exit(127);
+  }
+  // The manager ignores SIGPIPE; ignored dispositions survive exec.
+  ::signal(SIGPIPE, SIG_DFL);
+  sigset_t all;
+  ::sigemptyset(&all);
+  ::sigprocmask(SIG_SETMASK, &all, nullptr);
+  if (::dup2(stdin_fd, 0) < 0 || ::dup2(stdout_fd, 1) < 0 || ::dup2(stderr_fd, 2) < 0) {
+    child_failed(error_fd);
+  }
+  // Whatever the rest of the manager opened without O_CLOEXEC stays out of
+  // the child too.
+  if (::syscall(SYS_close_range, 3U, ~0U, CLOSE_RANGE_CLOEXEC) != 0) {
+    const long max = ::sysconf(_SC_OPEN_MAX);
+    for (int fd = 3; fd < max; ++fd) {
+      if (fd != error_fd) {
+        ::fcntl(fd, F_SETFD, FD_CLOEXEC);
+      }
+    }
+  }
+  if (cwd != nullptr && ::chdir(cwd) != 0) {
+    child_failed(error_fd);
+  }
+  ::execve(argv[0], argv, envp);
+  child_failed(error_fd);
+}
+
+}  // namespace
+
+tl::expected<std::shared_ptr<Process>, SpawnError> Process::spawn(Executor executor,
+                                                                  ProcessSpec spec,
+                                                                  LineHandler on_line,
+                                                                  ExitHandler on_exit) {
+  if (spec.argv.empty()) {
+    return tl::unexpected(SpawnError{"empty argv", EINVAL});
+  }
+  // A robot that closed stdin must cost an EPIPE on the next write, not the
+  // manager's life.
+  static std::once_flag ignore_sigpipe;
+  std::call_once(ignore_sigpipe, [] { ::signal(SIGPIPE, SIG_IGN); });
+
+  Fd stdin_read, stdin_write, stdout_read, stdout_write, error_read, error_write;
+  if (!make_pipe(stdin_read, stdin_write) || !make_pipe(stdout_read, stdout_write) ||
+      !make_pipe(error_read, error_write)) {
+    return failure("pipe");
+  }
+  Fd stderr_fd;
+  if (spec.stderr_log.empty()) {
+    stderr_fd = Fd(::open("/dev/null", O_WRONLY | O_CLOEXEC));
+  } else {
+    stderr_fd = Fd(::open(spec.stderr_log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644));
+  }
+  if (stderr_fd.get() < 0) {
+    return failure("open " + (spec.stderr_log.empty() ? std::string("/dev/null")
+                                                      : spec.stderr_log.string()));
+  }
+  ExecImage image = build_image(spec);
+  const std::string cwd = spec.cwd.string();
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    return failure("fork");
+  }
+  if (pid == 0) {
+    run_child(parent, stdin_read.get(), stdout_write.get(), stderr_fd.get(), error_write.get(),
+              cwd.empty() ? nullptr : cwd.c_str(), image.argv.data(), image.envp.data());
+  }
+  // Also from this side, so a kill() right after spawn() reaches the group
+  // even if the child has not run setpgid yet.
+  ::setpgid(pid, pid);
+  stdin_read.reset();
+  stdout_write.reset();
+  stderr_fd.reset();
+  error_write.reset();
+  int child_errno = 0;
+  ssize_t n;
+  do {
+    n = ::read(error_read.get(), &child_errno, sizeof child_errno);
+  } while (n < 0 && errno == EINTR);
+  if (n > 0) {
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    errno = child_errno;
+    return failure("exec " + spec.argv[0]);
+  }
+  Fd pidfd(static_cast<int>(::syscall(SYS_pidfd_open, pid, 0)));
+  if (pidfd.get() < 0) {
+    const auto error = failure("pidfd_open");
+    ::kill(-pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return error;
+  }
+  auto process = std::make_shared<Process>(Token{}, executor, pid, pidfd.release(),
+                                           stdin_write.release(), stdout_read.release(),
+                                           spec.max_line, std::move(on_line), std::move(on_exit));
+  asio::post(process->executor_, [process] { process->start(); });
+  return process;
+}
+
+Process::Process(Token, Executor executor, pid_t pid, int pidfd, int stdin_fd, int stdout_fd,
+                 std::size_t max_line, LineHandler on_line, ExitHandler on_exit)
+    : executor_(executor),
+      pid_(pid),
+      pidfd_(executor, pidfd),
+      stdin_(executor, stdin_fd),
+      stdout_(executor, stdout_fd),
+      kill_timer_(executor),
+      drain_timer_(executor),
+      max_line_(max_line),
+      on_line_(std::move(on_line)),
+      on_exit_(std::move(on_exit)) {
+  boost::system::error_code ignored;
+  stdin_.non_blocking(true, ignored);
+  stdout_.non_blocking(true, ignored);
+}
+
+Process::~Process() {
+  if (!status_) {
+    // Last reference gone while the child runs (the io_context was torn
+    // down): no orphan survives us. Reap it so no zombie stays either.
+    ::kill(-pid_, SIGKILL);
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+  }
+}
+
+void Process::start() {
+  do_read();
+  do_wait_exit();
+}
+
+void Process::do_read() {
+  stdout_.async_read_some(asio::buffer(chunk_),
+                          [self = shared_from_this()](const boost::system::error_code& error,
+                                                      std::size_t bytes) {
+                            self->on_read(error, bytes);
+                          });
+}
+
+void Process::on_read(const boost::system::error_code& error, std::size_t bytes) {
+  take(std::string_view(chunk_.data(), bytes));
+  if (error) {
+    // End of file, or the descriptor was closed after the drain: a last
+    // unterminated line still counts.
+    if (!line_.empty() && !skipping_ && on_line_) {
+      on_line_(line_);
+    }
+    line_.clear();
+    stdout_done_ = true;
+    drain_timer_.cancel();
+    finish_if_done();
+    return;
+  }
+  do_read();
+}
+
+void Process::take(std::string_view data) {
+  while (!data.empty()) {
+    const auto newline = data.find('\n');
+    const auto piece = data.substr(0, newline);
+    if (!skipping_) {
+      if (line_.size() + piece.size() > max_line_) {
+        skipping_ = true;
+        ++overlong_lines_;
+        line_.clear();
+      } else {
+        line_.append(piece);
+      }
+    }
+    if (newline == std::string_view::npos) {
+      return;
+    }
+    if (!skipping_ && on_line_) {
+      on_line_(line_);
+    }
+    skipping_ = false;
+    line_.clear();
+    data.remove_prefix(newline + 1);
+  }
+}
+
+void Process::do_wait_exit() {
+  pidfd_.async_wait(asio::posix::stream_descriptor::wait_read,
+                    [self = shared_from_this()](const boost::system::error_code& error) {
+                      self->on_exit_ready(error);
+                    });
+}
+
+void Process::on_exit_ready(const boost::system::error_code& error) {
+  if (error == asio::error::operation_aborted) {
+    return;
+  }
+  int status = 0;
+  pid_t reaped;
+  do {
+    reaped = ::waitpid(pid_, &status, WNOHANG);
+  } while (reaped < 0 && errno == EINTR);
+  if (reaped == 0) {
+    do_wait_exit();
+    return;
+  }
+  ExitStatus exit;
+  if (reaped < 0) {
+    // Someone else reaped it (a foreign waitpid(-1)): it is gone, how is unknown.
+    exit.signal = SIGKILL;
+  } else if (WIFEXITED(status)) {
+    exit.code = WEXITSTATUS(status);
+  } else {
+    exit.signal = WTERMSIG(status);
+  }
+  status_ = exit;
+  boost::system::error_code ignored;
+  pidfd_.close(ignored);
+  if (!stdout_done_) {
+    drain_timer_.expires_after(kDrainAfterExit);
+    drain_timer_.async_wait([self = shared_from_this()](const boost::system::error_code& e) {
+      if (!e && !self->stdout_done_) {
+        boost::system::error_code ignore;
+        // Cancels the pending read, whose handler then finishes up.
+        self->stdout_.close(ignore);
+      }
+    });
+  }
+  finish_if_done();
+}
+
+void Process::finish_if_done() {
+  if (reported_ || !status_ || !stdout_done_) {
+    return;
+  }
+  reported_ = true;
+  kill_timer_.cancel();
+  write_queue_.clear();
+  boost::system::error_code ignored;
+  stdin_.close(ignored);
+  stdout_.close(ignored);
+  running_ = false;
+  if (on_exit_) {
+    auto handler = std::move(on_exit_);
+    on_line_ = nullptr;
+    handler(*status_);
+  }
+}
+
+void Process::write_line(std::string line) {
+  line.push_back('\n');
+  asio::post(executor_, [self = shared_from_this(), line = std::move(line)]() mutable {
+    if (self->stdin_closing_ || !self->stdin_.is_open()) {
+      return;
+    }
+    self->write_queue_.push_back(std::move(line));
+    if (!self->writing_) {
+      self->do_write();
+    }
+  });
+}
+
+void Process::close_stdin() {
+  asio::post(executor_, [self = shared_from_this()] {
+    self->stdin_closing_ = true;
+    if (!self->writing_) {
+      boost::system::error_code ignored;
+      self->stdin_.close(ignored);
+    }
+  });
+}
+
+void Process::do_write() {
+  writing_ = true;
+  asio::async_write(stdin_, asio::buffer(write_queue_.front()),
+                    [self = shared_from_this()](const boost::system::error_code& error,
+                                                std::size_t) { self->on_write(error); });
+}
+
+void Process::on_write(const boost::system::error_code& error) {
+  writing_ = false;
+  if (error) {
+    // EPIPE: the child stopped reading (or died). Later lines are dropped.
+    write_queue_.clear();
+    stdin_closing_ = true;
+    boost::system::error_code ignored;
+    stdin_.close(ignored);
+    return;
+  }
+  write_queue_.pop_front();
+  if (!write_queue_.empty()) {
+    do_write();
+  } else if (stdin_closing_) {
+    boost::system::error_code ignored;
+    stdin_.close(ignored);
+  }
+}
+
+void Process::signal_group(int signal) {
+  // The group outlives its leader while grandchildren run, so this also
+  // reaches them after the leader exited.
+  if (::kill(-pid_, signal) != 0 && !status_) {
+    ::kill(pid_, signal);
+  }
+}
+
+void Process::kill() {
+  asio::post(executor_, [self = shared_from_this()] { self->signal_group(SIGKILL); });
+}
+
+void Process::terminate(std::chrono::milliseconds grace) {
+  asio::post(executor_, [self = shared_from_this(), grace] {
+    self->signal_group(SIGTERM);
+    if (self->reported_) {
+      return;
+    }
+    self->kill_timer_.expires_after(grace);
+    self->kill_timer_.async_wait([self](const boost::system::error_code& error) {
+      if (!error && !self->reported_) {
+        self->signal_group(SIGKILL);
+      }
+    });
+  });
+}
+
+}  // namespace hamr::server::supervisor

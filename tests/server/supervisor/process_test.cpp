@@ -1,0 +1,257 @@
+#include "server/supervisor/process.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/strand.hpp>
+#include <gtest/gtest.h>
+
+namespace hamr::server::supervisor {
+namespace {
+
+namespace asio = boost::asio;
+using namespace std::chrono_literals;
+
+// Runs `io` until `done()` holds; false when `timeout` passed first (a
+// failure guard only: every test waits on a real event).
+bool run_until(asio::io_context& io, const std::function<bool()>& done,
+               std::chrono::milliseconds timeout = 10s) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      return false;
+    }
+    io.restart();
+    io.run_one_for(20ms);
+  }
+  return true;
+}
+
+// True when process `pid` is gone (or a zombie) within `timeout`: waits on
+// a pidfd of it.
+bool gone_within(pid_t pid, std::chrono::milliseconds timeout) {
+  const int fd = static_cast<int>(::syscall(SYS_pidfd_open, pid, 0));
+  if (fd < 0) {
+    return errno == ESRCH;
+  }
+  pollfd p{fd, POLLIN, 0};
+  const int ready = ::poll(&p, 1, static_cast<int>(timeout.count()));
+  ::close(fd);
+  return ready == 1;
+}
+
+ProcessSpec spec_of(std::vector<std::string> argv) {
+  ProcessSpec spec;
+  spec.argv = std::move(argv);
+  return spec;
+}
+
+ProcessSpec sh_spec(const std::string& script) { return spec_of({"/bin/sh", "-c", script}); }
+
+// One spawned child and what it reported.
+struct Child {
+  asio::io_context io;
+  asio::strand<asio::io_context::executor_type> strand{asio::make_strand(io)};
+  std::vector<std::string> lines;
+  std::optional<ExitStatus> exit;
+  int exits = 0;
+  std::shared_ptr<Process> process;
+
+  void spawn(ProcessSpec spec) {
+    auto result = Process::spawn(
+        strand, std::move(spec), [this](std::string_view line) { lines.emplace_back(line); },
+        [this](const ExitStatus& status) {
+          exit = status;
+          ++exits;
+        });
+    ASSERT_TRUE(result) << result.error().message;
+    process = *result;
+  }
+  void sh(const std::string& script) { spawn(sh_spec(script)); }
+  bool wait_exit() {
+    return run_until(io, [this] { return exit.has_value(); });
+  }
+  bool wait_lines(std::size_t n) {
+    return run_until(io, [this, n] { return lines.size() >= n || exit.has_value(); }) &&
+           lines.size() >= n;
+  }
+};
+
+TEST(ProcessTest, ReportsLinesThenExitCode) {
+  Child run;
+  run.sh("echo one; echo two; printf three; exit 3");
+  ASSERT_TRUE(run.wait_exit());
+  EXPECT_EQ(run.lines, (std::vector<std::string>{"one", "two", "three"}));
+  ASSERT_TRUE(run.exit->code);
+  EXPECT_EQ(*run.exit->code, 3);
+  EXPECT_FALSE(run.exit->signal);
+  EXPECT_FALSE(run.process->running());
+  run.io.restart();
+  run.io.poll();
+  EXPECT_EQ(run.exits, 1);
+}
+
+TEST(ProcessTest, ReportsTheKillingSignal) {
+  Child run;
+  run.sh("kill -TERM $$");
+  ASSERT_TRUE(run.wait_exit());
+  EXPECT_FALSE(run.exit->code);
+  ASSERT_TRUE(run.exit->signal);
+  EXPECT_EQ(*run.exit->signal, SIGTERM);
+}
+
+TEST(ProcessTest, StdinLinesArriveInOrder) {
+  Child run;
+  run.sh("read a; read b; echo \"$b $a\"; read c || echo eof");
+  run.process->write_line("first");
+  run.process->write_line("second");
+  run.process->close_stdin();
+  ASSERT_TRUE(run.wait_exit());
+  EXPECT_EQ(run.lines, (std::vector<std::string>{"second first", "eof"}));
+  EXPECT_EQ(run.exit->code, 0);
+}
+
+TEST(ProcessTest, WritingToAClosedStdinIsNoCrash) {
+  Child run;
+  run.sh("exec 0<&-; echo closed; read x <&1; exit 4");
+  ASSERT_TRUE(run.wait_lines(1));
+  for (int i = 0; i < 100; ++i) {
+    run.process->write_line("nobody reads this");
+  }
+  run.process->kill();
+  ASSERT_TRUE(run.wait_exit());
+  EXPECT_EQ(run.exit->signal, SIGKILL);
+}
+
+TEST(ProcessTest, KillTakesTheWholeProcessGroup) {
+  Child run;
+  run.sh("sleep 100 & echo $!; wait");
+  ASSERT_TRUE(run.wait_lines(1));
+  const pid_t grandchild = std::stoi(run.lines[0]);
+  run.process->kill();
+  ASSERT_TRUE(run.wait_exit());
+  EXPECT_EQ(run.exit->signal, SIGKILL);
+  EXPECT_TRUE(gone_within(grandchild, 5s));
+}
+
+TEST(ProcessTest, TerminateEscalatesToKillAfterTheGrace) {
+  Child run;
+  run.sh("trap '' TERM; echo ready; while :; do :; done");
+  ASSERT_TRUE(run.wait_lines(1));
+  run.process->terminate(100ms);
+  ASSERT_TRUE(run.wait_exit());
+  EXPECT_EQ(run.exit->signal, SIGKILL);
+}
+
+TEST(ProcessTest, TerminateLetsAWillingChildExit) {
+  Child run;
+  run.sh("trap 'echo bye; exit 0' TERM; echo ready; while :; do :; done");
+  ASSERT_TRUE(run.wait_lines(1));
+  run.process->terminate(10s);
+  ASSERT_TRUE(run.wait_exit());
+  EXPECT_EQ(run.exit->code, 0);
+  EXPECT_EQ(run.lines.back(), "bye");
+}
+
+TEST(ProcessTest, OverlongLinesAreCountedAndSkipped) {
+  Child run;
+  ProcessSpec spec = sh_spec("echo short; printf '%050d\\n' 0; echo after");
+  spec.max_line = 10;
+  run.spawn(std::move(spec));
+  ASSERT_TRUE(run.wait_exit());
+  EXPECT_EQ(run.lines, (std::vector<std::string>{"short", "after"}));
+  EXPECT_EQ(run.process->overlong_lines(), 1U);
+}
+
+TEST(ProcessTest, StderrIsAppendedToTheLog) {
+  const auto log = std::filesystem::temp_directory_path() /
+                   ("hamr-process-test-" + std::to_string(::getpid()) + ".log");
+  std::filesystem::remove(log);
+  for (const char* word : {"first", "second"}) {
+    Child run;
+    ProcessSpec spec = sh_spec(std::string("echo ") + word + " >&2; echo out");
+    spec.stderr_log = log;
+    run.spawn(std::move(spec));
+    ASSERT_TRUE(run.wait_exit());
+    EXPECT_EQ(run.lines, (std::vector<std::string>{"out"}));
+  }
+  std::ifstream in(log);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "first\nsecond\n");
+  std::filesystem::remove(log);
+}
+
+TEST(ProcessTest, EnvironmentAndWorkingDirectoryApply) {
+  Child run;
+  ProcessSpec spec = sh_spec("echo \"$HAMR_PROCESS_TEST\"; pwd");
+  spec.env = {{"HAMR_PROCESS_TEST", "forty-two"}};
+  spec.cwd = "/";
+  run.spawn(std::move(spec));
+  ASSERT_TRUE(run.wait_exit());
+  EXPECT_EQ(run.lines, (std::vector<std::string>{"forty-two", "/"}));
+}
+
+TEST(ProcessTest, OnlyTheStandardDescriptorsAreInherited) {
+  // A descriptor someone opened without O_CLOEXEC must not leak either.
+  const int leaky = ::open("/dev/null", O_RDONLY);
+  ASSERT_GE(leaky, 0);
+  Child run;
+  run.sh("ls /proc/self/fd | wc -l");
+  ::close(leaky);
+  ASSERT_TRUE(run.wait_exit());
+  ASSERT_EQ(run.lines.size(), 1U);
+  // 0, 1, 2 and the descriptor ls opens to list the directory.
+  EXPECT_EQ(std::stoi(run.lines[0]), 4);
+}
+
+TEST(ProcessTest, ExecFailureIsAnError) {
+  asio::io_context io;
+  auto result = Process::spawn(asio::make_strand(io), spec_of({"/nonexistent/program"}),
+                               nullptr, nullptr);
+  ASSERT_FALSE(result);
+  EXPECT_EQ(result.error().error_number, ENOENT);
+}
+
+TEST(ProcessTest, TheChildDiesWithItsSupervisor) {
+  int pids[2];
+  ASSERT_EQ(::pipe(pids), 0);
+  const pid_t supervisor = ::fork();
+  ASSERT_GE(supervisor, 0);
+  if (supervisor == 0) {
+    // The intermediate: spawns a long sleeper, tells its pid, dies.
+    asio::io_context io;
+    auto child = Process::spawn(asio::make_strand(io), spec_of({"/bin/sleep", "100"}),
+                                nullptr, nullptr);
+    const pid_t pid = child ? (*child)->pid() : -1;
+    [[maybe_unused]] const auto n = ::write(pids[1], &pid, sizeof pid);
+    ::_exit(0);
+  }
+  ::close(pids[1]);
+  pid_t sleeper = -1;
+  ASSERT_EQ(::read(pids[0], &sleeper, sizeof sleeper), static_cast<ssize_t>(sizeof sleeper));
+  ::close(pids[0]);
+  int status = 0;
+  ASSERT_EQ(::waitpid(supervisor, &status, 0), supervisor);
+  ASSERT_GT(sleeper, 0);
+  const bool gone = gone_within(sleeper, 5s);
+  if (!gone) {
+    ::kill(sleeper, SIGKILL);
+  }
+  EXPECT_TRUE(gone);
+}
+
+}  // namespace
+}  // namespace hamr::server::supervisor
