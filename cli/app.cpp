@@ -1,0 +1,232 @@
+#include "cli/app.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <ostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/api_error.hpp"
+#include "cli/render/history_views.hpp"
+#include "cli/render/match_views.hpp"
+#include "cli/render/robot_views.hpp"
+#include "cli/render/task_views.hpp"
+#include "cli/watch/watch_screen.hpp"
+
+namespace hamr::cli {
+namespace {
+
+using nlohmann::json;
+
+// ANSI: cursor home, clear to the end of the screen.
+constexpr std::string_view kHome = "\x1b[H";
+constexpr std::string_view kClearBelow = "\x1b[J";
+
+tl::expected<std::string, std::string> read_token_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    return tl::make_unexpected(fmt::format("cannot read token file {}", path));
+  }
+  std::string token{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  while (!token.empty() && (token.back() == '\n' || token.back() == '\r' || token.back() == ' ')) {
+    token.pop_back();
+  }
+  if (token.empty()) {
+    return tl::make_unexpected(fmt::format("token file {} is empty", path));
+  }
+  return token;
+}
+
+void print_raw(std::ostream& out, const std::string& body) {
+  out << body;
+  if (!body.empty() && body.back() != '\n') {
+    out << '\n';
+  }
+}
+
+}  // namespace
+
+std::optional<std::string> process_environment(const std::string& name) {
+  const char* value = std::getenv(name.c_str());
+  if (value == nullptr || *value == '\0') {
+    return std::nullopt;
+  }
+  return std::string(value);
+}
+
+App::App(Hooks hooks, std::ostream& out, std::ostream& err)
+    : hooks_(std::move(hooks)), out_(out), err_(err) {}
+
+ExitCode App::run(const std::vector<std::string>& args) {
+  auto parsed = parse_command_line(args, hooks_.environment);
+  if (!parsed) {
+    (parsed.error().code == ExitCode::Ok ? out_ : err_) << parsed.error().text;
+    return parsed.error().code;
+  }
+  Invocation& invocation = *parsed;
+  auto& globals = invocation.globals;
+  if (globals.token_file) {
+    auto token = read_token_file(*globals.token_file);
+    if (!token) {
+      err_ << "error: " << token.error() << '\n';
+      return ExitCode::Usage;
+    }
+    globals.token = *token;
+  }
+  const auto url = net::parse_url(globals.url);
+  if (!url) {
+    err_ << "error: " << url.error() << '\n';
+    return ExitCode::Usage;
+  }
+  auto transport = hooks_.transport(*url, globals.token, globals.timeout);
+  const auto response = transport->send(invocation.request);
+  if (!response) {
+    err_ << format_transport_error(response.error());
+    return exit_code_for(response.error());
+  }
+  const ExitCode code = exit_code_for_status(response->status);
+  if (code != ExitCode::Ok) {
+    err_ << format_api_error(*response);
+    return code;
+  }
+  if (invocation.view == View::Watch) {
+    return watch(invocation, *transport, *response);
+  }
+  return show(invocation, *response);
+}
+
+ExitCode App::show(const Invocation& invocation, const net::ApiResponse& response) {
+  if (invocation.globals.json || invocation.view == View::Text) {
+    print_raw(out_, response.body);
+    return ExitCode::Ok;
+  }
+  const auto body = json::parse(response.body, nullptr, false);
+  if (body.is_discarded()) {
+    err_ << fmt::format("error: the manager's answer is not JSON (HTTP {}, {})\n", response.status,
+                        response.content_type.empty() ? "no content type" : response.content_type);
+    return ExitCode::Other;
+  }
+  switch (invocation.view) {
+    case View::MatchCreated:
+      out_ << render::match_created(body);
+      break;
+    case View::MatchList:
+      out_ << render::match_list(body);
+      break;
+    case View::MatchDetails:
+      out_ << render::match_details(body);
+      break;
+    case View::MatchStopping:
+      out_ << render::match_stopping(body);
+      break;
+    case View::RobotList:
+      out_ << render::robot_list(body);
+      break;
+    case View::RobotKilled:
+      out_ << render::robot_action(body, "kill");
+      break;
+    case View::RobotRestarted:
+      out_ << render::robot_action(body, "restart");
+      break;
+    case View::TaskCreated:
+      out_ << render::task_created(body);
+      break;
+    case View::TaskList:
+      out_ << render::task_list(body);
+      break;
+    case View::TaskDetails:
+      out_ << render::task_details(body);
+      break;
+    case View::TaskCancelling:
+      out_ << render::task_cancelling(body);
+      break;
+    case View::History:
+      out_ << render::history(invocation.history_kind, body);
+      break;
+    case View::Summary:
+      out_ << render::match_summary(body);
+      break;
+    case View::Health:
+      out_ << render::health(body);
+      break;
+    case View::Text:
+    case View::Watch:
+      break;
+  }
+  return ExitCode::Ok;
+}
+
+ExitCode App::watch(const Invocation& invocation, net::Transport& transport,
+                    const net::ApiResponse& match) {
+  const auto& options = invocation.watch;
+  const auto match_json = json::parse(match.body, nullptr, false);
+  if (!match_json.is_object()) {
+    err_ << "error: the manager's match answer is not a JSON object\n";
+    return ExitCode::Other;
+  }
+  watch::WatchScreen screen(options.match, match_json);
+  const bool json_lines = invocation.globals.json;
+  const bool in_place = !options.plain && hooks_.out_is_terminal;
+  const bool color = in_place && !options.no_color;
+  const auto draw = [&] {
+    if (in_place) {
+      out_ << kHome << screen.render(color) << kClearBelow;
+    } else {
+      out_ << screen.render(false) << '\n';
+    }
+    out_.flush();
+  };
+  if (screen.final()) {
+    if (!json_lines) {
+      draw();
+    }
+    return ExitCode::Ok;
+  }
+
+  auto stream = transport.open_stream(fmt::format("/api/v1/stream?match={}", options.match));
+  if (!stream) {
+    err_ << format_transport_error(stream.error());
+    return exit_code_for(stream.error());
+  }
+  int frames = 0;
+  std::optional<std::chrono::steady_clock::time_point> last_draw;
+  for (;;) {
+    auto message = (*stream)->next();
+    if (!message) {
+      if (!json_lines && screen.has_frame()) {
+        draw();
+      }
+      err_ << format_transport_error(message.error());
+      return ExitCode::Unreachable;
+    }
+    const auto parsed = json::parse(*message, nullptr, false);
+    const auto update = screen.apply(parsed);
+    if (json_lines && update != watch::WatchScreen::Update::Ignored) {
+      print_raw(out_, *message);
+      out_.flush();
+    }
+    if (update == watch::WatchScreen::Update::Frame) {
+      ++frames;
+    }
+    const bool done = update == watch::WatchScreen::Update::Final ||
+                      (options.frames > 0 && frames >= options.frames);
+    if (done) {
+      if (!json_lines) {
+        draw();
+      }
+      return ExitCode::Ok;
+    }
+    if (json_lines || update == watch::WatchScreen::Update::Ignored || !screen.has_frame()) {
+      continue;
+    }
+    const auto now = hooks_.clock();
+    if (!last_draw || now - *last_draw >= kRedrawInterval) {
+      draw();
+      last_draw = now;
+    }
+  }
+}
+
+}  // namespace hamr::cli

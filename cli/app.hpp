@@ -1,0 +1,61 @@
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/command_line.hpp"
+#include "cli/exit_code.hpp"
+#include "cli/invocation.hpp"
+#include "cli/net/transport.hpp"
+#include "cli/net/url.hpp"
+
+namespace hamr::cli {
+
+// hamrctl as a callable: parses the arguments, makes the call through a
+// Transport, prints the answer on `out` (a table, or the JSON as it came
+// with --json) or the error on `err`, and returns the exit status. main()
+// wires the real network, environment and terminal; tests wire fakes. The
+// App owns nothing but copies of those hooks; not thread-safe.
+class App {
+ public:
+  // Makes the transport for the manager at `url` with the resolved token.
+  using TransportFactory = std::function<std::unique_ptr<net::Transport>(
+      const net::Url& url, const std::optional<std::string>& token,
+      std::chrono::milliseconds timeout)>;
+  using Clock = std::function<std::chrono::steady_clock::time_point()>;
+
+  struct Hooks {
+    TransportFactory transport;
+    Environment environment;
+    // Whether `out` is a terminal (watch redraws in place, in colour).
+    bool out_is_terminal = false;
+    Clock clock = [] { return std::chrono::steady_clock::now(); };
+  };
+
+  // Shortest time between two watch redraws (at most 10 a second).
+  static constexpr std::chrono::milliseconds kRedrawInterval{100};
+
+  App(Hooks hooks, std::ostream& out, std::ostream& err);
+
+  // Runs one command line (without the program name).
+  [[nodiscard]] ExitCode run(const std::vector<std::string>& args);
+
+ private:
+  [[nodiscard]] ExitCode show(const Invocation& invocation, const net::ApiResponse& response);
+  [[nodiscard]] ExitCode watch(const Invocation& invocation, net::Transport& transport,
+                               const net::ApiResponse& match);
+
+  Hooks hooks_;
+  std::ostream& out_;
+  std::ostream& err_;
+};
+
+// The HAMR_URL / HAMR_TOKEN lookup of the real process environment.
+[[nodiscard]] std::optional<std::string> process_environment(const std::string& name);
+
+}  // namespace hamr::cli

@@ -1,0 +1,527 @@
+#include "cli/command_line.hpp"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/net/url.hpp"
+#include "cli/render/history_views.hpp"
+
+namespace hamr::cli {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kApi = "/api/v1";
+
+// "?a=1&b=x" from the options that were given, in the order added.
+class Query {
+ public:
+  void add(const std::string& key, const std::string& value) {
+    text_ += text_.empty() ? '?' : '&';
+    text_ += net::percent_encode(key) + '=' + net::percent_encode(value);
+  }
+  template <class T>
+  void add_if(const CLI::Option* option, const std::string& key, const T& value) {
+    if (option->count() > 0) {
+      if constexpr (std::is_same_v<T, std::string>) {
+        add(key, value);
+      } else {
+        add(key, std::to_string(value));
+      }
+    }
+  }
+  [[nodiscard]] const std::string& text() const { return text_; }
+
+ private:
+  std::string text_;
+};
+
+const CLI::Validator kRobotId(
+    [](std::string& value) -> std::string {
+      const auto dash = value.find('-');
+      const std::string side = value.substr(0, dash);
+      const std::string number = dash == std::string::npos ? "" : value.substr(dash + 1);
+      const bool side_ok = side == "left" || side == "right";
+      const bool number_ok = !number.empty() && number.size() <= 2 &&
+                             std::all_of(number.begin(), number.end(), ::isdigit) &&
+                             std::stoi(number) >= 1 && std::stoi(number) <= 11 && number[0] != '0';
+      if (!side_ok || !number_ok) {
+        return "a robot is left-N or right-N with N in 1..11";
+      }
+      return {};
+    },
+    "ROBOT", "robot id");
+
+const std::vector<std::string> kArchitectures = {"hamr", "reactive"};
+const std::vector<std::string> kStatuses = {"starting", "running", "finished",
+                                            "failed",   "aborted", "stopped"};
+const std::vector<std::string> kTaskStatuses = {"queued",    "bidding", "awarded",
+                                                "underway",  "completed", "failed",
+                                                "expired",   "cancelled"};
+const std::vector<std::string> kTaskKinds = {"mark",      "guard",       "goto",
+                                             "intercept", "defend_goal", "pass_to",
+                                             "formation", "play"};
+const std::vector<std::string> kSides = {"left", "right"};
+const std::vector<std::string> kDirections = {"sent", "heard", "blocked"};
+
+std::string match_path(int id) { return fmt::format("{}/matches/{}", kApi, id); }
+
+std::string robot_path(int match, const std::string& robot) {
+  return fmt::format("{}/robots/{}", match_path(match), net::percent_encode(robot));
+}
+
+// Storage for every option; CLI11 writes into it while parsing.
+struct Values {
+  // match start
+  std::string left_name, right_name, left_arch, right_arch, left_formation, right_formation;
+  std::vector<std::string> left_comm, right_comm, server_options;
+  int players = 0, left_players = 0, right_players = 0, half_time = 0;
+  long long seed = 0;
+  bool realtime = false;
+  std::string rcssserver, external;
+  // lists and filters
+  std::string status, team, architecture, side, robot, kind, direction;
+  int limit = 0, offset = 0, from = 0, to = 0, tail = 0;
+  bool csv = false;
+  // ids
+  int match = 0, task = 0;
+  std::string robot_id, history_kind;
+  // task inject
+  int unum = 0, priority = 0, deadline = 0, robots_needed = 0;
+  double x = 0, y = 0, radius = 0;
+  std::string name, target_robot;
+  // watch
+  int frames = 0;
+  bool plain = false, no_color = false;
+  double timeout_s = 10;
+};
+
+tl::expected<json, std::string> parse_server_options(const std::vector<std::string>& options) {
+  json out = json::object();
+  for (const auto& option : options) {
+    const auto eq = option.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      return tl::make_unexpected(
+          fmt::format("--option {}: must be NAME=VALUE (e.g. server::goal_width=14.02)", option));
+    }
+    out[option.substr(0, eq)] = option.substr(eq + 1);
+  }
+  return out;
+}
+
+tl::expected<std::pair<std::string, int>, std::string> parse_host_port(const std::string& text) {
+  const auto colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0) {
+    return tl::make_unexpected(fmt::format("--external {}: must be HOST:PORT", text));
+  }
+  const std::string port = text.substr(colon + 1);
+  if (port.empty() || port.size() > 5 || !std::all_of(port.begin(), port.end(), ::isdigit) ||
+      std::stoi(port) < 1 || std::stoi(port) > 65535) {
+    return tl::make_unexpected(fmt::format("--external {}: port must be in 1..65535", text));
+  }
+  return std::make_pair(text.substr(0, colon), std::stoi(port));
+}
+
+}  // namespace
+
+tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::string>& args,
+                                                       const Environment& environment) {
+  Invocation invocation;
+  Values v;
+  auto& globals = invocation.globals;
+  if (auto url = environment("HAMR_URL")) {
+    globals.url = *url;
+  }
+
+  CLI::App app{"hamrctl: the terminal client of hamr-manager (REST API and live match view)",
+               "hamrctl"};
+  app.footer(std::string(exit_code_help()));
+  app.require_subcommand(1);
+  app.fallthrough();
+  std::string token;
+  std::string token_file;
+  app.add_option("--url", globals.url, "Manager URL (env HAMR_URL)")->capture_default_str();
+  auto* token_option = app.add_option("--token", token, "Bearer token (else env HAMR_TOKEN, else --token-file)");
+  auto* token_file_option = app.add_option("--token-file", token_file, "File holding the bearer token");
+  app.add_flag("--json", globals.json, "Print the API's JSON as it is, for scripts");
+  app.add_option("--timeout", v.timeout_s, "Seconds to wait for the manager per step")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+
+  const auto add_match_id = [&v](CLI::App* command) {
+    command->add_option("match", v.match, "Match id")->required()->check(CLI::PositiveNumber);
+  };
+  const auto add_paging = [&v](CLI::App* command) {
+    return std::make_pair(
+        command->add_option("--limit", v.limit, "Rows per page (1-1000, default 100)")
+            ->check(CLI::Range(1, 1000)),
+        command->add_option("--offset", v.offset, "Rows to skip")->check(CLI::NonNegativeNumber));
+  };
+
+  // match ...
+  auto* match = app.add_subcommand("match", "Start, list, show and stop matches");
+  match->require_subcommand(1);
+  auto* match_start = match->add_subcommand("start", "Start a match; prints the new match id");
+  match_start->add_option("--left-name", v.left_name, "Left team name (1-15 of [A-Za-z0-9_-])");
+  match_start->add_option("--left-arch", v.left_arch, "Left architecture")
+      ->check(CLI::IsMember(kArchitectures));
+  match_start->add_option("--right-name", v.right_name, "Right team name");
+  match_start->add_option("--right-arch", v.right_arch, "Right architecture")
+      ->check(CLI::IsMember(kArchitectures));
+  auto* players = match_start->add_option("--players", v.players, "Robots per team (1-11)")
+                      ->check(CLI::Range(1, 11));
+  auto* left_players = match_start->add_option("--left-players", v.left_players, "Left robots (1-11)")
+                           ->check(CLI::Range(1, 11));
+  auto* right_players =
+      match_start->add_option("--right-players", v.right_players, "Right robots (1-11)")
+          ->check(CLI::Range(1, 11));
+  match_start->add_option("--left-formation", v.left_formation, "Left formation, e.g. 4-4-2");
+  match_start->add_option("--right-formation", v.right_formation, "Right formation");
+  match_start->add_option("--left-comm", v.left_comm,
+                          "Left layers allowed to talk (controller sequencer deliberator coordinator)");
+  match_start->add_option("--right-comm", v.right_comm, "Right layers allowed to talk");
+  auto* seed = match_start->add_option("--seed", v.seed, "Simulator seed (default: chosen)")
+                   ->check(CLI::NonNegativeNumber);
+  auto* half_time = match_start->add_option("--half-time", v.half_time, "Half time in seconds (10 cycles/s)")
+                        ->check(CLI::PositiveNumber);
+  match_start->add_flag("--realtime", v.realtime, "Real-time simulator instead of synchronous");
+  auto* rcssserver =
+      match_start->add_option("--rcssserver", v.rcssserver, "Run this rcssserver binary instead of hamr-sim");
+  auto* external =
+      match_start->add_option("--external", v.external, "Use an already running server at HOST:PORT");
+  rcssserver->excludes(external);
+  match_start->add_option("--option", v.server_options, "Server option NAME=VALUE (repeatable)")
+      ->allow_extra_args(false);
+
+  auto* match_list = match->add_subcommand("list", "List matches, newest first");
+  auto* status = match_list->add_option("--status", v.status, "Only matches in this status")
+                     ->check(CLI::IsMember(kStatuses));
+  auto* team = match_list->add_option("--team", v.team, "Only matches this team played");
+  auto* architecture = match_list->add_option("--architecture", v.architecture,
+                                              "Only matches with this architecture")
+                           ->check(CLI::IsMember(kArchitectures));
+  const auto match_paging = add_paging(match_list);
+  auto* match_show = match->add_subcommand("show", "Show one match");
+  add_match_id(match_show);
+  auto* match_stop = match->add_subcommand("stop", "Stop a match (its processes are ended)");
+  add_match_id(match_stop);
+
+  // robot ...
+  auto* robot = app.add_subcommand("robot", "List, kill and restart robots; read their logs");
+  robot->require_subcommand(1);
+  auto* robot_list = robot->add_subcommand("list", "List a match's robots");
+  add_match_id(robot_list);
+  const auto add_robot = [&v](CLI::App* command) {
+    command->add_option("robot", v.robot_id, "Robot id, e.g. left-7")->required()->check(kRobotId);
+  };
+  auto* robot_kill = robot->add_subcommand("kill", "Kill a robot's process (SIGKILL)");
+  add_match_id(robot_kill);
+  add_robot(robot_kill);
+  auto* robot_restart = robot->add_subcommand("restart", "Start a fresh process for a robot");
+  add_match_id(robot_restart);
+  add_robot(robot_restart);
+  auto* robot_log = robot->add_subcommand("log", "Print the end of a robot's stderr log");
+  add_match_id(robot_log);
+  add_robot(robot_log);
+  auto* tail = robot_log->add_option("--tail", v.tail, "Lines (default 200)")->check(CLI::PositiveNumber);
+
+  // task ...
+  auto* task = app.add_subcommand("task", "Inject, list, show and cancel tasks");
+  task->require_subcommand(1);
+  auto* task_inject = task->add_subcommand("inject", "Hand a task to a team's live robots");
+  add_match_id(task_inject);
+  task_inject->add_option("--side", v.side, "Team side")->required()->check(CLI::IsMember(kSides));
+  task_inject->add_option("--kind", v.kind, "Task kind")->required()->check(CLI::IsMember(kTaskKinds));
+  auto* unum = task_inject->add_option("--unum", v.unum, "Opponent (mark) or team-mate (pass_to), 1-11")
+                   ->check(CLI::Range(1, 11));
+  auto* x = task_inject->add_option("--x", v.x, "Point x in metres (goto, guard)");
+  auto* y = task_inject->add_option("--y", v.y, "Point y in metres (goto, guard)");
+  auto* radius = task_inject->add_option("--radius", v.radius, "Guard radius in metres")
+                     ->check(CLI::PositiveNumber);
+  auto* name = task_inject->add_option("--name", v.name, "Formation or play name");
+  auto* priority = task_inject->add_option("--priority", v.priority, "Priority (higher first)");
+  auto* deadline = task_inject->add_option("--deadline", v.deadline, "Deadline in cycles (0: none)")
+                       ->check(CLI::NonNegativeNumber);
+  auto* robots_needed = task_inject->add_option("--robots-needed", v.robots_needed, "Robots (1-11)")
+                            ->check(CLI::Range(1, 11));
+  auto* target_robot = task_inject->add_option("--robot", v.target_robot,
+                                               "Hand it to this robot only (it spreads it)")
+                           ->check(kRobotId);
+  auto* task_list = task->add_subcommand("list", "List a match's tasks");
+  add_match_id(task_list);
+  auto* task_side = task_list->add_option("--side", v.side, "Only this side")->check(CLI::IsMember(kSides));
+  auto* task_status = task_list->add_option("--status", v.status, "Only tasks in this status")
+                          ->check(CLI::IsMember(kTaskStatuses));
+  const auto add_task_id = [&v](CLI::App* command) {
+    command->add_option("task", v.task, "Task id")->required()->check(CLI::PositiveNumber);
+  };
+  auto* task_show = task->add_subcommand("show", "Show a task and its state changes");
+  add_match_id(task_show);
+  add_task_id(task_show);
+  auto* task_cancel = task->add_subcommand("cancel", "Cancel a task");
+  add_match_id(task_cancel);
+  add_task_id(task_cancel);
+
+  // history, summary, health, watch
+  auto* history = app.add_subcommand("history", "A match's recorded events, utilities, bids, awards or messages");
+  add_match_id(history);
+  history->add_option("kind", v.history_kind, "events, utilities, bids, awards or messages")
+      ->required()
+      ->check(CLI::IsMember(std::vector<std::string>(std::begin(render::kHistoryKinds),
+                                                     std::end(render::kHistoryKinds))));
+  auto* history_robot = history->add_option("--robot", v.robot, "Only this robot")->check(kRobotId);
+  auto* from = history->add_option("--from", v.from, "From this cycle (inclusive)")
+                   ->check(CLI::NonNegativeNumber);
+  auto* to = history->add_option("--to", v.to, "To this cycle (inclusive)")->check(CLI::NonNegativeNumber);
+  auto* history_kind = history->add_option("--kind", v.kind, "Only this kind (event or message kind)");
+  auto* direction = history->add_option("--direction", v.direction, "Messages only: sent, heard or blocked")
+                        ->check(CLI::IsMember(kDirections));
+  const auto history_paging = add_paging(history);
+  history->add_flag("--csv", v.csv, "CSV with a header row instead of a table");
+
+  auto* summary = app.add_subcommand("summary", "A match's score, messages, tasks and kills");
+  add_match_id(summary);
+  auto* health = app.add_subcommand("health", "Is the manager up?");
+  auto* watch = app.add_subcommand("watch", "Live view of a match: field, score, auction");
+  add_match_id(watch);
+  watch->add_option("--frames", v.frames, "Stop after this many frames")->check(CLI::PositiveNumber);
+  watch->add_flag("--plain", v.plain, "No colours, no redrawing in place (also when not a terminal)");
+  watch->add_flag("--no-color", v.no_color, "No colours");
+
+  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  try {
+    app.parse(reversed);
+  } catch (const CLI::CallForHelp&) {
+    return tl::make_unexpected(ParseStop{ExitCode::Ok, app.help()});
+  } catch (const CLI::CallForAllHelp&) {
+    return tl::make_unexpected(ParseStop{ExitCode::Ok, app.help("", CLI::AppFormatMode::All)});
+  } catch (const CLI::ParseError& error) {
+    return tl::make_unexpected(
+        ParseStop{ExitCode::Usage, fmt::format("error: {}\nRun with --help for more.\n", error.what())});
+  }
+  const auto usage = [](std::string message) {
+    return tl::make_unexpected(ParseStop{ExitCode::Usage, "error: " + message + "\n"});
+  };
+
+  globals.timeout = std::chrono::milliseconds(static_cast<long long>(v.timeout_s * 1000.0));
+  if (token_option->count() > 0) {
+    globals.token = token;
+  } else if (auto env_token = environment("HAMR_TOKEN")) {
+    globals.token = *env_token;
+  } else if (token_file_option->count() > 0) {
+    globals.token_file = token_file;
+  }
+  if (auto url = net::parse_url(globals.url); !url) {
+    return usage(url.error());
+  }
+
+  auto& request = invocation.request;
+  request.method = "GET";
+  if (match_start->parsed()) {
+    json body = json::object();
+    json server = json::object();
+    if (rcssserver->count() > 0) {
+      server["kind"] = "rcssserver";
+      server["binary"] = v.rcssserver;
+    } else if (external->count() > 0) {
+      auto host_port = parse_host_port(v.external);
+      if (!host_port) {
+        return usage(host_port.error());
+      }
+      server["kind"] = "external";
+      server["host"] = host_port->first;
+      server["port"] = host_port->second;
+    }
+    if (v.realtime) {
+      server["synch_mode"] = false;
+    }
+    if (half_time->count() > 0) {
+      server["half_time"] = v.half_time;
+    }
+    if (seed->count() > 0) {
+      server["seed"] = v.seed;
+    }
+    if (!v.server_options.empty()) {
+      auto options = parse_server_options(v.server_options);
+      if (!options) {
+        return usage(options.error());
+      }
+      server["options"] = *options;
+    }
+    const auto side = [&](const std::string& team_name, const std::string& arch,
+                          const CLI::Option* side_players, int side_count,
+                          const std::string& formation, const std::vector<std::string>& comm) {
+      json out = json::object();
+      if (!team_name.empty()) {
+        out["name"] = team_name;
+      }
+      if (!arch.empty()) {
+        out["architecture"] = arch;
+      }
+      if (side_players->count() > 0) {
+        out["players"] = side_count;
+      } else if (players->count() > 0) {
+        out["players"] = v.players;
+      }
+      json options = json::object();
+      if (!formation.empty()) {
+        options["formation"] = formation;
+      }
+      if (!comm.empty()) {
+        options["comm_layers"] = comm;
+      }
+      if (!options.empty()) {
+        out["options"] = options;
+      }
+      return out;
+    };
+    if (!server.empty()) {
+      body["server"] = server;
+    }
+    if (auto left = side(v.left_name, v.left_arch, left_players, v.left_players, v.left_formation,
+                         v.left_comm);
+        !left.empty()) {
+      body["left"] = left;
+    }
+    if (auto right = side(v.right_name, v.right_arch, right_players, v.right_players,
+                          v.right_formation, v.right_comm);
+        !right.empty()) {
+      body["right"] = right;
+    }
+    request = {"POST", fmt::format("{}/matches", kApi), body.dump()};
+    invocation.view = View::MatchCreated;
+  } else if (match_list->parsed()) {
+    Query query;
+    query.add_if(status, "status", v.status);
+    query.add_if(team, "team", v.team);
+    query.add_if(architecture, "architecture", v.architecture);
+    query.add_if(match_paging.first, "limit", v.limit);
+    query.add_if(match_paging.second, "offset", v.offset);
+    request.target = fmt::format("{}/matches{}", kApi, query.text());
+    invocation.view = View::MatchList;
+  } else if (match_show->parsed()) {
+    request.target = match_path(v.match);
+    invocation.view = View::MatchDetails;
+  } else if (match_stop->parsed()) {
+    request = {"POST", match_path(v.match) + "/stop", std::nullopt};
+    invocation.view = View::MatchStopping;
+  } else if (robot_list->parsed()) {
+    request.target = match_path(v.match) + "/robots";
+    invocation.view = View::RobotList;
+  } else if (robot_kill->parsed()) {
+    request = {"POST", robot_path(v.match, v.robot_id) + "/kill", std::nullopt};
+    invocation.view = View::RobotKilled;
+  } else if (robot_restart->parsed()) {
+    request = {"POST", robot_path(v.match, v.robot_id) + "/restart", std::nullopt};
+    invocation.view = View::RobotRestarted;
+  } else if (robot_log->parsed()) {
+    Query query;
+    query.add_if(tail, "tail", v.tail);
+    request.target = robot_path(v.match, v.robot_id) + "/log" + query.text();
+    invocation.view = View::Text;
+  } else if (task_inject->parsed()) {
+    json params = json::object();
+    const std::string& kind = v.kind;
+    if (kind == "mark" || kind == "pass_to") {
+      if (unum->count() == 0) {
+        return usage(fmt::format("task kind {} needs --unum", kind));
+      }
+      params["unum"] = v.unum;
+    } else if (kind == "goto" || kind == "guard") {
+      if (x->count() == 0 || y->count() == 0) {
+        return usage(fmt::format("task kind {} needs --x and --y", kind));
+      }
+      params["x"] = v.x;
+      params["y"] = v.y;
+      if (kind == "guard") {
+        if (radius->count() == 0) {
+          return usage("task kind guard needs --radius");
+        }
+        params["radius"] = v.radius;
+      }
+    } else if (kind == "formation" || kind == "play") {
+      if (name->count() == 0) {
+        return usage(fmt::format("task kind {} needs --name", kind));
+      }
+      params["name"] = v.name;
+    }
+    const bool stray = (unum->count() > 0 && params.find("unum") == params.end()) ||
+                       (x->count() + y->count() > 0 && params.find("x") == params.end()) ||
+                       (radius->count() > 0 && params.find("radius") == params.end()) ||
+                       (name->count() > 0 && params.find("name") == params.end());
+    if (stray) {
+      return usage(fmt::format("a parameter given does not belong to task kind {}", kind));
+    }
+    json body = {{"side", v.side}, {"kind", kind}, {"params", params}};
+    if (priority->count() > 0) {
+      body["priority"] = v.priority;
+    }
+    if (deadline->count() > 0) {
+      body["deadline_cycles"] = v.deadline;
+    }
+    if (robots_needed->count() > 0) {
+      body["robots_needed"] = v.robots_needed;
+    }
+    if (target_robot->count() > 0) {
+      if (v.target_robot.rfind(v.side + "-", 0) != 0) {
+        return usage(fmt::format("--robot {} is not on side {}", v.target_robot, v.side));
+      }
+      body["robot"] = v.target_robot;
+    }
+    request = {"POST", match_path(v.match) + "/tasks", body.dump()};
+    invocation.view = View::TaskCreated;
+  } else if (task_list->parsed()) {
+    Query query;
+    query.add_if(task_side, "side", v.side);
+    query.add_if(task_status, "status", v.status);
+    request.target = match_path(v.match) + "/tasks" + query.text();
+    invocation.view = View::TaskList;
+  } else if (task_show->parsed()) {
+    request.target = fmt::format("{}/tasks/{}", match_path(v.match), v.task);
+    invocation.view = View::TaskDetails;
+  } else if (task_cancel->parsed()) {
+    request = {"DELETE", fmt::format("{}/tasks/{}", match_path(v.match), v.task), std::nullopt};
+    invocation.view = View::TaskCancelling;
+  } else if (history->parsed()) {
+    if (from->count() > 0 && to->count() > 0 && v.from > v.to) {
+      return usage(fmt::format("--from {} is after --to {}", v.from, v.to));
+    }
+    if (direction->count() > 0 && v.history_kind != "messages") {
+      return usage("--direction is for history messages only");
+    }
+    Query query;
+    query.add_if(history_robot, "robot", v.robot);
+    query.add_if(from, "from", v.from);
+    query.add_if(to, "to", v.to);
+    query.add_if(history_kind, "kind", v.kind);
+    query.add_if(direction, "direction", v.direction);
+    query.add_if(history_paging.first, "limit", v.limit);
+    query.add_if(history_paging.second, "offset", v.offset);
+    if (v.csv) {
+      query.add("format", "csv");
+    }
+    request.target = fmt::format("{}/{}{}", match_path(v.match), v.history_kind, query.text());
+    invocation.view = v.csv ? View::Text : View::History;
+    invocation.history_kind = v.history_kind;
+  } else if (summary->parsed()) {
+    request.target = match_path(v.match) + "/summary";
+    invocation.view = View::Summary;
+  } else if (health->parsed()) {
+    request.target = fmt::format("{}/health", kApi);
+    invocation.view = View::Health;
+  } else if (watch->parsed()) {
+    request.target = match_path(v.match);
+    invocation.view = View::Watch;
+    invocation.watch = {v.match, v.frames, v.plain, v.no_color};
+  } else {
+    return usage("no command given; run with --help");
+  }
+  return invocation;
+}
+
+}  // namespace hamr::cli

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <string>
+
+#include "cli/net/transport.hpp"
+
+namespace hamr::cli {
+
+// Options every command takes.
+struct GlobalOptions {
+  std::string url = "http://127.0.0.1:8080";
+  // From --token or HAMR_TOKEN; when neither, token_file is read.
+  std::optional<std::string> token;
+  std::optional<std::string> token_file;
+  // Print the API's JSON (or text) as it came, for scripts.
+  bool json = false;
+  std::chrono::milliseconds timeout{10000};
+};
+
+// How a successful response is shown.
+enum class View {
+  MatchCreated,
+  MatchList,
+  MatchDetails,
+  MatchStopping,
+  RobotList,
+  RobotKilled,
+  RobotRestarted,
+  // text/plain or text/csv bodies printed as they are (robot log, csv history).
+  Text,
+  TaskCreated,
+  TaskList,
+  TaskDetails,
+  TaskCancelling,
+  History,
+  Summary,
+  Health,
+  // The request fetches the match; then the stream is watched.
+  Watch,
+};
+
+// `hamrctl watch` settings.
+struct WatchOptions {
+  int match = 0;
+  // Stop after this many frames (0: until the match ends).
+  int frames = 0;
+  // No cursor movement and no colours: every redraw is appended.
+  bool plain = false;
+  // Redraw in place, without colours.
+  bool no_color = false;
+};
+
+// One parsed command line: the call to make and how to show its answer.
+struct Invocation {
+  GlobalOptions globals;
+  net::ApiRequest request;
+  View view = View::Health;
+  // For View::History: events, utilities, bids, awards or messages.
+  std::string history_kind;
+  WatchOptions watch;
+};
+
+}  // namespace hamr::cli

@@ -1,0 +1,56 @@
+#include "cli/render/robot_views.hpp"
+
+#include <fmt/format.h>
+
+#include "cli/render/table.hpp"
+#include "cli/render/text.hpp"
+
+namespace hamr::cli::render {
+
+std::string robot_exit(const nlohmann::json& exit) {
+  if (!exit.is_object()) {
+    return "-";
+  }
+  std::string how;
+  if (const auto it = exit.find("signal"); it != exit.end() && !it->is_null()) {
+    how = fmt::format("signal {}", cell(*it));
+  } else {
+    how = fmt::format("code {}", field(exit, "code"));
+  }
+  if (const auto it = exit.find("cycle"); it != exit.end() && !it->is_null()) {
+    how += fmt::format(" at cycle {}", cell(*it));
+  }
+  return how;
+}
+
+std::string robot_list(const nlohmann::json& list) {
+  const auto items = list.is_object() ? list.value("items", nlohmann::json::array())
+                                      : nlohmann::json::array();
+  if (!items.is_array() || items.empty()) {
+    return "no robots\n";
+  }
+  Table table({"ROBOT", "TEAM", "ROLE", "STATE", "PID", "RESTARTS", "LAST CYCLE", "TASK", "STAMINA",
+               "EXIT"});
+  for (const std::size_t c : {4U, 5U, 6U, 7U, 8U}) {
+    table.align_right(c);
+  }
+  for (const auto& robot : items) {
+    std::string state = field(robot, "state");
+    if (robot.value("killed_by_request", false)) {
+      state += " (by request)";
+    }
+    table.add_row({field(robot, "id"), field(robot, "team"),
+                   robot.value("goalie", false) ? "goalie" : "player", state, field(robot, "pid"),
+                   field(robot, "restarts"), field(robot, "last_cycle"), field(robot, "task"),
+                   field(robot, "stamina"),
+                   robot_exit(robot.is_object() ? robot.value("exit", nlohmann::json()) : nlohmann::json())});
+  }
+  return table.render();
+}
+
+std::string robot_action(const nlohmann::json& robot, std::string_view action) {
+  return fmt::format("{}: {} requested (state {}, pid {})\n", field(robot, "id"), action,
+                     field(robot, "state"), field(robot, "pid"));
+}
+
+}  // namespace hamr::cli::render

@@ -1,0 +1,20 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+namespace hamr::cli::render {
+
+// Human-readable text for the manager's robot resources. Pure functions.
+
+// `robot list`: one row per robot, or "no robots" for an empty list.
+[[nodiscard]] std::string robot_list(const nlohmann::json& list);
+// After `robot kill` / `robot restart`: "left-7: kill requested (state
+// killed, pid 1234)"; `action` is "kill" or "restart".
+[[nodiscard]] std::string robot_action(const nlohmann::json& robot, std::string_view action);
+// A robot's exit: "code 0 at cycle 812", "signal 9 at cycle 812", "-".
+[[nodiscard]] std::string robot_exit(const nlohmann::json& exit);
+
+}  // namespace hamr::cli::render
