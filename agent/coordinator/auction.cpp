@@ -211,6 +211,9 @@ void Auction::try_award(Entry& entry, int cycle, const std::set<int>& busy) {
 
 void Auction::reopen(Entry& entry, int cycle, std::string reason) {
   entry.assignees.clear();
+  // A new round is decided by the bids said in it: the old ones were made
+  // from other positions, and one of them may be the lost assignee's.
+  entry.bids.clear();
   entry.round_start = cycle;
   transition(entry, TaskState::Bidding, cycle, std::move(reason));
 }

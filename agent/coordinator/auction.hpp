@@ -60,8 +60,14 @@ struct TaskEvent {
 // rank (priority, then lower id). It is underway once every assignee has
 // been heard from since the award (ourselves at once); it is completed when
 // any robot reports it done, and goes back to bidding when an assignee
-// falls silent, reports failure or is preempted. It fails when it has been
-// failed and no other robot bids, and expires at its deadline.
+// falls silent, reports failure or is preempted; that new round starts with
+// no bids (each round is decided by the bids said in it). It fails when it
+// has been failed and no other robot bids, and expires at its deadline.
+//
+// Robots agree only if they heard the same bids: the Coordinator makes the
+// round long enough for every bid to reach every robot (one speaker per
+// cycle, in turns), and revise() settles a disagreement when the holder's
+// repeated bid is heard.
 //
 // Bids are the quantised wire utilities (0..99). Inputs are applied at
 // once; events accumulate until the next step(). All time is in cycles.

@@ -15,8 +15,6 @@ constexpr int kReportPriority = 50;
 constexpr int kBidPriority = 40;
 constexpr int kCoveragePriority = 30;
 constexpr int kHeldBidPriority = 35;
-// Cycles after an award during which the holder repeats its bid every cycle.
-constexpr int kFreshAwardCycles = 30;
 constexpr int kUtilityPriority = 20;
 constexpr int kWorldPriority = 10;
 // A marking choice held this long is announced as coverage.
@@ -197,27 +195,7 @@ void Coordinator::update_bids(const world::WorldState& world) {
     report_.utilities.push_back({"task", id, utility, wire});
     auction_.record_bid(id, self_, wire, cycle_);
     report_.bids.push_back({id, self_, wire, true});
-    // Not said yet in this round: gen_msg says it first chance it gets.
-    last_bid_said_[id] = -1000;
   }
-}
-
-bool Coordinator::beaten(int task) const {
-  const int own = auction_.bid(task, self_).value_or(0);
-  for (int unum = 1; unum <= world::WorldState::kTeamSize; ++unum) {
-    if (unum == self_) {
-      continue;
-    }
-    const auto other = auction_.bid(task, unum);
-    const int heard = teammates_[static_cast<std::size_t>(unum - 1)].last_heard;
-    if (!other || heard < 0 || cycle_ - heard > params_.auction.silence_cycles) {
-      continue;
-    }
-    if (*other > own || (*other == own && unum < self_)) {
-      return true;
-    }
-  }
-  return false;
 }
 
 void Coordinator::update_own_tasks(const world::WorldState& world) {
@@ -231,7 +209,6 @@ void Coordinator::update_own_tasks(const world::WorldState& world) {
     OwnTask& own = entry->second;
     if (fresh) {
       own.last_target_seen = cycle_;
-      own.since = cycle_;
     }
     std::optional<TaskOutcome> outcome;
     switch (task->kind) {
@@ -350,9 +327,27 @@ void Coordinator::queue(int priority, std::string kind, const Message& message) 
   }
 }
 
+bool Coordinator::talks_in_turns() const {
+  if (!reports_.empty()) {
+    return true;
+  }
+  return std::any_of(tasks_.begin(), tasks_.end(), [&](int id) {
+    const auto state = auction_.state(id);
+    return state && !is_terminal(*state);
+  });
+}
+
+bool Coordinator::is_turn(int cycle) const {
+  return cycle % world::WorldState::kTeamSize == self_ - 1;
+}
+
 OutboundPick Coordinator::gen_msg(const world::WorldState& world) {
   cycle_ = world.cycle;
-  std::map<std::string, int> bid_texts;
+  // One speaker a cycle while tasks are open: out of turn, say nothing, so
+  // the robot whose turn it is reaches every team-mate despite hear_max.
+  if (talks_in_turns() && !is_turn(cycle_)) {
+    return outbound_.withhold();
+  }
   std::optional<std::string> report_text;
   if (!reports_.empty()) {
     TaskReportMessage message = reports_.front().message;
@@ -362,34 +357,24 @@ OutboundPick Coordinator::gen_msg(const world::WorldState& world) {
       outbound_.push({Layer::Coordinator, kReportPriority, "task_report", *text});
     }
   }
-  bool quiet = false;
+  // Our bid in every turn of a round, so every team-mate hears it before
+  // the round closes (a turn lost to a robot not yet talking in turns is
+  // made up at the next one).
   for (const int id : tasks_) {
-    if (auction_.state(id) != TaskState::Bidding) {
-      continue;
-    }
     const int own = auction_.bid(id, self_).value_or(0);
-    const bool lost = beaten(id);
-    quiet = quiet || lost;
-    const int said = last_bid_said_.contains(id) ? last_bid_said_[id] : -1000;
-    if (own <= 0 || (lost && said >= 0) || cycle_ - said < params_.bid_period) {
-      continue;
-    }
-    if (auto text = MessageCodec::encode(BidMessage{cycle_, self_, id, own})) {
-      bid_texts[*text] = id;
-      outbound_.push({Layer::Coordinator, kBidPriority, "bid", *text});
+    if (auction_.state(id) == TaskState::Bidding && own > 0) {
+      if (auto text = MessageCodec::encode(BidMessage{cycle_, self_, id, own})) {
+        outbound_.push({Layer::Coordinator, kBidPriority, "bid", *text});
+      }
     }
   }
-  // A holder repeats its winning bid — every cycle just after the award,
-  // then now and then — so a robot that missed it during the round (and
-  // may believe it won) revises the award.
+  // A holder repeats its winning bid (its claim) in every turn: a robot that
+  // missed it during the round revises its award, and the claim is the
+  // holder's sign of life.
   for (const int id : auction_.own_tasks()) {
     const int own = auction_.bid(id, self_).value_or(0);
-    const int said = last_bid_said_.contains(id) ? last_bid_said_[id] : -1000;
-    const auto held = own_.find(id);
-    const bool fresh = held != own_.end() && cycle_ - held->second.since < kFreshAwardCycles;
-    if (own > 0 && cycle_ - said >= (fresh ? 1 : params_.utility_period)) {
+    if (own > 0) {
       if (auto text = MessageCodec::encode(BidMessage{cycle_, self_, id, own})) {
-        bid_texts[*text] = id;
         outbound_.push({Layer::Coordinator, kHeldBidPriority, "bid", *text});
       }
     }
@@ -404,24 +389,20 @@ OutboundPick Coordinator::gen_msg(const world::WorldState& world) {
       queue(kUtilityPriority, "utility", UtilityMessage{cycle_, self_, mark_->opponent, wire});
     }
   }
-  // While an auction we lost is open, leave the channel to the bids that
-  // still count.
-  if (!quiet) {
-    const auto& high = world.high_level;
-    const bool ball_fresh = world.ball.known() && world.ball.seen_cycle == cycle_;
-    const auto attacker = world.opponent(high.deepest_attacker);
-    const bool attacker_fresh = attacker && attacker->known() && attacker->seen_cycle == cycle_;
-    const int offside = static_cast<int>(std::clamp(high.offside_line, 0.0, 51.0));
-    // Alternate the two updates so team-mates get both.
-    const int ball_bonus = cycle_ % 2 == 0 ? 1 : 0;
-    if (ball_fresh) {
-      queue(kWorldPriority + ball_bonus, "ball_status",
-            BallStatusMessage{cycle_, offside, world.ball.position, world.ball.velocity});
-    }
-    if (attacker_fresh) {
-      queue(kWorldPriority + 1 - ball_bonus, "opponent_attacker",
-            OpponentAttackerMessage{cycle_, offside, high.deepest_attacker, attacker->position});
-    }
+  const auto& high = world.high_level;
+  const bool ball_fresh = world.ball.known() && world.ball.seen_cycle == cycle_;
+  const auto attacker = world.opponent(high.deepest_attacker);
+  const bool attacker_fresh = attacker && attacker->known() && attacker->seen_cycle == cycle_;
+  const int offside = static_cast<int>(std::clamp(high.offside_line, 0.0, 51.0));
+  // Alternate the two updates so team-mates get both.
+  const int ball_bonus = cycle_ % 2 == 0 ? 1 : 0;
+  if (ball_fresh) {
+    queue(kWorldPriority + ball_bonus, "ball_status",
+          BallStatusMessage{cycle_, offside, world.ball.position, world.ball.velocity});
+  }
+  if (attacker_fresh) {
+    queue(kWorldPriority + 1 - ball_bonus, "opponent_attacker",
+          OpponentAttackerMessage{cycle_, offside, high.deepest_attacker, attacker->position});
   }
 
   OutboundPick pick = outbound_.pick();
@@ -430,10 +411,6 @@ OutboundPick Coordinator::gen_msg(const world::WorldState& world) {
     if (said.kind == "task_report" && report_text && said.text == *report_text) {
       if (--reports_.front().repeats_left <= 0) {
         reports_.erase(reports_.begin());
-      }
-    } else if (said.kind == "bid") {
-      if (const auto it = bid_texts.find(said.text); it != bid_texts.end()) {
-        last_bid_said_[it->second] = cycle_;
       }
     } else if (said.kind == "coverage") {
       mark_said_ = cycle_;

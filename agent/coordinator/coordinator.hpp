@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -20,11 +21,13 @@
 namespace hamr::agent::coordinator {
 
 struct CoordinatorParams {
-  // Long rounds: with hear_max 1 a robot hears one team-mate a cycle, so
-  // bids need time to spread (only robots still in the running repeat them).
-  // With ten team-mates talking, one goes unheard by a given robot for 100
-  // cycles with probability 0.9^100 ≈ 3e-5, hence the silence limit.
-  AuctionParams auction{20, 100};
+  // While a task is open the team talks in turns (robot u only in the cycles
+  // where cycle % 11 == u − 1), so with hear_max 1 each cycle's one speaker
+  // is heard by every team-mate in range. A round of 24 cycles holds two
+  // turns of every robot plus a margin for robots that got the task a few
+  // cycles apart. A holder is heard at each of its turns; three missed turns
+  // (35 cycles) mean it is gone.
+  AuctionParams auction{24, 35};
   MarkingParams marking{};
   // Opponents seen within this many cycles are marking candidates.
   int mark_candidate_max_age = 30;
@@ -32,8 +35,6 @@ struct CoordinatorParams {
   int claim_max_age = 30;
   // An unchanged Ut or Mark is said again at most this often.
   int utility_period = 10;
-  // A still-competitive bid is said again this often during a round.
-  int bid_period = 3;
   // Task utility = task_fitness − cost (cost: metres to run + stamina used).
   double task_fitness = 100.0;
   // How a task we hold is finished: mark within `near_distance` of the
@@ -106,6 +107,14 @@ struct TeammateInfo {
 // feed. Heard world-model facts (ball, opponent attacker) are handed back to
 // the caller, who keeps them only if newer than local sensing.
 //
+// While any task is open (or a report of ours is still to be said) the
+// robot says something only in its turn, cycle % 11 == unum − 1: its bid in
+// every turn of a round, its claim (the winning bid) in every turn while it
+// holds a task, reports first. One speaker a cycle means every robot in
+// range hears the same bids, so every robot computes the same award at the
+// end of the round, and notices a dead holder's silence in the same cycle.
+// Without open tasks every robot says its best message every cycle.
+//
 // Call order per cycle: hear() for each heard message, gen_utility(world),
 // then gen_msg(world). All time is in cycles. Owns its Auction, Marking and
 // queue; not thread-safe (the robot's decision thread drives it).
@@ -131,6 +140,8 @@ class Coordinator {
   // The thesis' GenMsg: queues this cycle's candidate messages (reports,
   // bids, coverage, utility, then the world-model updates) and returns the
   // queue's pick — the one message to say, the others counted as blocked.
+  // Out of turn while tasks are open it queues nothing and says nothing
+  // (other layers' messages are blocked).
   [[nodiscard]] OutboundPick gen_msg(const world::WorldState& world);
 
   // Where every layer pushes what it wants to say.
@@ -149,6 +160,11 @@ class Coordinator {
   [[nodiscard]] const Auction& auction() const { return auction_; }
   [[nodiscard]] int self_unum() const { return self_; }
 
+  // True while this robot talks only in its turn (a task is open or a
+  // report of ours is pending), and whether `cycle` is its turn.
+  [[nodiscard]] bool talks_in_turns() const;
+  [[nodiscard]] bool is_turn(int cycle) const;
+
   // This robot's utility for `task` given `world` (fitness − cost, 0 when
   // not positive; always 0 for a goalie except defend_goal).
   [[nodiscard]] double task_utility_for(const Task& task, const world::WorldState& world) const;
@@ -157,8 +173,6 @@ class Coordinator {
   struct OwnTask {
     int hold = 0;
     int last_target_seen = -1;
-    // When this robot took the task.
-    int since = 0;
   };
   struct PendingReport {
     TaskReportMessage message;
@@ -170,7 +184,6 @@ class Coordinator {
   void update_own_tasks(const world::WorldState& world);
   void finish_task(int task, TaskOutcome outcome, int cycle);
   void queue(int priority, std::string kind, const Message& message);
-  [[nodiscard]] bool beaten(int task) const;
 
   int self_;
   bool goalie_;
@@ -181,7 +194,6 @@ class Coordinator {
   std::array<TeammateInfo, world::WorldState::kTeamSize> teammates_{};
   std::set<int> tasks_;
   std::map<int, OwnTask> own_;
-  std::map<int, int> last_bid_said_;
   std::vector<PendingReport> reports_;
   std::optional<MarkChoice> mark_;
   int mark_since_ = -1;

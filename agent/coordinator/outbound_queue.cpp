@@ -64,4 +64,17 @@ OutboundPick OutboundQueue::pick() {
   return pick;
 }
 
+OutboundPick OutboundQueue::withhold() {
+  OutboundPick pick;
+  for (auto& message : queue_) {
+    if (enabled(message.layer)) {
+      pick.blocked.push_back(std::move(message));
+    } else {
+      ++pick.muted;
+    }
+  }
+  queue_.clear();
+  return pick;
+}
+
 }  // namespace hamr::agent::coordinator

@@ -59,6 +59,9 @@ class OutboundQueue {
   // pushed first), reports the others of enabled layers as blocked, drops
   // those of disabled layers, and empties the queue.
   [[nodiscard]] OutboundPick pick();
+  // Says nothing this cycle (not our turn to talk): the messages of enabled
+  // layers are reported as blocked, the others dropped, and the queue empties.
+  [[nodiscard]] OutboundPick withhold();
 
  private:
   std::vector<OutboundMessage> queue_;

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <iterator>
 #include <map>
 #include <optional>
@@ -146,7 +147,7 @@ class AgentMatch {
         for (int burst = 0; burst < 64; ++burst) {
           auto line = robot.process->read_line(milliseconds(burst == 0 ? 2 : 0));
           if (!line) {
-            if (robot.process->wait(milliseconds(10))) {
+            if (robot.process->wait(milliseconds(0))) {
               const std::string rest = robot.process->read_rest(milliseconds(200));
               std::size_t start = 0;
               while (start < rest.size()) {
@@ -291,97 +292,172 @@ TEST(AgentMatchTest, ElevenRobotsPlayTheTestTeamToTimeOverAndAccountForEveryEven
   }
 }
 
-// Disabled: it passes about half the time. With one team-mate heard per
-// cycle, robots that miss the winner's bids can hold (and finish) a task too,
-// and the kill reacts to telemetry a few cycles late, so who holds task 2 when
-// its robot dies is a race between processes. It stays here as the target
-// the Coordinator's auction must meet (issue 3), run it with
-// --gtest_also_run_disabled_tests.
-TEST(AgentMatchTest, DISABLED_AnInjectedMarkTaskIsAwardedToOneRobotDoneAndReawardedWhenItsRobotDies) {
-  // The reactive deciding layers under the same Coordinator: this test is
-  // about the auction, not about how the HAMR plays go.
-  // Hearing across the whole pitch: liveness and bids then depend on the
-  // hear capacity (one team-mate a cycle) alone, not on where robots stand.
+// What one robot's telemetry said about one task.
+struct TaskView {
+  std::optional<int> queued;
+  bool bid = false;
+  // Every award, in order: cycle and assignees.
+  std::vector<std::pair<int, std::vector<int>>> awards;
+  std::string state;
+  std::string reason;
+  std::optional<int> silent_noticed;
+};
+
+std::vector<int> latest_assignees(const TaskView& view) {
+  return view.awards.empty() ? std::vector<int>{} : view.awards.back().second;
+}
+
+// Issue 3's auction evidence, on the reactive deciding layers under the
+// HAMR Coordinator (this test is about the auction, not the plays), with
+// hearing across the whole pitch so only the hear capacity (one team-mate a
+// cycle) limits what a robot hears. Task 1 (mark opponent 9) must be bid for
+// by every robot, awarded to the same single robot on every robot, and
+// completed by it. Task 2 (guard a spot 11 m beyond the touch line for 30
+// cycles: its first holder needs far longer than the few cycles the test
+// takes to react) is injected once every robot saw task 1 completed; once
+// every robot agrees on its one holder and has it underway, the holder is
+// SIGKILLed, and every survivor must notice its silence and award task 2 to
+// the same single other robot, which keeps it underway or completes it.
+// Every step waits on telemetry lines.
+TEST(AgentMatchTest, AnInjectedMarkTaskIsAwardedToOneRobotDoneAndReawardedWhenItsRobotDies) {
   AgentMatch match("task", 60, 9, "reactive", {"server::audio_cut_dist=200"});
+  std::map<int, std::map<int, TaskView>> views;  // robot → task → view
   bool injected = false;
   bool second_injected = false;
-  std::map<int, std::set<int>> completers;   // task → robots named "completed by"
-  std::map<int, std::vector<int>> last_view;  // robot → its last award of task 1
   std::optional<int> victim;
-  int victim_cycle = -1;
-  std::set<int> other_holders;  // robots other than the victim that took task 2
-  std::set<int> noticed;        // robots that saw the victim fall silent
+  int latest_cycle = 0;
+  int kill_cycle = -1;
+  const auto all_robots = [&](int task, const std::function<bool(const TaskView&)>& test) {
+    for (int n = 1; n <= kTeamSize; ++n) {
+      if (victim && n == *victim) {
+        continue;
+      }
+      const auto robot = views.find(n);
+      if (robot == views.end() || !robot->second.contains(task) || !test(robot->second[task])) {
+        return false;
+      }
+    }
+    return true;
+  };
   match.on_event = [&](int n, const json& event) {
     const std::string kind = event["event"];
     const int cycle = event["cycle"];
+    latest_cycle = std::max(latest_cycle, cycle);
     if (!injected && kind == "cycle_stats" && cycle >= 20) {
       injected = true;
       match.control_all(
           R"({"type":"inject_task","id":1,"kind":"mark","params":{"unum":9},"priority":1})");
     }
-    if (kind == "award" && event["task"] == 1) {
-      last_view[n] = event["assignees"].get<std::vector<int>>();
+    if (!event.contains("task") || !event["task"].is_number()) {
+      return;
     }
-    if (kind == "award" && event["self"] == true && event["task"] == 2) {
-      if (!victim) {
-        victim = n;
-        victim_cycle = cycle;
-        match.kill(n);
+    const int task = event["task"];
+    TaskView& view = views[n][task];
+    if (kind == "bid" && event["own"] == true) {
+      view.bid = true;
+    } else if (kind == "award") {
+      view.awards.emplace_back(cycle, event["assignees"].get<std::vector<int>>());
+    } else if (kind == "task_state") {
+      view.state = event["to"];
+      view.reason = event["reason"];
+      if (view.state == "queued") {
+        view.queued = cycle;
       }
+      if (victim && task == 2 && view.reason == "assignee " + std::to_string(*victim) + " silent") {
+        view.silent_noticed = cycle;
+      }
+    } else {
+      return;
     }
-    if (kind == "award" && event["self"] == true && event["task"] == 2 && victim &&
-        n != *victim) {
-      other_holders.insert(n);
+    if (!second_injected &&
+        all_robots(1, [](const TaskView& v) { return v.state == "completed"; })) {
+      second_injected = true;
+      match.control_all(
+          R"({"type":"inject_task","id":2,"kind":"guard","params":{"x":0,"y":45,"radius":2}})");
     }
-    if (kind == "task_state" && event["task"] == 2 && victim &&
-        event["reason"] == "assignee " + std::to_string(*victim) + " silent") {
-      noticed.insert(n);
-    }
-    if (kind == "task_state" && event["to"] == "completed") {
-      const std::string reason = event["reason"];
-      completers[event["task"].get<int>()].insert(std::stoi(reason.substr(reason.rfind(' ') + 1)));
-      if (event["task"] == 1 && !second_injected) {
-        second_injected = true;
-        // Beyond the touch line's margin: nobody can finish it, so it is
-        // still held when its first owner is killed (the test reacts to
-        // telemetry a few cycles late), and every field player can bid.
-        match.control_all(
-            R"({"type":"inject_task","id":2,"kind":"goto","params":{"x":0,"y":45}})");
+    if (second_injected && !victim) {
+      const auto holder = latest_assignees(views[n][2]);
+      if (holder.size() == 1 && all_robots(2, [&](const TaskView& v) {
+            return v.state == "underway" && latest_assignees(v) == holder;
+          })) {
+        victim = holder.front();
+        kill_cycle = latest_cycle;
+        match.kill(*victim);
       }
     }
   };
   ASSERT_TRUE(match.play());
   EXPECT_EQ(match.sim_status(), 0) << match.sim_stdout();
-  EXPECT_TRUE(injected);
-  // Task 1: every award names one robot; the robot most robots finally
-  // name completed it. (A robot that missed the winner's bids may hold and
-  // finish it too: hearing is one team-mate a cycle within 50 m.)
-  std::map<int, int> named;
-  for (const auto& [robot, assignees] : last_view) {
-    ASSERT_EQ(assignees.size(), 1U) << "robot " << robot;
-    ++named[assignees.front()];
-  }
-  ASSERT_FALSE(named.empty()) << "task 1 was never awarded";
-  const auto holder = std::max_element(named.begin(), named.end(), [](const auto& a, const auto& b) {
-                        return a.second < b.second;
-                      })->first;
-  EXPECT_GE(named[holder] * 2, static_cast<int>(last_view.size())) << "no majority for task 1";
-  EXPECT_TRUE(completers[1].contains(holder)) << "robot " << holder << " did not complete task 1";
-  // Task 2: its first owner was killed, another robot took it over.
-  ASSERT_TRUE(victim) << "task 2 was never awarded";
-  std::string history;
-  const int witness = *victim == 2 ? 3 : 2;
-  for (const auto& event : match.robot(witness).events) {
-    if ((event["event"] == "task_state" || event["event"] == "bid") && event["task"] == 2) {
-      history += event.dump() + "\n";
-    }
-  }
-  EXPECT_FALSE(noticed.empty()) << "nobody noticed robot " << *victim << " fall silent";
-  EXPECT_FALSE(other_holders.empty()) << "task 2 not re-awarded after robot " << *victim
-                                     << " died at cycle " << victim_cycle << "; robot "
-                                     << witness << " saw:\n" << history;
+  ASSERT_TRUE(injected);
+
+  // Task 1: bid for by every robot, awarded to one and the same robot
+  // everywhere (no other award on any robot), completed by it.
+  std::optional<int> holder;
+  int fastest = 1 << 30;
+  int slowest = 0;
   for (int n = 1; n <= kTeamSize; ++n) {
-    if (victim && n == *victim) {
+    ASSERT_TRUE(views[n].contains(1)) << "robot " << n << " never saw task 1";
+    const TaskView& view = views[n][1];
+    EXPECT_TRUE(view.bid) << "robot " << n << " did not bid for task 1";
+    ASSERT_FALSE(view.awards.empty()) << "robot " << n << " never awarded task 1";
+    for (const auto& [cycle, assignees] : view.awards) {
+      ASSERT_EQ(assignees.size(), 1U) << "robot " << n << " at " << cycle;
+      if (!holder) {
+        holder = assignees.front();
+      }
+      EXPECT_EQ(assignees.front(), *holder) << "robot " << n << " at " << cycle;
+    }
+    ASSERT_TRUE(view.queued);
+    const int latency = view.awards.front().first - *view.queued;
+    fastest = std::min(fastest, latency);
+    slowest = std::max(slowest, latency);
+    EXPECT_EQ(view.state, "completed") << "robot " << n;
+    EXPECT_EQ(view.reason, "completed by " + std::to_string(*holder)) << "robot " << n;
+  }
+  std::cout << "task 1: held by robot " << *holder << ", awarded " << fastest << ".." << slowest
+            << " cycles after it arrived\n";
+
+  // Task 2: its one holder was killed; every survivor noticed and awarded it
+  // to the same single other robot, which keeps it underway.
+  ASSERT_TRUE(second_injected) << "task 1 was not completed on every robot";
+  ASSERT_TRUE(victim) << "the robots never agreed on task 2's holder";
+  std::optional<int> heir;
+  int noticed_first = 1 << 30;
+  int noticed_last = 0;
+  int reawarded_last = 0;
+  bool completed = false;
+  for (int n = 1; n <= kTeamSize; ++n) {
+    if (n == *victim) {
+      continue;
+    }
+    const TaskView& view = views[n][2];
+    ASSERT_TRUE(view.silent_noticed) << "robot " << n << " did not notice robot " << *victim
+                                     << " (killed near cycle " << kill_cycle << ") fall silent";
+    noticed_first = std::min(noticed_first, *view.silent_noticed);
+    noticed_last = std::max(noticed_last, *view.silent_noticed);
+    const auto& [cycle, assignees] = view.awards.back();
+    ASSERT_EQ(assignees.size(), 1U) << "robot " << n;
+    ASSERT_GT(cycle, *view.silent_noticed) << "robot " << n << " has no award after the kill";
+    if (!heir) {
+      heir = assignees.front();
+    }
+    EXPECT_EQ(assignees.front(), *heir) << "robot " << n;
+    EXPECT_NE(*heir, *victim);
+    if (view.state == "completed") {
+      EXPECT_EQ(view.reason, "completed by " + std::to_string(*heir)) << "robot " << n;
+      completed = true;
+    } else {
+      EXPECT_EQ(view.state, "underway") << "robot " << n << ": " << view.reason;
+    }
+    reawarded_last = std::max(reawarded_last, cycle);
+  }
+  std::cout << "task 2: awarded to robot " << *victim << " at cycle "
+            << views[*victim][2].awards.front().first << ", killed near cycle " << kill_cycle
+            << ", silence noticed at " << noticed_first << ".." << noticed_last
+            << ", re-awarded to robot " << *heir << " by cycle " << reawarded_last << ", "
+            << (completed ? "completed by it" : "still underway") << " at the end\n";
+  for (int n = 1; n <= kTeamSize; ++n) {
+    if (n == *victim) {
       continue;
     }
     const Robot& robot = match.robot(n);

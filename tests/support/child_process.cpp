@@ -3,8 +3,12 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 
 extern char** environ;
 
@@ -36,13 +40,15 @@ std::optional<ChildProcess> ChildProcess::spawn(const std::vector<std::string>& 
   return ChildProcess(pid, pipe_fds[0]);
 }
 
-ChildProcess::ChildProcess(pid_t pid, int out) : pid_(pid), out_(out) {}
+ChildProcess::ChildProcess(pid_t pid, int out)
+    : pid_(pid), out_(out), exit_fd_(static_cast<int>(::syscall(SYS_pidfd_open, pid, 0))) {}
 
 ChildProcess::ChildProcess(ChildProcess&& other) noexcept
-    : pid_(other.pid_), out_(other.out_), buffer_(std::move(other.buffer_)),
-      status_(other.status_) {
+    : pid_(other.pid_), out_(other.out_), exit_fd_(other.exit_fd_),
+      buffer_(std::move(other.buffer_)), status_(other.status_) {
   other.pid_ = -1;
   other.out_ = -1;
+  other.exit_fd_ = -1;
 }
 
 ChildProcess::~ChildProcess() {
@@ -53,6 +59,9 @@ ChildProcess::~ChildProcess() {
   }
   if (out_ >= 0) {
     ::close(out_);
+  }
+  if (exit_fd_ >= 0) {
+    ::close(exit_fd_);
   }
 }
 
@@ -97,34 +106,63 @@ std::optional<int> ChildProcess::wait(std::chrono::milliseconds timeout) {
   if (status_) {
     return status_;
   }
-  // A child's stdout reaches end of file when it exits: wait for that event
-  // on the pipe (keeping what it printed), then reap it.
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (out_ >= 0) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) {
+  for (;;) {
+    if (reap(false)) {
+      return status_;
+    }
+    const auto left = std::max<long long>(
+        0, std::chrono::duration_cast<std::chrono::milliseconds>(
+               deadline - std::chrono::steady_clock::now())
+               .count());
+    pollfd descriptors[2];
+    nfds_t count = 0;
+    if (exit_fd_ >= 0) {
+      descriptors[count++] = pollfd{exit_fd_, POLLIN, 0};
+    }
+    const nfds_t out_index = count;
+    if (out_ >= 0) {
+      descriptors[count++] = pollfd{out_, POLLIN, 0};
+    }
+    if (count == 0) {
+      // No pidfd and stdout already at end of file: the child is exiting,
+      // only a blocking reap is left.
+      return reap(true) ? status_ : std::nullopt;
+    }
+    const int ready = ::poll(descriptors, count, static_cast<int>(left));
+    if (ready < 0 && errno != EINTR) {
       return std::nullopt;
     }
-    pollfd descriptor{out_, POLLIN, 0};
-    if (::poll(&descriptor, 1, static_cast<int>(left.count())) <= 0) {
-      return std::nullopt;
+    if (out_ >= 0 && ready > 0 && descriptors[out_index].revents != 0) {
+      drain_once();
     }
-    char chunk[4096];
-    const auto bytes = ::read(out_, chunk, sizeof chunk);
-    if (bytes <= 0) {
-      ::close(out_);
-      out_ = -1;
-      break;
+    if (exit_fd_ < 0 && out_ < 0) {
+      continue;
     }
-    buffer_.append(chunk, static_cast<std::size_t>(bytes));
+    if (ready == 0 || left == 0) {
+      return reap(false) ? status_ : std::nullopt;
+    }
   }
+}
+
+bool ChildProcess::reap(bool block) {
   int status = 0;
-  if (::waitpid(pid_, &status, 0) != pid_) {
-    return std::nullopt;
+  if (pid_ <= 0 || ::waitpid(pid_, &status, block ? 0 : WNOHANG) != pid_) {
+    return false;
   }
   status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return status_;
+  return true;
+}
+
+void ChildProcess::drain_once() {
+  char chunk[4096];
+  const auto bytes = ::read(out_, chunk, sizeof chunk);
+  if (bytes > 0) {
+    buffer_.append(chunk, static_cast<std::size_t>(bytes));
+  } else if (bytes == 0 || errno != EINTR) {
+    ::close(out_);
+    out_ = -1;
+  }
 }
 
 void ChildProcess::signal(int signal) {

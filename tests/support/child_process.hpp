@@ -11,8 +11,10 @@ namespace hamr::test_support {
 
 // A child process for whole-match tests: started with posix_spawn, its
 // stdout captured through a pipe and read line by line; stderr is inherited.
-// The destructor kills (SIGKILL) and reaps a child that is still running, so
-// a failing test never leaves processes behind. Not thread-safe.
+// Its exit is watched through a pidfd, so wait() honours its timeout (0
+// polls once) even while the child keeps stdout open. The destructor kills
+// (SIGKILL) and reaps a child that is still running, so a failing test never
+// leaves processes behind. Not thread-safe.
 class ChildProcess {
  public:
   // Starts `argv[0]` with `argv`. Returns nothing if the program could not
@@ -34,7 +36,10 @@ class ChildProcess {
   std::string read_rest(std::chrono::milliseconds timeout);
 
   // Waits up to `timeout` for the child to exit; its exit status (128 + N
-  // for signal N), or nothing if it is still running.
+  // for signal N), or nothing if it is still running. A zero timeout checks
+  // once without blocking. What the child prints meanwhile is kept for
+  // read_line() and read_rest(), so a chatty child cannot block on a full
+  // pipe while we wait.
   std::optional<int> wait(std::chrono::milliseconds timeout);
 
   // Sends `signal` to the child.
@@ -43,8 +48,15 @@ class ChildProcess {
  private:
   ChildProcess(pid_t pid, int out);
 
+  // Reaps the child if it has exited (or, with `block`, once it exits).
+  bool reap(bool block);
+  // Reads what is available on stdout into buffer_; closes it at end of file.
+  void drain_once();
+
   pid_t pid_ = -1;
   int out_ = -1;
+  // Readable once the child has exited; -1 when the kernel has no pidfd.
+  int exit_fd_ = -1;
   std::string buffer_;
   std::optional<int> status_;
 };

@@ -222,6 +222,12 @@ TEST(AuctionTest, SilentAssigneeIsReplacedByTheNextBest) {
   for (int cycle = 4; cycle <= 16; ++cycle) {
     team.chatter({2, 4}, cycle);
     history += render(team.step(cycle, 2));
+    if (cycle == 14) {
+      // The new round starts without bids: the survivors bid again.
+      EXPECT_EQ(team.robot(4).bid(6, 4), std::nullopt);
+      team.bid(4, 6, 45, 14);
+      team.bid(2, 6, 10, 14);
+    }
   }
   // 3 was last heard at 3; with silence_cycles 10 it is presumed dead at 14
   // and the task is awarded again two cycles later, to 4.
@@ -287,6 +293,9 @@ TEST(AuctionTest, HigherPriorityTaskPreemptsABusyRobot) {
   for (int cycle = 4; cycle <= 7; ++cycle) {
     team.chatter({2, 3}, cycle);
     history += render(team.step(cycle, 2));
+    if (cycle == 5) {
+      team.bid(3, 1, 40, 5);
+    }
   }
   // Tasks are stepped in rank order, so the urgent task 9 comes first.
   EXPECT_EQ(history,
@@ -342,6 +351,24 @@ TEST(AuctionTest, LatestBidCountsAndReBiddingIsAskedForAfterAReopen) {
   EXPECT_EQ(team.robot(3).tasks_needing_bid(), std::vector<int>{1});
   team.bid(3, 1, 25, 3);
   EXPECT_TRUE(team.robot(3).tasks_needing_bid().empty());
+}
+
+TEST(AuctionTest, ARoundDecidesOnlyFromTheBidsSaidInIt) {
+  Team team({2, 3, 4});
+  team.add_task(make_task(1), 0);
+  (void)team.step(0, 2);
+  team.bid(3, 1, 90, 0);
+  team.bid(4, 1, 50, 0);
+  team.bid(2, 1, 20, 0);
+  (void)team.step(2, 2);
+  ASSERT_EQ(team.robot(2).assignees(1), std::vector<int>{3});
+  team.report(3, 1, TaskOutcome::Failed, 3);
+  // 4's old bid of 50 does not carry over: only 2 bids in the new round.
+  team.bid(2, 1, 20, 3);
+  EXPECT_EQ(render(team.step(5, 2)),
+            "3:t1 awarded->bidding (assignee 3 failed);"
+            "5:t1 bidding->awarded 2 reassigned (awarded);");
+  EXPECT_TRUE(team.agree(1));
 }
 
 }  // namespace

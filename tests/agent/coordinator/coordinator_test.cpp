@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <memory>
+#include <optional>
+#include <random>
 #include <string>
+#include <vector>
 
 namespace hamr::agent::coordinator {
 namespace {
@@ -31,6 +36,13 @@ world::WorldState world_at(int self, int cycle, Eigen::Vector2d position) {
   return world;
 }
 
+// "CYCLE TEXT" for task messages, "CYCLE KIND" for the others.
+std::string said_at(int cycle, const OutboundPick& pick) {
+  const auto& said = *pick.said;
+  const bool task = said.kind == "bid" || said.kind == "task_report";
+  return std::to_string(cycle) + ' ' + (task ? said.text : said.kind);
+}
+
 Task mark_task(int id, int opponent) {
   Task task;
   task.id = id;
@@ -53,27 +65,36 @@ TEST(CoordinatorTest, TaskUtilityIsFitnessMinusDistanceAndStaminaUsed) {
   EXPECT_DOUBLE_EQ(goalie.task_utility_for(mark_task(1, 9), world_at(1, 10, {-50.0, 0.0})), 0.0);
 }
 
-TEST(CoordinatorTest, BidsForAnInjectedTaskAndSaysTheBidFirst) {
+TEST(CoordinatorTest, BidsForAnInjectedTaskAndSaysTheBidInItsTurn) {
   Coordinator coordinator(4);
-  ASSERT_TRUE(coordinator.inject(mark_task(3, 9), 100));
-  auto world = world_at(4, 100, {-20.0, 0.0});
+  ASSERT_TRUE(coordinator.inject(mark_task(3, 9), 101));
+  auto world = world_at(4, 101, {-20.0, 0.0});
   world.opponents[8].position = {-20.0, 25.0};
-  world.opponents[8].seen_cycle = 100;
+  world.opponents[8].seen_cycle = 101;
   world.ball.position = {0.0, 0.0};
-  world.ball.seen_cycle = 100;
-  // Cycle 100: queued → bidding; our bid is computed and said.
+  world.ball.seen_cycle = 101;
+  // Cycle 101: queued → bidding; our bid is computed, but 101 is robot 3's
+  // turn (101 % 11 = 2), so we say nothing.
   coordinator.gen_utility(world);
+  EXPECT_TRUE(coordinator.talks_in_turns());
+  EXPECT_FALSE(coordinator.gen_msg(world).said);
+  world.cycle = 102;
+  world.teammates[3].seen_cycle = 102;
+  world.opponents[8].seen_cycle = 102;
+  world.ball.seen_cycle = 102;
+  coordinator.gen_utility(world);
+  ASSERT_TRUE(coordinator.is_turn(102));
   const auto pick = coordinator.gen_msg(world);
   ASSERT_TRUE(pick.said);
-  // 100 − 25 = 75: robot 4, task 3, at cycle 100 ("a").
-  EXPECT_EQ(pick.said->text, "a4Bid375");
+  // 100 − 25 = 75: robot 4, task 3, at cycle 102 ("c").
+  EXPECT_EQ(pick.said->text, "c4Bid375");
   EXPECT_EQ(pick.said->kind, "bid");
   EXPECT_EQ(pick.said->layer, Layer::Coordinator);
   // The marking utility (opponent 9 is in our half) and the ball status
   // lost to it.
   ASSERT_EQ(pick.blocked.size(), 2U);
   EXPECT_EQ(pick.blocked[0].kind, "utility");
-  EXPECT_EQ(pick.blocked[0].text, "a4Ut900");
+  EXPECT_EQ(pick.blocked[0].text, "c4Ut900");
   EXPECT_EQ(pick.blocked[1].kind, "ball_status");
 
   const auto report = coordinator.take_report();
@@ -85,36 +106,35 @@ TEST(CoordinatorTest, BidsForAnInjectedTaskAndSaysTheBidFirst) {
   EXPECT_EQ(report.task_events[1].to, TaskState::Bidding);
 }
 
-TEST(CoordinatorTest, ABeatenBidderFallsQuietAndTheBestBidWins) {
-  CoordinatorParams params;
-  params.auction.bidding_cycles = 3;
-  Coordinator coordinator(4, false, params);
+TEST(CoordinatorTest, TalksOnlyInItsTurnWhileATaskIsOpenAndFreelyOnceItIsDone) {
+  Coordinator coordinator(4);
   ASSERT_TRUE(coordinator.inject(mark_task(3, 9), 100));
-  auto world = world_at(4, 100, {-20.0, 0.0});
-  world.ball.seen_cycle = 100;
-  coordinator.gen_utility(world);
-  (void)coordinator.gen_msg(world);  // says its bid (40: 60 m unknown)
-  // Team-mate 6 bids more.
-  coordinator.hear(teammate_says(6, "a6Bid380", 100), 100);
-  for (int cycle = 101; cycle <= 102; ++cycle) {
-    world = world_at(4, cycle, {-20.0, 0.0});
+  std::vector<std::string> said;
+  for (int cycle = 100; cycle <= 126; ++cycle) {
+    if (cycle == 101) {
+      coordinator.hear(teammate_says(6, "a6Bid380", 101), 101);
+    }
+    if (cycle == 125) {
+      coordinator.hear(teammate_says(6, "e6Done3", 125), 125);
+    }
+    auto world = world_at(4, cycle, {-20.0, 0.0});
     world.ball.seen_cycle = cycle;
     coordinator.gen_utility(world);
-    const auto pick = coordinator.gen_msg(world);
-    // Beaten: no bid again, and no world updates while the round is open.
-    EXPECT_FALSE(pick.said) << cycle << ": " << pick.said->text;
+    if (const auto pick = coordinator.gen_msg(world); pick.said) {
+      said.push_back(said_at(cycle, pick));
+    }
   }
-  // The round closes at 103: awarded to 6, and we talk again.
-  world = world_at(4, 103, {-20.0, 0.0});
-  world.ball.seen_cycle = 103;
-  coordinator.gen_utility(world);
-  const auto after = coordinator.gen_msg(world);
-  ASSERT_TRUE(after.said);
-  EXPECT_EQ(after.said->kind, "ball_status");
-  EXPECT_EQ(coordinator.auction().state(3), TaskState::Awarded);
-  EXPECT_EQ(coordinator.auction().assignees(3), std::vector<int>{6});
-  EXPECT_FALSE(coordinator.current_task());
-  EXPECT_EQ(coordinator.teammate(6).tasks, std::vector<int>{3});
+  // Our bid (40: opponent unknown, 60 m) in our turns 102 and 113; the round
+  // closes at 124 (turn 124 has nothing but the ball left to say) and the
+  // task goes to 6; 6 reports it done, and from 125 we talk every cycle.
+  ASSERT_EQ(said.size(), 5U);
+  EXPECT_EQ(said[0], "102 c4Bid340");
+  EXPECT_EQ(said[1], "113 d4Bid340");
+  EXPECT_EQ(said[2], "124 ball_status");
+  EXPECT_EQ(said[3], "125 ball_status");
+  EXPECT_EQ(said[4], "126 ball_status");
+  EXPECT_FALSE(coordinator.talks_in_turns());
+  EXPECT_EQ(coordinator.auction().state(3), TaskState::Completed);
 }
 
 TEST(CoordinatorTest, ALateBetterBidRevisesAWrongSelfAward) {
@@ -140,37 +160,37 @@ TEST(CoordinatorTest, ALateBetterBidRevisesAWrongSelfAward) {
   EXPECT_TRUE(report.task_events[0].reassigned);
 }
 
-TEST(CoordinatorTest, HoldsAMarkTaskUntilDoneThenReportsIt) {
+TEST(CoordinatorTest, HoldsAMarkTaskUntilDoneThenReportsItInItsTurns) {
   CoordinatorParams params;
   params.auction.bidding_cycles = 1;
   params.hold_cycles = 2;
   params.report_repeats = 2;
   Coordinator coordinator(4, false, params);
-  ASSERT_TRUE(coordinator.inject(mark_task(3, 9), 10));
-  auto world = world_at(4, 10, {-20.0, 0.0});
+  ASSERT_TRUE(coordinator.inject(mark_task(3, 9), 14));
+  auto world = world_at(4, 14, {-20.0, 0.0});
   world.opponents[8].position = {-20.0, 2.0};
-  world.opponents[8].seen_cycle = 10;
   std::vector<std::string> said;
-  for (int cycle = 10; cycle <= 16; ++cycle) {
+  for (int cycle = 14; cycle <= 37; ++cycle) {
     world.cycle = cycle;
     world.teammates[3].seen_cycle = cycle;
     world.opponents[8].seen_cycle = cycle;
+    world.ball.seen_cycle = cycle;
     coordinator.gen_utility(world);
-    if (cycle == 11) {
+    if (cycle == 15) {
       ASSERT_TRUE(coordinator.current_task());
       EXPECT_EQ(coordinator.current_task()->id, 3);
     }
-    const auto pick = coordinator.gen_msg(world);
-    if (pick.said) {
-      said.push_back(pick.said->text);
+    if (const auto pick = coordinator.gen_msg(world); pick.said) {
+      said.push_back(said_at(cycle, pick));
     }
   }
-  // Bid (98 = 100 − 2) at 10, award at 11, near at 11 and 12 → done at 12,
-  // the report said twice (13 is 'd'), then the world updates resume.
-  ASSERT_GE(said.size(), 4U);
-  EXPECT_EQ(said[0], "a4Bid398");
-  EXPECT_EQ(said[2], "c4Done3");
-  EXPECT_EQ(said[3], "d4Done3");
+  // Bid (98 = 100 − 2) in our turn 14, award at 15, near at 15 and 16 →
+  // done at 16; the report in our next two turns (25, 36), then free talk.
+  ASSERT_EQ(said.size(), 4U);
+  EXPECT_EQ(said[0], "14 e4Bid398");
+  EXPECT_EQ(said[1], "25 f4Done3");
+  EXPECT_EQ(said[2], "36 g4Done3");
+  EXPECT_EQ(said[3].substr(0, 3), "37 ");
   EXPECT_EQ(coordinator.auction().state(3), TaskState::Completed);
   EXPECT_FALSE(coordinator.current_task());
 }
@@ -264,6 +284,159 @@ TEST(CoordinatorTest, OnlyEnabledLayersTalk) {
   pick = coordinator.gen_msg(world);
   ASSERT_TRUE(pick.said);
   EXPECT_EQ(pick.said->layer, Layer::Deliberator);
+}
+
+// Eleven Coordinators on rcssserver's hearing rule with hear_max 1: each
+// cycle a robot hears one of the messages its team-mates said the cycle
+// before, picked at random (fixed seed), as hamr-sim does with audio range
+// over the whole pitch. Robot u stands at (−45 + 4u, 20 − 3u), opponent 9 at
+// (−10, −5); the ball is seen every cycle, so robots outside turns would
+// always have something to say.
+class Pitch {
+ public:
+  explicit Pitch(unsigned seed) : rng_(seed) {
+    for (int unum = 1; unum <= 11; ++unum) {
+      robots_.emplace(unum, std::make_unique<Coordinator>(unum, unum == 1));
+    }
+  }
+
+  // Every live robot decides cycle `cycle` after hearing what was said in
+  // the previous one; returns each robot's task events of this cycle.
+  std::map<int, std::vector<TaskEvent>> step(int cycle) {
+    std::map<int, std::vector<TaskEvent>> events;
+    std::map<int, std::string> said;
+    for (auto& [unum, robot] : robots_) {
+      std::vector<std::pair<int, std::string>> candidates;
+      for (const auto& [speaker, text] : said_) {
+        if (speaker != unum) {
+          candidates.emplace_back(speaker, text);
+        }
+      }
+      if (!candidates.empty()) {
+        const auto& [speaker, text] = candidates[std::uniform_int_distribution<std::size_t>(
+            0, candidates.size() - 1)(rng_)];
+        robot->hear(teammate_says(speaker, text, cycle), cycle);
+      }
+      const auto world = world_of(unum, cycle);
+      robot->gen_utility(world);
+      if (const auto pick = robot->gen_msg(world); pick.said) {
+        said[unum] = pick.said->text;
+      }
+      events[unum] = robot->take_report().task_events;
+    }
+    said_ = std::move(said);
+    return events;
+  }
+
+  Coordinator& robot(int unum) { return *robots_.at(unum); }
+  const std::map<int, std::unique_ptr<Coordinator>>& robots() const { return robots_; }
+  void kill(int unum) {
+    robots_.erase(unum);
+    said_.erase(unum);
+  }
+
+  static world::WorldState world_of(int unum, int cycle) {
+    auto world = world_at(unum, cycle, {-45.0 + 4.0 * unum, 20.0 - 3.0 * unum});
+    world.opponents[8].position = {-10.0, -5.0};
+    world.opponents[8].seen_cycle = cycle;
+    world.ball.position = {0.0, 0.0};
+    world.ball.seen_cycle = cycle;
+    return world;
+  }
+
+ private:
+  std::mt19937 rng_;
+  std::map<int, std::unique_ptr<Coordinator>> robots_;
+  std::map<int, std::string> said_;
+};
+
+// The best bidder among `unums` by the auction's rule (utility, then the
+// lower number), for mark task `task`.
+int best_bidder(Pitch& pitch, const Task& task, const std::vector<int>& unums, int cycle) {
+  int best = 0;
+  int best_wire = -1;
+  for (const int unum : unums) {
+    const int wire = MessageCodec::quantize_utility(
+        pitch.robot(unum).task_utility_for(task, Pitch::world_of(unum, cycle)));
+    if (wire > best_wire) {
+      best = unum;
+      best_wire = wire;
+    }
+  }
+  return best;
+}
+
+TEST(CoordinatorTest, ElevenRobotsHearingOneMessageACycleAgreeOnOneHolderAndReplaceItWhenItDies) {
+  const Task task = mark_task(7, 9);
+  for (const unsigned seed : {1U, 2U, 3U, 4U, 5U}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    Pitch pitch(seed);
+    for (int cycle = 1; cycle < 100; ++cycle) {
+      (void)pitch.step(cycle);
+    }
+    std::vector<int> all;
+    for (int unum = 1; unum <= 11; ++unum) {
+      all.push_back(unum);
+    }
+    const int first = best_bidder(pitch, task, all, 100);
+    // The manager's lines reach the robots up to four cycles apart.
+    std::map<int, int> awarded_at;
+    for (int cycle = 100; cycle < 150; ++cycle) {
+      for (int unum = 1; unum <= 11; ++unum) {
+        if (cycle == 100 + unum % 5) {
+          ASSERT_TRUE(pitch.robot(unum).inject(task, cycle));
+        }
+      }
+      for (const auto& [unum, events] : pitch.step(cycle)) {
+        for (const auto& event : events) {
+          if (event.to == TaskState::Awarded) {
+            EXPECT_EQ(event.assignees, std::vector<int>{first}) << "robot " << unum << " at " << cycle;
+            awarded_at.emplace(unum, cycle);
+          }
+        }
+      }
+    }
+    ASSERT_EQ(awarded_at.size(), 11U);
+    for (const auto& [unum, cycle] : awarded_at) {
+      // Queued → bidding at arrival, the award 24 cycles later.
+      EXPECT_EQ(cycle, 100 + unum % 5 + 24) << "robot " << unum;
+      EXPECT_EQ(pitch.robot(unum).auction().state(7), TaskState::Underway) << "robot " << unum;
+    }
+
+    pitch.kill(first);
+    std::vector<int> survivors;
+    for (int unum = 1; unum <= 11; ++unum) {
+      if (unum != first) {
+        survivors.push_back(unum);
+      }
+    }
+    const int second = best_bidder(pitch, task, survivors, 150);
+    std::map<int, int> noticed_at;
+    std::map<int, int> reawarded_at;
+    for (int cycle = 150; cycle < 250; ++cycle) {
+      for (const auto& [unum, events] : pitch.step(cycle)) {
+        for (const auto& event : events) {
+          if (event.reason == "assignee " + std::to_string(first) + " silent") {
+            noticed_at.emplace(unum, cycle);
+          }
+          if (event.to == TaskState::Awarded) {
+            EXPECT_EQ(event.assignees, std::vector<int>{second}) << "robot " << unum;
+            EXPECT_TRUE(event.reassigned);
+            reawarded_at.emplace(unum, cycle);
+          }
+        }
+      }
+    }
+    ASSERT_EQ(noticed_at.size(), survivors.size());
+    ASSERT_EQ(reawarded_at.size(), survivors.size());
+    // Everyone heard the dead holder's last claim in the same cycle, so
+    // everyone notices its silence, and re-awards, in the same cycle.
+    for (const int unum : survivors) {
+      EXPECT_EQ(noticed_at[unum], noticed_at[survivors.front()]) << "robot " << unum;
+      EXPECT_EQ(reawarded_at[unum], noticed_at[unum] + 24) << "robot " << unum;
+      EXPECT_EQ(pitch.robot(unum).auction().assignees(7), std::vector<int>{second});
+    }
+  }
 }
 
 }  // namespace

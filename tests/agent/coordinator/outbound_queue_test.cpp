@@ -36,6 +36,18 @@ TEST(OutboundQueueTest, OnlyTheCoordinatorTalksByDefault) {
   EXPECT_EQ(pick.muted, 1);
 }
 
+TEST(OutboundQueueTest, WithholdSaysNothingBlocksEnabledLayersAndEmpties) {
+  OutboundQueue queue;
+  queue.push({Layer::Coordinator, 40, "bid", "a2"});
+  queue.push({Layer::Controller, 90, "ball_status", "a1"});
+  const auto pick = queue.withhold();
+  EXPECT_FALSE(pick.said);
+  ASSERT_EQ(pick.blocked.size(), 1U);
+  EXPECT_EQ(pick.blocked[0].text, "a2");
+  EXPECT_EQ(pick.muted, 1);
+  EXPECT_EQ(queue.size(), 0U);
+}
+
 TEST(OutboundQueueTest, LayerNamesRoundTrip) {
   for (const Layer layer : kAllLayers) {
     EXPECT_EQ(layer_from_string(to_string(layer)), layer);
