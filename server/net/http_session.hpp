@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <deque>
 #include <memory>
 #include <optional>
@@ -44,26 +45,31 @@ class HttpSession : public Closable, public std::enable_shared_from_this<HttpSes
  private:
   void do_read();
   void on_read(boost::beast::error_code ec, std::size_t bytes);
-  void on_limit_exceeded(boost::beast::http::status status, std::string_view message);
   void upgrade(Request request);
-  void queue_response(Response response);
+  void queue_response(Response response, unsigned version, bool keep_alive);
   void do_write();
   void on_write(boost::beast::error_code ec, std::size_t bytes, bool close);
   void do_close();
+  void do_drain();
+  void on_drain(boost::beast::error_code ec, std::size_t bytes);
 
   boost::beast::tcp_stream stream_;
   boost::beast::flat_buffer buffer_;
   std::optional<boost::beast::http::request_parser<boost::beast::http::string_body>> parser_;
+  std::array<char, 4096> drain_buffer_{};
   const Handlers& handlers_;
   EventHub& hub_;
   std::shared_ptr<SessionRegistry> registry_;
   SessionLimits limits_;
   SessionRegistry::Id registry_id_ = 0;
   boost::asio::ip::tcp::endpoint remote_;
+  // Responses in request order; front() is being written when writing_.
   std::deque<Response> queue_;
   bool reading_ = false;
   bool writing_ = false;
-  bool closing_ = false;
+  bool closing_ = false;  // no further requests: close once queue_ is written
+  bool closed_ = false;   // our side is shut down; only draining remains
+  bool upgraded_ = false;
 };
 
 }  // namespace hamr::server::net

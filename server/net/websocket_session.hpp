@@ -62,7 +62,7 @@ class WebSocketSession : public Subscriber,
   void do_write();
   void on_write(boost::beast::error_code ec, std::size_t bytes);
   void do_close();
-  void finish();
+  void on_close(boost::beast::error_code ec);
   void enqueue_locked(const HubMessage& message);
 
   boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;
