@@ -22,15 +22,15 @@ struct Page {
 
 // GET /matches filters; unset = any.
 struct MatchFilter {
-  std::optional<std::string> status;
-  std::optional<std::string> team;          // either side's name
-  std::optional<std::string> architecture;  // either side's architecture
+  std::optional<std::string> status = std::nullopt;
+  std::optional<std::string> team = std::nullopt;          // either side's name
+  std::optional<std::string> architecture = std::nullopt;  // either side's architecture
 };
 
 // GET /matches/{id}/tasks filters; unset = any.
 struct TaskFilter {
-  std::optional<std::string> side;
-  std::optional<std::string> status;
+  std::optional<std::string> side = std::nullopt;
+  std::optional<std::string> status = std::nullopt;
 };
 
 // The history lists of a match.
@@ -40,11 +40,11 @@ enum class HistoryKind { Events, Utilities, Bids, Awards, Messages };
 // event kind (events) or the message kind (messages); direction only
 // applies to messages.
 struct HistoryFilter {
-  std::optional<std::string> robot;  // "left-4"
-  std::optional<int> from;
-  std::optional<int> to;
-  std::optional<std::string> kind;
-  std::optional<std::string> direction;
+  std::optional<std::string> robot = std::nullopt;  // "left-4"
+  std::optional<int> from = std::nullopt;
+  std::optional<int> to = std::nullopt;
+  std::optional<std::string> kind = std::nullopt;
+  std::optional<std::string> direction = std::nullopt;
 };
 
 // The read side of the store: every query the API serves, returning JSON in

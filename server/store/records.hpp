@@ -28,14 +28,16 @@ struct NewMatch {
 
 // A change to a match; unset fields keep their value.
 struct MatchUpdate {
-  std::optional<std::string> status;  // starting|running|finished|failed|aborted|stopped
-  std::optional<std::string> started_at;  // "now" stamps the current time
-  std::optional<std::string> ended_at;    // "now" stamps the current time
-  std::optional<int> left_score;
-  std::optional<int> right_score;
-  std::optional<int> cycle;
-  std::optional<std::string> play_mode;
-  std::optional<std::string> error;
+  // starting|running|finished|failed|aborted|stopped
+  std::optional<std::string> status = std::nullopt;
+  // ISO 8601 UTC; "now" stamps the current time
+  std::optional<std::string> started_at = std::nullopt;
+  std::optional<std::string> ended_at = std::nullopt;
+  std::optional<int> left_score = std::nullopt;
+  std::optional<int> right_score = std::nullopt;
+  std::optional<int> cycle = std::nullopt;
+  std::optional<std::string> play_mode = std::nullopt;
+  std::optional<std::string> error = std::nullopt;
 };
 
 // A robot slot of a match, created before its first process starts.
@@ -47,8 +49,8 @@ struct NewRobot {
 
 // A robot process that ended (waitpid result) at a server cycle.
 struct ProcessExit {
-  std::optional<int> code;    // exit status, when it exited
-  std::optional<int> signal;  // signal number, when a signal ended it
+  std::optional<int> code = std::nullopt;    // exit status, when it exited
+  std::optional<int> signal = std::nullopt;  // signal number, when a signal ended it
   int cycle = 0;
   bool killed_by_request = false;  // the manager's kill endpoint sent the signal
 };
@@ -61,7 +63,7 @@ struct NewTask {
   int priority = 0;
   int deadline_cycles = 0;
   int robots_needed = 1;
-  std::optional<std::string> robot;  // "left-4": handed to that robot only
+  std::optional<std::string> robot = std::nullopt;  // "left-4": handed to that robot only
   int created_cycle = 0;
 };
 

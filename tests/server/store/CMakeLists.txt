@@ -1,1 +1,11 @@
-# Placeholder: filled in by the folder's owner.
+hamr_add_test(server_store_test
+  SOURCES
+    csv_test.cpp
+    database_test.cpp
+    migrations_test.cpp
+    queries_test.cpp
+    recorder_test.cpp
+    robot_id_test.cpp
+    telemetry_writer_test.cpp
+  DEPS hamr::server_store SQLiteCpp
+)

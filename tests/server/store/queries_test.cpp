@@ -1,0 +1,282 @@
+#include "server/store/queries.hpp"
+
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/server/store/store_fixture.hpp"
+
+namespace hamr::server::store {
+namespace {
+
+using nlohmann::json;
+
+class QueriesTest : public testing::StoreFixture {
+ protected:
+  int inject(const std::string& side, const std::string& kind = "mark") {
+    NewTask task;
+    task.side = side;
+    task.kind = kind;
+    task.params = {{"unum", 9}};
+    task.created_cycle = 100;
+    return writer_->call([&](Recorder& r) { return r.create_task(match_, task); }).get().value();
+  }
+  void task_state(const std::string& robot, int cycle, int task, const char* to, json assignees) {
+    emit(robot, cycle, {{"event", "task_state"}, {"task", task}, {"from", nullptr}, {"to", to},
+                        {"assignees", assignees}, {"reassigned", false}, {"reason", ""}});
+  }
+};
+
+TEST_F(QueriesTest, MatchObjectHasTheContractShape) {
+  auto row = queries_->match(match_);
+  ASSERT_TRUE(row) << row.error().message;
+  EXPECT_EQ(*row, json::parse(R"({
+    "id":1,"status":"starting","created_at":"2026-12-15T02:00:00Z","started_at":null,
+    "ended_at":null,"config":{"left":{"name":"HAMR"},"right":{"name":"Reactive"},"seed":7},
+    "left":{"name":"HAMR","architecture":"hamr","score":0},
+    "right":{"name":"Reactive","architecture":"reactive","score":0},
+    "cycle":0,"play_mode":"before_kick_off","error":null,
+    "ports":{"player":6000,"trainer":6001,"coach":6002}})"));
+  auto missing = queries_->match(42);
+  ASSERT_FALSE(missing);
+  EXPECT_EQ(missing.error(), (StoreError{kMatchNotFound, "no match 42"}));
+}
+
+TEST_F(QueriesTest, ListMatchesFiltersAndPages) {
+  create_match("Alpha", "reactive", "HAMR", "hamr", 1);                  // 2
+  const auto third = create_match("Alpha", "reactive", "Beta", "reactive", 1);  // 3
+  writer_->call([&](Recorder& r) { return r.update_match(third, {.status = "running"}); }).get();
+
+  auto all = queries_->list_matches({}, Page{.limit = 2, .offset = 0});
+  ASSERT_TRUE(all);
+  EXPECT_EQ((*all)["total"], 3);
+  EXPECT_EQ((*all)["limit"], 2);
+  EXPECT_EQ((*all)["offset"], 0);
+  ASSERT_EQ((*all)["items"].size(), 2U);
+  EXPECT_EQ((*all)["items"][0]["id"], 3);  // newest first
+  EXPECT_EQ((*all)["items"][1]["id"], 2);
+  auto rest = queries_->list_matches({}, Page{.limit = 2, .offset = 2});
+  ASSERT_TRUE(rest);
+  ASSERT_EQ((*rest)["items"].size(), 1U);
+  EXPECT_EQ((*rest)["items"][0]["id"], 1);
+
+  auto ids = [&](const MatchFilter& filter) {
+    std::vector<int> out;
+    auto list = queries_->list_matches(filter, Page{});
+    EXPECT_TRUE(list);
+    for (const auto& item : (*list)["items"]) out.push_back(item["id"].get<int>());
+    return out;
+  };
+  EXPECT_EQ(ids({.team = "HAMR"}), (std::vector<int>{2, 1}));
+  EXPECT_EQ(ids({.architecture = "hamr"}), (std::vector<int>{2, 1}));
+  EXPECT_EQ(ids({.status = "running"}), (std::vector<int>{3}));
+  EXPECT_EQ(ids({.status = "starting", .team = "Alpha"}), (std::vector<int>{2}));
+  EXPECT_EQ(ids({.team = "Nobody"}), (std::vector<int>{}));
+  EXPECT_EQ(*queries_->matches_running(), 3);
+}
+
+TEST_F(QueriesTest, RobotsInOrderWithTheContractShape) {
+  auto list = queries_->robots(match_);
+  ASSERT_TRUE(list);
+  const auto& items = (*list)["items"];
+  ASSERT_EQ(items.size(), 6U);
+  EXPECT_EQ(items[0], json::parse(R"({"id":"left-1","side":"left","unum":1,"team":"HAMR",
+      "goalie":true,"state":"running","pid":1001,"restarts":0,"killed_by_request":false,
+      "exit":null,"last_cycle":0,"task":null,"stamina":null})"));
+  EXPECT_EQ(items[2]["id"], "left-3");
+  EXPECT_EQ(items[3]["id"], "right-1");
+  EXPECT_EQ(items[3]["team"], "Reactive");
+  EXPECT_EQ(queries_->robot(match_, "right-7").error().code, kRobotNotFound);
+  EXPECT_EQ(queries_->robot(match_, "left7").error().code, kRobotNotFound);
+  EXPECT_EQ(queries_->robots(77).error().code, kMatchNotFound);
+}
+
+TEST_F(QueriesTest, TasksFilterBySideAndStatus) {
+  const int a = inject("left");
+  const int b = inject("left", "goto");
+  const int c = inject("right");
+  task_state("left-1", 120, a, "awarded", {2});
+  writer_->flush();
+  auto ids = [&](const TaskFilter& filter, Page page = {}) {
+    std::vector<int> out;
+    auto list = queries_->tasks(match_, filter, page);
+    EXPECT_TRUE(list) << list.error().message;
+    for (const auto& item : (*list)["items"]) out.push_back(item["id"].get<int>());
+    return out;
+  };
+  EXPECT_EQ(ids({}), (std::vector<int>{a, b, c}));
+  EXPECT_EQ(ids({.side = "left"}), (std::vector<int>{a, b}));
+  EXPECT_EQ(ids({.side = "left", .status = "queued"}), (std::vector<int>{b}));
+  EXPECT_EQ(ids({.status = "awarded"}), (std::vector<int>{a}));
+  EXPECT_EQ(ids({}, Page{.limit = 1, .offset = 1}), (std::vector<int>{b}));
+  auto one = queries_->task(match_, a);
+  ASSERT_TRUE(one);
+  EXPECT_EQ(*one, json::parse(R"({"id":1,"match":1,"side":"left","kind":"mark",
+      "params":{"unum":9},"priority":0,"deadline_cycles":0,"robots_needed":1,"robot":null,
+      "status":"awarded","assignees":[2],"created_cycle":100,"awarded_cycle":120,
+      "ended_cycle":null,"reassignments":0,
+      "events":[{"cycle":120,"robot":"left-1","from":null,"to":"awarded","assignees":[2],
+                 "reassigned":false,"reason":""}]})"));
+  auto list = queries_->tasks(match_, {}, Page{});
+  EXPECT_EQ((*list)["total"], 3);
+  EXPECT_EQ((*list)["items"][0]["events"].size(), 1U);
+  EXPECT_EQ(queries_->task(match_, 7).error().code, kTaskNotFound);
+}
+
+TEST_F(QueriesTest, HistoryFiltersPagesAndOrders) {
+  // Out-of-order cycles across robots: the list orders by cycle, then by
+  // insertion within a cycle.
+  for (int cycle : {5, 3, 9, 3, 7}) {
+    emit("left-1", cycle, {{"event", "utility"}, {"what", "mark"}, {"target", 9},
+                           {"utility", cycle * 1.0}, {"wire", cycle}});
+    emit("left-2", cycle, {{"event", "utility"}, {"what", "task"}, {"target", 3},
+                           {"utility", cycle * 2.0}, {"wire", cycle}});
+  }
+  writer_->flush();
+  auto list = [&](const HistoryFilter& filter, Page page = {}) {
+    auto out = queries_->history(match_, HistoryKind::Utilities, filter, page);
+    EXPECT_TRUE(out) << out.error().message;
+    return *out;
+  };
+  auto all = list({});
+  EXPECT_EQ(all["total"], 10);
+  std::vector<std::pair<int, std::string>> order;
+  for (const auto& item : all["items"]) order.emplace_back(item["cycle"], item["robot"]);
+  EXPECT_EQ(order, (std::vector<std::pair<int, std::string>>{
+                       {3, "left-1"}, {3, "left-2"}, {3, "left-1"}, {3, "left-2"},
+                       {5, "left-1"}, {5, "left-2"}, {7, "left-1"}, {7, "left-2"},
+                       {9, "left-1"}, {9, "left-2"}}));
+  EXPECT_EQ(list({.robot = "left-2"})["total"], 5);
+  EXPECT_EQ(list({.robot = "left-2", .from = 4, .to = 7})["total"], 2);
+  EXPECT_EQ(list({.from = 9})["total"], 2);
+  EXPECT_EQ(list({.kind = "mark"})["total"], 5);
+  auto page = list({.robot = "left-1"}, Page{.limit = 2, .offset = 1});
+  EXPECT_EQ(page["total"], 5);
+  EXPECT_EQ(page["limit"], 2);
+  EXPECT_EQ(page["offset"], 1);
+  ASSERT_EQ(page["items"].size(), 2U);
+  EXPECT_EQ(page["items"][0]["cycle"], 3);
+  EXPECT_EQ(page["items"][1]["cycle"], 5);
+
+  EXPECT_EQ(queries_->history(match_, HistoryKind::Bids, {.robot = "both"}, Page{}).error().code,
+            kRobotNotFound);
+  EXPECT_EQ(queries_->history(99, HistoryKind::Bids, {}, Page{}).error().code, kMatchNotFound);
+}
+
+TEST_F(QueriesTest, MessagesFilterByDirectionAndKind) {
+  emit("left-1", 10, {{"event", "say"}, {"kind", "bid"}, {"layer", "coordinator"}, {"text", "a"}});
+  emit("left-1", 10, {{"event", "blocked"}, {"kind", "coverage"}, {"layer", "coordinator"},
+                      {"text", "b"}});
+  emit("left-2", 11, {{"event", "heard"}, {"kind", "bid"}, {"from", 1}, {"text", "a"},
+                      {"decoded", true}});
+  writer_->flush();
+  auto count = [&](const HistoryFilter& filter) {
+    return (*queries_->history(match_, HistoryKind::Messages, filter, Page{}))["total"].get<int>();
+  };
+  EXPECT_EQ(count({}), 3);
+  EXPECT_EQ(count({.direction = "heard"}), 1);
+  EXPECT_EQ(count({.kind = "bid"}), 2);
+  EXPECT_EQ(count({.kind = "bid", .direction = "sent"}), 1);
+}
+
+TEST_F(QueriesTest, HistoryAsCsv) {
+  emit("left-1", 10, {{"event", "say"}, {"kind", "bid"}, {"layer", "coordinator"},
+                      {"text", "a,\"b\""}});
+  emit("left-2", 12, {{"event", "award"}, {"assignees", {2, 3}}, {"reassigned", true},
+                      {"self", true}, {"task", 4}});
+  writer_->flush();
+  auto messages = queries_->history_csv(match_, HistoryKind::Messages, {}, Page{});
+  ASSERT_TRUE(messages);
+  EXPECT_EQ(*messages,
+            "cycle,robot,direction,layer,kind,text,from\r\n"
+            "10,left-1,sent,coordinator,bid,\"a,\"\"b\"\"\",\r\n");
+  auto awards = queries_->history_csv(match_, HistoryKind::Awards, {}, Page{});
+  ASSERT_TRUE(awards);
+  EXPECT_EQ(*awards,
+            "cycle,robot,task,assignees,reassigned,self\r\n"
+            "12,left-2,4,\"[2,3]\",true,true\r\n");
+}
+
+TEST_F(QueriesTest, SummaryOnCraftedData) {
+  writer_->call([&](Recorder& r) {
+    return r.update_match(match_, {.status = "finished", .left_score = 2, .cycle = 6000});
+  }).get();
+  // Messages: left-1 says twice (coordinator), left-2 hears one of them,
+  // one blocked sequencer message, a heard text nobody said.
+  emit("left-1", 10, {{"event", "say"}, {"kind", "bid"}, {"layer", "coordinator"}, {"text", "x"}});
+  emit("left-1", 20, {{"event", "say"}, {"kind", "bid"}, {"layer", "coordinator"}, {"text", "y"}});
+  emit("left-2", 21, {{"event", "heard"}, {"kind", "bid"}, {"from", 1}, {"text", "y"},
+                      {"decoded", true}});
+  emit("left-2", 22, {{"event", "heard"}, {"kind", "malformed"}, {"from", 3}, {"text", "?"},
+                      {"decoded", false}});
+  emit("left-3", 20, {{"event", "blocked"}, {"kind", "ball_status"}, {"layer", "sequencer"},
+                      {"text", "z"}});
+  emit("right-1", 30, {{"event", "say"}, {"kind", "utility"}, {"layer", "coordinator"},
+                       {"text", "u"}});
+  // Tasks: 1 held by left-2 then killed at 812, re-awarded to left-3 at 826;
+  // 2 completed; 51 expired.
+  const int held = inject("left");
+  const int done = inject("left");
+  const int expired = inject("right");
+  task_state("left-1", 120, held, "awarded", {2});
+  task_state("left-1", 200, done, "completed", {1});
+  task_state("right-1", 300, expired, "expired", json::array());
+  writer_->flush();
+  writer_->call([&](Recorder& r) {
+    return r.robot_exited(match_, RobotId{"left", 2},
+                          {.signal = 9, .cycle = 812, .killed_by_request = true});
+  }).get();
+  // An award at the kill cycle that still names the dead robot is no re-award.
+  emit("left-1", 812, {{"event", "award"}, {"assignees", {2}}, {"reassigned", false},
+                       {"self", false}, {"task", held}});
+  emit("left-3", 826, {{"event", "award"}, {"assignees", {3}}, {"reassigned", true},
+                       {"self", true}, {"task", held}});
+  task_state("left-1", 830, held, "awarded", {3});
+  writer_->flush();
+
+  auto summary = queries_->summary(match_);
+  ASSERT_TRUE(summary) << summary.error().message;
+  EXPECT_EQ(*summary, json::parse(R"({
+    "match":1,"status":"finished","score":{"left":2,"right":0},"cycles":6000,
+    "messages":{
+      "left":{"coordinator":{"sent":2,"heard":1,"blocked":0},
+              "sequencer":{"sent":0,"heard":0,"blocked":1},
+              "unknown":{"sent":0,"heard":1,"blocked":0}},
+      "right":{"coordinator":{"sent":1,"heard":0,"blocked":0}}},
+    "tasks":{"injected":3,"completed":1,"failed":0,"expired":1,"cancelled":0},
+    "kills":[{"robot":"left-2","cycle":812,"tasks":[1],"reawarded_after_cycles":14}],
+    "telemetry":{"stored":12,"dropped":0}})"));
+  EXPECT_EQ(queries_->summary(5).error().code, kMatchNotFound);
+}
+
+TEST_F(QueriesTest, ReadsWhileTheWriterWrites) {
+  std::thread producer([&] {
+    for (int cycle = 0; cycle < 2000; ++cycle) {
+      emit("left-1", cycle, {{"event", "bid"}, {"own", true}, {"task", 1}, {"unum", 1},
+                             {"utility", 50}});
+    }
+  });
+  std::vector<std::thread> readers;
+  for (int i = 0; i < 3; ++i) {
+    readers.emplace_back([&] {
+      std::int64_t last = 0;
+      for (int n = 0; n < 50; ++n) {
+        auto list = queries_->history(match_, HistoryKind::Bids, {}, Page{.limit = 10});
+        ASSERT_TRUE(list) << list.error().message;
+        const auto total = (*list)["total"].get<std::int64_t>();
+        EXPECT_GE(total, last);  // committed rows never disappear
+        last = total;
+      }
+    });
+  }
+  producer.join();
+  for (auto& reader : readers) reader.join();
+  writer_->flush();
+  EXPECT_EQ((*queries_->history(match_, HistoryKind::Bids, {}, Page{}))["total"], 2000);
+}
+
+}  // namespace
+}  // namespace hamr::server::store

@@ -1,0 +1,269 @@
+#include "server/store/telemetry_writer.hpp"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <SQLiteCpp/Database.h>
+
+#include "server/store/queries.hpp"
+#include "tests/server/store/store_fixture.hpp"
+
+namespace hamr::server::store {
+namespace {
+
+using nlohmann::json;
+
+std::string bid_line(int cycle) {
+  return json{{"event", "bid"}, {"cycle", cycle}, {"own", false}, {"robot", 1},
+              {"task", 1},      {"team", "HAMR"}, {"unum", 2},    {"utility", 40}}
+      .dump();
+}
+
+// A writer (options chosen by the test) on an in-memory database with one
+// match and robot left-1.
+struct SmallStore {
+  explicit SmallStore(WriterOptions options) {
+    auto opened = TelemetryWriter::open(":memory:", options);
+    EXPECT_TRUE(opened);
+    writer = std::move(*opened);
+    match = writer
+                ->call([](Recorder& r) -> Result<std::int64_t> {
+                  NewMatch m;
+                  m.config = json::object();
+                  m.left_name = "HAMR";
+                  m.left_architecture = "hamr";
+                  m.right_name = "Other";
+                  m.right_architecture = "reactive";
+                  auto id = r.create_match(m);
+                  if (!id) return id;
+                  if (auto added = r.add_robot(*id, {RobotId{"left", 1}, "HAMR", false}); !added) {
+                    return tl::unexpected(added.error());
+                  }
+                  return id;
+                })
+                .get()
+                .value();
+  }
+  std::unique_ptr<TelemetryWriter> writer;
+  std::int64_t match = 0;
+};
+
+TEST(TelemetryWriterTest, FlushCommitsEverythingSubmittedBefore) {
+  SmallStore store(WriterOptions{.batch_records = 100, .batch_window = std::chrono::hours(1)});
+  for (int cycle = 0; cycle < 250; ++cycle) {
+    ASSERT_TRUE(store.writer->submit(store.match, "left-1", bid_line(cycle)));
+  }
+  // With a window of an hour only full batches or the flush commit.
+  store.writer->flush();
+  const auto stats = store.writer->stats();
+  EXPECT_EQ(stats.submitted, 250U);
+  EXPECT_EQ(stats.stored, 250U);
+  EXPECT_EQ(stats.dropped, 0U);
+  EXPECT_EQ(stats.bad_lines, 0U);
+  auto queries = Queries::open(store.writer->uri());
+  ASSERT_TRUE(queries);
+  EXPECT_EQ((*(*queries)->history(store.match, HistoryKind::Bids, {}, Page{}))["total"], 250);
+}
+
+TEST(TelemetryWriterTest, BatchesHoldAtMostBatchRecords) {
+  SmallStore store(WriterOptions{.batch_records = 10, .batch_window = std::chrono::hours(1)});
+  const auto before = store.writer->stats().batches;
+  for (int cycle = 0; cycle < 95; ++cycle) {
+    ASSERT_TRUE(store.writer->submit(store.match, "left-1", bid_line(cycle)));
+  }
+  store.writer->flush();
+  const auto batches = store.writer->stats().batches - before;
+  // 95 lines and one flush marker in batches of at most 10 records.
+  EXPECT_GE(batches, 10U);
+  EXPECT_EQ(store.writer->stats().stored, 95U);
+}
+
+TEST(TelemetryWriterTest, WindowCommitsAPartialBatchWithoutFlush) {
+  SmallStore store(WriterOptions{.batch_records = 1000, .batch_window = std::chrono::milliseconds(5)});
+  ASSERT_TRUE(store.writer->submit(store.match, "left-1", bid_line(1)));
+  // No flush: the window alone must commit the one line. Poll the committed
+  // count with a generous deadline (the failure guard, not the wait).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (store.writer->stats().stored < 1 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::yield();
+  }
+  EXPECT_EQ(store.writer->stats().stored, 1U);
+}
+
+TEST(TelemetryWriterTest, OverflowIsDroppedAndCountedPerRobot) {
+  SmallStore store(WriterOptions{.queue_capacity = 8, .batch_records = 1000,
+                                 .batch_window = std::chrono::hours(1)});
+  // Hold the writer thread inside a call so the queue cannot drain.
+  std::promise<void> release;
+  auto released = release.get_future().share();
+  std::promise<void> entered;
+  auto blocked = store.writer->call([&, released](Recorder&) {
+    entered.set_value();
+    released.wait();
+  });
+  entered.get_future().wait();
+  int accepted = 0;
+  int refused = 0;
+  for (int cycle = 0; cycle < 20; ++cycle) {
+    if (store.writer->submit(store.match, "left-1", bid_line(cycle))) {
+      ++accepted;
+    } else {
+      ++refused;
+    }
+  }
+  EXPECT_EQ(accepted, 8);
+  EXPECT_EQ(refused, 12);
+  EXPECT_FALSE(store.writer->submit(store.match, "left-9", bid_line(0)));
+  release.set_value();
+  blocked.get();
+  store.writer->flush();
+  const auto stats = store.writer->stats();
+  EXPECT_EQ(stats.dropped, 13U);
+  EXPECT_EQ(stats.stored, 8U);
+  auto db = Database::open(store.writer->uri(), Database::Mode::Read);
+  ASSERT_TRUE(db);
+  EXPECT_EQ(db->sqlite().execAndGet("SELECT manager_dropped FROM robots").getInt(), 12);
+  EXPECT_EQ(db->sqlite().execAndGet("SELECT telemetry_dropped FROM matches").getInt(), 13);
+  auto queries = Queries::open(store.writer->uri());
+  ASSERT_TRUE(queries);
+  EXPECT_EQ((*(*queries)->summary(store.match))["telemetry"]["dropped"], 13);
+}
+
+TEST(TelemetryWriterTest, WorkRunsInSubmissionOrderAndResultsAfterCommit) {
+  SmallStore store(WriterOptions{});
+  ASSERT_TRUE(store.writer->submit(store.match, "left-1", bid_line(5)));
+  auto queries = Queries::open(store.writer->uri());
+  ASSERT_TRUE(queries);
+  // The call runs after the line (same queue) and its result arrives after
+  // the commit, so the reader sees both.
+  auto updated = store.writer->call([&](Recorder& r) {
+    return r.update_match(store.match, {.status = "running"});
+  }).get();
+  ASSERT_TRUE(updated);
+  EXPECT_EQ((*(*queries)->match(store.match))["status"], "running");
+  EXPECT_EQ((*(*queries)->history(store.match, HistoryKind::Bids, {}, Page{}))["total"], 1);
+
+  store.writer->post([](Recorder&) { throw std::runtime_error("boom"); });
+  store.writer->flush();
+  EXPECT_EQ(store.writer->stats().failed, 1U);
+}
+
+TEST(TelemetryWriterTest, DestructorCommitsWhatIsQueued) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("hamr-writer-dtor-" + std::to_string(::getpid()) + ".db");
+  std::filesystem::remove(path);
+  {
+    auto writer = TelemetryWriter::open(path.string(),
+                                        WriterOptions{.batch_window = std::chrono::hours(1)});
+    ASSERT_TRUE(writer);
+    (*writer)->call([](Recorder& r) {
+      NewMatch m;
+      m.config = json::object();
+      m.left_name = "A";
+      m.left_architecture = "hamr";
+      m.right_name = "B";
+      m.right_architecture = "hamr";
+      EXPECT_TRUE(r.create_match(m));
+      EXPECT_TRUE(r.add_robot(1, {RobotId{"left", 1}, "A", false}));
+    }).get();
+    for (int cycle = 0; cycle < 30; ++cycle) {
+      ASSERT_TRUE((*writer)->submit(1, "left-1", bid_line(cycle)));
+    }
+  }
+  {
+    SQLite::Database db(path.string(), SQLite::OPEN_READONLY);
+    EXPECT_EQ(db.execAndGet("SELECT COUNT(*) FROM bids").getInt(), 30);
+  }
+  std::filesystem::remove(path);
+  std::filesystem::remove(path.string() + "-wal");
+  std::filesystem::remove(path.string() + "-shm");
+}
+
+// Crash safety: a child process writes batches of 100 lines to a file
+// database and reports each one after flush() returned; the parent SIGKILLs
+// it mid-stream. The file must pass integrity_check and hold every reported
+// batch.
+TEST(TelemetryWriterTest, SigkillKeepsEveryCommittedBatch) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("hamr-writer-crash-" + std::to_string(::getpid()) + ".db");
+  std::filesystem::remove(path);
+  int pipe_fds[2];
+  ASSERT_EQ(::pipe(pipe_fds), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::close(pipe_fds[0]);
+    auto writer = TelemetryWriter::open(path.string(), WriterOptions{.batch_records = 64});
+    if (!writer) ::_exit(2);
+    auto made = (*writer)
+                    ->call([](Recorder& r) {
+                      NewMatch m;
+                      m.config = json::object();
+                      m.left_name = "A";
+                      m.left_architecture = "hamr";
+                      m.right_name = "B";
+                      m.right_architecture = "hamr";
+                      return r.create_match(m).and_then([&](std::int64_t id) {
+                        return r.add_robot(id, {RobotId{"left", 1}, "A", false});
+                      });
+                    })
+                    .get();
+    if (!made) ::_exit(3);
+    for (int batch = 1;; ++batch) {
+      for (int i = 0; i < 100; ++i) (*writer)->submit(1, "left-1", bid_line(batch));
+      (*writer)->flush();
+      const std::string report = std::to_string(batch) + "\n";
+      if (::write(pipe_fds[1], report.data(), report.size()) < 0) ::_exit(4);
+    }
+  }
+  ::close(pipe_fds[1]);
+  // Read reports until 20 batches are committed (or the child dies).
+  int reported = 0;
+  std::string pending;
+  while (reported < 20) {
+    pollfd fd{pipe_fds[0], POLLIN, 0};
+    ASSERT_EQ(::poll(&fd, 1, 30000), 1) << "child reported nothing for 30 s";
+    char buffer[256];
+    const auto n = ::read(pipe_fds[0], buffer, sizeof buffer);
+    ASSERT_GT(n, 0) << "child ended before reporting 20 batches";
+    pending.append(buffer, static_cast<std::size_t>(n));
+    for (auto end = pending.find('\n'); end != std::string::npos; end = pending.find('\n')) {
+      reported = std::stoi(pending.substr(0, end));
+      pending.erase(0, end + 1);
+    }
+  }
+  ASSERT_EQ(::kill(child, SIGKILL), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  ::close(pipe_fds[0]);
+
+  {
+    SQLite::Database db(path.string(), SQLite::OPEN_READWRITE);
+    EXPECT_EQ(db.execAndGet("PRAGMA integrity_check").getString(), "ok");
+    // Every reported batch is there in full (later ones may be partial).
+    for (int batch = 1; batch <= reported; ++batch) {
+      SQLite::Statement count(db, "SELECT COUNT(*) FROM bids WHERE cycle = ?");
+      count.bind(1, batch);
+      ASSERT_TRUE(count.executeStep());
+      EXPECT_EQ(count.getColumn(0).getInt(), 100) << "batch " << batch;
+    }
+    std::printf("[ crash    ] %d batches reported committed before SIGKILL, %d lines on disk\n",
+                reported, db.execAndGet("SELECT COUNT(*) FROM bids").getInt());
+  }
+  std::filesystem::remove(path);
+  std::filesystem::remove(path.string() + "-wal");
+  std::filesystem::remove(path.string() + "-shm");
+}
+
+}  // namespace
+}  // namespace hamr::server::store
