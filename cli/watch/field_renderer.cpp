@@ -154,7 +154,9 @@ std::string FieldRenderer::render(const nlohmann::json& frame, bool color) const
       const std::string glyphs = glyphs_of(unum, left, goalie, color);
       const Ink ink = left ? (goalie ? Ink::LeftGoalie : Ink::Left)
                            : (goalie ? Ink::RightGoalie : Ink::Right);
-      const int column = column_of(player["x"].get<double>());
+      // A two-digit number at the right edge moves left to stay whole.
+      const int column = std::min(column_of(player["x"].get<double>()),
+                                  kWidth - static_cast<int>(glyphs.size()));
       const int row = row_of(player["y"].get<double>());
       for (std::size_t i = 0; i < glyphs.size(); ++i) {
         put(grid, column + static_cast<int>(i), row, glyphs[i], ink);

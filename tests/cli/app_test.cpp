@@ -1,0 +1,269 @@
+// hamrctl end to end without the network: arguments in, a scripted
+// transport answering, text and exit status out.
+#include "cli/app.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "tests/cli/fake_transport.hpp"
+
+namespace hamr::cli {
+namespace {
+
+using testing::FakeTransport;
+using testing::json_response;
+
+constexpr const char* kRunningMatch =
+    R"({"id":1,"status":"running","left":{"name":"HAMR","architecture":"hamr","score":0},)"
+    R"("right":{"name":"Reactive","architecture":"reactive","score":0},"cycle":0,)"
+    R"("play_mode":"before_kick_off"})";
+
+std::string frame(int cycle) {
+  return R"({"type":"frame","match":1,"cycle":)" + std::to_string(cycle) +
+         R"(,"play_mode":"play_on","score":{"left":0,"right":0},"ball":{"x":0,"y":0},)"
+         R"("players":[{"side":"left","unum":2,"x":-10.0,"y":0.0,"goalie":false}]})";
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) {
+    ++n;
+  }
+  return n;
+}
+
+class AppTest : public ::testing::Test {
+ protected:
+  ExitCode run(const std::vector<std::string>& args) {
+    App::Hooks hooks;
+    hooks.transport = [this](const net::Url& url, const std::optional<std::string>& token,
+                             std::chrono::milliseconds timeout) -> std::unique_ptr<net::Transport> {
+      url_ = url;
+      token_ = token;
+      timeout_ = timeout;
+      return std::make_unique<FakeTransport>(script_);
+    };
+    hooks.environment = [this](const std::string& name) -> std::optional<std::string> {
+      const auto it = environment_.find(name);
+      return it == environment_.end() ? std::nullopt : std::optional<std::string>(it->second);
+    };
+    hooks.out_is_terminal = terminal_;
+    hooks.clock = [this] {
+      const auto now = now_;
+      now_ += tick_;
+      return now;
+    };
+    App app(std::move(hooks), out_, err_);
+    return app.run(args);
+  }
+
+  FakeTransport::Script script_;
+  std::map<std::string, std::string> environment_;
+  bool terminal_ = false;
+  std::chrono::steady_clock::time_point now_{};
+  std::chrono::milliseconds tick_{0};
+  std::ostringstream out_;
+  std::ostringstream err_;
+  std::optional<net::Url> url_;
+  std::optional<std::string> token_;
+  std::chrono::milliseconds timeout_{0};
+};
+
+TEST_F(AppTest, HealthIsOneReadableLine) {
+  script_.responses.push_back(
+      json_response(200, R"({"status":"ok","version":"0.1.0","matches_running":2})"));
+  EXPECT_EQ(run({"health"}), ExitCode::Ok);
+  EXPECT_EQ(out_.str(), "manager ok, version 0.1.0, 2 matches running\n");
+  EXPECT_EQ(err_.str(), "");
+  ASSERT_EQ(script_.requests.size(), 1U);
+  EXPECT_EQ(script_.requests[0], (net::ApiRequest{"GET", "/api/v1/health", std::nullopt}));
+  EXPECT_EQ(url_, (net::Url{"127.0.0.1", 8080, ""}));
+  EXPECT_EQ(timeout_, std::chrono::milliseconds(10000));
+}
+
+TEST_F(AppTest, JsonPrintsTheBodyAsItCame) {
+  script_.responses.push_back(json_response(201, kRunningMatch));
+  EXPECT_EQ(run({"--json", "match", "start", "--players", "2"}), ExitCode::Ok);
+  EXPECT_EQ(out_.str(), std::string(kRunningMatch) + "\n");
+  EXPECT_EQ(script_.requests[0].method, "POST");
+}
+
+TEST_F(AppTest, ApiErrorsGoToStderrWithTheirExitCode) {
+  struct Case {
+    int status;
+    const char* body;
+    ExitCode code;
+    const char* printed;
+  };
+  const Case cases[] = {
+      {404, R"({"error":{"code":"match.not_found","message":"no match 42"}})", ExitCode::NotFound,
+       "error: match.not_found: no match 42\n"},
+      {400,
+       R"({"error":{"code":"request.invalid","message":"bad match","details":[{"field":"left.name","message":"too long"}]}})",
+       ExitCode::Refused, "error: request.invalid: bad match\n  left.name: too long\n"},
+      {409, R"({"error":{"code":"task.limit","message":"no task id left"}})", ExitCode::Refused,
+       "error: task.limit: no task id left\n"},
+      {401, R"({"error":{"code":"auth.required","message":"token needed"}})", ExitCode::Auth,
+       "error: auth.required: token needed\n"},
+      {503, R"({"error":{"code":"server.busy","message":"no free port block"}})",
+       ExitCode::ServerError, "error: server.busy: no free port block\n"},
+      {405, R"({"error":{"code":"method.not_allowed","message":"GET only"}})", ExitCode::Other,
+       "error: method.not_allowed: GET only\n"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.status);
+    out_.str("");
+    err_.str("");
+    script_.responses.push_back(json_response(c.status, c.body));
+    EXPECT_EQ(run({"match", "show", "42"}), c.code);
+    EXPECT_EQ(err_.str(), c.printed);
+    EXPECT_EQ(out_.str(), "");
+  }
+}
+
+TEST_F(AppTest, NoManagerIsExitSix) {
+  script_.responses.push_back(tl::make_unexpected(net::TransportError{
+      net::TransportError::Kind::Connect, "cannot connect to 127.0.0.1:8080: Connection refused", {}}));
+  EXPECT_EQ(run({"match", "list"}), ExitCode::Unreachable);
+  EXPECT_EQ(err_.str(), "error: cannot connect to 127.0.0.1:8080: Connection refused\n");
+}
+
+TEST_F(AppTest, UsageErrorsMakeNoCall) {
+  EXPECT_EQ(run({"robot", "kill", "1", "goalie"}), ExitCode::Usage);
+  EXPECT_TRUE(script_.requests.empty());
+  EXPECT_NE(err_.str().find("left-N or right-N"), std::string::npos) << err_.str();
+}
+
+TEST_F(AppTest, HelpGoesToStdout) {
+  EXPECT_EQ(run({"--help"}), ExitCode::Ok);
+  EXPECT_NE(out_.str().find("Exit status:"), std::string::npos);
+  EXPECT_EQ(err_.str(), "");
+}
+
+TEST_F(AppTest, AnswerThatIsNotJsonIsExitOne) {
+  script_.responses.push_back(net::ApiResponse{200, "text/html", "<html>"});
+  EXPECT_EQ(run({"match", "list"}), ExitCode::Other);
+  EXPECT_NE(err_.str().find("not JSON"), std::string::npos);
+}
+
+TEST_F(AppTest, TextBodiesArePrintedAsTheyAre) {
+  script_.responses.push_back(net::ApiResponse{200, "text/plain", "line 1\nline 2"});
+  EXPECT_EQ(run({"robot", "log", "1", "left-2", "--tail", "2"}), ExitCode::Ok);
+  EXPECT_EQ(out_.str(), "line 1\nline 2\n");
+}
+
+TEST_F(AppTest, TokenFromTheEnvironmentOrAFile) {
+  environment_["HAMR_TOKEN"] = "env-token";
+  environment_["HAMR_URL"] = "http://10.0.0.1:9000";
+  script_.responses.push_back(json_response(200, R"({"status":"ok"})"));
+  EXPECT_EQ(run({"health"}), ExitCode::Ok);
+  EXPECT_EQ(token_, "env-token");
+  EXPECT_EQ(url_, (net::Url{"10.0.0.1", 9000, ""}));
+
+  environment_.clear();
+  const auto path = std::filesystem::path(::testing::TempDir()) / "hamrctl-app-test-token";
+  std::ofstream(path) << "file-token\n";
+  script_.responses.push_back(json_response(200, R"({"status":"ok"})"));
+  EXPECT_EQ(run({"--token-file", path.string(), "health"}), ExitCode::Ok);
+  EXPECT_EQ(token_, "file-token");
+  std::filesystem::remove(path);
+
+  EXPECT_EQ(run({"--token-file", path.string(), "health"}), ExitCode::Usage);
+  EXPECT_NE(err_.str().find("cannot read token file"), std::string::npos);
+}
+
+TEST_F(AppTest, WatchPlainStopsAfterTheFramesAsked) {
+  script_.responses.push_back(json_response(200, kRunningMatch));
+  script_.stream_messages = {frame(1), frame(2), frame(3)};
+  EXPECT_EQ(run({"watch", "1", "--frames", "2"}), ExitCode::Ok);
+  ASSERT_EQ(script_.stream_targets.size(), 1U);
+  EXPECT_EQ(script_.stream_targets[0], "/api/v1/stream?match=1");
+  const auto text = out_.str();
+  // The first frame is drawn at once; the clock stands still, so the
+  // second draw is the final one.
+  EXPECT_EQ(count(text, "match 1  running  HAMR 0 : 0 Reactive"), 2U) << text;
+  EXPECT_NE(text.find("cycle 2 (0:00)"), std::string::npos);
+  EXPECT_EQ(text.find("cycle 3"), std::string::npos);
+  EXPECT_EQ(text.find('\x1b'), std::string::npos);
+}
+
+TEST_F(AppTest, WatchRedrawsAtMostTenTimesASecond) {
+  tick_ = std::chrono::milliseconds(50);
+  script_.responses.push_back(json_response(200, kRunningMatch));
+  for (int cycle = 1; cycle <= 5; ++cycle) {
+    script_.stream_messages.push_back(frame(cycle));
+  }
+  EXPECT_EQ(run({"watch", "1", "--frames", "5", "--plain"}), ExitCode::Ok);
+  // Frames 1..4 arrive 50 ms apart: drawn at 0 ms and 100 ms; frame 5 ends it.
+  const auto text = out_.str();
+  EXPECT_EQ(count(text, "match 1  running"), 3U) << text;
+  EXPECT_NE(text.find("cycle 1 (0:00)"), std::string::npos);
+  EXPECT_NE(text.find("cycle 3 (0:00)"), std::string::npos);
+  EXPECT_NE(text.find("cycle 5 (0:00)"), std::string::npos);
+  EXPECT_EQ(text.find("cycle 2 (0:00)"), std::string::npos);
+}
+
+TEST_F(AppTest, WatchEndsWhenTheMatchIsFinal) {
+  script_.responses.push_back(json_response(200, kRunningMatch));
+  script_.stream_messages = {
+      frame(1),
+      R"({"type":"status","match":1,"status":"finished","score":{"left":1,"right":0},"cycle":60})",
+      frame(2)};
+  EXPECT_EQ(run({"watch", "1", "--plain"}), ExitCode::Ok);
+  EXPECT_NE(out_.str().find("match 1  finished  HAMR 1 : 0 Reactive"), std::string::npos);
+}
+
+TEST_F(AppTest, WatchLostConnectionIsExitSix) {
+  script_.responses.push_back(json_response(200, kRunningMatch));
+  script_.stream_messages = {frame(1)};
+  EXPECT_EQ(run({"watch", "1", "--plain"}), ExitCode::Unreachable);
+  EXPECT_EQ(err_.str(), "error: closed by the manager\n");
+}
+
+TEST_F(AppTest, WatchOfAFinishedMatchDrawsItOnce) {
+  std::string finished = kRunningMatch;
+  finished.replace(finished.find("running"), 7, "finished");
+  script_.responses.push_back(json_response(200, finished));
+  EXPECT_EQ(run({"watch", "1"}), ExitCode::Ok);
+  EXPECT_TRUE(script_.stream_targets.empty());
+  EXPECT_EQ(count(out_.str(), "match 1  finished"), 1U);
+}
+
+TEST_F(AppTest, WatchOnATerminalRedrawsInPlaceInColour) {
+  terminal_ = true;
+  script_.responses.push_back(json_response(200, kRunningMatch));
+  script_.stream_messages = {frame(1)};
+  EXPECT_EQ(run({"watch", "1", "--frames", "1"}), ExitCode::Ok);
+  EXPECT_EQ(out_.str().rfind("\x1b[H", 0), 0U);
+  EXPECT_NE(out_.str().find("\x1b[1;33m2\x1b[0m"), std::string::npos);
+}
+
+TEST_F(AppTest, WatchNoColorRedrawsInPlaceWithoutColour) {
+  terminal_ = true;
+  script_.responses.push_back(json_response(200, kRunningMatch));
+  script_.stream_messages = {frame(1)};
+  EXPECT_EQ(run({"watch", "1", "--frames", "1", "--no-color"}), ExitCode::Ok);
+  EXPECT_EQ(out_.str().rfind("\x1b[H", 0), 0U);
+  EXPECT_EQ(out_.str().find("\x1b[1;"), std::string::npos);
+}
+
+TEST_F(AppTest, WatchJsonPrintsTheStreamAsJsonLines) {
+  script_.responses.push_back(json_response(200, kRunningMatch));
+  script_.stream_messages = {frame(1), frame(2)};
+  EXPECT_EQ(run({"watch", "1", "--frames", "2", "--json"}), ExitCode::Ok);
+  EXPECT_EQ(out_.str(), frame(1) + "\n" + frame(2) + "\n");
+}
+
+TEST_F(AppTest, WatchOfAnUnknownMatchIsNotFound) {
+  script_.responses.push_back(
+      json_response(404, R"({"error":{"code":"match.not_found","message":"no match 9"}})"));
+  EXPECT_EQ(run({"watch", "9"}), ExitCode::NotFound);
+  EXPECT_TRUE(script_.stream_targets.empty());
+}
+
+}  // namespace
+}  // namespace hamr::cli

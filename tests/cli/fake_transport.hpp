@@ -1,0 +1,68 @@
+#pragma once
+
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/net/transport.hpp"
+
+namespace hamr::cli::testing {
+
+// A Transport that records every request and answers from a script: a
+// queue of responses (or errors) for send(), and a list of messages (then
+// an end) for the one stream open_stream() returns. Not thread-safe.
+class FakeTransport final : public net::Transport {
+ public:
+  struct Script {
+    std::deque<tl::expected<net::ApiResponse, net::TransportError>> responses;
+    std::vector<std::string> stream_messages;
+    // What the stream says after its messages (a closed connection).
+    net::TransportError stream_end{net::TransportError::Kind::Io, "closed by the manager", {}};
+    std::vector<net::ApiRequest> requests;
+    std::vector<std::string> stream_targets;
+  };
+
+  explicit FakeTransport(Script& script) : script_(script) {}
+
+  tl::expected<net::ApiResponse, net::TransportError> send(const net::ApiRequest& request) override {
+    script_.requests.push_back(request);
+    if (script_.responses.empty()) {
+      return tl::make_unexpected(
+          net::TransportError{net::TransportError::Kind::Connect, "no scripted response", {}});
+    }
+    auto response = script_.responses.front();
+    script_.responses.pop_front();
+    return response;
+  }
+
+  tl::expected<std::unique_ptr<net::Stream>, net::TransportError> open_stream(
+      const std::string& target) override {
+    script_.stream_targets.push_back(target);
+    return std::make_unique<ScriptedStream>(script_);
+  }
+
+ private:
+  class ScriptedStream final : public net::Stream {
+   public:
+    explicit ScriptedStream(Script& script) : script_(script) {}
+    tl::expected<std::string, net::TransportError> next() override {
+      if (next_ < script_.stream_messages.size()) {
+        return script_.stream_messages[next_++];
+      }
+      return tl::make_unexpected(script_.stream_end);
+    }
+
+   private:
+    Script& script_;
+    std::size_t next_ = 0;
+  };
+
+  Script& script_;
+};
+
+inline net::ApiResponse json_response(int status, std::string body) {
+  return {status, "application/json", std::move(body)};
+}
+
+}  // namespace hamr::cli::testing
