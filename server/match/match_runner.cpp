@@ -407,8 +407,11 @@ void MatchRunner::on_robot_line(std::size_t index, int generation, std::string_v
   }
   if (!robot.seen_line) {
     robot.seen_line = true;
+    // Checked on the first join only: a reconnected hamr-agent does not
+    // learn its number from the server's reply, so its telemetry may name
+    // another; the server took it as the unum given with --reconnect.
     const auto unum = json_int(line, "robot");
-    if (unum && *unum != robot.info.unum) {
+    if (robot.info.restarts == 0 && unum && *unum != robot.info.unum) {
       fail(robot.info.id + " joined as uniform number " + std::to_string(*unum));
       return;
     }

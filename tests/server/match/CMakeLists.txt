@@ -1,1 +1,29 @@
-# Placeholder: filled in by the folder's owner.
+# Unit tests of the monitor parser and the frame JSON; against a real
+# hamr-sim: the monitor and trainer clients; whole (short) matches run by
+# the MatchRunner (label integration).
+hamr_add_test(server_match_test
+  SOURCES
+    frame_test.cpp
+    monitor_parser_test.cpp
+  DEPS hamr::server_match)
+
+hamr_add_test(server_match_clients_test
+  SOURCES
+    monitor_client_test.cpp
+    trainer_client_test.cpp
+  DEPS hamr::server_match hamr::test_support)
+target_compile_definitions(server_match_clients_test PRIVATE
+  HAMR_SIM_PATH="$<TARGET_FILE:hamr-sim>"
+  HAMR_TEST_TEAM_PATH="$<TARGET_FILE:hamr-test-team>")
+add_dependencies(server_match_clients_test hamr-sim hamr-test-team)
+
+hamr_add_test(server_match_runner_test
+  SOURCES
+    match_registry_test.cpp
+    match_runner_test.cpp
+  DEPS hamr::server_match
+  LABELS integration)
+target_compile_definitions(server_match_runner_test PRIVATE
+  HAMR_SIM_PATH="$<TARGET_FILE:hamr-sim>"
+  HAMR_AGENT_PATH="$<TARGET_FILE:hamr-agent>")
+add_dependencies(server_match_runner_test hamr-sim hamr-agent)

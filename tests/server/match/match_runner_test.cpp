@@ -1,0 +1,293 @@
+#include "server/match/match_runner.hpp"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/server/match/run_until.hpp"
+#include "tests/server/match/port_base.hpp"
+
+namespace hamr::server::match {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_until;
+using namespace std::chrono_literals;
+
+// True when process `pid` is gone (or a zombie) within `timeout`.
+bool gone_within(int pid, std::chrono::milliseconds timeout) {
+  const int fd = static_cast<int>(::syscall(SYS_pidfd_open, pid, 0));
+  if (fd < 0) {
+    return errno == ESRCH;
+  }
+  pollfd p{fd, POLLIN, 0};
+  const int ready = ::poll(&p, 1, static_cast<int>(timeout.count()));
+  ::close(fd);
+  return ready == 1;
+}
+
+// Records everything a runner reports. Used from the io thread only.
+class Recorder : public MatchObserver {
+ public:
+  void on_status(const MatchInfo& match) override { statuses.push_back(match); }
+  void on_frame(long long, const Frame& frame) override {
+    ++frames;
+    last_frame = frame;
+  }
+  void on_telemetry(long long, const std::string& robot_id, std::string_view line) override {
+    telemetry[robot_id].emplace_back(line);
+  }
+  void on_process(long long, const RobotInfo& robot) override {
+    processes.push_back(robot);
+    if (robot.pid) {
+      pids.insert(*robot.pid);
+    }
+  }
+  void on_log(long long, const std::string& kind, const std::string& text) override {
+    if (kind == "server_started") {
+      server_pid = std::stoi(text.substr(text.find(' ') + 1));
+    }
+  }
+
+  MatchStatus last_status() const {
+    return statuses.empty() ? MatchStatus::Starting : statuses.back().status;
+  }
+  bool saw_status(MatchStatus status) const {
+    return std::any_of(statuses.begin(), statuses.end(),
+                       [status](const MatchInfo& m) { return m.status == status; });
+  }
+
+  std::vector<MatchInfo> statuses;
+  int frames = 0;
+  Frame last_frame;
+  std::map<std::string, std::vector<std::string>> telemetry;
+  std::vector<RobotInfo> processes;
+  std::set<int> pids;
+  int server_pid = 0;
+};
+
+// One runner on its own io_context, ports and directory.
+class RunnerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto base = testing::free_port_base(3 * 4);
+    ASSERT_NE(base, 0);
+    pool_ = std::make_unique<supervisor::PortPool>(base, 4);
+    dir_ = fs::temp_directory_path() /
+           ("hamr-runner-test-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+  }
+  void TearDown() override {
+    runner_.reset();
+    fs::remove_all(dir_);
+  }
+
+  // A 2-a-side synchronous match of `half_time` seconds per half.
+  void start(int half_time, int players = 2) {
+    MatchConfig config;
+    config.half_time = half_time;
+    config.seed = 11;
+    config.left = {"HAMR", Architecture::Hamr, players, std::nullopt, std::nullopt};
+    config.right = {"Reactive", Architecture::Reactive, players, std::nullopt, std::nullopt};
+    config.options["server::synch_timeout_ms"] = "500";
+    RunnerOptions options{HAMR_SIM_PATH, HAMR_AGENT_PATH, dir_, 20s, 2s};
+    runner_ = MatchRunner::create(io_, 1, config, options, pool_.get(), recorder_);
+    auto started = runner_->start();
+    ASSERT_TRUE(started) << started.error().message;
+  }
+
+  // What a robot wrote to stderr and where the match stands: the failure
+  // message of a wait that timed out.
+  std::string describe(const std::string& robot_id) {
+    std::ifstream in(dir_ / (robot_id + ".log"));
+    const MatchInfo info = runner_->info();
+    return "cycle " + std::to_string(info.cycle) + ", " + info.play_mode + ", status " +
+           to_string(info.status) + " (" + info.error.value_or("") + "), " + robot_id + " " +
+           to_string(runner_->robot(robot_id)->state) + ", log:\n" +
+           std::string(std::istreambuf_iterator<char>(in), {});
+  }
+
+  bool run_until_status(MatchStatus status, std::chrono::milliseconds timeout = 60s) {
+    return run_until(io_, [&] { return recorder_->saw_status(status); }, timeout);
+  }
+  bool run_until_done(std::chrono::milliseconds timeout = 60s) {
+    bool done = false;
+    runner_->when_done([&] { done = true; });
+    return run_until(io_, [&] { return done; }, timeout);
+  }
+  void expect_no_process_left() {
+    EXPECT_EQ(pool_->leased(), 0);
+    for (const int pid : recorder_->pids) {
+      EXPECT_TRUE(gone_within(pid, 5s)) << "pid " << pid;
+    }
+    ASSERT_NE(recorder_->server_pid, 0);
+    EXPECT_TRUE(gone_within(recorder_->server_pid, 5s));
+  }
+
+  boost::asio::io_context io_;
+  std::unique_ptr<supervisor::PortPool> pool_;
+  fs::path dir_;
+  std::shared_ptr<Recorder> recorder_ = std::make_shared<Recorder>();
+  std::shared_ptr<MatchRunner> runner_;
+};
+
+TEST_F(RunnerTest, PlaysAMatchToTheEnd) {
+  start(3);
+  ASSERT_TRUE(run_until_status(MatchStatus::Finished)) << runner_->info().error.value_or("");
+  ASSERT_TRUE(run_until_done());
+  const MatchInfo info = runner_->info();
+  EXPECT_EQ(info.status, MatchStatus::Finished);
+  EXPECT_FALSE(info.error);
+  EXPECT_TRUE(info.started_at && info.ended_at);
+  EXPECT_TRUE(recorder_->saw_status(MatchStatus::Running));
+  EXPECT_GT(recorder_->frames, 60);
+  EXPECT_EQ(recorder_->last_frame.play_mode, rcss::PlayMode::TimeOver);
+  EXPECT_EQ(recorder_->last_frame.players.size(), 4U);
+  // The score is hamr-sim's result.
+  std::ifstream in(dir_ / "result.json");
+  const auto result = nlohmann::json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
+  EXPECT_EQ(info.left_score, result["left"]["score"].get<int>());
+  EXPECT_EQ(info.right_score, result["right"]["score"].get<int>());
+  EXPECT_EQ(result["left"]["name"], "HAMR");
+  EXPECT_EQ(result["right"]["name"], "Reactive");
+  const auto robots = runner_->robots();
+  ASSERT_EQ(robots.size(), 4U);
+  for (const RobotInfo& robot : robots) {
+    EXPECT_EQ(robot.state, RobotState::Exited) << robot.id;
+    ASSERT_TRUE(robot.exit) << robot.id;
+    EXPECT_EQ(robot.exit->code, 0) << robot.id;
+    EXPECT_FALSE(robot.killed_by_request);
+    EXPECT_TRUE(fs::exists(robot.log)) << robot.id;
+    const auto& lines = recorder_->telemetry[robot.id];
+    ASSERT_FALSE(lines.empty()) << robot.id;
+    const auto last = nlohmann::json::parse(lines.back());
+    EXPECT_EQ(last["event"], "telemetry_end") << robot.id;
+    EXPECT_EQ(last["robot"], robot.unum) << robot.id;
+    EXPECT_EQ(last["sent"].get<std::size_t>(), lines.size() - 1) << robot.id;
+  }
+  EXPECT_EQ(robots[0].id, "left-1");
+  EXPECT_TRUE(robots[0].goalie);
+  EXPECT_EQ(robots[3].id, "right-2");
+  expect_no_process_left();
+}
+
+TEST_F(RunnerTest, AKilledRobotIsRecordedAndTheMatchGoesOn) {
+  start(4);
+  ASSERT_TRUE(run_until(io_, [&] { return runner_->info().cycle > 10; }, 60s));
+  auto killed = runner_->kill_robot("left-2");
+  ASSERT_TRUE(killed) << killed.error().message;
+  EXPECT_EQ(runner_->kill_robot("left-9").error().code, MatchError::Code::RobotNotFound);
+  ASSERT_TRUE(run_until(io_, [&] {
+    return runner_->robot("left-2")->state == RobotState::Killed;
+  }));
+  const RobotInfo robot = *runner_->robot("left-2");
+  EXPECT_TRUE(robot.killed_by_request);
+  ASSERT_TRUE(robot.exit);
+  EXPECT_EQ(robot.exit->signal, SIGKILL);
+  EXPECT_GT(robot.exit->cycle, 10);
+  EXPECT_FALSE(robot.pid);
+  EXPECT_EQ(runner_->kill_robot("left-2").error().code, MatchError::Code::NotRunning);
+  EXPECT_EQ(runner_->send_control("left-2", R"({"type":"shutdown"})").error().code,
+            MatchError::Code::NotRunning);
+  // The server dropped it (disconnect_player): it leaves the field.
+  ASSERT_TRUE(run_until(io_, [&] { return recorder_->last_frame.players.size() == 3; }));
+  ASSERT_TRUE(run_until_status(MatchStatus::Finished)) << runner_->info().error.value_or("");
+  EXPECT_EQ(recorder_->last_frame.play_mode, rcss::PlayMode::TimeOver);
+  ASSERT_TRUE(run_until_done());
+  expect_no_process_left();
+}
+
+TEST_F(RunnerTest, ARestartedRobotPlaysAgain) {
+  start(6);
+  ASSERT_TRUE(run_until_status(MatchStatus::Running));
+  ASSERT_TRUE(runner_->kill_robot("right-2"));
+  ASSERT_TRUE(run_until(io_, [&] {
+    return runner_->robot("right-2")->state == RobotState::Killed;
+  }));
+  const std::size_t lines_before = recorder_->telemetry["right-2"].size();
+  auto restarted = runner_->restart_robot("right-2");
+  ASSERT_TRUE(restarted) << restarted.error().message;
+  EXPECT_EQ(restarted->restarts, 1);
+  ASSERT_TRUE(run_until(io_, [&] {
+    return runner_->robot("right-2")->state == RobotState::Running;
+  })) << describe("right-2");
+  ASSERT_TRUE(run_until(io_, [&] { return recorder_->last_frame.players.size() == 4; }));
+  ASSERT_TRUE(run_until_status(MatchStatus::Finished)) << runner_->info().error.value_or("");
+  ASSERT_TRUE(run_until_done());
+  const RobotInfo robot = *runner_->robot("right-2");
+  EXPECT_EQ(robot.restarts, 1);
+  EXPECT_EQ(robot.state, RobotState::Exited);
+  EXPECT_EQ(robot.exit->code, 0);
+  // The new process played on to time_over.
+  const auto& lines = recorder_->telemetry["right-2"];
+  ASSERT_GT(lines.size(), lines_before);
+  const auto last = nlohmann::json::parse(lines.back());
+  EXPECT_EQ(last["event"], "telemetry_end");
+  const auto exit = nlohmann::json::parse(lines[lines.size() - 2]);
+  EXPECT_EQ(exit["reason"], "time_over");
+  expect_no_process_left();
+}
+
+TEST_F(RunnerTest, TheServersDeathFailsTheMatchAndKillsEveryRobot) {
+  start(30);
+  ASSERT_TRUE(run_until_status(MatchStatus::Running));
+  ASSERT_NE(recorder_->server_pid, 0);
+  ASSERT_EQ(::kill(recorder_->server_pid, SIGKILL), 0);
+  ASSERT_TRUE(run_until_status(MatchStatus::Failed));
+  ASSERT_TRUE(run_until_done());
+  const MatchInfo info = runner_->info();
+  ASSERT_TRUE(info.error);
+  EXPECT_NE(info.error->find("signal 9"), std::string::npos) << *info.error;
+  for (const RobotInfo& robot : runner_->robots()) {
+    EXPECT_NE(robot.state, RobotState::Running) << robot.id;
+    EXPECT_FALSE(robot.pid) << robot.id;
+  }
+  expect_no_process_left();
+  EXPECT_EQ(runner_->restart_robot("left-1").error().code, MatchError::Code::NotRunning);
+}
+
+TEST_F(RunnerTest, StopEndsEveryProcess) {
+  start(30);
+  ASSERT_TRUE(run_until_status(MatchStatus::Running));
+  EXPECT_EQ(runner_->send_control_side(rcss::Side::Left, R"({"type":"set_goal","kind":"formation","name":"4-3-3"})")
+                .value_or(-1),
+            2);
+  runner_->stop();
+  EXPECT_EQ(runner_->info().status, MatchStatus::Stopped);
+  ASSERT_TRUE(run_until_done());
+  EXPECT_EQ(recorder_->last_status(), MatchStatus::Stopped);
+  for (const RobotInfo& robot : runner_->robots()) {
+    EXPECT_NE(robot.state, RobotState::Running) << robot.id;
+  }
+  expect_no_process_left();
+}
+
+TEST_F(RunnerTest, NoFreePortBlockIsBusy) {
+  std::vector<supervisor::PortLease> held;
+  while (auto lease = pool_->lease()) {
+    held.push_back(std::move(*lease));
+  }
+  MatchConfig config;
+  RunnerOptions options{HAMR_SIM_PATH, HAMR_AGENT_PATH, dir_, 20s, 2s};
+  runner_ = MatchRunner::create(io_, 2, config, options, pool_.get(), recorder_);
+  auto started = runner_->start();
+  ASSERT_FALSE(started);
+  EXPECT_EQ(started.error().code, MatchError::Code::Busy);
+  EXPECT_EQ(runner_->info().status, MatchStatus::Failed);
+}
+
+}  // namespace
+}  // namespace hamr::server::match

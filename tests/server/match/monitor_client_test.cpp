@@ -1,0 +1,71 @@
+#include "server/match/monitor_client.hpp"
+
+#include <boost/asio/ip/udp.hpp>
+#include <boost/asio/strand.hpp>
+#include <gtest/gtest.h>
+
+#include "tests/server/match/hamr_sim_process.hpp"
+
+namespace hamr::server::match {
+namespace {
+
+namespace asio = boost::asio;
+using testing::HamrSimProcess;
+using testing::run_until;
+using namespace std::chrono_literals;
+
+TEST(MonitorClientTest, FollowsAPlayingTeamOnHamrSim) {
+  HamrSimProcess sim;
+  ASSERT_TRUE(sim.start());
+  auto team = test_support::ChildProcess::spawn(
+      {HAMR_TEST_TEAM_PATH, "Beta", std::to_string(sim.player_port), "2"});
+  ASSERT_TRUE(team);
+  asio::io_context io;
+  std::vector<Frame> frames;
+  std::optional<std::string> connected;
+  auto monitor = MonitorClient::create(
+      asio::make_strand(io), MonitorClient::Options{"127.0.0.1", sim.player_port, 100ms, 50},
+      [&](const Frame& frame) { frames.push_back(frame); },
+      [&](const std::string& error) { connected = error; });
+  monitor->start();
+  ASSERT_TRUE(run_until(io, [&] {
+    return !frames.empty() && frames.back().players.size() == 2;
+  }));
+  ASSERT_TRUE(connected);
+  EXPECT_EQ(*connected, "");
+  const Frame& frame = frames.back();
+  EXPECT_EQ(frame.left_team, "Beta");
+  EXPECT_EQ(frame.play_mode, rcss::PlayMode::BeforeKickOff);
+  EXPECT_EQ(frame.players[0].side, rcss::Side::Left);
+  EXPECT_EQ(frame.players[0].unum, 1);
+  EXPECT_TRUE(frame.players[0].goalie);
+  EXPECT_EQ(frame.players[1].unum, 2);
+  EXPECT_FALSE(frame.players[1].goalie);
+  ASSERT_TRUE(frame.players[1].stamina);
+  EXPECT_GT(*frame.players[1].stamina, 0.0);
+  for (std::size_t i = 1; i < frames.size(); ++i) {
+    EXPECT_GE(frames[i].cycle, frames[i - 1].cycle);
+  }
+  EXPECT_EQ(monitor->bad_datagrams(), 0U);
+  monitor->close();
+  io.restart();
+  io.poll();
+}
+
+TEST(MonitorClientTest, GivesUpWhenNobodyAnswers) {
+  asio::io_context io;
+  // A bound socket that never answers: the port exists, nobody speaks.
+  asio::ip::udp::socket silent(io, asio::ip::udp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
+  std::optional<std::string> connected;
+  auto monitor = MonitorClient::create(
+      asio::make_strand(io),
+      MonitorClient::Options{"127.0.0.1", silent.local_endpoint().port(), 10ms, 3},
+      [](const Frame&) {}, [&](const std::string& error) { connected = error; });
+  monitor->start();
+  ASSERT_TRUE(run_until(io, [&] { return connected.has_value(); }, 5s));
+  EXPECT_FALSE(connected->empty());
+  EXPECT_EQ(monitor->frames(), 0U);
+}
+
+}  // namespace
+}  // namespace hamr::server::match
