@@ -1,1 +1,5 @@
-# Placeholder: filled in by the folder's owner.
+# Telemetry ingest through the store's writer into a file database, and a
+# history query on a 1M-row table.
+hamr_add_benchmark(store_ingest_bench
+  SOURCES ingest_bench.cpp
+  DEPS hamr::server_store SQLiteCpp)
