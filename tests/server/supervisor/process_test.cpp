@@ -127,7 +127,7 @@ TEST(ProcessTest, StdinLinesArriveInOrder) {
 
 TEST(ProcessTest, WritingToAClosedStdinIsNoCrash) {
   Child run;
-  run.sh("exec 0<&-; echo closed; read x <&1; exit 4");
+  run.sh("exec 0<&-; echo closed; exec sleep 100");
   ASSERT_TRUE(run.wait_lines(1));
   for (int i = 0; i < 100; ++i) {
     run.process->write_line("nobody reads this");
