@@ -18,20 +18,28 @@ namespace {
 
 constexpr auto kConnectTimeout = std::chrono::seconds(10);
 
-// Runs `ioc` until the started operation completed or `timeout` passed;
+// Runs `ioc` until the started operation set `done` or `timeout` passed;
 // on timeout cancels the socket and lets the operation finish aborted.
-// Returns whether it completed by itself.
+// Returns whether it completed by itself. Handlers of the stream's own
+// timers may stay queued; they run during a later call.
 bool run_bounded(asio::io_context& ioc, const bool& done, std::chrono::milliseconds timeout,
                  asio::ip::tcp::socket& socket) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
   ioc.restart();
-  ioc.run_for(timeout);
+  while (!done) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline || ioc.run_one_for(deadline - now) == 0) {
+      break;
+    }
+  }
   if (done) {
     return true;
   }
   beast::error_code ec;
   socket.cancel(ec);
   ioc.restart();
-  ioc.run();
+  while (!done && ioc.run_one() != 0) {
+  }
   return false;
 }
 

@@ -1,0 +1,261 @@
+#include "server/net/server.hpp"
+
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "server/net/responses.hpp"
+#include "server/net/router.hpp"
+#include "tests/support/http/http_client.hpp"
+
+namespace hamr::server::net {
+namespace {
+
+namespace http = boost::beast::http;
+using nlohmann::json;
+using test_http::HttpClient;
+
+// A handler that blocks until released, to hold a response in flight.
+class Gate {
+ public:
+  void enter_and_wait() {
+    std::unique_lock lock(mutex_);
+    entered_ = true;
+    changed_.notify_all();
+    changed_.wait(lock, [this] { return released_; });
+  }
+  void wait_entered() {
+    std::unique_lock lock(mutex_);
+    ASSERT_TRUE(changed_.wait_for(lock, std::chrono::seconds(10), [this] { return entered_; }));
+  }
+  void release() {
+    const std::lock_guard lock(mutex_);
+    released_ = true;
+    changed_.notify_all();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  bool entered_ = false;
+  bool released_ = false;
+};
+
+class ServerTest : public ::testing::Test {
+ protected:
+  void start(SessionLimits limits = {}) {
+    router_ = std::make_shared<Router>();
+    router_->add(http::verb::get, "/echo/{word}", [](const RouteContext& context) {
+      return json_response(http::status::ok,
+                           {{"word", context.param("word")},
+                            {"peer_port", context.request.remote.port()}});
+    });
+    router_->add(http::verb::post, "/echo", [](const RouteContext& context) {
+      return json_response(http::status::created, json::parse(context.request.message.body()));
+    });
+    router_->add(http::verb::get, "/slow", [this](const RouteContext&) {
+      gate_.enter_and_wait();
+      return json_response(http::status::ok, {{"slow", true}});
+    });
+    ServerOptions options;
+    options.host = "127.0.0.1";
+    options.port = 0;
+    options.threads = 2;
+    options.limits = limits;
+    auto router = router_;
+    server_ = std::make_unique<Server>(
+        options, Handlers{[router](const Request& request) { return router->handle(request); }, {}},
+        hub_);
+    const auto bound = server_->start();
+    ASSERT_TRUE(bound.has_value()) << bound.error();
+    port_ = bound->port();
+    ASSERT_NE(port_, 0);
+  }
+
+  void TearDown() override {
+    gate_.release();
+    if (server_) {
+      server_->stop();
+    }
+  }
+
+  HttpClient client() const { return HttpClient("127.0.0.1", port_); }
+
+  EventHub hub_;
+  std::shared_ptr<Router> router_;
+  std::unique_ptr<Server> server_;
+  unsigned short port_ = 0;
+  Gate gate_;
+};
+
+TEST_F(ServerTest, GetAndPostThroughTheRouter) {
+  start();
+  auto http_client = client();
+  const auto get = http_client.request("GET", "/echo/hello");
+  ASSERT_TRUE(get.has_value()) << get.error();
+  EXPECT_EQ(get->status, 200);
+  EXPECT_EQ(get->header("Content-Type"), "application/json");
+  EXPECT_EQ(json::parse(get->body)["word"], "hello");
+
+  const auto post = http_client.request("POST", "/echo", R"({"a":[1,2]})");
+  ASSERT_TRUE(post.has_value()) << post.error();
+  EXPECT_EQ(post->status, 201);
+  EXPECT_EQ(json::parse(post->body), (json{{"a", {1, 2}}}));
+}
+
+TEST_F(ServerTest, UnknownRouteAndWrongMethodAreContractErrors) {
+  start();
+  auto http_client = client();
+  const auto missing = http_client.request("GET", "/nothing/here");
+  ASSERT_TRUE(missing.has_value());
+  EXPECT_EQ(missing->status, 404);
+  EXPECT_EQ(json::parse(missing->body)["error"]["code"], "route.not_found");
+  const auto wrong = http_client.request("DELETE", "/echo/x");
+  ASSERT_TRUE(wrong.has_value());
+  EXPECT_EQ(wrong->status, 405);
+  EXPECT_EQ(wrong->header("Allow"), "GET, HEAD");
+  EXPECT_EQ(json::parse(wrong->body)["error"]["code"], "method.not_allowed");
+}
+
+TEST_F(ServerTest, BodyOverTheLimitIs413JsonAndCloses) {
+  SessionLimits limits;
+  limits.body_limit = 1024;
+  start(limits);
+  auto http_client = client();
+  const auto response = http_client.request("POST", "/echo", std::string(4096, 'x'));
+  ASSERT_TRUE(response.has_value()) << response.error();
+  EXPECT_EQ(response->status, 413);
+  EXPECT_EQ(json::parse(response->body)["error"]["code"], "request.too_large");
+  EXPECT_EQ(response->header("Connection"), "close");
+  EXPECT_FALSE(http_client.connected());
+
+  const auto within = http_client.request("POST", "/echo", R"({"ok":true})");
+  ASSERT_TRUE(within.has_value());
+  EXPECT_EQ(within->status, 201);
+}
+
+TEST_F(ServerTest, HeaderOverTheLimitIs431) {
+  SessionLimits limits;
+  limits.header_limit = 512;
+  start(limits);
+  auto http_client = client();
+  const auto response =
+      http_client.request("GET", "/echo/x", {}, {{"X-Padding", std::string(2048, 'p')}});
+  ASSERT_TRUE(response.has_value()) << response.error();
+  EXPECT_EQ(response->status, 431);
+  EXPECT_EQ(json::parse(response->body)["error"]["code"], "request.too_large");
+}
+
+TEST_F(ServerTest, MalformedRequestIs400) {
+  start();
+  auto http_client = client();
+  ASSERT_TRUE(http_client.send_raw("GET /echo/x HTTP/1.1\r\nHost x\r\n\r\n").has_value());
+  const auto response = http_client.read_response();
+  ASSERT_TRUE(response.has_value()) << response.error();
+  EXPECT_EQ(response->status, 400);
+  EXPECT_EQ(json::parse(response->body)["error"]["code"], "request.invalid");
+}
+
+TEST_F(ServerTest, KeepAliveServesTwoRequestsOnOneConnection) {
+  start();
+  auto http_client = client();
+  const auto first = http_client.request("GET", "/echo/one");
+  ASSERT_TRUE(first.has_value());
+  ASSERT_TRUE(http_client.connected());
+  const auto second = http_client.request("GET", "/echo/two");
+  ASSERT_TRUE(second.has_value());
+  EXPECT_EQ(json::parse(first->body)["peer_port"], json::parse(second->body)["peer_port"]);
+  EXPECT_EQ(json::parse(second->body)["word"], "two");
+}
+
+TEST_F(ServerTest, ConnectionCloseIsHonoured) {
+  start();
+  auto http_client = client();
+  const auto response = http_client.request("GET", "/echo/x", {}, {{"Connection", "close"}});
+  ASSERT_TRUE(response.has_value());
+  EXPECT_EQ(response->header("Connection"), "close");
+  EXPECT_FALSE(http_client.connected());
+}
+
+TEST_F(ServerTest, PipelinedRequestsAreAnsweredInOrderBeyondTheCap) {
+  SessionLimits limits;
+  limits.pipeline_limit = 2;
+  start(limits);
+  auto http_client = client();
+  std::string burst;
+  for (int i = 0; i < 6; ++i) {
+    burst += "GET /echo/w" + std::to_string(i) + " HTTP/1.1\r\nHost: t\r\n\r\n";
+  }
+  ASSERT_TRUE(http_client.send_raw(burst).has_value());
+  for (int i = 0; i < 6; ++i) {
+    const auto response = http_client.read_response();
+    ASSERT_TRUE(response.has_value()) << i << ": " << response.error();
+    EXPECT_EQ(json::parse(response->body)["word"], "w" + std::to_string(i));
+  }
+}
+
+TEST_F(ServerTest, ReadTimeoutClosesAnIdleConnection) {
+  SessionLimits limits;
+  limits.read_timeout = std::chrono::milliseconds(200);
+  start(limits);
+  auto http_client = client();
+  ASSERT_TRUE(http_client.send_raw("GET /echo/x HTTP/1.1\r\n").has_value());
+  EXPECT_TRUE(http_client.wait_closed());
+}
+
+TEST_F(ServerTest, StopLetsAnInFlightResponseFinishThenRefusesConnections) {
+  start();
+  std::optional<tl::expected<test_http::HttpResponse, std::string>> slow;
+  std::thread requester([this, &slow] {
+    auto http_client = client();
+    slow = http_client.request("GET", "/slow");
+  });
+  gate_.wait_entered();
+  std::thread stopper([this] { server_->stop(); });
+  gate_.release();
+  stopper.join();
+  requester.join();
+  ASSERT_TRUE(slow.has_value());
+  ASSERT_TRUE(slow->has_value()) << slow->error();
+  EXPECT_EQ((*slow)->status, 200);
+  EXPECT_EQ((*slow)->header("Connection"), "close");
+
+  auto late = client();
+  EXPECT_FALSE(late.request("GET", "/echo/x").has_value());
+}
+
+TEST_F(ServerTest, StopClosesIdleKeepAliveConnections) {
+  start();
+  auto http_client = client();
+  ASSERT_TRUE(http_client.request("GET", "/echo/x").has_value());
+  ASSERT_TRUE(http_client.connected());
+  // The client reads while the server stops, as a real one would, so the
+  // server's lingering close sees it go at once.
+  std::thread stopper([this] { server_->stop(); });
+  EXPECT_TRUE(http_client.wait_closed());
+  stopper.join();
+}
+
+TEST_F(ServerTest, StartReportsAPortInUse) {
+  start();
+  ServerOptions options;
+  options.port = port_;
+  Server second(options, Handlers{}, hub_);
+  const auto bound = second.start();
+  ASSERT_FALSE(bound.has_value());
+  EXPECT_NE(bound.error().find("bind"), std::string::npos);
+}
+
+TEST_F(ServerTest, StartRejectsABadAddress) {
+  ServerOptions options;
+  options.host = "not-an-address";
+  Server server(options, Handlers{}, hub_);
+  EXPECT_FALSE(server.start().has_value());
+}
+
+}  // namespace
+}  // namespace hamr::server::net

@@ -1,0 +1,177 @@
+#include "server/net/websocket_session.hpp"
+
+#include <memory>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "server/net/responses.hpp"
+#include "server/net/server.hpp"
+#include "server/net/target.hpp"
+#include "tests/support/http/websocket_client.hpp"
+
+namespace hamr::server::net {
+namespace {
+
+namespace http = boost::beast::http;
+namespace websocket = boost::beast::websocket;
+using test_http::WebSocketClient;
+
+// Upgrades /stream?topic=T to a subscription of T that first sends "hello";
+// anything else is refused with 401 (no token) or 404.
+tl::expected<Subscription, Response> decide(const Request& request) {
+  const auto target = parse_target(
+      std::string_view(request.message.target().data(), request.message.target().size()));
+  if (!target || target->path != "/stream") {
+    return tl::make_unexpected(
+        error_response(http::status::not_found, "route.not_found", "no stream here"));
+  }
+  if (!target->query_value("token")) {
+    return tl::make_unexpected(
+        error_response(http::status::unauthorized, "auth.required", "token needed"));
+  }
+  return Subscription{{std::string(target->query_value("topic").value_or("all"))},
+                      {HubMessage::make("hello")}};
+}
+
+class WebSocketSessionTest : public ::testing::Test {
+ protected:
+  void start(SessionLimits limits = {}) {
+    ServerOptions options;
+    options.port = 0;
+    options.threads = 2;
+    options.limits = limits;
+    server_ = std::make_unique<Server>(
+        options,
+        Handlers{[](const Request&) {
+                   return error_response(http::status::not_found, "route.not_found", "none");
+                 },
+                 decide},
+        hub_);
+    const auto bound = server_->start();
+    ASSERT_TRUE(bound.has_value()) << bound.error();
+    port_ = bound->port();
+  }
+
+  // A connected client that has read the initial "hello", which the session
+  // sends only after subscribing: from then on, published messages reach it.
+  std::unique_ptr<WebSocketClient> subscribed(const std::string& topic, int receive_buffer = 0) {
+    auto client = std::make_unique<WebSocketClient>("127.0.0.1", port_);
+    const auto connected =
+        client->connect("/stream?token=t&topic=" + topic, {}, receive_buffer);
+    EXPECT_TRUE(connected.has_value()) << (connected ? "" : connected.error().body);
+    const auto hello = client->read_text();
+    EXPECT_EQ(hello.value_or(hello.error()), "hello");
+    return client;
+  }
+
+  void TearDown() override {
+    if (server_) {
+      server_->stop();
+    }
+  }
+
+  EventHub hub_;
+  std::unique_ptr<Server> server_;
+  unsigned short port_ = 0;
+};
+
+TEST_F(WebSocketSessionTest, ReceivesPublishedMessagesInOrder) {
+  start();
+  auto client = subscribed("match/1");
+  auto other = subscribed("match/2");
+  for (int i = 0; i < 200; ++i) {
+    hub_.publish("match/1", HubMessage::make("m" + std::to_string(i), i % 2 == 0));
+  }
+  hub_.publish("match/2", HubMessage::make("other"));
+  for (int i = 0; i < 200; ++i) {
+    const auto text = client->read_text();
+    ASSERT_TRUE(text.has_value()) << text.error();
+    ASSERT_EQ(*text, "m" + std::to_string(i));
+  }
+  EXPECT_EQ(other->read_text().value_or("error"), "other");
+  EXPECT_EQ(hub_.stats().dropped, 0U);
+}
+
+TEST_F(WebSocketSessionTest, RefusedUpgradeGetsTheHttpError) {
+  start();
+  WebSocketClient client("127.0.0.1", port_);
+  const auto refused = client.connect("/stream?topic=x");
+  ASSERT_FALSE(refused.has_value());
+  EXPECT_EQ(refused.error().status, 401);
+  EXPECT_NE(refused.error().body.find("auth.required"), std::string::npos);
+
+  WebSocketClient elsewhere("127.0.0.1", port_);
+  const auto missing = elsewhere.connect("/nowhere?token=t");
+  ASSERT_FALSE(missing.has_value());
+  EXPECT_EQ(missing.error().status, 404);
+}
+
+TEST_F(WebSocketSessionTest, ClientThatNeverReadsKeepsTheQueueAtItsCap) {
+  SessionLimits limits;
+  limits.websocket_queue_limit = 256;
+  limits.websocket_queue_hard_limit = 1024;
+  start(limits);
+  auto client = subscribed("match/1", 4096);
+  const std::string frame(1024, 'f');
+  constexpr int kMessages = 100000;
+  HubStats worst;
+  for (int i = 0; i < kMessages; ++i) {
+    hub_.publish("match/1", HubMessage::make(frame, true));
+    if (i % 1000 == 999) {
+      const auto stats = hub_.stats();
+      worst.max_queued = std::max(worst.max_queued, stats.max_queued);
+      EXPECT_GE(stats.dropped, worst.dropped);
+      worst.dropped = stats.dropped;
+    }
+  }
+  const auto stats = hub_.stats();
+  EXPECT_EQ(stats.subscribers, 1U);
+  EXPECT_LE(worst.max_queued, 256U);
+  EXPECT_EQ(stats.max_queued, 256U);
+  // 100 MB cannot sit in socket buffers: nearly everything was dropped.
+  EXPECT_GT(stats.dropped, static_cast<std::uint64_t>(kMessages / 2));
+}
+
+TEST_F(WebSocketSessionTest, KeptMessagesAreBoundedByTheHardCap) {
+  SessionLimits limits;
+  limits.websocket_queue_limit = 16;
+  limits.websocket_queue_hard_limit = 64;
+  start(limits);
+  auto client = subscribed("match/1", 4096);
+  const std::string event(1024, 'e');
+  for (int i = 0; i < 30000; ++i) {
+    hub_.publish("match/1", HubMessage::make(event, false));
+  }
+  const auto stats = hub_.stats();
+  EXPECT_EQ(stats.max_queued, 64U);
+  EXPECT_GT(stats.dropped, 0U);
+}
+
+TEST_F(WebSocketSessionTest, StopClosesWithGoingAway) {
+  start();
+  auto client = subscribed("match/1");
+  std::thread stopper([this] { server_->stop(); });
+  const auto read = client->read_text();
+  stopper.join();
+  ASSERT_FALSE(read.has_value());
+  ASSERT_TRUE(client->close_reason().has_value()) << read.error();
+  EXPECT_EQ(client->close_reason()->code, websocket::close_code::going_away);
+  EXPECT_EQ(hub_.subscriber_count("match/1"), 0U);
+}
+
+TEST_F(WebSocketSessionTest, ClosedClientIsUnsubscribed) {
+  start();
+  {
+    auto client = subscribed("match/3");
+    EXPECT_EQ(hub_.subscriber_count("match/3"), 1U);
+    client->close();
+  }
+  // The session ends once the close handshake is done; publishing to it
+  // afterwards is harmless and reaches nobody.
+  server_->stop();
+  EXPECT_EQ(hub_.publish("match/3", HubMessage::make("late")), 0U);
+}
+
+}  // namespace
+}  // namespace hamr::server::net
