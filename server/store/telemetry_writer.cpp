@@ -48,17 +48,18 @@ bool TelemetryWriter::submit(std::int64_t match, std::string_view robot, std::st
   return true;
 }
 
-void TelemetryWriter::enqueue_work(Work work) {
+void TelemetryWriter::enqueue_work(bool urgent, Work work) {
   {
     std::lock_guard lock(mutex_);
-    queue_.push_back(std::move(work));
-    ++urgent_;
+    queue_.push_back(Job{std::move(work), urgent});
+    if (urgent) ++urgent_;
+    if (!urgent && queue_.size() < wanted_) return;
   }
   wake_.notify_one();
 }
 
 void TelemetryWriter::post(std::function<void(Recorder&)> work) {
-  enqueue_work([work = std::move(work)](Recorder& recorder) -> std::function<void()> {
+  enqueue_work(false, [work = std::move(work)](Recorder& recorder) -> std::function<void()> {
     work(recorder);
     return {};
   });
@@ -81,6 +82,11 @@ WriterStats TelemetryWriter::stats() const {
   return stats_;
 }
 
+bool TelemetryWriter::is_urgent(const Item& item) {
+  if (const auto* job = std::get_if<Job>(&item)) return job->urgent;
+  return std::holds_alternative<Flush>(item);
+}
+
 void TelemetryWriter::run() {
   for (;;) {
     std::deque<Item> batch;
@@ -92,22 +98,26 @@ void TelemetryWriter::run() {
       if (stopping_ && queue_.empty() && pending_drops_.empty()) return;
 
       // Collect one batch: up to batch_records items, waiting at most the
-      // window after the first one. Manager work and flushes end the wait at
-      // once, so nobody blocked on a result waits for telemetry to pile up.
+      // window after the first one. call() work and flushes end the wait at
+      // once, so nobody blocked on a result waits for telemetry to pile up;
+      // post() work is batched like telemetry.
       const auto deadline = std::chrono::steady_clock::now() + options_.batch_window;
       bool urgent = false;
-      for (;;) {
+      auto take = [&] {
         while (!queue_.empty() && batch.size() < options_.batch_records) {
           Item item = std::move(queue_.front());
           queue_.pop_front();
           if (std::holds_alternative<Line>(item)) {
             --queued_lines_;
-          } else {
+          } else if (is_urgent(item)) {
             --urgent_;
             urgent = true;
           }
           batch.push_back(std::move(item));
         }
+      };
+      for (;;) {
+        take();
         if (urgent || stopping_ || batch.size() >= options_.batch_records) break;
         wanted_ = options_.batch_records - batch.size();
         const bool more = wake_.wait_until(lock, deadline, [this] {
@@ -115,12 +125,7 @@ void TelemetryWriter::run() {
         });
         if (!more) {
           // Window over: take what arrived without a wake-up, then commit.
-          while (!queue_.empty() && batch.size() < options_.batch_records &&
-                 std::holds_alternative<Line>(queue_.front())) {
-            batch.push_back(std::move(queue_.front()));
-            queue_.pop_front();
-            --queued_lines_;
-          }
+          take();
           break;
         }
       }
@@ -158,9 +163,9 @@ void TelemetryWriter::write_batch(
           ++stored;
           if (!*result) ++bad;
         }
-      } else if (auto* work = std::get_if<Work>(&item)) {
+      } else if (auto* job = std::get_if<Job>(&item)) {
         try {
-          if (auto completion = (*work)(recorder_)) completions.push_back(std::move(completion));
+          if (auto completion = job->work(recorder_)) completions.push_back(std::move(completion));
         } catch (const std::exception& e) {
           ++failed;
           spdlog::error("store: manager write failed: {}", e.what());

@@ -81,20 +81,22 @@ class TelemetryWriter {
   bool submit(std::int64_t match, std::string_view robot, std::string line);
 
   // Queues manager work; it runs on the writer thread inside the current
-  // batch's transaction, after everything queued before it. Work reports
+  // batch's transaction, after everything queued before it, and like a
+  // telemetry line it may wait up to the batch window. Work reports
   // failures as values (Recorder's Results); an exception it throws anyway
   // is caught, logged and counted in WriterStats::failed.
   void post(std::function<void(Recorder&)> work);
 
   // Queues manager work and returns a future of its result, ready once the
-  // batch holding it is committed (so a reader sees its effect).
+  // batch holding it is committed (so a reader sees its effect). The batch
+  // is committed without waiting for the window.
   template <class F>
   auto call(F&& work) -> std::future<std::invoke_result_t<F&, Recorder&>> {
     using R = std::invoke_result_t<F&, Recorder&>;
     auto promise = std::make_shared<std::promise<R>>();
     auto future = promise->get_future();
     enqueue_work(
-        [work = std::forward<F>(work), promise](Recorder& recorder) mutable
+        true, [work = std::forward<F>(work), promise](Recorder& recorder) mutable
         -> std::function<void()> {
           if constexpr (std::is_void_v<R>) {
             work(recorder);
@@ -122,12 +124,17 @@ class TelemetryWriter {
     std::string robot;
     std::string text;
   };
+  struct Job {
+    Work work;
+    bool urgent = false;  // someone waits for it: commit without waiting the window
+  };
   struct Flush {
     std::shared_ptr<std::promise<void>> done;
   };
-  using Item = std::variant<Line, Work, Flush>;
+  using Item = std::variant<Line, Job, Flush>;
 
-  void enqueue_work(Work work);
+  void enqueue_work(bool urgent, Work work);
+  [[nodiscard]] static bool is_urgent(const Item& item);
   void run();
   void write_batch(std::deque<Item>& batch,
                    std::map<std::pair<std::int64_t, std::string>, std::uint64_t>& drops);
@@ -141,7 +148,7 @@ class TelemetryWriter {
   std::condition_variable wake_;
   std::deque<Item> queue_;
   std::size_t queued_lines_ = 0;
-  std::size_t urgent_ = 0;  // Work and Flush items queued: commit without waiting
+  std::size_t urgent_ = 0;  // call() and flush() items queued: commit without waiting
   std::size_t wanted_ = 1;  // queue size at which producers wake the writer
   std::map<std::pair<std::int64_t, std::string>, std::uint64_t> pending_drops_;
   WriterStats stats_;
