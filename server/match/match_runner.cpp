@@ -20,7 +20,9 @@ namespace {
 // Exit status of hamr-agent when it could not join the server.
 constexpr int kAgentNoConnection = 3;
 // Pause between reconnect attempts of a restarted robot.
-constexpr std::chrono::milliseconds kReconnectRetry{200};
+// Short, because the window is a stoppage that may last a few cycles of a
+// synchronous match.
+constexpr std::chrono::milliseconds kReconnectRetry{50};
 // How often the monitor and trainer repeat their init until answered.
 constexpr std::chrono::milliseconds kClientRetry{100};
 

@@ -213,14 +213,19 @@ TEST_F(RunnerTest, AKilledRobotIsRecordedAndTheMatchGoesOn) {
 TEST_F(RunnerTest, ARestartedRobotPlaysAgain) {
   start(6);
   ASSERT_TRUE(run_until_status(MatchStatus::Running));
-  ASSERT_TRUE(runner_->kill_robot("right-2"));
-  ASSERT_TRUE(run_until(io_, [&] {
-    return runner_->robot("right-2")->state == RobotState::Killed;
-  }));
   const std::size_t lines_before = recorder_->telemetry["right-2"].size();
+  // Restarting a live robot kills it first. Right after the kick-off call
+  // the play mode is still kick_off_l, when servers accept a reconnect.
   auto restarted = runner_->restart_robot("right-2");
   ASSERT_TRUE(restarted) << restarted.error().message;
   EXPECT_EQ(restarted->restarts, 1);
+  ASSERT_TRUE(run_until(io_, [&] {
+    return std::any_of(recorder_->processes.begin(), recorder_->processes.end(),
+                       [](const RobotInfo& r) {
+                         return r.id == "right-2" && r.state == RobotState::Killed &&
+                                r.killed_by_request;
+                       });
+  }));
   ASSERT_TRUE(run_until(io_, [&] {
     return runner_->robot("right-2")->state == RobotState::Running;
   })) << describe("right-2");
@@ -231,13 +236,17 @@ TEST_F(RunnerTest, ARestartedRobotPlaysAgain) {
   EXPECT_EQ(robot.restarts, 1);
   EXPECT_EQ(robot.state, RobotState::Exited);
   EXPECT_EQ(robot.exit->code, 0);
-  // The new process played on to time_over.
+  // The new process played through the match to its end (it leaves at
+  // time_over, or on the SIGTERM of a runner whose server left first).
   const auto& lines = recorder_->telemetry["right-2"];
   ASSERT_GT(lines.size(), lines_before);
+  int last_cycle = 0;
+  for (std::size_t i = lines_before; i < lines.size(); ++i) {
+    last_cycle = std::max(last_cycle, nlohmann::json::parse(lines[i]).value("cycle", 0));
+  }
+  EXPECT_GE(last_cycle, 2 * 60 - 5);
   const auto last = nlohmann::json::parse(lines.back());
   EXPECT_EQ(last["event"], "telemetry_end");
-  const auto exit = nlohmann::json::parse(lines[lines.size() - 2]);
-  EXPECT_EQ(exit["reason"], "time_over");
   expect_no_process_left();
 }
 
