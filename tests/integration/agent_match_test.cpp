@@ -311,8 +311,9 @@ std::vector<int> latest_assignees(const TaskView& view) {
 // HAMR Coordinator (this test is about the auction, not the plays), with
 // hearing across the whole pitch so only the hear capacity (one team-mate a
 // cycle) limits what a robot hears. Task 1 (mark opponent 9) must be bid for
-// by every robot, awarded to the same single robot on every robot, and
-// completed by it. Task 2 (guard a spot 11 m beyond the touch line for 30
+// by every robot, awarded to one robot at a time with every robot seeing the
+// same awards (a re-award follows only a reported failure), and completed by
+// its holder. Task 2 (guard a spot 11 m beyond the touch line for 30
 // cycles: its first holder needs far longer than the few cycles the test
 // takes to react) is injected once every robot saw task 1 completed; once
 // every robot agrees on its one holder and has it underway, the holder is
@@ -320,7 +321,9 @@ std::vector<int> latest_assignees(const TaskView& view) {
 // the same single other robot, which keeps it underway or completes it.
 // Every step waits on telemetry lines.
 TEST(AgentMatchTest, AnInjectedMarkTaskIsAwardedToOneRobotDoneAndReawardedWhenItsRobotDies) {
-  AgentMatch match("task", 60, 9, "reactive", {"server::audio_cut_dist=200"});
+  // 2 × 1000 cycles: a mark of a ball chaser (30 cycles within 3 m) can take
+  // several hundred.
+  AgentMatch match("task", 100, 9, "reactive", {"server::audio_cut_dist=200"});
   std::map<int, std::map<int, TaskView>> views;  // robot → task → view
   bool injected = false;
   bool second_injected = false;
@@ -390,32 +393,43 @@ TEST(AgentMatchTest, AnInjectedMarkTaskIsAwardedToOneRobotDoneAndReawardedWhenIt
   EXPECT_EQ(match.sim_status(), 0) << match.sim_stdout();
   ASSERT_TRUE(injected);
 
-  // Task 1: bid for by every robot, awarded to one and the same robot
-  // everywhere (no other award on any robot), completed by it.
-  std::optional<int> holder;
+  // Task 1: bid for by every robot; every robot saw the same awards in the
+  // same order, each to one robot (a holder that loses sight of the
+  // opponent for 100 cycles fails it, and the task is awarded again);
+  // completed by the last holder.
+  ASSERT_TRUE(views[1].contains(1)) << "robot 1 never saw task 1";
+  std::vector<std::vector<int>> awards;
+  for (const auto& [cycle, assignees] : views[1][1].awards) {
+    awards.push_back(assignees);
+  }
+  ASSERT_FALSE(awards.empty()) << "task 1 was never awarded";
   int fastest = 1 << 30;
   int slowest = 0;
   for (int n = 1; n <= kTeamSize; ++n) {
     ASSERT_TRUE(views[n].contains(1)) << "robot " << n << " never saw task 1";
     const TaskView& view = views[n][1];
     EXPECT_TRUE(view.bid) << "robot " << n << " did not bid for task 1";
-    ASSERT_FALSE(view.awards.empty()) << "robot " << n << " never awarded task 1";
+    std::vector<std::vector<int>> seen;
     for (const auto& [cycle, assignees] : view.awards) {
-      ASSERT_EQ(assignees.size(), 1U) << "robot " << n << " at " << cycle;
-      if (!holder) {
-        holder = assignees.front();
-      }
-      EXPECT_EQ(assignees.front(), *holder) << "robot " << n << " at " << cycle;
+      EXPECT_EQ(assignees.size(), 1U) << "robot " << n << " at " << cycle;
+      seen.push_back(assignees);
     }
+    EXPECT_EQ(seen, awards) << "robot " << n << " saw other awards than robot 1";
+    ASSERT_FALSE(view.awards.empty()) << "robot " << n;
     ASSERT_TRUE(view.queued);
     const int latency = view.awards.front().first - *view.queued;
     fastest = std::min(fastest, latency);
     slowest = std::max(slowest, latency);
     EXPECT_EQ(view.state, "completed") << "robot " << n;
-    EXPECT_EQ(view.reason, "completed by " + std::to_string(*holder)) << "robot " << n;
+    EXPECT_EQ(view.reason, "completed by " + std::to_string(awards.back().front()))
+        << "robot " << n;
   }
-  std::cout << "task 1: held by robot " << *holder << ", awarded " << fastest << ".." << slowest
-            << " cycles after it arrived\n";
+  std::cout << "task 1: awarded " << fastest << ".." << slowest
+            << " cycles after it arrived, holders";
+  for (const auto& assignees : awards) {
+    std::cout << ' ' << assignees.front();
+  }
+  std::cout << ", completed by the last\n";
 
   // Task 2: its one holder was killed; every survivor noticed and awarded it
   // to the same single other robot, which keeps it underway.

@@ -108,9 +108,13 @@ TEST(RobotTest, BeforeKickOffItMovesToItsSpot) {
 TEST(RobotTest, AnInjectedTaskIsBidForAndSaidInTheSameDatagram) {
   Fixture fixture(7);
   fixture.robot.control(R"({"type":"inject_task","id":1,"kind":"goto","params":{"x":-15,"y":-7}})");
+  // Cycle 0 is robot 1's turn to talk while a task is open: nothing said.
+  EXPECT_EQ(fixture.robot.decide().commands, "(move -15 -7)");
+  fixture.robot.absorb(parse(sense_body(6)));
   const auto output = fixture.robot.decide();
-  // The move, then the bid: robot 7, task 1, cycle 0 ('a').
-  EXPECT_EQ(output.commands.rfind("(move -15 -7)(say \"a7Bid1", 0), 0U) << output.commands;
+  // Cycle 6 is robot 7's turn: the move, then the bid: robot 7, task 1,
+  // cycle 6 ('g').
+  EXPECT_EQ(output.commands.rfind("(move -15 -7)(say \"g7Bid1", 0), 0U) << output.commands;
   const auto events = fixture.finish();
   std::vector<std::string> kinds;
   for (const auto& event : events) {
