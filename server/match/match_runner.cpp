@@ -65,8 +65,7 @@ std::shared_ptr<MatchRunner> MatchRunner::create(asio::io_context& io, long long
 MatchRunner::MatchRunner(Token, asio::io_context& io, long long id, MatchConfig config,
                          RunnerOptions options, supervisor::PortPool* ports,
                          std::shared_ptr<MatchObserver> observer)
-    : io_(io),
-      strand_(asio::make_strand(io)),
+    : strand_(asio::make_strand(io)),
       id_(id),
       config_(std::move(config)),
       options_(std::move(options)),
@@ -499,7 +498,6 @@ void MatchRunner::all_robots_in() {
   if (trainer_) {
     trainer_->send("(start)");
   }
-  kicked_off_ = true;
   info_.started_at = std::chrono::system_clock::now();
   set_status(MatchStatus::Running);
 }

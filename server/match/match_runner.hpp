@@ -168,7 +168,6 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner> {
   void notify_process(const Robot& robot);
   void notify_log(std::string kind, std::string text);
 
-  boost::asio::io_context& io_;
   Executor strand_;
   const long long id_;
   const MatchConfig config_;
@@ -186,7 +185,6 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner> {
   std::shared_ptr<TrainerClient> trainer_;
   std::vector<Robot> robots_;
   std::size_t next_robot_ = 0;
-  bool kicked_off_ = false;
   bool time_over_seen_ = false;
   bool result_seen_ = false;
   bool stop_requested_ = false;
