@@ -154,9 +154,18 @@ std::optional<controller::Action> ReactiveLayers::work_on(const world::WorldStat
       if (!target || !target->known()) {
         return face_ball(world);
       }
-      // Stand between the opponent and our goal, a little goal-side.
+      // Stand between the opponent and our goal, a little goal-side, and
+      // once there keep facing it: the task counts only cycles it is seen.
       const Eigen::Vector2d goal_side =
           target->position + (kOurGoal - target->position).normalized() * 1.5;
+      if ((goal_side - world.self().position).norm() <= 0.8) {
+        controller::Action action;
+        const double angle = relative_deg(world, target->position);
+        if (std::abs(angle) > kTurnThresholdDeg) {
+          action.body = commands::Turn{angle};
+        }
+        return action;
+      }
       return go_to(world, goal_side, 0.8);
     }
     case TaskKind::Goto:
@@ -246,14 +255,18 @@ controller::Action ReactiveLayers::decide(const world::WorldState& world,
     return kick_to(world, kTheirGoal, to_goal > kShootDistance ? kDribblePower : params_.maxpower);
   }
   const double to_ball = (world.ball.position - world.self().position).norm();
-  const bool chase = high.fastest_teammate == world.self_unum || to_ball < kChaseDistance;
+  const auto task = coordinator.current_task();
+  // A robot with a task leaves it only when it is the team's fastest to
+  // the ball, not whenever the ball passes near.
+  const bool chase = high.fastest_teammate == world.self_unum ||
+                     (!task && to_ball < kChaseDistance);
   if (chase && !their_set_play(situation)) {
     const Eigen::Vector2d meet = high.self_cycles < world::HighLevelState::kUnreachable
                                      ? high.self_intercept
                                      : world.ball.position;
     return go_to(world, our_set_play(situation) ? world.ball.position : meet, 0.5);
   }
-  if (const auto task = coordinator.current_task()) {
+  if (task) {
     if (auto action = work_on(world, *task)) {
       return *action;
     }
