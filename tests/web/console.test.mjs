@@ -45,6 +45,9 @@ function options() {
   for (const needed of ['manager', 'web-root', 'artifacts']) {
     if (!out[needed]) throw new Error(`--${needed} is required`);
   }
+  for (const key of ['manager', 'web-root', 'artifacts', 'sim', 'agent']) {
+    if (out[key]) out[key] = path.resolve(out[key]);
+  }
   return out;
 }
 
@@ -97,7 +100,9 @@ async function until(what, fn, timeout = kWaitMs) {
 
 async function start_manager() {
   const args = ['--listen', '127.0.0.1:0', '--db', path.join(temp, 'hamr.db'), '--web-root', opts['web-root'],
-    '--data-dir', path.join(temp, 'data')];
+    '--data-dir', path.join(temp, 'data'),
+    // A port range of this run's own, so tests in parallel rarely probe the same blocks.
+    '--port-base', String(20000 + (process.pid % 1000) * 30), '--port-blocks', '8'];
   if (opts.sim) args.push('--sim', opts.sim);
   if (opts.agent) args.push('--agent', opts.agent);
   manager = spawn(opts.manager, args, { env: { ...process.env, HAMR_TOKEN: token }, stdio: ['ignore', 'pipe', 'pipe'] });
@@ -145,13 +150,17 @@ describe('web console', { concurrency: false }, () => {
   before(async () => {
     await start_manager();
     match = await api('POST', '/matches', {
-      server: { kind: 'embedded', synch_mode: true, half_time: 900, seed: 5 },
+      server: { kind: 'embedded', synch_mode: true, half_time: 3600, seed: 5 },
       left: { name: 'HAMR', architecture: 'hamr', players: 11 },
       right: { name: 'Reactive', architecture: 'reactive', players: 11 },
     });
+    let states = '';
     await until('22 running robots', async () => {
       const robots = await api('GET', `/matches/${match.id}/robots`);
+      states = robots.items.map((r) => `${r.id}:${r.state}`).join(' ');
       return robots.items.filter((r) => r.state === 'running').length === 22;
+    }).catch((error) => {
+      throw new Error(`${error.message} (robots: ${states || 'none'}; manager log:\n${manager_log.join('')})`);
     });
     context = await chromium.launchPersistentContext(path.join(temp, 'chromium-profile'), {
       executablePath: kChromium, headless: true, args: kChromiumFlags, viewport: { width: 1400, height: 1000 },
@@ -179,7 +188,7 @@ describe('web console', { concurrency: false }, () => {
     });
     console.log(`# page load on loopback: DOMContentLoaded ${load.dom_content_loaded_ms.toFixed(0)} ms, `
       + `first full render (22 robots) ${load.first_full_render_ms.toFixed(0)} ms after navigation start (target 500 ms); `
-      + `web/ is ${module_bytes(opts['web-root'])} bytes unminified`);
+      + `web/ is ${module_bytes(opts['web-root'])} bytes unminified; load average ${os.loadavg()[0].toFixed(1)} on ${os.cpus().length} cores`);
     const first = await page.evaluate(() => window.hamr_console.frame());
     assert.equal(first.robots, 22);
     await page.waitForFunction((start) => {

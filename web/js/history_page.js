@@ -20,7 +20,6 @@ const kTimelineKinds = {
   robot_exited: { color: kOkabeIto.purple, shape: 'cross' },
   robot_restarted: { color: kOkabeIto.blue, shape: 'circle' },
   robot_started: { color: kOkabeIto.blue, shape: 'tick' },
-  replan: { color: kOkabeIto.orange, shape: 'tick' },
 };
 
 function facts(rows) {
@@ -120,13 +119,19 @@ export function mount(main, [id_text]) {
     el('section', { 'aria-labelledby': 'msg-title' }, el('h3', { id: 'msg-title' }, 'Messages per layer'), traffic_host),
     el('section', { 'aria-labelledby': 'csv-title' }, el('h3', { id: 'csv-title' }, 'Download as CSV'), csv_links, csv_status));
 
+  // render_summary(m, s) shows the match m; s (the /summary answer) may be
+  // null while it loads.
   function render_summary(m, s) {
     const team = (side) => `${m[side]?.name ?? side} (${m[side]?.architecture ?? '?'})`;
+    const head = el('p', { class: 'final', 'data-status': m.status },
+      el('span', { class: `status ${kStatusClass[m.status] || ''}` }, m.status), ' ',
+      `${team('left')} ${s?.score?.left ?? m.left?.score ?? 0} – ${s?.score?.right ?? m.right?.score ?? 0} ${team('right')}`);
+    if (!s) {
+      replace(summary_host, el('h3', { id: 'sum-title' }, 'Summary'), head, el('p', {}, 'Loading the summary…'));
+      return;
+    }
     const t = s.tasks || {};
-    replace(summary_host, el('h3', { id: 'sum-title' }, 'Summary'),
-      el('p', { class: 'final', 'data-status': s.status },
-        el('span', { class: `status ${kStatusClass[s.status] || ''}` }, s.status), ' ',
-        `${team('left')} ${s.score?.left ?? 0} – ${s.score?.right ?? 0} ${team('right')}`),
+    replace(summary_host, el('h3', { id: 'sum-title' }, 'Summary'), head,
       facts([
         ['Length', fmt.cycle_span(s.cycles)],
         ['Started', fmt.when(m.started_at)], ['Ended', fmt.when(m.ended_at)],
@@ -190,19 +195,30 @@ export function mount(main, [id_text]) {
     }
   }
 
+  // load() shows the match as soon as it is read, then the summary, tasks
+  // and timeline as each arrives (the summary of a long match takes longest).
   async function load() {
     try {
-      const [m, s, tasks] = await Promise.all([get(`/matches/${match_id}`), get(`/matches/${match_id}/summary`),
-        get(`/matches/${match_id}/tasks`, { limit: 1000 })]);
-      match = m;
-      title.textContent = `History of match #${m.id}: ${m.left?.name} vs ${m.right?.name}`;
-      render_summary(m, s);
-      render_tasks(tasks.items);
-      const kinds = Object.keys(kTimelineKinds).filter((k) => k !== 'play_mode' && k !== 'replan');
-      const lists = await Promise.all([...kinds, 'play_mode'].map((kind) => get(`/matches/${match_id}/events`, { kind, limit: 1000 })));
-      replace(timeline_host, timeline(lists.flatMap((l) => l.items), s.cycles ?? m.cycle ?? 0));
+      match = await get(`/matches/${match_id}`);
     } catch (error) {
-      show_error(`Loading the history of match #${match_id}`, error);
+      show_error(`Loading match #${match_id}`, error);
+      return;
+    }
+    title.textContent = `History of match #${match.id}: ${match.left?.name} vs ${match.right?.name}`;
+    render_summary(match, null);
+    const summary = get(`/matches/${match_id}/summary`).then((s) => {
+      render_summary(match, s);
+      return s;
+    }).catch((error) => { show_error('Loading the summary', error); return null; });
+    get(`/matches/${match_id}/tasks`, { limit: 1000 }).then((tasks) => render_tasks(tasks.items))
+      .catch((error) => show_error('Loading tasks', error));
+    try {
+      const kinds = Object.keys(kTimelineKinds);
+      const lists = await Promise.all(kinds.map((kind) => get(`/matches/${match_id}/events`, { kind, limit: 1000 })));
+      const s = await summary;
+      replace(timeline_host, timeline(lists.flatMap((l) => l.items), s?.cycles ?? match.cycle ?? 0));
+    } catch (error) {
+      show_error('Loading the events timeline', error);
     }
   }
 

@@ -22,6 +22,9 @@ const kTaskDone = new Set(['completed', 'failed', 'expired', 'cancelled']);
 const kTaskKinds = ['goto', 'guard', 'mark', 'intercept', 'defend_goal', 'pass_to'];
 const kProcessKinds = ['robot_started', 'robot_exited', 'robot_killed', 'robot_restarted'];
 const kKeep = 200;
+// The telemetry events the live view shows (the rest reach it through
+// /summary and the task messages).
+const kTelemetryKinds = new Set(['utility', 'bid', 'award', 'control_error', 'telemetry_overflow']);
 
 const robot_key = (side, unum) => `${side}-${unum}`;
 const other = (side) => (side === 'left' ? 'right' : 'left');
@@ -186,7 +189,7 @@ export function mount(main, [id_text]) {
   }
 
   window.hamr_console = {
-    stats: () => loop.stats(),
+    stats: () => ({ ...loop.stats(), stream: stream.counts() }),
     frame: () => frame && { cycle: frame.cycle, robots: frame.players.length, ball: frame.ball,
       players: frame.players.map((p) => robot_key(p.side, p.unum)) },
     robot_at: (id) => {
@@ -535,9 +538,9 @@ export function mount(main, [id_text]) {
     },
     telemetry: (message) => {
       if (log.from_telemetry(message.robot, message.event)) panels_dirty = true;
-      if (message.event?.event === 'replan') {
-        add_process_event('replan', `c${message.event.cycle} ${message.robot} replans: ${message.event.reason}`);
-      }
+      const e = message.event || {};
+      if (e.event === 'control_error') add_process_event('control_error', `c${e.cycle} ${message.robot} refused a control line: ${e.code} ${e.message}`);
+      if (e.event === 'telemetry_overflow') add_process_event('telemetry_overflow', `c${e.cycle} ${message.robot} dropped ${e.dropped} telemetry events (${e.dropped_total} in all)`);
     },
     process: (message) => {
       const robot = robots.get(message.robot) || { id: message.robot };
@@ -555,7 +558,7 @@ export function mount(main, [id_text]) {
     },
     task: (message) => upsert_task(message.task),
   }, (state) => set_text(scoreboard.stream, `stream: ${state}`),
-  (error) => show_error('Live stream', error));
+  (error) => show_error('Live stream', error), kTelemetryKinds);
 
   // ---- loading and polling ----------------------------------------------
   async function load_match() {

@@ -11,7 +11,11 @@ const kMaxRetries = 5;
 export class MatchStream {
   // handlers: {frame, telemetry, process, status, task} each (message) → void;
   // on_state(text) is told "connecting", "open", "closed"; on_error(error).
-  constructor(match, handlers, on_state, on_error) {
+  // telemetry_kinds: the telemetry events the page uses; others are skipped
+  // before parsing (a busy match streams thousands of say/blocked/play
+  // events per second that the page would only throw away).
+  constructor(match, handlers, on_state, on_error, telemetry_kinds = null) {
+    this.kinds_ = telemetry_kinds;
     this.match_ = match;
     this.handlers_ = handlers;
     this.on_state_ = on_state;
@@ -21,6 +25,13 @@ export class MatchStream {
     this.retries_ = 0;
     this.timer_ = 0;
     this.live_ = true;
+    this.counts_ = { messages: 0, bytes: 0, skipped: 0, handle_ms: 0 };
+  }
+
+  // counts() → {messages, bytes, skipped, handle_ms}: what arrived so far,
+  // how much of it was telemetry skipped unparsed, and the time spent.
+  counts() {
+    return { ...this.counts_ };
   }
 
   // finished() tells the stream that the match ended, so a close that
@@ -64,6 +75,30 @@ export class MatchStream {
   }
 
   dispatch_(data) {
+    const start = performance.now();
+    this.counts_.messages += 1;
+    this.counts_.bytes += data.length;
+    this.handle_(data);
+    this.counts_.handle_ms += performance.now() - start;
+  }
+
+  // unwanted_(data): true for a telemetry message whose event kind the page
+  // does not use. The manager writes object keys sorted, so a telemetry
+  // message starts with {"event":{ and its kind is the first "event":"…"
+  // inside; text of any other shape is never skipped, only parsed.
+  unwanted_(data) {
+    if (!this.kinds_ || !data.startsWith('{"event":{')) return false;
+    const at = data.indexOf('"event":"', 10);
+    if (at < 0) return false;
+    const start = at + 9;
+    return !this.kinds_.has(data.slice(start, data.indexOf('"', start)));
+  }
+
+  handle_(data) {
+    if (this.unwanted_(data)) {
+      this.counts_.skipped += 1;
+      return;
+    }
     let message;
     try {
       message = JSON.parse(data);
