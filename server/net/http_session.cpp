@@ -150,7 +150,15 @@ void HttpSession::on_read(beast::error_code ec, std::size_t /*bytes*/) {
   }
   const auto req_version = request.message.version();
   const bool keep_alive = request.message.keep_alive();
-  queue_response(call_handler(handlers_.http, request), req_version, keep_alive);
+  Response response = call_handler(handlers_.http, request);
+  if (request.message.method() == http::verb::head && !response.body().empty()) {
+    // A HEAD answer announces the GET body's length but carries no body,
+    // whatever the handler returned (e.g. an error body).
+    const auto length = response.body().size();
+    response.body().clear();
+    response.content_length(length);
+  }
+  queue_response(std::move(response), req_version, keep_alive);
   // Pipelining: read the next request while this response is written, unless
   // the queue is at its cap (on_write resumes reading then).
   if (!closing_ && queue_.size() < limits_.pipeline_limit) {

@@ -172,6 +172,20 @@ TEST_F(ServerTest, KeepAliveServesTwoRequestsOnOneConnection) {
   EXPECT_EQ(json::parse(second->body)["word"], "two");
 }
 
+TEST_F(ServerTest, HeadAnswersCarryNoBodyEvenForErrors) {
+  start();
+  auto http_client = client();
+  const auto head = http_client.request("HEAD", "/nothing");
+  ASSERT_TRUE(head.has_value()) << head.error();
+  EXPECT_EQ(head->status, 404);
+  EXPECT_TRUE(head->body.empty());
+  EXPECT_NE(head->header("Content-Length"), "0");
+  // The connection stays usable: no stray body bytes precede the next answer.
+  const auto next = http_client.request("GET", "/echo/after");
+  ASSERT_TRUE(next.has_value()) << next.error();
+  EXPECT_EQ(json::parse(next->body)["word"], "after");
+}
+
 TEST_F(ServerTest, ConnectionCloseIsHonoured) {
   start();
   auto http_client = client();
