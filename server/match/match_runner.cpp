@@ -602,9 +602,11 @@ void MatchRunner::set_status(MatchStatus status) {
   notify_status();
 }
 
-bool MatchRunner::over() const {
+bool MatchRunner::final_status() const {
   return info_.status != MatchStatus::Starting && info_.status != MatchStatus::Running;
 }
+
+bool MatchRunner::over() const { return stop_requested_ || final_status(); }
 
 bool MatchRunner::server_alive() const { return server_ && !server_exited_; }
 
@@ -617,6 +619,10 @@ void MatchRunner::check_done() {
       return;
     }
   }
+  if (!final_status()) {
+    // A stop is complete once its processes are gone.
+    finish(MatchStatus::Stopped);
+  }
   lease_.reset();
   for (auto& handler : std::exchange(done_handlers_, {})) {
     asio::post(strand_, std::move(handler));
@@ -625,7 +631,7 @@ void MatchRunner::check_done() {
 
 bool MatchRunner::done() const {
   std::lock_guard lock(mutex_);
-  if (!over() || server_alive()) {
+  if (!final_status() || server_alive()) {
     return false;
   }
   return std::none_of(robots_.begin(), robots_.end(), [](const Robot& robot) {
@@ -778,7 +784,7 @@ void MatchRunner::stop() {
     return;
   }
   stop_requested_ = true;
-  finish(MatchStatus::Stopped);
+  ready_timer_.cancel();
   const std::string shutdown = nlohmann::json{{"type", "shutdown"}}.dump();
   for (Robot& robot : robots_) {
     robot.retry->cancel();

@@ -104,7 +104,9 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner> {
   // one is killed first if it still runs). NotRunning when the match is over.
   [[nodiscard]] tl::expected<RobotInfo, MatchError> restart_robot(const std::string& robot_id);
   // Sends shutdown to every robot, terminates the server and the robots;
-  // status stopped. No-op once the match is over.
+  // the status becomes stopped once every process is gone (until then it
+  // stays starting/running, and commands are refused as NotRunning). No-op
+  // once the match is over or stopping.
   void stop();
 
   // True when the status is final and every process is gone.
@@ -160,6 +162,9 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner> {
   std::vector<std::string> robot_argv(const Robot& robot, bool reconnect) const;
   Robot* find(const std::string& robot_id);
   const Robot* find(const std::string& robot_id) const;
+  // The status is finished, failed, aborted or stopped.
+  bool final_status() const;
+  // final_status() or a stop is under way: no new processes, no commands.
   bool over() const;
   bool server_alive() const;
 

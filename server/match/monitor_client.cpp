@@ -282,7 +282,14 @@ void MonitorClient::on_receive(const boost::system::error_code& error, std::size
       std::exchange(on_connect_, nullptr)(std::string());
     }
   }
-  auto frame = parser_.parse(std::string_view(buffer_.data(), bytes));
+  deliver(std::string_view(buffer_.data(), bytes));
+  if (!closed_) {
+    do_receive();
+  }
+}
+
+void MonitorClient::deliver(std::string_view datagram) {
+  auto frame = parser_.parse(datagram);
   if (!frame) {
     ++bad_datagrams_;
   } else if (*frame) {
@@ -291,9 +298,6 @@ void MonitorClient::on_receive(const boost::system::error_code& error, std::size
       on_frame_(**frame);
     }
   }
-  if (!closed_) {
-    do_receive();
-  }
 }
 
 void MonitorClient::close() {
@@ -301,8 +305,18 @@ void MonitorClient::close() {
     if (self->closed_) {
       return;
     }
-    self->closed_ = true;
     boost::system::error_code ignored;
+    // Frames the server sent before it went away are already queued here;
+    // they are the end of the match, so deliver them before closing.
+    while (self->connected_ && self->socket_.is_open() && self->socket_.available(ignored) > 0) {
+      const std::size_t bytes =
+          self->socket_.receive_from(asio::buffer(self->buffer_), self->from_, 0, ignored);
+      if (ignored) {
+        break;
+      }
+      self->deliver(std::string_view(self->buffer_.data(), bytes));
+    }
+    self->closed_ = true;
     if (self->connected_) {
       static constexpr std::string_view kBye = "(dispbye)";
       self->socket_.send_to(asio::buffer(kBye.data(), kBye.size() + 1), self->server_, 0, ignored);

@@ -72,7 +72,9 @@ class MonitorClient : public std::enable_shared_from_this<MonitorClient> {
 
   // Opens the socket and starts the dispinit handshake.
   void start();
-  // Says `(dispbye)` and closes the socket; no callbacks afterwards.
+  // Delivers the datagrams already received (the last frames of a server
+  // that just exited), says `(dispbye)` and closes the socket; no callbacks
+  // afterwards.
   void close();
 
   std::size_t bad_datagrams() const { return bad_datagrams_.load(); }
@@ -87,6 +89,7 @@ class MonitorClient : public std::enable_shared_from_this<MonitorClient> {
   void do_receive();
   void on_receive(const boost::system::error_code& error, std::size_t bytes);
   void on_retry(const boost::system::error_code& error);
+  void deliver(std::string_view datagram);
 
   Executor executor_;
   Options options_;

@@ -275,8 +275,10 @@ TEST_F(RunnerTest, StopEndsEveryProcess) {
                 .value_or(-1),
             2);
   runner_->stop();
-  EXPECT_EQ(runner_->info().status, MatchStatus::Stopped);
+  EXPECT_EQ(runner_->kill_robot("left-1").error().code, MatchError::Code::NotRunning);
   ASSERT_TRUE(run_until_done());
+  EXPECT_EQ(runner_->info().status, MatchStatus::Stopped);
+  EXPECT_TRUE(runner_->info().ended_at);
   EXPECT_EQ(recorder_->last_status(), MatchStatus::Stopped);
   for (const RobotInfo& robot : runner_->robots()) {
     EXPECT_NE(robot.state, RobotState::Running) << robot.id;
