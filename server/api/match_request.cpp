@@ -61,8 +61,9 @@ bool valid_option_key(std::string_view key) {
 
 bool is_executable_file(const std::string& path) {
   struct stat info {};
+  // access() alone says yes to root for files without any execute bit.
   return ::stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode) &&
-         ::access(path.c_str(), X_OK) == 0;
+         (info.st_mode & (S_IXUSR | S_IXGRP | S_IXOTH)) != 0 && ::access(path.c_str(), X_OK) == 0;
 }
 
 void parse_server(FieldReader& body, match::MatchConfig& server, std::vector<FieldError>& errors) {

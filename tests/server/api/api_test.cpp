@@ -1,0 +1,342 @@
+#include "server/api/api.hpp"
+
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <boost/beast/http/field.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <set>
+#include <string>
+
+#include "server/api/openapi_document.hpp"
+#include "server/app/manager.hpp"
+#include "server/net/event_hub.hpp"
+#include "server/net/router.hpp"
+#include "server/store/recorder.hpp"
+#include "server/store/telemetry_writer.hpp"
+
+namespace hamr::server::api {
+namespace {
+
+namespace http = boost::beast::http;
+using nlohmann::json;
+
+constexpr const char* kToken = "secret-token";
+
+// The API over a real Manager whose database holds one match a previous
+// manager left running (so it is aborted at start-up) with telemetry of
+// robot left-4. No process is started by these tests.
+class ApiTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (std::filesystem::temp_directory_path() / "hamr-api-XXXXXX").string();
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
+    db_ = (dir_ / "hamr.db").string();
+    seed_database();
+    app::ManagerOptions options;
+    options.db_path = db_;
+    options.data_dir = dir_ / "data";
+    options.sim_path = dir_ / "no-sim";
+    options.agent_path = dir_ / "no-agent";
+    options.threads = 1;
+    auto manager = app::Manager::open(options, hub_);
+    ASSERT_TRUE(manager) << manager.error();
+    manager_ = std::move(*manager);
+    make_api(false);
+  }
+
+  void TearDown() override {
+    api_.reset();
+    manager_.reset();
+    std::filesystem::remove_all(dir_);
+  }
+
+  void make_api(bool token_for_reads) {
+    api_ = std::make_unique<Api>(*manager_, ApiOptions{kToken, token_for_reads});
+    router_ = net::Router();
+    api_->install(router_);
+  }
+
+  void seed_database() {
+    auto writer = store::TelemetryWriter::open(db_);
+    ASSERT_TRUE(writer) << writer.error().message;
+    auto seeded = (*writer)->call([](store::Recorder& recorder) -> store::Result<void> {
+      store::NewMatch match;
+      match.config = {{"left", {{"name", "HAMR"}}}};
+      match.left_name = "HAMR";
+      match.left_architecture = "hamr";
+      match.right_name = "Reactive";
+      match.right_architecture = "reactive";
+      auto id = recorder.create_match(match);
+      if (!id) {
+        return tl::make_unexpected(id.error());
+      }
+      if (auto added = recorder.add_robot(*id, {{"left", 4}, "HAMR", false}); !added) {
+        return added;
+      }
+      for (const char* line : {
+               R"({"cycle":12,"event":"utility","robot":4,"target":3,"team":"HAMR","utility":75.0,"what":"task","wire":75})",
+               R"({"cycle":12,"event":"bid","own":false,"robot":4,"task":3,"team":"HAMR","unum":6,"utility":80})",
+               R"({"cycle":12,"event":"say","kind":"bid","layer":"coordinator","robot":4,"team":"HAMR","text":"c4Bid375"})",
+               R"({"cycle":13,"event":"blocked","kind":"ball_status","layer":"coordinator","robot":4,"team":"HAMR","text":"d49494949"})",
+               R"({"assignees":[6],"cycle":32,"event":"award","reassigned":false,"robot":4,"self":false,"task":3,"team":"HAMR"})",
+               R"({"cycle":40,"event":"replan","layer":"deliberator","reason":"deadline","robot":4,"team":"HAMR"})"}) {
+        if (auto ingested = recorder.ingest(*id, "left-4", line); !ingested) {
+          return tl::make_unexpected(ingested.error());
+        }
+      }
+      return recorder.add_event(*id, {50, std::nullopt, "goal", {{"side", "left"}}});
+    });
+    auto result = seeded.get();
+    ASSERT_TRUE(result) << result.error().message;
+  }
+
+  net::Response call(http::verb method, const std::string& target, const std::string& body = "",
+                     std::optional<std::string> token = std::nullopt) const {
+    net::Request request;
+    request.message.method(method);
+    request.message.target(target);
+    request.message.version(11);
+    if (token) {
+      request.message.set(http::field::authorization, "Bearer " + *token);
+    }
+    request.message.body() = body;
+    request.message.prepare_payload();
+    return router_.handle(request);
+  }
+
+  static json body_of(const net::Response& response) {
+    return json::parse(response.body(), nullptr, false);
+  }
+
+  static std::string code_of(const net::Response& response) {
+    const auto body = body_of(response);
+    return body.is_object() && body.contains("error") ? body["error"].value("code", "") : "";
+  }
+
+  std::filesystem::path dir_;
+  std::string db_;
+  net::EventHub hub_;
+  std::unique_ptr<app::Manager> manager_;
+  std::unique_ptr<Api> api_;
+  net::Router router_;
+};
+
+// A request target for a route pattern with its parameters filled in.
+std::string concrete(std::string pattern, const std::string& id = "1") {
+  for (const auto& [name, value] : {std::pair{std::string("{id}"), id},
+                                    std::pair{std::string("{robot}"), std::string("left-4")},
+                                    std::pair{std::string("{task}"), std::string("1")}}) {
+    if (const auto at = pattern.find(name); at != std::string::npos) {
+      pattern.replace(at, name.size(), value);
+    }
+  }
+  return pattern;
+}
+
+TEST_F(ApiTest, HealthNeedsNoToken) {
+  make_api(true);
+  const auto response = call(http::verb::get, "/api/v1/health");
+  EXPECT_EQ(response.result(), http::status::ok);
+  EXPECT_EQ(body_of(response).dump(), R"({"matches_running":0,"status":"ok","version":"0.1.0"})");
+  EXPECT_EQ(call(http::verb::get, "/api/v1/openapi.json").result(), http::status::ok);
+}
+
+TEST_F(ApiTest, OpenApiDocumentDescribesExactlyTheRoutes) {
+  const auto document = json::parse(openapi_document());
+  ASSERT_EQ(document.value("openapi", ""), "3.0.3");
+  std::set<std::pair<std::string, std::string>> routes;
+  for (const auto& route : api_->routes()) {
+    routes.emplace(route.pattern, std::string(http::to_string(route.method)));
+  }
+  routes.emplace("/api/v1/stream", "GET");
+  std::set<std::pair<std::string, std::string>> documented;
+  for (const auto& [path, operations] : document["paths"].items()) {
+    for (const auto& [method, operation] : operations.items()) {
+      std::string upper = method;
+      for (auto& c : upper) {
+        c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      }
+      documented.emplace(path, upper);
+      EXPECT_TRUE(operation.contains("responses")) << path << " " << method;
+    }
+  }
+  EXPECT_EQ(routes, documented);
+  const auto served = call(http::verb::get, "/api/v1/openapi.json");
+  EXPECT_EQ(served[http::field::content_type], "application/json");
+  EXPECT_EQ(json::parse(served.body()), document);
+}
+
+TEST_F(ApiTest, EveryMutatingCallNeedsTheRightToken) {
+  int checked = 0;
+  for (const auto& route : api_->routes()) {
+    if (route.access != Access::Write) {
+      continue;
+    }
+    ++checked;
+    const auto target = concrete(route.pattern);
+    const auto missing = call(route.method, target, "{}");
+    EXPECT_EQ(missing.result(), http::status::unauthorized) << target;
+    EXPECT_EQ(code_of(missing), "auth.required") << target;
+    const auto wrong = call(route.method, target, "{}", std::string("guess"));
+    EXPECT_EQ(wrong.result(), http::status::unauthorized) << target;
+    EXPECT_EQ(code_of(wrong), "auth.invalid") << target;
+  }
+  EXPECT_EQ(checked, 6);
+}
+
+TEST_F(ApiTest, ReadsNeedTheTokenOnlyWhenNotBoundToLoopback) {
+  EXPECT_EQ(call(http::verb::get, "/api/v1/matches").result(), http::status::ok);
+  make_api(true);
+  for (const auto& route : api_->routes()) {
+    if (route.access == Access::Read) {
+      EXPECT_EQ(code_of(call(route.method, concrete(route.pattern))), "auth.required")
+          << route.pattern;
+    }
+  }
+  EXPECT_EQ(call(http::verb::get, "/api/v1/matches", "", std::string(kToken)).result(),
+            http::status::ok);
+}
+
+TEST_F(ApiTest, BadJsonWrongTypesAndOversizedBodies) {
+  const auto bad = call(http::verb::post, "/api/v1/matches", "{\"left\":", std::string(kToken));
+  EXPECT_EQ(bad.result(), http::status::bad_request);
+  EXPECT_EQ(code_of(bad), "request.bad_json");
+  const auto typed =
+      call(http::verb::post, "/api/v1/matches", R"({"left":{"players":"3"}})", std::string(kToken));
+  EXPECT_EQ(typed.result(), http::status::bad_request);
+  EXPECT_EQ(body_of(typed)["error"]["details"].dump(),
+            R"([{"field":"left.players","message":"must be an integer, not string"}])");
+  const auto task = call(http::verb::post, "/api/v1/matches/1/tasks", R"({"kind":7})",
+                         std::string(kToken));
+  EXPECT_EQ(code_of(task), "request.invalid");
+  const std::string huge(1024 * 1024 + 1, ' ');
+  const auto large = call(http::verb::post, "/api/v1/matches", huge, std::string(kToken));
+  EXPECT_EQ(large.result(), http::status::payload_too_large);
+  EXPECT_EQ(code_of(large), "request.too_large");
+  const auto query = call(http::verb::get, "/api/v1/matches?limit=5000");
+  EXPECT_EQ(code_of(query), "request.invalid");
+}
+
+TEST_F(ApiTest, UnknownIdsAreNotFoundOnEveryMatchEndpoint) {
+  for (const auto& route : api_->routes()) {
+    if (route.pattern.find("{id}") == std::string::npos) {
+      continue;
+    }
+    const bool task_body = route.pattern.ends_with("/tasks");
+    for (const char* id : {"999", "abc", "0"}) {
+      const auto response =
+          call(route.method, concrete(route.pattern, id),
+               task_body ? R"({"side":"left","kind":"intercept"})" : "{}", std::string(kToken));
+      EXPECT_EQ(response.result(), http::status::not_found) << route.pattern << " " << id;
+      EXPECT_EQ(code_of(response), "match.not_found") << route.pattern << " " << id;
+    }
+  }
+  EXPECT_EQ(code_of(call(http::verb::post, "/api/v1/matches/1/robots/left-9/kill", "",
+                         std::string(kToken))),
+            "robot.not_found");
+  EXPECT_EQ(code_of(call(http::verb::post, "/api/v1/matches/1/robots/keeper/kill", "",
+                         std::string(kToken))),
+            "robot.not_found");
+  EXPECT_EQ(code_of(call(http::verb::get, "/api/v1/matches/1/tasks/7")), "task.not_found");
+  EXPECT_EQ(code_of(call(http::verb::delete_, "/api/v1/matches/1/tasks/7", "",
+                         std::string(kToken))),
+            "task.not_found");
+  EXPECT_EQ(code_of(call(http::verb::get, "/api/v1/matches/1/tasks/100")), "task.not_found");
+}
+
+TEST_F(ApiTest, UnknownRoutesAndMethods) {
+  const auto missing = call(http::verb::get, "/api/v1/nothing");
+  EXPECT_EQ(missing.result(), http::status::not_found);
+  EXPECT_EQ(code_of(missing), "route.not_found");
+  const auto method = call(http::verb::put, "/api/v1/matches", "", std::string(kToken));
+  EXPECT_EQ(method.result(), http::status::method_not_allowed);
+  EXPECT_EQ(code_of(method), "method.not_allowed");
+}
+
+TEST_F(ApiTest, MatchLeftRunningIsAbortedAndCannotBeCommanded) {
+  EXPECT_EQ(manager_->aborted_at_start(), 1);
+  const auto match = body_of(call(http::verb::get, "/api/v1/matches/1"));
+  EXPECT_EQ(match.value("status", ""), "aborted");
+  const auto list = body_of(call(http::verb::get, "/api/v1/matches?status=aborted&team=HAMR"));
+  EXPECT_EQ(list.value("total", -1), 1);
+  EXPECT_EQ(body_of(call(http::verb::get, "/api/v1/matches?status=running")).value("total", -1), 0);
+  for (const char* target : {"/api/v1/matches/1/stop", "/api/v1/matches/1/robots/left-4/kill",
+                             "/api/v1/matches/1/robots/left-4/restart"}) {
+    const auto response = call(http::verb::post, target, "", std::string(kToken));
+    EXPECT_EQ(response.result(), http::status::conflict) << target;
+    EXPECT_EQ(code_of(response), "match.not_running") << target;
+  }
+  const auto task = call(http::verb::post, "/api/v1/matches/1/tasks",
+                         R"({"side":"left","kind":"intercept"})", std::string(kToken));
+  EXPECT_EQ(code_of(task), "match.not_running");
+  const auto robots = body_of(call(http::verb::get, "/api/v1/matches/1/robots"));
+  ASSERT_EQ(robots["items"].size(), 1U);
+  EXPECT_EQ(robots["items"][0].value("id", ""), "left-4");
+}
+
+TEST_F(ApiTest, HistoryWithFiltersAndCsv) {
+  const auto utilities = body_of(call(http::verb::get, "/api/v1/matches/1/utilities?robot=left-4"));
+  ASSERT_EQ(utilities.value("total", -1), 1) << utilities.dump();
+  EXPECT_EQ(utilities["items"][0].value("utility", 0.0), 75.0);
+  const auto bids = body_of(call(http::verb::get, "/api/v1/matches/1/bids?from=13"));
+  EXPECT_EQ(bids.value("total", -1), 0);
+  const auto blocked =
+      body_of(call(http::verb::get, "/api/v1/matches/1/messages?direction=blocked"));
+  ASSERT_EQ(blocked.value("total", -1), 1);
+  EXPECT_EQ(blocked["items"][0].value("kind", ""), "ball_status");
+  const auto goals = body_of(call(http::verb::get, "/api/v1/matches/1/events?kind=goal"));
+  EXPECT_EQ(goals.value("total", -1), 1);
+  const auto awards = body_of(call(http::verb::get, "/api/v1/matches/1/awards?limit=1&offset=0"));
+  EXPECT_EQ(awards.value("limit", -1), 1);
+  const auto csv = call(http::verb::get, "/api/v1/matches/1/bids?format=csv");
+  EXPECT_EQ(csv.result(), http::status::ok);
+  EXPECT_EQ(csv[http::field::content_type], "text/csv; charset=utf-8");
+  EXPECT_EQ(csv.body().substr(0, csv.body().find("\r\n")), "cycle,robot,task,bidder,utility,own");
+  const auto summary = body_of(call(http::verb::get, "/api/v1/matches/1/summary"));
+  EXPECT_EQ(summary.value("match", 0), 1);
+  EXPECT_EQ(code_of(call(http::verb::get, "/api/v1/matches/1/events?from=9&to=3")),
+            "request.invalid");
+}
+
+TEST_F(ApiTest, RobotLogTail) {
+  std::filesystem::create_directories(dir_ / "data" / "matches" / "1");
+  std::ofstream(dir_ / "data" / "matches" / "1" / "left-4.log") << "one\ntwo\nthree\n";
+  const auto log = call(http::verb::get, "/api/v1/matches/1/robots/left-4/log?tail=2");
+  EXPECT_EQ(log.result(), http::status::ok);
+  EXPECT_EQ(log[http::field::content_type], "text/plain; charset=utf-8");
+  EXPECT_EQ(log.body(), "two\nthree\n");
+  EXPECT_EQ(code_of(call(http::verb::get, "/api/v1/matches/1/robots/left-4/log?tail=0")),
+            "request.invalid");
+}
+
+TEST_F(ApiTest, StreamUpgradeSubscribesToTheMatch) {
+  const auto upgrade = [this](const std::string& target) {
+    net::Request request;
+    request.message.method(http::verb::get);
+    request.message.target(target);
+    return api_->upgrade(request);
+  };
+  const auto subscribed = upgrade("/api/v1/stream?match=1");
+  ASSERT_TRUE(subscribed);
+  EXPECT_EQ(subscribed->topics, std::vector<std::string>{"match/1"});
+  ASSERT_EQ(subscribed->initial.size(), 1U);
+  EXPECT_EQ(*subscribed->initial[0].text,
+            R"({"cycle":0,"match":1,"score":{"left":0,"right":0},"status":"aborted","type":"status"})");
+  const auto all = upgrade("/api/v1/stream");
+  ASSERT_TRUE(all);
+  EXPECT_EQ(all->topics, std::vector<std::string>{"all"});
+  EXPECT_EQ(upgrade("/api/v1/stream?match=999").error().result(), http::status::not_found);
+  EXPECT_EQ(upgrade("/api/v1/stream?match=x").error().result(), http::status::bad_request);
+  EXPECT_EQ(upgrade("/api/v1/elsewhere").error().result(), http::status::not_found);
+  make_api(true);
+  EXPECT_EQ(upgrade("/api/v1/stream?match=1").error().result(), http::status::unauthorized);
+  EXPECT_TRUE(upgrade(std::string("/api/v1/stream?match=1&token=") + kToken));
+}
+
+}  // namespace
+}  // namespace hamr::server::api

@@ -1,0 +1,74 @@
+#include "server/api/list_query.hpp"
+
+#include <gtest/gtest.h>
+
+namespace hamr::server::api {
+namespace {
+
+std::vector<std::string> fields(const ApiError& error) {
+  std::vector<std::string> names;
+  for (const auto& detail : error.details) {
+    names.push_back(detail.field);
+  }
+  return names;
+}
+
+TEST(ListQueryTest, PagingDefaultsAndBounds) {
+  auto none = parse_match_list_query({});
+  ASSERT_TRUE(none);
+  EXPECT_EQ(none->page.limit, 100);
+  EXPECT_EQ(none->page.offset, 0);
+  auto set = parse_match_list_query({{"limit", "1000"}, {"offset", "20"}, {"status", "running"}});
+  ASSERT_TRUE(set);
+  EXPECT_EQ(set->page.limit, 1000);
+  EXPECT_EQ(set->page.offset, 20);
+  EXPECT_EQ(set->filter.status, "running");
+  auto bad = parse_match_list_query(
+      {{"limit", "0"}, {"offset", "-1"}, {"status", "asleep"}, {"architecture", "lma"}});
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(fields(bad.error()),
+            (std::vector<std::string>{"limit", "offset", "status", "architecture"}));
+  EXPECT_FALSE(parse_match_list_query({{"limit", "10x"}}));
+  EXPECT_FALSE(parse_match_list_query({{"limit", ""}}));
+}
+
+TEST(ListQueryTest, UnknownParametersAreRefusedButTheTokenIsNot) {
+  EXPECT_TRUE(parse_match_list_query({{"token", "secret"}}));
+  auto unknown = parse_task_list_query({{"colour", "red"}});
+  ASSERT_FALSE(unknown);
+  EXPECT_EQ(fields(unknown.error()), std::vector<std::string>{"colour"});
+  EXPECT_FALSE(parse_no_query({{"limit", "5"}}));
+}
+
+TEST(ListQueryTest, HistoryFilters) {
+  auto query = parse_history_query(
+      {{"robot", "left-4"}, {"from", "10"}, {"to", "10"}, {"kind", "goal"}, {"format", "csv"}},
+      store::HistoryKind::Events);
+  ASSERT_TRUE(query);
+  EXPECT_EQ(query->filter.robot, "left-4");
+  EXPECT_EQ(query->filter.from, 10);
+  EXPECT_EQ(query->filter.to, 10);
+  EXPECT_EQ(query->filter.kind, "goal");
+  EXPECT_TRUE(query->csv);
+  auto bad = parse_history_query({{"robot", "left-0"}, {"from", "20"}, {"to", "10"}},
+                                 store::HistoryKind::Bids);
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(fields(bad.error()), (std::vector<std::string>{"robot", "to"}));
+}
+
+TEST(ListQueryTest, DirectionOnlyForMessages) {
+  auto messages = parse_history_query({{"direction", "blocked"}}, store::HistoryKind::Messages);
+  ASSERT_TRUE(messages);
+  EXPECT_EQ(messages->filter.direction, "blocked");
+  EXPECT_FALSE(parse_history_query({{"direction", "loud"}}, store::HistoryKind::Messages));
+  EXPECT_FALSE(parse_history_query({{"direction", "sent"}}, store::HistoryKind::Events));
+}
+
+TEST(ListQueryTest, LogTail) {
+  EXPECT_EQ(parse_log_tail({}).value(), 200);
+  EXPECT_EQ(parse_log_tail({{"tail", "5"}}).value(), 5);
+  EXPECT_FALSE(parse_log_tail({{"tail", "0"}}));
+}
+
+}  // namespace
+}  // namespace hamr::server::api

@@ -1,0 +1,159 @@
+#include "server/api/match_request.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace hamr::server::api {
+namespace {
+
+using nlohmann::json;
+
+// The fields named in a refusal, in order.
+std::vector<std::string> fields(const ApiError& error) {
+  std::vector<std::string> names;
+  for (const auto& detail : error.details) {
+    names.push_back(detail.field);
+  }
+  return names;
+}
+
+std::string message_of(const ApiError& error, const std::string& field) {
+  for (const auto& detail : error.details) {
+    if (detail.field == field) {
+      return detail.message;
+    }
+  }
+  return "";
+}
+
+TEST(MatchRequestTest, EmptyBodyGetsTheContractDefaults) {
+  auto config = parse_match_request(json::object(), 77);
+  ASSERT_TRUE(config) << config.error().message;
+  EXPECT_EQ(config->kind, match::ServerKind::Embedded);
+  EXPECT_TRUE(config->synch_mode);
+  EXPECT_EQ(config->half_time, 300);
+  EXPECT_EQ(config->seed, 77U);
+  EXPECT_EQ(config->left.name, "HAMR");
+  EXPECT_EQ(config->left.architecture, match::Architecture::Hamr);
+  EXPECT_EQ(config->left.players, 11);
+  EXPECT_EQ(config->right.name, "Reactive");
+  EXPECT_EQ(config->right.architecture, match::Architecture::Reactive);
+  EXPECT_EQ(config->right.players, 11);
+  EXPECT_FALSE(config->left.formation);
+}
+
+TEST(MatchRequestTest, NormalisedConfigCarriesTheChosenSeed) {
+  auto config = parse_match_request(
+      json::parse(R"({"server":{"half_time":20,"options":{"server::audio_cut_dist":200}},
+                      "left":{"name":"A","players":3,"options":{"formation":"4-3-3",
+                      "comm_layers":["coordinator","deliberator"]}},
+                      "right":{"name":"B","architecture":"hamr","players":3}})"),
+      5);
+  ASSERT_TRUE(config) << config.error().message;
+  EXPECT_EQ(config_to_json(*config).dump(),
+            R"({"left":{"architecture":"hamr","name":"A","options":{"comm_layers":)"
+            R"(["coordinator","deliberator"],"formation":"4-3-3"},"players":3},)"
+            R"("right":{"architecture":"hamr","name":"B","options":{},"players":3},)"
+            R"("server":{"half_time":20,"kind":"embedded","options":)"
+            R"({"server::audio_cut_dist":"200"},"seed":5,"synch_mode":true}})");
+}
+
+TEST(MatchRequestTest, CollectsEveryFieldError) {
+  auto config = parse_match_request(
+      json::parse(R"({"server":{"half_time":0,"seed":-1,"synch_mode":"yes","kind":"other"},
+                      "left":{"name":"way-too-long-team-name","architecture":"lma","players":12},
+                      "right":{"name":"bad name!","players":"three"}})"),
+      1);
+  ASSERT_FALSE(config);
+  EXPECT_EQ(config.error().status, 400U);
+  EXPECT_EQ(config.error().code, "request.invalid");
+  const auto names = fields(config.error());
+  for (const char* field : {"server.kind", "server.synch_mode", "server.half_time", "server.seed",
+                            "left.name", "left.architecture", "left.players", "right.name",
+                            "right.players"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), field), names.end()) << field;
+  }
+  EXPECT_EQ(message_of(config.error(), "left.name"), "must be 1-15 characters of [A-Za-z0-9_-]");
+  EXPECT_EQ(message_of(config.error(), "server.synch_mode"), "must be a boolean, not string");
+  EXPECT_EQ(message_of(config.error(), "right.players"), "must be an integer, not string");
+}
+
+TEST(MatchRequestTest, TeamNamesMustDiffer) {
+  auto config = parse_match_request(json::parse(R"({"left":{"name":"X"},"right":{"name":"X"}})"), 1);
+  ASSERT_FALSE(config);
+  EXPECT_EQ(fields(config.error()), std::vector<std::string>{"right.name"});
+}
+
+TEST(MatchRequestTest, BodyMustBeAnObjectWithKnownFields) {
+  auto array = parse_match_request(json::array(), 1);
+  ASSERT_FALSE(array);
+  EXPECT_EQ(message_of(array.error(), "body"), "must be an object, not array");
+  auto unknown = parse_match_request(json::parse(R"({"lefty":{},"left":{"colour":"red"}})"), 1);
+  ASSERT_FALSE(unknown);
+  EXPECT_EQ(fields(unknown.error()), (std::vector<std::string>{"lefty", "left.colour"}));
+}
+
+TEST(MatchRequestTest, ServerOptionsAreScalarServerOrPlayerKeys) {
+  auto config = parse_match_request(
+      json::parse(R"({"server":{"options":{"server::x":1,"player::y":true,"server::port":6000,
+                      "coach::z":1,"server::Bad":1,"server::w":[1]}}})"),
+      1);
+  ASSERT_FALSE(config);
+  EXPECT_EQ(fields(config.error()),
+            (std::vector<std::string>{"server.options.coach::z", "server.options.server::Bad",
+                                      "server.options.server::port", "server.options.server::w"}));
+  EXPECT_EQ(message_of(config.error(), "server.options.server::port"), "is set by the manager");
+}
+
+TEST(MatchRequestTest, RcssserverNeedsAnExecutableBinary) {
+  auto missing = parse_match_request(json::parse(R"({"server":{"kind":"rcssserver"}})"), 1);
+  ASSERT_FALSE(missing);
+  EXPECT_EQ(fields(missing.error()), std::vector<std::string>{"server.binary"});
+  const auto plain = std::filesystem::temp_directory_path() /
+                     ("hamr-not-executable-" + std::to_string(::getpid()));
+  std::ofstream(plain) << "not a program\n";
+  std::filesystem::permissions(plain, std::filesystem::perms::owner_read |
+                                          std::filesystem::perms::owner_write);
+  auto not_executable = parse_match_request(
+      json{{"server", {{"kind", "rcssserver"}, {"binary", plain.string()}}}}, 1);
+  std::filesystem::remove(plain);
+  ASSERT_FALSE(not_executable);
+  EXPECT_EQ(fields(not_executable.error()), std::vector<std::string>{"server.binary"});
+  auto fine =
+      parse_match_request(json::parse(R"({"server":{"kind":"rcssserver","binary":"/bin/sh"}})"), 1);
+  ASSERT_TRUE(fine) << fine.error().message;
+  EXPECT_EQ(fine->binary, "/bin/sh");
+}
+
+TEST(MatchRequestTest, HostAndPortOnlyForExternalServers) {
+  auto external = parse_match_request(
+      json::parse(R"({"server":{"kind":"external","host":"sim.lab","port":6100}})"), 1);
+  ASSERT_TRUE(external) << external.error().message;
+  EXPECT_EQ(external->host, "sim.lab");
+  EXPECT_EQ(external->port, 6100);
+  auto bad = parse_match_request(
+      json::parse(R"({"server":{"kind":"external","host":"a b","port":70000}})"), 1);
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(fields(bad.error()), (std::vector<std::string>{"server.port", "server.host"}));
+  auto embedded = parse_match_request(json::parse(R"({"server":{"port":6100}})"), 1);
+  ASSERT_FALSE(embedded);
+  EXPECT_EQ(fields(embedded.error()), std::vector<std::string>{"server.port"});
+}
+
+TEST(MatchRequestTest, FormationsAndLayersMustBeKnown) {
+  auto config = parse_match_request(
+      json::parse(R"({"left":{"options":{"formation":"1-1-8","comm_layers":["coordinator","radio"]}}})"),
+      1);
+  ASSERT_FALSE(config);
+  EXPECT_EQ(fields(config.error()),
+            (std::vector<std::string>{"left.options.formation", "left.options.comm_layers"}));
+}
+
+}  // namespace
+}  // namespace hamr::server::api
