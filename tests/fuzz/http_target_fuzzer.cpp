@@ -23,7 +23,10 @@ namespace {
 namespace http = boost::beast::http;
 namespace net = hamr::server::net;
 
-constexpr std::string_view kSecret = "outside-the-root";
+std::filesystem::path fuzz_base() {
+  return std::filesystem::temp_directory_path() /
+         ("hamr-http-fuzz-" + std::to_string(::getpid()));
+}
 
 struct Fixture {
   net::Router router;
@@ -33,12 +36,15 @@ struct Fixture {
 Fixture& fixture() {
   static Fixture* instance = [] {
     auto* made = new Fixture;
-    const auto base = std::filesystem::temp_directory_path() /
-                      ("hamr-http-fuzz-" + std::to_string(::getpid()));
+    const auto base = fuzz_base();
     std::filesystem::create_directories(base / "web" / "sub");
     std::ofstream(base / "web" / "index.html") << "index";
     std::ofstream(base / "web" / "sub" / "a.js") << "js";
-    std::ofstream(base / "secret.txt") << kSecret;
+    std::ofstream(base / "secret.txt") << "secret";
+    std::atexit([] {
+      std::error_code ec;
+      std::filesystem::remove_all(fuzz_base(), ec);
+    });
     made->files = std::make_unique<net::StaticFiles>(base / "web");
     made->router.add(http::verb::get, "/api/v1/matches/{id}", [](const net::RouteContext& c) {
       return net::json_response(http::status::ok, {{"id", c.param("id")}});
@@ -88,7 +94,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       status != 405) {
     std::abort();
   }
-  if (response.body().find(kSecret) != std::string::npos) {
+  // Only the two files inside the root may ever be served.
+  if (status == 200 && method == http::verb::get && response.body() != "index" &&
+      response.body() != "js" && !response.body().starts_with('{')) {
     std::abort();
   }
   return 0;
