@@ -135,8 +135,10 @@ ExecImage build_image(ProcessSpec& spec) {
   // Whatever the rest of the manager opened without O_CLOEXEC stays out of
   // the child too.
   if (::syscall(SYS_close_range, 3U, ~0U, CLOSE_RANGE_CLOEXEC) != 0) {
-    const long max = ::sysconf(_SC_OPEN_MAX);
-    for (int fd = 3; fd < max; ++fd) {
+    // Kernels before 5.11: sysconf is not async-signal-safe, so a fixed
+    // bound (the usual hard limit of open files).
+    constexpr int kMaxFd = 1 << 16;
+    for (int fd = 3; fd < kMaxFd; ++fd) {
       if (fd != error_fd) {
         ::fcntl(fd, F_SETFD, FD_CLOEXEC);
       }
