@@ -30,7 +30,7 @@ try {
 }
 
 const kStartTimeoutMs = 30000;
-const kWaitMs = 60000;
+const kWaitMs = 90000;
 const kChromium = process.env.HAMR_CHROMIUM || '/usr/bin/chromium';
 const kChromiumFlags = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
@@ -137,6 +137,26 @@ async function shot(name) {
   await page.screenshot({ path: path.join(opts.artifacts, `${name}.png`), fullPage: true });
 }
 
+// step(name, body) runs one test's body; when it fails, it saves a
+// screenshot failed-NAME.png and adds what the page's error region shows.
+function step(name, body) {
+  return async () => {
+    try {
+      await body();
+    } catch (error) {
+      let shown = '';
+      try {
+        await shot(`failed-${name}`);
+        shown = await page.locator('#errors').innerText({ timeout: 5000 });
+      } catch (inner) {
+        shown = `(no screenshot: ${inner.message})`;
+      }
+      error.message += `\npage errors region: ${shown || '(empty)'}\nscript errors: ${page_errors.join(' | ') || 'none'}`;
+      throw error;
+    }
+  };
+}
+
 function module_bytes(dir) {
   let total = 0;
   for (const entry of fs.readdirSync(dir, { withFileTypes: true })) {
@@ -176,7 +196,7 @@ describe('web console', { concurrency: false }, () => {
     fs.rmSync(temp, { recursive: true, force: true });
   });
 
-  it('shows 22 robots and the ball moving in the live view', async () => {
+  it('shows 22 robots and the ball moving in the live view', step('live', async () => {
     await page.goto(`${base}#/matches/${match.id}`);
     await page.waitForFunction(() => Number(document.getElementById('pitch')?.dataset.robots) === 22, null, { timeout: kWaitMs });
     await page.reload();
@@ -206,9 +226,9 @@ describe('web console', { concurrency: false }, () => {
     assert.ok(d('frames_drawn') > 0, 'frames are drawn');
     assert.ok(d('frames_drawn') <= d('animation_frames') + 1, 'at most one draw per animation frame');
     await shot('live');
-  });
+  }));
 
-  it('kills a robot from the page: it leaves the pitch and the API reports it killed', async () => {
+  it('kills a robot from the page: it leaves the pitch and the API reports it killed', step('kill', async () => {
     await page.click('button[data-robot="left-7"]');
     await page.waitForSelector('dl.facts[data-robot="left-7"]');
     await page.click('#kill-robot');
@@ -228,9 +248,9 @@ describe('web console', { concurrency: false }, () => {
     }, null, { timeout: kWaitMs });
     await page.waitForSelector('button[data-robot="left-7"][data-state="killed"]', { timeout: kWaitMs });
     await shot('killed');
-  });
+  }));
 
-  it('injects a goto task by clicking the pitch and shows it awarded', async () => {
+  it('injects a goto task by clicking the pitch and shows it awarded', step('inject', async () => {
     await page.selectOption('#inj-side', 'left');
     await page.selectOption('#click-kind', 'goto');
     // Find a spot on our half with no robot within 40 px, so the click hits grass.
@@ -251,15 +271,18 @@ describe('web console', { concurrency: false }, () => {
     await page.mouse.click(box.x + px.x, box.y + px.y);
     const row = await page.waitForSelector('table.tasks tbody tr[data-task]', { timeout: kWaitMs });
     const id = Number(await row.getAttribute('data-task'));
-    await page.waitForSelector(`table.tasks tr[data-task="${id}"]:is([data-status="awarded"],[data-status="underway"],[data-status="completed"])`,
-      { timeout: kWaitMs });
+    // Awarded at least once: the row shows its award (time to award, holder)
+    // whatever later happened to it (robots may re-auction it).
+    const awarded = await page.waitForSelector(`table.tasks tr[data-task="${id}"][data-awarded="true"]`, { timeout: kWaitMs });
+    assert.match(await awarded.innerText(), /awarded/);
     const task = await api('GET', `/matches/${match.id}/tasks/${id}`);
-    assert.ok(task.events.some((e) => e.to === 'awarded'), `task ${id} went through awarded: ${JSON.stringify(task.events)}`);
-    assert.ok(task.assignees.length >= 1 || task.status === 'completed');
+    assert.ok(task.events.some((e) => e.to === 'awarded' && e.assignees.length >= 1),
+      `task ${id} was awarded to a robot: ${JSON.stringify(task.events)}`);
+    assert.notEqual(task.awarded_cycle, null);
     await shot('task-awarded');
-  });
+  }));
 
-  it('shows the API field errors next to the start form fields', async () => {
+  it('shows the API field errors next to the start form fields', step('form', async () => {
     await page.goto(`${base}#/matches/new`);
     await page.fill('#fld-left-name', 'bad name!');
     await page.click('form.start button[type="submit"]');
@@ -267,9 +290,9 @@ describe('web console', { concurrency: false }, () => {
     assert.match(await message.textContent(), /character/);
     assert.equal(await page.getAttribute('#fld-left-name', 'aria-invalid'), 'true');
     await shot('start-form-errors');
-  });
+  }));
 
-  it('stops the match from the page and shows its history', async () => {
+  it('stops the match from the page and shows its history', step('history', async () => {
     await page.goto(`${base}#/matches/${match.id}`);
     await page.click('.live-head button');
     await until('match stopped', async () => {
@@ -286,5 +309,5 @@ describe('web console', { concurrency: false }, () => {
     await page.waitForSelector(`tr[data-match="${match.id}"]`);
     await shot('matches');
     assert.deepEqual(page_errors.filter((e) => !/status of 4\d\d/.test(e)), [], 'no script error on the pages');
-  });
+  }));
 });

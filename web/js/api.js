@@ -42,7 +42,7 @@ async function error_of(response) {
   return new ApiError(response.status, 'http.error', `${response.status} ${response.statusText}`);
 }
 
-async function send(method, target, body, accept) {
+async function send(method, target, body, accept, signal) {
   const headers = { Accept: accept };
   const bearer = token();
   if (bearer) headers.Authorization = `Bearer ${bearer}`;
@@ -50,24 +50,26 @@ async function send(method, target, body, accept) {
   let response;
   try {
     response = await fetch(target, {
-      method, headers, body: body === undefined ? undefined : JSON.stringify(body),
+      method, headers, body: body === undefined ? undefined : JSON.stringify(body), signal,
     });
   } catch (cause) {
+    if (cause.name === 'AbortError') throw new ApiError(0, 'aborted', 'the page that asked was closed');
     throw new ApiError(0, 'network', `the manager did not answer (${cause.message})`);
   }
   return response;
 }
 
-// request(method, path, {query, body, accept}) performs one call. Resolves to
-// JSON (application/json), a string (text/*), or null (no body).
-export async function request(method, path, { query = {}, body, accept = 'application/json' } = {}) {
+// request(method, path, {query, body, accept, signal}) performs one call.
+// Resolves to JSON (application/json), a string (text/*), or null (no body).
+// An aborted signal rejects with code "aborted".
+export async function request(method, path, { query = {}, body, accept = 'application/json', signal } = {}) {
   const target = url(path, query);
-  let response = await send(method, target, body, accept);
+  let response = await send(method, target, body, accept, signal);
   if (response.status === 401) {
     const refused = await error_of(response);
     const given = await ask_token(refused.code);
     if (given === null) throw refused;
-    response = await send(method, target, body, accept);
+    response = await send(method, target, body, accept, signal);
   }
   if (!response.ok) throw await error_of(response);
   const type = response.headers.get('Content-Type') || '';
@@ -78,8 +80,22 @@ export async function request(method, path, { query = {}, body, accept = 'applic
 
 export const get = (path, query) => request('GET', path, { query });
 export const post = (path, body = {}) => request('POST', path, { body });
-export const del = (path) => request('DELETE', path);
-export const get_text = (path, query, accept = 'text/plain') => request('GET', path, { query, accept });
+
+// scoped() → a client for one page: {get, post, del, get_text, abort}.
+// abort() cancels every call still in flight (on leaving the page), so a
+// closed page's slow calls do not hold the browser's few connections to
+// the manager while the next page waits.
+export function scoped() {
+  const controller = new AbortController();
+  const signal = controller.signal;
+  return {
+    get: (path, query) => request('GET', path, { query, signal }),
+    post: (path, body = {}) => request('POST', path, { body, signal }),
+    del: (path) => request('DELETE', path, { signal }),
+    get_text: (path, query, accept = 'text/plain') => request('GET', path, { query, accept, signal }),
+    abort: () => controller.abort(),
+  };
+}
 
 // stream_url(match) is the WebSocket address of a match's stream, with the
 // token as query parameter (browsers cannot set headers on WebSockets).

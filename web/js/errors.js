@@ -16,7 +16,10 @@ export function describe(error) {
 }
 
 // show_error(context, error) puts "context — description" in the region.
+// A call cancelled because its page was left (code "aborted") is the
+// page's own doing, not a failure, and is not shown.
 export function show_error(context, error) {
+  if (error && error.code === 'aborted') return;
   const region = document.getElementById('errors');
   const text = `${context} — ${describe(error)}`;
   const existing = shown.get(text);

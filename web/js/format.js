@@ -34,3 +34,25 @@ export function when(iso) {
 export const score = (match) => `${match.left?.score ?? 0} – ${match.right?.score ?? 0}`;
 
 export const play_mode = (mode) => (mode ? String(mode).replaceAll('_', ' ') : na);
+
+// holders(task) "#6, #4": the task's assignees, or when it has none left
+// (done, failed) the last ones its events named, marked "(held)".
+export function holders(task) {
+  const list = (units) => units.map((u) => `#${u}`).join(', ');
+  if (task.assignees?.length) return list(task.assignees);
+  const last = [...(task.events || [])].reverse().find((e) => e.assignees?.length);
+  return last ? `${list(last.assignees)} (held)` : na;
+}
+
+// lifecycle(task) "bidding → awarded → underway": the statuses its events
+// went through, repeats (several robots report each change) collapsed,
+// at most the last six.
+export function lifecycle(task) {
+  const steps = [];
+  for (const e of task.events || []) {
+    if (steps.length === 0 && e.from) steps.push(e.from);
+    if (steps[steps.length - 1] !== e.to) steps.push(e.to);
+  }
+  if (steps.length === 0) return task.status || na;
+  return (steps.length > 6 ? ['…', ...steps.slice(-6)] : steps).join(' → ');
+}

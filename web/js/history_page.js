@@ -3,7 +3,7 @@
 // timeline and list, tasks with time-to-award and time-to-complete, the
 // messages per layer, and CSV downloads of the history kinds.
 
-import { get, get_text } from './api.js';
+import { scoped } from './api.js';
 import { traffic_chart } from './charts.js';
 import { el, replace, svg } from './dom.js';
 import { show_error } from './errors.js';
@@ -60,14 +60,15 @@ function timeline(events, cycles) {
     'aria-label': `Events timeline over ${end} cycles; the table below lists the same events` }, marks);
 }
 
-// download_csv(match, kind, link) fetches every page of a history kind as
-// CSV (pages of 1000 rows; the header row kept once) and saves it.
-async function download_csv(match, kind, status) {
+// download_csv(api, match, kind, status) fetches every page of a history
+// kind as CSV (pages of 1000 rows; the header row kept once), saves it, and
+// tells its progress in the `status` element.
+async function download_csv(api, match, kind, status) {
   status.textContent = `Preparing ${kind}.csv…`;
-  const head = await get(`/matches/${match}/${kind}`, { limit: 1 });
+  const head = await api.get(`/matches/${match}/${kind}`, { limit: 1 });
   const parts = [];
   for (let offset = 0; offset < Math.max(1, head.total); offset += kCsvPage) {
-    const text = await get_text(`/matches/${match}/${kind}`, { format: 'csv', limit: kCsvPage, offset }, 'text/csv');
+    const text = await api.get_text(`/matches/${match}/${kind}`, { format: 'csv', limit: kCsvPage, offset }, 'text/csv');
     parts.push(offset === 0 ? text : text.slice(text.indexOf('\n') + 1));
     status.textContent = `Preparing ${kind}.csv… ${Math.min(head.total, offset + kCsvPage)} of ${head.total} rows`;
   }
@@ -81,6 +82,7 @@ async function download_csv(match, kind, status) {
 }
 
 export function mount(main, [id_text]) {
+  const api = scoped();
   const match_id = Number(id_text);
   const title = el('h2', {}, `History of match #${match_id}`);
   const summary_host = el('section', { 'aria-labelledby': 'sum-title' }, el('h3', { id: 'sum-title' }, 'Summary'), el('p', {}, 'Loading…'));
@@ -100,7 +102,7 @@ export function mount(main, [id_text]) {
     el('a', { href: `/api/v1/matches/${match_id}/${kind}?format=csv&limit=${kCsvPage}`, 'data-csv': kind,
       on: { click: (event) => {
         event.preventDefault();
-        download_csv(match_id, kind, csv_status).catch((error) => {
+        download_csv(api, match_id, kind, csv_status).catch((error) => {
           csv_status.textContent = '';
           show_error(`Downloading ${kind}.csv`, error);
         });
@@ -159,13 +161,14 @@ export function mount(main, [id_text]) {
     }
     const span = (from, to) => (from === null || from === undefined || to === null || to === undefined ? '—' : fmt.cycle_span(to - from));
     replace(tasks_host, el('table', { class: 'tasks' },
-      el('thead', {}, el('tr', {}, ['Task', 'Team', 'Kind', 'Params', 'Outcome', 'Held by', 'Created', 'Time to award', 'Time to complete', 'Reassigned']
+      el('thead', {}, el('tr', {}, ['Task', 'Team', 'Kind', 'Params', 'Outcome', 'Lifecycle', 'Held by', 'Created', 'Time to award', 'Time to complete', 'Reassigned']
         .map((h) => el('th', { scope: 'col' }, h)))),
       el('tbody', {}, items.map((t) => el('tr', { 'data-task': t.id, 'data-status': t.status },
         el('th', { scope: 'row' }, `#${t.id}`), el('td', {}, names()[t.side] || t.side), el('td', {}, t.kind),
         el('td', {}, Object.entries(t.params || {}).map(([k, v]) => `${k}=${v}`).join(', ')),
         el('td', {}, el('span', { class: `task-status ts-${t.status}` }, t.status)),
-        el('td', {}, (t.assignees || []).map((u) => `#${u}`).join(', ') || '—'),
+        el('td', { class: 'lifecycle' }, fmt.lifecycle(t)),
+        el('td', {}, fmt.holders(t)),
         el('td', { class: 'num' }, fmt.cycles(t.created_cycle)),
         el('td', { class: 'num' }, span(t.created_cycle, t.awarded_cycle)),
         el('td', { class: 'num' }, t.status === 'completed' ? span(t.created_cycle, t.ended_cycle) : `— (${t.status})`),
@@ -174,7 +177,7 @@ export function mount(main, [id_text]) {
 
   async function load_events() {
     try {
-      const page = await get(`/matches/${match_id}/events`, { kind: event_filter.kind.value.trim(),
+      const page = await api.get(`/matches/${match_id}/events`, { kind: event_filter.kind.value.trim(),
         robot: event_filter.robot.value.trim(), limit: kEventPage, offset: event_offset });
       const end = Math.min(page.offset + page.items.length, page.total);
       replace(events_host,
@@ -199,22 +202,22 @@ export function mount(main, [id_text]) {
   // and timeline as each arrives (the summary of a long match takes longest).
   async function load() {
     try {
-      match = await get(`/matches/${match_id}`);
+      match = await api.get(`/matches/${match_id}`);
     } catch (error) {
       show_error(`Loading match #${match_id}`, error);
       return;
     }
     title.textContent = `History of match #${match.id}: ${match.left?.name} vs ${match.right?.name}`;
     render_summary(match, null);
-    const summary = get(`/matches/${match_id}/summary`).then((s) => {
+    const summary = api.get(`/matches/${match_id}/summary`).then((s) => {
       render_summary(match, s);
       return s;
     }).catch((error) => { show_error('Loading the summary', error); return null; });
-    get(`/matches/${match_id}/tasks`, { limit: 1000 }).then((tasks) => render_tasks(tasks.items))
+    api.get(`/matches/${match_id}/tasks`, { limit: 1000 }).then((tasks) => render_tasks(tasks.items))
       .catch((error) => show_error('Loading tasks', error));
     try {
       const kinds = Object.keys(kTimelineKinds);
-      const lists = await Promise.all(kinds.map((kind) => get(`/matches/${match_id}/events`, { kind, limit: 1000 })));
+      const lists = await Promise.all(kinds.map((kind) => api.get(`/matches/${match_id}/events`, { kind, limit: 1000 })));
       const s = await summary;
       replace(timeline_host, timeline(lists.flatMap((l) => l.items), s?.cycles ?? match.cycle ?? 0));
     } catch (error) {
@@ -224,5 +227,5 @@ export function mount(main, [id_text]) {
 
   load();
   load_events();
-  return () => {};
+  return () => api.abort();
 }

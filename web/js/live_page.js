@@ -4,7 +4,7 @@
 // panels. Everything it shows comes from the stream or the REST API; every
 // failure goes to the error region.
 
-import { del, get, get_text, post } from './api.js';
+import { scoped } from './api.js';
 import { CoordinatorLog } from './coordinator_log.js';
 import { line_chart, traffic_chart } from './charts.js';
 import { el, replace } from './dom.js';
@@ -51,6 +51,7 @@ function params_text(task) {
 }
 
 export function mount(main, [id_text]) {
+  const api = scoped();
   const match_id = Number(id_text);
   const log = new CoordinatorLog();
   const robots = new Map();
@@ -338,7 +339,7 @@ export function mount(main, [id_text]) {
 
   async function load_log(id) {
     try {
-      const text = await get_text(`/matches/${match_id}/robots/${id}/log`, { tail: 200 });
+      const text = await api.get_text(`/matches/${match_id}/robots/${id}/log`, { tail: 200 });
       const pre = robot_panel.querySelector('#robot-log');
       if (pre) pre.textContent = text || '(empty)';
     } catch (error) {
@@ -356,7 +357,7 @@ export function mount(main, [id_text]) {
 
   async function robot_action(id, action) {
     try {
-      const robot = await post(`/matches/${match_id}/robots/${id}/${action}`);
+      const robot = await api.post(`/matches/${match_id}/robots/${id}/${action}`);
       robots.set(robot.id, robot);
       set_text(notice, action === 'kill' ? `Kill requested for ${id}.` : `Restart requested for ${id}.`);
     } catch (error) {
@@ -368,7 +369,7 @@ export function mount(main, [id_text]) {
 
   async function stop_match() {
     try {
-      show_match(await post(`/matches/${match_id}/stop`));
+      show_match(await api.post(`/matches/${match_id}/stop`));
       set_text(notice, 'Stop requested.');
     } catch (error) {
       show_error('Stopping the match', error);
@@ -393,15 +394,17 @@ export function mount(main, [id_text]) {
     }
     const now = frame?.cycle ?? match?.cycle ?? null;
     replace(task_host, el('table', { class: 'tasks' },
-      el('thead', {}, el('tr', {}, ['Task', 'Team', 'Kind', 'Params', 'Status', 'Held by', 'Created', 'Awarded after', 'Reassigned', '']
+      el('thead', {}, el('tr', {}, ['Task', 'Team', 'Kind', 'Params', 'Status', 'Lifecycle', 'Held by', 'Created', 'Awarded after', 'Reassigned', '']
         .map((h) => el('th', { scope: 'col' }, h)))),
-      el('tbody', {}, list.map((t) => el('tr', { 'data-task': t.id, 'data-status': t.status },
+      el('tbody', {}, list.map((t) => el('tr', { 'data-task': t.id, 'data-status': t.status,
+        'data-awarded': String(t.awarded_cycle !== null && t.awarded_cycle !== undefined) },
         el('th', { scope: 'row' }, `#${t.id}`),
         el('td', {}, team_name(t.side)),
         el('td', {}, t.kind),
         el('td', {}, params_text(t)),
         el('td', {}, el('span', { class: `task-status ts-${t.status}` }, t.status)),
-        el('td', {}, (t.assignees || []).length ? t.assignees.map((u) => `#${u}`).join(', ') : '—'),
+        el('td', { class: 'lifecycle' }, fmt.lifecycle(t)),
+        el('td', {}, fmt.holders(t)),
         el('td', { class: 'num' }, fmt.cycles(t.created_cycle)),
         el('td', { class: 'num' }, t.awarded_cycle !== null && t.awarded_cycle !== undefined
           ? fmt.cycle_span(t.awarded_cycle - t.created_cycle)
@@ -413,7 +416,7 @@ export function mount(main, [id_text]) {
 
   async function cancel_task(task) {
     try {
-      upsert_task(await del(`/matches/${match_id}/tasks/${task.id}`));
+      upsert_task(await api.del(`/matches/${match_id}/tasks/${task.id}`));
     } catch (error) {
       show_error(`Cancelling task #${task.id}`, error);
     }
@@ -426,7 +429,7 @@ export function mount(main, [id_text]) {
       deadline_cycles: Number(inject.deadline.value) || 0, robots_needed: Number(inject.needed.value) || 1,
       robot: inject.robot.value || null, ...extra };
     try {
-      const task = await post(`/matches/${match_id}/tasks`, body);
+      const task = await api.post(`/matches/${match_id}/tasks`, body);
       upsert_task(task);
       render_tasks();
       set_text(notice, `Injected ${kind} task #${task.id} for ${team_name(side)} (${params_text(task)}).`);
@@ -563,7 +566,7 @@ export function mount(main, [id_text]) {
   // ---- loading and polling ----------------------------------------------
   async function load_match() {
     try {
-      show_match(await get(`/matches/${match_id}`));
+      show_match(await api.get(`/matches/${match_id}`));
     } catch (error) {
       show_error(`Loading match #${match_id}`, error);
     }
@@ -571,7 +574,7 @@ export function mount(main, [id_text]) {
 
   async function load_robots() {
     try {
-      const page = await get(`/matches/${match_id}/robots`);
+      const page = await api.get(`/matches/${match_id}/robots`);
       for (const robot of page.items) robots.set(robot.id, robot);
       render_robot_lists();
       panels_dirty = true;
@@ -582,7 +585,7 @@ export function mount(main, [id_text]) {
 
   async function load_tasks() {
     try {
-      const page = await get(`/matches/${match_id}/tasks`, { limit: 1000 });
+      const page = await api.get(`/matches/${match_id}/tasks`, { limit: 1000 });
       for (const task of page.items) upsert_task(task);
     } catch (error) {
       show_error('Loading tasks', error);
@@ -591,7 +594,7 @@ export function mount(main, [id_text]) {
 
   async function load_summary() {
     try {
-      const summary = await get(`/matches/${match_id}/summary`);
+      const summary = await api.get(`/matches/${match_id}/summary`);
       traffic = summary.messages;
       panels_dirty = true;
     } catch (error) {
@@ -601,9 +604,9 @@ export function mount(main, [id_text]) {
 
   // latest(kind) reads the newest page (up to 1000 rows) of a history kind.
   async function latest(kind, query = {}) {
-    const head = await get(`/matches/${match_id}/${kind}`, { ...query, limit: 1 });
+    const head = await api.get(`/matches/${match_id}/${kind}`, { ...query, limit: 1 });
     const offset = Math.max(0, head.total - 1000);
-    return (await get(`/matches/${match_id}/${kind}`, { ...query, limit: 1000, offset })).items;
+    return (await api.get(`/matches/${match_id}/${kind}`, { ...query, limit: 1000, offset })).items;
   }
 
   async function load_history() {
@@ -624,8 +627,20 @@ export function mount(main, [id_text]) {
     }
   }
 
+  // every(ms, fn) runs fn every ms while the page is shown; a run whose
+  // previous call has not finished is skipped, so a slow manager never
+  // gets a pile of the same requests.
   function every(ms, fn) {
-    timers.push(setInterval(() => { if (!document.hidden && !closed) fn(); }, ms));
+    let busy = false;
+    timers.push(setInterval(async () => {
+      if (busy || document.hidden || closed) return;
+      busy = true;
+      try {
+        await fn();
+      } finally {
+        busy = false;
+      }
+    }, ms));
   }
 
   render_robot_panel();
@@ -637,11 +652,14 @@ export function mount(main, [id_text]) {
   load_summary();
   load_history();
   every(kPanelMs, render_panels);
-  every(kPollMs, () => { load_robots(); load_summary(); });
-  every(5000, () => { if (!match || !kTerminal.has(match.status)) load_match(); });
+  every(kPollMs, load_robots);
+  every(kPollMs, load_tasks);
+  every(5000, load_summary);
+  every(5000, () => (!match || !kTerminal.has(match.status) ? load_match() : null));
 
   return () => {
     closed = true;
+    api.abort();
     stream.close();
     loop.stop();
     for (const t of timers) clearInterval(t);

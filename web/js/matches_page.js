@@ -1,7 +1,7 @@
 // Matches page: the list of running and past matches with filters and
 // paging, refreshed every two seconds so status and score stay live.
 
-import { get, post } from './api.js';
+import { scoped } from './api.js';
 import { el, replace } from './dom.js';
 import { show_error } from './errors.js';
 import * as fmt from './format.js';
@@ -38,6 +38,7 @@ function row(match, on_stop) {
 
 // mount(main) shows the page; returns its teardown.
 export function mount(main) {
+  const api = scoped();
   let timer = null;
   let last = '';
   let busy = false;
@@ -68,7 +69,7 @@ export function mount(main) {
 
   async function stop(match) {
     try {
-      await post(`/matches/${match.id}/stop`);
+      await api.post(`/matches/${match.id}/stop`);
     } catch (error) {
       show_error(`Stopping match #${match.id}`, error);
     }
@@ -102,7 +103,7 @@ export function mount(main) {
     if (busy && !force) return;
     busy = true;
     try {
-      const page = await get('/matches', {
+      const page = await api.get('/matches', {
         status: state.status, team: state.team, architecture: state.architecture,
         limit: kPageSize, offset: state.offset,
       });
@@ -121,5 +122,8 @@ export function mount(main) {
   replace(main, el('h2', {}, 'Matches'), filters, table_host, pager);
   refresh(true);
   timer = setInterval(() => { if (!document.hidden) refresh(); }, kPollMs);
-  return () => clearInterval(timer);
+  return () => {
+    clearInterval(timer);
+    api.abort();
+  };
 }

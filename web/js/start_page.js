@@ -2,7 +2,7 @@
 // does not validate on its own (novalidate): the API is the one judge, and
 // each entry of its `details` is shown next to the field it names.
 
-import { post } from './api.js';
+import { scoped } from './api.js';
 import { el, replace } from './dom.js';
 import { describe, show_error } from './errors.js';
 
@@ -76,6 +76,7 @@ function options_of(text) {
 }
 
 export function mount(main) {
+  const api = scoped();
   const kind = el('select', { name: 'server.kind' },
     el('option', { value: 'embedded' }, 'embedded (hamr-sim)'),
     el('option', { value: 'rcssserver' }, 'rcssserver'),
@@ -160,7 +161,7 @@ export function mount(main) {
       }
       submit.disabled = true;
       try {
-        const match = await post('/matches', made.value);
+        const match = await api.post('/matches', made.value);
         location.hash = `#/matches/${match.id}`;
       } catch (error) {
         if (error.details && error.details.length) {
@@ -183,5 +184,5 @@ export function mount(main) {
   form_errors.tabIndex = -1;
   show_kind_fields();
   replace(main, el('h2', { id: 'start-title' }, 'Start a match'), form);
-  return () => {};
+  return () => api.abort();
 }
