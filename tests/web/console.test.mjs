@@ -221,7 +221,10 @@ describe('web console', { concurrency: false }, () => {
     const d = (key) => after_stats[key] - before_stats[key];
     console.log(`# frames over 3 s: received ${d('frames_received')} (${(d('frames_received') / 3).toFixed(0)}/s), `
       + `drawn ${d('frames_drawn')}, superseded ${d('frames_superseded')}; animation frames ${d('animation_frames')}, `
-      + `dropped ${d('animation_frames_dropped')}; draw ${after_stats.draw_ms_mean.toFixed(2)} ms mean, ${after_stats.draw_ms_max.toFixed(2)} ms max`);
+      + `dropped ${d('animation_frames_dropped')}; draw ${after_stats.draw_ms_mean.toFixed(2)} ms mean, ${after_stats.draw_ms_max.toFixed(2)} ms max; `
+      + `stream messages ${after_stats.stream.messages - before_stats.stream.messages} `
+      + `(${after_stats.stream.skipped - before_stats.stream.skipped} telemetry skipped unparsed), handled in `
+      + `${(after_stats.stream.handle_ms - before_stats.stream.handle_ms).toFixed(0)} ms of the 3000; load average ${os.loadavg()[0].toFixed(1)}`);
     assert.ok(d('frames_received') > 0, 'stream frames arrive');
     assert.ok(d('frames_drawn') > 0, 'frames are drawn');
     assert.ok(d('frames_drawn') <= d('animation_frames') + 1, 'at most one draw per animation frame');
@@ -248,6 +251,18 @@ describe('web console', { concurrency: false }, () => {
     }, null, { timeout: kWaitMs });
     await page.waitForSelector('button[data-robot="left-7"][data-state="killed"]', { timeout: kWaitMs });
     await shot('killed');
+  }));
+
+  it('restarts the killed robot from the page', step('restart', async () => {
+    await page.click('button[data-robot="left-7"]');
+    await page.click('#restart-robot');
+    const robot = await until('left-7 running again', async () => {
+      const robots = await api('GET', `/matches/${match.id}/robots`);
+      const found = robots.items.find((r) => r.id === 'left-7');
+      return found.state === 'running' && found.restarts >= 1 ? found : null;
+    });
+    assert.equal(robot.restarts, 1);
+    await page.waitForFunction(() => window.hamr_console.frame()?.players.includes('left-7'), null, { timeout: kWaitMs });
   }));
 
   it('injects a goto task by clicking the pitch and shows it awarded', step('inject', async () => {
