@@ -545,7 +545,8 @@ Result<nlohmann::json> Queries::summary(std::int64_t match) {
     if (!head.executeStep()) return tl::unexpected(match_not_found(match));
     json out{{"match", match},
              {"status", head.getColumn(0).getString()},
-             {"score", {{"left", head.getColumn(1).getInt()}, {"right", head.getColumn(2).getInt()}}},
+             {"score",
+              {{"left", head.getColumn(1).getInt()}, {"right", head.getColumn(2).getInt()}}},
              {"cycles", head.getColumn(3).getInt()}};
     const std::int64_t manager_dropped = head.getColumn(4).getInt64();
 

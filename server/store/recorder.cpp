@@ -329,7 +329,8 @@ Result<int> Recorder::create_task(std::int64_t match, const NewTask& task) {
 
 Result<void> Recorder::cancel_task(std::int64_t match, int task, int cycle) {
   try {
-    auto& find = db_.statement("SELECT side, status, assignees FROM tasks WHERE match_id = ? AND id = ?");
+    auto& find = db_.statement(
+        "SELECT side, status, assignees FROM tasks WHERE match_id = ? AND id = ?");
     find.bind(1, match);
     find.bind(2, task);
     if (!find.executeStep()) {

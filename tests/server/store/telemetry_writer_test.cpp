@@ -88,7 +88,8 @@ TEST(TelemetryWriterTest, BatchesHoldAtMostBatchRecords) {
 }
 
 TEST(TelemetryWriterTest, WindowCommitsAPartialBatchWithoutFlush) {
-  SmallStore store(WriterOptions{.batch_records = 1000, .batch_window = std::chrono::milliseconds(5)});
+  SmallStore store(
+      WriterOptions{.batch_records = 1000, .batch_window = std::chrono::milliseconds(5)});
   ASSERT_TRUE(store.writer->submit(store.match, "left-1", bid_line(1)));
   // No flush: the window alone must commit the one line. Poll the committed
   // count with a generous deadline (the failure guard, not the wait).
