@@ -10,7 +10,7 @@ import { show_error } from './errors.js';
 import * as fmt from './format.js';
 import { kOkabeIto, kStatusClass } from './palette.js';
 
-const kEventPage = 100;
+const kEventPage = 50;
 const kCsvPage = 1000;
 const kCsvKinds = ['utilities', 'bids', 'awards', 'messages', 'events'];
 const kTimelineKinds = {
@@ -87,7 +87,7 @@ export function mount(main, [id_text]) {
   const title = el('h2', {}, `History of match #${match_id}`);
   const summary_host = el('section', { 'aria-labelledby': 'sum-title' }, el('h3', { id: 'sum-title' }, 'Summary'), el('p', {}, 'Loading…'));
   const timeline_host = el('div', {});
-  const events_host = el('div', { class: 'table-host' });
+  const events_host = el('div', { class: 'table-host events-host' });
   const tasks_host = el('div', { class: 'table-host' });
   const traffic_host = el('div', {});
   const csv_status = el('p', { class: 'notice', 'aria-live': 'polite' });
