@@ -22,14 +22,21 @@ using tcp = asio::ip::tcp;
 constexpr const char* kUserAgent = "hamrctl/0.1.0";
 
 // Starts one asynchronous operation through `start` and runs the context
-// until it completes; the operation's own timer (tcp_stream expiry or the
-// WebSocket timeout option) bounds how long that takes.
+// until its handler has run; the operation's own timer (tcp_stream expiry
+// or the WebSocket timeout option) bounds how long that takes. Stops right
+// then rather than when the context runs dry: a failed WebSocket handshake
+// leaves its timer armed, and waiting for it would add the whole timeout.
 template <class Start>
 beast::error_code run_one(asio::io_context& context, Start&& start) {
   beast::error_code result;
-  std::forward<Start>(start)([&result](beast::error_code ec, auto&&...) { result = ec; });
+  bool finished = false;
+  std::forward<Start>(start)([&result, &finished](beast::error_code ec, auto&&...) {
+    result = ec;
+    finished = true;
+  });
   context.restart();
-  context.run();
+  while (!finished && context.run_one() != 0) {
+  }
   return result;
 }
 

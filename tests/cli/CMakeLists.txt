@@ -8,6 +8,7 @@ hamr_add_test(cli_test
     app_test.cpp
     command_line_test.cpp
     exit_code_test.cpp
+    net/http_transport_test.cpp
     net/url_test.cpp
     render/history_views_test.cpp
     render/match_views_test.cpp
