@@ -3,7 +3,7 @@
 // layer). Pure functions of their data: each call returns a new <figure>.
 
 import { el, svg } from './dom.js';
-import { kDashes, kSeries } from './palette.js';
+import { kDashes, kSeries, kTraffic } from './palette.js';
 
 function ticks(min, max, count) {
   if (max <= min) return [min];
@@ -92,12 +92,11 @@ export function bar_chart({ title, groups, unit = '', width = 560 }) {
 // ({left: {layer: {sent, heard, blocked}}, right: …}) as one group of three
 // bars per side and layer; names maps side → team name for the labels.
 export function traffic_chart(messages, names = {}) {
-  const colors = { sent: '#0072B2', heard: '#009E73', blocked: '#D55E00' };
   const groups = [];
   for (const side of ['left', 'right']) {
     for (const [layer, counts] of Object.entries(messages?.[side] || {})) {
       groups.push({ label: `${names[side] || side} · ${layer}`,
-        bars: ['sent', 'heard', 'blocked'].map((k) => ({ label: k, value: counts[k] || 0, color: colors[k] })) });
+        bars: ['sent', 'heard', 'blocked'].map((k) => ({ label: k, value: counts[k] || 0, color: kTraffic[k] })) });
     }
   }
   return bar_chart({ title: 'Messages per layer (count)', groups });

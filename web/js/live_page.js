@@ -27,7 +27,6 @@ const kKeep = 200;
 const kTelemetryKinds = new Set(['utility', 'bid', 'award', 'control_error', 'telemetry_overflow']);
 
 const robot_key = (side, unum) => `${side}-${unum}`;
-const other = (side) => (side === 'left' ? 'right' : 'left');
 
 // team_frame(side, x, y): a point of the global (monitor) frame in the frame
 // a team's robots use (each attacks +x, so the right team's is mirrored).
