@@ -438,7 +438,7 @@ tl::expected<std::string, ApiError> Manager::history_csv(std::int64_t id, store:
 tl::expected<json, ApiError> Manager::summary(std::int64_t id) {
   auto object = from_store(queries_->summary(id));
   if (object) {
-    if (auto runner = registry_.find(id); runner && !is_over(runner->info().status)) {
+    if (auto runner = registry_.find(id)) {
       const auto info = runner->info();
       (*object)["status"] = match::to_string(info.status);
       (*object)["score"] = {{"left", info.left_score}, {"right", info.right_score}};

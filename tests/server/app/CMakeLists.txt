@@ -1,1 +1,14 @@
-# Placeholder: filled in by the folder's owner.
+# Whole-manager tests (label "integration"): a real hamr-manager process
+# running small synchronous matches of hamr-sim and hamr-agent robots.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(SQLiteCpp REQUIRED)
+
+hamr_add_test(server_app_test
+  SOURCES manager_test.cpp
+  DEPS hamr::test_support hamr::test_http nlohmann_json::nlohmann_json SQLiteCpp
+  LABELS integration)
+target_compile_definitions(server_app_test PRIVATE
+  HAMR_MANAGER_PATH="$<TARGET_FILE:hamr-manager>"
+  HAMR_SIM_PATH="$<TARGET_FILE:hamr-sim>"
+  HAMR_AGENT_PATH="$<TARGET_FILE:hamr-agent>")
+add_dependencies(server_app_test hamr-manager hamr-sim hamr-agent)

@@ -1,0 +1,391 @@
+// Whole-manager tests: a real hamr-manager process over loopback, driving
+// real small synchronous matches (hamr-sim + hamr-agent robots) through the
+// REST API and the WebSocket stream, and its fault handling.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <SQLiteCpp/Database.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <thread>
+#include <optional>
+#include <regex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "tests/support/child_process.hpp"
+#include "tests/support/http/http_client.hpp"
+#include "tests/support/http/websocket_client.hpp"
+
+namespace hamr::server::app {
+namespace {
+
+using nlohmann::json;
+using namespace std::chrono_literals;
+
+constexpr const char* kToken = "integration-token";
+
+// A scratch directory with a token file, removed at the end.
+class Scratch {
+ public:
+  Scratch() {
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "hamr-manager-XXXXXX").string();
+    if (mkdtemp(pattern.data()) != nullptr) {
+      path_ = pattern;
+      std::ofstream(path_ / "token") << kToken << "\n";
+    }
+  }
+  ~Scratch() {
+    std::error_code error;
+    std::filesystem::remove_all(path_, error);
+  }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// UDP ports for this test process's matches, apart from other test
+// binaries running at the same time (the pool also skips busy blocks).
+int port_base() { return 20000 + static_cast<int>(getpid() % 1500) * 24; }
+
+// A running hamr-manager and an HTTP client of it.
+class ManagerProcess {
+ public:
+  static std::unique_ptr<ManagerProcess> start(const Scratch& scratch) {
+    auto child = test_support::ChildProcess::spawn(
+        {HAMR_MANAGER_PATH, "--listen", "127.0.0.1:0", "--db",
+         (scratch.path() / "hamr.db").string(), "--token-file", (scratch.path() / "token").string(),
+         "--sim", HAMR_SIM_PATH, "--agent", HAMR_AGENT_PATH, "--port-base",
+         std::to_string(port_base()), "--port-blocks", "8"});
+    if (!child) {
+      return nullptr;
+    }
+    const std::regex banner(R"(hamr-manager listening on http://127\.0\.0\.1:(\d+)/)");
+    while (auto line = child->read_line(20s)) {
+      std::smatch found;
+      if (std::regex_match(*line, found, banner)) {
+        return std::unique_ptr<ManagerProcess>(new ManagerProcess(
+            std::move(*child), static_cast<unsigned short>(std::stoi(found[1]))));
+      }
+    }
+    return nullptr;
+  }
+
+  // The JSON answer to a call (null when the body is not JSON), its status.
+  std::pair<int, json> call(const std::string& method, const std::string& target,
+                            const std::string& body = "") {
+    std::vector<std::pair<std::string, std::string>> headers;
+    if (method != "GET") {
+      headers.emplace_back("Authorization", std::string("Bearer ") + kToken);
+    }
+    auto response = http_.request(method, target, body, headers);
+    if (!response) {
+      return {0, json()};
+    }
+    return {response->status, json::parse(response->body, nullptr, false)};
+  }
+
+  std::string text(const std::string& target) {
+    auto response = http_.request("GET", target);
+    return response ? response->body : "";
+  }
+
+  // Polls GET target until `done` holds (a real condition; the deadline is
+  // only a failure guard).
+  json wait_for(const std::string& target, const std::function<bool(const json&)>& done,
+                std::chrono::seconds limit = 120s) {
+    const auto deadline = std::chrono::steady_clock::now() + limit;
+    json last;
+    while (std::chrono::steady_clock::now() < deadline) {
+      last = call("GET", target).second;
+      if (done(last)) {
+        return last;
+      }
+      std::this_thread::sleep_for(50ms);
+    }
+    ADD_FAILURE() << "timed out waiting on " << target << ": " << last.dump();
+    return last;
+  }
+
+  unsigned short port() const { return port_; }
+  test_support::ChildProcess& process() { return child_; }
+  pid_t pid() const { return pid_; }
+
+ private:
+  ManagerProcess(test_support::ChildProcess child, unsigned short port)
+      : child_(std::move(child)), port_(port), http_("127.0.0.1", port) {
+    pid_ = find_pid();
+  }
+
+  // Our child's pid: the hamr-manager process whose parent we are.
+  static pid_t find_pid() {
+    for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+      const auto name = entry.path().filename().string();
+      if (name.find_first_not_of("0123456789") != std::string::npos) {
+        continue;
+      }
+      std::ifstream stat(entry.path() / "stat");
+      std::string pid, comm, state;
+      pid_t parent = 0;
+      stat >> pid >> comm >> state >> parent;
+      if (parent == getpid() && comm == "(hamr-manager)") {
+        return static_cast<pid_t>(std::stoi(pid));
+      }
+    }
+    return -1;
+  }
+
+  test_support::ChildProcess child_;
+  unsigned short port_;
+  test_http::HttpClient http_;
+  pid_t pid_ = -1;
+};
+
+// The pids of the processes named `comm` whose parent is `parent`.
+std::vector<pid_t> children_named(pid_t parent, const std::string& comm) {
+  std::vector<pid_t> found;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const auto name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) {
+      continue;
+    }
+    std::ifstream stat(entry.path() / "stat");
+    std::string pid, command, state;
+    pid_t ppid = 0;
+    stat >> pid >> command >> state >> ppid;
+    if (ppid == parent && command == "(" + comm + ")") {
+      found.push_back(static_cast<pid_t>(std::stoi(pid)));
+    }
+  }
+  return found;
+}
+
+bool alive(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string id, comm, state;
+  stat >> id >> comm >> state;
+  return stat && state != "Z";
+}
+
+std::string small_match(int half_time) {
+  return json{{"server", {{"half_time", half_time}, {"seed", 7}}},
+              {"left", {{"name", "HAMR"}, {"players", 3}}},
+              {"right", {{"name", "Reactive"}, {"players", 3}}}}
+      .dump();
+}
+
+std::string match_target(const json& match, const std::string& tail = "") {
+  return "/api/v1/matches/" + std::to_string(match.value("id", 0)) + tail;
+}
+
+TEST(ManagerTest, SmallMatchPlaysToTheEndThroughApiAndStream) {
+  Scratch scratch;
+  auto manager = ManagerProcess::start(scratch);
+  ASSERT_TRUE(manager);
+  auto [status, match] = manager->call("POST", "/api/v1/matches", small_match(5));
+  ASSERT_EQ(status, 201) << match.dump();
+  EXPECT_EQ(match["config"]["server"].value("seed", 0), 7);
+  EXPECT_EQ(match["left"].value("name", ""), "HAMR");
+
+  test_http::WebSocketClient stream("127.0.0.1", manager->port());
+  ASSERT_TRUE(stream.connect("/api/v1/stream?match=" + std::to_string(match.value("id", 0))));
+  int frames = 0;
+  std::set<std::string> types;
+  json final_status;
+  while (auto text = stream.read_text(60s)) {
+    const auto message = json::parse(*text);
+    types.insert(message.value("type", ""));
+    if (message.value("type", "") == "frame") {
+      ++frames;
+      EXPECT_LE(message["players"].size(), 6U);
+    }
+    if (message.value("type", "") == "status" && message.value("status", "") == "finished") {
+      final_status = message;
+      break;
+    }
+  }
+  EXPECT_GT(frames, 0);
+  EXPECT_TRUE(types.count("telemetry"));
+  EXPECT_TRUE(types.count("process"));
+  ASSERT_EQ(final_status.value("status", ""), "finished");
+  EXPECT_GE(final_status.value("cycle", 0), 100);
+
+  const auto done = manager->wait_for(match_target(match), [](const json& m) {
+    return m.value("status", "") == "finished" && !m["ended_at"].is_null();
+  });
+  EXPECT_EQ(done["left"].value("score", -1), final_status["score"].value("left", -2));
+  const auto robots = manager->wait_for(match_target(match, "/robots"), [](const json& list) {
+    for (const auto& robot : list["items"]) {
+      if (robot.value("state", "") == "running" || robot.value("state", "") == "starting") {
+        return false;
+      }
+    }
+    return list["items"].size() == 6U;
+  });
+  for (const auto& robot : robots["items"]) {
+    EXPECT_EQ(robot.value("state", ""), "exited") << robot.dump();
+    EXPECT_FALSE(robot.value("killed_by_request", true));
+  }
+  // The store commits in batches: the finished match's last rows follow the
+  // live status by up to one batch window.
+  manager->wait_for(match_target(match, "/events?kind=match_finished"),
+                    [](const json& list) { return list.value("total", 0) == 1; });
+  const auto events = manager->call("GET", match_target(match, "/events?limit=1000")).second;
+  std::set<std::string> kinds;
+  for (const auto& event : events["items"]) {
+    kinds.insert(event.value("kind", ""));
+  }
+  for (const char* kind : {"match_started", "match_finished", "play_mode", "robot_started"}) {
+    EXPECT_TRUE(kinds.count(kind)) << kind << " in " << events.dump().substr(0, 500);
+  }
+  for (const char* history : {"/utilities", "/bids", "/awards", "/messages", "/summary",
+                              "/tasks"}) {
+    EXPECT_EQ(manager->call("GET", match_target(match, history)).first, 200) << history;
+  }
+  EXPECT_GT(manager->call("GET", match_target(match, "/messages")).second.value("total", 0), 0);
+  EXPECT_EQ(manager->text(match_target(match, "/events?format=csv")).substr(0, 5), "cycle");
+  const auto summary = manager->call("GET", match_target(match, "/summary")).second;
+  EXPECT_EQ(summary.value("status", ""), "finished");
+  EXPECT_GT(summary["telemetry"].value("stored", 0), 0);
+  EXPECT_EQ(manager->call("POST", match_target(match, "/stop")).first, 409);
+  const auto health = manager->call("GET", "/api/v1/health").second;
+  EXPECT_EQ(health.value("matches_running", -1), 0);
+
+  manager->process().signal(SIGTERM);
+  EXPECT_EQ(manager->process().wait(30s), 0);
+}
+
+TEST(ManagerTest, KilledRobotIsRecordedAndTheMatchGoesOn) {
+  Scratch scratch;
+  auto manager = ManagerProcess::start(scratch);
+  ASSERT_TRUE(manager);
+  auto [status, match] = manager->call("POST", "/api/v1/matches", small_match(15));
+  ASSERT_EQ(status, 201) << match.dump();
+  manager->wait_for(match_target(match), [](const json& m) {
+    return m.value("status", "") == "running" && m.value("cycle", 0) > 20;
+  });
+  auto [task_status, task] = manager->call("POST", match_target(match, "/tasks"),
+                                           R"({"side":"left","kind":"mark","params":{"unum":2}})");
+  ASSERT_EQ(task_status, 201) << task.dump();
+  EXPECT_GE(task.value("id", 0), 1);
+  EXPECT_LE(task.value("id", 0), 49);
+
+  auto [kill_status, killed] = manager->call("POST", match_target(match, "/robots/left-2/kill"));
+  ASSERT_EQ(kill_status, 202) << killed.dump();
+  const auto robot = manager->wait_for(match_target(match, "/robots"), [](const json& list) {
+    for (const auto& item : list["items"]) {
+      if (item.value("id", "") == "left-2") {
+        return item.value("state", "") == "killed";
+      }
+    }
+    return false;
+  });
+  for (const auto& item : robot["items"]) {
+    if (item.value("id", "") == "left-2") {
+      EXPECT_TRUE(item.value("killed_by_request", false));
+      EXPECT_EQ(item["exit"].value("signal", 0), SIGKILL);
+    }
+  }
+  const auto done = manager->wait_for(
+      match_target(match), [](const json& m) { return m.value("status", "") == "finished"; });
+  EXPECT_EQ(done.value("status", ""), "finished");
+  const auto kills = manager->call("GET", match_target(match, "/events?kind=robot_killed")).second;
+  ASSERT_EQ(kills.value("total", 0), 1) << kills.dump();
+  EXPECT_EQ(kills["items"][0].value("robot", ""), "left-2");
+  const auto summary = manager->call("GET", match_target(match, "/summary")).second;
+  ASSERT_EQ(summary["kills"].size(), 1U);
+  EXPECT_EQ(summary["tasks"].value("injected", 0), 1);
+}
+
+TEST(ManagerTest, KilledSimulatorFailsTheMatchAndTakesTheRobots) {
+  Scratch scratch;
+  auto manager = ManagerProcess::start(scratch);
+  ASSERT_TRUE(manager);
+  auto [status, match] = manager->call("POST", "/api/v1/matches", small_match(300));
+  ASSERT_EQ(status, 201) << match.dump();
+  manager->wait_for(match_target(match), [](const json& m) {
+    return m.value("status", "") == "running" && m.value("cycle", 0) > 10;
+  });
+  const auto sims = children_named(manager->pid(), "hamr-sim");
+  ASSERT_EQ(sims.size(), 1U);
+  const auto agents = children_named(manager->pid(), "hamr-agent");
+  EXPECT_EQ(agents.size(), 6U);
+  ::kill(sims[0], SIGKILL);
+  const auto failed = manager->wait_for(
+      match_target(match), [](const json& m) { return m.value("status", "") == "failed"; });
+  EXPECT_FALSE(failed["error"].is_null());
+  manager->wait_for(match_target(match, "/robots"), [](const json& list) {
+    for (const auto& robot : list["items"]) {
+      if (robot["pid"].is_number()) {
+        return false;
+      }
+    }
+    return true;
+  });
+  for (const pid_t pid : agents) {
+    EXPECT_FALSE(alive(pid)) << pid;
+  }
+}
+
+TEST(ManagerTest, RestartAfterSigkillAbortsTheMatchAndKeepsItsHistory) {
+  Scratch scratch;
+  std::vector<pid_t> old_processes;
+  json match;
+  int events_before = 0;
+  {
+    auto manager = ManagerProcess::start(scratch);
+    ASSERT_TRUE(manager);
+    auto created = manager->call("POST", "/api/v1/matches", small_match(300));
+    ASSERT_EQ(created.first, 201) << created.second.dump();
+    match = created.second;
+    manager->wait_for(match_target(match), [](const json& m) {
+      return m.value("status", "") == "running" && m.value("cycle", 0) > 30;
+    });
+    events_before = manager->wait_for(match_target(match, "/events"), [](const json& list) {
+      return list.value("total", 0) > 0;
+    }).value("total", 0);
+    old_processes = children_named(manager->pid(), "hamr-agent");
+    for (const pid_t sim : children_named(manager->pid(), "hamr-sim")) {
+      old_processes.push_back(sim);
+    }
+    EXPECT_EQ(old_processes.size(), 7U);
+    manager->process().signal(SIGKILL);
+    EXPECT_EQ(manager->process().wait(10s), 128 + SIGKILL);
+  }
+  // The children die with the manager (parent-death signal); wait for it.
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  for (const pid_t pid : old_processes) {
+    while (alive(pid) && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(20ms);
+    }
+    EXPECT_FALSE(alive(pid)) << "orphan " << pid;
+  }
+  {
+    SQLite::Database db((scratch.path() / "hamr.db").string(), SQLite::OPEN_READONLY);
+    EXPECT_EQ(db.execAndGet("PRAGMA integrity_check").getString(), "ok");
+  }
+  auto manager = ManagerProcess::start(scratch);
+  ASSERT_TRUE(manager);
+  const auto aborted = manager->call("GET", match_target(match)).second;
+  EXPECT_EQ(aborted.value("status", ""), "aborted");
+  const auto events = manager->call("GET", match_target(match, "/events?limit=1000")).second;
+  EXPECT_GE(events.value("total", 0), events_before);
+  for (const auto& robot : manager->call("GET", match_target(match, "/robots")).second["items"]) {
+    EXPECT_TRUE(robot["pid"].is_null()) << robot.dump();
+  }
+}
+
+}  // namespace
+}  // namespace hamr::server::app
