@@ -22,7 +22,7 @@ constexpr int kAgentNoConnection = 3;
 // Pause between reconnect attempts of a restarted robot.
 // Short, because the window is a stoppage that may last a few cycles of a
 // synchronous match.
-constexpr std::chrono::milliseconds kReconnectRetry{50};
+constexpr std::chrono::milliseconds kReconnectRetry{20};
 // How often the monitor and trainer repeat their init until answered.
 constexpr std::chrono::milliseconds kClientRetry{100};
 

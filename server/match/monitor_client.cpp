@@ -21,6 +21,9 @@ tl::unexpected<MonitorParseError> bad(std::string message) {
 
 std::optional<double> number(const Value& value) { return value.as_double(); }
 
+// Bytes of monitor datagrams the kernel may queue (capped by rmem_max).
+constexpr int kReceiveBuffer = 4 * 1024 * 1024;
+
 // A show player's state word: "0", or hexadecimal "0x9" as hamr-sim and
 // rcssserver write it.
 std::optional<unsigned long> state_word(const Value& value) {
@@ -212,6 +215,12 @@ void MonitorClient::start() {
     if (!error) {
       self->server_ = asio::ip::udp::endpoint(address, self->options_.port);
       self->socket_.open(self->server_.protocol(), error);
+    }
+    if (!error) {
+      // A synchronous match shows frames as fast as the robots think; a
+      // deep receive queue rides out moments when the strand is busy.
+      boost::system::error_code ignored;
+      self->socket_.set_option(asio::socket_base::receive_buffer_size(kReceiveBuffer), ignored);
     }
     if (error) {
       self->closed_ = true;

@@ -68,7 +68,8 @@ TEST(MatchRegistryTest, StopAllReturnsWhenEveryProcessIsGone) {
   registry.stop_all([&] { stopped = true; });
   ASSERT_TRUE(testing::run_until(io, [&] { return stopped; }, 30s));
   for (const auto& runner : registry.all()) {
-    EXPECT_EQ(runner->info().status, MatchStatus::Stopped);
+    EXPECT_EQ(runner->info().status, MatchStatus::Stopped)
+        << to_string(runner->info().status) << ": " << runner->info().error.value_or("");
     EXPECT_TRUE(runner->done());
   }
   EXPECT_EQ(registry.running(), 0);
