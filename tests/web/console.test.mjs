@@ -314,11 +314,17 @@ describe('web console', { concurrency: false }, () => {
       const m = await api('GET', `/matches/${match.id}`);
       return ['stopped', 'finished'].includes(m.status);
     });
+    const asked = Date.now();
+    const summary = await api('GET', `/matches/${match.id}/summary`);
+    console.log(`# summary of the stopped match (${summary.cycles} cycles, ${summary.telemetry.stored} telemetry events stored): `
+      + `${Date.now() - asked} ms`);
     await page.goto(`${base}#/matches/${match.id}/history`);
     const final = await page.waitForSelector('p.final[data-status]', { timeout: kWaitMs });
     assert.match(await final.getAttribute('data-status'), /^(stopped|finished)$/);
     assert.match(await final.textContent(), /HAMR .* Reactive/);
     await page.waitForSelector('table.tasks tbody tr[data-task]');
+    await page.waitForSelector('#sum-title ~ dl.facts', { timeout: kWaitMs });
+    await page.waitForSelector('svg.timeline', { timeout: kWaitMs });
     await shot('history');
     await page.goto(`${base}#/matches`);
     await page.waitForSelector(`tr[data-match="${match.id}"]`);

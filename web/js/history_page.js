@@ -209,17 +209,14 @@ export function mount(main, [id_text]) {
     }
     title.textContent = `History of match #${match.id}: ${match.left?.name} vs ${match.right?.name}`;
     render_summary(match, null);
-    const summary = api.get(`/matches/${match_id}/summary`).then((s) => {
-      render_summary(match, s);
-      return s;
-    }).catch((error) => { show_error('Loading the summary', error); return null; });
+    api.get(`/matches/${match_id}/summary`).then((s) => render_summary(match, s))
+      .catch((error) => show_error('Loading the summary', error));
     api.get(`/matches/${match_id}/tasks`, { limit: 1000 }).then((tasks) => render_tasks(tasks.items))
       .catch((error) => show_error('Loading tasks', error));
     try {
       const kinds = Object.keys(kTimelineKinds);
       const lists = await Promise.all(kinds.map((kind) => api.get(`/matches/${match_id}/events`, { kind, limit: 1000 })));
-      const s = await summary;
-      replace(timeline_host, timeline(lists.flatMap((l) => l.items), s?.cycles ?? match.cycle ?? 0));
+      replace(timeline_host, timeline(lists.flatMap((l) => l.items), match.cycle ?? 0));
     } catch (error) {
       show_error('Loading the events timeline', error);
     }
