@@ -62,6 +62,15 @@ TEST(MatchRequestTest, NormalisedConfigCarriesTheChosenSeed) {
             R"("right":{"architecture":"hamr","name":"B","options":{},"players":3},)"
             R"("server":{"half_time":20,"kind":"embedded","options":)"
             R"({"server::audio_cut_dist":"200"},"seed":5,"synch_mode":true}})");
+  auto again = parse_match_request(config_to_json(*config), 9);
+  ASSERT_TRUE(again) << again.error().message;
+  EXPECT_EQ(config_to_json(*again), config_to_json(*config));
+  auto external = parse_match_request(
+      json::parse(R"({"server":{"kind":"external","host":"10.0.0.2","port":6500}})"), 1);
+  ASSERT_TRUE(external);
+  auto external_again = parse_match_request(config_to_json(*external), 1);
+  ASSERT_TRUE(external_again) << external_again.error().message;
+  EXPECT_EQ(external_again->port, 6500);
 }
 
 TEST(MatchRequestTest, CollectsEveryFieldError) {
