@@ -190,7 +190,7 @@ TEST_F(RunnerTest, AKilledRobotIsRecordedAndTheMatchGoesOn) {
   start(4);
   ASSERT_TRUE(run_until(io_, [&] { return runner_->info().cycle > 10; }, 60s));
   auto killed = runner_->kill_robot("left-2");
-  ASSERT_TRUE(killed) << killed.error().message;
+  ASSERT_TRUE(killed) << killed.error().message << "; " << describe("left-2");
   EXPECT_EQ(runner_->kill_robot("left-9").error().code, MatchError::Code::RobotNotFound);
   ASSERT_TRUE(run_until(io_, [&] {
     return runner_->robot("left-2")->state == RobotState::Killed;
