@@ -326,6 +326,11 @@ describe('web console', { concurrency: false }, () => {
     await page.waitForSelector('#sum-title ~ dl.facts', { timeout: kWaitMs });
     await page.waitForSelector('svg.timeline', { timeout: kWaitMs });
     await shot('history');
+    const awards = await api('GET', `/matches/${match.id}/awards`, undefined);
+    const [download] = await Promise.all([page.waitForEvent('download', { timeout: kWaitMs }), page.click('a[data-csv="awards"]')]);
+    const csv = fs.readFileSync(await download.path(), 'utf8').split('\r\n').filter((line) => line !== '');
+    assert.equal(csv[0].split(',')[0], 'cycle', 'header row first');
+    assert.equal(csv.length, awards.total + 1, 'every award once, one header row');
     await page.goto(`${base}#/matches`);
     await page.waitForSelector(`tr[data-match="${match.id}"]`);
     await shot('matches');
