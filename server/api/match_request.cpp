@@ -180,7 +180,8 @@ void parse_team(FieldReader& body, std::string_view side, match::TeamConfig& tea
     if (agent::sequencer::formation_from_string(*formation)) {
       team.formation = *formation;
     } else {
-      option_reader.fail("formation", "must be one of 4-2-4, 4-4-2, 4-3-3, 3-3-4, 2-4-4");
+      option_reader.fail("formation",
+                         "must be one of 4-2-4, 4-4-2, 4-3-3, 3-3-4, 2-4-4, kickoff");
     }
   }
   if (const json* layers = option_reader.array("comm_layers")) {
