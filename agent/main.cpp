@@ -99,6 +99,7 @@ int main(int argc, char** argv) {
   robot::RobotConfig config;
   config.team = connect.team;
   config.goalie = connect.goalie;
+  config.reconnect_unum = reconnect;
   const auto params = connection->info().server().value_or(hamr::rcss::params::ServerParams{});
   std::unique_ptr<robot::DecisionLayers> layers;
   if (arch == "hamr") {

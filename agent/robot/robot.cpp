@@ -22,7 +22,11 @@ Robot::Robot(RobotConfig config, std::unique_ptr<DecisionLayers> layers,
     : config_(std::move(config)),
       layers_(std::move(layers)),
       telemetry_(telemetry),
-      world_(config_.team, config_.goalie) {}
+      world_(config_.team, config_.goalie) {
+  if (config_.reconnect_unum > 0) {
+    world_.set_unum(config_.reconnect_unum);
+  }
+}
 
 void Robot::ensure_coordinator() {
   if (coordinator_ || !initialised_) {

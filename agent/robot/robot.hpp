@@ -19,6 +19,9 @@ namespace hamr::agent::robot {
 struct RobotConfig {
   std::string team = "HAMR";
   bool goalie = false;
+  // The uniform number this robot rejoins as (`--reconnect`), 0 for a fresh
+  // join: the server's `(reconnect SIDE MODE)` reply does not repeat it.
+  int reconnect_unum = 0;
   coordinator::CoordinatorParams coordinator{};
   // Which layers may talk at start (HAMR: the Coordinator only; the
   // reactive baseline: none).

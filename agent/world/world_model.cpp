@@ -117,6 +117,12 @@ void WorldModel::update(const rcss::sensors::ServerMessage& message) {
       message);
 }
 
+void WorldModel::set_unum(int unum) {
+  if (valid_unum(unum)) {
+    unum_ = unum;
+  }
+}
+
 void WorldModel::on_init(rcss::Side side, int unum, std::optional<rcss::PlayMode> mode) {
   side_ = side;
   if (valid_unum(unum)) {

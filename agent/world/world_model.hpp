@@ -87,6 +87,9 @@ class WorldModel {
   [[nodiscard]] const rcss::params::PlayerType& self_type() const;
   [[nodiscard]] rcss::Side side() const { return side_; }
   [[nodiscard]] int unum() const { return unum_; }
+  // Sets the uniform number before a reconnect, whose reply does not carry
+  // it; numbers outside 1..11 are ignored.
+  void set_unum(int unum);
   // Server time of the newest sense_body or see.
   [[nodiscard]] int time() const { return time_; }
   // Simulation steps seen (sense_body messages), also while the clock stands.

@@ -91,6 +91,21 @@ TEST(RobotTest, LayersLearnThePlayerTypeOnceAndWhenItChanges) {
   telemetry.finish(1);
 }
 
+TEST(RobotTest, AReconnectedRobotKeepsTheNumberItRejoinedAs) {
+  std::ostringstream out;
+  telemetry::Telemetry telemetry{out, "HAMR"};
+  RobotConfig config;
+  config.reconnect_unum = 7;
+  Robot robot{config, std::make_unique<ReactiveLayers>(rcss::params::ServerParams{}), telemetry};
+  robot.absorb(parse("(reconnect l before_kick_off)"));
+  robot.absorb(parse(sense_body(0)));
+  EXPECT_EQ(robot.world_model().unum(), 7);
+  telemetry.finish(robot.world_model().time());
+  for (const auto& event : events_of(out.str())) {
+    EXPECT_EQ(event["robot"], 7) << event.dump();
+  }
+}
+
 TEST(RobotTest, BeforeKickOffItMovesToItsSpot) {
   Fixture fixture(7);
   const auto output = fixture.robot.decide();
