@@ -1,6 +1,7 @@
 #include "cli/api_error.hpp"
 
 #include <fmt/format.h>
+
 #include <nlohmann/json.hpp>
 
 namespace hamr::cli {
@@ -16,8 +17,9 @@ std::string format_api_error(const net::ApiResponse& response) {
   const auto json = nlohmann::json::parse(response.body, nullptr, false);
   if (json.is_object() && json.contains("error") && json["error"].is_object()) {
     const auto& error = json["error"];
-    std::string out = fmt::format("error: {}: {}\n", text_of(error.value("code", nlohmann::json("?"))),
-                                  text_of(error.value("message", nlohmann::json(""))));
+    std::string out =
+        fmt::format("error: {}: {}\n", text_of(error.value("code", nlohmann::json("?"))),
+                    text_of(error.value("message", nlohmann::json(""))));
     if (const auto details = error.find("details"); details != error.end() && details->is_array()) {
       for (const auto& detail : *details) {
         if (detail.is_object()) {

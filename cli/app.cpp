@@ -1,12 +1,12 @@
 #include "cli/app.hpp"
 
+#include <fmt/format.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
-#include <ostream>
-
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <ostream>
 
 #include "cli/api_error.hpp"
 #include "cli/render/history_views.hpp"

@@ -1,12 +1,12 @@
 #include "cli/command_line.hpp"
 
-#include <algorithm>
-#include <map>
-#include <sstream>
+#include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
-#include <fmt/format.h>
+#include <algorithm>
+#include <cctype>
 #include <nlohmann/json.hpp>
+#include <type_traits>
 
 #include "cli/net/url.hpp"
 #include "cli/render/history_views.hpp"
@@ -60,12 +60,10 @@ const CLI::Validator kRobotId(
 const std::vector<std::string> kArchitectures = {"hamr", "reactive"};
 const std::vector<std::string> kStatuses = {"starting", "running", "finished",
                                             "failed",   "aborted", "stopped"};
-const std::vector<std::string> kTaskStatuses = {"queued",    "bidding", "awarded",
-                                                "underway",  "completed", "failed",
-                                                "expired",   "cancelled"};
-const std::vector<std::string> kTaskKinds = {"mark",      "guard",       "goto",
-                                             "intercept", "defend_goal", "pass_to",
-                                             "formation", "play"};
+const std::vector<std::string> kTaskStatuses = {"queued",    "bidding", "awarded", "underway",
+                                                "completed", "failed",  "expired", "cancelled"};
+const std::vector<std::string> kTaskKinds = {"mark",        "guard",   "goto",      "intercept",
+                                             "defend_goal", "pass_to", "formation", "play"};
 const std::vector<std::string> kSides = {"left", "right"};
 const std::vector<std::string> kDirections = {"sent", "heard", "blocked"};
 
@@ -146,8 +144,10 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
   std::string token;
   std::string token_file;
   app.add_option("--url", globals.url, "Manager URL (env HAMR_URL)")->capture_default_str();
-  auto* token_option = app.add_option("--token", token, "Bearer token (else env HAMR_TOKEN, else --token-file)");
-  auto* token_file_option = app.add_option("--token-file", token_file, "File holding the bearer token");
+  auto* token_option =
+      app.add_option("--token", token, "Bearer token (else env HAMR_TOKEN, else --token-file)");
+  auto* token_file_option =
+      app.add_option("--token-file", token_file, "File holding the bearer token");
   app.add_flag("--json", globals.json, "Print the API's JSON as it is, for scripts");
   app.add_option("--timeout", v.timeout_s, "Seconds to wait for the manager per step")
       ->check(CLI::PositiveNumber)
@@ -175,25 +175,28 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
       ->check(CLI::IsMember(kArchitectures));
   auto* players = match_start->add_option("--players", v.players, "Robots per team (1-11)")
                       ->check(CLI::Range(1, 11));
-  auto* left_players = match_start->add_option("--left-players", v.left_players, "Left robots (1-11)")
-                           ->check(CLI::Range(1, 11));
+  auto* left_players =
+      match_start->add_option("--left-players", v.left_players, "Left robots (1-11)")
+          ->check(CLI::Range(1, 11));
   auto* right_players =
       match_start->add_option("--right-players", v.right_players, "Right robots (1-11)")
           ->check(CLI::Range(1, 11));
   match_start->add_option("--left-formation", v.left_formation, "Left formation, e.g. 4-4-2");
   match_start->add_option("--right-formation", v.right_formation, "Right formation");
-  match_start->add_option("--left-comm", v.left_comm,
-                          "Left layers allowed to talk (controller sequencer deliberator coordinator)");
+  match_start->add_option(
+      "--left-comm", v.left_comm,
+      "Left layers allowed to talk (controller sequencer deliberator coordinator)");
   match_start->add_option("--right-comm", v.right_comm, "Right layers allowed to talk");
   auto* seed = match_start->add_option("--seed", v.seed, "Simulator seed (default: chosen)")
                    ->check(CLI::NonNegativeNumber);
-  auto* half_time = match_start->add_option("--half-time", v.half_time, "Half time in seconds (10 cycles/s)")
-                        ->check(CLI::PositiveNumber);
+  auto* half_time =
+      match_start->add_option("--half-time", v.half_time, "Half time in seconds (10 cycles/s)")
+          ->check(CLI::PositiveNumber);
   match_start->add_flag("--realtime", v.realtime, "Real-time simulator instead of synchronous");
-  auto* rcssserver =
-      match_start->add_option("--rcssserver", v.rcssserver, "Run this rcssserver binary instead of hamr-sim");
-  auto* external =
-      match_start->add_option("--external", v.external, "Use an already running server at HOST:PORT");
+  auto* rcssserver = match_start->add_option("--rcssserver", v.rcssserver,
+                                             "Run this rcssserver binary instead of hamr-sim");
+  auto* external = match_start->add_option("--external", v.external,
+                                           "Use an already running server at HOST:PORT");
   rcssserver->excludes(external);
   match_start->add_option("--option", v.server_options, "Server option NAME=VALUE (repeatable)")
       ->allow_extra_args(false);
@@ -202,9 +205,10 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
   auto* status = match_list->add_option("--status", v.status, "Only matches in this status")
                      ->check(CLI::IsMember(kStatuses));
   auto* team = match_list->add_option("--team", v.team, "Only matches this team played");
-  auto* architecture = match_list->add_option("--architecture", v.architecture,
-                                              "Only matches with this architecture")
-                           ->check(CLI::IsMember(kArchitectures));
+  auto* architecture =
+      match_list
+          ->add_option("--architecture", v.architecture, "Only matches with this architecture")
+          ->check(CLI::IsMember(kArchitectures));
   const auto match_paging = add_paging(match_list);
   auto* match_show = match->add_subcommand("show", "Show one match");
   add_match_id(match_show);
@@ -228,7 +232,8 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
   auto* robot_log = robot->add_subcommand("log", "Print the end of a robot's stderr log");
   add_match_id(robot_log);
   add_robot(robot_log);
-  auto* tail = robot_log->add_option("--tail", v.tail, "Lines (default 200)")->check(CLI::PositiveNumber);
+  auto* tail =
+      robot_log->add_option("--tail", v.tail, "Lines (default 200)")->check(CLI::PositiveNumber);
 
   // task ...
   auto* task = app.add_subcommand("task", "Inject, list, show and cancel tasks");
@@ -236,9 +241,12 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
   auto* task_inject = task->add_subcommand("inject", "Hand a task to a team's live robots");
   add_match_id(task_inject);
   task_inject->add_option("--side", v.side, "Team side")->required()->check(CLI::IsMember(kSides));
-  task_inject->add_option("--kind", v.kind, "Task kind")->required()->check(CLI::IsMember(kTaskKinds));
-  auto* unum = task_inject->add_option("--unum", v.unum, "Opponent (mark) or team-mate (pass_to), 1-11")
-                   ->check(CLI::Range(1, 11));
+  task_inject->add_option("--kind", v.kind, "Task kind")
+      ->required()
+      ->check(CLI::IsMember(kTaskKinds));
+  auto* unum =
+      task_inject->add_option("--unum", v.unum, "Opponent (mark) or team-mate (pass_to), 1-11")
+          ->check(CLI::Range(1, 11));
   auto* x = task_inject->add_option("--x", v.x, "Point x in metres (goto, guard)");
   auto* y = task_inject->add_option("--y", v.y, "Point y in metres (goto, guard)");
   auto* radius = task_inject->add_option("--radius", v.radius, "Guard radius in metres")
@@ -249,12 +257,14 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
                        ->check(CLI::NonNegativeNumber);
   auto* robots_needed = task_inject->add_option("--robots-needed", v.robots_needed, "Robots (1-11)")
                             ->check(CLI::Range(1, 11));
-  auto* target_robot = task_inject->add_option("--robot", v.target_robot,
-                                               "Hand it to this robot only (it spreads it)")
-                           ->check(kRobotId);
+  auto* target_robot =
+      task_inject
+          ->add_option("--robot", v.target_robot, "Hand it to this robot only (it spreads it)")
+          ->check(kRobotId);
   auto* task_list = task->add_subcommand("list", "List a match's tasks");
   add_match_id(task_list);
-  auto* task_side = task_list->add_option("--side", v.side, "Only this side")->check(CLI::IsMember(kSides));
+  auto* task_side =
+      task_list->add_option("--side", v.side, "Only this side")->check(CLI::IsMember(kSides));
   auto* task_status = task_list->add_option("--status", v.status, "Only tasks in this status")
                           ->check(CLI::IsMember(kTaskStatuses));
   const auto add_task_id = [&v](CLI::App* command) {
@@ -268,7 +278,8 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
   add_task_id(task_cancel);
 
   // history, summary, health, watch
-  auto* history = app.add_subcommand("history", "A match's recorded events, utilities, bids, awards or messages");
+  auto* history = app.add_subcommand(
+      "history", "A match's recorded events, utilities, bids, awards or messages");
   add_match_id(history);
   history->add_option("kind", v.history_kind, "events, utilities, bids, awards or messages")
       ->required()
@@ -277,10 +288,13 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
   auto* history_robot = history->add_option("--robot", v.robot, "Only this robot")->check(kRobotId);
   auto* from = history->add_option("--from", v.from, "From this cycle (inclusive)")
                    ->check(CLI::NonNegativeNumber);
-  auto* to = history->add_option("--to", v.to, "To this cycle (inclusive)")->check(CLI::NonNegativeNumber);
-  auto* history_kind = history->add_option("--kind", v.kind, "Only this kind (event or message kind)");
-  auto* direction = history->add_option("--direction", v.direction, "Messages only: sent, heard or blocked")
-                        ->check(CLI::IsMember(kDirections));
+  auto* to =
+      history->add_option("--to", v.to, "To this cycle (inclusive)")->check(CLI::NonNegativeNumber);
+  auto* history_kind =
+      history->add_option("--kind", v.kind, "Only this kind (event or message kind)");
+  auto* direction =
+      history->add_option("--direction", v.direction, "Messages only: sent, heard or blocked")
+          ->check(CLI::IsMember(kDirections));
   const auto history_paging = add_paging(history);
   history->add_flag("--csv", v.csv, "CSV with a header row instead of a table");
 
@@ -289,8 +303,10 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
   auto* health = app.add_subcommand("health", "Is the manager up?");
   auto* watch = app.add_subcommand("watch", "Live view of a match: field, score, auction");
   add_match_id(watch);
-  watch->add_option("--frames", v.frames, "Stop after this many frames")->check(CLI::PositiveNumber);
-  watch->add_flag("--plain", v.plain, "No colours, no redrawing in place (also when not a terminal)");
+  watch->add_option("--frames", v.frames, "Stop after this many frames")
+      ->check(CLI::PositiveNumber);
+  watch->add_flag("--plain", v.plain,
+                  "No colours, no redrawing in place (also when not a terminal)");
   watch->add_flag("--no-color", v.no_color, "No colours");
 
   std::vector<std::string> reversed(args.rbegin(), args.rend());
@@ -301,8 +317,8 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
   } catch (const CLI::CallForAllHelp&) {
     return tl::make_unexpected(ParseStop{ExitCode::Ok, app.help("", CLI::AppFormatMode::All)});
   } catch (const CLI::ParseError& error) {
-    return tl::make_unexpected(
-        ParseStop{ExitCode::Usage, fmt::format("error: {}\nRun with --help for more.\n", error.what())});
+    return tl::make_unexpected(ParseStop{
+        ExitCode::Usage, fmt::format("error: {}\nRun with --help for more.\n", error.what())});
   }
   const auto usage = [](std::string message) {
     return tl::make_unexpected(ParseStop{ExitCode::Usage, "error: " + message + "\n"});

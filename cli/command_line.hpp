@@ -3,9 +3,8 @@
 #include <functional>
 #include <optional>
 #include <string>
-#include <vector>
-
 #include <tl/expected.hpp>
+#include <vector>
 
 #include "cli/exit_code.hpp"
 #include "cli/invocation.hpp"

@@ -1,6 +1,6 @@
 #include "cli/net/http_transport.hpp"
 
-#include <utility>
+#include <fmt/format.h>
 
 #include <boost/asio/connect.hpp>
 #include <boost/asio/io_context.hpp>
@@ -8,7 +8,7 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
-#include <fmt/format.h>
+#include <utility>
 
 namespace hamr::cli::net {
 namespace {
@@ -65,8 +65,9 @@ tl::expected<void, TransportError> connect(asio::io_context& context, beast::tcp
   beast::error_code ec;
   const auto endpoints = resolver.resolve(url.host, std::to_string(url.port), ec);
   if (ec) {
-    return tl::make_unexpected(failure(TransportError::Kind::Resolve,
-                                       fmt::format("cannot resolve {}: {}", url.host, ec.message())));
+    return tl::make_unexpected(
+        failure(TransportError::Kind::Resolve,
+                fmt::format("cannot resolve {}: {}", url.host, ec.message())));
   }
   stream.expires_after(timeout);
   ec = run_one(context, [&](auto handler) { stream.async_connect(endpoints, std::move(handler)); });
@@ -74,9 +75,9 @@ tl::expected<void, TransportError> connect(asio::io_context& context, beast::tcp
     return tl::make_unexpected(to_error(ec, "connect", url));
   }
   if (ec) {
-    return tl::make_unexpected(failure(
-        TransportError::Kind::Connect,
-        fmt::format("cannot connect to {}:{}: {}", url.host, url.port, ec.message())));
+    return tl::make_unexpected(
+        failure(TransportError::Kind::Connect,
+                fmt::format("cannot connect to {}:{}: {}", url.host, url.port, ec.message())));
   }
   return {};
 }
@@ -105,9 +106,8 @@ class BeastStream final : public Stream {
 
   tl::expected<std::string, TransportError> next() override {
     buffer_.clear();
-    const auto ec = run_one(*context_, [&](auto handler) {
-      socket_.async_read(buffer_, std::move(handler));
-    });
+    const auto ec =
+        run_one(*context_, [&](auto handler) { socket_.async_read(buffer_, std::move(handler)); });
     if (ec) {
       return tl::make_unexpected(to_error(ec, "stream from", url_));
     }
@@ -147,9 +147,8 @@ tl::expected<ApiResponse, TransportError> HttpTransport::send(const ApiRequest& 
   message.prepare_payload();
 
   stream.expires_after(timeout_);
-  auto ec = run_one(context, [&](auto handler) {
-    http::async_write(stream, message, std::move(handler));
-  });
+  auto ec = run_one(context,
+                    [&](auto handler) { http::async_write(stream, message, std::move(handler)); });
   if (ec) {
     return tl::make_unexpected(to_error(ec, "send to", url_));
   }
@@ -158,9 +157,8 @@ tl::expected<ApiResponse, TransportError> HttpTransport::send(const ApiRequest& 
   http::response_parser<http::string_body> parser;
   parser.body_limit(kBodyLimit);
   stream.expires_after(timeout_);
-  ec = run_one(context, [&](auto handler) {
-    http::async_read(stream, buffer, parser, std::move(handler));
-  });
+  ec = run_one(context,
+               [&](auto handler) { http::async_read(stream, buffer, parser, std::move(handler)); });
   if (ec) {
     return tl::make_unexpected(to_error(ec, "read from", url_));
   }
@@ -210,9 +208,9 @@ tl::expected<std::unique_ptr<Stream>, TransportError> HttpTransport::open_stream
     declined.status = static_cast<int>(answer.result_int());
     declined.content_type = std::string(answer[http::field::content_type]);
     declined.body = answer.body();
-    auto error = failure(TransportError::Kind::Declined,
-                         fmt::format("{}:{} declined the stream (HTTP {})", url_.host, url_.port,
-                                     declined.status));
+    auto error = failure(
+        TransportError::Kind::Declined,
+        fmt::format("{}:{} declined the stream (HTTP {})", url_.host, url_.port, declined.status));
     error.declined = std::move(declined);
     return tl::make_unexpected(std::move(error));
   }

@@ -1,9 +1,9 @@
 #include "cli/net/url.hpp"
 
+#include <fmt/format.h>
+
 #include <cctype>
 #include <charconv>
-
-#include <fmt/format.h>
 
 namespace hamr::cli::net {
 

@@ -1,9 +1,9 @@
 #include "cli/render/history_views.hpp"
 
+#include <fmt/format.h>
+
 #include <utility>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "cli/render/table.hpp"
 #include "cli/render/text.hpp"
@@ -19,7 +19,9 @@ struct Column {
 
 std::vector<Column> columns_of(std::string_view kind) {
   if (kind == "events") {
-    return {{"CYCLE", "cycle", true}, {"ROBOT", "robot", false}, {"KIND", "kind", false},
+    return {{"CYCLE", "cycle", true},
+            {"ROBOT", "robot", false},
+            {"KIND", "kind", false},
             {"DATA", "data", false}};
   }
   if (kind == "utilities") {
@@ -31,13 +33,16 @@ std::vector<Column> columns_of(std::string_view kind) {
             {"BIDDER", "bidder", true}, {"UTILITY", "utility", true}, {"OWN", "own", false}};
   }
   if (kind == "awards") {
-    return {{"CYCLE", "cycle", true},         {"ROBOT", "robot", false},
-            {"TASK", "task", true},           {"ASSIGNEES", "assignees", false},
-            {"REASSIGNED", "reassigned", false}, {"SELF", "self", false}};
+    return {{"CYCLE", "cycle", true},
+            {"ROBOT", "robot", false},
+            {"TASK", "task", true},
+            {"ASSIGNEES", "assignees", false},
+            {"REASSIGNED", "reassigned", false},
+            {"SELF", "self", false}};
   }
   if (kind == "messages") {
-    return {{"CYCLE", "cycle", true},       {"ROBOT", "robot", false}, {"DIRECTION", "direction", false},
-            {"LAYER", "layer", false},      {"KIND", "kind", false},   {"FROM", "from", true},
+    return {{"CYCLE", "cycle", true},  {"ROBOT", "robot", false}, {"DIRECTION", "direction", false},
+            {"LAYER", "layer", false}, {"KIND", "kind", false},   {"FROM", "from", true},
             {"TEXT", "text", false}};
   }
   return {};
@@ -46,8 +51,8 @@ std::vector<Column> columns_of(std::string_view kind) {
 }  // namespace
 
 std::string history(std::string_view kind, const nlohmann::json& list) {
-  const auto items = list.is_object() ? list.value("items", nlohmann::json::array())
-                                      : nlohmann::json::array();
+  const auto items =
+      list.is_object() ? list.value("items", nlohmann::json::array()) : nlohmann::json::array();
   if (!items.is_array() || items.empty()) {
     const auto offset = list.is_object() ? list.value("offset", 0L) : 0L;
     if (offset > 0) {

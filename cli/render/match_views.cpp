@@ -19,7 +19,8 @@ const nlohmann::json& at(const nlohmann::json& object, const char* key) {
 }
 
 std::string score(const nlohmann::json& match) {
-  return fmt::format("{}:{}", field(at(match, "left"), "score"), field(at(match, "right"), "score"));
+  return fmt::format("{}:{}", field(at(match, "left"), "score"),
+                     field(at(match, "right"), "score"));
 }
 
 std::string server_line(const nlohmann::json& config) {
@@ -38,7 +39,8 @@ std::string server_line(const nlohmann::json& config) {
   if (const auto& binary = at(server, "binary"); binary.is_string()) {
     out += fmt::format(", {}", binary.get<std::string>());
   }
-  if (const auto& host = at(server, "host"); host.is_string() && field(server, "kind") == "external") {
+  if (const auto& host = at(server, "host");
+      host.is_string() && field(server, "kind") == "external") {
     out += fmt::format(", {}:{}", host.get<std::string>(), field(server, "port"));
   }
   return out;
@@ -89,7 +91,8 @@ std::string match_list(const nlohmann::json& list) {
 std::string match_details(const nlohmann::json& match) {
   std::vector<std::pair<std::string, std::string>> rows = {
       {"match", fmt::format("{}  {}", field(match, "id"), field(match, "status"))},
-      {"left", fmt::format("{}  score {}", team(at(match, "left")), field(at(match, "left"), "score"))},
+      {"left",
+       fmt::format("{}  score {}", team(at(match, "left")), field(at(match, "left"), "score"))},
       {"right",
        fmt::format("{}  score {}", team(at(match, "right")), field(at(match, "right"), "score"))},
       {"cycle", fmt::format("{}  {}", cycle_clock(at(match, "cycle")), field(match, "play_mode"))},
@@ -114,13 +117,13 @@ std::string match_summary(const nlohmann::json& summary) {
   const auto& tasks = at(summary, "tasks");
   std::string out = key_values({
       {"match", fmt::format("{}  {}", field(summary, "match"), field(summary, "status"))},
-      {"score", fmt::format("left {} : {} right", field(score_json, "left"),
-                            field(score_json, "right"))},
+      {"score",
+       fmt::format("left {} : {} right", field(score_json, "left"), field(score_json, "right"))},
       {"cycles", cycle_clock(at(summary, "cycles"))},
-      {"tasks", fmt::format("injected {}, completed {}, failed {}, expired {}, cancelled {}",
-                            field(tasks, "injected"), field(tasks, "completed"),
-                            field(tasks, "failed"), field(tasks, "expired"),
-                            field(tasks, "cancelled"))},
+      {"tasks",
+       fmt::format("injected {}, completed {}, failed {}, expired {}, cancelled {}",
+                   field(tasks, "injected"), field(tasks, "completed"), field(tasks, "failed"),
+                   field(tasks, "expired"), field(tasks, "cancelled"))},
       {"telemetry", fmt::format("{} events stored, {} dropped", field(telemetry, "stored"),
                                 field(telemetry, "dropped"))},
   });
@@ -135,8 +138,8 @@ std::string match_summary(const nlohmann::json& summary) {
       continue;
     }
     for (const auto& [layer, counts] : layers.items()) {
-      messages.add_row({side, layer, field(counts, "sent"), field(counts, "heard"),
-                        field(counts, "blocked")});
+      messages.add_row(
+          {side, layer, field(counts, "sent"), field(counts, "heard"), field(counts, "blocked")});
     }
   }
   out += "\nmessages\n";
@@ -149,9 +152,9 @@ std::string match_summary(const nlohmann::json& summary) {
     for (const auto& kill : kill_list) {
       const auto& after = at(kill, "reawarded_after_cycles");
       kills.add_row({field(kill, "robot"), field(kill, "cycle"), field(kill, "tasks"),
-                     after.is_number()
-                         ? fmt::format("{} cycles ({:.1f} s)", cell(after), after.get<double>() / 10.0)
-                         : std::string("not re-awarded")});
+                     after.is_number() ? fmt::format("{} cycles ({:.1f} s)", cell(after),
+                                                     after.get<double>() / 10.0)
+                                       : std::string("not re-awarded")});
     }
   }
   out += "\nkills\n";

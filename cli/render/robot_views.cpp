@@ -24,8 +24,8 @@ std::string robot_exit(const nlohmann::json& exit) {
 }
 
 std::string robot_list(const nlohmann::json& list) {
-  const auto items = list.is_object() ? list.value("items", nlohmann::json::array())
-                                      : nlohmann::json::array();
+  const auto items =
+      list.is_object() ? list.value("items", nlohmann::json::array()) : nlohmann::json::array();
   if (!items.is_array() || items.empty()) {
     return "no robots\n";
   }
@@ -39,11 +39,12 @@ std::string robot_list(const nlohmann::json& list) {
     if (robot.value("killed_by_request", false)) {
       state += " (by request)";
     }
-    table.add_row({field(robot, "id"), field(robot, "team"),
-                   robot.value("goalie", false) ? "goalie" : "player", state, field(robot, "pid"),
-                   field(robot, "restarts"), field(robot, "last_cycle"), field(robot, "task"),
-                   field(robot, "stamina"),
-                   robot_exit(robot.is_object() ? robot.value("exit", nlohmann::json()) : nlohmann::json())});
+    table.add_row(
+        {field(robot, "id"), field(robot, "team"),
+         robot.value("goalie", false) ? "goalie" : "player", state, field(robot, "pid"),
+         field(robot, "restarts"), field(robot, "last_cycle"), field(robot, "task"),
+         field(robot, "stamina"),
+         robot_exit(robot.is_object() ? robot.value("exit", nlohmann::json()) : nlohmann::json())});
   }
   return table.render();
 }

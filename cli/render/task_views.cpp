@@ -25,12 +25,13 @@ std::string task_created(const nlohmann::json& task) {
 }
 
 std::string task_cancelling(const nlohmann::json& task) {
-  return fmt::format("task {}: cancel sent (status {})\n", field(task, "id"), field(task, "status"));
+  return fmt::format("task {}: cancel sent (status {})\n", field(task, "id"),
+                     field(task, "status"));
 }
 
 std::string task_list(const nlohmann::json& list) {
-  const auto items = list.is_object() ? list.value("items", nlohmann::json::array())
-                                      : nlohmann::json::array();
+  const auto items =
+      list.is_object() ? list.value("items", nlohmann::json::array()) : nlohmann::json::array();
   if (!items.is_array() || items.empty()) {
     return "no tasks\n";
   }
@@ -57,15 +58,16 @@ std::string task_details(const nlohmann::json& task) {
       {"what", what(task)},
       {"priority", field(task, "priority")},
       {"deadline", deadline == "0" ? "none" : deadline + " cycles"},
-      {"robots", fmt::format("{} needed, handed to {}", field(task, "robots_needed"),
-                             field(task, "robot") == "-" ? "every live robot" : field(task, "robot"))},
+      {"robots",
+       fmt::format("{} needed, handed to {}", field(task, "robots_needed"),
+                   field(task, "robot") == "-" ? "every live robot" : field(task, "robot"))},
       {"assignees", field(task, "assignees")},
       {"cycles", fmt::format("created {}, awarded {}, ended {}", field(task, "created_cycle"),
                              field(task, "awarded_cycle"), field(task, "ended_cycle"))},
       {"reassigned", fmt::format("{} times", field(task, "reassignments"))},
   });
-  const auto events = task.is_object() ? task.value("events", nlohmann::json::array())
-                                       : nlohmann::json::array();
+  const auto events =
+      task.is_object() ? task.value("events", nlohmann::json::array()) : nlohmann::json::array();
   out += "\nevents\n";
   if (!events.is_array() || events.empty()) {
     return out + "  none yet\n";

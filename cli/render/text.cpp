@@ -1,10 +1,10 @@
 #include "cli/render/text.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
-
-#include <fmt/format.h>
 
 namespace hamr::cli::render {
 namespace {

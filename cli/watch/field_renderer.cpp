@@ -140,8 +140,8 @@ int FieldRenderer::row_of(double y) {
 
 std::string FieldRenderer::render(const nlohmann::json& frame, bool color) const {
   Grid grid = empty_pitch();
-  const auto players = frame.is_object() ? frame.value("players", nlohmann::json::array())
-                                         : nlohmann::json::array();
+  const auto players =
+      frame.is_object() ? frame.value("players", nlohmann::json::array()) : nlohmann::json::array();
   if (players.is_array()) {
     for (const auto& player : players) {
       if (!player.is_object() || !player.contains("x") || !player.contains("y") ||
@@ -152,11 +152,11 @@ std::string FieldRenderer::render(const nlohmann::json& frame, bool color) const
       const bool goalie = player.value("goalie", false);
       const int unum = player.value("unum", 0);
       const std::string glyphs = glyphs_of(unum, left, goalie, color);
-      const Ink ink = left ? (goalie ? Ink::LeftGoalie : Ink::Left)
-                           : (goalie ? Ink::RightGoalie : Ink::Right);
+      const Ink ink =
+          left ? (goalie ? Ink::LeftGoalie : Ink::Left) : (goalie ? Ink::RightGoalie : Ink::Right);
       // A two-digit number at the right edge moves left to stay whole.
-      const int column = std::min(column_of(player["x"].get<double>()),
-                                  kWidth - static_cast<int>(glyphs.size()));
+      const int column =
+          std::min(column_of(player["x"].get<double>()), kWidth - static_cast<int>(glyphs.size()));
       const int row = row_of(player["y"].get<double>());
       for (std::size_t i = 0; i < glyphs.size(); ++i) {
         put(grid, column + static_cast<int>(i), row, glyphs[i], ink);
@@ -165,8 +165,10 @@ std::string FieldRenderer::render(const nlohmann::json& frame, bool color) const
   }
   if (frame.is_object() && frame.contains("ball") && frame["ball"].is_object()) {
     const auto& ball = frame["ball"];
-    if (ball.contains("x") && ball.contains("y") && ball["x"].is_number() && ball["y"].is_number()) {
-      put(grid, column_of(ball["x"].get<double>()), row_of(ball["y"].get<double>()), 'o', Ink::Ball);
+    if (ball.contains("x") && ball.contains("y") && ball["x"].is_number() &&
+        ball["y"].is_number()) {
+      put(grid, column_of(ball["x"].get<double>()), row_of(ball["y"].get<double>()), 'o',
+          Ink::Ball);
     }
   }
 

@@ -43,17 +43,18 @@ WatchScreen::WatchScreen(int match, const json& match_json) : match_(match) {
 
 bool WatchScreen::final() const { return is_final_status(status_); }
 
-void WatchScreen::log(std::string line) {
+bool WatchScreen::log(std::string line) {
   if (!log_.empty() && log_.back() == line) {
-    return;
+    return false;
   }
   log_.push_back(std::move(line));
   while (log_.size() > kLogLines) {
     log_.pop_front();
   }
+  return true;
 }
 
-void WatchScreen::apply_telemetry(const std::string& robot, const json& event) {
+bool WatchScreen::apply_telemetry(const std::string& robot, const json& event) {
   const std::string kind = event.value("event", "");
   const std::string cycle = text(event, "cycle");
   if (kind == "bid") {
@@ -61,23 +62,28 @@ void WatchScreen::apply_telemetry(const std::string& robot, const json& event) {
     const int utility = integer(event, "utility", -1);
     const auto it = last_bid_.find(key);
     if (it != last_bid_.end() && it->second == utility) {
-      return;
+      return false;
     }
     last_bid_[key] = utility;
-    log(fmt::format("{:>5} {:<8} bid    task {} by {} utility {}{}", cycle, robot, text(event, "task"),
-                    text(event, "unum"), text(event, "utility"),
-                    event.value("own", false) ? " (own)" : ""));
-  } else if (kind == "award") {
-    log(fmt::format("{:>5} {:<8} award  task {} to {}{}", cycle, robot, text(event, "task"),
-                    text(event, "assignees"), event.value("reassigned", false) ? " (reassigned)" : ""));
-  } else if (kind == "task_state") {
-    const std::string reason = text(event, "reason");
-    log(fmt::format("{:>5} {:<8} task   {} {} -> {}{}", cycle, robot, text(event, "task"),
-                    text(event, "from"), text(event, "to"),
-                    reason.empty() || reason == "-" ? "" : " (" + reason + ")"));
-  } else if (kind == "replan") {
-    log(fmt::format("{:>5} {:<8} replan {}", cycle, robot, text(event, "reason")));
+    return log(fmt::format("{:>5} {:<8} bid    task {} by {} utility {}{}", cycle, robot,
+                           text(event, "task"), text(event, "unum"), text(event, "utility"),
+                           event.value("own", false) ? " (own)" : ""));
   }
+  if (kind == "award") {
+    return log(fmt::format("{:>5} {:<8} award  task {} to {}{}", cycle, robot, text(event, "task"),
+                           text(event, "assignees"),
+                           event.value("reassigned", false) ? " (reassigned)" : ""));
+  }
+  if (kind == "task_state") {
+    const std::string reason = text(event, "reason");
+    return log(fmt::format("{:>5} {:<8} task   {} {} -> {}{}", cycle, robot, text(event, "task"),
+                           text(event, "from"), text(event, "to"),
+                           reason.empty() || reason == "-" ? "" : " (" + reason + ")"));
+  }
+  if (kind == "replan") {
+    return log(fmt::format("{:>5} {:<8} replan {}", cycle, robot, text(event, "reason")));
+  }
+  return false;
 }
 
 WatchScreen::Update WatchScreen::apply(const json& message) {
@@ -103,9 +109,8 @@ WatchScreen::Update WatchScreen::apply(const json& message) {
     return final() ? Update::Final : Update::Other;
   }
   if (type == "telemetry" && message.contains("event") && message["event"].is_object()) {
-    const auto before = log_;
-    apply_telemetry(message.value("robot", "?"), message["event"]);
-    return before == log_ ? Update::Ignored : Update::Other;
+    return apply_telemetry(message.value("robot", "?"), message["event"]) ? Update::Other
+                                                                          : Update::Ignored;
   }
   if (type == "process") {
     std::string how = text(message, "state");
@@ -132,19 +137,20 @@ WatchScreen::Update WatchScreen::apply(const json& message) {
 
 std::string WatchScreen::render(bool color) const {
   const std::string status = status_.empty() ? "" : status_ + "  ";
-  std::string out = fmt::format("match {}  {}{} {} : {} {}  {}  cycle {}\n", match_, status,
-                                left_name_, left_score_, right_score_, right_name_,
-                                play_mode_.empty() ? "-" : play_mode_,
-                                render::cycle_clock(json(cycle_)));
+  std::string out =
+      fmt::format("match {}  {}{} {} : {} {}  {}  cycle {}\n", match_, status, left_name_,
+                  left_score_, right_score_, right_name_, play_mode_.empty() ? "-" : play_mode_,
+                  render::cycle_clock(json(cycle_)));
   if (has_frame()) {
     out += field_.render(frame_, color);
   } else {
     out += "(no field frame yet)\n";
   }
   if (color) {
-    out += fmt::format("\x1b[1;33m{}\x1b[0m left  \x1b[1;36m{}\x1b[0m right  "
-                       "goalies reversed  o ball\n",
-                       left_name_, right_name_);
+    out += fmt::format(
+        "\x1b[1;33m{}\x1b[0m left  \x1b[1;36m{}\x1b[0m right  "
+        "goalies reversed  o ball\n",
+        left_name_, right_name_);
   } else {
     out += fmt::format("{} left: 1-11, G goalie   {} right: a-k, g goalie   o ball\n", left_name_,
                        right_name_);

@@ -2,10 +2,9 @@
 
 #include <deque>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <tuple>
-
-#include <nlohmann/json.hpp>
 
 #include "cli/watch/field_renderer.hpp"
 
@@ -48,8 +47,10 @@ class WatchScreen {
   [[nodiscard]] std::string render(bool color) const;
 
  private:
-  void log(std::string line);
-  void apply_telemetry(const std::string& robot, const nlohmann::json& event);
+  // Appends a coordination line unless it repeats the last; true if added.
+  bool log(std::string line);
+  // Logs a bid, award, task_state or replan event; true if a line was added.
+  bool apply_telemetry(const std::string& robot, const nlohmann::json& event);
 
   int match_;
   std::string left_name_;

@@ -2,12 +2,12 @@
 // transport answering, text and exit status out.
 #include "cli/app.hpp"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 #include "tests/cli/fake_transport.hpp"
 
@@ -126,8 +126,10 @@ TEST_F(AppTest, ApiErrorsGoToStderrWithTheirExitCode) {
 }
 
 TEST_F(AppTest, NoManagerIsExitSix) {
-  script_.responses.push_back(tl::make_unexpected(net::TransportError{
-      net::TransportError::Kind::Connect, "cannot connect to 127.0.0.1:8080: Connection refused", {}}));
+  script_.responses.push_back(tl::make_unexpected(
+      net::TransportError{net::TransportError::Kind::Connect,
+                          "cannot connect to 127.0.0.1:8080: Connection refused",
+                          {}}));
   EXPECT_EQ(run({"match", "list"}), ExitCode::Unreachable);
   EXPECT_EQ(err_.str(), "error: cannot connect to 127.0.0.1:8080: Connection refused\n");
 }

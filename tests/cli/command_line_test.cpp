@@ -2,9 +2,9 @@
 // target with its query, and the JSON body built from the options.
 #include "cli/command_line.hpp"
 
-#include <map>
-
 #include <gtest/gtest.h>
+
+#include <map>
 #include <nlohmann/json.hpp>
 
 namespace hamr::cli {
@@ -55,26 +55,46 @@ TEST(CommandLineTest, MatchStartWithoutOptionsPostsAnEmptyObject) {
 }
 
 TEST(CommandLineTest, MatchStartPutsEveryOptionInTheBody) {
-  expect_request({"match", "start", "--left-name", "HAMR", "--left-arch", "hamr", "--right-name",
-                  "Reactive", "--right-arch", "reactive", "--players", "2", "--seed", "7",
-                  "--half-time", "30", "--realtime", "--option", "server::goal_width=20",
-                  "--option", "server::drop_ball_time=100", "--left-formation", "4-3-3",
-                  "--left-comm", "coordinator", "deliberator"},
-                 "POST", "/api/v1/matches",
-                 json{{"server",
-                       {{"synch_mode", false},
-                        {"half_time", 30},
-                        {"seed", 7},
-                        {"options",
-                         {{"server::goal_width", "20"}, {"server::drop_ball_time", "100"}}}}},
-                      {"left",
-                       {{"name", "HAMR"},
-                        {"architecture", "hamr"},
-                        {"players", 2},
-                        {"options",
-                         {{"formation", "4-3-3"},
-                          {"comm_layers", {"coordinator", "deliberator"}}}}}},
-                      {"right", {{"name", "Reactive"}, {"architecture", "reactive"}, {"players", 2}}}});
+  expect_request(
+      {"match",
+       "start",
+       "--left-name",
+       "HAMR",
+       "--left-arch",
+       "hamr",
+       "--right-name",
+       "Reactive",
+       "--right-arch",
+       "reactive",
+       "--players",
+       "2",
+       "--seed",
+       "7",
+       "--half-time",
+       "30",
+       "--realtime",
+       "--option",
+       "server::goal_width=20",
+       "--option",
+       "server::drop_ball_time=100",
+       "--left-formation",
+       "4-3-3",
+       "--left-comm",
+       "coordinator",
+       "deliberator"},
+      "POST", "/api/v1/matches",
+      json{{"server",
+            {{"synch_mode", false},
+             {"half_time", 30},
+             {"seed", 7},
+             {"options", {{"server::goal_width", "20"}, {"server::drop_ball_time", "100"}}}}},
+           {"left",
+            {{"name", "HAMR"},
+             {"architecture", "hamr"},
+             {"players", 2},
+             {"options",
+              {{"formation", "4-3-3"}, {"comm_layers", {"coordinator", "deliberator"}}}}}},
+           {"right", {{"name", "Reactive"}, {"architecture", "reactive"}, {"players", 2}}}});
 }
 
 TEST(CommandLineTest, MatchStartSidePlayersOverrideBoth) {
@@ -104,10 +124,10 @@ TEST(CommandLineTest, MatchStartRefusesBadServerOptions) {
 
 TEST(CommandLineTest, MatchListQueryHasOnlyTheGivenFilters) {
   expect_request({"match", "list"}, "GET", "/api/v1/matches");
-  expect_request({"match", "list", "--status", "running", "--team", "HAMR 2", "--architecture",
-                  "hamr", "--limit", "5", "--offset", "10"},
-                 "GET",
-                 "/api/v1/matches?status=running&team=HAMR%202&architecture=hamr&limit=5&offset=10");
+  expect_request(
+      {"match", "list", "--status", "running", "--team", "HAMR 2", "--architecture", "hamr",
+       "--limit", "5", "--offset", "10"},
+      "GET", "/api/v1/matches?status=running&team=HAMR%202&architecture=hamr&limit=5&offset=10");
   EXPECT_EQ(parse_stop({"match", "list", "--limit", "0"}).code, ExitCode::Usage);
   EXPECT_EQ(parse_stop({"match", "list", "--status", "done"}).code, ExitCode::Usage);
 }
@@ -143,9 +163,10 @@ TEST(CommandLineTest, TaskInjectBodies) {
   expect_request({"task", "inject", "1", "--side", "left", "--kind", "mark", "--unum", "9"}, "POST",
                  "/api/v1/matches/1/tasks",
                  json{{"side", "left"}, {"kind", "mark"}, {"params", {{"unum", 9}}}});
-  expect_request({"task", "inject", "1", "--side", "right", "--kind", "guard", "--x", "-30.5",
-                  "--y", "4", "--radius", "6", "--priority", "2", "--deadline", "300",
-                  "--robots-needed", "2", "--robot", "right-4"},
+  expect_request({"task",  "inject",     "1",      "--side",     "right", "--kind",
+                  "guard", "--x",        "-30.5",  "--y",        "4",     "--radius",
+                  "6",     "--priority", "2",      "--deadline", "300",   "--robots-needed",
+                  "2",     "--robot",    "right-4"},
                  "POST", "/api/v1/matches/1/tasks",
                  json{{"side", "right"},
                       {"kind", "guard"},
@@ -154,14 +175,14 @@ TEST(CommandLineTest, TaskInjectBodies) {
                       {"deadline_cycles", 300},
                       {"robots_needed", 2},
                       {"robot", "right-4"}});
-  expect_request({"task", "inject", "1", "--side", "left", "--kind", "goto", "--x", "1", "--y",
-                  "2"},
-                 "POST", "/api/v1/matches/1/tasks",
-                 json{{"side", "left"}, {"kind", "goto"}, {"params", {{"x", 1.0}, {"y", 2.0}}}});
-  expect_request({"task", "inject", "1", "--side", "left", "--kind", "formation", "--name",
-                  "4-3-3"},
-                 "POST", "/api/v1/matches/1/tasks",
-                 json{{"side", "left"}, {"kind", "formation"}, {"params", {{"name", "4-3-3"}}}});
+  expect_request(
+      {"task", "inject", "1", "--side", "left", "--kind", "goto", "--x", "1", "--y", "2"}, "POST",
+      "/api/v1/matches/1/tasks",
+      json{{"side", "left"}, {"kind", "goto"}, {"params", {{"x", 1.0}, {"y", 2.0}}}});
+  expect_request(
+      {"task", "inject", "1", "--side", "left", "--kind", "formation", "--name", "4-3-3"}, "POST",
+      "/api/v1/matches/1/tasks",
+      json{{"side", "left"}, {"kind", "formation"}, {"params", {{"name", "4-3-3"}}}});
   expect_request({"task", "inject", "1", "--side", "left", "--kind", "intercept"}, "POST",
                  "/api/v1/matches/1/tasks",
                  json{{"side", "left"}, {"kind", "intercept"}, {"params", json::object()}});
@@ -177,8 +198,7 @@ TEST(CommandLineTest, TaskInjectNeedsTheParametersOfItsKind) {
   EXPECT_NE(with({"mark"}).text.find("needs --unum"), std::string::npos);
   EXPECT_NE(with({"pass_to"}).text.find("needs --unum"), std::string::npos);
   EXPECT_NE(with({"goto", "--x", "1"}).text.find("needs --x and --y"), std::string::npos);
-  EXPECT_NE(with({"guard", "--x", "1", "--y", "1"}).text.find("needs --radius"),
-            std::string::npos);
+  EXPECT_NE(with({"guard", "--x", "1", "--y", "1"}).text.find("needs --radius"), std::string::npos);
   EXPECT_NE(with({"play", "--unum", "3"}).text.find("needs --name"), std::string::npos);
   EXPECT_NE(with({"intercept", "--unum", "3"}).text.find("does not belong"), std::string::npos);
   EXPECT_NE(with({"mark", "--unum", "3", "--robot", "right-2"}).text.find("not on side left"),
@@ -201,12 +221,12 @@ TEST(CommandLineTest, HistoryKindsAndFilters) {
     expect_request({"history", "6", kind}, "GET", std::string("/api/v1/matches/6/") + kind);
     EXPECT_EQ(parse_ok({"history", "6", kind}).history_kind, kind);
   }
-  expect_request({"history", "6", "messages", "--robot", "left-4", "--from", "100", "--to", "200",
-                  "--kind", "bid", "--direction", "blocked", "--limit", "50", "--offset", "50",
-                  "--csv"},
-                 "GET",
-                 "/api/v1/matches/6/messages?robot=left-4&from=100&to=200&kind=bid&direction="
-                 "blocked&limit=50&offset=50&format=csv");
+  expect_request(
+      {"history", "6", "messages", "--robot", "left-4", "--from", "100", "--to", "200", "--kind",
+       "bid", "--direction", "blocked", "--limit", "50", "--offset", "50", "--csv"},
+      "GET",
+      "/api/v1/matches/6/messages?robot=left-4&from=100&to=200&kind=bid&direction="
+      "blocked&limit=50&offset=50&format=csv");
   EXPECT_EQ(parse_ok({"history", "6", "bids", "--csv"}).view, View::Text);
   EXPECT_EQ(parse_ok({"history", "6", "bids"}).view, View::History);
   EXPECT_EQ(parse_stop({"history", "6", "goals"}).code, ExitCode::Usage);
@@ -228,8 +248,8 @@ TEST(CommandLineTest, SummaryHealthWatch) {
 }
 
 TEST(CommandLineTest, GlobalOptionsGoBeforeOrAfterTheCommand) {
-  const auto before = parse_ok({"--url", "http://10.1.1.1:9000", "--json", "--timeout", "2.5",
-                                "health"});
+  const auto before =
+      parse_ok({"--url", "http://10.1.1.1:9000", "--json", "--timeout", "2.5", "health"});
   EXPECT_EQ(before.globals.url, "http://10.1.1.1:9000");
   EXPECT_TRUE(before.globals.json);
   EXPECT_EQ(before.globals.timeout, std::chrono::milliseconds(2500));
@@ -241,7 +261,8 @@ TEST(CommandLineTest, GlobalOptionsGoBeforeOrAfterTheCommand) {
 
 TEST(CommandLineTest, TokenComesFromOptionThenEnvironmentThenFile) {
   const auto env = environment_of({{"HAMR_TOKEN", "from-env"}, {"HAMR_URL", "http://h:1"}});
-  EXPECT_EQ(parse_ok({"--token", "flag", "--token-file", "f", "health"}, env).globals.token, "flag");
+  EXPECT_EQ(parse_ok({"--token", "flag", "--token-file", "f", "health"}, env).globals.token,
+            "flag");
   const auto from_env = parse_ok({"--token-file", "f", "health"}, env);
   EXPECT_EQ(from_env.globals.token, "from-env");
   EXPECT_FALSE(from_env.globals.token_file.has_value());

@@ -25,7 +25,8 @@ class FakeTransport final : public net::Transport {
 
   explicit FakeTransport(Script& script) : script_(script) {}
 
-  tl::expected<net::ApiResponse, net::TransportError> send(const net::ApiRequest& request) override {
+  tl::expected<net::ApiResponse, net::TransportError> send(
+      const net::ApiRequest& request) override {
     script_.requests.push_back(request);
     if (script_.responses.empty()) {
       return tl::make_unexpected(

@@ -1,23 +1,22 @@
 // hamrctl against a real hamr-manager (which runs hamr-sim and hamr-agent):
 // every command on live matches, and the exit codes of the error cases.
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/ip/udp.hpp>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/ip/tcp.hpp>
-#include <boost/asio/ip/udp.hpp>
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "tests/support/child_process.hpp"
 
@@ -96,11 +95,10 @@ class HamrctlTest : public ::testing::Test {
     std::ofstream(dir_ / "token") << kToken << "\n";
     const auto base = free_udp_base(3 * 2);
     ASSERT_NE(base, 0) << "no free UDP ports";
-    auto manager = ChildProcess::spawn({HAMR_MANAGER_PATH, "--listen", "127.0.0.1:0", "--db",
-                                    (dir_ / "hamr.db").string(), "--token-file",
-                                    (dir_ / "token").string(), "--sim", HAMR_SIM_PATH, "--agent",
-                                    HAMR_AGENT_PATH, "--port-base", std::to_string(base),
-                                    "--port-blocks", "2"});
+    auto manager = ChildProcess::spawn(
+        {HAMR_MANAGER_PATH, "--listen", "127.0.0.1:0", "--db", (dir_ / "hamr.db").string(),
+         "--token-file", (dir_ / "token").string(), "--sim", HAMR_SIM_PATH, "--agent",
+         HAMR_AGENT_PATH, "--port-base", std::to_string(base), "--port-blocks", "2"});
     ASSERT_TRUE(manager) << "cannot start " << HAMR_MANAGER_PATH;
     manager_.emplace(std::move(*manager));
     const std::string prefix = "hamr-manager listening on ";
@@ -130,8 +128,14 @@ class HamrctlTest : public ::testing::Test {
   Outcome hamrctl(std::vector<std::string> args, bool token = true,
                   milliseconds timeout = kCommandTimeout, std::optional<std::string> url = {}) {
     const fs::path err = dir_ / ("stderr-" + std::to_string(++runs_));
-    std::vector<std::string> argv = {"/bin/sh", "-c", "err=$1; shift; exec \"$@\" 2>\"$err\"",
-                                     "sh", err.string(), HAMRCTL_PATH, "--url", url.value_or(url_)};
+    std::vector<std::string> argv = {"/bin/sh",
+                                     "-c",
+                                     "err=$1; shift; exec \"$@\" 2>\"$err\"",
+                                     "sh",
+                                     err.string(),
+                                     HAMRCTL_PATH,
+                                     "--url",
+                                     url.value_or(url_)};
     if (token) {
       argv.insert(argv.end(), {"--token", kToken});
     }
@@ -183,9 +187,8 @@ class HamrctlTest : public ::testing::Test {
         return false;
       }
       const auto items = list.value("items", json::array());
-      const bool stored = std::any_of(items.begin(), items.end(), [id](const json& item) {
-        return item.value("id", 0) == id;
-      });
+      const bool stored = std::any_of(items.begin(), items.end(),
+                                      [id](const json& item) { return item.value("id", 0) == id; });
       if (match.value("status", "") == status && stored) {
         return true;
       }
@@ -250,8 +253,7 @@ TEST_F(HamrctlTest, ShortMatchRunsToTheEndAndIsSummarised) {
   // Without --frames the watch ends by itself when the match is final.
   const auto watched = hamrctl({"watch", std::to_string(id), "--plain"}, false, kMatchTimeout);
   EXPECT_EQ(watched.status, 0) << watched.err;
-  EXPECT_NE(watched.out.find("match " + std::to_string(id) + "  finished  HAMR"),
-            std::string::npos)
+  EXPECT_NE(watched.out.find("match " + std::to_string(id) + "  finished  HAMR"), std::string::npos)
       << watched.out;
 
   ASSERT_TRUE(wait_for_status(id, "finished"));
@@ -298,8 +300,7 @@ TEST_F(HamrctlTest, LiveMatchRobotsTasksAndStop) {
   const std::string match = std::to_string(id);
 
   // A live feed of the match: its JSON lines tell when things happened.
-  auto watcher = ChildProcess::spawn(
-      {HAMRCTL_PATH, "--url", url_, "--json", "watch", match});
+  auto watcher = ChildProcess::spawn({HAMRCTL_PATH, "--url", url_, "--json", "watch", match});
   ASSERT_TRUE(watcher);
   ASSERT_TRUE(wait_for_running_robots(id, 4));
 

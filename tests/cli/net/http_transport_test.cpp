@@ -2,15 +2,15 @@
 // never answers, and one-shot responders for HTTP and a declined upgrade.
 #include "cli/net/http_transport.hpp"
 
-#include <string>
-#include <thread>
+#include <gtest/gtest.h>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/read_until.hpp>
 #include <boost/asio/streambuf.hpp>
 #include <boost/asio/write.hpp>
-#include <gtest/gtest.h>
+#include <string>
+#include <thread>
 
 namespace hamr::cli::net {
 namespace {
@@ -95,8 +95,7 @@ TEST(HttpTransportTest, SendsMethodTargetTokenAndBodyAndReadsTheAnswer) {
   server.serve_once(
       "HTTP/1.1 201 Created\r\nContent-Type: application/json\r\nContent-Length: 8\r\n"
       "Connection: close\r\n\r\n{\"id\":1}");
-  HttpTransport transport(Url{"127.0.0.1", server.port(), "/prefix"}, "s3cret",
-                          milliseconds(5000));
+  HttpTransport transport(Url{"127.0.0.1", server.port(), "/prefix"}, "s3cret", milliseconds(5000));
   const auto response = transport.send({"POST", "/api/v1/matches", R"({"left":{}})"});
   ASSERT_TRUE(response) << response.error().message;
   EXPECT_EQ(response->status, 201);
@@ -112,9 +111,10 @@ TEST(HttpTransportTest, SendsMethodTargetTokenAndBodyAndReadsTheAnswer) {
 TEST(HttpTransportTest, ADeclinedStreamCarriesTheHttpAnswer) {
   OneShotServer server;
   const std::string body = R"({"error":{"code":"auth.required","message":"token needed"}})";
-  server.serve_once("HTTP/1.1 401 Unauthorized\r\nContent-Type: application/json\r\n"
-                    "Content-Length: " +
-                    std::to_string(body.size()) + "\r\nConnection: close\r\n\r\n" + body);
+  server.serve_once(
+      "HTTP/1.1 401 Unauthorized\r\nContent-Type: application/json\r\n"
+      "Content-Length: " +
+      std::to_string(body.size()) + "\r\nConnection: close\r\n\r\n" + body);
   HttpTransport transport(loopback(server.port()), std::nullopt, milliseconds(5000));
   const auto stream = transport.open_stream("/api/v1/stream?match=1");
   ASSERT_FALSE(stream);

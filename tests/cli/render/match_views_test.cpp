@@ -72,8 +72,8 @@ TEST(MatchViewsTest, DetailsShowWhyAMatchFailed) {
   match["status"] = "failed";
   match["started_at"] = nullptr;
   match["error"] = "hamr-sim exited with code 2";
-  match["config"]["server"] = {{"kind", "external"}, {"host", "10.0.0.2"}, {"port", 6000},
-                               {"synch_mode", false}};
+  match["config"]["server"] = {
+      {"kind", "external"}, {"host", "10.0.0.2"}, {"port", 6000}, {"synch_mode", false}};
   match.erase("ports");
   EXPECT_EQ(match_details(match),
             "match    12  failed\n"

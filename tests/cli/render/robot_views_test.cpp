@@ -18,18 +18,21 @@ const char* const kRobots = R"({"items":[
    "last_cycle":6000,"task":null,"stamina":4120.5}]})";
 
 TEST(RobotViewsTest, List) {
-  EXPECT_EQ(robot_list(json::parse(kRobots)),
-            "ROBOT    TEAM      ROLE    STATE                 PID  RESTARTS  LAST CYCLE  TASK  "
-            "STAMINA  EXIT\n"
-            "left-1   HAMR      goalie  running              1234         0         812     -   "
-            "7800.0  -\n"
-            "left-7   HAMR      player  killed (by request)     -         1         812     3        "
-            "-  signal 9 at cycle 812\n"
-            "right-2  Reactive  player  exited                  -         0        6000     -   "
-            "4120.5  code 0 at cycle 6000\n");
+  EXPECT_EQ(
+      robot_list(json::parse(kRobots)),
+      "ROBOT    TEAM      ROLE    STATE                 PID  RESTARTS  LAST CYCLE  TASK  "
+      "STAMINA  EXIT\n"
+      "left-1   HAMR      goalie  running              1234         0         812     -   "
+      "7800.0  -\n"
+      "left-7   HAMR      player  killed (by request)     -         1         812     3        "
+      "-  signal 9 at cycle 812\n"
+      "right-2  Reactive  player  exited                  -         0        6000     -   "
+      "4120.5  code 0 at cycle 6000\n");
 }
 
-TEST(RobotViewsTest, EmptyList) { EXPECT_EQ(robot_list(json{{"items", json::array()}}), "no robots\n"); }
+TEST(RobotViewsTest, EmptyList) {
+  EXPECT_EQ(robot_list(json{{"items", json::array()}}), "no robots\n");
+}
 
 TEST(RobotViewsTest, Actions) {
   const auto robots = json::parse(kRobots)["items"];

@@ -40,16 +40,15 @@ TEST(TaskViewsTest, CreatedAndCancelling) {
 }
 
 TEST(TaskViewsTest, List) {
-  EXPECT_EQ(task_list(json{{"items", {mark_task(), guard_task()}},
-                           {"total", 2},
-                           {"limit", 100},
-                           {"offset", 0}}),
-            "ID  SIDE  TASK                            PRIORITY  STATUS   ASSIGNEES  CREATED  "
-            "AWARDED  ENDED  REASSIGNED\n"
-            " 3  left  mark unum=9                            0  awarded  6              120      "
-            "131      -           0\n"
-            " 4  left  guard radius=6.0 x=-30.5 y=4.0         0  queued   -              120        "
-            "-      -           0\n");
+  EXPECT_EQ(
+      task_list(json{
+          {"items", {mark_task(), guard_task()}}, {"total", 2}, {"limit", 100}, {"offset", 0}}),
+      "ID  SIDE  TASK                            PRIORITY  STATUS   ASSIGNEES  CREATED  "
+      "AWARDED  ENDED  REASSIGNED\n"
+      " 3  left  mark unum=9                            0  awarded  6              120      "
+      "131      -           0\n"
+      " 4  left  guard radius=6.0 x=-30.5 y=4.0         0  queued   -              120        "
+      "-      -           0\n");
   EXPECT_EQ(task_list(json{{"items", json::array()}, {"total", 0}}), "no tasks\n");
 }
 

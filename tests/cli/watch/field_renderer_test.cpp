@@ -1,8 +1,8 @@
 #include "cli/watch/field_renderer.hpp"
 
-#include <algorithm>
-
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 namespace hamr::cli::watch {
 namespace {

@@ -26,7 +26,8 @@ json frame() {
 }
 
 json telemetry(const char* event) {
-  return json{{"type", "telemetry"}, {"match", 1}, {"robot", "left-4"}, {"event", json::parse(event)}};
+  return json{
+      {"type", "telemetry"}, {"match", 1}, {"robot", "left-4"}, {"event", json::parse(event)}};
 }
 
 TEST(WatchScreenTest, ScreenGolden) {
