@@ -9,6 +9,7 @@ import { el, replace, svg } from './dom.js';
 import { show_error } from './errors.js';
 import * as fmt from './format.js';
 import { kOkabeIto, kStatusClass } from './palette.js';
+import { history_task_table } from './task_table.js';
 
 const kEventPage = 50;
 const kCsvPage = 1000;
@@ -155,24 +156,9 @@ export function mount(main, [id_text]) {
   }
 
   function render_tasks(items) {
-    if (!items.length) {
-      replace(tasks_host, el('p', { class: 'empty' }, 'No task was injected.'));
-      return;
-    }
-    const span = (from, to) => (from === null || from === undefined || to === null || to === undefined ? '—' : fmt.cycle_span(to - from));
-    replace(tasks_host, el('table', { class: 'tasks' },
-      el('thead', {}, el('tr', {}, ['Task', 'Team', 'Kind', 'Params', 'Outcome', 'Lifecycle', 'Held by', 'Created', 'Time to award', 'Time to complete', 'Reassigned']
-        .map((h) => el('th', { scope: 'col' }, h)))),
-      el('tbody', {}, items.map((t) => el('tr', { 'data-task': t.id, 'data-status': t.status },
-        el('th', { scope: 'row' }, `#${t.id}`), el('td', {}, names()[t.side] || t.side), el('td', {}, t.kind),
-        el('td', {}, Object.entries(t.params || {}).map(([k, v]) => `${k}=${v}`).join(', ')),
-        el('td', {}, el('span', { class: `task-status ts-${t.status}` }, t.status)),
-        el('td', { class: 'lifecycle' }, fmt.lifecycle(t)),
-        el('td', {}, fmt.holders(t)),
-        el('td', { class: 'num' }, fmt.cycles(t.created_cycle)),
-        el('td', { class: 'num' }, span(t.created_cycle, t.awarded_cycle)),
-        el('td', { class: 'num' }, t.status === 'completed' ? span(t.created_cycle, t.ended_cycle) : `— (${t.status})`),
-        el('td', { class: 'num' }, String(t.reassignments ?? 0)))))));
+    replace(tasks_host, items.length
+      ? history_task_table(items, { team_name: (side) => names()[side] || side })
+      : el('p', { class: 'empty' }, 'No task was injected.'));
   }
 
   async function load_events() {

@@ -14,11 +14,11 @@ import { kStatusClass } from './palette.js';
 import { Pitch } from './pitch.js';
 import { RenderLoop } from './render_loop.js';
 import { MatchStream } from './stream.js';
+import { kTaskDone, live_task_table, params_text } from './task_table.js';
 
 const kPanelMs = 1000;
 const kPollMs = 3000;
 const kTerminal = new Set(['finished', 'failed', 'aborted', 'stopped']);
-const kTaskDone = new Set(['completed', 'failed', 'expired', 'cancelled']);
 const kTaskKinds = ['goto', 'guard', 'mark', 'intercept', 'defend_goal', 'pass_to'];
 const kProcessKinds = ['robot_started', 'robot_exited', 'robot_killed', 'robot_restarted'];
 const kKeep = 200;
@@ -43,10 +43,6 @@ function keep_focus(container, render) {
   const key = inside ? (active.id ? `#${CSS.escape(active.id)}` : active.dataset.key ? `[data-key="${CSS.escape(active.dataset.key)}"]` : null) : null;
   render();
   if (key) container.querySelector(key)?.focus();
-}
-
-function params_text(task) {
-  return Object.entries(task.params || {}).map(([k, v]) => `${k}=${v}`).join(', ') || '—';
 }
 
 export function mount(main, [id_text]) {
@@ -386,31 +382,12 @@ export function mount(main, [id_text]) {
   }
 
   function draw_tasks() {
-    const list = [...tasks.values()].sort((a, b) => b.id - a.id);
-    if (!list.length) {
+    if (!tasks.size) {
       replace(task_host, el('p', { class: 'empty' }, 'No task injected yet.'));
       return;
     }
-    const now = frame?.cycle ?? match?.cycle ?? null;
-    replace(task_host, el('table', { class: 'tasks' },
-      el('thead', {}, el('tr', {}, ['Task', 'Team', 'Kind', 'Params', 'Status', 'Lifecycle', 'Held by', 'Created', 'Awarded after', 'Reassigned', '']
-        .map((h) => el('th', { scope: 'col' }, h)))),
-      el('tbody', {}, list.map((t) => el('tr', { 'data-task': t.id, 'data-status': t.status,
-        'data-awarded': String(t.awarded_cycle !== null && t.awarded_cycle !== undefined) },
-        el('th', { scope: 'row' }, `#${t.id}`),
-        el('td', {}, team_name(t.side)),
-        el('td', {}, t.kind),
-        el('td', {}, params_text(t)),
-        el('td', {}, el('span', { class: `task-status ts-${t.status}` }, t.status)),
-        el('td', { class: 'lifecycle' }, fmt.lifecycle(t)),
-        el('td', {}, fmt.holders(t)),
-        el('td', { class: 'num' }, fmt.cycles(t.created_cycle)),
-        el('td', { class: 'num' }, t.awarded_cycle !== null && t.awarded_cycle !== undefined
-          ? fmt.cycle_span(t.awarded_cycle - t.created_cycle)
-          : (now !== null && t.created_cycle !== null && !kTaskDone.has(t.status) ? `waiting ${fmt.cycles(now - t.created_cycle)}` : '—')),
-        el('td', { class: 'num' }, String(t.reassignments ?? 0)),
-        el('td', {}, kTaskDone.has(t.status) ? null : el('button', { type: 'button', 'data-key': `cancel-${t.side}-${t.id}`,
-          'aria-label': `Cancel task ${t.id}`, on: { click: () => cancel_task(t) } }, 'Cancel')))))));
+    replace(task_host, live_task_table(tasks.values(), { now: frame?.cycle ?? match?.cycle ?? null,
+      team_name, on_cancel: cancel_task }));
   }
 
   async function cancel_task(task) {
