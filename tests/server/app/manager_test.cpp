@@ -9,6 +9,7 @@
 #include <SQLiteCpp/Database.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -307,6 +308,48 @@ TEST(ManagerTest, KilledRobotIsRecordedAndTheMatchGoesOn) {
   const auto summary = manager->call("GET", match_target(match, "/summary")).second;
   ASSERT_EQ(summary["kills"].size(), 1U);
   EXPECT_EQ(summary["tasks"].value("injected", 0), 1);
+}
+
+TEST(ManagerTest, TaskOfAKilledHolderIsReawarded) {
+  Scratch scratch;
+  auto manager = ManagerProcess::start(scratch);
+  ASSERT_TRUE(manager);
+  // Full teams: the auction needs team-mates near the marked opponent.
+  auto [status, match] = manager->call(
+      "POST", "/api/v1/matches",
+      R"({"server":{"half_time":300,"seed":7},"left":{"players":11},"right":{"players":11}})");
+  ASSERT_EQ(status, 201) << match.dump();
+  manager->wait_for(match_target(match), [](const json& m) {
+    return m.value("status", "") == "running" && m.value("cycle", 0) > 50;
+  });
+  auto [task_status, task] = manager->call("POST", match_target(match, "/tasks"),
+                                           R"({"side":"left","kind":"mark","params":{"unum":9}})");
+  ASSERT_EQ(task_status, 201) << task.dump();
+  const auto task_target = match_target(match, "/tasks/" + std::to_string(task.value("id", 0)));
+  // Underway: the holder itself reported it started (an award may still be
+  // revised by a late better bid before that).
+  const auto held = manager->wait_for(task_target, [](const json& t) {
+    return t.value("status", "") == "underway" && t["assignees"].size() == 1U;
+  });
+  ASSERT_FALSE(held["assignees"].empty()) << held.dump();
+  const int holder = held["assignees"][0].get<int>();
+  auto [kill_status, killed] =
+      manager->call("POST", match_target(match, "/robots/left-" + std::to_string(holder) + "/kill"));
+  ASSERT_EQ(kill_status, 202) << killed.dump();
+  const auto reawarded = manager->wait_for(task_target, [holder](const json& t) {
+    const auto& assignees = t["assignees"];
+    return t.value("reassignments", 0) >= 1 && !assignees.empty() &&
+           std::find(assignees.begin(), assignees.end(), json(holder)) == assignees.end();
+  });
+  EXPECT_GE(reawarded.value("reassignments", 0), 1) << reawarded.dump();
+  const auto summary = manager->wait_for(match_target(match, "/summary"), [](const json& s) {
+    return s["kills"].size() == 1U && !s["kills"][0]["reawarded_after_cycles"].is_null();
+  });
+  EXPECT_EQ(summary["kills"][0].value("robot", ""), "left-" + std::to_string(holder));
+  EXPECT_EQ(summary["kills"][0]["tasks"], json::array({task.value("id", 0)}));
+  EXPECT_EQ(manager->call("POST", match_target(match, "/stop")).first, 202);
+  manager->wait_for(match_target(match),
+                    [](const json& m) { return m.value("status", "") == "stopped"; });
 }
 
 TEST(ManagerTest, KilledSimulatorFailsTheMatchAndTakesTheRobots) {
