@@ -220,6 +220,7 @@ TEST(ManagerTest, SmallMatchPlaysToTheEndThroughApiAndStream) {
   EXPECT_GT(frames, 0);
   EXPECT_TRUE(types.count("telemetry"));
   EXPECT_TRUE(types.count("process"));
+  stream.close();
   ASSERT_EQ(final_status.value("status", ""), "finished");
   EXPECT_GE(final_status.value("cycle", 0), 100);
 
