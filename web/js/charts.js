@@ -16,9 +16,10 @@ function ticks(min, max, count) {
 }
 
 // line_chart({title, series: [{label, points: [[x, y]...]}], x_label,
-// y_label, y_max}) draws one polyline per series; colors and dashes follow
-// the series order (palette kSeries, then dash patterns).
-export function line_chart({ title, series, x_label, y_label, y_max = null, width = 560, height = 220 }) {
+// y_label, y_max, gap}) draws one line per series, broken where two points
+// are more than `gap` apart in x (a robot that was silent or dead); colors
+// and dashes follow the series order (palette kSeries, then dash patterns).
+export function line_chart({ title, series, x_label, y_label, y_max = null, gap = Infinity, width = 560, height = 220 }) {
   const pad = { left: 44, right: 10, top: 10, bottom: 34 };
   const all = series.flatMap((s) => s.points);
   const figure = el('figure', { class: 'chart' }, el('figcaption', {}, title));
@@ -42,8 +43,12 @@ export function line_chart({ title, series, x_label, y_label, y_max = null, widt
     svg('text', { x: 12, y: height / 2, transform: `rotate(-90 12 ${height / 2})`, 'text-anchor': 'middle',
       class: 'label', text: y_label }),
   ];
-  const lines = series.map((s, i) => svg('polyline', {
-    points: s.points.map((p) => `${sx(p[0]).toFixed(1)},${sy(p[1]).toFixed(1)}`).join(' '),
+  const path_of = (points) => points.map((p, j) => {
+    const move = j === 0 || p[0] - points[j - 1][0] > gap;
+    return `${move ? 'M' : 'L'}${sx(p[0]).toFixed(1)} ${sy(p[1]).toFixed(1)}`;
+  }).join('');
+  const lines = series.map((s, i) => svg('path', {
+    d: path_of(s.points),
     fill: 'none', stroke: kSeries[i % kSeries.length], 'stroke-width': 2,
     'stroke-dasharray': kDashes[Math.floor(i / kSeries.length) % kDashes.length] || null,
   }, svg('title', { text: s.label })));

@@ -6,7 +6,7 @@
 
 const kPerRobot = 1500;
 const kAuction = 1000;
-const kSeriesPoints = 300;
+export const kSeriesPoints = 300;
 
 export const target_key = (row) => `${row.what} ${row.target}`;
 

@@ -5,7 +5,7 @@
 // failure goes to the error region.
 
 import { scoped } from './api.js';
-import { CoordinatorLog } from './coordinator_log.js';
+import { CoordinatorLog, kSeriesPoints } from './coordinator_log.js';
 import { line_chart, traffic_chart } from './charts.js';
 import { el, replace } from './dom.js';
 import { show_error } from './errors.js';
@@ -18,6 +18,9 @@ import { kTaskDone, live_task_table, params_text } from './task_table.js';
 
 const kPanelMs = 1000;
 const kPollMs = 3000;
+// A robot's utility line breaks where it reported nothing for this many
+// cycles (killed, restarting, or its history page not loaded).
+const kUtilityGap = 50;
 const kTerminal = new Set(['finished', 'failed', 'aborted', 'stopped']);
 const kTaskKinds = ['goto', 'guard', 'mark', 'intercept', 'defend_goal', 'pass_to'];
 const kProcessKinds = ['robot_started', 'robot_exited', 'robot_killed', 'robot_restarted'];
@@ -471,8 +474,12 @@ export function mount(main, [id_text]) {
     const side = utility_side.value;
     sync_options(utility_target, log.targets(side), (v) => v);
     sync_options(auction_task, log.auction_tasks(), (v) => `task ${v}`);
+    const series = log.series(side, utility_target.value);
+    const xs = series.flatMap((one) => [one.points[0][0], one.points[one.points.length - 1][0]]);
+    // Thinned series have points up to span/kSeriesPoints apart: break only well beyond that.
+    const gap = Math.max(kUtilityGap, xs.length ? (3 * (Math.max(...xs) - Math.min(...xs))) / kSeriesPoints : 0);
     replace(utility_host, line_chart({ title: `Utility per robot, ${team_name(side)}`,
-      series: log.series(side, utility_target.value), x_label: 'cycle', y_label: 'utility' }));
+      series, x_label: 'cycle', y_label: 'utility', gap }));
     const task = auction_task.value === '' ? null : Number(auction_task.value);
     const rows = log.auction(task).slice(0, 100);
     const scroll = (host) => host.querySelector('ol')?.scrollTop ?? host.scrollTop;
