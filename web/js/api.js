@@ -53,10 +53,26 @@ async function send(method, target, body, accept, signal) {
       method, headers, body: body === undefined ? undefined : JSON.stringify(body), signal,
     });
   } catch (cause) {
-    if (cause.name === 'AbortError') throw new ApiError(0, 'aborted', 'the page that asked was closed');
+    if (cause.name === 'AbortError') throw aborted();
     throw new ApiError(0, 'network', `the manager did not answer (${cause.message})`);
   }
   return response;
+}
+
+const aborted = () => new ApiError(0, 'aborted', 'the page that asked was closed');
+
+// read(response) is its body as JSON (application/json), a string (text/*)
+// or null (no body); a body cut off by the page's abort rejects as "aborted".
+async function read(response) {
+  const type = response.headers.get('Content-Type') || '';
+  try {
+    if (response.status === 204) return null;
+    if (type.includes('json')) return await response.json();
+    return await response.text();
+  } catch (cause) {
+    if (cause.name === 'AbortError') throw aborted();
+    throw cause;
+  }
 }
 
 // request(method, path, {query, body, accept, signal}) performs one call.
@@ -72,10 +88,7 @@ export async function request(method, path, { query = {}, body, accept = 'applic
     response = await send(method, target, body, accept, signal);
   }
   if (!response.ok) throw await error_of(response);
-  const type = response.headers.get('Content-Type') || '';
-  if (response.status === 204) return null;
-  if (type.includes('json')) return response.json();
-  return response.text();
+  return read(response);
 }
 
 export const get = (path, query) => request('GET', path, { query });
