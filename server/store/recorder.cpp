@@ -131,7 +131,10 @@ Result<void> Recorder::update_match(std::int64_t match, const MatchUpdate& updat
         "left_score = COALESCE(:left_score, left_score), "
         "right_score = COALESCE(:right_score, right_score), "
         "cycle = COALESCE(:cycle, cycle), play_mode = COALESCE(:play_mode, play_mode), "
-        "error = COALESCE(:error, error) WHERE id = :id");
+        "error = COALESCE(:error, error), "
+        "player_port = COALESCE(:player_port, player_port), "
+        "trainer_port = COALESCE(:trainer_port, trainer_port), "
+        "coach_port = COALESCE(:coach_port, coach_port) WHERE id = :id");
     bind_optional(statement, ":status", update.status);
     bind_optional(statement, ":started_at",
                   update.started_at ? std::optional(stamp(*update.started_at)) : std::nullopt);
@@ -142,11 +145,26 @@ Result<void> Recorder::update_match(std::int64_t match, const MatchUpdate& updat
     bind_optional(statement, ":cycle", update.cycle);
     bind_optional(statement, ":play_mode", update.play_mode);
     bind_optional(statement, ":error", update.error);
+    bind_optional(statement, ":player_port", update.player_port);
+    bind_optional(statement, ":trainer_port", update.trainer_port);
+    bind_optional(statement, ":coach_port", update.coach_port);
     statement.bind(":id", match);
     if (statement.exec() == 0) {
       return tl::unexpected(StoreError{kMatchNotFound, fmt::format("no match {}", match)});
     }
     return {};
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+Result<int> Recorder::close_unstarted_robots(std::int64_t match) {
+  try {
+    auto& statement = db_.statement(
+        "UPDATE robots SET state = 'exited', pid = NULL "
+        "WHERE match_id = ? AND state = 'starting'");
+    statement.bind(1, match);
+    return statement.exec();
   } catch (const std::exception& e) {
     return tl::unexpected(internal(e));
   }

@@ -36,6 +36,11 @@ class Recorder {
   // Applies the set fields of `update`. kMatchNotFound for an unknown id.
   [[nodiscard]] Result<void> update_match(std::int64_t match, const MatchUpdate& update);
 
+  // The match is over: its robots still "starting" (no process ever ran for
+  // them) become "exited" with pid cleared and no exit fields. Returns how
+  // many rows changed.
+  [[nodiscard]] Result<int> close_unstarted_robots(std::int64_t match);
+
   // Creates the robot slot (state "starting"), or renames team/goalie of an
   // existing one. kMatchNotFound for an unknown match.
   [[nodiscard]] Result<void> add_robot(std::int64_t match, const NewRobot& robot);

@@ -38,6 +38,10 @@ struct MatchUpdate {
   std::optional<int> cycle = std::nullopt;
   std::optional<std::string> play_mode = std::nullopt;
   std::optional<std::string> error = std::nullopt;
+  // the ports the runner leased (or the external server's)
+  std::optional<int> player_port = std::nullopt;
+  std::optional<int> trainer_port = std::nullopt;
+  std::optional<int> coach_port = std::nullopt;
 };
 
 // A robot slot of a match, created before its first process starts.

@@ -332,5 +332,43 @@ TEST_F(RecorderTest, UpdateMatchAndStamina) {
   EXPECT_EQ(missing.error().code, kMatchNotFound);
 }
 
+TEST_F(RecorderTest, UpdateMatchStoresLeasedPorts) {
+  auto updated = writer_->call([&](Recorder& r) {
+    return r.update_match(match_, {.player_port = 7100, .trainer_port = 7101, .coach_port = 7102});
+  }).get();
+  ASSERT_TRUE(updated);
+  const auto row = *queries_->match(match_);
+  EXPECT_EQ(row["ports"], json::parse(R"({"player":7100,"trainer":7101,"coach":7102})"));
+  writer_->call([&](Recorder& r) { return r.update_match(match_, {.cycle = 5}); }).get();
+  EXPECT_EQ((*queries_->match(match_))["ports"]["player"], 7100);
+}
+
+TEST_F(RecorderTest, CloseUnstartedRobotsEndsOnlyThoseThatNeverRan) {
+  const auto failed = writer_->call([&](Recorder& r) -> Result<std::int64_t> {
+    NewMatch row;
+    row.config = json::object();
+    row.left_name = "A";
+    row.left_architecture = "hamr";
+    row.right_name = "B";
+    row.right_architecture = "hamr";
+    auto id = r.create_match(row);
+    if (!id) return id;
+    EXPECT_TRUE(r.add_robot(*id, {RobotId{"left", 1}, "A", true}));
+    EXPECT_TRUE(r.add_robot(*id, {RobotId{"left", 2}, "A", false}));
+    EXPECT_TRUE(r.robot_started(*id, RobotId{"left", 1}, 4242, 0));
+    return id;
+  }).get();
+  ASSERT_TRUE(failed);
+  auto closed =
+      writer_->call([&](Recorder& r) { return r.close_unstarted_robots(*failed); }).get();
+  ASSERT_TRUE(closed);
+  EXPECT_EQ(*closed, 1);
+  const auto never_ran = *queries_->robot(*failed, "left-2");
+  EXPECT_EQ(never_ran["state"], "exited");
+  EXPECT_TRUE(never_ran["pid"].is_null());
+  EXPECT_TRUE(never_ran["exit"].is_null());
+  EXPECT_EQ((*queries_->robot(*failed, "left-1"))["state"], "running");
+}
+
 }  // namespace
 }  // namespace hamr::server::store
