@@ -256,6 +256,9 @@ void MatchRunner::on_server_line(std::string_view line) {
       info_.left_score = result["left"].value("score", info_.left_score);
       info_.right_score = result["right"].value("score", info_.right_score);
       const int cycles = result.value("cycles", 0);
+      // The monitor may not have delivered the last frames: the server's
+      // own count is the match's last cycle.
+      info_.cycle = std::max(info_.cycle, cycles);
       if (cycles >= 2 * config_.half_time * 10) {
         time_over_seen_ = true;
       }
@@ -699,9 +702,15 @@ tl::expected<void, MatchError> MatchRunner::send_control(const std::string& robo
   if (robot == nullptr) {
     return tl::unexpected(MatchError{MatchError::Code::RobotNotFound, "no robot " + robot_id});
   }
-  if (over() || !robot->process || !robot->process->running()) {
-    return tl::unexpected(
-        MatchError{MatchError::Code::NotRunning, "robot " + robot_id + " is not running"});
+  if (over()) {
+    return tl::unexpected(MatchError{MatchError::Code::NotRunning,
+                                     "match " + std::to_string(id_) + " is over"});
+  }
+  if (!robot->process || !robot->process->running()) {
+    return tl::unexpected(MatchError{
+        MatchError::Code::RobotNotRunning,
+        "robot " + robot_id + " has no live process (it is " + to_string(robot->info.state) +
+            ")"});
   }
   robot->process->write_line(line);
   return {};
@@ -731,9 +740,15 @@ tl::expected<RobotInfo, MatchError> MatchRunner::kill_robot(const std::string& r
   if (robot == nullptr) {
     return tl::unexpected(MatchError{MatchError::Code::RobotNotFound, "no robot " + robot_id});
   }
-  if (over() || !robot->process || !robot->process->running()) {
-    return tl::unexpected(
-        MatchError{MatchError::Code::NotRunning, "robot " + robot_id + " is not running"});
+  if (over()) {
+    return tl::unexpected(MatchError{MatchError::Code::NotRunning,
+                                     "match " + std::to_string(id_) + " is over"});
+  }
+  if (!robot->process || !robot->process->running()) {
+    return tl::unexpected(MatchError{
+        MatchError::Code::RobotNotRunning,
+        "robot " + robot_id + " has no live process (it is " + to_string(robot->info.state) +
+            ")"});
   }
   robot->kill_requested = true;
   robot->retry->cancel();
@@ -750,9 +765,15 @@ tl::expected<RobotInfo, MatchError> MatchRunner::restart_robot(const std::string
   if (robot == nullptr) {
     return tl::unexpected(MatchError{MatchError::Code::RobotNotFound, "no robot " + robot_id});
   }
-  if (over() || info_.status != MatchStatus::Running) {
+  if (over()) {
     return tl::unexpected(MatchError{MatchError::Code::NotRunning,
-                                     "match " + std::to_string(id_) + " is not running"});
+                                     "match " + std::to_string(id_) + " is over"});
+  }
+  if (info_.status != MatchStatus::Running) {
+    return tl::unexpected(MatchError{
+        MatchError::Code::RobotNotRunning,
+        "match " + std::to_string(id_) + " is still starting its robots; restart " + robot_id +
+            " once it runs"});
   }
   ++robot->info.restarts;
   robot->retry_deadline = std::chrono::steady_clock::now() + options_.ready_timeout;

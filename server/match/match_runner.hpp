@@ -26,9 +26,12 @@
 namespace hamr::server::match {
 
 // Why a runner command was refused. The codes map onto the contract's
-// error codes (robot.not_found, match.not_running, server.busy, internal).
+// error codes (robot.not_found, match.not_running, robot.not_running,
+// server.busy, internal). RobotNotRunning: the match goes on but the robot
+// cannot take the command yet or any more (no live process, or the match is
+// still starting its robots).
 struct MatchError {
-  enum class Code { RobotNotFound, NotRunning, Busy, Internal };
+  enum class Code { RobotNotFound, NotRunning, RobotNotRunning, Busy, Internal };
   Code code = Code::Internal;
   std::string message;
 };
@@ -98,10 +101,12 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner> {
                                                                 const std::string& line);
   // SIGKILL to the robot's process group and `(disconnect_player TEAM UNUM)`
   // to the server; the exit is recorded as killed_by_request. NotRunning
-  // when the match is over or the robot is not alive.
+  // when the match is over, RobotNotRunning when the robot has no live
+  // process (still starting, or already exited).
   [[nodiscard]] tl::expected<RobotInfo, MatchError> kill_robot(const std::string& robot_id);
   // Starts a fresh hamr-agent that reconnects as that robot's unum (the old
-  // one is killed first if it still runs). NotRunning when the match is over.
+  // one is killed first if it still runs). NotRunning when the match is over,
+  // RobotNotRunning while the match is still starting its robots.
   [[nodiscard]] tl::expected<RobotInfo, MatchError> restart_robot(const std::string& robot_id);
   // Sends shutdown to every robot, terminates the server and the robots;
   // the status becomes stopped once every process is gone (until then it

@@ -163,6 +163,10 @@ TEST_F(RunnerTest, PlaysAMatchToTheEnd) {
   const auto result = nlohmann::json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
   EXPECT_EQ(info.left_score, result["left"]["score"].get<int>());
   EXPECT_EQ(info.right_score, result["right"]["score"].get<int>());
+  // The match's last cycle is the server's count, even when the monitor's
+  // last frames were lost.
+  EXPECT_EQ(info.cycle, result["cycles"].get<int>());
+  EXPECT_EQ(recorder_->statuses.back().cycle, info.cycle);
   EXPECT_EQ(result["left"]["name"], "HAMR");
   EXPECT_EQ(result["right"]["name"], "Reactive");
   const auto robots = runner_->robots();
@@ -201,14 +205,32 @@ TEST_F(RunnerTest, AKilledRobotIsRecordedAndTheMatchGoesOn) {
   EXPECT_EQ(robot.exit->signal, SIGKILL);
   EXPECT_GT(robot.exit->cycle, 10);
   EXPECT_FALSE(robot.pid);
-  EXPECT_EQ(runner_->kill_robot("left-2").error().code, MatchError::Code::NotRunning);
+  EXPECT_EQ(runner_->kill_robot("left-2").error().code, MatchError::Code::RobotNotRunning);
   EXPECT_EQ(runner_->send_control("left-2", R"({"type":"shutdown"})").error().code,
-            MatchError::Code::NotRunning);
+            MatchError::Code::RobotNotRunning);
   // The server dropped it (disconnect_player): it leaves the field.
   ASSERT_TRUE(run_until(io_, [&] { return recorder_->last_frame.players.size() == 3; }));
   ASSERT_TRUE(run_until_status(MatchStatus::Finished)) << runner_->info().error.value_or("");
   ASSERT_TRUE(run_until_done());
   expect_no_process_left();
+}
+
+TEST_F(RunnerTest, RobotCommandsWhileStartingAreRefusedAsRobotNotRunning) {
+  start(30);
+  // The runner has not run a handler yet: no robot has a process.
+  const auto killed = runner_->kill_robot("right-2");
+  ASSERT_FALSE(killed);
+  EXPECT_EQ(killed.error().code, MatchError::Code::RobotNotRunning);
+  EXPECT_NE(killed.error().message.find("right-2"), std::string::npos) << killed.error().message;
+  EXPECT_NE(killed.error().message.find("starting"), std::string::npos) << killed.error().message;
+  const auto restarted = runner_->restart_robot("right-2");
+  ASSERT_FALSE(restarted);
+  EXPECT_EQ(restarted.error().code, MatchError::Code::RobotNotRunning);
+  EXPECT_NE(restarted.error().message.find("starting"), std::string::npos)
+      << restarted.error().message;
+  runner_->stop();
+  ASSERT_TRUE(run_until_done());
+  EXPECT_EQ(runner_->info().status, MatchStatus::Stopped);
 }
 
 TEST_F(RunnerTest, ARestartedRobotPlaysAgain) {
