@@ -3,11 +3,13 @@
 #include <fmt/chrono.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <ctime>
 #include <utility>
 
 #include "rcss/play_mode.hpp"
 #include "server/match/frame.hpp"
+#include "server/match/match_state.hpp"
 #include "server/store/recorder.hpp"
 
 namespace hamr::server::app {
@@ -48,6 +50,16 @@ std::function<void(store::Recorder&)> record(F&& work) {
   return [work = std::forward<F>(work)](store::Recorder& recorder) { (void)work(recorder); };
 }
 
+// Stores each robot's last stamina ("left-7" -> stamina) in its row.
+void write_stamina(store::Recorder& recorder, std::int64_t match,
+                   const std::map<std::string, double>& stamina) {
+  for (const auto& [robot, value] : stamina) {
+    if (auto id = store::RobotId::parse(robot)) {
+      (void)recorder.set_robot_stamina(match, *id, value);
+    }
+  }
+}
+
 }  // namespace
 
 MatchRecorder::MatchRecorder(std::int64_t match, store::TelemetryWriter& writer,
@@ -67,9 +79,14 @@ void MatchRecorder::on_status(const match::MatchInfo& info) {
   update.status = match::to_string(info.status);
   update.left_score = info.left_score;
   update.right_score = info.right_score;
-  update.cycle = info.cycle;
+  update.cycle = std::max(info.cycle, cycle_);
   update.play_mode = info.play_mode;
   update.error = info.error;
+  if (info.player_port != 0) {
+    update.player_port = info.player_port;
+    update.trainer_port = info.trainer_port;
+    update.coach_port = info.coach_port;
+  }
   if (info.started_at) {
     update.started_at = iso_time(*info.started_at);
   }
@@ -81,7 +98,11 @@ void MatchRecorder::on_status(const match::MatchInfo& info) {
   const bool ended = changed && is_final(info.status);
   last_status_ = info.status;
   const std::int64_t id = match_;
-  writer_.post(record([id, update, started, ended, info](store::Recorder& recorder) {
+  std::map<std::string, double> stamina;
+  if (ended) {
+    stamina = stamina_;
+  }
+  auto work = [id, update, started, ended, info, stamina](store::Recorder& recorder) {
     auto result = recorder.update_match(id, update);
     if (started) {
       (void)recorder.add_event(id, {info.cycle, std::nullopt, "match_started",
@@ -89,19 +110,29 @@ void MatchRecorder::on_status(const match::MatchInfo& info) {
                                      {"seed", info.seed}}});
     }
     if (ended) {
+      (void)recorder.close_unstarted_robots(id);
+      write_stamina(recorder, id, stamina);
       (void)recorder.add_event(
-          id, {info.cycle, std::nullopt, "match_finished",
+          id, {*update.cycle, std::nullopt, "match_finished",
                {{"status", match::to_string(info.status)},
                 {"score", {{"left", info.left_score}, {"right", info.right_score}}},
                 {"error", info.error ? json(*info.error) : json(nullptr)}}});
     }
     return result;
-  }));
+  };
+  if (changed) {
+    // A client that reacts to the status message reads the match at once:
+    // the row is committed before the message goes out (call() commits
+    // without waiting for the batch window).
+    writer_.call(std::move(work)).wait();
+  } else {
+    writer_.post(record(std::move(work)));
+  }
   const json message = {{"type", "status"},
                         {"match", match_},
                         {"status", match::to_string(info.status)},
                         {"score", {{"left", info.left_score}, {"right", info.right_score}}},
-                        {"cycle", info.cycle}};
+                        {"cycle", *update.cycle}};
   const auto text = net::HubMessage::make(message.dump());
   hub_.publish(match_topic(match_), text);
   hub_.publish(std::string(net::EventHub::kAllTopic), text);
@@ -109,7 +140,13 @@ void MatchRecorder::on_status(const match::MatchInfo& info) {
 
 void MatchRecorder::on_frame(long long, const match::Frame& frame) {
   publish(match::frame_to_json(frame, match_), true);
-  cycle_ = frame.cycle;
+  cycle_ = std::max(cycle_, frame.cycle);
+  for (const match::FramePlayer& player : frame.players) {
+    if (player.stamina) {
+      stamina_[store::RobotId{match::side_name(player.side), player.unum}.str()] =
+          *player.stamina;
+    }
+  }
   const std::string play_mode(rcss::to_string(frame.play_mode));
   const bool mode_changed = last_play_mode_ != play_mode;
   const bool scored = frame.left_score != left_score_ || frame.right_score != right_score_;
@@ -140,10 +177,12 @@ void MatchRecorder::on_frame(long long, const match::Frame& frame) {
   update.left_score = frame.left_score;
   update.right_score = frame.right_score;
   const std::int64_t id = match_;
-  writer_.post(record([id, update, events = std::move(events)](store::Recorder& recorder) {
+  writer_.post(record([id, update, events = std::move(events),
+                       stamina = stamina_](store::Recorder& recorder) {
     for (const auto& event : events) {
       (void)recorder.add_event(id, event);
     }
+    write_stamina(recorder, id, stamina);
     return recorder.update_match(id, update);
   }));
 }
@@ -197,12 +236,14 @@ void MatchRecorder::on_process(long long, const match::RobotInfo& robot) {
   if (!id) {
     return;
   }
+  // Like a status change, a process change is committed before its message
+  // goes out, so GET robots agrees with a client that just saw it.
   const std::int64_t match = match_;
   if (robot.state == match::RobotState::Running && robot.pid) {
-    writer_.post(record([match, id = *id, pid = *robot.pid,
-                         cycle = robot.last_cycle](store::Recorder& recorder) {
+    writer_.call([match, id = *id, pid = *robot.pid,
+                  cycle = robot.last_cycle](store::Recorder& recorder) {
       return recorder.robot_started(match, id, pid, cycle);
-    }));
+    }).wait();
   } else if (robot.state == match::RobotState::Exited ||
              robot.state == match::RobotState::Killed) {
     store::ProcessExit exit;
@@ -212,9 +253,9 @@ void MatchRecorder::on_process(long long, const match::RobotInfo& robot) {
       exit.cycle = robot.exit->cycle;
     }
     exit.killed_by_request = robot.killed_by_request;
-    writer_.post(record([match, id = *id, exit](store::Recorder& recorder) {
+    writer_.call([match, id = *id, exit](store::Recorder& recorder) {
       return recorder.robot_exited(match, id, exit);
-    }));
+    }).wait();
   }
   json message = {{"type", "process"},
                   {"match", match_},

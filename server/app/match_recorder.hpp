@@ -34,7 +34,10 @@ namespace hamr::server::app {
 // match's topic; status messages also on the all-matches topic).
 // From frames it derives the play_mode and goal events and keeps the match
 // row's cycle, play mode and score current (every play-mode change, every
-// goal and every kCycleUpdate cycles). A task_state line publishes the task
+// goal and every kCycleUpdate cycles), with each robot's stamina from the
+// frames. Status and process changes are committed before their stream
+// message is published, so a client reacting to one reads the same state
+// (the runner's strand waits for that commit). A task_state line publishes the task
 // object once the writer has committed it (looked up through `task_lookup`,
 // run on `post`, off the runner's strand).
 //
@@ -77,7 +80,11 @@ class MatchRecorder : public match::MatchObserver,
   int left_score_ = 0;
   int right_score_ = 0;
   int last_row_cycle_ = -kCycleUpdate;
+  // The match's highest cycle seen in a frame.
   int cycle_ = 0;
+  // Each robot's stamina ("left-7") in the latest frame that showed it;
+  // written with the periodic match-row update and at the end, not per frame.
+  std::map<std::string, double> stamina_;
 
   std::mutex task_mutex_;
   std::map<int, std::string> task_status_;

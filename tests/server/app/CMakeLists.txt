@@ -1,7 +1,12 @@
-# Whole-manager tests (label "integration"): a real hamr-manager process
-# running small synchronous matches of hamr-sim and hamr-agent robots.
+# The MatchRecorder over an in-memory store; whole-manager tests (label
+# "integration"): a real hamr-manager process running small synchronous
+# matches of hamr-sim and hamr-agent robots.
 find_package(nlohmann_json 3 REQUIRED)
 find_package(SQLiteCpp REQUIRED)
+
+hamr_add_test(server_app_recorder_test
+  SOURCES match_recorder_test.cpp
+  DEPS hamr::server_app nlohmann_json::nlohmann_json)
 
 hamr_add_test(server_app_test
   SOURCES manager_test.cpp

@@ -1,0 +1,239 @@
+#include "server/app/match_recorder.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "server/match/frame.hpp"
+#include "server/match/match_state.hpp"
+#include "server/net/subscriber.hpp"
+#include "server/store/queries.hpp"
+#include "server/store/recorder.hpp"
+#include "server/store/telemetry_writer.hpp"
+
+namespace hamr::server::app {
+namespace {
+
+using nlohmann::json;
+using namespace std::chrono_literals;
+
+// Receives a match topic's messages and, at the moment each arrives, runs a
+// check of its own (what a client reacting to the stream would read).
+class CheckingSubscriber : public net::Subscriber {
+ public:
+  using Check = std::function<void(const json&)>;
+  explicit CheckingSubscriber(Check check) : check_(std::move(check)) {}
+
+  void deliver(const net::HubMessage& message) override {
+    const auto parsed = json::parse(*message.text);
+    check_(parsed);
+    std::lock_guard lock(mutex_);
+    messages_.push_back(parsed);
+  }
+  [[nodiscard]] net::SubscriberStats stats() const override { return {}; }
+
+  std::vector<json> of_type(const std::string& type) const {
+    std::lock_guard lock(mutex_);
+    std::vector<json> found;
+    for (const auto& message : messages_) {
+      if (message.value("type", "") == type) {
+        found.push_back(message);
+      }
+    }
+    return found;
+  }
+
+ private:
+  Check check_;
+  mutable std::mutex mutex_;
+  std::vector<json> messages_;
+};
+
+// A MatchRecorder over an in-memory store whose writer waits a long batch
+// window, so whatever is only post()ed stays uncommitted during a test:
+// what a query sees was committed on purpose.
+class MatchRecorderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    store::WriterOptions options;
+    options.batch_window = 30s;
+    auto writer = store::TelemetryWriter::open(":memory:", options);
+    ASSERT_TRUE(writer) << writer.error().message;
+    writer_ = std::move(*writer);
+    auto queries = store::Queries::open(writer_->uri());
+    ASSERT_TRUE(queries) << queries.error().message;
+    queries_ = std::move(*queries);
+    auto id = writer_->call([](store::Recorder& r) -> store::Result<std::int64_t> {
+      store::NewMatch row;
+      row.config = json::object();
+      row.left_name = "HAMR";
+      row.left_architecture = "hamr";
+      row.right_name = "Reactive";
+      row.right_architecture = "reactive";
+      auto created = r.create_match(row);
+      for (int unum = 1; unum <= 2 && created; ++unum) {
+        EXPECT_TRUE(r.add_robot(*created, {store::RobotId{"left", unum}, "HAMR", unum == 1}));
+        EXPECT_TRUE(
+            r.add_robot(*created, {store::RobotId{"right", unum}, "Reactive", unum == 1}));
+      }
+      return created;
+    }).get();
+    ASSERT_TRUE(id) << id.error().message;
+    match_ = *id;
+    recorder_ = std::make_shared<MatchRecorder>(
+        match_, *writer_, hub_, [](std::int64_t, int) { return std::optional<json>(); },
+        [](std::function<void()> job) { job(); });
+  }
+
+  void subscribe(CheckingSubscriber::Check check) {
+    subscriber_ = std::make_shared<CheckingSubscriber>(std::move(check));
+    hub_.subscribe(match_topic(match_), subscriber_);
+  }
+
+  match::MatchInfo info(match::MatchStatus status, int cycle) const {
+    match::MatchInfo info;
+    info.id = match_;
+    info.status = status;
+    info.cycle = cycle;
+    info.player_port = 7100;
+    info.trainer_port = 7101;
+    info.coach_port = 7102;
+    return info;
+  }
+
+  static match::Frame frame(int cycle, double stamina) {
+    match::Frame frame;
+    frame.cycle = cycle;
+    frame.play_mode = rcss::PlayMode::PlayOn;
+    frame.left_team = "HAMR";
+    frame.right_team = "Reactive";
+    match::FramePlayer player;
+    player.side = rcss::Side::Left;
+    player.unum = 2;
+    player.stamina = stamina;
+    frame.players.push_back(player);
+    return frame;
+  }
+
+  json robot(const std::string& id) {
+    auto row = queries_->robot(match_, id);
+    EXPECT_TRUE(row) << row.error().message;
+    return row ? *row : json();
+  }
+
+  net::EventHub hub_;
+  std::unique_ptr<store::TelemetryWriter> writer_;
+  std::unique_ptr<store::Queries> queries_;
+  std::int64_t match_ = 0;
+  std::shared_ptr<MatchRecorder> recorder_;
+  std::shared_ptr<CheckingSubscriber> subscriber_;
+};
+
+TEST_F(MatchRecorderTest, StatusIsReadableWhenItsMessageArrives) {
+  int checked = 0;
+  subscribe([&](const json& message) {
+    if (message.value("type", "") != "status") {
+      return;
+    }
+    ++checked;
+    const std::string status = message.value("status", "");
+    const auto row = queries_->match(match_);
+    ASSERT_TRUE(row);
+    EXPECT_EQ((*row)["status"], status);
+    EXPECT_EQ((*row)["cycle"], message["cycle"]);
+    store::MatchFilter filter;
+    filter.status = status;
+    const auto list = queries_->list_matches(filter, store::Page{});
+    ASSERT_TRUE(list);
+    EXPECT_EQ((*list)["total"], 1) << status;
+    const auto summary = queries_->summary(match_);
+    ASSERT_TRUE(summary);
+    EXPECT_EQ((*summary)["status"], status);
+  });
+  recorder_->on_status(info(match::MatchStatus::Running, 0));
+  recorder_->on_status(info(match::MatchStatus::Finished, 100));
+  EXPECT_EQ(checked, 2);
+}
+
+TEST_F(MatchRecorderTest, LeasedPortsAreStored) {
+  recorder_->on_status(info(match::MatchStatus::Running, 0));
+  const auto row = queries_->match(match_);
+  ASSERT_TRUE(row);
+  EXPECT_EQ((*row)["ports"], json::parse(R"({"player":7100,"trainer":7101,"coach":7102})"));
+}
+
+TEST_F(MatchRecorderTest, ProcessChangeIsReadableWhenItsMessageArrives) {
+  int checked = 0;
+  subscribe([&](const json& message) {
+    if (message.value("type", "") != "process") {
+      return;
+    }
+    ++checked;
+    EXPECT_EQ(robot(message.value("robot", ""))["state"], message["state"]);
+    EXPECT_EQ(robot(message.value("robot", ""))["pid"], message["pid"]);
+  });
+  match::RobotInfo left2;
+  left2.id = "left-2";
+  left2.unum = 2;
+  left2.state = match::RobotState::Running;
+  left2.pid = 4242;
+  recorder_->on_process(match_, left2);
+  left2.state = match::RobotState::Killed;
+  left2.pid.reset();
+  left2.killed_by_request = true;
+  left2.exit = match::RobotExit{std::nullopt, 9, 30};
+  recorder_->on_process(match_, left2);
+  EXPECT_EQ(checked, 2);
+  EXPECT_TRUE(robot("left-2")["killed_by_request"].get<bool>());
+}
+
+TEST_F(MatchRecorderTest, StaminaFromFramesIsKeptWithoutAWritePerFrame) {
+  recorder_->on_status(info(match::MatchStatus::Running, 0));
+  for (int cycle = 1; cycle <= 150; ++cycle) {
+    recorder_->on_frame(match_, frame(cycle, 8000.0 - cycle));
+  }
+  writer_->flush();
+  // Written with the match row: at the first frame and kCycleUpdate later.
+  EXPECT_EQ(robot("left-2")["stamina"], 8000.0 - 101);
+  EXPECT_TRUE(robot("left-1")["stamina"].is_null());
+  recorder_->on_status(info(match::MatchStatus::Finished, 150));
+  EXPECT_EQ(robot("left-2")["stamina"], 8000.0 - 150);
+}
+
+TEST_F(MatchRecorderTest, SummaryCyclesAreTheLastCycle) {
+  recorder_->on_status(info(match::MatchStatus::Running, 0));
+  for (int cycle = 1; cycle <= 60; ++cycle) {
+    recorder_->on_frame(match_, frame(cycle, 8000.0));
+  }
+  recorder_->on_status(info(match::MatchStatus::Finished, 100));
+  EXPECT_EQ((*queries_->summary(match_))["cycles"], 100);
+}
+
+TEST_F(MatchRecorderTest, SummaryCyclesTakeLateFramesOverAnEarlierStatusCycle) {
+  recorder_->on_status(info(match::MatchStatus::Running, 0));
+  for (int cycle = 1; cycle <= 60; ++cycle) {
+    recorder_->on_frame(match_, frame(cycle, 8000.0));
+  }
+  recorder_->on_status(info(match::MatchStatus::Stopped, 40));
+  EXPECT_EQ((*queries_->summary(match_))["cycles"], 60);
+}
+
+TEST_F(MatchRecorderTest, AMatchThatFailsBeforeItsRobotsStartClosesTheirRows) {
+  auto failed = info(match::MatchStatus::Failed, 0);
+  failed.error = "the server ended before time_over";
+  recorder_->on_status(failed);
+  const auto robots = queries_->robots(match_);
+  ASSERT_TRUE(robots);
+  ASSERT_EQ((*robots)["items"].size(), 4U);
+  for (const auto& item : (*robots)["items"]) {
+    EXPECT_EQ(item["state"], "exited") << item.dump();
+    EXPECT_TRUE(item["pid"].is_null());
+  }
+}
+
+}  // namespace
+}  // namespace hamr::server::app
