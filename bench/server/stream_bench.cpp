@@ -15,17 +15,17 @@
 // dropped), lat_p50_us / lat_p99_us (publish to receipt).
 //
 // SlowClient: one client that never reads (4 KiB receive buffer) and one
-// that reads, while 60000 messages are published as fast as possible (9 of 10
-// droppable frames, 1 of 10 non-droppable like telemetry). Counters: the
-// process's RSS before, after the first 10000 and after all 60000 messages,
-// and its peak sampled every 500 (rss_*_mib; the server, the clients and the
-// publisher share the process), the deepest subscriber queue seen (messages),
-// the drops, and what the reading client got.
-// Memory is bounded when rss_end_mib stays at rss_10k_mib although six
-// times as many messages went out.
+// that reads, while 300000 messages (600 MiB) are published as fast as
+// possible (9 of 10 droppable frames, 1 of 10 non-droppable like telemetry).
+// Counters: the process's RSS before and after 10000, 60000 and 300000
+// messages, and its peak sampled every 500 (rss_*_mib; the server, the
+// clients and the publisher share the process), the deepest subscriber queue
+// seen (messages), the drops, and what the reading client got.
+// Memory is bounded when rss_300k_mib stays near rss_60k_mib although five
+// times as many messages went out. Run it alone (--benchmark_filter) for
+// clean RSS figures: the fan-out runs before it leave the heap grown.
 
 #include <algorithm>
-#include <atomic>
 #include <charconv>
 #include <chrono>
 #include <cstddef>
@@ -305,7 +305,8 @@ BENCHMARK(BM_Fanout)
 
 void BM_SlowClient(benchmark::State& state) {
   constexpr std::uint64_t kFirst = 10000;
-  constexpr std::uint64_t kTotal = 60000;
+  constexpr std::uint64_t kSecond = 60000;
+  constexpr std::uint64_t kTotal = 300000;
   constexpr std::uint64_t kSampleEvery = 500;
   constexpr int kTinyReceiveBuffer = 4096;
   for (auto _ : state) {
@@ -329,6 +330,7 @@ void BM_SlowClient(benchmark::State& state) {
 
     const double rss_start = rss_mib();
     double rss_first = 0.0;
+    double rss_second = 0.0;
     double rss_peak = rss_start;
     std::size_t max_queued = 0;
     const auto start = Clock::now();
@@ -341,6 +343,9 @@ void BM_SlowClient(benchmark::State& state) {
       }
       if (i == kFirst) {
         rss_first = rss_mib();
+      }
+      if (i == kSecond) {
+        rss_second = rss_mib();
       }
     }
     const double rss_end = rss_mib();
@@ -361,7 +366,8 @@ void BM_SlowClient(benchmark::State& state) {
     state.counters["published"] = static_cast<double>(kTotal);
     state.counters["rss_start_mib"] = rss_start;
     state.counters["rss_10k_mib"] = rss_first;
-    state.counters["rss_end_mib"] = rss_end;
+    state.counters["rss_60k_mib"] = rss_second;
+    state.counters["rss_300k_mib"] = rss_end;
     state.counters["rss_peak_mib"] = rss_peak;
     state.counters["max_queued"] = static_cast<double>(max_queued);
     state.counters["dropped"] = static_cast<double>(stats.dropped);
