@@ -611,6 +611,12 @@ bool MatchRunner::final_status() const {
 
 bool MatchRunner::over() const { return stop_requested_ || final_status(); }
 
+MatchError MatchRunner::not_running() const {
+  const std::string state = final_status() ? to_string(info_.status) : "stopping";
+  return MatchError{MatchError::Code::NotRunning,
+                    "match " + std::to_string(id_) + " is " + state};
+}
+
 bool MatchRunner::server_alive() const { return server_ && !server_exited_; }
 
 void MatchRunner::check_done() {
@@ -703,8 +709,7 @@ tl::expected<void, MatchError> MatchRunner::send_control(const std::string& robo
     return tl::unexpected(MatchError{MatchError::Code::RobotNotFound, "no robot " + robot_id});
   }
   if (over()) {
-    return tl::unexpected(MatchError{MatchError::Code::NotRunning,
-                                     "match " + std::to_string(id_) + " is over"});
+    return tl::unexpected(not_running());
   }
   if (!robot->process || !robot->process->running()) {
     return tl::unexpected(MatchError{
@@ -720,8 +725,7 @@ tl::expected<int, MatchError> MatchRunner::send_control_side(rcss::Side side,
                                                              const std::string& line) {
   std::lock_guard lock(mutex_);
   if (over()) {
-    return tl::unexpected(MatchError{MatchError::Code::NotRunning,
-                                     "match " + std::to_string(id_) + " is not running"});
+    return tl::unexpected(not_running());
   }
   int reached = 0;
   for (Robot& robot : robots_) {
@@ -741,8 +745,7 @@ tl::expected<RobotInfo, MatchError> MatchRunner::kill_robot(const std::string& r
     return tl::unexpected(MatchError{MatchError::Code::RobotNotFound, "no robot " + robot_id});
   }
   if (over()) {
-    return tl::unexpected(MatchError{MatchError::Code::NotRunning,
-                                     "match " + std::to_string(id_) + " is over"});
+    return tl::unexpected(not_running());
   }
   if (!robot->process || !robot->process->running()) {
     return tl::unexpected(MatchError{
@@ -766,8 +769,7 @@ tl::expected<RobotInfo, MatchError> MatchRunner::restart_robot(const std::string
     return tl::unexpected(MatchError{MatchError::Code::RobotNotFound, "no robot " + robot_id});
   }
   if (over()) {
-    return tl::unexpected(MatchError{MatchError::Code::NotRunning,
-                                     "match " + std::to_string(id_) + " is over"});
+    return tl::unexpected(not_running());
   }
   if (info_.status != MatchStatus::Running) {
     return tl::unexpected(MatchError{

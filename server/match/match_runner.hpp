@@ -171,6 +171,8 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner> {
   bool final_status() const;
   // final_status() or a stop is under way: no new processes, no commands.
   bool over() const;
+  // The NotRunning refusal of a command once over() holds, naming the status.
+  MatchError not_running() const;
   bool server_alive() const;
 
   // Observer calls, posted to the strand so they never run under mutex_.
