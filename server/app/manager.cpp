@@ -4,6 +4,7 @@
 
 #include <boost/asio/post.hpp>
 
+#include <algorithm>
 #include <deque>
 #include <fstream>
 #include <future>
@@ -28,6 +29,8 @@ ApiError from_runner(const match::MatchError& error) {
       return ApiError::not_found("robot.not_found", error.message);
     case match::MatchError::Code::NotRunning:
       return ApiError::conflict("match.not_running", error.message);
+    case match::MatchError::Code::RobotNotRunning:
+      return ApiError::conflict("robot.not_running", error.message);
     case match::MatchError::Code::Busy:
       return ApiError::busy(error.message);
     case match::MatchError::Code::Internal:
@@ -66,7 +69,9 @@ void overlay_robot(json& robot, const match::RobotInfo& live) {
     robot["exit"] = nullptr;
   }
   robot["last_cycle"] = std::max(live.last_cycle, robot.value("last_cycle", 0));
-  robot["stamina"] = live.stamina ? json(*live.stamina) : json(nullptr);
+  if (live.stamina) {
+    robot["stamina"] = *live.stamina;
+  }
 }
 
 // The last `tail` lines of the file at `path` ("" when it does not exist).
@@ -315,7 +320,13 @@ tl::expected<json, ApiError> Manager::kill_robot(std::int64_t id, const store::R
   if (auto killed = (*runner)->kill_robot(robot.str()); !killed) {
     return tl::make_unexpected(from_runner(killed.error()));
   }
-  return robot_json(id, robot);
+  // The robot as the signal went out: its exit is not known yet, but the
+  // kill is on record.
+  auto object = robot_json(id, robot);
+  if (object) {
+    (*object)["killed_by_request"] = true;
+  }
+  return object;
 }
 
 tl::expected<json, ApiError> Manager::restart_robot(std::int64_t id, const store::RobotId& robot) {
@@ -442,6 +453,7 @@ tl::expected<json, ApiError> Manager::summary(std::int64_t id) {
       const auto info = runner->info();
       (*object)["status"] = match::to_string(info.status);
       (*object)["score"] = {{"left", info.left_score}, {"right", info.right_score}};
+      (*object)["cycles"] = std::max(info.cycle, object->value("cycles", 0));
     }
   }
   return object;

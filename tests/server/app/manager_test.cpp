@@ -220,9 +220,21 @@ TEST(ManagerTest, SmallMatchPlaysToTheEndThroughApiAndStream) {
   EXPECT_GT(frames, 0);
   EXPECT_TRUE(types.count("telemetry"));
   EXPECT_TRUE(types.count("process"));
+  // A client reacting to the final status reads it everywhere at once.
+  const auto at_once = manager->call("GET", match_target(match)).second;
+  EXPECT_EQ(at_once.value("status", ""), "finished");
+  const auto listed = manager->call("GET", "/api/v1/matches?status=finished").second;
+  EXPECT_EQ(listed.value("total", 0), 1) << listed.dump();
+  EXPECT_EQ(manager->call("GET", match_target(match, "/summary")).second.value("status", ""),
+            "finished");
   stream.close();
   ASSERT_EQ(final_status.value("status", ""), "finished");
   EXPECT_GE(final_status.value("cycle", 0), 100);
+  const json& ports = at_once["ports"];
+  EXPECT_GT(ports.value("player", 0), 0) << at_once.dump();
+  EXPECT_EQ(ports.value("trainer", 0), ports.value("player", 0) + 1);
+  EXPECT_EQ(ports.value("coach", 0), ports.value("player", 0) + 2);
+  EXPECT_EQ(listed["items"][0]["ports"], ports);
 
   const auto done = manager->wait_for(match_target(match), [](const json& m) {
     return m.value("status", "") == "finished" && !m["ended_at"].is_null();
@@ -239,6 +251,7 @@ TEST(ManagerTest, SmallMatchPlaysToTheEndThroughApiAndStream) {
   for (const auto& robot : robots["items"]) {
     EXPECT_EQ(robot.value("state", ""), "exited") << robot.dump();
     EXPECT_FALSE(robot.value("killed_by_request", true));
+    EXPECT_TRUE(robot["stamina"].is_number()) << robot.dump();
   }
   // The store commits in batches: the finished match's last rows follow the
   // live status by up to one batch window.
@@ -260,6 +273,8 @@ TEST(ManagerTest, SmallMatchPlaysToTheEndThroughApiAndStream) {
   EXPECT_EQ(manager->text(match_target(match, "/events?format=csv")).substr(0, 5), "cycle");
   const auto summary = manager->call("GET", match_target(match, "/summary")).second;
   EXPECT_EQ(summary.value("status", ""), "finished");
+  EXPECT_EQ(summary.value("cycles", 0), final_status.value("cycle", -1));
+  EXPECT_EQ(summary.value("cycles", 0), done.value("cycle", -1));
   EXPECT_GT(summary["telemetry"].value("stored", 0), 0);
   EXPECT_EQ(manager->call("POST", match_target(match, "/stop")).first, 409);
   const auto health = manager->call("GET", "/api/v1/health").second;
@@ -284,18 +299,27 @@ TEST(ManagerTest, KilledRobotIsRecordedAndTheMatchGoesOn) {
   EXPECT_GE(task.value("id", 0), 1);
   EXPECT_LE(task.value("id", 0), 49);
 
+  test_http::WebSocketClient stream("127.0.0.1", manager->port());
+  ASSERT_TRUE(stream.connect("/api/v1/stream?match=" + std::to_string(match.value("id", 0))));
   auto [kill_status, killed] = manager->call("POST", match_target(match, "/robots/left-2/kill"));
   ASSERT_EQ(kill_status, 202) << killed.dump();
-  const auto robot = manager->wait_for(match_target(match, "/robots"), [](const json& list) {
-    for (const auto& item : list["items"]) {
-      if (item.value("id", "") == "left-2") {
-        return item.value("state", "") == "killed";
-      }
+  EXPECT_TRUE(killed.value("killed_by_request", false)) << killed.dump();
+  bool saw_killed = false;
+  while (auto text = stream.read_text(30s)) {
+    const auto message = json::parse(*text);
+    if (message.value("type", "") == "process" && message.value("robot", "") == "left-2" &&
+        message.value("state", "") == "killed") {
+      saw_killed = true;
+      break;
     }
-    return false;
-  });
+  }
+  ASSERT_TRUE(saw_killed);
+  // Read at once, as a client reacting to the process message would.
+  const auto robot = manager->call("GET", match_target(match, "/robots")).second;
+  stream.close();
   for (const auto& item : robot["items"]) {
     if (item.value("id", "") == "left-2") {
+      EXPECT_EQ(item.value("state", ""), "killed") << item.dump();
       EXPECT_TRUE(item.value("killed_by_request", false));
       EXPECT_EQ(item["exit"].value("signal", 0), SIGKILL);
     }
@@ -309,6 +333,27 @@ TEST(ManagerTest, KilledRobotIsRecordedAndTheMatchGoesOn) {
   const auto summary = manager->call("GET", match_target(match, "/summary")).second;
   ASSERT_EQ(summary["kills"].size(), 1U);
   EXPECT_EQ(summary["tasks"].value("injected", 0), 1);
+}
+
+TEST(ManagerTest, KillOrRestartOfAStartingRobotIsRefusedAsRobotNotRunning) {
+  Scratch scratch;
+  auto manager = ManagerProcess::start(scratch);
+  ASSERT_TRUE(manager);
+  auto [status, match] = manager->call("POST", "/api/v1/matches", small_match(300));
+  ASSERT_EQ(status, 201) << match.dump();
+  // Robots start one after another once the server is ready: the last one
+  // is still starting right after the match was created.
+  auto [kill_status, refused] = manager->call("POST", match_target(match, "/robots/right-3/kill"));
+  EXPECT_EQ(kill_status, 409) << refused.dump();
+  EXPECT_EQ(refused["error"].value("code", ""), "robot.not_running") << refused.dump();
+  EXPECT_NE(refused["error"].value("message", "").find("right-3"), std::string::npos);
+  auto [restart_status, not_yet] =
+      manager->call("POST", match_target(match, "/robots/right-3/restart"));
+  EXPECT_EQ(restart_status, 409) << not_yet.dump();
+  EXPECT_EQ(not_yet["error"].value("code", ""), "robot.not_running") << not_yet.dump();
+  EXPECT_EQ(manager->call("POST", match_target(match, "/stop")).first, 202);
+  manager->wait_for(match_target(match),
+                    [](const json& m) { return m.value("status", "") == "stopped"; });
 }
 
 TEST(ManagerTest, TaskOfAKilledHolderIsReawarded) {
@@ -424,6 +469,8 @@ TEST(ManagerTest, RestartAfterSigkillAbortsTheMatchAndKeepsItsHistory) {
   ASSERT_TRUE(manager);
   const auto aborted = manager->call("GET", match_target(match)).second;
   EXPECT_EQ(aborted.value("status", ""), "aborted");
+  EXPECT_EQ(aborted["ports"], match["ports"]) << aborted.dump();
+  EXPECT_GT(aborted["ports"].value("player", 0), 0) << aborted.dump();
   const auto events = manager->call("GET", match_target(match, "/events?limit=1000")).second;
   EXPECT_GE(events.value("total", 0), events_before);
   for (const auto& robot : manager->call("GET", match_target(match, "/robots")).second["items"]) {
