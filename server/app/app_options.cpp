@@ -25,6 +25,21 @@ std::filesystem::path default_path(const char* build_tree, const char* name) {
   return self_directory() / name;
 }
 
+// `path` made absolute against the manager's working directory: match
+// processes run in their match's folder, where a relative path means
+// something else.
+std::filesystem::path absolute_path(const std::filesystem::path& path) {
+  std::error_code error;
+  auto result = std::filesystem::absolute(path, error);
+  return error ? path : result.lexically_normal();
+}
+
+// Whether `path` names a program the manager can start.
+bool is_executable(const std::filesystem::path& path) {
+  std::error_code error;
+  return std::filesystem::is_regular_file(path, error) && ::access(path.c_str(), X_OK) == 0;
+}
+
 }  // namespace
 
 std::optional<std::pair<std::string, std::uint16_t>> parse_listen(const std::string& text) {
@@ -104,8 +119,16 @@ tl::expected<AppOptions, ExitRequest> parse_app_options(int argc, char** argv) {
     options.token_file = token_file;
   }
   options.data_dir = data_dir.empty() ? db_directory(options.db_path) / "hamr-data" : std::filesystem::path(data_dir);
-  options.sim_path = sim.empty() ? default_path(HAMR_DEFAULT_SIM, "hamr-sim") : std::filesystem::path(sim);
-  options.agent_path = agent.empty() ? default_path(HAMR_DEFAULT_AGENT, "hamr-agent") : std::filesystem::path(agent);
+  options.sim_path = absolute_path(sim.empty() ? default_path(HAMR_DEFAULT_SIM, "hamr-sim") : std::filesystem::path(sim));
+  options.agent_path = absolute_path(agent.empty() ? default_path(HAMR_DEFAULT_AGENT, "hamr-agent") : std::filesystem::path(agent));
+  options.web_root = absolute_path(options.web_root);
+  options.data_dir = absolute_path(options.data_dir);
+  for (const auto& [flag, path] : {std::pair{"--sim", options.sim_path}, std::pair{"--agent", options.agent_path}}) {
+    if (!is_executable(path)) {
+      std::fprintf(stderr, "%s: %s is not an executable program\n", flag, path.c_str());
+      return tl::make_unexpected(ExitRequest{2});
+    }
+  }
   return options;
 }
 

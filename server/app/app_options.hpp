@@ -12,7 +12,9 @@ namespace hamr::server::app {
 // hamr-manager's command line (the contract's options), parsed and with
 // the defaults resolved: programs and the web root default to the build
 // tree's (compile definitions) when those exist, else to files next to the
-// running binary; the data dir defaults to <db dir>/hamr-data.
+// running binary; the data dir defaults to <db dir>/hamr-data. Every path
+// is absolute (match processes run in their match's folder), and the sim and
+// agent are checked to be executable programs.
 struct AppOptions {
   std::string host = "127.0.0.1";
   std::uint16_t port = 8080;
@@ -28,7 +30,7 @@ struct AppOptions {
 };
 
 // What parsing decided when it did not produce options: the exit code
-// (0 after --help) — CLI11 has already printed the message.
+// (0 after --help, 2 for a bad option) — the message is already printed.
 struct ExitRequest {
   int code = 0;
 };

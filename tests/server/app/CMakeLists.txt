@@ -8,6 +8,10 @@ hamr_add_test(server_app_recorder_test
   SOURCES match_recorder_test.cpp
   DEPS hamr::server_app nlohmann_json::nlohmann_json)
 
+hamr_add_test(server_app_options_test
+  SOURCES app_options_test.cpp
+  DEPS hamr::server_app)
+
 hamr_add_test(server_app_test
   SOURCES manager_test.cpp
   DEPS hamr::test_support hamr::test_http nlohmann_json::nlohmann_json SQLiteCpp
