@@ -508,7 +508,9 @@ void MatchRunner::all_robots_in() {
 void MatchRunner::on_frame(const Frame& frame) {
   const bool score_changed =
       frame.left_score != info_.left_score || frame.right_score != info_.right_score;
-  info_.cycle = frame.cycle;
+  // Frames trail the server under load: one that arrives after the result
+  // line must not take the cycle back.
+  info_.cycle = std::max(info_.cycle, frame.cycle);
   info_.play_mode = std::string(rcss::to_string(frame.play_mode));
   if (!result_seen_) {
     info_.left_score = frame.left_score;
