@@ -49,11 +49,12 @@ void Server::stop() {
   if (threads_.empty()) {
     return;
   }
-  // Order matters: no new connections, then every session winds down (a
-  // connection accepted meanwhile is told at registration), then whatever
-  // is still open after the grace period is abandoned.
-  listener_->close();
+  // Order matters: every session is told to wind down (so a response
+  // finished from here on says Connection: close, and a connection accepted
+  // meanwhile is told at registration), then no new connections, then
+  // whatever is still open after the grace period is abandoned.
   registry_->shutdown_all();
+  listener_->close();
   if (!registry_->wait_empty(options_.shutdown_grace)) {
     spdlog::warn("HTTP server: sessions still open after {} ms, closing them",
                  options_.shutdown_grace.count());

@@ -1,5 +1,6 @@
 #include "server/net/server.hpp"
 
+#include <chrono>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
@@ -230,6 +231,12 @@ TEST_F(ServerTest, StopLetsAnInFlightResponseFinishThenRefusesConnections) {
   });
   gate_.wait_entered();
   std::thread stopper([this] { server_->stop(); });
+  // The response may only be finished once the stop has begun: a refused
+  // connection shows it (sessions are told before the listener closes).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (client().request("GET", "/echo/x").has_value() &&
+         std::chrono::steady_clock::now() < deadline) {
+  }
   gate_.release();
   stopper.join();
   requester.join();
