@@ -1,5 +1,6 @@
 #include "server/net/websocket_session.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <thread>
 
@@ -140,12 +141,15 @@ TEST_F(WebSocketSessionTest, KeptMessagesAreBoundedByTheHardCap) {
   start(limits);
   auto client = subscribed("match/1", 4096);
   const std::string event(1024, 'e');
+  // The writer takes messages off the queue meanwhile, so the queue is
+  // watched after every publish: it reaches the cap and never exceeds it.
+  std::size_t deepest = 0;
   for (int i = 0; i < 30000; ++i) {
     hub_.publish("match/1", HubMessage::make(event, false));
+    deepest = std::max(deepest, hub_.stats().max_queued);
   }
-  const auto stats = hub_.stats();
-  EXPECT_EQ(stats.max_queued, 64U);
-  EXPECT_GT(stats.dropped, 0U);
+  EXPECT_EQ(deepest, 64U);
+  EXPECT_GT(hub_.stats().dropped, 0U);
 }
 
 TEST_F(WebSocketSessionTest, StopClosesWithGoingAway) {
