@@ -194,6 +194,18 @@ CREATE TABLE messages (
 CREATE INDEX messages_by_cycle ON messages (match_id, cycle, id);
 CREATE INDEX messages_by_robot ON messages (match_id, side, unum, cycle, id);
 
+-- messages counted per side, layer and direction, kept by the writer in the
+-- batch that stores the rows (the summary reads these). A heard message
+-- counts under the layer of the say it repeats, else under 'unknown'.
+CREATE TABLE message_counts (
+  match_id  INTEGER NOT NULL REFERENCES matches (id) ON DELETE CASCADE,
+  side      TEXT    NOT NULL,
+  layer     TEXT    NOT NULL,
+  direction TEXT    NOT NULL CHECK (direction IN ('sent','heard','blocked')),
+  count     INTEGER NOT NULL DEFAULT 0,
+  PRIMARY KEY (match_id, side, layer, direction)
+) WITHOUT ROWID;
+
 -- Per robot per cycle decision time (cycle_stats), for timing studies.
 CREATE TABLE cycle_stats (
   match_id    INTEGER NOT NULL REFERENCES matches (id) ON DELETE CASCADE,

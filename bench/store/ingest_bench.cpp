@@ -1,6 +1,7 @@
 // Store benchmarks: telemetry lines per second through TelemetryWriter into a
-// file database (a match-like mix of events from 22 robots), and history
-// queries on a messages table of one million rows.
+// file database (a match-like mix of events from 22 robots), history
+// queries on a messages table of one million rows, and the summary of a
+// stopped 11-v-11 match of about 800k stored messages.
 
 #include <unistd.h>
 
@@ -16,11 +17,13 @@
 #include <SQLiteCpp/Statement.h>
 #include <SQLiteCpp/Transaction.h>
 
+#include "server/store/database.hpp"
 #include "server/store/queries.hpp"
 #include "server/store/telemetry_writer.hpp"
 
 namespace {
 
+using hamr::server::store::Database;
 using hamr::server::store::HistoryFilter;
 using hamr::server::store::HistoryKind;
 using hamr::server::store::NewMatch;
@@ -210,6 +213,80 @@ void BM_HistoryWholeMatch(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_HistoryWholeMatch)->Unit(benchmark::kMillisecond);
+
+// A stopped 11-v-11 match ingested line by line through a Recorder (so
+// whatever the store derives at ingest is there): 3000 cycles, every robot a
+// cycle says one message, has one blocked and hears the say of each of ten
+// team-mates from the cycle before — 792 000 messages rows.
+class StoppedMatch {
+ public:
+  static constexpr int kCycles = 3000;
+
+  static StoppedMatch& get() {
+    static StoppedMatch instance;
+    return instance;
+  }
+  [[nodiscard]] Queries& queries() { return *queries_; }
+  [[nodiscard]] std::int64_t match() const { return match_; }
+
+ private:
+  StoppedMatch() : db_("hamr-summary-bench") {
+    auto writer = TelemetryWriter::open(db_.path()).value();
+    match_ = create_match(*writer);
+    writer.reset();
+    auto db = Database::open(db_.path(), Database::Mode::Write).value();
+    Recorder recorder(db);
+    const auto say_text = [](int unum, int cycle) {
+      return "c" + std::to_string(unum) + "b" + std::to_string(cycle % 97);
+    };
+    for (int first = 1; first <= kCycles; first += 100) {
+      SQLite::Transaction transaction(db.sqlite());
+      for (int cycle = first; cycle < first + 100 && cycle <= kCycles; ++cycle) {
+        for (const char* side : {"left", "right"}) {
+          for (int unum = 1; unum <= 11; ++unum) {
+            const std::string robot = std::string(side) + "-" + std::to_string(unum);
+            auto say = stamp("say", cycle, unum);
+            say.update({{"kind", "bid"},
+                        {"layer", unum % 2 == 0 ? "coordinator" : "sequencer"},
+                        {"text", say_text(unum, cycle)}});
+            (void)recorder.ingest(match_, robot, say.dump());
+            auto blocked = stamp("blocked", cycle, unum);
+            blocked.update(
+                {{"kind", "ball_status"}, {"layer", "coordinator"}, {"text", "c49494949"}});
+            (void)recorder.ingest(match_, robot, blocked.dump());
+            for (int from = 1; from <= 11; ++from) {
+              if (from == unum || cycle == 1) continue;
+              auto heard = stamp("heard", cycle, unum);
+              heard.update({{"from", from},
+                            {"kind", "bid"},
+                            {"text", say_text(from, cycle - 1)},
+                            {"decoded", true}});
+              (void)recorder.ingest(match_, robot, heard.dump());
+            }
+          }
+        }
+      }
+      (void)recorder.apply_counters();
+      db.reset_statements();
+      transaction.commit();
+    }
+    queries_ = Queries::open(db_.path()).value();
+  }
+
+  TempDb db_;
+  std::int64_t match_ = 0;
+  std::unique_ptr<Queries> queries_;
+};
+
+// GET /matches/{id}/summary on the stopped match.
+void BM_SummaryStoppedMatch(benchmark::State& state) {
+  auto& data = StoppedMatch::get();
+  for (auto _ : state) {
+    auto summary = data.queries().summary(data.match());
+    benchmark::DoNotOptimize(summary);
+  }
+}
+BENCHMARK(BM_SummaryStoppedMatch)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -33,6 +33,7 @@ hamr_add_library(server_store
   SOURCES
     csv.cpp
     database.cpp
+    message_tally.cpp
     migrations.cpp
     queries.cpp
     recorder.cpp

@@ -550,36 +550,18 @@ Result<nlohmann::json> Queries::summary(std::int64_t match) {
              {"cycles", head.getColumn(3).getInt()}};
     const std::int64_t manager_dropped = head.getColumn(4).getInt64();
 
-    // Messages per side and layer. A heard message carries no layer: it
-    // counts under the layer of the team-mate's say it repeats (same text,
-    // said at most two cycles earlier), else under "unknown".
+    // Messages per side and layer, counted at ingest (MessageTally): a
+    // heard message under the layer of the team-mate's say it repeats, else
+    // under "unknown".
     json messages{{"left", json::object()}, {"right", json::object()}};
-    auto add = [&](const std::string& side, const std::string& layer, const std::string& what,
-                   std::int64_t n) {
-      auto& counts = messages[side][layer];
+    auto& counted = db.statement(
+        "SELECT side, layer, direction, count FROM message_counts WHERE match_id = ? "
+        "AND count != 0");
+    counted.bind(1, match);
+    while (counted.executeStep()) {
+      auto& counts = messages[counted.getColumn(0).getString()][counted.getColumn(1).getString()];
       if (counts.is_null()) counts = json{{"sent", 0}, {"heard", 0}, {"blocked", 0}};
-      counts[what] = counts[what].get<std::int64_t>() + n;
-    };
-    auto& said = db.statement(
-        "SELECT side, layer, direction, COUNT(*) FROM messages WHERE match_id = ? "
-        "AND direction IN ('sent', 'blocked') GROUP BY side, layer, direction");
-    said.bind(1, match);
-    while (said.executeStep()) {
-      add(said.getColumn(0).getString(),
-          said.getColumn(1).isNull() ? "unknown" : said.getColumn(1).getString(),
-          said.getColumn(2).getString(), said.getColumn(3).getInt64());
-    }
-    auto& heard = db.statement(
-        "SELECT h.side, (SELECT s.layer FROM messages s WHERE s.match_id = h.match_id "
-        "AND s.side = h.side AND s.unum = h.from_unum AND s.cycle BETWEEN h.cycle - 2 AND h.cycle "
-        "AND s.direction = 'sent' AND s.text = h.text ORDER BY s.cycle DESC LIMIT 1) AS layer, "
-        "COUNT(*) FROM messages h WHERE h.match_id = ? AND h.direction = 'heard' "
-        "GROUP BY 1, 2");
-    heard.bind(1, match);
-    while (heard.executeStep()) {
-      add(heard.getColumn(0).getString(),
-          heard.getColumn(1).isNull() ? "unknown" : heard.getColumn(1).getString(), "heard",
-          heard.getColumn(2).getInt64());
+      counts[counted.getColumn(2).getString()] = counted.getColumn(3).getInt64();
     }
     out["messages"] = std::move(messages);
 

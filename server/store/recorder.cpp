@@ -152,6 +152,9 @@ Result<void> Recorder::update_match(std::int64_t match, const MatchUpdate& updat
     if (statement.exec() == 0) {
       return tl::unexpected(StoreError{kMatchNotFound, fmt::format("no match {}", match)});
     }
+    if (update.status && *update.status != "starting" && *update.status != "running") {
+      messages_.forget(match);
+    }
     return {};
   } catch (const std::exception& e) {
     return tl::unexpected(internal(e));
@@ -655,6 +658,13 @@ Result<bool> Recorder::ingest(std::int64_t match, std::string_view robot_text,
         insert.bind(8, text);
         bind_optional(insert, 9, from);
         insert.exec();
+        if (kind == "say") {
+          messages_.said(match, robot->side, robot->unum, cycle, text, *layer);
+        } else if (kind == "blocked") {
+          messages_.blocked(match, robot->side, *layer);
+        } else {
+          messages_.heard(match, robot->side, *from, cycle, text);
+        }
       } else if (kind == "cycle_stats") {
         const int decision_us = int_field(event, "decision_us");
         const auto& task = event.at("task");
@@ -736,6 +746,19 @@ Result<void> Recorder::apply_counters() {
       update.exec();
     }
     counters_.clear();
+    for (const auto& [key, delta] : messages_.take()) {
+      if (delta == 0) continue;
+      auto& upsert = db_.statement(
+          "INSERT INTO message_counts (match_id, side, layer, direction, count) "
+          "VALUES (?, ?, ?, ?, ?) ON CONFLICT (match_id, side, layer, direction) "
+          "DO UPDATE SET count = count + excluded.count");
+      upsert.bind(1, std::get<0>(key));
+      upsert.bind(2, std::get<1>(key));
+      upsert.bind(3, std::get<2>(key));
+      upsert.bind(4, std::get<3>(key));
+      upsert.bind(5, delta);
+      upsert.exec();
+    }
     return {};
   } catch (const std::exception& e) {
     counters_.clear();

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "server/store/database.hpp"
+#include "server/store/message_tally.hpp"
 #include "server/store/records.hpp"
 #include "server/store/robot_id.hpp"
 #include "server/store/store_error.hpp"
@@ -33,7 +34,9 @@ class Recorder {
   // Inserts a match (status "starting") and returns its id.
   [[nodiscard]] Result<std::int64_t> create_match(const NewMatch& match);
 
-  // Applies the set fields of `update`. kMatchNotFound for an unknown id.
+  // Applies the set fields of `update`. A status other than starting/running
+  // ends the match's message tally memory (docs/database.md). kMatchNotFound
+  // for an unknown id.
   [[nodiscard]] Result<void> update_match(std::int64_t match, const MatchUpdate& update);
 
   // The match is over: its robots still "starting" (no process ever ran for
@@ -93,8 +96,9 @@ class Recorder {
   [[nodiscard]] Result<bool> ingest(std::int64_t match, std::string_view robot,
                                     std::string_view line);
 
-  // Writes the per-robot line counts and last cycles ingest() gathered since
-  // the last call. The writer calls it once per batch, before the commit.
+  // Writes the per-robot line counts and last cycles, and the per-layer
+  // message counts (message_counts), that ingest() gathered since the last
+  // call. The writer calls it once per batch, before the commit.
   [[nodiscard]] Result<void> apply_counters();
 
   // The robot's stamina as the monitor last showed it.
@@ -125,6 +129,7 @@ class Recorder {
   Database& db_;
   std::set<RobotKey> known_robots_;
   std::map<RobotKey, Counters> counters_;
+  MessageTally messages_;
 };
 
 }  // namespace hamr::server::store

@@ -2,6 +2,7 @@ hamr_add_test(server_store_test
   SOURCES
     csv_test.cpp
     database_test.cpp
+    message_tally_test.cpp
     migrations_test.cpp
     queries_test.cpp
     recorder_test.cpp

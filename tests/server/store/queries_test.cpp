@@ -200,6 +200,24 @@ TEST_F(QueriesTest, HistoryAsCsv) {
             "12,left-2,4,\"[2,3]\",true,true\r\n");
 }
 
+// Robots' lines interleave in the writer queue: a heard can be stored
+// before the say it repeats. Until the say comes it counts as "unknown".
+TEST_F(QueriesTest, SummaryCountsAHeardBeforeItsSayUnderTheSaysLayer) {
+  emit("left-2", 11, {{"event", "heard"}, {"kind", "bid"}, {"from", 1}, {"text", "a"},
+                      {"decoded", true}});
+  writer_->flush();
+  auto summary = queries_->summary(match_);
+  ASSERT_TRUE(summary) << summary.error().message;
+  EXPECT_EQ((*summary)["messages"]["left"],
+            json::parse(R"({"unknown":{"sent":0,"heard":1,"blocked":0}})"));
+  emit("left-1", 10, {{"event", "say"}, {"kind", "bid"}, {"layer", "coordinator"}, {"text", "a"}});
+  writer_->flush();
+  summary = queries_->summary(match_);
+  ASSERT_TRUE(summary) << summary.error().message;
+  EXPECT_EQ((*summary)["messages"]["left"],
+            json::parse(R"({"coordinator":{"sent":1,"heard":1,"blocked":0}})"));
+}
+
 TEST_F(QueriesTest, SummaryOnCraftedData) {
   writer_->call([&](Recorder& r) {
     return r.update_match(match_, {.status = "finished", .left_score = 2, .cycle = 6000});
