@@ -10,6 +10,7 @@
 #include <fmt/chrono.h>
 #include <fmt/format.h>
 #include <SQLiteCpp/Statement.h>
+#include <SQLiteCpp/VariadicBind.h>
 
 namespace hamr::server::store {
 
@@ -40,6 +41,15 @@ void bind_optional(SQLite::Statement& statement, Key key, const std::optional<T>
   } else {
     statement.bind(key);
   }
+}
+
+// Runs the cached statement `sql` with `values` bound to its parameters in
+// order (none may be optional; bind those by hand).
+template <class... Values>
+void execute(Database& db, std::string_view sql, const Values&... values) {
+  auto& statement = db.statement(sql);
+  SQLite::bind(statement, values...);
+  statement.exec();
 }
 
 // A telemetry field of the wrong shape (json::exception covers the rest).
@@ -390,15 +400,9 @@ Result<void> Recorder::cancel_task(std::int64_t match, int task, int cycle) {
 
 void Recorder::store_event(std::int64_t match, const RobotId& robot, const std::string& kind,
                            int cycle, const json& data) {
-  auto& insert = db_.statement(
-      "INSERT INTO events (match_id, cycle, side, unum, kind, data) VALUES (?, ?, ?, ?, ?, ?)");
-  insert.bind(1, match);
-  insert.bind(2, cycle);
-  insert.bind(3, robot.side);
-  insert.bind(4, robot.unum);
-  insert.bind(5, kind);
-  insert.bind(6, data.dump());
-  insert.exec();
+  execute(db_,
+          "INSERT INTO events (match_id, cycle, side, unum, kind, data) VALUES (?, ?, ?, ?, ?, ?)",
+          match, cycle, robot.side, robot.unum, kind, data.dump());
 }
 
 Result<void> Recorder::add_event(std::int64_t match, const NewEvent& event) {
@@ -491,14 +495,10 @@ void Recorder::store_bad_line(std::int64_t match, const RobotId& robot, std::str
 }
 
 void Recorder::update_run_dropped(std::int64_t match, const RobotId& robot, std::int64_t dropped) {
-  auto& update = db_.statement(
-      "UPDATE robot_runs SET agent_dropped = MAX(agent_dropped, ?) WHERE id = "
-      "(SELECT MAX(id) FROM robot_runs WHERE match_id = ? AND side = ? AND unum = ?)");
-  update.bind(1, dropped);
-  update.bind(2, match);
-  update.bind(3, robot.side);
-  update.bind(4, robot.unum);
-  update.exec();
+  execute(db_,
+          "UPDATE robot_runs SET agent_dropped = MAX(agent_dropped, ?) WHERE id = "
+          "(SELECT MAX(id) FROM robot_runs WHERE match_id = ? AND side = ? AND unum = ?)",
+          dropped, match, robot.side, robot.unum);
 }
 
 Result<bool> Recorder::ingest(std::int64_t match, std::string_view robot_text,
@@ -537,52 +537,29 @@ Result<bool> Recorder::ingest(std::int64_t match, std::string_view robot_text,
         const int target = int_field(event, "target");
         const double utility = real_field(event, "utility");
         const int wire = int_field(event, "wire");
-        auto& insert = db_.statement(
-            "INSERT INTO utilities (match_id, cycle, side, unum, what, target, utility, wire) "
-            "VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
-        insert.bind(1, match);
-        insert.bind(2, cycle);
-        insert.bind(3, robot->side);
-        insert.bind(4, robot->unum);
-        insert.bind(5, what);
-        insert.bind(6, target);
-        insert.bind(7, utility);
-        insert.bind(8, wire);
-        insert.exec();
+        execute(db_,
+                "INSERT INTO utilities (match_id, cycle, side, unum, what, target, utility, wire) "
+                "VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
+                match, cycle, robot->side, robot->unum, what, target, utility, wire);
       } else if (kind == "bid") {
         const int task = int_field(event, "task");
         const int bidder = int_field(event, "unum");
         const double utility = real_field(event, "utility");
         const bool own = bool_field(event, "own");
-        auto& insert = db_.statement(
-            "INSERT INTO bids (match_id, cycle, side, unum, task, bidder, utility, own) "
-            "VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
-        insert.bind(1, match);
-        insert.bind(2, cycle);
-        insert.bind(3, robot->side);
-        insert.bind(4, robot->unum);
-        insert.bind(5, task);
-        insert.bind(6, bidder);
-        insert.bind(7, utility);
-        insert.bind(8, own ? 1 : 0);
-        insert.exec();
+        execute(db_,
+                "INSERT INTO bids (match_id, cycle, side, unum, task, bidder, utility, own) "
+                "VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
+                match, cycle, robot->side, robot->unum, task, bidder, utility, own ? 1 : 0);
       } else if (kind == "award") {
         const int task = int_field(event, "task");
         const auto assignees = assignees_field(event);
         const bool reassigned = bool_field(event, "reassigned");
         const bool self = bool_field(event, "self");
-        auto& insert = db_.statement(
-            "INSERT INTO awards (match_id, cycle, side, unum, task, assignees, reassigned, self) "
-            "VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
-        insert.bind(1, match);
-        insert.bind(2, cycle);
-        insert.bind(3, robot->side);
-        insert.bind(4, robot->unum);
-        insert.bind(5, task);
-        insert.bind(6, assignees);
-        insert.bind(7, reassigned ? 1 : 0);
-        insert.bind(8, self ? 1 : 0);
-        insert.exec();
+        execute(db_,
+                "INSERT INTO awards (match_id, cycle, side, unum, task, assignees, reassigned, "
+                "self) VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
+                match, cycle, robot->side, robot->unum, task, assignees, reassigned ? 1 : 0,
+                self ? 1 : 0);
       } else if (kind == "task_state") {
         const int task = int_field(event, "task");
         const auto& from = event.at("from");
@@ -673,15 +650,10 @@ Result<bool> Recorder::ingest(std::int64_t match, std::string_view robot_text,
         }
         const std::int64_t dropped =
             event.contains("dropped") ? event.at("dropped").get<std::int64_t>() : 0;
-        auto& insert = db_.statement(
-            "INSERT INTO cycle_stats (match_id, side, unum, cycle, decision_us) "
-            "VALUES (?, ?, ?, ?, ?)");
-        insert.bind(1, match);
-        insert.bind(2, robot->side);
-        insert.bind(3, robot->unum);
-        insert.bind(4, cycle);
-        insert.bind(5, decision_us);
-        insert.exec();
+        execute(db_,
+                "INSERT INTO cycle_stats (match_id, side, unum, cycle, decision_us) "
+                "VALUES (?, ?, ?, ?, ?)",
+                match, robot->side, robot->unum, cycle, decision_us);
         auto& held = db_.statement(
             "UPDATE robots SET task = ? WHERE match_id = ? AND side = ? AND unum = ? "
             "AND task IS NOT ?1");
@@ -698,15 +670,10 @@ Result<bool> Recorder::ingest(std::int64_t match, std::string_view robot_text,
       } else if (kind == "telemetry_end") {
         const std::int64_t sent = event.at("sent").get<std::int64_t>();
         const std::int64_t dropped = event.at("dropped").get<std::int64_t>();
-        auto& update = db_.statement(
-            "UPDATE robot_runs SET agent_sent = ?, agent_dropped = ? WHERE id = "
-            "(SELECT MAX(id) FROM robot_runs WHERE match_id = ? AND side = ? AND unum = ?)");
-        update.bind(1, sent);
-        update.bind(2, dropped);
-        update.bind(3, match);
-        update.bind(4, robot->side);
-        update.bind(5, robot->unum);
-        update.exec();
+        execute(db_,
+                "UPDATE robot_runs SET agent_sent = ?, agent_dropped = ? WHERE id = "
+                "(SELECT MAX(id) FROM robot_runs WHERE match_id = ? AND side = ? AND unum = ?)",
+                sent, dropped, match, robot->side, robot->unum);
         store_event(match, *robot, kind, cycle, payload(event));
       } else if (kind == "telemetry_overflow") {
         const std::int64_t total = event.at("dropped_total").get<std::int64_t>();
@@ -734,30 +701,20 @@ Result<bool> Recorder::ingest(std::int64_t match, std::string_view robot_text,
 Result<void> Recorder::apply_counters() {
   try {
     for (const auto& [key, counters] : counters_) {
-      auto& update = db_.statement(
-          "UPDATE robots SET lines_received = lines_received + ?, bad_lines = bad_lines + ?, "
-          "last_cycle = MAX(last_cycle, ?) WHERE match_id = ? AND side = ? AND unum = ?");
-      update.bind(1, counters.lines);
-      update.bind(2, counters.bad);
-      update.bind(3, counters.last_cycle);
-      update.bind(4, std::get<0>(key));
-      update.bind(5, std::get<1>(key));
-      update.bind(6, std::get<2>(key));
-      update.exec();
+      execute(db_,
+              "UPDATE robots SET lines_received = lines_received + ?, bad_lines = bad_lines + ?, "
+              "last_cycle = MAX(last_cycle, ?) WHERE match_id = ? AND side = ? AND unum = ?",
+              counters.lines, counters.bad, counters.last_cycle, std::get<0>(key),
+              std::get<1>(key), std::get<2>(key));
     }
     counters_.clear();
     for (const auto& [key, delta] : messages_.take()) {
       if (delta == 0) continue;
-      auto& upsert = db_.statement(
-          "INSERT INTO message_counts (match_id, side, layer, direction, count) "
-          "VALUES (?, ?, ?, ?, ?) ON CONFLICT (match_id, side, layer, direction) "
-          "DO UPDATE SET count = count + excluded.count");
-      upsert.bind(1, std::get<0>(key));
-      upsert.bind(2, std::get<1>(key));
-      upsert.bind(3, std::get<2>(key));
-      upsert.bind(4, std::get<3>(key));
-      upsert.bind(5, delta);
-      upsert.exec();
+      execute(db_,
+              "INSERT INTO message_counts (match_id, side, layer, direction, count) "
+              "VALUES (?, ?, ?, ?, ?) ON CONFLICT (match_id, side, layer, direction) "
+              "DO UPDATE SET count = count + excluded.count",
+              std::get<0>(key), std::get<1>(key), std::get<2>(key), std::get<3>(key), delta);
     }
     return {};
   } catch (const std::exception& e) {
