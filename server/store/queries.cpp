@@ -265,6 +265,27 @@ class Queries::Lease {
   std::unique_ptr<Database> db_;
 };
 
+template <class T, class Body>
+Result<T> Queries::with_connection(Body&& body) {
+  auto leased = acquire();
+  if (!leased) return tl::unexpected(leased.error());
+  Lease lease(*this, std::move(*leased));
+  try {
+    return body(*lease);
+  } catch (const std::exception& e) {
+    return tl::unexpected(internal(e));
+  }
+}
+
+template <class T, class Body>
+Result<T> Queries::with_match(std::int64_t match, Body&& body) {
+  return with_connection<T>([&](Database& db) -> Result<T> {
+    ReadSnapshot snapshot(db);
+    if (!match_exists(db, match)) return tl::unexpected(match_not_found(match));
+    return body(db);
+  });
+}
+
 Result<std::unique_ptr<Queries>> Queries::open(const std::string& uri) {
   auto queries = std::make_unique<Queries>(uri);
   auto db = queries->acquire();
@@ -296,11 +317,7 @@ void Queries::release(std::unique_ptr<Database> db) {
 }
 
 Result<nlohmann::json> Queries::list_matches(const MatchFilter& filter, Page page) {
-  auto leased = acquire();
-  if (!leased) return tl::unexpected(leased.error());
-  Lease lease(*this, std::move(*leased));
-  auto& db = *lease;
-  try {
+  return with_connection<nlohmann::json>([&](Database& db) -> Result<nlohmann::json> {
     // Read both statements from one snapshot, so total matches the page.
     ReadSnapshot snapshot(db);
     const std::string where =
@@ -325,68 +342,40 @@ Result<nlohmann::json> Queries::list_matches(const MatchFilter& filter, Page pag
     json items = json::array();
     while (rows.executeStep()) items.push_back(match_row(rows));
     return page_of(std::move(items), total, page);
-  } catch (const std::exception& e) {
-    return tl::unexpected(internal(e));
-  }
+  });
 }
 
 Result<nlohmann::json> Queries::match(std::int64_t id) {
-  auto leased = acquire();
-  if (!leased) return tl::unexpected(leased.error());
-  Lease lease(*this, std::move(*leased));
-  auto& db = *lease;
-  try {
+  return with_connection<nlohmann::json>([&](Database& db) -> Result<nlohmann::json> {
     auto& row = db.statement(fmt::format("SELECT {} FROM matches WHERE id = ?", kMatchColumns));
     row.bind(1, id);
     if (!row.executeStep()) return tl::unexpected(match_not_found(id));
     return match_row(row);
-  } catch (const std::exception& e) {
-    return tl::unexpected(internal(e));
-  }
+  });
 }
 
 Result<std::int64_t> Queries::matches_running() {
-  auto leased = acquire();
-  if (!leased) return tl::unexpected(leased.error());
-  Lease lease(*this, std::move(*leased));
-  auto& db = *lease;
-  try {
+  return with_connection<std::int64_t>([&](Database& db) -> Result<std::int64_t> {
     auto& count =
         db.statement("SELECT COUNT(*) FROM matches WHERE status IN ('starting', 'running')");
     count.executeStep();
     return count.getColumn(0).getInt64();
-  } catch (const std::exception& e) {
-    return tl::unexpected(internal(e));
-  }
+  });
 }
 
 Result<nlohmann::json> Queries::robots(std::int64_t match) {
-  auto leased = acquire();
-  if (!leased) return tl::unexpected(leased.error());
-  Lease lease(*this, std::move(*leased));
-  auto& db = *lease;
-  try {
-    ReadSnapshot snapshot(db);
-    if (!match_exists(db, match)) return tl::unexpected(match_not_found(match));
+  return with_match<nlohmann::json>(match, [&](Database& db) -> Result<nlohmann::json> {
     auto& rows = db.statement(fmt::format(
         "SELECT {} FROM robots WHERE match_id = ? ORDER BY side = 'right', unum", kRobotColumns));
     rows.bind(1, match);
     json items = json::array();
     while (rows.executeStep()) items.push_back(robot_row(rows));
     return json{{"items", std::move(items)}};
-  } catch (const std::exception& e) {
-    return tl::unexpected(internal(e));
-  }
+  });
 }
 
 Result<nlohmann::json> Queries::robot(std::int64_t match, const std::string& robot) {
-  auto leased = acquire();
-  if (!leased) return tl::unexpected(leased.error());
-  Lease lease(*this, std::move(*leased));
-  auto& db = *lease;
-  try {
-    ReadSnapshot snapshot(db);
-    if (!match_exists(db, match)) return tl::unexpected(match_not_found(match));
+  return with_match<nlohmann::json>(match, [&](Database& db) -> Result<nlohmann::json> {
     const auto id = RobotId::parse(robot);
     const StoreError not_found{kRobotNotFound,
                                fmt::format("no robot {} in match {}", robot, match)};
@@ -398,19 +387,11 @@ Result<nlohmann::json> Queries::robot(std::int64_t match, const std::string& rob
     row.bind(3, id->unum);
     if (!row.executeStep()) return tl::unexpected(not_found);
     return robot_row(row);
-  } catch (const std::exception& e) {
-    return tl::unexpected(internal(e));
-  }
+  });
 }
 
 Result<nlohmann::json> Queries::tasks(std::int64_t match, const TaskFilter& filter, Page page) {
-  auto leased = acquire();
-  if (!leased) return tl::unexpected(leased.error());
-  Lease lease(*this, std::move(*leased));
-  auto& db = *lease;
-  try {
-    ReadSnapshot snapshot(db);
-    if (!match_exists(db, match)) return tl::unexpected(match_not_found(match));
+  return with_match<nlohmann::json>(match, [&](Database& db) -> Result<nlohmann::json> {
     const std::string where =
         " WHERE match_id = :match AND (:side IS NULL OR side = :side) "
         "AND (:status IS NULL OR status = :status)";
@@ -432,19 +413,11 @@ Result<nlohmann::json> Queries::tasks(std::int64_t match, const TaskFilter& filt
     while (rows.executeStep()) items.push_back(task_row(rows, match));
     for (auto& task : items) add_task_events(db, match, task);
     return page_of(std::move(items), total, page);
-  } catch (const std::exception& e) {
-    return tl::unexpected(internal(e));
-  }
+  });
 }
 
 Result<nlohmann::json> Queries::task(std::int64_t match, int task) {
-  auto leased = acquire();
-  if (!leased) return tl::unexpected(leased.error());
-  Lease lease(*this, std::move(*leased));
-  auto& db = *lease;
-  try {
-    ReadSnapshot snapshot(db);
-    if (!match_exists(db, match)) return tl::unexpected(match_not_found(match));
+  return with_match<nlohmann::json>(match, [&](Database& db) -> Result<nlohmann::json> {
     auto& row = db.statement(
         fmt::format("SELECT {} FROM tasks WHERE match_id = ? AND id = ?", kTaskColumns));
     row.bind(1, match);
@@ -456,9 +429,7 @@ Result<nlohmann::json> Queries::task(std::int64_t match, int task) {
     json item = task_row(row, match);
     add_task_events(db, match, item);
     return item;
-  } catch (const std::exception& e) {
-    return tl::unexpected(internal(e));
-  }
+  });
 }
 
 std::vector<std::string> Queries::history_columns(HistoryKind kind) {
@@ -475,13 +446,7 @@ Result<nlohmann::json> Queries::history(std::int64_t match, HistoryKind kind,
           StoreError{kRobotNotFound, fmt::format("no robot {} in match {}", *filter.robot, match)});
     }
   }
-  auto leased = acquire();
-  if (!leased) return tl::unexpected(leased.error());
-  Lease lease(*this, std::move(*leased));
-  auto& db = *lease;
-  try {
-    ReadSnapshot snapshot(db);
-    if (!match_exists(db, match)) return tl::unexpected(match_not_found(match));
+  return with_match<nlohmann::json>(match, [&](Database& db) -> Result<nlohmann::json> {
     const auto& table = history_table(kind);
     // Only the filters given appear in the SQL, so SQLite can pick the index
     // that fits (by robot, by kind, by cycle); each combination is prepared
@@ -519,9 +484,7 @@ Result<nlohmann::json> Queries::history(std::int64_t match, HistoryKind kind,
     json items = json::array();
     while (rows.executeStep()) items.push_back(history_row(kind, rows));
     return page_of(std::move(items), total, page);
-  } catch (const std::exception& e) {
-    return tl::unexpected(internal(e));
-  }
+  });
 }
 
 Result<std::string> Queries::history_csv(std::int64_t match, HistoryKind kind,
@@ -532,11 +495,7 @@ Result<std::string> Queries::history_csv(std::int64_t match, HistoryKind kind,
 }
 
 Result<nlohmann::json> Queries::summary(std::int64_t match) {
-  auto leased = acquire();
-  if (!leased) return tl::unexpected(leased.error());
-  Lease lease(*this, std::move(*leased));
-  auto& db = *lease;
-  try {
+  return with_connection<nlohmann::json>([&](Database& db) -> Result<nlohmann::json> {
     ReadSnapshot snapshot(db);
     auto& head = db.statement(
         "SELECT status, left_score, right_score, cycle, telemetry_dropped FROM matches "
@@ -646,9 +605,7 @@ Result<nlohmann::json> Queries::summary(std::int64_t match) {
         {"stored", stored.getColumn(0).getInt64()},
         {"dropped", manager_dropped + agent_dropped.getColumn(0).getInt64()}};
     return out;
-  } catch (const std::exception& e) {
-    return tl::unexpected(internal(e));
-  }
+  });
 }
 
 }  // namespace hamr::server::store

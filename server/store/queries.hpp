@@ -109,6 +109,14 @@ class Queries {
   class Lease;
   [[nodiscard]] Result<std::unique_ptr<Database>> acquire();
   void release(std::unique_ptr<Database> db);
+  // Runs body(Database&) -> Result<T> on a pooled connection; an exception
+  // from SQLite becomes kInternal.
+  template <class T, class Body>
+  [[nodiscard]] Result<T> with_connection(Body&& body);
+  // The same inside one read snapshot, after checking that `match` exists
+  // (kMatchNotFound otherwise).
+  template <class T, class Body>
+  [[nodiscard]] Result<T> with_match(std::int64_t match, Body&& body);
 
   std::string uri_;
   std::mutex mutex_;
