@@ -288,6 +288,40 @@ void BM_SummaryStoppedMatch(benchmark::State& state) {
 }
 BENCHMARK(BM_SummaryStoppedMatch)->Unit(benchmark::kMillisecond);
 
+// GET /matches: the first page of 100 of 200 matches, each with a full
+// normalised config.
+void BM_ListMatches(benchmark::State& state) {
+  TempDb db("hamr-list-bench");
+  auto writer = TelemetryWriter::open(db.path()).value();
+  const json config = json::parse(R"({
+    "server":{"kind":"embedded","host":"127.0.0.1","synch_mode":true,"half_time":300,
+              "seed":12345,"options":{"server::auto_mode":"true","server::nr_extra_halfs":"0"}},
+    "left":{"name":"HAMR","architecture":"hamr","players":11,
+            "options":{"formation":"4-4-2","comm_layers":["coordinator","sequencer"]}},
+    "right":{"name":"Reactive","architecture":"reactive","players":11,"options":{}}})");
+  writer
+      ->call([&](Recorder& r) {
+        for (int i = 0; i < 200; ++i) {
+          NewMatch m;
+          m.config = config;
+          m.seed = 12345;
+          m.left_name = "HAMR";
+          m.left_architecture = "hamr";
+          m.right_name = "Reactive";
+          m.right_architecture = "reactive";
+          (void)r.create_match(m).value();
+        }
+        return 0;
+      })
+      .get();
+  auto queries = Queries::open(db.path()).value();
+  for (auto _ : state) {
+    auto page = queries->list_matches({}, Page{.limit = 100});
+    benchmark::DoNotOptimize(page);
+  }
+}
+BENCHMARK(BM_ListMatches)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

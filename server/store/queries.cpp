@@ -51,14 +51,14 @@ constexpr const char* kMatchColumns =
     "left_score, right_name, right_architecture, right_score, cycle, play_mode, error, "
     "player_port, trainer_port, coach_port";
 
-json match_row(SQLite::Statement& row) {
-  return json{
+// The match item of a row of kMatchColumns, with its parsed config.
+json match_row(SQLite::Statement& row, json config) {
+  json item{
       {"id", row.getColumn(0).getInt64()},
       {"status", row.getColumn(1).getString()},
       {"created_at", row.getColumn(2).getString()},
       {"started_at", nullable_text(row.getColumn(3))},
       {"ended_at", nullable_text(row.getColumn(4))},
-      {"config", json_text(row.getColumn(5))},
       {"left",
        {{"name", row.getColumn(6).getString()},
         {"architecture", row.getColumn(7).getString()},
@@ -75,6 +75,9 @@ json match_row(SQLite::Statement& row) {
         {"trainer", nullable_int(row.getColumn(16))},
         {"coach", nullable_int(row.getColumn(17))}}},
   };
+  // Assigned, not listed above: an initializer list would copy the config.
+  item["config"] = std::move(config);
+  return item;
 }
 
 constexpr const char* kRobotColumns =
@@ -286,6 +289,18 @@ Result<T> Queries::with_match(std::int64_t match, Body&& body) {
   });
 }
 
+json Queries::config_of(std::int64_t id, const char* text) {
+  {
+    std::lock_guard lock(configs_mutex_);
+    if (const auto found = configs_.find(id); found != configs_.end()) return found->second;
+  }
+  json config = json::parse(text, nullptr, false);
+  std::lock_guard lock(configs_mutex_);
+  if (configs_.size() >= kConfigCacheSize) configs_.clear();
+  configs_.emplace(id, config);
+  return config;
+}
+
 Result<std::unique_ptr<Queries>> Queries::open(const std::string& uri) {
   auto queries = std::make_unique<Queries>(uri);
   auto db = queries->acquire();
@@ -340,7 +355,10 @@ Result<nlohmann::json> Queries::list_matches(const MatchFilter& filter, Page pag
     rows.bind(":limit", page.limit);
     rows.bind(":offset", page.offset);
     json items = json::array();
-    while (rows.executeStep()) items.push_back(match_row(rows));
+    while (rows.executeStep()) {
+      const auto id = rows.getColumn(0).getInt64();
+      items.push_back(match_row(rows, config_of(id, rows.getColumn(5).getText())));
+    }
     return page_of(std::move(items), total, page);
   });
 }
@@ -350,7 +368,7 @@ Result<nlohmann::json> Queries::match(std::int64_t id) {
     auto& row = db.statement(fmt::format("SELECT {} FROM matches WHERE id = ?", kMatchColumns));
     row.bind(1, id);
     if (!row.executeStep()) return tl::unexpected(match_not_found(id));
-    return match_row(row);
+    return match_row(row, config_of(id, row.getColumn(5).getText()));
   });
 }
 

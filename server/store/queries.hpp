@@ -5,6 +5,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -53,7 +54,8 @@ struct HistoryFilter {
 // Thread-safe: any number of HTTP threads call it concurrently, also while
 // the TelemetryWriter writes. Each call borrows a read-only connection from a
 // pool (WAL lets readers and the one writer run together); the pool grows to
-// the number of concurrent callers. Never throws.
+// the number of concurrent callers. A match's config never changes, so each
+// is parsed once and kept (at most kConfigCacheSize of them). Never throws.
 class Queries {
  public:
   // Prepares read access to the database at `uri` (a TelemetryWriter::uri(),
@@ -118,9 +120,16 @@ class Queries {
   template <class T, class Body>
   [[nodiscard]] Result<T> with_match(std::int64_t match, Body&& body);
 
+  // The parsed config of match `id`, whose stored text is `text`.
+  [[nodiscard]] nlohmann::json config_of(std::int64_t id, const char* text);
+
+  static constexpr std::size_t kConfigCacheSize = 4096;
+
   std::string uri_;
   std::mutex mutex_;
   std::vector<std::unique_ptr<Database>> idle_;
+  std::mutex configs_mutex_;
+  std::unordered_map<std::int64_t, nlohmann::json> configs_;
 };
 
 }  // namespace hamr::server::store

@@ -45,6 +45,21 @@ TEST_F(QueriesTest, MatchObjectHasTheContractShape) {
   EXPECT_EQ(missing.error(), (StoreError{kMatchNotFound, "no match 42"}));
 }
 
+// Configs are parsed once and kept per match: a warm cache must still give
+// every match its own.
+TEST_F(QueriesTest, ListAndMatchGiveEachMatchItsOwnConfig) {
+  create_match("Alpha", "reactive", "Beta", "reactive", 1);
+  ASSERT_TRUE(queries_->match(match_));
+  for (int pass = 0; pass < 2; ++pass) {
+    auto list = queries_->list_matches({}, Page{});
+    ASSERT_TRUE(list);
+    ASSERT_EQ((*list)["items"].size(), 2U);
+    EXPECT_EQ((*list)["items"][0]["config"]["left"]["name"], "Alpha");
+    EXPECT_EQ((*list)["items"][1]["config"]["left"]["name"], "HAMR");
+  }
+  EXPECT_EQ((*queries_->match(2))["config"]["right"]["name"], "Beta");
+}
+
 TEST_F(QueriesTest, ListMatchesFiltersAndPages) {
   create_match("Alpha", "reactive", "HAMR", "hamr", 1);                  // 2
   const auto third = create_match("Alpha", "reactive", "Beta", "reactive", 1);  // 3
