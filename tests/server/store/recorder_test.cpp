@@ -345,12 +345,7 @@ TEST_F(RecorderTest, UpdateMatchStoresLeasedPorts) {
 
 TEST_F(RecorderTest, CloseUnstartedRobotsEndsOnlyThoseThatNeverRan) {
   const auto failed = writer_->call([&](Recorder& r) -> Result<std::int64_t> {
-    NewMatch row;
-    row.config = json::object();
-    row.left_name = "A";
-    row.left_architecture = "hamr";
-    row.right_name = "B";
-    row.right_architecture = "hamr";
+    const NewMatch row = testing::new_match("A", "hamr", "B", "hamr");
     auto id = r.create_match(row);
     if (!id) return id;
     EXPECT_TRUE(r.add_robot(*id, {RobotId{"left", 1}, "A", true}));

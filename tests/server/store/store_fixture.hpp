@@ -13,6 +13,16 @@
 
 namespace hamr::server::store::testing {
 
+// A match of the two teams with an empty config and no ports.
+inline NewMatch new_match(const std::string& left, const std::string& left_architecture,
+                          const std::string& right, const std::string& right_architecture) {
+  return NewMatch{.config = nlohmann::json::object(),
+                  .left_name = left,
+                  .left_architecture = left_architecture,
+                  .right_name = right,
+                  .right_architecture = right_architecture};
+}
+
 // An in-memory store (writer + queries) with one match whose 2×`robots`
 // robot slots exist and have a running process. Tests submit lines, flush,
 // then query.

@@ -37,12 +37,7 @@ struct SmallStore {
     writer = std::move(*opened);
     match = writer
                 ->call([](Recorder& r) -> Result<std::int64_t> {
-                  NewMatch m;
-                  m.config = json::object();
-                  m.left_name = "HAMR";
-                  m.left_architecture = "hamr";
-                  m.right_name = "Other";
-                  m.right_architecture = "reactive";
+                  const NewMatch m = testing::new_match("HAMR", "hamr", "Other", "reactive");
                   auto id = r.create_match(m);
                   if (!id) return id;
                   if (auto added = r.add_robot(*id, {RobotId{"left", 1}, "HAMR", false}); !added) {
@@ -167,12 +162,7 @@ TEST(TelemetryWriterTest, DestructorCommitsWhatIsQueued) {
                                         WriterOptions{.batch_window = std::chrono::hours(1)});
     ASSERT_TRUE(writer);
     (*writer)->call([](Recorder& r) {
-      NewMatch m;
-      m.config = json::object();
-      m.left_name = "A";
-      m.left_architecture = "hamr";
-      m.right_name = "B";
-      m.right_architecture = "hamr";
+      const NewMatch m = testing::new_match("A", "hamr", "B", "hamr");
       EXPECT_TRUE(r.create_match(m));
       EXPECT_TRUE(r.add_robot(1, {RobotId{"left", 1}, "A", false}));
     }).get();
@@ -207,12 +197,7 @@ TEST(TelemetryWriterTest, SigkillKeepsEveryCommittedBatch) {
     if (!writer) ::_exit(2);
     auto made = (*writer)
                     ->call([](Recorder& r) {
-                      NewMatch m;
-                      m.config = json::object();
-                      m.left_name = "A";
-                      m.left_architecture = "hamr";
-                      m.right_name = "B";
-                      m.right_architecture = "hamr";
+                      const NewMatch m = testing::new_match("A", "hamr", "B", "hamr");
                       return r.create_match(m).and_then([&](std::int64_t id) {
                         return r.add_robot(id, {RobotId{"left", 1}, "A", false});
                       });
