@@ -23,6 +23,10 @@ std::optional<double> number(const Value& value) { return value.as_double(); }
 
 // Bytes of monitor datagrams the kernel may queue (capped by rmem_max).
 constexpr int kReceiveBuffer = 4 * 1024 * 1024;
+// close() delivers at most this many queued datagrams: the receive buffer
+// holds fewer (a show message is well over 1 KiB), and a server that is
+// still running keeps sending, so draining "while available" may not end.
+constexpr int kMaxDrainedOnClose = kReceiveBuffer / 1024;
 
 // A show player's state word: "0", or hexadecimal "0x9" as hamr-sim and
 // rcssserver write it.
@@ -317,7 +321,9 @@ void MonitorClient::close() {
     boost::system::error_code ignored;
     // Frames the server sent before it went away are already queued here;
     // they are the end of the match, so deliver them before closing.
-    while (self->connected_ && self->socket_.is_open() && self->socket_.available(ignored) > 0) {
+    for (int drained = 0; drained < kMaxDrainedOnClose && self->connected_ &&
+                          self->socket_.is_open() && self->socket_.available(ignored) > 0;
+         ++drained) {
       const std::size_t bytes =
           self->socket_.receive_from(asio::buffer(self->buffer_), self->from_, 0, ignored);
       if (ignored) {

@@ -1,9 +1,16 @@
 #include "server/match/monitor_client.hpp"
 
+#include <cstdlib>
+#include <future>
+#include <memory>
+#include <thread>
+
 #include <boost/asio/ip/udp.hpp>
+#include <boost/asio/post.hpp>
 #include <boost/asio/strand.hpp>
 #include <gtest/gtest.h>
 
+#include "server/match/trainer_client.hpp"
 #include "tests/server/match/hamr_sim_process.hpp"
 
 namespace hamr::server::match {
@@ -65,6 +72,44 @@ TEST(MonitorClientTest, GivesUpWhenNobodyAnswers) {
   ASSERT_TRUE(run_until(io, [&] { return connected.has_value(); }, 5s));
   EXPECT_FALSE(connected->empty());
   EXPECT_EQ(monitor->frames(), 0U);
+}
+
+// Regression: close() drained "while a datagram is available", which never
+// ends while a server keeps sending (a synchronous hamr-sim without players
+// runs as fast as it can once kicked off): the test hung in close().
+TEST(MonitorClientTest, CloseEndsWhileTheServerKeepsSending) {
+  HamrSimProcess sim;
+  ASSERT_TRUE(sim.start());
+  asio::io_context io;
+  auto strand = asio::make_strand(io);
+  std::size_t frames = 0;
+  auto monitor = MonitorClient::create(
+      strand, MonitorClient::Options{"127.0.0.1", sim.player_port, 100ms, 50},
+      [&](const Frame&) { ++frames; }, [](const std::string&) {});
+  monitor->start();
+  auto trainer = TrainerClient::create(
+      strand, TrainerClient::Options{"127.0.0.1", sim.trainer_port, 100ms, 50},
+      [](const std::string&) {});
+  trainer->send("(start)");
+  trainer->start();
+  ASSERT_TRUE(run_until(io, [&] { return frames > 200; }));
+  monitor->close();
+  trainer->close();
+  // Runs after close()'s own handler on the same strand.
+  auto closed = std::make_shared<std::promise<void>>();
+  asio::post(strand, [closed] { closed->set_value(); });
+  std::thread runner([&io] {
+    io.restart();
+    io.run_for(std::chrono::seconds(30));
+  });
+  const bool done = closed->get_future().wait_for(20s) == std::future_status::ready;
+  if (!done) {
+    // The io thread is stuck in close(): nothing can join it.
+    ADD_FAILURE() << "close() did not return while the server kept sending";
+    std::_Exit(1);
+  }
+  io.stop();
+  runner.join();
 }
 
 }  // namespace
