@@ -2,6 +2,7 @@
 #include <utility>
 
 #include "server/api/handlers/handlers.hpp"
+#include "server/api/handlers/match_route.hpp"
 #include "server/api/handlers/request_context.hpp"
 #include "server/net/responses.hpp"
 
@@ -12,24 +13,20 @@ namespace http = boost::beast::http;
 namespace {
 
 net::RouteHandler history_handler(MatchService& service, store::HistoryKind kind) {
-  return [&service, kind](const net::RouteContext& context) {
-    auto id = match_id(context);
-    if (!id) {
-      return error_response(id.error());
-    }
+  return on_match([&service, kind](std::int64_t id, const net::RouteContext& context) {
     auto history = parse_history_query(query(context), kind);
     if (!history) {
       return error_response(history.error());
     }
     if (history->csv) {
-      auto csv = service.history_csv(*id, kind, *history);
+      auto csv = service.history_csv(id, kind, *history);
       if (!csv) {
         return error_response(csv.error());
       }
       return net::text_response(http::status::ok, std::move(*csv), "text/csv; charset=utf-8");
     }
-    return render(service.history(*id, kind, *history), http::status::ok);
-  };
+    return render(service.history(id, kind, *history), http::status::ok);
+  });
 }
 
 }  // namespace
@@ -46,16 +43,7 @@ std::vector<Route> history_routes(MatchService& service) {
                       history_handler(service, kind)});
   }
   routes.push_back({http::verb::get, "/api/v1/matches/{id}/summary", Access::Read,
-                    [&service](const net::RouteContext& context) {
-                      auto id = match_id(context);
-                      if (!id) {
-                        return error_response(id.error());
-                      }
-                      if (auto none = parse_no_query(query(context)); !none) {
-                        return error_response(none.error());
-                      }
-                      return render(service.summary(*id), http::status::ok);
-                    }});
+                    match_resource([&service](std::int64_t id) { return service.summary(id); })});
   return routes;
 }
 

@@ -1,4 +1,5 @@
 #include "server/api/handlers/handlers.hpp"
+#include "server/api/handlers/match_route.hpp"
 #include "server/api/handlers/request_context.hpp"
 #include "server/api/match_request.hpp"
 
@@ -29,24 +30,11 @@ std::vector<Route> match_routes(MatchService& service) {
                       return render(service.list_matches(*list), http::status::ok);
                     }});
   routes.push_back({http::verb::get, "/api/v1/matches/{id}", Access::Read,
-                    [&service](const net::RouteContext& context) {
-                      auto id = match_id(context);
-                      if (!id) {
-                        return error_response(id.error());
-                      }
-                      if (auto none = parse_no_query(query(context)); !none) {
-                        return error_response(none.error());
-                      }
-                      return render(service.match(*id), http::status::ok);
-                    }});
+                    match_resource([&service](std::int64_t id) { return service.match(id); })});
   routes.push_back({http::verb::post, "/api/v1/matches/{id}/stop", Access::Write,
-                    [&service](const net::RouteContext& context) {
-                      auto id = match_id(context);
-                      if (!id) {
-                        return error_response(id.error());
-                      }
-                      return render(service.stop_match(*id), http::status::accepted);
-                    }});
+                    on_match([&service](std::int64_t id, const net::RouteContext&) {
+                      return render(service.stop_match(id), http::status::accepted);
+                    })});
   return routes;
 }
 
