@@ -4,25 +4,12 @@
 
 #include <algorithm>
 
+#include "tests/cli/watch/crafted_frame.hpp"
+
 namespace hamr::cli::watch {
 namespace {
 
 using nlohmann::json;
-
-// Both goalies, a two-digit left player, players on each half, a right
-// player off the pitch (clamped to the corner) and the ball just right of
-// the halfway line.
-json crafted_frame() {
-  return json::parse(R"({"type":"frame","match":1,"cycle":123,"play_mode":"play_on",
-    "score":{"left":1,"right":0},"ball":{"x":1.2,"y":-3.4,"vx":0.1,"vy":0.0},
-    "players":[
-      {"side":"left","unum":1,"x":-50.0,"y":0.0,"body":0.0,"neck":0.0,"goalie":true,"stamina":8000.0},
-      {"side":"left","unum":10,"x":-10.0,"y":-20.0,"goalie":false},
-      {"side":"left","unum":7,"x":20.0,"y":15.0,"goalie":false},
-      {"side":"right","unum":1,"x":50.0,"y":1.0,"goalie":true},
-      {"side":"right","unum":9,"x":-30.0,"y":10.0,"goalie":false},
-      {"side":"right","unum":11,"x":53.5,"y":36.0,"goalie":false}]})");
-}
 
 TEST(FieldRendererTest, PlainGolden) {
   EXPECT_EQ(FieldRenderer().render(crafted_frame(), false),

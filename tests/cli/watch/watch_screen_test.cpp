@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "cli/watch/field_renderer.hpp"
+#include "tests/cli/watch/crafted_frame.hpp"
+
 namespace hamr::cli::watch {
 namespace {
 
@@ -13,18 +16,6 @@ json match_object() {
     "play_mode":"play_on"})");
 }
 
-json frame() {
-  return json::parse(R"({"type":"frame","match":1,"cycle":123,"play_mode":"play_on",
-    "score":{"left":1,"right":0},"ball":{"x":1.2,"y":-3.4,"vx":0.1,"vy":0.0},
-    "players":[
-      {"side":"left","unum":1,"x":-50.0,"y":0.0,"goalie":true},
-      {"side":"left","unum":10,"x":-10.0,"y":-20.0,"goalie":false},
-      {"side":"left","unum":7,"x":20.0,"y":15.0,"goalie":false},
-      {"side":"right","unum":1,"x":50.0,"y":1.0,"goalie":true},
-      {"side":"right","unum":9,"x":-30.0,"y":10.0,"goalie":false},
-      {"side":"right","unum":11,"x":53.5,"y":36.0,"goalie":false}]})");
-}
-
 json telemetry(const char* event) {
   return json{
       {"type", "telemetry"}, {"match", 1}, {"robot", "left-4"}, {"event", json::parse(event)}};
@@ -32,7 +23,7 @@ json telemetry(const char* event) {
 
 TEST(WatchScreenTest, ScreenGolden) {
   WatchScreen screen(1, match_object());
-  EXPECT_EQ(screen.apply(frame()), WatchScreen::Update::Frame);
+  EXPECT_EQ(screen.apply(crafted_frame()), WatchScreen::Update::Frame);
   EXPECT_EQ(screen.apply(telemetry(R"({"cycle":120,"event":"bid","own":false,"robot":4,"task":3,
       "team":"HAMR","unum":6,"utility":80})")),
             WatchScreen::Update::Other);
@@ -51,31 +42,7 @@ TEST(WatchScreenTest, ScreenGolden) {
       "kind":"mark","params":{"unum":9},"status":"awarded"}})"));
   EXPECT_EQ(screen.render(false),
             "match 1  running  HAMR 1 : 0 Reactive  play_on  cycle 123 (0:12)\n"
-            " +-------------------------------------+-------------------------------------+\n"
-            " |                                     |                                     |\n"
-            " |                                     |                                     |\n"
-            " |                                     |                                     |\n"
-            " |                                     |                                     |\n"
-            " |-----------+                  10     |                         +-----------|\n"
-            " |           |                         |                         |           |\n"
-            " |           |                         |                         |           |\n"
-            " |           |                         |                         |           |\n"
-            " |---+       |                     ....|....                     |       +---|\n"
-            "[|   |       |                   ...   |   ...                   |       |   |]\n"
-            "[|   |       |                  ..     |o    ..                  |       |   |]\n"
-            "[| G |       |                  .      |      .                  |       | g |]\n"
-            "[|   |       |                  ..     |     ..                  |       |   |]\n"
-            "[|   |       |                   ...   |   ...                   |       |   |]\n"
-            " |---+       |                     ....|....                     |       +---|\n"
-            " |           |   i                     |                         |           |\n"
-            " |           |                         |             7           |           |\n"
-            " |           |                         |                         |           |\n"
-            " |-----------+                         |                         +-----------|\n"
-            " |                                     |                                     |\n"
-            " |                                     |                                     |\n"
-            " |                                     |                                     |\n"
-            " |                                     |                                     |\n"
-            " +-------------------------------------+-------------------------------------+k\n"
+                + FieldRenderer().render(crafted_frame(), false) +
             "HAMR left: 1-11, G goalie   Reactive right: a-k, g goalie   o ball\n"
             "  120 left-4   bid    task 3 by 6 utility 80\n"
             "  131 left-4   award  task 3 to 6\n"
@@ -110,7 +77,7 @@ TEST(WatchScreenTest, FinalStatusEndsTheWatch) {
 
 TEST(WatchScreenTest, OtherMatchesAndUnshownEventsAreIgnored) {
   WatchScreen screen(1, match_object());
-  auto other = frame();
+  auto other = crafted_frame();
   other["match"] = 2;
   EXPECT_EQ(screen.apply(other), WatchScreen::Update::Ignored);
   EXPECT_EQ(screen.apply(telemetry(R"({"cycle":5,"event":"say","text":"c4Bid375"})")),
