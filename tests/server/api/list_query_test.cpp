@@ -2,16 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/server/api/error_details.hpp"
+
 namespace hamr::server::api {
 namespace {
-
-std::vector<std::string> fields(const ApiError& error) {
-  std::vector<std::string> names;
-  for (const auto& detail : error.details) {
-    names.push_back(detail.field);
-  }
-  return names;
-}
 
 TEST(ListQueryTest, PagingDefaultsAndBounds) {
   auto none = parse_match_list_query({});

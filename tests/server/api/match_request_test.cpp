@@ -9,28 +9,12 @@
 #include <fstream>
 #include <string>
 
+#include "tests/server/api/error_details.hpp"
+
 namespace hamr::server::api {
 namespace {
 
 using nlohmann::json;
-
-// The fields named in a refusal, in order.
-std::vector<std::string> fields(const ApiError& error) {
-  std::vector<std::string> names;
-  for (const auto& detail : error.details) {
-    names.push_back(detail.field);
-  }
-  return names;
-}
-
-std::string message_of(const ApiError& error, const std::string& field) {
-  for (const auto& detail : error.details) {
-    if (detail.field == field) {
-      return detail.message;
-    }
-  }
-  return "";
-}
 
 TEST(MatchRequestTest, EmptyBodyGetsTheContractDefaults) {
   auto config = parse_match_request(json::object(), 77);

@@ -2,18 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/server/api/error_details.hpp"
+
 namespace hamr::server::api {
 namespace {
 
 using nlohmann::json;
-
-std::vector<std::string> fields(const ApiError& error) {
-  std::vector<std::string> names;
-  for (const auto& detail : error.details) {
-    names.push_back(detail.field);
-  }
-  return names;
-}
 
 TEST(TaskRequestTest, MarkTaskBecomesTheAgentsInjectLine) {
   auto task = parse_task_request(
