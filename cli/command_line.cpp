@@ -153,8 +153,12 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
 
-  const auto add_match_id = [&v](CLI::App* command) {
+  // A subcommand of `parent` whose first positional is MATCH.
+  const auto add_match_command = [&v](CLI::App* parent, const std::string& command_name,
+                                      const std::string& description) {
+    auto* command = parent->add_subcommand(command_name, description);
     command->add_option("match", v.match, "Match id")->required()->check(CLI::PositiveNumber);
+    return command;
   };
   const auto add_paging = [&v](CLI::App* command) {
     return std::make_pair(
@@ -210,36 +214,30 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
           ->add_option("--architecture", v.architecture, "Only matches with this architecture")
           ->check(CLI::IsMember(kArchitectures));
   const auto match_paging = add_paging(match_list);
-  auto* match_show = match->add_subcommand("show", "Show one match");
-  add_match_id(match_show);
-  auto* match_stop = match->add_subcommand("stop", "Stop a match (its processes are ended)");
-  add_match_id(match_stop);
+  auto* match_show = add_match_command(match, "show", "Show one match");
+  auto* match_stop = add_match_command(match, "stop", "Stop a match (its processes are ended)");
 
   // robot ...
   auto* robot = app.add_subcommand("robot", "List, kill and restart robots; read their logs");
   robot->require_subcommand(1);
-  auto* robot_list = robot->add_subcommand("list", "List a match's robots");
-  add_match_id(robot_list);
-  const auto add_robot = [&v](CLI::App* command) {
+  auto* robot_list = add_match_command(robot, "list", "List a match's robots");
+  // A subcommand of `parent` on one robot: MATCH ROBOT.
+  const auto add_robot_command = [&](CLI::App* parent, const std::string& command_name,
+                                     const std::string& description) {
+    auto* command = add_match_command(parent, command_name, description);
     command->add_option("robot", v.robot_id, "Robot id, e.g. left-7")->required()->check(kRobotId);
+    return command;
   };
-  auto* robot_kill = robot->add_subcommand("kill", "Kill a robot's process (SIGKILL)");
-  add_match_id(robot_kill);
-  add_robot(robot_kill);
-  auto* robot_restart = robot->add_subcommand("restart", "Start a fresh process for a robot");
-  add_match_id(robot_restart);
-  add_robot(robot_restart);
-  auto* robot_log = robot->add_subcommand("log", "Print the end of a robot's stderr log");
-  add_match_id(robot_log);
-  add_robot(robot_log);
+  auto* robot_kill = add_robot_command(robot, "kill", "Kill a robot's process (SIGKILL)");
+  auto* robot_restart = add_robot_command(robot, "restart", "Start a fresh process for a robot");
+  auto* robot_log = add_robot_command(robot, "log", "Print the end of a robot's stderr log");
   auto* tail =
       robot_log->add_option("--tail", v.tail, "Lines (default 200)")->check(CLI::PositiveNumber);
 
   // task ...
   auto* task = app.add_subcommand("task", "Inject, list, show and cancel tasks");
   task->require_subcommand(1);
-  auto* task_inject = task->add_subcommand("inject", "Hand a task to a team's live robots");
-  add_match_id(task_inject);
+  auto* task_inject = add_match_command(task, "inject", "Hand a task to a team's live robots");
   task_inject->add_option("--side", v.side, "Team side")->required()->check(CLI::IsMember(kSides));
   task_inject->add_option("--kind", v.kind, "Task kind")
       ->required()
@@ -261,26 +259,24 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
       task_inject
           ->add_option("--robot", v.target_robot, "Hand it to this robot only (it spreads it)")
           ->check(kRobotId);
-  auto* task_list = task->add_subcommand("list", "List a match's tasks");
-  add_match_id(task_list);
+  auto* task_list = add_match_command(task, "list", "List a match's tasks");
   auto* task_side =
       task_list->add_option("--side", v.side, "Only this side")->check(CLI::IsMember(kSides));
   auto* task_status = task_list->add_option("--status", v.status, "Only tasks in this status")
                           ->check(CLI::IsMember(kTaskStatuses));
-  const auto add_task_id = [&v](CLI::App* command) {
+  // A subcommand of `parent` on one task: MATCH TASK.
+  const auto add_task_command = [&](CLI::App* parent, const std::string& command_name,
+                                    const std::string& description) {
+    auto* command = add_match_command(parent, command_name, description);
     command->add_option("task", v.task, "Task id")->required()->check(CLI::PositiveNumber);
+    return command;
   };
-  auto* task_show = task->add_subcommand("show", "Show a task and its state changes");
-  add_match_id(task_show);
-  add_task_id(task_show);
-  auto* task_cancel = task->add_subcommand("cancel", "Cancel a task");
-  add_match_id(task_cancel);
-  add_task_id(task_cancel);
+  auto* task_show = add_task_command(task, "show", "Show a task and its state changes");
+  auto* task_cancel = add_task_command(task, "cancel", "Cancel a task");
 
   // history, summary, health, watch
-  auto* history = app.add_subcommand(
-      "history", "A match's recorded events, utilities, bids, awards or messages");
-  add_match_id(history);
+  auto* history = add_match_command(
+      &app, "history", "A match's recorded events, utilities, bids, awards or messages");
   history->add_option("kind", v.history_kind, "events, utilities, bids, awards or messages")
       ->required()
       ->check(CLI::IsMember(std::vector<std::string>(std::begin(render::kHistoryKinds),
@@ -298,11 +294,9 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
   const auto history_paging = add_paging(history);
   history->add_flag("--csv", v.csv, "CSV with a header row instead of a table");
 
-  auto* summary = app.add_subcommand("summary", "A match's score, messages, tasks and kills");
-  add_match_id(summary);
+  auto* summary = add_match_command(&app, "summary", "A match's score, messages, tasks and kills");
   auto* health = app.add_subcommand("health", "Is the manager up?");
-  auto* watch = app.add_subcommand("watch", "Live view of a match: field, score, auction");
-  add_match_id(watch);
+  auto* watch = add_match_command(&app, "watch", "Live view of a match: field, score, auction");
   watch->add_option("--frames", v.frames, "Stop after this many frames")
       ->check(CLI::PositiveNumber);
   watch->add_flag("--plain", v.plain,
