@@ -16,12 +16,6 @@ namespace {
 
 using nlohmann::json;
 
-StoreError internal(const std::exception& e) { return StoreError{kInternal, e.what()}; }
-
-StoreError match_not_found(std::int64_t match) {
-  return StoreError{kMatchNotFound, fmt::format("no match {}", match)};
-}
-
 json nullable_text(const SQLite::Column& column) {
   return column.isNull() ? json(nullptr) : json(column.getString());
 }
@@ -395,8 +389,7 @@ Result<nlohmann::json> Queries::robots(std::int64_t match) {
 Result<nlohmann::json> Queries::robot(std::int64_t match, const std::string& robot) {
   return with_match<nlohmann::json>(match, [&](Database& db) -> Result<nlohmann::json> {
     const auto id = RobotId::parse(robot);
-    const StoreError not_found{kRobotNotFound,
-                               fmt::format("no robot {} in match {}", robot, match)};
+    const StoreError not_found = robot_not_found(match, robot);
     if (!id) return tl::unexpected(not_found);
     auto& row = db.statement(fmt::format(
         "SELECT {} FROM robots WHERE match_id = ? AND side = ? AND unum = ?", kRobotColumns));
@@ -460,8 +453,7 @@ Result<nlohmann::json> Queries::history(std::int64_t match, HistoryKind kind,
   if (filter.robot) {
     robot = RobotId::parse(*filter.robot);
     if (!robot) {
-      return tl::unexpected(
-          StoreError{kRobotNotFound, fmt::format("no robot {} in match {}", *filter.robot, match)});
+      return tl::unexpected(robot_not_found(match, *filter.robot));
     }
   }
   return with_match<nlohmann::json>(match, [&](Database& db) -> Result<nlohmann::json> {

@@ -31,8 +31,6 @@ std::string now_utc() {
 
 std::string stamp(const std::string& value) { return value == "now" ? now_utc() : value; }
 
-StoreError internal(const std::exception& e) { return StoreError{kInternal, e.what()}; }
-
 // Binds the value, or NULL when unset; `key` is a 1-based index or a ":name".
 template <class Key, class T>
 void bind_optional(SQLite::Statement& statement, Key key, const std::optional<T>& value) {
@@ -160,7 +158,7 @@ Result<void> Recorder::update_match(std::int64_t match, const MatchUpdate& updat
     bind_optional(statement, ":coach_port", update.coach_port);
     statement.bind(":id", match);
     if (statement.exec() == 0) {
-      return tl::unexpected(StoreError{kMatchNotFound, fmt::format("no match {}", match)});
+      return tl::unexpected(match_not_found(match));
     }
     if (update.status && *update.status != "starting" && *update.status != "running") {
       messages_.forget(match);
@@ -186,7 +184,7 @@ Result<int> Recorder::close_unstarted_robots(std::int64_t match) {
 Result<void> Recorder::add_robot(std::int64_t match, const NewRobot& robot) {
   try {
     if (!match_exists(match)) {
-      return tl::unexpected(StoreError{kMatchNotFound, fmt::format("no match {}", match)});
+      return tl::unexpected(match_not_found(match));
     }
     auto& upsert = db_.statement(
         "INSERT INTO robots (match_id, side, unum, team, goalie) VALUES (?, ?, ?, ?, ?) "
@@ -209,8 +207,7 @@ Result<void> Recorder::robot_started(std::int64_t match, const RobotId& robot, i
                                      int cycle) {
   try {
     if (!robot_exists({match, robot.side, robot.unum})) {
-      return tl::unexpected(
-          StoreError{kRobotNotFound, fmt::format("no robot {} in match {}", robot.str(), match)});
+      return tl::unexpected(robot_not_found(match, robot.str()));
     }
     auto& runs = db_.statement(
         "SELECT COUNT(*) FROM robot_runs WHERE match_id = ? AND side = ? AND unum = ?");
@@ -254,8 +251,7 @@ Result<void> Recorder::robot_exited(std::int64_t match, const RobotId& robot,
                                     const ProcessExit& exit) {
   try {
     if (!robot_exists({match, robot.side, robot.unum})) {
-      return tl::unexpected(
-          StoreError{kRobotNotFound, fmt::format("no robot {} in match {}", robot.str(), match)});
+      return tl::unexpected(robot_not_found(match, robot.str()));
     }
     auto& update = db_.statement(
         "UPDATE robots SET state = :state, pid = NULL, exit_code = :code, exit_signal = :signal, "
@@ -316,7 +312,7 @@ Result<void> Recorder::robot_exited(std::int64_t match, const RobotId& robot,
 Result<int> Recorder::create_task(std::int64_t match, const NewTask& task) {
   try {
     if (!match_exists(match)) {
-      return tl::unexpected(StoreError{kMatchNotFound, fmt::format("no match {}", match)});
+      return tl::unexpected(match_not_found(match));
     }
     if (task.side != "left" && task.side != "right") {
       return tl::unexpected(StoreError{kBadRequest, fmt::format("no side {}", task.side)});
@@ -408,7 +404,7 @@ void Recorder::store_event(std::int64_t match, const RobotId& robot, const std::
 Result<void> Recorder::add_event(std::int64_t match, const NewEvent& event) {
   try {
     if (!match_exists(match)) {
-      return tl::unexpected(StoreError{kMatchNotFound, fmt::format("no match {}", match)});
+      return tl::unexpected(match_not_found(match));
     }
     if (event.robot) {
       store_event(match, *event.robot, event.kind, event.cycle, event.data);
@@ -510,8 +506,7 @@ Result<bool> Recorder::ingest(std::int64_t match, std::string_view robot_text,
   try {
     const RobotKey key{match, robot->side, robot->unum};
     if (!robot_exists(key)) {
-      return tl::unexpected(
-          StoreError{kRobotNotFound, fmt::format("no robot {} in match {}", robot_text, match)});
+      return tl::unexpected(robot_not_found(match, robot_text));
     }
     const json event = json::parse(line, nullptr, false);
     if (event.is_discarded()) {
@@ -733,8 +728,7 @@ Result<void> Recorder::set_robot_stamina(std::int64_t match, const RobotId& robo
     update.bind(3, robot.side);
     update.bind(4, robot.unum);
     if (update.exec() == 0) {
-      return tl::unexpected(
-          StoreError{kRobotNotFound, fmt::format("no robot {} in match {}", robot.str(), match)});
+      return tl::unexpected(robot_not_found(match, robot.str()));
     }
     return {};
   } catch (const std::exception& e) {
@@ -760,7 +754,7 @@ Result<void> Recorder::add_manager_dropped(std::int64_t match, std::string_view 
     total.bind(1, static_cast<std::int64_t>(count));
     total.bind(2, match);
     if (total.exec() == 0) {
-      return tl::unexpected(StoreError{kMatchNotFound, fmt::format("no match {}", match)});
+      return tl::unexpected(match_not_found(match));
     }
     return {};
   } catch (const std::exception& e) {

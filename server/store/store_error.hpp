@@ -1,6 +1,9 @@
 #pragma once
 
+#include <cstdint>
+#include <exception>
 #include <string>
+#include <string_view>
 
 #include <tl/expected.hpp>
 
@@ -29,5 +32,19 @@ inline constexpr const char* kSchemaTooNew = "store.schema_too_new";
 inline constexpr const char* kOpenFailed = "store.open_failed";
 inline constexpr const char* kBadRequest = "store.bad_request";
 inline constexpr const char* kInternal = "internal";
+
+// "no match 42".
+inline StoreError match_not_found(std::int64_t match) {
+  return StoreError{kMatchNotFound, "no match " + std::to_string(match)};
+}
+
+// "no robot left-7 in match 42".
+inline StoreError robot_not_found(std::int64_t match, std::string_view robot) {
+  return StoreError{kRobotNotFound,
+                    "no robot " + std::string(robot) + " in match " + std::to_string(match)};
+}
+
+// An unexpected failure (SQLite), with its message.
+inline StoreError internal(const std::exception& e) { return StoreError{kInternal, e.what()}; }
 
 }  // namespace hamr::server::store
