@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
-#include <boost/asio/ip/udp.hpp>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +18,7 @@
 #include <vector>
 
 #include "tests/support/child_process.hpp"
+#include "tests/support/free_ports.hpp"
 
 namespace hamr::cli {
 namespace {
@@ -27,40 +27,11 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using std::chrono::milliseconds;
 using test_support::ChildProcess;
+using test_support::free_udp_base;
 
 constexpr milliseconds kCommandTimeout{30000};
 constexpr milliseconds kMatchTimeout{120000};
 constexpr const char* kToken = "hamrctl-test-token";
-
-// A base of `count` consecutive UDP ports free right now, found from an
-// ephemeral port (tests never use fixed ports); 0 when none was found.
-std::uint16_t free_udp_base(int count) {
-  namespace ip = boost::asio::ip;
-  boost::asio::io_context io;
-  const auto loopback = ip::make_address("127.0.0.1");
-  for (int attempt = 0; attempt < 50; ++attempt) {
-    std::uint16_t base = 0;
-    {
-      ip::udp::socket probe(io, ip::udp::endpoint(loopback, 0));
-      base = probe.local_endpoint().port();
-    }
-    if (base + count > 65535) {
-      continue;
-    }
-    bool all = true;
-    for (int i = 0; i < count && all; ++i) {
-      ip::udp::socket socket(io);
-      boost::system::error_code error;
-      socket.open(ip::udp::v4(), error);
-      socket.bind(ip::udp::endpoint(loopback, static_cast<std::uint16_t>(base + i)), error);
-      all = !error;
-    }
-    if (all) {
-      return base;
-    }
-  }
-  return 0;
-}
 
 // A loopback TCP port nobody listens on: bound, read back, released.
 std::uint16_t closed_tcp_port() {

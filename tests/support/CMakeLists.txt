@@ -3,6 +3,7 @@
 hamr_add_library(test_support
   SOURCES
     child_process.cpp
+    free_ports.cpp
     scripted_player.cpp
     test_team.cpp
     udp_client.cpp
