@@ -7,6 +7,7 @@ hamr_add_library(test_support
     scripted_player.cpp
     test_team.cpp
     udp_client.cpp
+    wait.cpp
   DEPS hamr::rcss_sensors hamr::rcss_params hamr::rcss_core Boost::boost Threads::Threads
        fmt::fmt)
 

@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "tests/server/match/run_until.hpp"
 #include "tests/support/child_process.hpp"
 
 namespace hamr::server::match::testing {

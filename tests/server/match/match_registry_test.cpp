@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/server/match/run_until.hpp"
-#include "tests/server/match/port_base.hpp"
+#include "tests/support/free_ports.hpp"
+#include "tests/support/wait.hpp"
 
 namespace hamr::server::match {
 namespace {
@@ -45,7 +45,7 @@ TEST(MatchRegistryTest, FindsRunnersByIdAndRefusesDuplicates) {
 }
 
 TEST(MatchRegistryTest, StopAllReturnsWhenEveryProcessIsGone) {
-  const auto base = testing::free_port_base(3 * 2);
+  const auto base = test_support::free_udp_base(3 * 2);
   ASSERT_NE(base, 0);
   supervisor::PortPool pool(base, 2);
   boost::asio::io_context io;
@@ -63,10 +63,10 @@ TEST(MatchRegistryTest, StopAllReturnsWhenEveryProcessIsGone) {
     ASSERT_TRUE(runner->start());
     registry.add(runner);
   }
-  ASSERT_TRUE(testing::run_until(io, [&] { return counter->running == 2; }, 60s));
+  ASSERT_TRUE(test_support::run_until(io, [&] { return counter->running == 2; }, 60s));
   bool stopped = false;
   registry.stop_all([&] { stopped = true; });
-  ASSERT_TRUE(testing::run_until(io, [&] { return stopped; }, 30s));
+  ASSERT_TRUE(test_support::run_until(io, [&] { return stopped; }, 30s));
   for (const auto& runner : registry.all()) {
     EXPECT_EQ(runner->info().status, MatchStatus::Stopped)
         << to_string(runner->info().status) << ": " << runner->info().error.value_or("");

@@ -1,12 +1,9 @@
 #include "server/match/match_runner.hpp"
 
-#include <poll.h>
 #include <signal.h>
-#include <sys/syscall.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -16,27 +13,16 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "tests/server/match/run_until.hpp"
-#include "tests/server/match/port_base.hpp"
+#include "tests/support/free_ports.hpp"
+#include "tests/support/wait.hpp"
 
 namespace hamr::server::match {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::run_until;
+using test_support::gone_within;
+using test_support::run_until;
 using namespace std::chrono_literals;
-
-// True when process `pid` is gone (or a zombie) within `timeout`.
-bool gone_within(int pid, std::chrono::milliseconds timeout) {
-  const int fd = static_cast<int>(::syscall(SYS_pidfd_open, pid, 0));
-  if (fd < 0) {
-    return errno == ESRCH;
-  }
-  pollfd p{fd, POLLIN, 0};
-  const int ready = ::poll(&p, 1, static_cast<int>(timeout.count()));
-  ::close(fd);
-  return ready == 1;
-}
 
 // Records everything a runner reports. Used from the io thread only.
 class Recorder : public MatchObserver {
@@ -84,7 +70,7 @@ class Recorder : public MatchObserver {
 class RunnerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto base = testing::free_port_base(3 * 4);
+    const auto base = test_support::free_udp_base(3 * 4);
     ASSERT_NE(base, 0);
     pool_ = std::make_unique<supervisor::PortPool>(base, 4);
     dir_ = fs::temp_directory_path() /

@@ -12,13 +12,14 @@
 
 #include "server/match/trainer_client.hpp"
 #include "tests/server/match/hamr_sim_process.hpp"
+#include "tests/support/wait.hpp"
 
 namespace hamr::server::match {
 namespace {
 
 namespace asio = boost::asio;
 using testing::HamrSimProcess;
-using testing::run_until;
+using test_support::run_until;
 using namespace std::chrono_literals;
 
 TEST(MonitorClientTest, FollowsAPlayingTeamOnHamrSim) {

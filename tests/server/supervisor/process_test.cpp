@@ -1,13 +1,10 @@
 #include "server/supervisor/process.hpp"
 
 #include <fcntl.h>
-#include <poll.h>
 #include <signal.h>
-#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -20,39 +17,15 @@
 #include <boost/asio/strand.hpp>
 #include <gtest/gtest.h>
 
+#include "tests/support/wait.hpp"
+
 namespace hamr::server::supervisor {
 namespace {
 
 namespace asio = boost::asio;
 using namespace std::chrono_literals;
-
-// Runs `io` until `done()` holds; false when `timeout` passed first (a
-// failure guard only: every test waits on a real event).
-bool run_until(asio::io_context& io, const std::function<bool()>& done,
-               std::chrono::milliseconds timeout = 10s) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      return false;
-    }
-    io.restart();
-    io.run_one_for(20ms);
-  }
-  return true;
-}
-
-// True when process `pid` is gone (or a zombie) within `timeout`: waits on
-// a pidfd of it.
-bool gone_within(pid_t pid, std::chrono::milliseconds timeout) {
-  const int fd = static_cast<int>(::syscall(SYS_pidfd_open, pid, 0));
-  if (fd < 0) {
-    return errno == ESRCH;
-  }
-  pollfd p{fd, POLLIN, 0};
-  const int ready = ::poll(&p, 1, static_cast<int>(timeout.count()));
-  ::close(fd);
-  return ready == 1;
-}
+using test_support::gone_within;
+using test_support::run_until;
 
 ProcessSpec spec_of(std::vector<std::string> argv) {
   ProcessSpec spec;
