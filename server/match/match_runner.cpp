@@ -52,6 +52,11 @@ std::string describe(const ExitStatus& status) {
   return "exit code " + std::to_string(status.code.value_or(-1));
 }
 
+
+// The RobotNotFound refusal of `robot_id`.
+MatchError robot_not_found(const std::string& robot_id) {
+  return MatchError{MatchError::Code::RobotNotFound, "no robot " + robot_id};
+}
 }  // namespace
 
 std::shared_ptr<MatchRunner> MatchRunner::create(asio::io_context& io, long long id,
@@ -694,11 +699,35 @@ const MatchRunner::Robot* MatchRunner::find(const std::string& robot_id) const {
   return nullptr;
 }
 
+tl::expected<MatchRunner::Robot*, MatchError> MatchRunner::commandable(
+    const std::string& robot_id) {
+  Robot* robot = find(robot_id);
+  if (robot == nullptr) {
+    return tl::unexpected(robot_not_found(robot_id));
+  }
+  if (over()) {
+    return tl::unexpected(not_running());
+  }
+  return robot;
+}
+
+tl::expected<MatchRunner::Robot*, MatchError> MatchRunner::live_robot(
+    const std::string& robot_id) {
+  auto robot = commandable(robot_id);
+  if (robot && (!(*robot)->process || !(*robot)->process->running())) {
+    return tl::unexpected(MatchError{
+        MatchError::Code::RobotNotRunning,
+        "robot " + robot_id + " has no live process (it is " + to_string((*robot)->info.state) +
+            ")"});
+  }
+  return robot;
+}
+
 tl::expected<RobotInfo, MatchError> MatchRunner::robot(const std::string& robot_id) const {
   std::lock_guard lock(mutex_);
   const Robot* robot = find(robot_id);
   if (robot == nullptr) {
-    return tl::unexpected(MatchError{MatchError::Code::RobotNotFound, "no robot " + robot_id});
+    return tl::unexpected(robot_not_found(robot_id));
   }
   return robot->info;
 }
@@ -706,20 +735,11 @@ tl::expected<RobotInfo, MatchError> MatchRunner::robot(const std::string& robot_
 tl::expected<void, MatchError> MatchRunner::send_control(const std::string& robot_id,
                                                          const std::string& line) {
   std::lock_guard lock(mutex_);
-  Robot* robot = find(robot_id);
-  if (robot == nullptr) {
-    return tl::unexpected(MatchError{MatchError::Code::RobotNotFound, "no robot " + robot_id});
+  auto robot = live_robot(robot_id);
+  if (!robot) {
+    return tl::unexpected(robot.error());
   }
-  if (over()) {
-    return tl::unexpected(not_running());
-  }
-  if (!robot->process || !robot->process->running()) {
-    return tl::unexpected(MatchError{
-        MatchError::Code::RobotNotRunning,
-        "robot " + robot_id + " has no live process (it is " + to_string(robot->info.state) +
-            ")"});
-  }
-  robot->process->write_line(line);
+  (*robot)->process->write_line(line);
   return {};
 }
 
@@ -742,19 +762,11 @@ tl::expected<int, MatchError> MatchRunner::send_control_side(rcss::Side side,
 
 tl::expected<RobotInfo, MatchError> MatchRunner::kill_robot(const std::string& robot_id) {
   std::lock_guard lock(mutex_);
-  Robot* robot = find(robot_id);
-  if (robot == nullptr) {
-    return tl::unexpected(MatchError{MatchError::Code::RobotNotFound, "no robot " + robot_id});
+  auto live = live_robot(robot_id);
+  if (!live) {
+    return tl::unexpected(live.error());
   }
-  if (over()) {
-    return tl::unexpected(not_running());
-  }
-  if (!robot->process || !robot->process->running()) {
-    return tl::unexpected(MatchError{
-        MatchError::Code::RobotNotRunning,
-        "robot " + robot_id + " has no live process (it is " + to_string(robot->info.state) +
-            ")"});
-  }
+  Robot* robot = *live;
   robot->kill_requested = true;
   robot->retry->cancel();
   robot->process->kill();
@@ -766,13 +778,11 @@ tl::expected<RobotInfo, MatchError> MatchRunner::kill_robot(const std::string& r
 
 tl::expected<RobotInfo, MatchError> MatchRunner::restart_robot(const std::string& robot_id) {
   std::lock_guard lock(mutex_);
-  Robot* robot = find(robot_id);
-  if (robot == nullptr) {
-    return tl::unexpected(MatchError{MatchError::Code::RobotNotFound, "no robot " + robot_id});
+  auto commanded = commandable(robot_id);
+  if (!commanded) {
+    return tl::unexpected(commanded.error());
   }
-  if (over()) {
-    return tl::unexpected(not_running());
-  }
+  Robot* robot = *commanded;
   if (info_.status != MatchStatus::Running) {
     return tl::unexpected(MatchError{
         MatchError::Code::RobotNotRunning,

@@ -167,6 +167,12 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner> {
   std::vector<std::string> robot_argv(const Robot& robot, bool reconnect) const;
   Robot* find(const std::string& robot_id);
   const Robot* find(const std::string& robot_id) const;
+  // With mutex_ held: the robot `robot_id` while the match takes commands;
+  // RobotNotFound for an unknown id, NotRunning once over() holds.
+  tl::expected<Robot*, MatchError> commandable(const std::string& robot_id);
+  // commandable(), and RobotNotRunning (naming its state) unless the robot
+  // has a running process.
+  tl::expected<Robot*, MatchError> live_robot(const std::string& robot_id);
   // The status is finished, failed, aborted or stopped.
   bool final_status() const;
   // final_status() or a stop is under way: no new processes, no commands.
