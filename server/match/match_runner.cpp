@@ -154,11 +154,7 @@ tl::expected<void, MatchError> MatchRunner::start() {
   return {};
 }
 
-void MatchRunner::begin() {
-  if (over()) {
-    check_done();
-    return;
-  }
+void MatchRunner::arm_ready_timer() {
   ready_timer_.expires_after(options_.ready_timeout);
   ready_timer_.async_wait([weak = weak_from_this()](const boost::system::error_code& error) {
     if (auto self = weak.lock()) {
@@ -166,6 +162,14 @@ void MatchRunner::begin() {
       self->on_ready_timeout(error);
     }
   });
+}
+
+void MatchRunner::begin() {
+  if (over()) {
+    check_done();
+    return;
+  }
+  arm_ready_timer();
   if (config_.kind == ServerKind::External) {
     server_ready();
     return;
@@ -333,13 +337,7 @@ void MatchRunner::start_next_robot() {
     all_robots_in();
     return;
   }
-  ready_timer_.expires_after(options_.ready_timeout);
-  ready_timer_.async_wait([weak = weak_from_this()](const boost::system::error_code& error) {
-    if (auto self = weak.lock()) {
-      std::lock_guard lock(self->mutex_);
-      self->on_ready_timeout(error);
-    }
-  });
+  arm_ready_timer();
   Robot& robot = robots_[next_robot_];
   if (auto spawned = spawn_robot(robot, false); !spawned) {
     fail(spawned.error());

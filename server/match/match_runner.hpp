@@ -155,6 +155,8 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner> {
   tl::expected<void, std::string> spawn_robot(Robot& robot, bool reconnect);
   void on_robot_line(std::size_t index, int generation, std::string_view line);
   void on_robot_exit(std::size_t index, int generation, const supervisor::ExitStatus& status);
+  // (Re)starts the ready timeout: on_ready_timeout() after options_.ready_timeout.
+  void arm_ready_timer();
   void on_ready_timeout(const boost::system::error_code& error);
   void respawn(std::size_t index);
   void all_robots_in();
