@@ -286,12 +286,18 @@ Result<void> Recorder::robot_exited(std::int64_t match, const RobotId& robot,
               {"signal", exit.signal ? json(*exit.signal) : json(nullptr)}};
     if (exit.killed_by_request) {
       // The tasks the robot held when it died, for the summary's time to
-      // re-award: those awarded to it by the latest task_state, plus the task
-      // its last cycle_stats named.
+      // re-award: those the team's latest task_state gives it, those its own
+      // latest report of each task gave it (team-mates' views of an award
+      // can differ for a few cycles), and the task its last cycle_stats named.
       auto& held = db_.statement(
           "SELECT id FROM tasks t WHERE match_id = :match AND side = :side "
           "AND status IN ('awarded', 'underway') "
           "AND EXISTS (SELECT 1 FROM json_each(t.assignees) WHERE value = :unum) "
+          "UNION SELECT e.task FROM task_events e WHERE e.match_id = :match "
+          "AND e.side = :side AND e.unum = :unum AND e.to_state IN ('awarded', 'underway') "
+          "AND e.id = (SELECT MAX(l.id) FROM task_events l WHERE l.match_id = :match "
+          "AND l.task = e.task AND l.side = :side AND l.unum = :unum) "
+          "AND EXISTS (SELECT 1 FROM json_each(e.assignees) WHERE value = :unum) "
           "UNION SELECT task FROM robots WHERE match_id = :match AND side = :side "
           "AND unum = :unum AND task IS NOT NULL ORDER BY 1");
       held.bind(":match", match);

@@ -148,6 +148,36 @@ TEST_F(RecorderTest, TaskStateLatestCycleWins) {
   EXPECT_EQ((*row)["ended_cycle"], 160);
 }
 
+TEST_F(RecorderTest, KillRecordsEveryTaskTheRobotHeldInAnyView) {
+  auto state = [&](int task, const std::string& robot, int cycle, const char* to,
+                   json assignees) {
+    emit(robot, cycle, {{"event", "task_state"}, {"task", task}, {"from", nullptr}, {"to", to},
+                        {"assignees", assignees}, {"reassigned", false}, {"reason", ""}});
+  };
+  // Its own view: underway, while a team-mate's later report awards it elsewhere.
+  const int own_view = inject();
+  state(own_view, "left-3", 40, "underway", {3});
+  state(own_view, "left-5", 41, "awarded", {5});
+  // The team's latest view, which its own reports never showed.
+  const int team_view = inject();
+  state(team_view, "left-1", 42, "awarded", {3});
+  // Held once, then lost by its own later report.
+  const int lost = inject();
+  state(lost, "left-3", 20, "underway", {3});
+  state(lost, "left-3", 30, "bidding", json::array());
+  writer_->flush();
+  auto killed = writer_
+                    ->call([&](Recorder& r) {
+                      return r.robot_exited(match_, RobotId{"left", 3},
+                                            {.signal = 9, .cycle = 45, .killed_by_request = true});
+                    })
+                    .get();
+  ASSERT_TRUE(killed) << killed.error().message;
+  const auto events = history(HistoryKind::Events, {.kind = "robot_killed"});
+  ASSERT_EQ(events.size(), 1U);
+  EXPECT_EQ(events[0]["data"]["tasks"], json::array({own_view, team_view}));
+}
+
 TEST_F(RecorderTest, TelemetryEndAndOverflowCountAgentDrops) {
   emit("left-3", 90, {{"event", "telemetry_overflow"}, {"dropped", 3}, {"dropped_total", 3}});
   emit("left-3", 95, {{"event", "cycle_stats"}, {"decision_us", 10}, {"dropped", 5},
