@@ -121,35 +121,46 @@ std::vector<std::string> robot_cycle(int cycle, int unum) {
   return lines;
 }
 
-// Lines per second from submit() to committed, 22 robots × 100 cycles a
-// round, with the default batch (512 records / 50 ms).
+// Sustained lines (and bytes) per second from submit() to committed: a
+// round of 22 robots × 100 cycles (37 840 lines) submitted and flushed,
+// repeated for at least 5 s so the run crosses many WAL checkpoints, with
+// the writer's default batching. The file and WAL sizes at the end show
+// what the run wrote and that the WAL stays bounded.
 void BM_IngestMatchMix(benchmark::State& state) {
   TempDb db("hamr-ingest-bench");
   auto writer = TelemetryWriter::open(db.path(), WriterOptions{.queue_capacity = 1 << 20}).value();
   const auto match = create_match(*writer);
   std::vector<std::pair<std::string, std::string>> round;
+  std::int64_t round_bytes = 0;
   for (int cycle = 1; cycle <= 100; ++cycle) {
     for (const char* side : {"left", "right"}) {
       for (int unum = 1; unum <= 11; ++unum) {
         for (auto& line : robot_cycle(cycle, unum)) {
+          round_bytes += static_cast<std::int64_t>(line.size());
           round.emplace_back(std::string(side) + "-" + std::to_string(unum), std::move(line));
         }
       }
     }
   }
-  std::int64_t lines = 0;
+  std::int64_t rounds = 0;
   for (auto _ : state) {
     for (const auto& [robot, line] : round) writer->submit(match, robot, line);
     writer->flush();
-    lines += static_cast<std::int64_t>(round.size());
+    ++rounds;
   }
   const auto stats = writer->stats();
-  state.SetItemsProcessed(lines);
+  state.SetItemsProcessed(rounds * static_cast<std::int64_t>(round.size()));
+  state.SetBytesProcessed(rounds * round_bytes);
   state.counters["dropped"] = static_cast<double>(stats.dropped);
+  state.counters["failed"] = static_cast<double>(stats.failed);
   state.counters["batches"] = static_cast<double>(stats.batches);
   state.counters["lines_per_round"] = static_cast<double>(round.size());
+  constexpr double kMiB = 1024.0 * 1024.0;
+  state.counters["db_MiB"] = static_cast<double>(std::filesystem::file_size(db.path())) / kMiB;
+  state.counters["wal_MiB"] =
+      static_cast<double>(std::filesystem::file_size(db.path() + "-wal")) / kMiB;
 }
-BENCHMARK(BM_IngestMatchMix)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_IngestMatchMix)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5.0);
 
 // A file with one match and 1M messages rows (22 robots, ~45k cycles),
 // written directly in one transaction, shared by the query benchmarks.
