@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # HTTP load on a real hamr-manager: requests/s and latency p50/p99 for
-# GET /api/v1/health, GET /api/v1/matches (with ~200 finished matches stored)
-# and a static file (/index.html from the web root), measured with wrk.
+# GET /api/v1/health, GET /api/v1/matches (with ~200 finished matches stored),
+# GET /api/v1/matches/{id} of a finished match and of a running one (a
+# real-time 1-v-1 match, so it is still playing while wrk runs), and a static
+# file (/index.html from the web root), measured with wrk.
 #
 #   cmake --build build --target hamr-manager hamr-sim hamr-agent
 #   bench/server/http_load.sh [BUILD_DIR]            (BUILD_DIR defaults to build)
@@ -11,7 +13,8 @@
 # It starts the manager on 127.0.0.1:0 with a database in a temp directory,
 # creates the matches (1 player a side, half_time 1, retrying while every
 # port block is busy) and waits until none is starting or running, then runs
-# wrk once per endpoint. Everything it started is stopped on exit.
+# wrk once per endpoint; the running match is started for its own run and
+# stopped after it. Everything it started is stopped on exit.
 # Needs wrk (Debian package wrk), curl and python3.
 
 set -euo pipefail
@@ -63,20 +66,33 @@ total() {
   curl -sf "$api/matches?status=$1&limit=1" | python3 -c 'import json,sys; print(json.load(sys.stdin)["total"])'
 }
 
-body='{"server":{"half_time":1},"left":{"name":"Left","players":1},"right":{"name":"Right","players":1}}'
-started=$(date +%s.%N)
-for i in $(seq "$matches"); do
+# Creates the match of `body` ($1), retrying while every port block is
+# busy; prints its id.
+create() {
+  local status
   while true; do
     status=$(curl -s -o "$work/create.json" -w '%{http_code}' -X POST \
       -H "Authorization: Bearer $HAMR_TOKEN" -H 'Content-Type: application/json' \
-      -d "$body" "$api/matches")
+      -d "$1" "$api/matches")
     [[ $status == 201 ]] && break
     if [[ $status != 503 ]]; then
-      echo "http_load: creating match $i got $status: $(cat "$work/create.json")" >&2
+      echo "http_load: creating a match got $status: $(cat "$work/create.json")" >&2
       exit 1
     fi
     sleep 0.1
   done
+  python3 -c 'import json,sys; print(json.load(sys.stdin)["id"])' <"$work/create.json"
+}
+
+# The status of match $1.
+status_of() {
+  curl -sf "$api/matches/$1" | python3 -c 'import json,sys; print(json.load(sys.stdin)["status"])'
+}
+
+body='{"server":{"half_time":1},"left":{"name":"Left","players":1},"right":{"name":"Right","players":1}}'
+started=$(date +%s.%N)
+for i in $(seq "$matches"); do
+  finished_id=$(create "$body")
 done
 # Over means a terminal status; starting and running must read 0 as well,
 # since a list filter may see the store's row and the live runner apart.
@@ -97,16 +113,17 @@ echo "stored $matches finished matches in ${created}s"
 echo "wrk -t$threads -c$connections -d$duration --latency, manager at $url"
 printf '%-34s %12s %10s %10s\n' endpoint 'requests/s' p50 p99
 
-# One wrk run against `path`; prints requests/s and the p50/p99 latency.
+# One wrk run against `path`; prints requests/s and the p50/p99 latency
+# under `label` (default "GET path").
 load() {
-  local path=$1 out
+  local path=$1 label=${2:-GET $1} out
   out=$(wrk -t"$threads" -c"$connections" -d"$duration" --latency "$url${path#/}")
   if grep -q 'Non-2xx' <<<"$out"; then
     echo "http_load: $path answered non-2xx:" >&2
     echo "$out" >&2
     exit 1
   fi
-  printf '%-34s %12s %10s %10s\n' "GET $path" \
+  printf '%-34s %12s %10s %10s\n' "$label" \
     "$(awk '/^Requests\/sec:/ {print $2}' <<<"$out")" \
     "$(awk '$1 == "50%" {print $2}' <<<"$out")" \
     "$(awk '$1 == "99%" {print $2}' <<<"$out")"
@@ -115,4 +132,23 @@ load() {
 load /api/v1/health
 load /api/v1/matches
 load "/api/v1/matches?limit=1000"
+load "/api/v1/matches/$finished_id" "GET /api/v1/matches/{id} finished"
+
+# A real-time match (10 cycles/s) of 1 v 1 plays for its 2 x 300 s while wrk
+# runs; its GET lays the live runner's state over the stored row.
+running_id=$(create '{"server":{"synch_mode":false,"half_time":300},"left":{"name":"Left","players":1},"right":{"name":"Right","players":1}}')
+for _ in $(seq 300); do
+  [[ $(status_of "$running_id") == running ]] && break
+  sleep 0.1
+done
+[[ $(status_of "$running_id") == running ]] || { echo "http_load: match $running_id is not running" >&2; exit 1; }
+load "/api/v1/matches/$running_id" "GET /api/v1/matches/{id} running"
+[[ $(status_of "$running_id") == running ]] || { echo "http_load: match $running_id ended under load" >&2; exit 1; }
+curl -sf -o /dev/null -X POST -H "Authorization: Bearer $HAMR_TOKEN" "$api/matches/$running_id/stop"
+for _ in $(seq 300); do
+  [[ $(status_of "$running_id") == stopped ]] && break
+  sleep 0.1
+done
+[[ $(status_of "$running_id") == stopped ]] || { echo "http_load: match $running_id did not stop" >&2; exit 1; }
+
 load /index.html
