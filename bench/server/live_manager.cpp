@@ -5,8 +5,10 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <vector>
 
 #include "tests/support/free_ports.hpp"
@@ -177,6 +179,26 @@ long LiveManager::status_kib(const std::string& field) const {
     }
   }
   return 0;
+}
+
+double LiveManager::cpu_seconds() const {
+  std::ifstream stat("/proc/" + std::to_string(pid_) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  // Fields after the command name (which may hold spaces) start at state;
+  // utime and stime are the 12th and 13th of them.
+  const auto close = text.rfind(')');
+  if (close == std::string::npos) {
+    return 0.0;
+  }
+  std::istringstream fields(text.substr(close + 2));
+  std::string field;
+  double ticks = 0.0;
+  for (int index = 1; index <= 13 && fields >> field; ++index) {
+    if (index >= 12) {
+      ticks += std::stod(field);
+    }
+  }
+  return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
 long LiveManager::rss_kib() const { return status_kib("VmRSS:"); }

@@ -72,6 +72,10 @@ class LiveManager {
   // The manager's peak resident set so far (VmHWM) in KiB; 0 when unknown.
   [[nodiscard]] long peak_rss_kib() const;
 
+  // The CPU time (user + system) the manager's own threads used so far, in
+  // seconds; 0 when it cannot be read. Its children are not counted.
+  [[nodiscard]] double cpu_seconds() const;
+
   // Ends the manager with SIGTERM and waits up to 30 s; its exit status, or
   // nothing when it had to be SIGKILLed. Idempotent.
   std::optional<int> stop();
