@@ -20,6 +20,7 @@ namespace {
 using namespace std::chrono_literals;
 
 constexpr const char* kToken = "bench-token";
+constexpr const char* kSetpriv = "/usr/bin/setpriv";
 constexpr int kPortsPerBlock = 3;
 constexpr auto kBannerTimeout = 20s;
 constexpr auto kDrainPoll = 200ms;
@@ -68,11 +69,21 @@ tl::expected<std::unique_ptr<LiveManager>, std::string> LiveManager::start(
     return fail("no free UDP port block");
   }
   const auto before = child_managers();
-  auto child = test_support::ChildProcess::spawn(
-      {programs.manager, "--listen", "127.0.0.1:0", "--db", (scratch / "hamr.db").string(),
-       "--token-file", (scratch / "token").string(), "--sim", programs.sim, "--agent",
-       programs.agent, "--port-base", std::to_string(port_base), "--port-blocks",
-       std::to_string(port_blocks)});
+  std::vector<std::string> argv;
+  // A benchmark stopped by a signal runs no destructor: setpriv makes the
+  // kernel send the manager SIGTERM when we die, and its matches go with it.
+  if (std::filesystem::exists(kSetpriv)) {
+    argv = {kSetpriv, "--pdeathsig", "TERM", "--"};
+  }
+  for (const auto& arg :
+       {programs.manager, std::string("--listen"), std::string("127.0.0.1:0"),
+        std::string("--db"), (scratch / "hamr.db").string(), std::string("--token-file"),
+        (scratch / "token").string(), std::string("--sim"), programs.sim,
+        std::string("--agent"), programs.agent, std::string("--port-base"),
+        std::to_string(port_base), std::string("--port-blocks"), std::to_string(port_blocks)}) {
+    argv.push_back(arg);
+  }
+  auto child = test_support::ChildProcess::spawn(argv);
   if (!child) {
     return fail("cannot start " + programs.manager);
   }
