@@ -183,6 +183,12 @@ void BM_KillRobot(benchmark::State& state) {
       }
     }
     std::fflush(stdout);
+    if (samples.call_ms.size() < wanted) {
+      state.SkipWithError(("only " + std::to_string(samples.call_ms.size()) + " kills in " +
+                           std::to_string(kMaxMatches) + " matches")
+                              .c_str());
+      return;
+    }
     state.SetIterationTime(std::chrono::duration<double>(Clock::now() - start).count());
     if (const auto status = (*manager)->stop(); status != 0) {
       state.SkipWithError("hamr-manager did not exit 0 on SIGTERM");
