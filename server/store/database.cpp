@@ -15,6 +15,11 @@ namespace hamr::server::store {
 namespace {
 
 constexpr int kBusyTimeoutMs = 5000;
+// The writer's page cache (KiB, as PRAGMA cache_size takes it when
+// negative): telemetry rows land on a few dozen hot leaf pages per index,
+// but the interior pages above them and the pages a checkpoint has just
+// written back must stay cached too, or every batch reads them again.
+constexpr int kWriterCacheKiB = 64 * 1024;
 constexpr std::string_view kMemoryPrefix = "file:hamr-memory-";
 
 bool is_memory_uri(std::string_view path) { return path.starts_with(kMemoryPrefix); }
@@ -52,8 +57,9 @@ Result<Database> Database::open(const std::string& path, Mode mode) {
   if (mode == Mode::Read && !memory && !std::filesystem::exists(uri)) {
     return tl::unexpected(StoreError{kOpenFailed, fmt::format("no database at {}", uri)});
   }
-  int flags = mode == Mode::Write ? SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE
-                                  : SQLite::OPEN_READONLY;
+  int flags = (mode == Mode::Write ? SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE
+                                   : SQLite::OPEN_READONLY) |
+              SQLite::OPEN_NOMUTEX;
   if (memory) flags |= SQLite::OPEN_URI;
   std::unique_ptr<SQLite::Database> db;
   try {
@@ -67,6 +73,7 @@ Result<Database> Database::open(const std::string& path, Mode mode) {
       if (!memory) db->exec("PRAGMA journal_mode = WAL");
       db->exec("PRAGMA synchronous = NORMAL");
       db->exec("PRAGMA foreign_keys = ON");
+      db->exec(fmt::format("PRAGMA cache_size = -{}", kWriterCacheKiB));
     }
   } catch (const std::exception& e) {
     return tl::unexpected(
@@ -93,10 +100,11 @@ Result<Database> Database::open(const std::string& path, Mode mode) {
 }
 
 SQLite::Statement& Database::statement(std::string_view sql) {
-  const std::string key(sql);
-  auto it = statements_.find(key);
+  auto it = statements_.find(sql);
   if (it == statements_.end()) {
-    it = statements_.emplace(key, std::make_unique<SQLite::Statement>(*db_, key)).first;
+    std::string key(sql);
+    auto statement = std::make_unique<SQLite::Statement>(*db_, key);
+    it = statements_.emplace(std::move(key), std::move(statement)).first;
   } else {
     it->second->reset();
     it->second->clearBindings();

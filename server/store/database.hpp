@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -23,7 +25,8 @@ namespace hamr::server::store {
 //
 // Owns the connection and its statements (RAII). Not thread-safe: one thread
 // uses a Database at a time (the store gives the writer thread its own and
-// each query call one from a pool).
+// each query call one from a pool), so connections are opened without
+// SQLite's per-call mutex.
 class Database {
  public:
   enum class Mode {
@@ -48,9 +51,10 @@ class Database {
   [[nodiscard]] SQLite::Database& sqlite() { return *db_; }
 
   // A prepared statement for `sql`, compiled once per connection and reset
-  // with its bindings cleared on every call. The reference stays valid as
-  // long as the Database. Throws SQLite::Exception on a bad statement (a
-  // programming error; callers in the store catch it at their boundary).
+  // with its bindings cleared on every call; finding a cached one allocates
+  // nothing. The reference stays valid as long as the Database. Throws
+  // SQLite::Exception on a bad statement (a programming error; callers in
+  // the store catch it at their boundary).
   SQLite::Statement& statement(std::string_view sql);
 
   // Resets every cached statement. A statement stopped before SQLITE_DONE
@@ -61,9 +65,19 @@ class Database {
  private:
   Database(std::unique_ptr<SQLite::Database> db, std::string uri);
 
+  // Hashes std::string and std::string_view alike, so a lookup by view
+  // builds no key string.
+  struct SqlHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view sql) const noexcept {
+      return std::hash<std::string_view>{}(sql);
+    }
+  };
+
   std::unique_ptr<SQLite::Database> db_;
   std::string uri_;
-  std::unordered_map<std::string, std::unique_ptr<SQLite::Statement>> statements_;
+  std::unordered_map<std::string, std::unique_ptr<SQLite::Statement>, SqlHash, std::equal_to<>>
+      statements_;
 };
 
 }  // namespace hamr::server::store
