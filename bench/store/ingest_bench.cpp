@@ -3,6 +3,7 @@
 // queries on a messages table of one million rows, and the summary of a
 // stopped 11-v-11 match of about 800k stored messages.
 
+#include <time.h>
 #include <unistd.h>
 
 #include <cstdint>
@@ -54,6 +55,12 @@ class TempDb {
   }
   std::string path_;
 };
+
+double cpu_seconds(clockid_t clock) {
+  timespec now{};
+  ::clock_gettime(clock, &now);
+  return static_cast<double>(now.tv_sec) + static_cast<double>(now.tv_nsec) * 1e-9;
+}
 
 std::int64_t create_match(TelemetryWriter& writer) {
   return writer
@@ -125,7 +132,9 @@ std::vector<std::string> robot_cycle(int cycle, int unum) {
 // round of 22 robots × 100 cycles (37 840 lines) submitted and flushed,
 // repeated for at least 5 s so the run crosses many WAL checkpoints, with
 // the writer's default batching. The file and WAL sizes at the end show
-// what the run wrote and that the WAL stays bounded.
+// what the run wrote and that the WAL stays bounded; lines per writer CPU
+// second is the rate the writer thread would reach with a core to itself
+// (the build machine is shared, so wall-clock rates vary with its load).
 void BM_IngestMatchMix(benchmark::State& state) {
   TempDb db("hamr-ingest-bench");
   auto writer = TelemetryWriter::open(db.path(), WriterOptions{.queue_capacity = 1 << 20}).value();
@@ -143,15 +152,22 @@ void BM_IngestMatchMix(benchmark::State& state) {
     }
   }
   std::int64_t rounds = 0;
+  const double process_start = cpu_seconds(CLOCK_PROCESS_CPUTIME_ID);
+  const double submitter_start = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
   for (auto _ : state) {
     for (const auto& [robot, line] : round) writer->submit(match, robot, line);
     writer->flush();
     ++rounds;
   }
+  // The process's CPU time but this (submitting) thread's: the writer's.
+  const double writer_cpu = (cpu_seconds(CLOCK_PROCESS_CPUTIME_ID) - process_start) -
+                            (cpu_seconds(CLOCK_THREAD_CPUTIME_ID) - submitter_start);
   const auto stats = writer->stats();
   state.SetItemsProcessed(rounds * static_cast<std::int64_t>(round.size()));
   state.SetBytesProcessed(rounds * round_bytes);
   state.counters["dropped"] = static_cast<double>(stats.dropped);
+  state.counters["lines_per_writer_cpu_s"] =
+      static_cast<double>(rounds * static_cast<std::int64_t>(round.size())) / writer_cpu;
   state.counters["failed"] = static_cast<double>(stats.failed);
   state.counters["batches"] = static_cast<double>(stats.batches);
   state.counters["lines_per_round"] = static_cast<double>(round.size());

@@ -31,6 +31,7 @@ configure_file(embedded_migrations.cpp.in ${migrations_source} @ONLY)
 
 hamr_add_library(server_store
   SOURCES
+    bulk_insert.cpp
     csv.cpp
     database.cpp
     message_tally.cpp
@@ -38,6 +39,7 @@ hamr_add_library(server_store
     queries.cpp
     recorder.cpp
     robot_id.cpp
+    telemetry_fields.cpp
     telemetry_writer.cpp
     ${migrations_source}
   DEPS

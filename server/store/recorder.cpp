@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <limits>
 #include <optional>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include <fmt/chrono.h>
@@ -50,7 +52,8 @@ void execute(Database& db, std::string_view sql, const Values&... values) {
   statement.exec();
 }
 
-// A telemetry field of the wrong shape (json::exception covers the rest).
+// A telemetry line whose fields have the wrong shape; what() is the reason
+// stored with the bad line.
 struct BadField : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -60,35 +63,101 @@ bool ended(std::string_view status) {
          status == "cancelled";
 }
 
-// The fields of a telemetry line that are not the common stamp.
-json payload(const json& event) {
-  json data = json::object();
-  for (const auto& [key, value] : event.items()) {
-    if (key != "cycle" && key != "event" && key != "robot" && key != "team") data[key] = value;
+using Field = TelemetryFields::Field;
+using FieldType = TelemetryFields::Type;
+
+const char* type_name(FieldType type) {
+  switch (type) {
+    case FieldType::Null: return "null";
+    case FieldType::Boolean: return "a boolean";
+    case FieldType::Integer:
+    case FieldType::Unsigned:
+    case FieldType::Real: return "a number";
+    case FieldType::String: return "a string";
+    case FieldType::IntegerArray:
+    case FieldType::Array: return "an array";
+    case FieldType::Object: return "an object";
   }
-  return data;
+  return "unknown";
 }
 
-int int_field(const json& event, const char* key) { return event.at(key).get<int>(); }
-double real_field(const json& event, const char* key) { return event.at(key).get<double>(); }
-bool bool_field(const json& event, const char* key) { return event.at(key).get<bool>(); }
-std::string text_field(const json& event, const char* key) {
-  return event.at(key).get<std::string>();
+[[noreturn]] void wrong_type(std::string_view key, const char* wanted, const Field& field) {
+  throw BadField(fmt::format("field '{}' must be {}, not {}", key, wanted, type_name(field.type)));
+}
+
+const Field& required(const TelemetryFields& fields, std::string_view key) {
+  if (const Field* field = fields.find(key)) return *field;
+  throw BadField(fmt::format("field '{}' is missing", key));
+}
+
+// A number field as T. Like nlohmann's get<T>(), any JSON number (and a
+// boolean) converts; a real outside T's range is refused.
+template <class T>
+T number_field(const TelemetryFields& fields, std::string_view key) {
+  const Field& field = required(fields, key);
+  switch (field.type) {
+    case FieldType::Integer: return static_cast<T>(field.integer);
+    case FieldType::Unsigned: return static_cast<T>(field.unsigned_value);
+    case FieldType::Boolean: return static_cast<T>(field.boolean);
+    case FieldType::Real:
+      if constexpr (std::is_integral_v<T>) {
+        // Both bounds are exact doubles for int and int64.
+        constexpr double kLow = static_cast<double>(std::numeric_limits<T>::min());
+        constexpr double kHigh = -kLow;
+        if (!(field.real >= kLow && field.real < kHigh)) {
+          throw BadField(fmt::format("field '{}' is out of range", key));
+        }
+      }
+      return static_cast<T>(field.real);
+    default: wrong_type(key, "a number", field);
+  }
+}
+
+int int_field(const TelemetryFields& fields, std::string_view key) {
+  return number_field<int>(fields, key);
+}
+double real_field(const TelemetryFields& fields, std::string_view key) {
+  return number_field<double>(fields, key);
+}
+bool bool_field(const TelemetryFields& fields, std::string_view key) {
+  const Field& field = required(fields, key);
+  if (field.type != FieldType::Boolean) wrong_type(key, "a boolean", field);
+  return field.boolean;
+}
+std::string_view text_field(const TelemetryFields& fields, std::string_view key) {
+  const Field& field = required(fields, key);
+  if (field.type != FieldType::String) wrong_type(key, "a string", field);
+  return field.text;
 }
 
 // assignees must be an array of integers; returned as its compact JSON text.
-std::string assignees_field(const json& event) {
-  const auto& list = event.at("assignees");
-  if (!list.is_array()) throw BadField("assignees must be an array");
-  for (const auto& unum : list) {
-    if (!unum.is_number_integer()) {
-      throw BadField("assignees must hold integers");
-    }
-  }
-  return list.dump();
+std::string_view assignees_field(const TelemetryFields& fields) {
+  const Field& field = required(fields, "assignees");
+  if (field.type == FieldType::IntegerArray) return field.text;
+  if (field.type == FieldType::Array) throw BadField("assignees must hold integers");
+  throw BadField("assignees must be an array");
+}
+
+// The fields of a telemetry line that are not the common stamp, as the
+// event's data. Only the rarer kinds go to events, so a DOM is fine here.
+json payload(std::string_view line) {
+  json data = json::parse(line);
+  for (const char* stamp : {"cycle", "event", "robot", "team"}) data.erase(stamp);
+  return data;
 }
 
 }  // namespace
+
+Recorder::Recorder(Database& db)
+    : db_(db),
+      message_rows_("messages", {"match_id", "cycle", "side", "unum", "direction", "layer", "kind",
+                                 "text", "from_unum"}),
+      utility_rows_("utilities",
+                    {"match_id", "cycle", "side", "unum", "what", "target", "utility", "wire"}),
+      bid_rows_("bids", {"match_id", "cycle", "side", "unum", "task", "bidder", "utility", "own"}),
+      award_rows_("awards", {"match_id", "cycle", "side", "unum", "task", "assignees",
+                             "reassigned", "self"}),
+      cycle_stats_rows_("cycle_stats", {"match_id", "side", "unum", "cycle", "decision_us"}) {}
 
 bool Recorder::match_exists(std::int64_t match) {
   auto& query = db_.statement("SELECT 1 FROM matches WHERE id = ?");
@@ -109,6 +178,7 @@ bool Recorder::robot_exists(const RobotKey& key) {
 
 Result<std::int64_t> Recorder::create_match(const NewMatch& match) {
   try {
+    write_rows();
     auto& insert = db_.statement(
         "INSERT INTO matches (status, created_at, config, seed, left_name, left_architecture, "
         "right_name, right_architecture, player_port, trainer_port, coach_port) "
@@ -132,6 +202,7 @@ Result<std::int64_t> Recorder::create_match(const NewMatch& match) {
 
 Result<void> Recorder::update_match(std::int64_t match, const MatchUpdate& update) {
   try {
+    write_rows();
     auto& statement = db_.statement(
         "UPDATE matches SET status = COALESCE(:status, status), "
         "started_at = COALESCE(:started_at, started_at), "
@@ -171,6 +242,7 @@ Result<void> Recorder::update_match(std::int64_t match, const MatchUpdate& updat
 
 Result<int> Recorder::close_unstarted_robots(std::int64_t match) {
   try {
+    write_rows();
     auto& statement = db_.statement(
         "UPDATE robots SET state = 'exited', pid = NULL "
         "WHERE match_id = ? AND state = 'starting'");
@@ -183,6 +255,7 @@ Result<int> Recorder::close_unstarted_robots(std::int64_t match) {
 
 Result<void> Recorder::add_robot(std::int64_t match, const NewRobot& robot) {
   try {
+    write_rows();
     if (!match_exists(match)) {
       return tl::unexpected(match_not_found(match));
     }
@@ -206,6 +279,7 @@ Result<void> Recorder::add_robot(std::int64_t match, const NewRobot& robot) {
 Result<void> Recorder::robot_started(std::int64_t match, const RobotId& robot, int pid,
                                      int cycle) {
   try {
+    write_rows();
     if (!robot_exists({match, robot.side, robot.unum})) {
       return tl::unexpected(robot_not_found(match, robot.str()));
     }
@@ -250,6 +324,7 @@ Result<void> Recorder::robot_started(std::int64_t match, const RobotId& robot, i
 Result<void> Recorder::robot_exited(std::int64_t match, const RobotId& robot,
                                     const ProcessExit& exit) {
   try {
+    write_rows();
     if (!robot_exists({match, robot.side, robot.unum})) {
       return tl::unexpected(robot_not_found(match, robot.str()));
     }
@@ -317,6 +392,7 @@ Result<void> Recorder::robot_exited(std::int64_t match, const RobotId& robot,
 
 Result<int> Recorder::create_task(std::int64_t match, const NewTask& task) {
   try {
+    write_rows();
     if (!match_exists(match)) {
       return tl::unexpected(match_not_found(match));
     }
@@ -362,6 +438,7 @@ Result<int> Recorder::create_task(std::int64_t match, const NewTask& task) {
 
 Result<void> Recorder::cancel_task(std::int64_t match, int task, int cycle) {
   try {
+    write_rows();
     auto& find = db_.statement(
         "SELECT side, status, assignees FROM tasks WHERE match_id = ? AND id = ?");
     find.bind(1, match);
@@ -400,15 +477,16 @@ Result<void> Recorder::cancel_task(std::int64_t match, int task, int cycle) {
   }
 }
 
-void Recorder::store_event(std::int64_t match, const RobotId& robot, const std::string& kind,
+void Recorder::store_event(std::int64_t match, const RobotId& robot, std::string_view kind,
                            int cycle, const json& data) {
   execute(db_,
           "INSERT INTO events (match_id, cycle, side, unum, kind, data) VALUES (?, ?, ?, ?, ?, ?)",
-          match, cycle, robot.side, robot.unum, kind, data.dump());
+          match, cycle, robot.side, robot.unum, std::string(kind), data.dump());
 }
 
 Result<void> Recorder::add_event(std::int64_t match, const NewEvent& event) {
   try {
+    write_rows();
     if (!match_exists(match)) {
       return tl::unexpected(match_not_found(match));
     }
@@ -432,6 +510,7 @@ Result<void> Recorder::add_event(std::int64_t match, const NewEvent& event) {
 
 Result<int> Recorder::mark_interrupted_matches() {
   try {
+    write_rows();
     struct Interrupted {
       std::int64_t id;
       std::string status;
@@ -514,179 +593,27 @@ Result<bool> Recorder::ingest(std::int64_t match, std::string_view robot_text,
     if (!robot_exists(key)) {
       return tl::unexpected(robot_not_found(match, robot_text));
     }
-    const json event = json::parse(line, nullptr, false);
-    if (event.is_discarded()) {
-      store_bad_line(match, *robot, line, "not JSON");
-      return false;
+    switch (fields_.parse(line)) {
+      case TelemetryFields::Shape::NotJson:
+        store_bad_line(match, *robot, line, "not JSON");
+        return false;
+      case TelemetryFields::Shape::NotAnObject:
+        store_bad_line(match, *robot, line, "not a JSON object");
+        return false;
+      case TelemetryFields::Shape::Object: break;
     }
-    if (!event.is_object()) {
-      store_bad_line(match, *robot, line, "not a JSON object");
-      return false;
-    }
-    const auto cycle_it = event.find("cycle");
-    const auto kind_it = event.find("event");
-    if (cycle_it == event.end() || !cycle_it->is_number_integer() || kind_it == event.end() ||
-        !kind_it->is_string()) {
+    const Field* cycle_field = fields_.find("cycle");
+    const Field* kind_field = fields_.find("event");
+    if (cycle_field == nullptr || !cycle_field->is_integer() || kind_field == nullptr ||
+        kind_field->type != FieldType::String) {
       store_bad_line(match, *robot, line, "no integer cycle or string event");
       return false;
     }
-    const int cycle = cycle_it->get<int>();
-    const std::string kind = kind_it->get<std::string>();
+    const int cycle = int_field(fields_, "cycle");
+    const std::string_view kind = kind_field->text;
     try {
-      if (kind == "utility") {
-        const auto what = text_field(event, "what");
-        const int target = int_field(event, "target");
-        const double utility = real_field(event, "utility");
-        const int wire = int_field(event, "wire");
-        execute(db_,
-                "INSERT INTO utilities (match_id, cycle, side, unum, what, target, utility, wire) "
-                "VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
-                match, cycle, robot->side, robot->unum, what, target, utility, wire);
-      } else if (kind == "bid") {
-        const int task = int_field(event, "task");
-        const int bidder = int_field(event, "unum");
-        const double utility = real_field(event, "utility");
-        const bool own = bool_field(event, "own");
-        execute(db_,
-                "INSERT INTO bids (match_id, cycle, side, unum, task, bidder, utility, own) "
-                "VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
-                match, cycle, robot->side, robot->unum, task, bidder, utility, own ? 1 : 0);
-      } else if (kind == "award") {
-        const int task = int_field(event, "task");
-        const auto assignees = assignees_field(event);
-        const bool reassigned = bool_field(event, "reassigned");
-        const bool self = bool_field(event, "self");
-        execute(db_,
-                "INSERT INTO awards (match_id, cycle, side, unum, task, assignees, reassigned, "
-                "self) VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
-                match, cycle, robot->side, robot->unum, task, assignees, reassigned ? 1 : 0,
-                self ? 1 : 0);
-      } else if (kind == "task_state") {
-        const int task = int_field(event, "task");
-        const auto& from = event.at("from");
-        if (!from.is_null() && !from.is_string()) {
-          throw BadField("from must be a string or null");
-        }
-        const auto to = text_field(event, "to");
-        const auto assignees = assignees_field(event);
-        const bool reassigned = bool_field(event, "reassigned");
-        const auto reason = event.contains("reason") ? text_field(event, "reason") : "";
-        auto& insert = db_.statement(
-            "INSERT INTO task_events (match_id, task, side, unum, cycle, from_state, to_state, "
-            "assignees, reassigned, reason) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-        insert.bind(1, match);
-        insert.bind(2, task);
-        insert.bind(3, robot->side);
-        insert.bind(4, robot->unum);
-        insert.bind(5, cycle);
-        if (from.is_null()) {
-          insert.bind(6);
-        } else {
-          insert.bind(6, from.get<std::string>());
-        }
-        insert.bind(7, to);
-        insert.bind(8, assignees);
-        insert.bind(9, reassigned ? 1 : 0);
-        insert.bind(10, reason);
-        insert.exec();
-        // SET expressions see the row's old values, so every CASE compares
-        // with the status_cycle before this report: the latest cycle wins,
-        // a later report of the same cycle too.
-        auto& update = db_.statement(
-            "UPDATE tasks SET "
-            "status = CASE WHEN :cycle >= status_cycle THEN :to ELSE status END, "
-            "assignees = CASE WHEN :cycle >= status_cycle THEN :assignees ELSE assignees END, "
-            "status_cycle = MAX(status_cycle, :cycle), "
-            "awarded_cycle = CASE WHEN :to = 'awarded' AND (awarded_cycle IS NULL OR "
-            ":cycle < awarded_cycle) THEN :cycle ELSE awarded_cycle END, "
-            "ended_cycle = CASE WHEN :to IN ('completed', 'failed', 'expired', 'cancelled') AND "
-            "(ended_cycle IS NULL OR :cycle < ended_cycle) THEN :cycle ELSE ended_cycle END, "
-            "reassignments = CASE WHEN :reassigned THEN (SELECT COUNT(DISTINCT cycle) FROM "
-            "task_events e WHERE e.match_id = :match AND e.task = :task AND e.side = :side AND "
-            "e.reassigned = 1) ELSE reassignments END "
-            "WHERE match_id = :match AND id = :task AND side = :side");
-        update.bind(":cycle", cycle);
-        update.bind(":to", to);
-        update.bind(":assignees", assignees);
-        update.bind(":reassigned", reassigned ? 1 : 0);
-        update.bind(":match", match);
-        update.bind(":task", task);
-        update.bind(":side", robot->side);
-        update.exec();
-      } else if (kind == "say" || kind == "blocked" || kind == "heard") {
-        const auto text = text_field(event, "text");
-        const auto message_kind = text_field(event, "kind");
-        std::optional<std::string> layer;
-        std::optional<int> from;
-        if (kind == "heard") {
-          from = int_field(event, "from");
-        } else {
-          layer = text_field(event, "layer");
-        }
-        auto& insert = db_.statement(
-            "INSERT INTO messages (match_id, cycle, side, unum, direction, layer, kind, text, "
-            "from_unum) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
-        insert.bind(1, match);
-        insert.bind(2, cycle);
-        insert.bind(3, robot->side);
-        insert.bind(4, robot->unum);
-        insert.bind(5, kind == "say" ? "sent" : kind);
-        bind_optional(insert, 6, layer);
-        insert.bind(7, message_kind);
-        insert.bind(8, text);
-        bind_optional(insert, 9, from);
-        insert.exec();
-        if (kind == "say") {
-          messages_.said(match, robot->side, robot->unum, cycle, text, *layer);
-        } else if (kind == "blocked") {
-          messages_.blocked(match, robot->side, *layer);
-        } else {
-          messages_.heard(match, robot->side, *from, cycle, text);
-        }
-      } else if (kind == "cycle_stats") {
-        const int decision_us = int_field(event, "decision_us");
-        const auto& task = event.at("task");
-        if (!task.is_null() && !task.is_number_integer()) {
-          throw BadField("task must be an integer or null");
-        }
-        const std::int64_t dropped =
-            event.contains("dropped") ? event.at("dropped").get<std::int64_t>() : 0;
-        execute(db_,
-                "INSERT INTO cycle_stats (match_id, side, unum, cycle, decision_us) "
-                "VALUES (?, ?, ?, ?, ?)",
-                match, robot->side, robot->unum, cycle, decision_us);
-        auto& held = db_.statement(
-            "UPDATE robots SET task = ? WHERE match_id = ? AND side = ? AND unum = ? "
-            "AND task IS NOT ?1");
-        if (task.is_null()) {
-          held.bind(1);
-        } else {
-          held.bind(1, task.get<int>());
-        }
-        held.bind(2, match);
-        held.bind(3, robot->side);
-        held.bind(4, robot->unum);
-        held.exec();
-        if (dropped > 0) update_run_dropped(match, *robot, dropped);
-      } else if (kind == "telemetry_end") {
-        const std::int64_t sent = event.at("sent").get<std::int64_t>();
-        const std::int64_t dropped = event.at("dropped").get<std::int64_t>();
-        execute(db_,
-                "UPDATE robot_runs SET agent_sent = ?, agent_dropped = ? WHERE id = "
-                "(SELECT MAX(id) FROM robot_runs WHERE match_id = ? AND side = ? AND unum = ?)",
-                sent, dropped, match, robot->side, robot->unum);
-        store_event(match, *robot, kind, cycle, payload(event));
-      } else if (kind == "telemetry_overflow") {
-        const std::int64_t total = event.at("dropped_total").get<std::int64_t>();
-        update_run_dropped(match, *robot, total);
-        store_event(match, *robot, kind, cycle, payload(event));
-      } else {
-        store_event(match, *robot, kind, cycle, payload(event));
-      }
+      store_telemetry(match, *robot, kind, cycle, line);
     } catch (const BadField& e) {
-      store_bad_line(match, *robot, line, fmt::format("{}: {}", kind, e.what()));
-      return false;
-    } catch (const json::exception& e) {
       store_bad_line(match, *robot, line, fmt::format("{}: {}", kind, e.what()));
       return false;
     }
@@ -699,8 +626,167 @@ Result<bool> Recorder::ingest(std::int64_t match, std::string_view robot_text,
   }
 }
 
+void Recorder::store_telemetry(std::int64_t match, const RobotId& robot, std::string_view kind,
+                               int cycle, std::string_view line) {
+  // Every field is read (and checked) before anything is stored, so a bad
+  // line leaves no row behind.
+  if (kind == "say" || kind == "blocked" || kind == "heard") {
+    const auto text = text_field(fields_, "text");
+    const auto message_kind = text_field(fields_, "kind");
+    std::optional<std::string_view> layer;
+    std::optional<int> from;
+    if (kind == "heard") {
+      from = int_field(fields_, "from");
+    } else {
+      layer = text_field(fields_, "layer");
+    }
+    const std::string_view direction = kind == "say" ? "sent" : kind;
+    message_rows_.add(match, cycle, robot.side, robot.unum, direction, layer, message_kind, text,
+                      from);
+    if (kind == "say") {
+      messages_.said(match, robot.side, robot.unum, cycle, std::string(text), std::string(*layer));
+    } else if (kind == "blocked") {
+      messages_.blocked(match, robot.side, std::string(*layer));
+    } else {
+      messages_.heard(match, robot.side, *from, cycle, std::string(text));
+    }
+  } else if (kind == "utility") {
+    const auto what = text_field(fields_, "what");
+    const int target = int_field(fields_, "target");
+    const double utility = real_field(fields_, "utility");
+    const int wire = int_field(fields_, "wire");
+    utility_rows_.add(match, cycle, robot.side, robot.unum, what, target, utility, wire);
+  } else if (kind == "bid") {
+    const int task = int_field(fields_, "task");
+    const int bidder = int_field(fields_, "unum");
+    const double utility = real_field(fields_, "utility");
+    const bool own = bool_field(fields_, "own");
+    bid_rows_.add(match, cycle, robot.side, robot.unum, task, bidder, utility, own);
+  } else if (kind == "award") {
+    const int task = int_field(fields_, "task");
+    const auto assignees = assignees_field(fields_);
+    const bool reassigned = bool_field(fields_, "reassigned");
+    const bool self = bool_field(fields_, "self");
+    award_rows_.add(match, cycle, robot.side, robot.unum, task, assignees, reassigned, self);
+  } else if (kind == "cycle_stats") {
+    const int decision_us = int_field(fields_, "decision_us");
+    const Field& task = required(fields_, "task");
+    if (task.type != FieldType::Null && !task.is_integer()) {
+      throw BadField("task must be an integer or null");
+    }
+    const std::optional<int> held =
+        task.type == FieldType::Null ? std::nullopt : std::optional(int_field(fields_, "task"));
+    const std::int64_t dropped =
+        fields_.find("dropped") ? number_field<std::int64_t>(fields_, "dropped") : 0;
+    cycle_stats_rows_.add(match, robot.side, robot.unum, cycle, decision_us);
+    held_tasks_[{match, robot.side, robot.unum}] = held;
+    if (dropped > 0) update_run_dropped(match, robot, dropped);
+  } else if (kind == "task_state") {
+    store_task_state(match, robot, cycle);
+  } else if (kind == "telemetry_end") {
+    const auto sent = number_field<std::int64_t>(fields_, "sent");
+    const auto dropped = number_field<std::int64_t>(fields_, "dropped");
+    execute(db_,
+            "UPDATE robot_runs SET agent_sent = ?, agent_dropped = ? WHERE id = "
+            "(SELECT MAX(id) FROM robot_runs WHERE match_id = ? AND side = ? AND unum = ?)",
+            sent, dropped, match, robot.side, robot.unum);
+    store_event(match, robot, kind, cycle, payload(line));
+  } else if (kind == "telemetry_overflow") {
+    update_run_dropped(match, robot, number_field<std::int64_t>(fields_, "dropped_total"));
+    store_event(match, robot, kind, cycle, payload(line));
+  } else {
+    store_event(match, robot, kind, cycle, payload(line));
+  }
+}
+
+void Recorder::store_task_state(std::int64_t match, const RobotId& robot, int cycle) {
+  const int task = int_field(fields_, "task");
+  const Field& from = required(fields_, "from");
+  if (from.type != FieldType::Null && from.type != FieldType::String) {
+    throw BadField("from must be a string or null");
+  }
+  const auto to = text_field(fields_, "to");
+  const auto assignees = assignees_field(fields_);
+  const bool reassigned = bool_field(fields_, "reassigned");
+  const auto reason = fields_.find("reason") ? text_field(fields_, "reason") : "";
+  auto& insert = db_.statement(
+      "INSERT INTO task_events (match_id, task, side, unum, cycle, from_state, to_state, "
+      "assignees, reassigned, reason) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  insert.bind(1, match);
+  insert.bind(2, task);
+  insert.bind(3, robot.side);
+  insert.bind(4, robot.unum);
+  insert.bind(5, cycle);
+  if (from.type == FieldType::Null) {
+    insert.bind(6);
+  } else {
+    insert.bind(6, std::string(from.text));
+  }
+  insert.bind(7, std::string(to));
+  insert.bind(8, std::string(assignees));
+  insert.bind(9, reassigned ? 1 : 0);
+  insert.bind(10, std::string(reason));
+  insert.exec();
+  // SET expressions see the row's old values, so every CASE compares
+  // with the status_cycle before this report: the latest cycle wins,
+  // a later report of the same cycle too.
+  auto& update = db_.statement(
+      "UPDATE tasks SET "
+      "status = CASE WHEN :cycle >= status_cycle THEN :to ELSE status END, "
+      "assignees = CASE WHEN :cycle >= status_cycle THEN :assignees ELSE assignees END, "
+      "status_cycle = MAX(status_cycle, :cycle), "
+      "awarded_cycle = CASE WHEN :to = 'awarded' AND (awarded_cycle IS NULL OR "
+      ":cycle < awarded_cycle) THEN :cycle ELSE awarded_cycle END, "
+      "ended_cycle = CASE WHEN :to IN ('completed', 'failed', 'expired', 'cancelled') AND "
+      "(ended_cycle IS NULL OR :cycle < ended_cycle) THEN :cycle ELSE ended_cycle END, "
+      "reassignments = CASE WHEN :reassigned THEN (SELECT COUNT(DISTINCT cycle) FROM "
+      "task_events e WHERE e.match_id = :match AND e.task = :task AND e.side = :side AND "
+      "e.reassigned = 1) ELSE reassignments END "
+      "WHERE match_id = :match AND id = :task AND side = :side");
+  update.bind(":cycle", cycle);
+  update.bind(":to", std::string(to));
+  update.bind(":assignees", std::string(assignees));
+  update.bind(":reassigned", reassigned ? 1 : 0);
+  update.bind(":match", match);
+  update.bind(":task", task);
+  update.bind(":side", robot.side);
+  update.exec();
+}
+
+void Recorder::discard_rows() {
+  for (auto* rows : {&message_rows_, &utility_rows_, &bid_rows_, &award_rows_,
+                     &cycle_stats_rows_}) {
+    rows->clear();
+  }
+  held_tasks_.clear();
+}
+
+void Recorder::write_rows() {
+  try {
+    for (auto* rows : {&message_rows_, &utility_rows_, &bid_rows_, &award_rows_,
+                       &cycle_stats_rows_}) {
+      if (!rows->empty()) rows->write(db_);
+    }
+  } catch (...) {
+    discard_rows();
+    throw;
+  }
+  for (const auto& [key, task] : held_tasks_) {
+    auto& held = db_.statement(
+        "UPDATE robots SET task = ?1 WHERE match_id = ?2 AND side = ?3 AND unum = ?4 "
+        "AND task IS NOT ?1");
+    bind_optional(held, 1, task);
+    held.bind(2, std::get<0>(key));
+    held.bind(3, std::get<1>(key));
+    held.bind(4, std::get<2>(key));
+    held.exec();
+  }
+  held_tasks_.clear();
+}
+
 Result<void> Recorder::apply_counters() {
   try {
+    write_rows();
     for (const auto& [key, counters] : counters_) {
       execute(db_,
               "UPDATE robots SET lines_received = lines_received + ?, bad_lines = bad_lines + ?, "
@@ -719,6 +805,7 @@ Result<void> Recorder::apply_counters() {
     }
     return {};
   } catch (const std::exception& e) {
+    discard_rows();
     counters_.clear();
     return tl::unexpected(internal(e));
   }
@@ -727,6 +814,7 @@ Result<void> Recorder::apply_counters() {
 Result<void> Recorder::set_robot_stamina(std::int64_t match, const RobotId& robot,
                                          double stamina) {
   try {
+    write_rows();
     auto& update = db_.statement(
         "UPDATE robots SET stamina = ? WHERE match_id = ? AND side = ? AND unum = ?");
     update.bind(1, stamina);
@@ -745,6 +833,7 @@ Result<void> Recorder::set_robot_stamina(std::int64_t match, const RobotId& robo
 Result<void> Recorder::add_manager_dropped(std::int64_t match, std::string_view robot_text,
                                            std::uint64_t count) {
   try {
+    write_rows();
     if (const auto robot = RobotId::parse(robot_text)) {
       auto& update = db_.statement(
           "UPDATE robots SET manager_dropped = manager_dropped + ? "

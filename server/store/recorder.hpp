@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <tuple>
@@ -9,25 +10,35 @@
 
 #include <nlohmann/json.hpp>
 
+#include "server/store/bulk_insert.hpp"
 #include "server/store/database.hpp"
 #include "server/store/message_tally.hpp"
 #include "server/store/records.hpp"
 #include "server/store/robot_id.hpp"
 #include "server/store/store_error.hpp"
+#include "server/store/telemetry_fields.hpp"
 
 namespace hamr::server::store {
 
 // The write side of the store: every INSERT/UPDATE the manager makes, plus
 // the mapping of agent telemetry lines onto tables (docs/database.md).
 //
-// Works on a Database it borrows (the writer thread's connection) and runs
-// no transactions of its own: the TelemetryWriter wraps each batch in one.
-// Robots must be created (add_robot) before their telemetry is ingested.
+// Works on a Database it borrows (the writer thread's connection; it must
+// outlive the Recorder) and runs no transactions of its own: the
+// TelemetryWriter wraps each batch in one. Robots must be created
+// (add_robot) before their telemetry is ingested.
+//
+// The high-volume telemetry rows (messages, utilities, bids, awards,
+// cycle_stats, and robots.task from cycle_stats) are gathered in memory and
+// written with multi-row statements by apply_counters() — or before any
+// other method runs, so every write still happens in submission order and
+// every method sees the telemetry ingested before it.
+//
 // Not thread-safe; only the writer thread holds a Recorder. No method throws:
 // SQLite failures come back as kInternal.
 class Recorder {
  public:
-  explicit Recorder(Database& db) : db_(db) {}
+  explicit Recorder(Database& db);
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
 
@@ -96,9 +107,11 @@ class Recorder {
   [[nodiscard]] Result<bool> ingest(std::int64_t match, std::string_view robot,
                                     std::string_view line);
 
-  // Writes the per-robot line counts and last cycles, and the per-layer
-  // message counts (message_counts), that ingest() gathered since the last
-  // call. The writer calls it once per batch, before the commit.
+  // Writes the telemetry rows, the per-robot line counts and last cycles,
+  // and the per-layer message counts (message_counts) that ingest()
+  // gathered since the last call. The writer calls it once per batch,
+  // before the commit; when it fails, rows gathered are lost and the batch
+  // must not be committed.
   [[nodiscard]] Result<void> apply_counters();
 
   // The robot's stamina as the monitor last showed it.
@@ -120,16 +133,33 @@ class Recorder {
 
   [[nodiscard]] bool robot_exists(const RobotKey& key);
   [[nodiscard]] bool match_exists(std::int64_t match);
+  // Maps the parsed line (fields_) of a known robot; throws BadField (a
+  // line of the wrong shape: nothing of it is stored) or SQLite::Exception.
+  void store_telemetry(std::int64_t match, const RobotId& robot, std::string_view kind, int cycle,
+                       std::string_view line);
+  void store_task_state(std::int64_t match, const RobotId& robot, int cycle);
   void store_bad_line(std::int64_t match, const RobotId& robot, std::string_view line,
                       std::string_view reason);
-  void store_event(std::int64_t match, const RobotId& robot, const std::string& kind,
-                   int cycle, const nlohmann::json& data);
+  void store_event(std::int64_t match, const RobotId& robot, std::string_view kind, int cycle,
+                   const nlohmann::json& data);
   void update_run_dropped(std::int64_t match, const RobotId& robot, std::int64_t dropped);
+  // Writes the gathered telemetry rows and held tasks. Every public method
+  // but ingest() calls it first, so writes keep their submission order.
+  // Throws SQLite::Exception, having discarded what was not written.
+  void write_rows();
+  void discard_rows();
 
   Database& db_;
   std::set<RobotKey> known_robots_;
   std::map<RobotKey, Counters> counters_;
   MessageTally messages_;
+  TelemetryFields fields_;  // the line being ingested
+  BulkInsert message_rows_;
+  BulkInsert utility_rows_;
+  BulkInsert bid_rows_;
+  BulkInsert award_rows_;
+  BulkInsert cycle_stats_rows_;
+  std::map<RobotKey, std::optional<int>> held_tasks_;  // latest cycle_stats task per robot
 };
 
 }  // namespace hamr::server::store

@@ -28,8 +28,10 @@ struct WriterOptions {
   // Telemetry lines waiting at most; submit() drops (and counts) beyond it.
   // Manager work (post/call) is never dropped and does not count here.
   std::size_t queue_capacity = 65536;
-  // A batch (one transaction) is committed when it holds this many records...
-  std::size_t batch_records = 512;
+  // A batch (one transaction) is committed when it holds this many records
+  // (at high rates: each commit rewrites the index pages it touched, so
+  // fewer, larger commits write far less)...
+  std::size_t batch_records = 4096;
   // ...or when this much time has passed since its first record.
   std::chrono::milliseconds batch_window{50};
 };

@@ -1,5 +1,6 @@
 hamr_add_test(server_store_test
   SOURCES
+    bulk_insert_test.cpp
     csv_test.cpp
     database_test.cpp
     message_tally_test.cpp
@@ -7,6 +8,7 @@ hamr_add_test(server_store_test
     queries_test.cpp
     recorder_test.cpp
     robot_id_test.cpp
+    telemetry_fields_test.cpp
     telemetry_writer_test.cpp
   DEPS hamr::server_store SQLiteCpp
 )

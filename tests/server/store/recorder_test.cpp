@@ -178,6 +178,29 @@ TEST_F(RecorderTest, KillRecordsEveryTaskTheRobotHeldInAnyView) {
   EXPECT_EQ(events[0]["data"]["tasks"], json::array({own_view, team_view}));
 }
 
+TEST(RecorderRowsTest, EveryOtherWriteSeesTheTelemetryIngestedBeforeIt) {
+  // A Recorder of its own (no writer, no apply_counters): the kill must find
+  // the task named by the cycle_stats line ingested just before it.
+  auto db = Database::open(":memory:", Database::Mode::Write);
+  ASSERT_TRUE(db) << db.error().message;
+  Recorder recorder(*db);
+  const auto match = recorder.create_match(testing::new_match("A", "hamr", "B", "reactive"));
+  ASSERT_TRUE(match) << match.error().message;
+  const RobotId robot{"left", 2};
+  ASSERT_TRUE(recorder.add_robot(*match, {robot, "A", false}));
+  ASSERT_TRUE(recorder.robot_started(*match, robot, 1002, 0));
+  ASSERT_TRUE(recorder.ingest(*match, "left-2",
+                              R"({"cycle":50,"decision_us":10,"dropped":0,"event":"cycle_stats",)"
+                              R"("robot":2,"situation":"play_on","task":7,"team":"A"})"));
+  ASSERT_TRUE(recorder.robot_exited(*match, robot,
+                                    {.signal = 9, .cycle = 51, .killed_by_request = true}));
+  EXPECT_EQ(db->sqlite()
+                .execAndGet("SELECT data FROM events WHERE kind = 'robot_killed'")
+                .getString(),
+            R"({"code":null,"signal":9,"tasks":[7]})");
+  EXPECT_EQ(db->sqlite().execAndGet("SELECT COUNT(*) FROM cycle_stats").getInt(), 1);
+}
+
 TEST_F(RecorderTest, TelemetryEndAndOverflowCountAgentDrops) {
   emit("left-3", 90, {{"event", "telemetry_overflow"}, {"dropped", 3}, {"dropped_total", 3}});
   emit("left-3", 95, {{"event", "cycle_stats"}, {"decision_us", 10}, {"dropped", 5},
