@@ -3,7 +3,6 @@
 #include <string>
 #include <utility>
 
-#include <boost/asio/ip/address.hpp>
 #include <boost/asio/post.hpp>
 
 #include "rcss/sexpr/reader.hpp"
@@ -26,7 +25,7 @@ constexpr int kReceiveBuffer = 4 * 1024 * 1024;
 // close() delivers at most this many queued datagrams: the receive buffer
 // holds fewer (a show message is well over 1 KiB), and a server that is
 // still running keeps sending, so draining "while available" may not end.
-constexpr int kMaxDrainedOnClose = kReceiveBuffer / 1024;
+constexpr std::size_t kMaxDrainedOnClose = kReceiveBuffer / 1024;
 
 // A show player's state word: "0", or hexadecimal "0x9" as hamr-sim and
 // rcssserver write it.
@@ -206,102 +205,34 @@ std::shared_ptr<MonitorClient> MonitorClient::create(Executor executor, Options 
 MonitorClient::MonitorClient(Token, Executor executor, Options options, FrameHandler on_frame,
                              ConnectHandler on_connect)
     : executor_(executor),
-      options_(std::move(options)),
-      socket_(executor),
-      retry_timer_(executor),
+      host_(options.host),
+      // Any datagram answers a dispinit: the server starts with its
+      // parameters. A synchronous match shows frames as fast as the robots
+      // think; a deep receive queue rides out moments when the strand is busy.
+      link_(executor, std::move(options),
+            UdpHandshakeClient::Protocol{"(dispinit version 4)", "", kReceiveBuffer}),
       on_frame_(std::move(on_frame)),
       on_connect_(std::move(on_connect)) {}
 
 void MonitorClient::start() {
-  asio::post(executor_, [self = shared_from_this()] {
-    boost::system::error_code error;
-    const auto address = asio::ip::make_address(self->options_.host, error);
-    if (!error) {
-      self->server_ = asio::ip::udp::endpoint(address, self->options_.port);
-      self->socket_.open(self->server_.protocol(), error);
-    }
-    if (!error) {
-      // A synchronous match shows frames as fast as the robots think; a
-      // deep receive queue rides out moments when the strand is busy.
-      boost::system::error_code ignored;
-      self->socket_.set_option(asio::socket_base::receive_buffer_size(kReceiveBuffer), ignored);
-    }
-    if (error) {
-      self->closed_ = true;
-      if (self->on_connect_) {
-        std::exchange(self->on_connect_, nullptr)("cannot open a monitor socket to " +
-                                                  self->options_.host + ": " + error.message());
-      }
-      return;
-    }
-    self->do_receive();
-    self->do_send_init();
-  });
+  asio::post(executor_, [self = shared_from_this()] { self->link_.start(self); });
 }
 
-void MonitorClient::do_send_init() {
-  if (closed_ || connected_) {
+void MonitorClient::on_answer(const tl::expected<void, UdpHandshakeError>& answer) {
+  if (!on_connect_) {
     return;
   }
-  if (tries_++ >= options_.attempts) {
-    closed_ = true;
-    boost::system::error_code ignored;
-    socket_.close(ignored);
-    if (on_connect_) {
-      std::exchange(on_connect_, nullptr)("the server did not answer the monitor");
-    }
-    return;
-  }
-  boost::system::error_code ignored;
-  static constexpr std::string_view kInit = "(dispinit version 4)";
-  socket_.send_to(asio::buffer(kInit.data(), kInit.size() + 1), server_, 0, ignored);
-  retry_timer_.expires_after(options_.retry);
-  retry_timer_.async_wait([self = shared_from_this()](const boost::system::error_code& error) {
-    self->on_retry(error);
-  });
-}
-
-void MonitorClient::on_retry(const boost::system::error_code& error) {
-  if (error == asio::error::operation_aborted) {
-    return;
-  }
-  do_send_init();
-}
-
-void MonitorClient::do_receive() {
-  socket_.async_receive_from(
-      asio::buffer(buffer_), from_,
-      [self = shared_from_this()](const boost::system::error_code& error, std::size_t bytes) {
-        self->on_receive(error, bytes);
-      });
-}
-
-void MonitorClient::on_receive(const boost::system::error_code& error, std::size_t bytes) {
-  if (closed_ || error == asio::error::operation_aborted) {
-    return;
-  }
-  if (error) {
-    // ICMP port unreachable before the server binds shows up here; the
-    // dispinit retry goes on.
-    do_receive();
-    return;
-  }
-  if (!connected_) {
-    // Every later datagram to the server goes to the port it answered from.
-    connected_ = true;
-    server_ = from_;
-    retry_timer_.cancel();
-    if (on_connect_) {
-      std::exchange(on_connect_, nullptr)(std::string());
-    }
-  }
-  deliver(std::string_view(buffer_.data(), bytes));
-  if (!closed_) {
-    do_receive();
+  if (answer) {
+    std::exchange(on_connect_, nullptr)(std::string());
+  } else if (answer.error().kind == UdpHandshakeError::Kind::CannotOpen) {
+    std::exchange(on_connect_, nullptr)("cannot open a monitor socket to " + host_ + ": " +
+                                        answer.error().cause.message());
+  } else {
+    std::exchange(on_connect_, nullptr)("the server did not answer the monitor");
   }
 }
 
-void MonitorClient::deliver(std::string_view datagram) {
+void MonitorClient::on_datagram(std::string_view datagram) {
   auto frame = parser_.parse(datagram);
   if (!frame) {
     ++bad_datagrams_;
@@ -315,29 +246,10 @@ void MonitorClient::deliver(std::string_view datagram) {
 
 void MonitorClient::close() {
   asio::post(executor_, [self = shared_from_this()] {
-    if (self->closed_) {
-      return;
-    }
-    boost::system::error_code ignored;
-    // Frames the server sent before it went away are already queued here;
-    // they are the end of the match, so deliver them before closing.
-    for (int drained = 0; drained < kMaxDrainedOnClose && self->connected_ &&
-                          self->socket_.is_open() && self->socket_.available(ignored) > 0;
-         ++drained) {
-      const std::size_t bytes =
-          self->socket_.receive_from(asio::buffer(self->buffer_), self->from_, 0, ignored);
-      if (ignored) {
-        break;
-      }
-      self->deliver(std::string_view(self->buffer_.data(), bytes));
-    }
-    self->closed_ = true;
-    if (self->connected_) {
-      static constexpr std::string_view kBye = "(dispbye)";
-      self->socket_.send_to(asio::buffer(kBye.data(), kBye.size() + 1), self->server_, 0, ignored);
-    }
-    self->retry_timer_.cancel();
-    self->socket_.close(ignored);
+    // Frames the server sent before it went away are already queued; they
+    // are the end of the match, so they are delivered before closing.
+    self->link_.drain(kMaxDrainedOnClose);
+    self->link_.close("(dispbye)");
     self->on_frame_ = nullptr;
     self->on_connect_ = nullptr;
   });

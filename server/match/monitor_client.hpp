@@ -1,21 +1,17 @@
 #pragma once
 
-#include <array>
+#include <atomic>
 #include <cstddef>
-#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/ip/udp.hpp>
-#include <boost/asio/steady_timer.hpp>
-#include <boost/asio/strand.hpp>
 #include <tl/expected.hpp>
 
 #include "server/match/frame.hpp"
+#include "server/match/udp_handshake_client.hpp"
 
 namespace hamr::server::match {
 
@@ -43,29 +39,27 @@ class MonitorParser {
 };
 
 // A UDP monitor client of a running RCSS server (hamr-sim or rcssserver):
-// sends `(dispinit version 4)` to the player port, follows the server to the
-// port it answers from, and hands every show frame to the frame callback.
-// Until the server answers, the dispinit is repeated every `retry`; after
-// `attempts` unanswered tries the connect callback gets an error. Bad
-// datagrams are counted and skipped.
+// says `(dispinit version 4)` to the player port through a
+// UdpHandshakeClient, which follows the server to the port it answers
+// from, and hands every show frame to the frame callback. Until the server
+// answers, the dispinit is repeated every `retry`; after `attempts`
+// unanswered tries the connect callback gets an error. Bad datagrams are
+// counted and skipped.
 //
-// Ownership: shared_ptr; pending operations keep it alive until close().
+// Ownership: shared_ptr; it listens to its own UdpHandshakeClient, whose
+// pending operations keep it alive until close().
 // Thread-safety: handlers and callbacks run on the given strand; public
 // methods post to it and may be called from any thread.
-class MonitorClient : public std::enable_shared_from_this<MonitorClient> {
+class MonitorClient : public std::enable_shared_from_this<MonitorClient>,
+                      public UdpHandshakeClient::Listener {
  public:
-  using Executor = boost::asio::strand<boost::asio::io_context::executor_type>;
+  using Executor = UdpHandshakeClient::Executor;
   using FrameHandler = std::function<void(const Frame& frame)>;
   // Called once: with an empty string when the server answered, with the
   // reason when it never did.
   using ConnectHandler = std::function<void(const std::string& error)>;
-
-  struct Options {
-    std::string host = "127.0.0.1";
-    std::uint16_t port = 6000;
-    std::chrono::milliseconds retry{200};
-    int attempts = 50;
-  };
+  // The server's player port (`port`) and the dispinit's patience.
+  using Options = UdpHandshakeClient::Target;
 
   static std::shared_ptr<MonitorClient> create(Executor executor, Options options,
                                                FrameHandler on_frame, ConnectHandler on_connect);
@@ -85,25 +79,15 @@ class MonitorClient : public std::enable_shared_from_this<MonitorClient> {
                 ConnectHandler on_connect);
 
  private:
-  void do_send_init();
-  void do_receive();
-  void on_receive(const boost::system::error_code& error, std::size_t bytes);
-  void on_retry(const boost::system::error_code& error);
-  void deliver(std::string_view datagram);
+  void on_answer(const tl::expected<void, UdpHandshakeError>& answer) override;
+  void on_datagram(std::string_view datagram) override;
 
   Executor executor_;
-  Options options_;
-  boost::asio::ip::udp::socket socket_;
-  boost::asio::steady_timer retry_timer_;
-  boost::asio::ip::udp::endpoint server_;
-  boost::asio::ip::udp::endpoint from_;
-  std::array<char, 8192> buffer_{};
+  std::string host_;
+  UdpHandshakeClient link_;
   MonitorParser parser_;
   FrameHandler on_frame_;
   ConnectHandler on_connect_;
-  bool connected_ = false;
-  bool closed_ = false;
-  int tries_ = 0;
   std::atomic<std::size_t> bad_datagrams_{0};
   std::atomic<std::size_t> frames_{0};
 };

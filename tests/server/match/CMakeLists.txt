@@ -1,17 +1,26 @@
-# Unit tests of the monitor parser and the frame JSON; against a real
-# hamr-sim: the monitor and trainer clients; whole (short) matches run by
-# the MatchRunner (label integration).
+# Unit tests of the monitor parser, the frame JSON and the UDP handshake
+# (against a fake server port); against a real hamr-sim: the monitor and
+# trainer clients; whole (short) matches run by the MatchRunner (label
+# integration).
+
+# hamr::test_server_match — FakeRcssPort, the stand-in server port.
+hamr_add_library(test_server_match
+  SOURCES fake_rcss_port.cpp
+  DEPS Boost::boost)
+
 hamr_add_test(server_match_test
   SOURCES
     frame_test.cpp
     monitor_parser_test.cpp
-  DEPS hamr::server_match)
+    udp_handshake_client_test.cpp
+  DEPS hamr::server_match hamr::test_server_match hamr::test_support)
 
 hamr_add_test(server_match_clients_test
   SOURCES
+    client_bench.cpp
     monitor_client_test.cpp
     trainer_client_test.cpp
-  DEPS hamr::server_match hamr::test_support)
+  DEPS hamr::server_match hamr::test_server_match hamr::test_support)
 target_compile_definitions(server_match_clients_test PRIVATE
   HAMR_SIM_PATH="$<TARGET_FILE:hamr-sim>"
   HAMR_TEST_TEAM_PATH="$<TARGET_FILE:hamr-test-team>")

@@ -5,38 +5,34 @@
 #include <memory>
 #include <thread>
 
-#include <boost/asio/ip/udp.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/strand.hpp>
 #include <gtest/gtest.h>
 
-#include "server/match/trainer_client.hpp"
-#include "tests/server/match/hamr_sim_process.hpp"
+#include "tests/server/match/fake_rcss_port.hpp"
+#include "tests/server/match/client_bench.hpp"
 #include "tests/support/wait.hpp"
 
 namespace hamr::server::match {
 namespace {
 
 namespace asio = boost::asio;
-using testing::HamrSimProcess;
+using testing::ClientBench;
+using testing::FakeRcssPort;
 using test_support::run_until;
 using namespace std::chrono_literals;
 
 TEST(MonitorClientTest, FollowsAPlayingTeamOnHamrSim) {
-  HamrSimProcess sim;
-  ASSERT_TRUE(sim.start());
-  auto team = test_support::ChildProcess::spawn(
-      {HAMR_TEST_TEAM_PATH, "Beta", std::to_string(sim.player_port), "2"});
-  ASSERT_TRUE(team);
-  asio::io_context io;
+  ClientBench bench;
+  ASSERT_TRUE(bench.start_sim());
+  ASSERT_TRUE(bench.add_team("Beta", 2));
   std::vector<Frame> frames;
   std::optional<std::string> connected;
-  auto monitor = MonitorClient::create(
-      asio::make_strand(io), MonitorClient::Options{"127.0.0.1", sim.player_port, 100ms, 50},
-      [&](const Frame& frame) { frames.push_back(frame); },
+  auto monitor = bench.monitor(
+      bench.player_port(), [&](const Frame& frame) { frames.push_back(frame); },
       [&](const std::string& error) { connected = error; });
   monitor->start();
-  ASSERT_TRUE(run_until(io, [&] {
+  ASSERT_TRUE(run_until(bench.io, [&] {
     return !frames.empty() && frames.back().players.size() == 2;
   }));
   ASSERT_TRUE(connected);
@@ -55,53 +51,55 @@ TEST(MonitorClientTest, FollowsAPlayingTeamOnHamrSim) {
     EXPECT_GE(frames[i].cycle, frames[i - 1].cycle);
   }
   EXPECT_EQ(monitor->bad_datagrams(), 0U);
-  monitor->close();
-  io.restart();
-  io.poll();
 }
 
 TEST(MonitorClientTest, GivesUpWhenNobodyAnswers) {
+  ClientBench bench;
+  FakeRcssPort silent(bench.io);
+  std::optional<std::string> connected;
+  auto monitor = bench.monitor(
+      silent.port(), [](const Frame&) {}, [&](const std::string& error) { connected = error; },
+      testing::kImpatient);
+  monitor->start();
+  ASSERT_TRUE(run_until(bench.io, [&] { return connected.has_value(); }, 5s));
+  EXPECT_EQ(*connected, "the server did not answer the monitor");
+  ASSERT_TRUE(run_until(bench.io, [&] { return silent.heard().size() == 3; }, 5s));
+  EXPECT_EQ(silent.heard(), std::vector<std::string>(3, "(dispinit version 4)"));
+  EXPECT_EQ(monitor->frames(), 0U);
+}
+
+TEST(MonitorClientTest, ReportsAHostThatIsNoAddress) {
   asio::io_context io;
-  // A bound socket that never answers: the port exists, nobody speaks.
-  asio::ip::udp::socket silent(io, asio::ip::udp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
   std::optional<std::string> connected;
   auto monitor = MonitorClient::create(
-      asio::make_strand(io),
-      MonitorClient::Options{"127.0.0.1", silent.local_endpoint().port(), 10ms, 3},
+      asio::make_strand(io), MonitorClient::Options{"no host", 6000, 10ms, 3},
       [](const Frame&) {}, [&](const std::string& error) { connected = error; });
   monitor->start();
   ASSERT_TRUE(run_until(io, [&] { return connected.has_value(); }, 5s));
-  EXPECT_FALSE(connected->empty());
-  EXPECT_EQ(monitor->frames(), 0U);
+  EXPECT_TRUE(connected->starts_with("cannot open a monitor socket to no host: ")) << *connected;
 }
 
 // Regression: close() drained "while a datagram is available", which never
 // ends while a server keeps sending (a synchronous hamr-sim without players
 // runs as fast as it can once kicked off): the test hung in close().
 TEST(MonitorClientTest, CloseEndsWhileTheServerKeepsSending) {
-  HamrSimProcess sim;
-  ASSERT_TRUE(sim.start());
-  asio::io_context io;
-  auto strand = asio::make_strand(io);
+  ClientBench bench;
+  ASSERT_TRUE(bench.start_sim());
   std::size_t frames = 0;
-  auto monitor = MonitorClient::create(
-      strand, MonitorClient::Options{"127.0.0.1", sim.player_port, 100ms, 50},
-      [&](const Frame&) { ++frames; }, [](const std::string&) {});
+  auto monitor = bench.monitor(bench.player_port(), [&](const Frame&) { ++frames; });
   monitor->start();
-  auto trainer = TrainerClient::create(
-      strand, TrainerClient::Options{"127.0.0.1", sim.trainer_port, 100ms, 50},
-      [](const std::string&) {});
+  auto trainer = bench.trainer(bench.trainer_port());
   trainer->send("(start)");
   trainer->start();
-  ASSERT_TRUE(run_until(io, [&] { return frames > 200; }));
+  ASSERT_TRUE(run_until(bench.io, [&] { return frames > 200; }));
   monitor->close();
   trainer->close();
   // Runs after close()'s own handler on the same strand.
   auto closed = std::make_shared<std::promise<void>>();
-  asio::post(strand, [closed] { closed->set_value(); });
-  std::thread runner([&io] {
-    io.restart();
-    io.run_for(std::chrono::seconds(30));
+  asio::post(bench.strand, [closed] { closed->set_value(); });
+  std::thread runner([&bench] {
+    bench.io.restart();
+    bench.io.run_for(std::chrono::seconds(30));
   });
   const bool done = closed->get_future().wait_for(20s) == std::future_status::ready;
   if (!done) {
@@ -109,7 +107,7 @@ TEST(MonitorClientTest, CloseEndsWhileTheServerKeepsSending) {
     ADD_FAILURE() << "close() did not return while the server kept sending";
     std::_Exit(1);
   }
-  io.stop();
+  bench.io.stop();
   runner.join();
 }
 

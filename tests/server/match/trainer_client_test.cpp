@@ -2,18 +2,17 @@
 
 #include <algorithm>
 
-#include <boost/asio/strand.hpp>
 #include <gtest/gtest.h>
 
-#include "server/match/monitor_client.hpp"
-#include "tests/server/match/hamr_sim_process.hpp"
+#include "tests/server/match/client_bench.hpp"
+#include "tests/server/match/fake_rcss_port.hpp"
 #include "tests/support/wait.hpp"
 
 namespace hamr::server::match {
 namespace {
 
-namespace asio = boost::asio;
-using testing::HamrSimProcess;
+using testing::ClientBench;
+using testing::FakeRcssPort;
 using test_support::run_until;
 using namespace std::chrono_literals;
 
@@ -22,63 +21,75 @@ bool has_reply(const std::vector<std::string>& replies, const std::string& text)
 }
 
 TEST(TrainerClientTest, StartKicksOffOnHamrSim) {
-  HamrSimProcess sim;
-  ASSERT_TRUE(sim.start());
-  asio::io_context io;
-  auto strand = asio::make_strand(io);
+  ClientBench bench;
+  ASSERT_TRUE(bench.start_sim());
   std::vector<std::string> replies;
   std::vector<Frame> frames;
-  auto monitor = MonitorClient::create(
-      strand, MonitorClient::Options{"127.0.0.1", sim.player_port, 100ms, 50},
-      [&](const Frame& frame) { frames.push_back(frame); }, [](const std::string&) {});
-  monitor->start();
-  auto trainer = TrainerClient::create(
-      strand, TrainerClient::Options{"127.0.0.1", sim.trainer_port, 100ms, 50},
-      [&](const std::string& reply) { replies.push_back(reply); });
+  bench.monitor(bench.player_port(), [&](const Frame& frame) { frames.push_back(frame); })
+      ->start();
+  auto trainer = bench.trainer(bench.trainer_port(),
+                               [&](const std::string& reply) { replies.push_back(reply); });
   // Queued until the server accepted the trainer.
   trainer->send("(start)");
   trainer->start();
-  ASSERT_TRUE(run_until(io, [&] { return has_reply(replies, "(ok start)"); })) << replies.size();
+  ASSERT_TRUE(run_until(bench.io, [&] { return has_reply(replies, "(ok start)"); }))
+      << replies.size();
   EXPECT_TRUE(trainer->connected());
   EXPECT_EQ(replies.front(), "(init ok)");
-  ASSERT_TRUE(run_until(io, [&] {
+  ASSERT_TRUE(run_until(bench.io, [&] {
     return !frames.empty() && frames.back().play_mode != rcss::PlayMode::BeforeKickOff;
   }));
   EXPECT_EQ(frames.back().play_mode, rcss::PlayMode::KickOffL);
-  trainer->close();
-  monitor->close();
-  io.restart();
-  io.poll();
 }
 
 TEST(TrainerClientTest, DisconnectsAPlayer) {
-  HamrSimProcess sim;
-  ASSERT_TRUE(sim.start());
-  auto team = test_support::ChildProcess::spawn(
-      {HAMR_TEST_TEAM_PATH, "Beta", std::to_string(sim.player_port), "2"});
-  ASSERT_TRUE(team);
-  asio::io_context io;
-  auto strand = asio::make_strand(io);
+  ClientBench bench;
+  ASSERT_TRUE(bench.start_sim());
+  ASSERT_TRUE(bench.add_team("Beta", 2));
   std::vector<std::string> replies;
   std::size_t on_field = 0;
-  auto monitor = MonitorClient::create(
-      strand, MonitorClient::Options{"127.0.0.1", sim.player_port, 100ms, 50},
-      [&](const Frame& frame) { on_field = frame.players.size(); }, [](const std::string&) {});
-  monitor->start();
-  ASSERT_TRUE(run_until(io, [&] { return on_field == 2; }));
-  auto trainer = TrainerClient::create(
-      strand, TrainerClient::Options{"127.0.0.1", sim.trainer_port, 100ms, 50},
-      [&](const std::string& reply) { replies.push_back(reply); });
+  bench.monitor(bench.player_port(), [&](const Frame& frame) { on_field = frame.players.size(); })
+      ->start();
+  ASSERT_TRUE(run_until(bench.io, [&] { return on_field == 2; }));
+  auto trainer = bench.trainer(bench.trainer_port(),
+                               [&](const std::string& reply) { replies.push_back(reply); });
   trainer->start();
   trainer->disconnect_player("Beta", 2);
   trainer->disconnect_player("Nobody", 1);
-  ASSERT_TRUE(run_until(io, [&] { return has_reply(replies, "(ok disconnect_player Beta 2)"); }));
-  ASSERT_TRUE(run_until(io, [&] { return on_field == 1; }));
-  ASSERT_TRUE(run_until(io, [&] { return has_reply(replies, "(warning no_team_found)"); }));
-  trainer->close();
-  monitor->close();
-  io.restart();
-  io.poll();
+  ASSERT_TRUE(
+      run_until(bench.io, [&] { return has_reply(replies, "(ok disconnect_player Beta 2)"); }));
+  ASSERT_TRUE(run_until(bench.io, [&] { return on_field == 1; }));
+  ASSERT_TRUE(run_until(bench.io, [&] { return has_reply(replies, "(warning no_team_found)"); }));
+}
+
+TEST(TrainerClientTest, ReportsATrainerPortThatNeverAnswers) {
+  ClientBench bench;
+  FakeRcssPort silent(bench.io);
+  std::vector<std::string> replies;
+  auto trainer = bench.trainer(
+      silent.port(), [&](const std::string& reply) { replies.push_back(reply); },
+      testing::kImpatient);
+  trainer->send("(start)");
+  trainer->start();
+  ASSERT_TRUE(run_until(bench.io, [&] { return !replies.empty(); }, 5s));
+  EXPECT_EQ(replies, std::vector<std::string>{"(error no_answer_from_trainer_port)"});
+  ASSERT_TRUE(run_until(bench.io, [&] { return silent.heard().size() == 3; }, 5s));
+  EXPECT_EQ(silent.heard(), std::vector<std::string>(3, "(init (version 19))"));
+  EXPECT_FALSE(trainer->connected());
+}
+
+TEST(TrainerClientTest, ParametersAreNotReplies) {
+  ClientBench bench;
+  FakeRcssPort server(bench.io);
+  std::vector<std::string> replies;
+  bench.trainer(server.port(), [&](const std::string& reply) { replies.push_back(reply); })
+      ->start();
+  ASSERT_TRUE(run_until(bench.io, [&] { return !server.heard().empty(); }));
+  server.answer("(init ok)");
+  server.answer("(server_param (goal_width 14.02))");
+  server.answer("(ok eye on)");
+  ASSERT_TRUE(run_until(bench.io, [&] { return replies.size() == 2; }));
+  EXPECT_EQ(replies, (std::vector<std::string>{"(init ok)", "(ok eye on)"}));
 }
 
 }  // namespace
