@@ -9,15 +9,18 @@
 namespace hamr::server::store {
 
 // The top-level fields of one telemetry line (docs/telemetry.md: a flat JSON
-// object), read with nlohmann's SAX parser into buffers that are reused
-// from line to line: no JSON DOM is built, and once the buffers have grown
-// to the longest line seen, parsing allocates nothing. This is what lets the
-// writer thread keep up with hundreds of thousands of lines a second.
+// object), read in one pass into buffers that are reused from line to line:
+// no JSON DOM is built, and once the buffers have grown to the longest line
+// seen, parsing allocates nothing. This is what lets the writer thread keep
+// up with hundreds of thousands of lines a second (nlohmann's parser, even
+// through its SAX interface, cost the writer five times as much per line).
 //
 // Scalars keep their JSON type; an array of integers keeps its compact JSON
 // text ("[6,7]", as nlohmann's dump() writes it); any other array, and any
 // object, only its type (callers that need one parse the line as a DOM).
-// Validation is as strict as nlohmann's DOM parser (the same lexer).
+// What is valid JSON, and every value read, is exactly as nlohmann's parser
+// has it (tests/server/store/telemetry_fields_test.cpp compares the two),
+// so a line means the same here as in the rest of the manager.
 //
 // A plain value owned by its user (the Recorder). Not thread-safe. The
 // views it hands out stay valid until the next parse().
@@ -67,7 +70,7 @@ class TelemetryFields {
   [[nodiscard]] const std::vector<Field>& fields() const { return fields_; }
 
  private:
-  class Sax;
+  class Scanner;
 
   // Where a field's key and text live in text_ while parsing (text_ may
   // still grow, so views are made only when the line is done).
@@ -80,7 +83,8 @@ class TelemetryFields {
 
   std::vector<Field> fields_;
   std::vector<Span> spans_;
-  std::string text_;  // keys, unescaped strings and array texts of the line
+  std::string text_;        // keys, unescaped strings and array texts of the line
+  std::vector<char> open_;  // containers open while a nested value is skipped
 };
 
 }  // namespace hamr::server::store
