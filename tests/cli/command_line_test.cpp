@@ -37,7 +37,7 @@ ParseStop parse_stop(const std::vector<std::string>& args) {
 
 void expect_request(const std::vector<std::string>& args, const std::string& method,
                     const std::string& target, const std::optional<json>& body = std::nullopt) {
-  SCOPED_TRACE(testing::PrintToString(args));
+  SCOPED_TRACE(::testing::PrintToString(args));
   const auto invocation = parse_ok(args);
   EXPECT_EQ(invocation.request.method, method);
   EXPECT_EQ(invocation.request.target, target);

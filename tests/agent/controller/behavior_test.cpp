@@ -12,13 +12,8 @@ namespace {
 using rcss::commands::Dash;
 using rcss::commands::Kick;
 
+using testing::at_cycle;
 using testing::FixedLeaf;
-
-State at_cycle(int cycle) {
-  State state;
-  state.cycle = cycle;
-  return state;
-}
 
 TEST(BehaviorTest, StartsIdle) {
   const FixedLeaf leaf("kick", testing::body(Kick{100, 0}), 0.5);

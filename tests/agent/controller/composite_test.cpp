@@ -18,13 +18,8 @@ using rcss::commands::Kick;
 using rcss::commands::Turn;
 using rcss::commands::ViewWidth;
 
+using testing::at_cycle;
 using testing::FixedLeaf;
-
-State at_cycle(int cycle) {
-  State state;
-  state.cycle = cycle;
-  return state;
-}
 
 TEST(CompositeTest, RunsEveryCandidateAndProposesTheArbitersChoice) {
   FixedLeaf kick("kick", testing::body(Kick{100, 0}), 0.4);

@@ -27,6 +27,13 @@ class FixedLeaf final : public Leaf {
   int runs_ = 0;
 };
 
+// A state that is only its cycle number.
+inline State at_cycle(int cycle) {
+  State state;
+  state.cycle = cycle;
+  return state;
+}
+
 inline Action body(BodyCommand command) {
   Action action;
   action.body = std::move(command);

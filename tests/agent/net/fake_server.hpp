@@ -89,4 +89,11 @@ class FakeServer {
   sockaddr_in client_{};
 };
 
+// A v19 sense_body of a fresh player standing still at `time`.
+inline std::string sense_body(int time) {
+  return "(sense_body " + std::to_string(time) +
+         " (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) "
+         "(dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0))";
+}
+
 }  // namespace hamr::agent::net::testing

@@ -15,15 +15,10 @@ namespace hamr::agent::robot {
 namespace {
 
 using net::testing::FakeServer;
+using net::testing::sense_body;
 using std::chrono::milliseconds;
 
 constexpr milliseconds kWait{5000};
-
-std::string sense_body(int time) {
-  return "(sense_body " + std::to_string(time) +
-         " (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) "
-         "(dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0))";
-}
 
 // A fake server, a connected robot and the loop running on another thread.
 struct Session {

@@ -9,22 +9,18 @@
 #include "agent/robot/reactive_layers.hpp"
 #include "rcss/params/player_type.hpp"
 #include "rcss/sensors/server_message.hpp"
+#include "tests/agent/net/fake_server.hpp"
 
 namespace hamr::agent::robot {
 namespace {
 
+using net::testing::sense_body;
 using nlohmann::json;
 
 rcss::sensors::ServerMessage parse(const std::string& text) {
   auto message = rcss::sensors::parse_server_message(text);
   EXPECT_TRUE(message) << text;
   return *message;
-}
-
-std::string sense_body(int time) {
-  return "(sense_body " + std::to_string(time) +
-         " (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) "
-         "(dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0))";
 }
 
 std::vector<json> events_of(const std::string& text) {

@@ -5,52 +5,52 @@
 namespace hamr::rcss::commands {
 namespace {
 
-MonitorCommand parsed(std::string_view text) {
+MonitorCommand monitor_command(std::string_view text) {
   auto command = parse_monitor_command(text);
   EXPECT_TRUE(command) << text << " -> " << (command ? "" : command.error().token);
   return command ? *command : MonitorCommand{DispBye{}};
 }
 
-std::string error_token(std::string_view text) {
+std::string monitor_error(std::string_view text) {
   auto command = parse_monitor_command(text);
   EXPECT_FALSE(command) << text;
   return command ? "" : command.error().token;
 }
 
 TEST(MonitorCommandTest, ParsesDispCommands) {
-  EXPECT_EQ(parsed("(dispstart)"), MonitorCommand(DispStart{}));
-  EXPECT_EQ(parsed("(dispbye)"), MonitorCommand(DispBye{}));
-  EXPECT_EQ(parsed("(dispfoul 160 -320 1)"), MonitorCommand(DispFoul{160, -320, 1}));
-  EXPECT_EQ(parsed("(dispfoul 0 0 0)"), MonitorCommand(DispFoul{0, 0, 0}));
-  EXPECT_EQ(parsed("(dispplayer -1 5 800 16 90)"), MonitorCommand(DispPlayer{-1, 5, 800, 16, 90}));
-  EXPECT_EQ(parsed("(dispdiscard 1 7)"), MonitorCommand(DispDiscard{1, 7}));
-  EXPECT_EQ(parsed("(dispcard 1 7 yellow)"), MonitorCommand(DispCard{1, 7, Card::Yellow}));
-  EXPECT_EQ(parsed("(dispcard -1 2 red)"), MonitorCommand(DispCard{-1, 2, Card::Red}));
-  EXPECT_EQ(parsed("(compression 6)"), MonitorCommand(Compression{6}));
+  EXPECT_EQ(monitor_command("(dispstart)"), MonitorCommand(DispStart{}));
+  EXPECT_EQ(monitor_command("(dispbye)"), MonitorCommand(DispBye{}));
+  EXPECT_EQ(monitor_command("(dispfoul 160 -320 1)"), MonitorCommand(DispFoul{160, -320, 1}));
+  EXPECT_EQ(monitor_command("(dispfoul 0 0 0)"), MonitorCommand(DispFoul{0, 0, 0}));
+  EXPECT_EQ(monitor_command("(dispplayer -1 5 800 16 90)"), MonitorCommand(DispPlayer{-1, 5, 800, 16, 90}));
+  EXPECT_EQ(monitor_command("(dispdiscard 1 7)"), MonitorCommand(DispDiscard{1, 7}));
+  EXPECT_EQ(monitor_command("(dispcard 1 7 yellow)"), MonitorCommand(DispCard{1, 7, Card::Yellow}));
+  EXPECT_EQ(monitor_command("(dispcard -1 2 red)"), MonitorCommand(DispCard{-1, 2, Card::Red}));
+  EXPECT_EQ(monitor_command("(compression 6)"), MonitorCommand(Compression{6}));
 }
 
 TEST(MonitorCommandTest, ParsesCoachModeCommands) {
-  EXPECT_EQ(parsed("(start)"), MonitorCommand(Start{}));
-  EXPECT_EQ(parsed("(change_mode play_on)"), MonitorCommand(ChangeMode{PlayMode::PlayOn}));
-  EXPECT_EQ(parsed("(move (ball) 1 2)"),
+  EXPECT_EQ(monitor_command("(start)"), MonitorCommand(Start{}));
+  EXPECT_EQ(monitor_command("(change_mode play_on)"), MonitorCommand(ChangeMode{PlayMode::PlayOn}));
+  EXPECT_EQ(monitor_command("(move (ball) 1 2)"),
             MonitorCommand(MoveBall{1, 2, std::nullopt, std::nullopt, std::nullopt}));
-  EXPECT_EQ(parsed("(recover)"), MonitorCommand(Recover{}));
-  EXPECT_EQ(parsed("(check_ball)"), MonitorCommand(CheckBall{}));
-  EXPECT_EQ(error_token("(change_mode nonsense)"), "illegal_mode");
-  EXPECT_EQ(error_token("(move (goal r) 1 2)"), "illegal_object_form");
+  EXPECT_EQ(monitor_command("(recover)"), MonitorCommand(Recover{}));
+  EXPECT_EQ(monitor_command("(check_ball)"), MonitorCommand(CheckBall{}));
+  EXPECT_EQ(monitor_error("(change_mode nonsense)"), "illegal_mode");
+  EXPECT_EQ(monitor_error("(move (goal r) 1 2)"), "illegal_object_form");
 }
 
 TEST(MonitorCommandTest, RefusesMalformedCommands) {
-  EXPECT_EQ(error_token("(dispstart) "), "illegal_command_form");
-  EXPECT_EQ(error_token("(dispfoul 1.5 0 1)"), "illegal_command_form");
-  EXPECT_EQ(error_token("(dispplayer 1 5 800 16)"), "illegal_command_form");
-  EXPECT_EQ(error_token("(dispdiscard 1)"), "illegal_command_form");
-  EXPECT_EQ(error_token("(dispcard 1 7 green)"), "illegal_command_form");
-  EXPECT_EQ(error_token("(dispcard 1 7 red )"), "illegal_command_form");
-  EXPECT_EQ(error_token("(compression 10)"), "illegal_command_form");
-  EXPECT_EQ(error_token("(change_player_type TeamA 1 2)"), "illegal_command_form");
-  EXPECT_EQ(error_token("(look)"), "illegal_command_form");
-  EXPECT_EQ(error_token(""), "illegal_command_form");
+  EXPECT_EQ(monitor_error("(dispstart) "), "illegal_command_form");
+  EXPECT_EQ(monitor_error("(dispfoul 1.5 0 1)"), "illegal_command_form");
+  EXPECT_EQ(monitor_error("(dispplayer 1 5 800 16)"), "illegal_command_form");
+  EXPECT_EQ(monitor_error("(dispdiscard 1)"), "illegal_command_form");
+  EXPECT_EQ(monitor_error("(dispcard 1 7 green)"), "illegal_command_form");
+  EXPECT_EQ(monitor_error("(dispcard 1 7 red )"), "illegal_command_form");
+  EXPECT_EQ(monitor_error("(compression 10)"), "illegal_command_form");
+  EXPECT_EQ(monitor_error("(change_player_type TeamA 1 2)"), "illegal_command_form");
+  EXPECT_EQ(monitor_error("(look)"), "illegal_command_form");
+  EXPECT_EQ(monitor_error(""), "illegal_command_form");
 }
 
 TEST(MonitorCommandTest, RendersAndRoundTrips) {
@@ -74,7 +74,7 @@ TEST(MonitorCommandTest, RendersAndRoundTrips) {
       CheckBall{},
   };
   for (const auto& command : commands) {
-    EXPECT_EQ(parsed(to_string(command)), command) << to_string(command);
+    EXPECT_EQ(monitor_command(to_string(command)), command) << to_string(command);
   }
 }
 

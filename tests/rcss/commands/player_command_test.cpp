@@ -261,9 +261,9 @@ TEST(PlayerCommandTest, RendersCanonicalText) {
   EXPECT_EQ(to_string(SenseBody{}), "(sense_body)");
   EXPECT_EQ(to_string(Score{}), "(score)");
   EXPECT_EQ(to_string(Clang{7, 8}), "(clang (ver 7 8))");
-  EXPECT_EQ(to_string(Compression{9}), "(compression 9)");
-  EXPECT_EQ(to_string(Done{}), "(done)");
-  EXPECT_EQ(to_string(Bye{}), "(bye)");
+  EXPECT_EQ(to_string(PlayerCommand{Compression{9}}), "(compression 9)");
+  EXPECT_EQ(to_string(PlayerCommand{Done{}}), "(done)");
+  EXPECT_EQ(to_string(PlayerCommand{Bye{}}), "(bye)");
 }
 
 TEST(PlayerCommandTest, RoundTripsThroughText) {

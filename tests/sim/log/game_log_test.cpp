@@ -17,7 +17,7 @@ using testing::files_in;
 using testing::read_lines;
 using testing::TempDir;
 
-std::tm start_time() {
+std::tm match_start_time() {
   std::tm t{};
   t.tm_year = 2026 - 1900;
   t.tm_mon = 0;
@@ -64,7 +64,7 @@ TEST(GameLogTest, WritesTheUlg6RecordAndRenamesAtTheEnd) {
   world::World w = make_test_world();
   w.params.game_log_dir = dir.str() + "games";
   join(w, rcss::Side::Left, 1, {-10.0, 0.0});
-  auto log = GameLog::open(w.params, start_time());
+  auto log = GameLog::open(w.params, match_start_time());
   ASSERT_TRUE(log) << log.error();
   EXPECT_EQ(log->path(), dir.str() + "games/incomplete.rcg");
   play(*log, w);
@@ -113,7 +113,7 @@ TEST(GameLogTest, OlderVersionsUseTheOlderShowFormat) {
   w.params.game_log_version = 4;
   w.params.game_log_dated = false;
   join(w, rcss::Side::Left, 1, {-10.0, 0.0});
-  auto log = GameLog::open(w.params, start_time());
+  auto log = GameLog::open(w.params, match_start_time());
   ASSERT_TRUE(log) << log.error();
   play(*log, w);
   const auto final_path = log->close(w, {"", ""});
@@ -135,7 +135,7 @@ TEST(GameLogTest, FixedNameIsNeverRenamed) {
   w.params.game_log_dir = dir.str();
   w.params.game_log_fixed = true;
   w.params.game_log_fixed_name = "match";
-  auto log = GameLog::open(w.params, start_time());
+  auto log = GameLog::open(w.params, match_start_time());
   ASSERT_TRUE(log) << log.error();
   EXPECT_EQ(log->path(), dir.str() + "match.rcg");
   const auto final_path = log->close(w, {"", ""});
@@ -147,13 +147,13 @@ TEST(GameLogTest, FixedNameIsNeverRenamed) {
 TEST(GameLogTest, RejectsBinaryVersionsAndUnwritableDirectories) {
   world::World w = make_test_world();
   w.params.game_log_version = 3;
-  EXPECT_FALSE(GameLog::open(w.params, start_time()));
+  EXPECT_FALSE(GameLog::open(w.params, match_start_time()));
   TempDir dir;
   const std::string blocker = dir.str() + "file";
   std::ofstream(blocker) << "x";
   w.params.game_log_version = 6;
   w.params.game_log_dir = blocker + "/sub";
-  const auto log = GameLog::open(w.params, start_time());
+  const auto log = GameLog::open(w.params, match_start_time());
   ASSERT_FALSE(log);
   EXPECT_NE(log.error().find("sub"), std::string::npos) << log.error();
 }
@@ -165,14 +165,14 @@ TEST(GameLogTest, RecordsMessagesOnlyWhenAskedAndNotAfterTimeOver) {
   w.params.game_log_fixed = true;
   w.time = 8;
   {
-    auto log = GameLog::open(w.params, start_time());
+    auto log = GameLog::open(w.params, match_start_time());
     ASSERT_TRUE(log);
     log->record_message(w, "Recv TeamA_1: (dash 100)");
     log->flush();
     EXPECT_TRUE(read_lines(log->path()).empty());
   }
   w.params.record_messages = true;
-  auto log = GameLog::open(w.params, start_time());
+  auto log = GameLog::open(w.params, match_start_time());
   ASSERT_TRUE(log);
   log->record_message(w, "Recv TeamA_1: (dash 100)");
   w.play_mode = rcss::PlayMode::TimeOver;
@@ -186,7 +186,7 @@ TEST(GameLogTest, BuffersUntilFlushed) {
   TempDir dir;
   world::World w = make_test_world();
   w.params.game_log_dir = dir.str();
-  auto log = GameLog::open(w.params, start_time());
+  auto log = GameLog::open(w.params, match_start_time());
   ASSERT_TRUE(log);
   log->write_header(w, "(player_param)");
   w.play_mode = rcss::PlayMode::PlayOn;

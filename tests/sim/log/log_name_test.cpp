@@ -9,7 +9,7 @@ namespace {
 
 using sensors::testing::make_test_world;
 
-std::tm start_time() {
+std::tm log_start_time() {
   std::tm t{};
   t.tm_year = 2026 - 1900;
   t.tm_mon = 11;
@@ -44,7 +44,7 @@ TEST(LogNameTest, PenaltiesOnlyWhenLevelAndBothShot) {
 }
 
 TEST(LogNameTest, DatedAndUndatedPaths) {
-  const std::tm t = start_time();
+  const std::tm t = log_start_time();
   EXPECT_EQ(final_log_path("logs", true, "%Y%m%d%H%M%S-", t, "A_1-vs-B_0", ".rcg"),
             "logs/20261214230509-A_1-vs-B_0.rcg");
   EXPECT_EQ(final_log_path("logs/", false, "%Y%m%d%H%M%S-", t, "A_1-vs-B_0", ".rcl"),
