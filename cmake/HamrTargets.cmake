@@ -39,6 +39,9 @@ endfunction()
 function(hamr_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  # Test files share their heavy headers (GoogleTest, JSON, Boost): compiled
+  # in batches, each header is parsed and instantiated once per batch.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gmock GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   hamr_target_defaults(${name})
