@@ -28,8 +28,10 @@ if(HAMR_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "HAMR_BUILD_FUZZERS needs clang (CXX=clang++)")
   endif()
-  # Coverage instrumentation for every library the fuzz targets link.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  # Coverage instrumentation for every library the fuzz targets link, at
+  # libFuzzer's usual -O1 with line tables only: reports keep file:line, and
+  # the build takes far less time than -O2 -g.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -O1 -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
