@@ -21,11 +21,10 @@ struct SessionLimits {
   std::size_t pipeline_limit = 8;
   // Largest WebSocket message accepted from a client.
   std::size_t websocket_read_limit = 64 * 1024;
-  // WebSocket queue: beyond `websocket_queue_limit` waiting messages the
-  // oldest droppable one goes; beyond `websocket_queue_hard_limit` the oldest
-  // of any kind goes. Both drops are counted.
-  std::size_t websocket_queue_limit = 256;
-  std::size_t websocket_queue_hard_limit = 1024;
+  // WebSocket queue: at most one droppable message (a frame) waits, a newer
+  // one replaces it; beyond `websocket_queue_limit` waiting messages the
+  // oldest goes. Both drops are counted.
+  std::size_t websocket_queue_limit = 1024;
 };
 
 }  // namespace hamr::server::net

@@ -1,5 +1,7 @@
 #include "server/net/websocket_session.hpp"
 
+#include <algorithm>
+
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/beast/core/buffers_to_string.hpp>
@@ -32,6 +34,7 @@ void WebSocketSession::run(beast::http::request<beast::http::string_body> reques
     const std::lock_guard lock(mutex_);
     for (const auto& message : subscription.initial) {
       enqueue_locked(message);
+      ++pinned_;
     }
   }
   registry_id_ = registry_->add(shared_from_this());
@@ -53,6 +56,8 @@ void WebSocketSession::on_accept(beast::error_code ec) {
     const std::lock_guard lock(mutex_);
     closing_ = true;
     queue_.clear();
+    waiting_droppable_.reset();
+    pinned_ = 0;
     return;
   }
   // Subscribing after the initial messages were queued keeps them first.
@@ -80,27 +85,46 @@ void WebSocketSession::on_accept(beast::error_code ec) {
 }
 
 void WebSocketSession::enqueue_locked(const HubMessage& message) {
-  queue_.push_back(message);
-  // While a write is in flight queue_.front() belongs to it and must stay.
-  const std::size_t first_free = writing_ ? 1 : 0;
-  while (queue_.size() > limits_.websocket_queue_limit) {
-    auto victim = queue_.end();
-    for (auto it = queue_.begin() + static_cast<std::ptrdiff_t>(first_free); it != queue_.end();
-         ++it) {
-      if (it->droppable) {
-        victim = it;
-        break;
-      }
+  // While a write is in flight queue_.front() belongs to it and must stay;
+  // the initial messages stay first.
+  const std::size_t first_free = std::max<std::size_t>(writing_ ? 1 : 0, pinned_);
+  if (message.droppable) {
+    if (waiting_droppable_ && *waiting_droppable_ >= first_free) {
+      // The newer snapshot takes the waiting one's place.
+      queue_[*waiting_droppable_] = message;
+      ++dropped_;
+    } else {
+      // A snapshot is the client's freshest view: it goes next, ahead of
+      // any backlog of events.
+      queue_.insert(queue_.begin() + static_cast<std::ptrdiff_t>(first_free), message);
+      waiting_droppable_ = first_free;
     }
-    if (victim == queue_.end()) {
+  } else {
+    queue_.push_back(message);
+  }
+  while (queue_.size() > limits_.websocket_queue_limit) {
+    // The oldest waiting event goes; the snapshot stays.
+    std::size_t victim = first_free;
+    if (waiting_droppable_ && *waiting_droppable_ == victim) {
+      ++victim;
+    }
+    if (victim >= queue_.size()) {
       break;
     }
-    queue_.erase(victim);
+    queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(victim));
     ++dropped_;
+    on_erased_locked(victim);
   }
-  while (queue_.size() > limits_.websocket_queue_hard_limit && queue_.size() > first_free) {
-    queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(first_free));
-    ++dropped_;
+}
+
+void WebSocketSession::on_erased_locked(std::size_t position) {
+  if (!waiting_droppable_) {
+    return;
+  }
+  if (*waiting_droppable_ == position) {
+    waiting_droppable_.reset();
+  } else if (*waiting_droppable_ > position) {
+    --*waiting_droppable_;
   }
 }
 
@@ -190,6 +214,10 @@ void WebSocketSession::on_write(beast::error_code ec, std::size_t /*bytes*/) {
     const std::lock_guard lock(mutex_);
     if (!queue_.empty()) {
       queue_.pop_front();
+      on_erased_locked(0);
+      if (pinned_ > 0) {
+        --pinned_;
+      }
     }
     if (ec) {
       if (ec != asio::error::operation_aborted && ec != websocket::error::closed) {
@@ -199,6 +227,8 @@ void WebSocketSession::on_write(beast::error_code ec, std::size_t /*bytes*/) {
       closing_ = true;
       open_ = false;
       queue_.clear();
+      waiting_droppable_.reset();
+      pinned_ = 0;
       return;
     }
     if (close_wanted_) {
@@ -226,6 +256,8 @@ void WebSocketSession::do_close() {
     closing_ = true;
     open_ = false;
     queue_.clear();
+    waiting_droppable_.reset();
+    pinned_ = 0;
   }
   hub_.unsubscribe(this);
   ws_.async_close(websocket::close_code::going_away,

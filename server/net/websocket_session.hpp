@@ -4,6 +4,7 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,11 +27,12 @@ namespace hamr::server::net {
 // messages, subscribes to its topics and writes every delivered message as a
 // text frame, one write at a time. Client messages are read and discarded
 // (reading keeps control frames and the close handshake going).
-// Slow clients: the queue holds at most limits.websocket_queue_limit
-// messages before the oldest droppable one (not the one being written) is
-// dropped, and at most websocket_queue_hard_limit of any kind before the
-// oldest goes; every drop is counted. Memory stays bounded whatever the
-// client does.
+// Slow clients: a droppable message (a field frame) is a snapshot. It is
+// written next, ahead of waiting events, and a newer one replaces it while
+// it waits, so a lagging client still sees the newest frame at every other
+// write. Beyond limits.websocket_queue_limit waiting messages the oldest
+// event (not the one being written) goes. Every drop is counted; memory
+// stays bounded whatever the client does, and enqueueing is constant time.
 // Ownership: shared; kept alive by its pending read/write; the hub holds it
 // by weak pointer.
 // Thread-safety: network steps run on the socket's strand; deliver(),
@@ -64,6 +66,9 @@ class WebSocketSession : public Subscriber,
   void do_close();
   void on_close(boost::beast::error_code ec);
   void enqueue_locked(const HubMessage& message);
+  // Keeps waiting_droppable_ on its message after the one at `position`
+  // left the queue.
+  void on_erased_locked(std::size_t position);
 
   boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;
   boost::beast::flat_buffer buffer_;
@@ -75,6 +80,8 @@ class WebSocketSession : public Subscriber,
 
   mutable std::mutex mutex_;
   std::deque<HubMessage> queue_;
+  std::optional<std::size_t> waiting_droppable_;  // its index in queue_
+  std::size_t pinned_ = 0;  // initial messages still in queue_ (they go first)
   std::uint64_t dropped_ = 0;
   bool open_ = false;       // handshake done, not yet closing: writes may start
   bool writing_ = false;    // queue_.front() is being written

@@ -77,21 +77,40 @@ class WebSocketSessionTest : public ::testing::Test {
   unsigned short port_ = 0;
 };
 
-TEST_F(WebSocketSessionTest, ReceivesPublishedMessagesInOrder) {
+TEST_F(WebSocketSessionTest, EventsArriveInOrderAndFramesOnlyNewer) {
   start();
   auto client = subscribed("match/1");
   auto other = subscribed("match/2");
+  // Odd numbers are events, even ones frames (droppable snapshots).
   for (int i = 0; i < 200; ++i) {
-    hub_.publish("match/1", HubMessage::make("m" + std::to_string(i), i % 2 == 0));
+    hub_.publish("match/1", HubMessage::make(std::to_string(i), i % 2 == 0));
   }
+  hub_.publish("match/1", HubMessage::make("end"));
   hub_.publish("match/2", HubMessage::make("other"));
-  for (int i = 0; i < 200; ++i) {
+  int next_event = 1;
+  int last_frame = -1;
+  int frames = 0;
+  for (;;) {
     const auto text = client->read_text();
     ASSERT_TRUE(text.has_value()) << text.error();
-    ASSERT_EQ(*text, "m" + std::to_string(i));
+    if (*text == "end") {
+      break;
+    }
+    const int n = std::stoi(*text);
+    if (n % 2 == 1) {
+      ASSERT_EQ(n, next_event);
+      next_event += 2;
+    } else {
+      ASSERT_GT(n, last_frame);
+      last_frame = n;
+      ++frames;
+    }
   }
+  EXPECT_EQ(next_event, 201);
+  EXPECT_EQ(last_frame, 198);
+  // A frame is dropped only when a newer one replaced it.
+  EXPECT_EQ(hub_.stats().dropped, static_cast<std::uint64_t>(100 - frames));
   EXPECT_EQ(other->read_text().value_or("error"), "other");
-  EXPECT_EQ(hub_.stats().dropped, 0U);
 }
 
 TEST_F(WebSocketSessionTest, RefusedUpgradeGetsTheHttpError) {
@@ -108,11 +127,8 @@ TEST_F(WebSocketSessionTest, RefusedUpgradeGetsTheHttpError) {
   EXPECT_EQ(missing.error().status, 404);
 }
 
-TEST_F(WebSocketSessionTest, ClientThatNeverReadsKeepsTheQueueAtItsCap) {
-  SessionLimits limits;
-  limits.websocket_queue_limit = 256;
-  limits.websocket_queue_hard_limit = 1024;
-  start(limits);
+TEST_F(WebSocketSessionTest, ClientThatNeverReadsKeepsOneWaitingFrame) {
+  start();
   auto client = subscribed("match/1", 4096);
   const std::string frame(1024, 'f');
   constexpr int kMessages = 100000;
@@ -128,16 +144,47 @@ TEST_F(WebSocketSessionTest, ClientThatNeverReadsKeepsTheQueueAtItsCap) {
   }
   const auto stats = hub_.stats();
   EXPECT_EQ(stats.subscribers, 1U);
-  EXPECT_LE(worst.max_queued, 256U);
-  EXPECT_EQ(stats.max_queued, 256U);
+  // The frame being written and the newest one waiting.
+  EXPECT_LE(worst.max_queued, 2U);
   // 100 MB cannot sit in socket buffers: nearly everything was dropped.
   EXPECT_GT(stats.dropped, static_cast<std::uint64_t>(kMessages / 2));
 }
 
-TEST_F(WebSocketSessionTest, KeptMessagesAreBoundedByTheHardCap) {
+TEST_F(WebSocketSessionTest, LaggingClientStillGetsTheNewestFrame) {
   SessionLimits limits;
-  limits.websocket_queue_limit = 16;
-  limits.websocket_queue_hard_limit = 64;
+  limits.websocket_queue_limit = 64;
+  start(limits);
+  auto client = subscribed("match/1", 4096);
+  // Far more telemetry than the client takes, with a frame after each event:
+  // the frames never starve behind the telemetry, and the last one arrives.
+  const std::string event(1024, 'e');
+  constexpr int kRounds = 20000;
+  for (int i = 0; i < kRounds; ++i) {
+    hub_.publish("match/1", HubMessage::make(event, false));
+    hub_.publish("match/1", HubMessage::make("frame " + std::to_string(i), true));
+  }
+  hub_.publish("match/1", HubMessage::make("end", false));
+  std::string last_frame;
+  int frames = 0;
+  for (;;) {
+    const auto text = client->read_text();
+    ASSERT_TRUE(text.has_value()) << text.error();
+    if (*text == "end") {
+      break;
+    }
+    if (text->starts_with("frame ")) {
+      ++frames;
+      last_frame = *text;
+    }
+  }
+  EXPECT_EQ(last_frame, "frame " + std::to_string(kRounds - 1));
+  EXPECT_GE(frames, 1);
+  EXPECT_GT(hub_.stats().dropped, 0U);
+}
+
+TEST_F(WebSocketSessionTest, KeptMessagesAreBoundedByTheCap) {
+  SessionLimits limits;
+  limits.websocket_queue_limit = 64;
   start(limits);
   auto client = subscribed("match/1", 4096);
   const std::string event(1024, 'e');
