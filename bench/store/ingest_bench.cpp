@@ -170,6 +170,7 @@ void BM_IngestMatchMix(benchmark::State& state) {
       static_cast<double>(rounds * static_cast<std::int64_t>(round.size())) / writer_cpu;
   state.counters["failed"] = static_cast<double>(stats.failed);
   state.counters["batches"] = static_cast<double>(stats.batches);
+  state.counters["checkpoints"] = static_cast<double>(stats.checkpoints);
   state.counters["lines_per_round"] = static_cast<double>(round.size());
   constexpr double kMiB = 1024.0 * 1024.0;
   state.counters["db_MiB"] = static_cast<double>(std::filesystem::file_size(db.path())) / kMiB;

@@ -32,6 +32,7 @@ configure_file(embedded_migrations.cpp.in ${migrations_source} @ONLY)
 hamr_add_library(server_store
   SOURCES
     bulk_insert.cpp
+    checkpointer.cpp
     csv.cpp
     database.cpp
     message_tally.cpp

@@ -99,6 +99,8 @@ Result<Database> Database::open(const std::string& path, Mode mode) {
   return Database(std::move(db), uri);
 }
 
+bool Database::in_memory() const { return is_memory_uri(uri_); }
+
 SQLite::Statement& Database::statement(std::string_view sql) {
   auto it = statements_.find(sql);
   if (it == statements_.end()) {

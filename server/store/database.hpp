@@ -47,6 +47,9 @@ class Database {
   // file path, or the shared-cache URI of an in-memory database.
   [[nodiscard]] const std::string& uri() const { return uri_; }
 
+  // True for a ":memory:" database (no file, no WAL).
+  [[nodiscard]] bool in_memory() const;
+
   // The underlying connection (for transactions and one-off statements).
   [[nodiscard]] SQLite::Database& sqlite() { return *db_; }
 

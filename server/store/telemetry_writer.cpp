@@ -3,6 +3,7 @@
 #include <exception>
 #include <vector>
 
+#include <sqlite3.h>
 #include <SQLiteCpp/Transaction.h>
 #include <spdlog/spdlog.h>
 
@@ -18,7 +19,30 @@ Result<std::unique_ptr<TelemetryWriter>> TelemetryWriter::open(const std::string
 TelemetryWriter::TelemetryWriter(Database db, WriterOptions options)
     : db_(std::move(db)), uri_(db_.uri()), options_(options), recorder_(db_) {
   if (options_.batch_records == 0) options_.batch_records = 1;
+  if (!db_.in_memory()) start_checkpointer();
   thread_ = std::thread([this] { run(); });
+}
+
+void TelemetryWriter::start_checkpointer() {
+  auto checkpointer = Checkpointer::open(uri_);
+  if (!checkpointer) {
+    spdlog::warn("store: WAL checkpoints stay in the writer's commits: {}",
+                 checkpointer.error().message);
+    return;
+  }
+  checkpointer_ = std::move(*checkpointer);
+  // Replaces SQLite's automatic checkpoint, which is itself a WAL hook.
+  sqlite3_wal_hook(db_.sqlite().getHandle(), &TelemetryWriter::on_commit, this);
+}
+
+int TelemetryWriter::on_commit(void* self, sqlite3* db, const char* /*name*/, int pages) {
+  auto& checkpointer = *static_cast<TelemetryWriter*>(self)->checkpointer_;
+  if (pages >= kWalLimitPages) {
+    checkpointer.checkpoint_on(db);
+  } else if (pages >= kWalCheckpointPages) {
+    checkpointer.request();
+  }
+  return SQLITE_OK;
 }
 
 TelemetryWriter::~TelemetryWriter() {
@@ -78,8 +102,13 @@ void TelemetryWriter::flush() {
 }
 
 WriterStats TelemetryWriter::stats() const {
-  std::lock_guard lock(mutex_);
-  return stats_;
+  WriterStats stats;
+  {
+    std::lock_guard lock(mutex_);
+    stats = stats_;
+  }
+  if (checkpointer_) stats.checkpoints = checkpointer_->checkpoints();
+  return stats;
 }
 
 bool TelemetryWriter::is_urgent(const Item& item) {

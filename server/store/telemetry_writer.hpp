@@ -17,9 +17,12 @@
 #include <utility>
 #include <variant>
 
+#include "server/store/checkpointer.hpp"
 #include "server/store/database.hpp"
 #include "server/store/recorder.hpp"
 #include "server/store/store_error.hpp"
+
+struct sqlite3;
 
 namespace hamr::server::store {
 
@@ -44,6 +47,7 @@ struct WriterStats {
   std::uint64_t bad_lines = 0;  // lines that were not telemetry JSON
   std::uint64_t failed = 0;     // lines or work SQLite refused (logged)
   std::uint64_t batches = 0;    // transactions committed
+  std::uint64_t checkpoints = 0;  // WAL checkpoints run beside the writer (file databases)
 };
 
 // The store's single writer: ONE thread owns the write connection; every
@@ -58,12 +62,24 @@ struct WriterStats {
 // batch to fill. flush() waits until everything submitted before it is
 // committed.
 //
+// A file database is checkpointed by a Checkpointer beside the writer, so
+// no commit waits for the WAL to be copied and synced; past kWalLimitPages
+// the writer checkpoints after its commit itself (most pages are copied by
+// then), so that the WAL starts over and stays bounded.
+//
 // Thread-safe: every public method may be called from any thread, except
 // that post()/call() work must not call back into the writer's flush() or
 // call() (it runs on the writer thread). The destructor commits what is
 // queued and joins the thread.
 class TelemetryWriter {
  public:
+  // WAL size (pages) at which a commit asks the Checkpointer to run (SQLite's
+  // own automatic threshold)...
+  static constexpr int kWalCheckpointPages = 1000;
+  // ...and at which the writer checkpoints itself, so the WAL starts over
+  // (64 MiB of 4 KiB pages).
+  static constexpr int kWalLimitPages = 16000;
+
   // Opens (and migrates) the database at `path` (file or ":memory:") and
   // starts the writer thread. Errors as Database::open.
   [[nodiscard]] static Result<std::unique_ptr<TelemetryWriter>> open(const std::string& path,
@@ -136,6 +152,9 @@ class TelemetryWriter {
   using Item = std::variant<Line, Job, Flush>;
 
   void enqueue_work(bool urgent, Work work);
+  void start_checkpointer();
+  // sqlite3_wal_hook callback after each commit of the writer's connection.
+  static int on_commit(void* self, sqlite3* db, const char* name, int pages);
   [[nodiscard]] static bool is_urgent(const Item& item);
   void run();
   void write_batch(std::deque<Item>& batch,
@@ -145,6 +164,7 @@ class TelemetryWriter {
   std::string uri_;
   WriterOptions options_;
   Recorder recorder_;  // used on the writer thread only
+  std::unique_ptr<Checkpointer> checkpointer_;  // file databases only
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -180,6 +181,42 @@ TEST(TelemetryWriterTest, DestructorCommitsWhatIsQueued) {
 }
 
 // Crash safety: a child process writes batches of 100 lines to a file
+// A file database past SQLite's checkpoint threshold (1000 WAL pages) is
+// checkpointed beside the writer: every line is stored, the checkpointer
+// runs, and the file stays consistent.
+TEST(TelemetryWriterTest, CheckpointsAFileDatabaseBesideTheWriter) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("hamr-writer-checkpoint-" + std::to_string(::getpid()) + ".db");
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);
+  constexpr int kLines = 60000;
+  {
+    auto writer = TelemetryWriter::open(path.string()).value();
+    const auto match = writer
+                           ->call([](Recorder& r) {
+                             const NewMatch m = testing::new_match("A", "hamr", "B", "hamr");
+                             auto id = r.create_match(m);
+                             EXPECT_TRUE(r.add_robot(*id, {RobotId{"left", 1}, "A", false}));
+                             return *id;
+                           })
+                           .get();
+    for (int i = 0; i < kLines; ++i) ASSERT_TRUE(writer->submit(match, "left-1", bid_line(i)));
+    writer->flush();
+    // The checkpoint runs on its own thread: wait for it (bounded).
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (writer->stats().checkpoints == 0 && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::yield();
+    }
+    EXPECT_GE(writer->stats().checkpoints, 1U);
+    EXPECT_EQ(writer->stats().stored, static_cast<std::uint64_t>(kLines));
+    EXPECT_LT(std::filesystem::file_size(path.string() + "-wal"),
+              static_cast<std::uintmax_t>(TelemetryWriter::kWalLimitPages) * 4096);
+  }
+  SQLite::Database db(path.string(), SQLite::OPEN_READONLY);
+  EXPECT_EQ(db.execAndGet("PRAGMA integrity_check").getString(), "ok");
+  EXPECT_EQ(db.execAndGet("SELECT COUNT(*) FROM bids").getInt(), kLines);
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);
+}
+
 // database and reports each one after flush() returned; the parent SIGKILLs
 // it mid-stream. The file must pass integrity_check and hold every reported
 // batch.
