@@ -36,11 +36,16 @@ void TelemetryWriter::start_checkpointer() {
 }
 
 int TelemetryWriter::on_commit(void* self, sqlite3* db, const char* /*name*/, int pages) {
-  auto& checkpointer = *static_cast<TelemetryWriter*>(self)->checkpointer_;
+  auto& writer = *static_cast<TelemetryWriter*>(self);
+  // The WAL started over (it only grows otherwise): count from its start.
+  if (pages < writer.wal_pages_) writer.next_checkpoint_pages_ = kWalCheckpointPages;
+  writer.wal_pages_ = pages;
   if (pages >= kWalLimitPages) {
-    checkpointer.checkpoint_on(db);
-  } else if (pages >= kWalCheckpointPages) {
-    checkpointer.request();
+    writer.checkpointer_->checkpoint_on(db);
+  } else if (pages >= writer.next_checkpoint_pages_) {
+    // Once per kWalCheckpointPages of growth, as SQLite's own cadence.
+    writer.checkpointer_->request();
+    writer.next_checkpoint_pages_ = pages + kWalCheckpointPages;
   }
   return SQLITE_OK;
 }

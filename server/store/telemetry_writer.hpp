@@ -73,8 +73,8 @@ struct WriterStats {
 // queued and joins the thread.
 class TelemetryWriter {
  public:
-  // WAL size (pages) at which a commit asks the Checkpointer to run (SQLite's
-  // own automatic threshold)...
+  // WAL growth (pages) after which a commit asks the Checkpointer to run
+  // (SQLite's own automatic threshold)...
   static constexpr int kWalCheckpointPages = 1000;
   // ...and at which the writer checkpoints itself, so the WAL starts over
   // (64 MiB of 4 KiB pages).
@@ -165,6 +165,8 @@ class TelemetryWriter {
   WriterOptions options_;
   Recorder recorder_;  // used on the writer thread only
   std::unique_ptr<Checkpointer> checkpointer_;  // file databases only
+  int wal_pages_ = 0;                             // at the last commit (writer thread)
+  int next_checkpoint_pages_ = kWalCheckpointPages;  // WAL size of the next request
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;
