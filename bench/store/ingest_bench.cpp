@@ -133,7 +133,8 @@ std::vector<std::string> robot_cycle(int cycle, int unum) {
 // repeated for at least 5 s so the run crosses many WAL checkpoints, with
 // the writer's default batching. The file and WAL sizes at the end show
 // what the run wrote and that the WAL stays bounded; lines per writer CPU
-// second is the rate the writer thread would reach with a core to itself
+// second counts the CPU of every thread but the submitting one (the writer
+// and its checkpointer): the rate they would reach with cores to themselves
 // (the build machine is shared, so wall-clock rates vary with its load).
 void BM_IngestMatchMix(benchmark::State& state) {
   TempDb db("hamr-ingest-bench");
@@ -159,7 +160,7 @@ void BM_IngestMatchMix(benchmark::State& state) {
     writer->flush();
     ++rounds;
   }
-  // The process's CPU time but this (submitting) thread's: the writer's.
+  // The process's CPU time but this (submitting) thread's: the store's.
   const double writer_cpu = (cpu_seconds(CLOCK_PROCESS_CPUTIME_ID) - process_start) -
                             (cpu_seconds(CLOCK_THREAD_CPUTIME_ID) - submitter_start);
   const auto stats = writer->stats();
