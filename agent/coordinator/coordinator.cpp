@@ -38,8 +38,6 @@ std::string kind_of(const Message& message) {
   return std::visit(Visitor{}, message);
 }
 
-bool valid_unum(int unum) { return unum >= 1 && unum <= world::WorldState::kTeamSize; }
-
 }  // namespace
 
 Coordinator::Coordinator(int self_unum, bool goalie, CoordinatorParams params)

@@ -12,7 +12,6 @@ namespace hamr::agent::coordinator {
 
 namespace {
 
-constexpr int kTeamSize = 11;
 constexpr int kMaxTask = 99;
 constexpr int kMaxUtility = 99;
 constexpr int kMaxOffside = 51;
@@ -26,8 +25,6 @@ bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_lower(char c) { return c >= 'a' && c <= 'z'; }
 bool is_upper(char c) { return c >= 'A' && c <= 'Z'; }
 bool is_letter(char c) { return is_lower(c) || is_upper(c); }
-
-bool valid_unum(int unum) { return unum >= 1 && unum <= kTeamSize; }
 
 char cycle_char(int cycle) { return static_cast<char>('a' + cycle % 10); }
 

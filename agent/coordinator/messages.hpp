@@ -12,6 +12,12 @@ namespace hamr::agent::coordinator {
 // are in the team's own frame (our goal at x = -52.5), so every team-mate
 // reads them the same way. See docs/messages.md for the wire formats.
 
+// Players per team; uniform numbers in messages run from 1 to kTeamSize.
+inline constexpr int kTeamSize = 11;
+
+// True for a uniform number a message may name.
+inline bool valid_unum(int unum) { return unum >= 1 && unum <= kTeamSize; }
+
 // World-model update: the deepest opponent attacker and the offside line.
 struct OpponentAttackerMessage {
   int cycle = 0;

@@ -15,7 +15,7 @@ constexpr double kMinX = -48.0;
 constexpr double kMaxY = 32.0;
 constexpr double kGoalieX = -50.0;
 
-constexpr std::array<std::pair<FormationKind, std::string_view>, 6> kNames = {{
+constexpr std::array<std::pair<FormationKind, std::string_view>, 6> kFormationNames = {{
     {FormationKind::F424, "4-2-4"},
     {FormationKind::F442, "4-4-2"},
     {FormationKind::F433, "4-3-3"},
@@ -27,7 +27,7 @@ constexpr std::array<std::pair<FormationKind, std::string_view>, 6> kNames = {{
 }  // namespace
 
 std::string_view to_string(FormationKind kind) {
-  for (const auto& [value, name] : kNames) {
+  for (const auto& [value, name] : kFormationNames) {
     if (value == kind) {
       return name;
     }
@@ -36,7 +36,7 @@ std::string_view to_string(FormationKind kind) {
 }
 
 std::optional<FormationKind> formation_from_string(std::string_view text) {
-  for (const auto& [value, name] : kNames) {
+  for (const auto& [value, name] : kFormationNames) {
     if (name == text) {
       return value;
     }

@@ -10,7 +10,7 @@ namespace {
 using world::PlaySituation;
 using world::Possession;
 
-constexpr std::array<std::pair<PlayType, std::string_view>, 14> kNames = {{
+constexpr std::array<std::pair<PlayType, std::string_view>, 14> kPlayTypeNames = {{
     {PlayType::ReclaimBall, "RECLAIM_BALL"},
     {PlayType::Trap, "TRAP"},
     {PlayType::Drive, "DRIVE"},
@@ -30,7 +30,7 @@ constexpr std::array<std::pair<PlayType, std::string_view>, 14> kNames = {{
 }  // namespace
 
 std::string_view to_string(PlayType type) {
-  for (const auto& [value, name] : kNames) {
+  for (const auto& [value, name] : kPlayTypeNames) {
     if (value == type) {
       return name;
     }
@@ -39,7 +39,7 @@ std::string_view to_string(PlayType type) {
 }
 
 std::optional<PlayType> play_type_from_string(std::string_view text) {
-  for (const auto& [value, name] : kNames) {
+  for (const auto& [value, name] : kPlayTypeNames) {
     if (name == text) {
       return value;
     }

@@ -8,7 +8,7 @@ namespace {
 // After a scanned field, rcssserver accepts only `(`, `)` or space.
 bool is_field_end(char c) { return c == '(' || c == ')' || is_c_space(c); }
 
-tl::unexpected<CommandError> error(const char* token, const Scanner& scanner) {
+tl::unexpected<CommandError> init_error(const char* token, const Scanner& scanner) {
   return tl::unexpected(CommandError{token, scanner.offset()});
 }
 
@@ -33,29 +33,29 @@ tl::expected<PlayerPortInit, CommandError> parse_player_init(Scanner& scanner) {
   scanner.skip_space();
   auto team = scanner.scan_set(is_team_char, kMaxTeamNameLength);
   if (!team) {
-    return error(kIllegalTeamname, scanner);
+    return init_error(kIllegalTeamname, scanner);
   }
   init.team = std::string(*team);
   scanner.skip_space();
   if (!is_field_end(scanner.peek())) {
-    return error(kIllegalTeamnameOrTooLong, scanner);
+    return init_error(kIllegalTeamnameOrTooLong, scanner);
   }
   scanner.skip_to('(');
   while (!scanner.at_end() && scanner.peek() != ')') {
     if (scanner.rest().starts_with("(version ")) {
       auto version = version_option(scanner);
       if (!version) {
-        return error(kIllegalCommandForm, scanner);
+        return init_error(kIllegalCommandForm, scanner);
       }
       init.version = *version;
     } else if (scanner.consume("(goalie)")) {
       init.goalie = true;
     } else {
-      return error(kIllegalCommandForm, scanner);
+      return init_error(kIllegalCommandForm, scanner);
     }
     // The end of the text here is an error too: the closing `)` is missing.
     if (!is_field_end(scanner.peek())) {
-      return error(kIllegalCommandForm, scanner);
+      return init_error(kIllegalCommandForm, scanner);
     }
     scanner.skip_space();
   }
@@ -68,11 +68,11 @@ tl::expected<PlayerPortInit, CommandError> parse_reconnect(Scanner& scanner) {
   scanner.expect_word("reconnect");
   auto team = scanner.word(127);
   if (!team) {
-    return error(kIllegalCommandForm, scanner);
+    return init_error(kIllegalCommandForm, scanner);
   }
   auto unum = scanner.integer();
   if (!unum) {
-    return error(kIllegalCommandForm, scanner);
+    return init_error(kIllegalCommandForm, scanner);
   }
   return PlayerReconnect{std::string(*team), *unum};
 }
@@ -120,19 +120,19 @@ tl::expected<PlayerPortInit, CommandError> parse_player_port_init(std::string_vi
   if (text.starts_with("(reconnect ")) {
     return parse_reconnect(scanner);
   }
-  return error(kUnknownCommand, scanner);
+  return init_error(kUnknownCommand, scanner);
 }
 
 tl::expected<std::optional<TrainerInit>, CommandError> parse_trainer_init(std::string_view text) {
   text = trim_datagram(text, true);
   Scanner scanner(text);
   if (!scanner.expect('(')) {
-    return error(kIllegalCommandForm, scanner);
+    return init_error(kIllegalCommandForm, scanner);
   }
   scanner.skip_space();
   auto command = scanner.scan_set(is_command_char, 127);
   if (!command) {
-    return error(kIllegalCommandForm, scanner);
+    return init_error(kIllegalCommandForm, scanner);
   }
   if (*command != "init") {
     return std::optional<TrainerInit>{};
@@ -143,19 +143,19 @@ tl::expected<std::optional<TrainerInit>, CommandError> parse_trainer_init(std::s
   TrainerInit init;
   scanner.skip_space();
   if (scanner.at_end()) {
-    return error(kIllegalCommandForm, scanner);
+    return init_error(kIllegalCommandForm, scanner);
   }
   if (scanner.consume("(")) {
     scanner.skip_space();
     const std::string_view keyword = "version";
     const std::string_view rest = scanner.rest();
     if (rest.size() < keyword.size() && keyword.starts_with(rest)) {
-      return error(kIllegalCommandForm, scanner);
+      return init_error(kIllegalCommandForm, scanner);
     }
     if (scanner.consume(keyword)) {
       scanner.skip_space();
       if (scanner.at_end()) {
-        return error(kIllegalCommandForm, scanner);
+        return init_error(kIllegalCommandForm, scanner);
       }
       if (auto version = scanner.real()) {
         init.version = *version;
@@ -163,7 +163,7 @@ tl::expected<std::optional<TrainerInit>, CommandError> parse_trainer_init(std::s
     }
   }
   if (init.version < 1.0) {
-    return error(kIllegalCommandForm, scanner);
+    return init_error(kIllegalCommandForm, scanner);
   }
   return std::optional<TrainerInit>{init};
 }
@@ -172,7 +172,7 @@ tl::expected<OnlineCoachInit, CommandError> parse_online_coach_init(std::string_
   text = trim_datagram(text, true);
   Scanner scanner(text);
   if (!text.starts_with("(init")) {
-    return error(kIllegalCommandForm, scanner);
+    return init_error(kIllegalCommandForm, scanner);
   }
   scanner.expect('(');
   scanner.expect_word("init");
@@ -180,7 +180,7 @@ tl::expected<OnlineCoachInit, CommandError> parse_online_coach_init(std::string_
   OnlineCoachInit init;
   auto team = scanner.scan_set(is_team_char, kMaxTeamNameLength);
   if (!team) {
-    return error(kIllegalCommandForm, scanner);
+    return init_error(kIllegalCommandForm, scanner);
   }
   init.team = std::string(*team);
   scanner.skip_space();
@@ -189,22 +189,22 @@ tl::expected<OnlineCoachInit, CommandError> parse_online_coach_init(std::string_
   if (scanner.peek() != '(') {
     auto coach = scanner.scan_set(is_team_char, 127);
     if (!coach) {
-      return error(kIllegalCommandForm, scanner);
+      return init_error(kIllegalCommandForm, scanner);
     }
     init.coach_name = std::string(*coach);
     scanner.skip_space();
     if (!is_field_end(scanner.peek())) {
-      return error(kIllegalCoachnameOrTooLong, scanner);
+      return init_error(kIllegalCoachnameOrTooLong, scanner);
     }
   }
   scanner.skip_to('(');
   if (scanner.rest().starts_with("(version")) {
     auto version = version_option(scanner);
     if (!version) {
-      return error(kIllegalCommandForm, scanner);
+      return init_error(kIllegalCommandForm, scanner);
     }
     if (!is_field_end(scanner.peek()) || *version < 5.0) {
-      return error(kIllegalClientVersion, scanner);
+      return init_error(kIllegalClientVersion, scanner);
     }
     init.version = *version;
   }

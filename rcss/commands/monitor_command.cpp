@@ -9,7 +9,7 @@
 namespace hamr::rcss::commands {
 namespace {
 
-tl::unexpected<CommandError> error(const char* token, std::size_t offset) {
+tl::unexpected<CommandError> monitor_error(const char* token, std::size_t offset) {
   return tl::unexpected(CommandError{token, offset});
 }
 
@@ -40,17 +40,17 @@ tl::expected<MonitorCommand, CommandError> parse_dispcard(std::string_view text)
   auto side = scanner.integer();
   auto unum = side ? scanner.integer() : std::nullopt;
   if (!unum) {
-    return error(kIllegalCommandForm, scanner.offset());
+    return monitor_error(kIllegalCommandForm, scanner.offset());
   }
   scanner.skip_space();
   auto card = scanner.scan_set([](char c) { return c != ')'; }, 7);
   if (!card || (*card != "yellow" && *card != "red")) {
-    return error(kIllegalCommandForm, scanner.offset());
+    return monitor_error(kIllegalCommandForm, scanner.offset());
   }
   return DispCard{*side, *unum, *card == "yellow" ? Card::Yellow : Card::Red};
 }
 
-struct Renderer {
+struct MonitorRenderer {
   std::string& out;
 
   void operator()(const DispStart&) { out += "(dispstart)"; }
@@ -92,28 +92,28 @@ tl::expected<MonitorCommand, CommandError> parse_monitor_command(std::string_vie
   if (text.starts_with("(dispplayer")) {
     int v[5] = {};
     if (!integers(text, "dispplayer", v, 5, offset)) {
-      return error(kIllegalCommandForm, offset);
+      return monitor_error(kIllegalCommandForm, offset);
     }
     return DispPlayer{v[0], v[1], v[2], v[3], v[4]};
   }
   if (text.starts_with("(dispdiscard")) {
     int v[2] = {};
     if (!integers(text, "dispdiscard", v, 2, offset)) {
-      return error(kIllegalCommandForm, offset);
+      return monitor_error(kIllegalCommandForm, offset);
     }
     return DispDiscard{v[0], v[1]};
   }
   if (text.starts_with("(compression")) {
     int v[1] = {};
     if (!integers(text, "compression", v, 1, offset) || v[0] > 9) {
-      return error(kIllegalCommandForm, offset);
+      return monitor_error(kIllegalCommandForm, offset);
     }
     return Compression{v[0]};
   }
   if (text.starts_with("(dispfoul")) {
     int v[3] = {};
     if (!integers(text, "dispfoul", v, 3, offset)) {
-      return error(kIllegalCommandForm, offset);
+      return monitor_error(kIllegalCommandForm, offset);
     }
     return DispFoul{v[0], v[1], v[2]};
   }
@@ -138,12 +138,12 @@ tl::expected<MonitorCommand, CommandError> parse_monitor_command(std::string_vie
   if (text.starts_with("(check_ball")) {
     return CheckBall{};
   }
-  return error(kIllegalCommandForm, 0);
+  return monitor_error(kIllegalCommandForm, 0);
 }
 
 std::string to_string(const MonitorCommand& command) {
   std::string out;
-  std::visit(Renderer{out}, command);
+  std::visit(MonitorRenderer{out}, command);
   return out;
 }
 

@@ -12,7 +12,7 @@
 namespace hamr::rcss::commands {
 namespace {
 
-tl::unexpected<CommandError> error(const char* token, std::size_t offset) {
+tl::unexpected<CommandError> coach_error(const char* token, std::size_t offset) {
   return tl::unexpected(CommandError{token, offset});
 }
 
@@ -22,10 +22,10 @@ constexpr std::array<std::string_view, 7> kClangHeads = {
 
 // `(say CLANG)`: the datagram must be one expression whose second item is a
 // CLANG message; a freeform message carries exactly one string.
-tl::expected<OnlineCoachCommand, CommandError> parse_say(std::string_view text) {
+tl::expected<OnlineCoachCommand, CommandError> parse_coach_say(std::string_view text) {
   auto value = sexpr::read_one(text);
   if (!value || value->size() != 2 || !(*value)[1].is_list()) {
-    return error(kCouldNotParseSay, 0);
+    return coach_error(kCouldNotParseSay, 0);
   }
   const sexpr::Value& message = (*value)[1];
   const std::string_view head = message.head();
@@ -35,19 +35,19 @@ tl::expected<OnlineCoachCommand, CommandError> parse_say(std::string_view text) 
   }
   if (!known || message.size() < 2 ||
       (head == "freeform" && (message.size() != 2 || !message[1].is_string()))) {
-    return error(kCouldNotParseSay, 0);
+    return coach_error(kCouldNotParseSay, 0);
   }
   return CoachSay{message};
 }
 
-tl::expected<OnlineCoachCommand, CommandError> parse_change_player_type(Scanner& scanner) {
+tl::expected<OnlineCoachCommand, CommandError> parse_coach_change_player_type(Scanner& scanner) {
   // `" ( change_player_type %d %d )"`, else `%d %15[^ ( )]` starting with
   // "goalie".
   scanner.expect('(');
   scanner.expect_word("change_player_type");
   auto unum = scanner.integer();
   if (!unum) {
-    return error(kIllegalCommandForm, scanner.offset());
+    return coach_error(kIllegalCommandForm, scanner.offset());
   }
   if (auto type = scanner.integer()) {
     return CoachChangePlayerType{*unum, *type};
@@ -55,28 +55,28 @@ tl::expected<OnlineCoachCommand, CommandError> parse_change_player_type(Scanner&
   scanner.skip_space();
   auto word = scanner.scan_set([](char c) { return c != ' ' && c != '(' && c != ')'; }, 15);
   if (!word || !word->starts_with("goalie")) {
-    return error(kIllegalCommandForm, scanner.offset());
+    return coach_error(kIllegalCommandForm, scanner.offset());
   }
   return CoachChangePlayerType{*unum, std::nullopt};
 }
 
-tl::expected<OnlineCoachCommand, CommandError> parse_eye(Scanner& scanner) {
+tl::expected<OnlineCoachCommand, CommandError> parse_coach_eye(Scanner& scanner) {
   scanner.expect('(');
   scanner.expect_word("eye");
   scanner.skip_space();
   auto mode = scanner.scan_set([](char c) { return c != ' ' && c != '(' && c != ')'; }, 15);
   if (!mode || (*mode != "on" && *mode != "off")) {
-    return error(kIllegalCommandForm, scanner.offset());
+    return coach_error(kIllegalCommandForm, scanner.offset());
   }
   return Eye{*mode == "on"};
 }
 
-tl::expected<OnlineCoachCommand, CommandError> parse_compression(Scanner& scanner) {
+tl::expected<OnlineCoachCommand, CommandError> parse_coach_compression(Scanner& scanner) {
   scanner.expect('(');
   scanner.expect_word("compression");
   auto level = scanner.integer();
   if (!level || *level > 9) {
-    return error(kIllegalCommandForm, scanner.offset());
+    return coach_error(kIllegalCommandForm, scanner.offset());
   }
   return Compression{*level};
 }
@@ -87,29 +87,29 @@ tl::expected<OnlineCoachCommand, CommandError> parse_team_graphic(std::string_vi
   scanner.expect('(');
   scanner.expect_word("team_graphic");
   if (!scanner.expect('(')) {
-    return error(kIllegalCommandForm, scanner.offset());
+    return coach_error(kIllegalCommandForm, scanner.offset());
   }
   auto x = scanner.integer();
   auto y = x ? scanner.integer() : std::nullopt;
   if (!x || !y || *x < 0 || *y < 0) {
-    return error(kIllegalCommandForm, scanner.offset());
+    return coach_error(kIllegalCommandForm, scanner.offset());
   }
   auto value = sexpr::read_one(text);
   if (!value || value->size() != 2 || !(*value)[1].is_list() || (*value)[1].size() < 3) {
-    return error(kInvalidXpmData, scanner.offset());
+    return coach_error(kInvalidXpmData, scanner.offset());
   }
   TeamGraphic graphic{static_cast<unsigned>(*x), static_cast<unsigned>(*y), {}};
   const sexpr::Value& tile = (*value)[1];
   for (std::size_t i = 2; i < tile.size(); ++i) {
     if (!tile[i].is_string()) {
-      return error(kInvalidXpmData, scanner.offset());
+      return coach_error(kInvalidXpmData, scanner.offset());
     }
     graphic.xpm.push_back(tile[i].text());
   }
   return graphic;
 }
 
-struct Renderer {
+struct CoachRenderer {
   std::string& out;
 
   void operator()(const Look&) { out += "(look)"; }
@@ -151,12 +151,12 @@ tl::expected<OnlineCoachCommand, CommandError> parse_online_coach_command(
   text = trim_datagram(text);
   Scanner scanner(text);
   if (!scanner.expect('(')) {
-    return error(kIllegalCommandForm, scanner.offset());
+    return coach_error(kIllegalCommandForm, scanner.offset());
   }
   scanner.skip_space();
   auto name = scanner.scan_set(is_command_char, 127);
   if (!name) {
-    return error(kIllegalCommandForm, scanner.offset());
+    return coach_error(kIllegalCommandForm, scanner.offset());
   }
   const std::string_view command = *name;
   Scanner args(text);
@@ -170,32 +170,32 @@ tl::expected<OnlineCoachCommand, CommandError> parse_online_coach_command(
     return TeamNames{};
   }
   if (command == "say") {
-    return parse_say(text);
+    return parse_coach_say(text);
   }
   if (command == "bye") {
     return Bye{};
   }
   if (command == "eye") {
-    return parse_eye(args);
+    return parse_coach_eye(args);
   }
   if (command == "change_player_type") {
-    return parse_change_player_type(args);
+    return parse_coach_change_player_type(args);
   }
   if (command == "done") {
     return Done{};
   }
   if (command == "compression") {
-    return parse_compression(args);
+    return parse_coach_compression(args);
   }
   if (command == "team_graphic") {
     return parse_team_graphic(text);
   }
-  return error(kUnknownCommand, scanner.offset());
+  return coach_error(kUnknownCommand, scanner.offset());
 }
 
 std::string to_string(const OnlineCoachCommand& command) {
   std::string out;
-  std::visit(Renderer{out}, command);
+  std::visit(CoachRenderer{out}, command);
   return out;
 }
 

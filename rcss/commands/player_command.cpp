@@ -118,12 +118,6 @@ constexpr std::array kKeywords = {
     Keyword{"false", Tok::False},
 };
 
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
-
-bool is_alnum(char c) {
-  return is_digit(c) || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
-}
-
 // `[\-\_a-zA-Z0-9]`: a bare string character.
 bool is_bare_char(char c) { return is_alnum(c) || c == '-' || c == '_'; }
 
@@ -774,7 +768,7 @@ void append_team(std::string& out, const TeamRef& team) {
 }
 
 // Renders each command; one overload per alternative of PlayerCommand.
-struct Renderer {
+struct PlayerRenderer {
   std::string& out;
 
   void head(std::string_view name) {
@@ -913,7 +907,7 @@ PlayerCommandParse parse_player_commands(std::string_view text) {
 
 std::string to_string(const PlayerCommand& command) {
   std::string out;
-  std::visit(Renderer{out}, command);
+  std::visit(PlayerRenderer{out}, command);
   return out;
 }
 

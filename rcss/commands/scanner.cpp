@@ -10,14 +10,6 @@ bool is_c_space(char c) {
   return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
 }
 
-namespace {
-
-bool is_alnum(char c) {
-  return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
-}
-
-}  // namespace
-
 bool is_team_char(char c) { return is_alnum(c) || c == '+' || c == '-' || c == '_'; }
 
 bool is_command_char(char c) {
@@ -88,12 +80,6 @@ std::optional<std::string_view> Scanner::word(std::size_t max) {
   skip_space();
   return scan_set([](char c) { return !is_c_space(c); }, max);
 }
-
-namespace {
-
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
-
-}  // namespace
 
 std::optional<double> Scanner::real() {
   skip_space();

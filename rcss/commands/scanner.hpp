@@ -58,6 +58,12 @@ class Scanner {
 
 // isspace() in the C locale.
 bool is_c_space(char c);
+
+// ASCII digits and letters, as the command grammar reads them (no locale).
+inline bool is_digit(char c) { return c >= '0' && c <= '9'; }
+inline bool is_alnum(char c) {
+  return is_digit(c) || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+}
 // Team name characters: letters, digits, `+`, `-`, `_` (spec §0.3).
 bool is_team_char(char c);
 // rcssserver's command-name scan set `[-0-9a-zA-Z.+*/?<>_]`.

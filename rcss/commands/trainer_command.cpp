@@ -9,7 +9,7 @@
 namespace hamr::rcss::commands {
 namespace {
 
-tl::unexpected<CommandError> error(const char* token, const Scanner& scanner) {
+tl::unexpected<CommandError> trainer_error(const char* token, const Scanner& scanner) {
   return tl::unexpected(CommandError{token, scanner.offset()});
 }
 
@@ -32,14 +32,14 @@ std::optional<bool> on_off_argument(Scanner& scanner, std::string_view name) {
   return *mode == "on";
 }
 
-tl::expected<TrainerCommand, CommandError> parse_say(Scanner& scanner) {
+tl::expected<TrainerCommand, CommandError> parse_trainer_say(Scanner& scanner) {
   // `" ( %s %[-0-9a-zA-Z ().+*/?<>_]"`, then one trailing `)` chopped.
   scanner.expect('(');
   scanner.word(std::string_view::npos);
   scanner.skip_space();
   auto text = scanner.scan_set(is_say_char, std::string_view::npos);
   if (!text) {
-    return error(kIllegalCommandForm, scanner);
+    return trainer_error(kIllegalCommandForm, scanner);
   }
   std::string_view message = *text;
   if (message.ends_with(')')) {
@@ -48,21 +48,21 @@ tl::expected<TrainerCommand, CommandError> parse_say(Scanner& scanner) {
   return TrainerSay{std::string(message)};
 }
 
-tl::expected<TrainerCommand, CommandError> parse_change_player_type(Scanner& scanner) {
+tl::expected<TrainerCommand, CommandError> parse_trainer_change_player_type(Scanner& scanner) {
   // `" ( change_player_type %127s %d %d ) "`.
   scanner.expect('(');
   scanner.expect_word("change_player_type");
   auto team = scanner.word(127);
   if (!team) {
-    return error(kIllegalCommandForm, scanner);
+    return trainer_error(kIllegalCommandForm, scanner);
   }
   auto unum = scanner.integer();
   if (!unum) {
-    return error(kIllegalCommandForm, scanner);
+    return trainer_error(kIllegalCommandForm, scanner);
   }
   auto type = scanner.integer();
   if (!type) {
-    return error(kIllegalCommandForm, scanner);
+    return trainer_error(kIllegalCommandForm, scanner);
   }
   return TrainerChangePlayerType{std::string(*team), *unum, *type};
 }
@@ -73,45 +73,45 @@ tl::expected<TrainerCommand, CommandError> parse_disconnect_player(Scanner& scan
   scanner.expect_word("disconnect_player");
   auto team = scanner.word(127);
   if (!team) {
-    return error(kIllegalCommandForm, scanner);
+    return trainer_error(kIllegalCommandForm, scanner);
   }
   auto unum = scanner.integer();
   if (!unum) {
-    return error(kIllegalCommandForm, scanner);
+    return trainer_error(kIllegalCommandForm, scanner);
   }
   return DisconnectPlayer{std::string(*team), *unum};
 }
 
-tl::expected<TrainerCommand, CommandError> parse_compression(Scanner& scanner) {
+tl::expected<TrainerCommand, CommandError> parse_trainer_compression(Scanner& scanner) {
   scanner.expect('(');
   scanner.expect_word("compression");
   auto level = scanner.integer();
   if (!level || *level > 9) {
-    return error(kIllegalCommandForm, scanner);
+    return trainer_error(kIllegalCommandForm, scanner);
   }
   return Compression{*level};
 }
 
-void append_real(std::string& out, double value) {
+void append_spaced_real(std::string& out, double value) {
   fmt::format_to(std::back_inserter(out), " {}", value);
 }
 
 // Appends ` X Y[ DIR[ VX VY]]`.
 void append_move_numbers(std::string& out, double x, double y, const std::optional<double>& dir,
                          const std::optional<double>& vx, const std::optional<double>& vy) {
-  append_real(out, x);
-  append_real(out, y);
+  append_spaced_real(out, x);
+  append_spaced_real(out, y);
   if (dir || vx) {
-    append_real(out, dir.value_or(0.0));
+    append_spaced_real(out, dir.value_or(0.0));
   }
   if (vx) {
-    append_real(out, *vx);
-    append_real(out, vy.value_or(0.0));
+    append_spaced_real(out, *vx);
+    append_spaced_real(out, vy.value_or(0.0));
   }
   out += ')';
 }
 
-struct Renderer {
+struct TrainerRenderer {
   std::string& out;
 
   void operator()(const Start&) { out += "(start)"; }
@@ -157,12 +157,12 @@ struct Renderer {
 tl::expected<TrainerMove, CommandError> parse_trainer_move(std::string_view text) {
   Scanner scanner(trim_datagram(text));
   if (!scanner.expect('(') || !scanner.expect_word("move") || !scanner.expect('(')) {
-    return error(kIllegalObjectForm, scanner);
+    return trainer_error(kIllegalObjectForm, scanner);
   }
   scanner.skip_space();
   auto object = scanner.scan_set(is_not_close, 127);
   if (!object || !scanner.expect(')')) {
-    return error(kIllegalObjectForm, scanner);
+    return trainer_error(kIllegalObjectForm, scanner);
   }
   double numbers[5] = {};
   int count = 0;
@@ -174,10 +174,10 @@ tl::expected<TrainerMove, CommandError> parse_trainer_move(std::string_view text
     numbers[count++] = *number;
   }
   if (count < 2) {
-    return error(kIllegalObjectForm, scanner);
+    return trainer_error(kIllegalObjectForm, scanner);
   }
   if (count == 4) {
-    return error(kIllegalCommandForm, scanner);
+    return trainer_error(kIllegalCommandForm, scanner);
   }
   const bool has_direction = count >= 3;
   const bool has_velocity = count == 5;
@@ -196,12 +196,12 @@ tl::expected<TrainerMove, CommandError> parse_trainer_move(std::string_view text
   const std::string name = "(" + std::string(*object) + ")";
   Scanner player(name);
   if (!player.consume("(player")) {
-    return error(kIllegalObjectForm, scanner);
+    return trainer_error(kIllegalObjectForm, scanner);
   }
   auto team = player.word(std::string_view::npos);
   auto unum = player.integer();
   if (!team || !unum || *unum < 1 || *unum > 11) {
-    return error(kIllegalObjectForm, scanner);
+    return trainer_error(kIllegalObjectForm, scanner);
   }
   MovePlayer move{std::string(*team), *unum, numbers[0], numbers[1],
                   std::nullopt,       std::nullopt, std::nullopt};
@@ -219,16 +219,16 @@ tl::expected<ChangeMode, CommandError> parse_change_mode(std::string_view text) 
   // `" ( change_mode %127[-0-9a-zA-Z.+*/?<>_] ) "`.
   Scanner scanner(trim_datagram(text));
   if (!scanner.expect('(') || !scanner.expect_word("change_mode")) {
-    return error(kIllegalCommandForm, scanner);
+    return trainer_error(kIllegalCommandForm, scanner);
   }
   scanner.skip_space();
   auto name = scanner.scan_set(is_command_char, 127);
   if (!name) {
-    return error(kIllegalCommandForm, scanner);
+    return trainer_error(kIllegalCommandForm, scanner);
   }
   auto mode = play_mode_from_string(*name);
   if (!mode || *mode == PlayMode::Null) {
-    return error(kIllegalMode, scanner);
+    return trainer_error(kIllegalMode, scanner);
   }
   return ChangeMode{*mode};
 }
@@ -238,12 +238,12 @@ tl::expected<TrainerCommand, CommandError> parse_trainer_command(std::string_vie
   Scanner scanner(text);
   // `" ( %127[-0-9a-zA-Z.+*/?<>_] "`: the command name decides the rest.
   if (!scanner.expect('(')) {
-    return error(kIllegalCommandForm, scanner);
+    return trainer_error(kIllegalCommandForm, scanner);
   }
   scanner.skip_space();
   auto name = scanner.scan_set(is_command_char, 127);
   if (!name) {
-    return error(kIllegalCommandForm, scanner);
+    return trainer_error(kIllegalCommandForm, scanner);
   }
   const std::string_view command = *name;
   Scanner args(text);
@@ -271,17 +271,17 @@ tl::expected<TrainerCommand, CommandError> parse_trainer_command(std::string_vie
     return CheckBall{};
   }
   if (command == "say") {
-    return parse_say(args);
+    return parse_trainer_say(args);
   }
   if (command == "ear" || command == "eye") {
     auto on = on_off_argument(args, command);
     if (!on) {
-      return error(kIllegalCommandForm, args);
+      return trainer_error(kIllegalCommandForm, args);
     }
     return command == "ear" ? TrainerCommand{TrainerEar{*on}} : TrainerCommand{Eye{*on}};
   }
   if (command == "change_player_type") {
-    return parse_change_player_type(args);
+    return parse_trainer_change_player_type(args);
   }
   if (command == "disconnect_player") {
     return parse_disconnect_player(args);
@@ -290,14 +290,14 @@ tl::expected<TrainerCommand, CommandError> parse_trainer_command(std::string_vie
     return Done{};
   }
   if (command == "compression") {
-    return parse_compression(args);
+    return parse_trainer_compression(args);
   }
-  return error(kUnknownCommand, scanner);
+  return trainer_error(kUnknownCommand, scanner);
 }
 
 std::string to_string(const TrainerCommand& command) {
   std::string out;
-  std::visit(Renderer{out}, command);
+  std::visit(TrainerRenderer{out}, command);
   return out;
 }
 

@@ -10,13 +10,13 @@
 namespace hamr::rcss::params {
 namespace {
 
-constexpr std::array kNames = {
+constexpr std::array kPlayerParamNames = {
 #define HAMR_PARAM_NAME(type, name, default_value, since) std::string_view(#name),
     HAMR_PLAYER_PARAMS(HAMR_PARAM_NAME)
 #undef HAMR_PARAM_NAME
 };
 
-static_assert(std::is_sorted(kNames.begin(), kNames.end()),
+static_assert(std::is_sorted(kPlayerParamNames.begin(), kPlayerParamNames.end()),
               "player_param_list.hpp must stay sorted by name");
 
 }  // namespace
@@ -32,7 +32,7 @@ tl::expected<void, std::string> PlayerParams::set(std::string_view name, std::st
 }
 
 bool PlayerParams::has(std::string_view name) {
-  return std::binary_search(kNames.begin(), kNames.end(), name);
+  return std::binary_search(kPlayerParamNames.begin(), kPlayerParamNames.end(), name);
 }
 
 std::string PlayerParams::to_message(int version) const {

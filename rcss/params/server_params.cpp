@@ -12,7 +12,7 @@
 namespace hamr::rcss::params {
 namespace {
 
-constexpr std::array kNames = {
+constexpr std::array kServerParamNames = {
 #define HAMR_PARAM_NAME(type, name, default_value, since) std::string_view(#name),
     HAMR_SERVER_PARAMS(HAMR_PARAM_NAME)
 #undef HAMR_PARAM_NAME
@@ -31,7 +31,7 @@ tl::expected<void, std::string> ServerParams::set(std::string_view name, std::st
 }
 
 bool ServerParams::has(std::string_view name) {
-  return std::binary_search(kNames.begin(), kNames.end(), name);
+  return std::binary_search(kServerParamNames.begin(), kServerParamNames.end(), name);
 }
 
 std::string ServerParams::to_message(int version) const {

@@ -9,7 +9,9 @@ namespace {
 
 using Result = tl::expected<void, SensorError>;
 
-Result bad(std::string_view what) { return fail(fmt::format("malformed fullstate {}", what)); }
+Result bad_fullstate(std::string_view what) {
+  return fail(fmt::format("malformed fullstate {}", what));
+}
 
 // Reads `(NAME N)` sub-fields of the arm.
 std::optional<Fullstate::Arm> read_arm(const sexpr::Value& field) {
@@ -88,7 +90,7 @@ bool read_player_name(const sexpr::Value& name, Fullstate::Player& player) {
 Result read_player(const sexpr::Value& entry, Fullstate& state) {
   Fullstate::Player player;
   if (!read_player_name(entry[0], player)) {
-    return bad("player name");
+    return bad_fullstate("player name");
   }
   double numbers[9] = {};
   std::size_t count = 0;
@@ -97,7 +99,7 @@ Result read_player(const sexpr::Value& entry, Fullstate& state) {
     const sexpr::Value& item = entry[i];
     if (auto number = item.as_double()) {
       if (count == 9) {
-        return bad("player numbers");
+        return bad_fullstate("player numbers");
       }
       numbers[count++] = *number;
     } else if (item.head() == "focus_point" && item.size() == 3 && real_at(item, 1) &&
@@ -111,7 +113,7 @@ Result read_player(const sexpr::Value& entry, Fullstate& state) {
       player.recovery = *real_at(item, 3);
       player.stamina_capacity = real_at(item, 4);
       if (item.size() == 5 && !player.stamina_capacity) {
-        return bad("player stamina");
+        return bad_fullstate("player stamina");
       }
       stamina_list = true;
     } else if (item.is_symbol("t")) {
@@ -125,14 +127,14 @@ Result read_player(const sexpr::Value& entry, Fullstate& state) {
     } else if (item.is_symbol("r")) {
       player.card = commands::Card::Red;
     } else {
-      return bad("player field");
+      return bad_fullstate("player field");
     }
   }
   // v8+: six numbers, two more while pointing; v5–7: six plus stamina,
   // effort and recovery.
   const bool old_form = !stamina_list && count == 9;
   if (!old_form && !(stamina_list && (count == 6 || count == 8))) {
-    return bad("player numbers");
+    return bad_fullstate("player numbers");
   }
   player.x = numbers[0];
   player.y = numbers[1];
@@ -154,14 +156,14 @@ Result read_player(const sexpr::Value& entry, Fullstate& state) {
 
 Result read_ball(const sexpr::Value& entry, Fullstate& state) {
   if (entry.size() != 5) {
-    return bad("ball");
+    return bad_fullstate("ball");
   }
   auto x = real_at(entry, 1);
   auto y = real_at(entry, 2);
   auto vx = real_at(entry, 3);
   auto vy = real_at(entry, 4);
   if (!x || !y || !vx || !vy) {
-    return bad("ball");
+    return bad_fullstate("ball");
   }
   state.ball = Fullstate::Ball{*x, *y, *vx, *vy};
   return {};
@@ -169,7 +171,7 @@ Result read_ball(const sexpr::Value& entry, Fullstate& state) {
 
 Result read_entry(const sexpr::Value& entry, Fullstate& state, bool& has_ball) {
   if (!entry.is_list() || entry.size() == 0) {
-    return bad("entry");
+    return bad_fullstate("entry");
   }
   const sexpr::Value& first = entry[0];
   const std::string_view name = entry.head();
@@ -182,7 +184,7 @@ Result read_entry(const sexpr::Value& entry, Fullstate& state, bool& has_ball) {
     auto quality = commands::view_quality_from_string(entry[1].text());
     auto width = commands::view_width_from_string(entry[2].text());
     if (!quality || !width) {
-      return bad("vmode");
+      return bad_fullstate("vmode");
     }
     state.view_quality = *quality;
     state.view_width = *width;
@@ -193,7 +195,7 @@ Result read_entry(const sexpr::Value& entry, Fullstate& state, bool& has_ball) {
     for (std::size_t i = 1; i < entry.size(); ++i) {
       auto value = int_at(entry, i);
       if (!value) {
-        return bad("count");
+        return bad_fullstate("count");
       }
       state.counts.push_back(*value);
     }
@@ -201,12 +203,12 @@ Result read_entry(const sexpr::Value& entry, Fullstate& state, bool& has_ball) {
   }
   if (name == "arm") {
     state.arm = read_arm(entry);
-    return state.arm ? Result{} : bad("arm");
+    return state.arm ? Result{} : bad_fullstate("arm");
   }
   if (name == "score" && entry.size() == 3) {
     state.score_our = int_at(entry, 1);
     state.score_opp = int_at(entry, 2);
-    return state.score_our && state.score_opp ? Result{} : bad("score");
+    return state.score_our && state.score_opp ? Result{} : bad_fullstate("score");
   }
   if (name == "ball" || (first.is_list() && first.size() == 1 && first[0].is_symbol("b"))) {
     has_ball = true;
@@ -215,7 +217,7 @@ Result read_entry(const sexpr::Value& entry, Fullstate& state, bool& has_ball) {
   if (first.is_list() || (first.is_symbol() && first.text().find('_') == 1)) {
     return read_player(entry, state);
   }
-  return bad("entry");
+  return bad_fullstate("entry");
 }
 
 }  // namespace

@@ -33,19 +33,21 @@ bool sub_int(const sexpr::Value& field, std::string_view name, int& out) {
   return true;
 }
 
-Result bad(std::string_view name) { return fail(fmt::format("malformed sense_body {}", name)); }
+Result bad_sense_body(std::string_view name) {
+  return fail(fmt::format("malformed sense_body {}", name));
+}
 
 Result read_arm(const sexpr::Value& field, SenseBody& body) {
   SenseBody::Arm arm;
   const sexpr::Value* target = sub_field(field, "target");
   if (!sub_int(field, "movable", arm.movable) || !sub_int(field, "expires", arm.expires) ||
       !sub_int(field, "count", arm.count) || target == nullptr || target->size() != 3) {
-    return bad("arm");
+    return bad_sense_body("arm");
   }
   auto distance = real_at(*target, 1);
   auto direction = real_at(*target, 2);
   if (!distance || !direction) {
-    return bad("arm");
+    return bad_sense_body("arm");
   }
   arm.target_distance = *distance;
   arm.target_direction = *direction;
@@ -57,17 +59,17 @@ Result read_focus(const sexpr::Value& field, SenseBody& body) {
   SenseBody::Focus focus;
   const sexpr::Value* target = sub_field(field, "target");
   if (!sub_int(field, "count", focus.count) || target == nullptr) {
-    return bad("focus");
+    return bad_sense_body("focus");
   }
   if (target->size() == 3) {
     focus.target_side = side_from((*target)[1].text());
     auto unum = int_at(*target, 2);
     if (!focus.target_side || !(*target)[1].is_symbol() || !unum) {
-      return bad("focus");
+      return bad_sense_body("focus");
     }
     focus.target_unum = *unum;
   } else if (target->size() != 2 || !(*target)[1].is_symbol("none")) {
-    return bad("focus");
+    return bad_sense_body("focus");
   }
   body.focus = focus;
   return {};
@@ -76,7 +78,7 @@ Result read_focus(const sexpr::Value& field, SenseBody& body) {
 Result read_tackle(const sexpr::Value& field, SenseBody& body) {
   SenseBody::Tackle tackle;
   if (!sub_int(field, "expires", tackle.expires) || !sub_int(field, "count", tackle.count)) {
-    return bad("tackle");
+    return bad_sense_body("tackle");
   }
   body.tackle = tackle;
   return {};
@@ -89,12 +91,12 @@ Result read_collision(const sexpr::Value& field, SenseBody& body) {
     return {};
   }
   if (field.size() < 2) {
-    return bad("collision");
+    return bad_sense_body("collision");
   }
   for (std::size_t i = 1; i < field.size(); ++i) {
     const sexpr::Value& item = field[i];
     if (item.size() != 1) {
-      return bad("collision");
+      return bad_sense_body("collision");
     }
     const std::string_view what = item.head();
     if (what == "ball") {
@@ -104,7 +106,7 @@ Result read_collision(const sexpr::Value& field, SenseBody& body) {
     } else if (what == "post") {
       collision.post = true;
     } else {
-      return bad("collision");
+      return bad_sense_body("collision");
     }
   }
   body.collision = collision;
@@ -115,14 +117,14 @@ Result read_foul(const sexpr::Value& field, SenseBody& body) {
   SenseBody::Foul foul;
   const sexpr::Value* card = sub_field(field, "card");
   if (!sub_int(field, "charged", foul.charged) || card == nullptr || card->size() != 2) {
-    return bad("foul");
+    return bad_sense_body("foul");
   }
   if ((*card)[1].is_symbol("yellow")) {
     foul.card = commands::Card::Yellow;
   } else if ((*card)[1].is_symbol("red")) {
     foul.card = commands::Card::Red;
   } else if (!(*card)[1].is_symbol("none")) {
-    return bad("foul");
+    return bad_sense_body("foul");
   }
   body.foul = foul;
   return {};
@@ -143,12 +145,12 @@ Result read_field(const sexpr::Value& field, SenseBody& body, Seen& seen) {
   const std::string_view name = field.head();
   if (name == "view_mode") {
     if (field.size() != 3) {
-      return bad(name);
+      return bad_sense_body(name);
     }
     auto quality = commands::view_quality_from_string(field[1].text());
     auto width = commands::view_width_from_string(field[2].text());
     if (!quality || !width) {
-      return bad(name);
+      return bad_sense_body(name);
     }
     body.view_quality = *quality;
     body.view_width = *width;
@@ -159,14 +161,14 @@ Result read_field(const sexpr::Value& field, SenseBody& body, Seen& seen) {
     auto stamina = real_at(field, 1);
     auto effort = real_at(field, 2);
     if (!stamina || !effort || field.size() > 4) {
-      return bad(name);
+      return bad_sense_body(name);
     }
     body.stamina = *stamina;
     body.effort = *effort;
     if (field.size() == 4) {
       body.stamina_capacity = real_at(field, 3);
       if (!body.stamina_capacity) {
-        return bad(name);
+        return bad_sense_body(name);
       }
     }
     seen.stamina = true;
@@ -175,13 +177,13 @@ Result read_field(const sexpr::Value& field, SenseBody& body, Seen& seen) {
   if (name == "speed") {
     auto speed = real_at(field, 1);
     if (!speed || field.size() > 3) {
-      return bad(name);
+      return bad_sense_body(name);
     }
     body.speed = *speed;
     if (field.size() == 3) {
       body.speed_direction = real_at(field, 2);
       if (!body.speed_direction) {
-        return bad(name);
+        return bad_sense_body(name);
       }
     }
     seen.speed = true;
@@ -189,13 +191,13 @@ Result read_field(const sexpr::Value& field, SenseBody& body, Seen& seen) {
   }
   if (name == "head_angle") {
     body.head_angle = field.size() == 2 ? real_at(field, 1) : std::nullopt;
-    return body.head_angle ? Result{} : bad(name);
+    return body.head_angle ? Result{} : bad_sense_body(name);
   }
   if (name == "focus_point") {
     auto distance = real_at(field, 1);
     auto direction = real_at(field, 2);
     if (!distance || !direction || field.size() != 3) {
-      return bad(name);
+      return bad_sense_body(name);
     }
     body.focus_point = SenseBody::FocusPoint{*distance, *direction};
     return {};
@@ -238,7 +240,7 @@ Result read_field(const sexpr::Value& field, SenseBody& body, Seen& seen) {
     }
     auto value = int_field(field);
     if (!value) {
-      return bad(name);
+      return bad_sense_body(name);
     }
     if (counter.required != nullptr) {
       *counter.required = *value;

@@ -11,20 +11,9 @@ namespace hamr::sim::log {
 
 namespace {
 
-constexpr std::string_view kIncompleteName = "incomplete";
-constexpr std::string_view kSuffix = ".rcg";
+constexpr std::string_view kGameLogSuffix = ".rcg";
 constexpr int kMessageBoard = 1;
 constexpr int kLogBoard = 2;
-
-std::string open_path(const std::string& dir, bool fixed, const std::string& fixed_name) {
-  std::string path = dir;
-  if (path.empty() || path.back() != '/') {
-    path.push_back('/');
-  }
-  path += fixed ? std::string_view(fixed_name) : kIncompleteName;
-  path += kSuffix;
-  return path;
-}
 
 }  // namespace
 
@@ -44,8 +33,8 @@ tl::expected<GameLog, std::string> GameLog::open(const rcss::params::ServerParam
     return tl::make_unexpected(fmt::format(
         "game_log_version {} is not supported (text logs 4, 5, 6 only)", params.game_log_version));
   }
-  auto file =
-      LogFile::open(open_path(params.game_log_dir, params.game_log_fixed, params.game_log_fixed_name));
+  auto file = LogFile::open(open_log_path(params.game_log_dir, params.game_log_fixed,
+                                          params.game_log_fixed_name, kGameLogSuffix));
   if (!file) {
     return tl::make_unexpected(file.error());
   }
@@ -137,7 +126,7 @@ tl::expected<std::string, std::string> GameLog::close(const world::World& world,
     return file_.path();
   }
   const std::string final_path =
-      final_log_path(dir_, dated_, date_format_, start_, names, std::string(kSuffix));
+      final_log_path(dir_, dated_, date_format_, start_, names, std::string(kGameLogSuffix));
   auto renamed = file_.close_and_rename(final_path);
   if (!renamed) {
     return tl::make_unexpected(renamed.error());

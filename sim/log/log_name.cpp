@@ -42,6 +42,17 @@ std::string team_name_score(const world::World& world, const CoachNames& coaches
   return out;
 }
 
+std::string open_log_path(const std::string& dir, bool fixed, const std::string& fixed_name,
+                          std::string_view suffix) {
+  std::string path = dir;
+  if (path.empty() || path.back() != '/') {
+    path.push_back('/');
+  }
+  path += fixed ? fixed_name : std::string("incomplete");
+  path += suffix;
+  return path;
+}
+
 std::string final_log_path(const std::string& dir, bool dated, const std::string& date_format,
                            const std::tm& start, const std::string& name_score,
                            const std::string& suffix) {

@@ -3,6 +3,7 @@
 #include <array>
 #include <ctime>
 #include <string>
+#include <string_view>
 
 #include "sim/world/world.hpp"
 
@@ -16,6 +17,12 @@ using CoachNames = std::array<std::string, 2>;
 // (§10.1): penalty scores (w for the winner) only when the match ended level
 // and both teams took penalties; `null` for a side without a team.
 std::string team_name_score(const world::World& world, const CoachNames& coaches);
+
+// The path a log is written to while the match runs: `dir`/`fixed_name`
+// when `fixed`, else `dir`/incomplete, then `suffix` (`dir` gets a trailing
+// '/' if it has none), as rcssserver does.
+std::string open_log_path(const std::string& dir, bool fixed, const std::string& fixed_name,
+                          std::string_view suffix);
 
 // The path a finished log is renamed to: `dir`/[strftime(date_format, start)
 // when `dated`]team_name_score`suffix` (`dir` gets a trailing '/' if it has

@@ -6,17 +6,7 @@ namespace hamr::sim::log {
 
 namespace {
 
-constexpr std::string_view kSuffix = ".rcl";
-
-std::string open_path(const std::string& dir, bool fixed, const std::string& fixed_name) {
-  std::string path = dir;
-  if (path.empty() || path.back() != '/') {
-    path.push_back('/');
-  }
-  path += fixed ? fixed_name : std::string("incomplete");
-  path += kSuffix;
-  return path;
-}
+constexpr std::string_view kTextLogSuffix = ".rcl";
 
 }  // namespace
 
@@ -30,8 +20,8 @@ TextLog::TextLog(LogFile file, const rcss::params::ServerParams& params, const s
 
 tl::expected<TextLog, std::string> TextLog::open(const rcss::params::ServerParams& params,
                                                  const std::tm& start) {
-  auto file =
-      LogFile::open(open_path(params.text_log_dir, params.text_log_fixed, params.text_log_fixed_name));
+  auto file = LogFile::open(open_log_path(params.text_log_dir, params.text_log_fixed,
+                                          params.text_log_fixed_name, kTextLogSuffix));
   if (!file) {
     return tl::make_unexpected(file.error());
   }
@@ -98,8 +88,9 @@ tl::expected<std::string, std::string> TextLog::close(const world::World& world,
     file_.close();
     return file_.path();
   }
-  const std::string final_path = final_log_path(dir_, dated_, date_format_, start_,
-                                                team_name_score(world, coaches), std::string(kSuffix));
+  const std::string final_path =
+      final_log_path(dir_, dated_, date_format_, start_, team_name_score(world, coaches),
+                     std::string(kTextLogSuffix));
   auto renamed = file_.close_and_rename(final_path);
   if (!renamed) {
     return tl::make_unexpected(renamed.error());

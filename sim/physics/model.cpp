@@ -6,11 +6,6 @@
 
 namespace hamr::sim::physics::model {
 
-namespace {
-constexpr double kPi = std::numbers::pi;
-constexpr double kDegToRad = kPi / 180.0;
-}  // namespace
-
 double normalize_angle(double radians) {
   if (std::fabs(radians) > 2.0 * kPi) {
     radians = std::fmod(radians, 2.0 * kPi);

@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 
+#include <numbers>
+
 #include "rcss/params/player_type.hpp"
 #include "rcss/params/server_params.hpp"
 
@@ -9,6 +11,9 @@
 // that tests can check them against the equations. Angles are radians unless
 // a name says degrees.
 namespace hamr::sim::physics::model {
+
+inline constexpr double kPi = std::numbers::pi;
+inline constexpr double kDegToRad = kPi / 180.0;
 
 // Normalises an angle to [−π, π].
 double normalize_angle(double radians);

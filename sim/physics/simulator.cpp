@@ -7,26 +7,22 @@
 #include <random>
 
 #include "sim/physics/model.hpp"
+#include "sim/physics/random_draws.hpp"
 #include "sim/physics/stamina.hpp"
 #include "sim/world/field.hpp"
 #include "sim/world/world_factory.hpp"
 
 namespace hamr::sim::physics {
 
+using model::kDegToRad;
+using model::kPi;
+
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kDegToRad = kPi / 180.0;
 constexpr double kEpsilon = 1.0e-10;
 constexpr std::size_t kBallIndex = 22;
 constexpr int kMaxCollisionPasses = 10;
 
-double uniform(std::mt19937& rng, double low, double high) {
-  if (high <= low) {
-    return low;
-  }
-  return std::uniform_real_distribution<double>(low, high)(rng);
-}
 
 // The goal post nearest to `pos`, as its centre.
 Eigen::Vector2d nearest_post(const rcss::params::ServerParams& params, const Eigen::Vector2d& pos) {

@@ -7,25 +7,15 @@
 #include <string>
 
 #include "sim/physics/model.hpp"
+#include "sim/physics/random_draws.hpp"
 #include "sim/physics/simulator.hpp"
 
 namespace hamr::sim::physics {
 
+using model::kDegToRad;
+using model::kPi;
+
 namespace {
-
-constexpr double kPi = std::numbers::pi;
-constexpr double kDegToRad = kPi / 180.0;
-
-double uniform(std::mt19937& rng, double low, double high) {
-  if (high <= low) {
-    return low;
-  }
-  return std::uniform_real_distribution<double>(low, high)(rng);
-}
-
-bool chance(std::mt19937& rng, double probability) {
-  return std::bernoulli_distribution(std::clamp(probability, 0.0, 1.0))(rng);
-}
 
 // Ball position relative to the player, rotated into the frame of `angle`.
 Eigen::Vector2d relative_to(const world::Player& player, const Eigen::Vector2d& point,

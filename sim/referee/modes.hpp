@@ -35,6 +35,12 @@ inline bool is_goal_kick(rcss::PlayMode mode) {
   return mode == rcss::PlayMode::GoalKickL || mode == rcss::PlayMode::GoalKickR;
 }
 
+// A goal was just scored or the match is over: nothing on the pitch counts.
+inline bool is_goal_or_over(rcss::PlayMode mode) {
+  return mode == rcss::PlayMode::GoalL || mode == rcss::PlayMode::GoalR ||
+         mode == rcss::PlayMode::TimeOver;
+}
+
 inline bool is_penalty_shoot_out(rcss::PlayMode mode) {
   return mode >= rcss::PlayMode::PenaltySetupL && mode <= rcss::PlayMode::PenaltyScoreR;
 }

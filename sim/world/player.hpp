@@ -137,6 +137,9 @@ struct Player {
 
   // Global head direction.
   double head() const { return body + neck; }
+
+  // A client plays this slot and it has not been sent off.
+  [[nodiscard]] bool in_play() const { return connected && !sent_off; }
 };
 
 }  // namespace hamr::sim::world

@@ -4,8 +4,8 @@ namespace hamr::agent::controller::behaviors {
 
 namespace {
 
-constexpr double kUtility = 0.4;
-constexpr double kTolerance = 1.0;
+constexpr double kAlongLineUtility = 0.4;
+constexpr double kAlongLineTolerance = 1.0;
 
 }  // namespace
 
@@ -20,11 +20,12 @@ Vote MoveToPosAlongLine::do_gen_action(const State& state) {
   if (!point_) {
     return {};
   }
-  const auto command = model().go_to(state, *point_, kTolerance, model().server().max_dash_power);
+  const auto command =
+      model().go_to(state, *point_, kAlongLineTolerance, model().server().max_dash_power);
   if (!command) {
     return {};
   }
-  return body_vote(*command, kUtility);
+  return body_vote(*command, kAlongLineUtility);
 }
 
 }  // namespace hamr::agent::controller::behaviors

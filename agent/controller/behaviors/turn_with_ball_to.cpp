@@ -10,7 +10,7 @@ namespace geo = rcss::geometry;
 
 namespace {
 
-constexpr double kUtility = 0.2;
+constexpr double kTurnWithBallUtility = 0.2;
 constexpr double kFacedDeg = 10.0;
 constexpr double kBallInFrontDeg = 30.0;
 // Where the ball is parked, as a share of the kickable area.
@@ -28,7 +28,7 @@ Vote TurnWithBallTo::do_gen_action(const State& state) {
   }
   const double ball_dir = geo::rad_to_deg(geo::angle_of(state.ball.position - state.self().position));
   if (std::fabs(geo::normalize_deg(ball_dir - *direction_)) <= kBallInFrontDeg) {
-    return body_vote(rcss::commands::Turn{model().turn_moment(state, turn)}, kUtility);
+    return body_vote(rcss::commands::Turn{model().turn_moment(state, turn)}, kTurnWithBallUtility);
   }
   const Eigen::Vector2d spot =
       state.self().position + state.self_velocity +
@@ -37,7 +37,7 @@ Vote TurnWithBallTo::do_gen_action(const State& state) {
   if (!plan) {
     return {};
   }
-  return body_vote(plan->kick, kUtility);
+  return body_vote(plan->kick, kTurnWithBallUtility);
 }
 
 }  // namespace hamr::agent::controller::behaviors

@@ -11,10 +11,6 @@ namespace {
 
 using rcss::PlayMode;
 
-bool goal_or_over(PlayMode pm) {
-  return pm == PlayMode::GoalL || pm == PlayMode::GoalR || pm == PlayMode::TimeOver;
-}
-
 }  // namespace
 
 void BackPassRule::note_kick(Referee& referee, const world::Player& kicker) {
@@ -51,11 +47,11 @@ void BackPassRule::on_catch(Referee& referee, const world::Player& goalie) {
   world::World& world = referee.world();
   const PlayMode pm = world.play_mode;
   if (modes::is_penalty_shoot_out(pm) ||
-      (!goal_or_over(pm) &&
+      (!modes::is_goal_or_over(pm) &&
        !pitch_areas::in_penalty_area(goalie.side, world.ball.pos, world.params.ball_size))) {
     return;  // CatchRule calls the catch fault
   }
-  if (world.params.back_passes && !goal_or_over(pm) && last_passer_ != nullptr &&
+  if (world.params.back_passes && !modes::is_goal_or_over(pm) && last_passer_ != nullptr &&
       last_passer_->side == goalie.side) {
     const bool won_back = last_passer_ == &goalie && before_last_passer_ != nullptr &&
                           before_last_passer_->side != goalie.side;
@@ -76,11 +72,11 @@ void BackPassRule::on_punch(Referee& referee, const world::Player& goalie) {
   world::World& world = referee.world();
   const PlayMode pm = world.play_mode;
   if (modes::is_penalty_shoot_out(pm) ||
-      (!goal_or_over(pm) &&
+      (!modes::is_goal_or_over(pm) &&
        !pitch_areas::in_penalty_area(goalie.side, world.ball.pos, world.params.ball_size))) {
     return;
   }
-  if (!goal_or_over(pm) && world.time != last_pass_time_ && last_passer_ != nullptr &&
+  if (!modes::is_goal_or_over(pm) && world.time != last_pass_time_ && last_passer_ != nullptr &&
       last_passer_->side == goalie.side && world.params.back_passes) {
     const bool won_back = last_passer_ == &goalie && before_last_passer_ != nullptr &&
                           before_last_passer_->side != goalie.side;

@@ -11,10 +11,6 @@ namespace {
 
 using rcss::PlayMode;
 
-bool goal_or_over(PlayMode pm) {
-  return pm == PlayMode::GoalL || pm == PlayMode::GoalR || pm == PlayMode::TimeOver;
-}
-
 void call_catch_fault(Referee& referee, rcss::Side side) {
   world::World& world = referee.world();
   Eigen::Vector2d pos = pitch_areas::truncate_to_pitch(world.ball.pos);
@@ -25,7 +21,7 @@ void call_catch_fault(Referee& referee, rcss::Side side) {
 }
 
 bool outside_own_area(const world::World& world, rcss::Side side) {
-  return !goal_or_over(world.play_mode) &&
+  return !modes::is_goal_or_over(world.play_mode) &&
          !pitch_areas::in_penalty_area(side, world.ball.pos, world.params.ball_size);
 }
 

@@ -15,8 +15,6 @@ namespace {
 
 using rcss::PlayMode;
 
-bool active(const world::Player& p) { return p.connected && !p.sent_off; }
-
 }  // namespace
 
 void OffsideRule::on_kick(Referee& referee, const world::Player& kicker) {
@@ -92,7 +90,7 @@ void OffsideRule::mark(Referee& referee, const world::Player& kicker, double acc
   double first = 0.0;
   double second = 0.0;
   for (const world::Player& p : world.players) {
-    if (!active(p) || p.side == kicker.side) continue;
+    if (!p.in_play() || p.side == kicker.side) continue;
     const double x = p.pos.x() * s;
     if (x > second) {
       second = x;
@@ -101,7 +99,7 @@ void OffsideRule::mark(Referee& referee, const world::Player& kicker, double acc
   }
   const double line = std::max(second, world.ball.pos.x() * s);
   for (const world::Player& p : world.players) {
-    if (!active(p) || p.side != kicker.side || p.unum == kicker.unum) continue;
+    if (!p.in_play() || p.side != kicker.side || p.unum == kicker.unum) continue;
     if (p.pos.x() * s > line) {
       candidates_.push_back({&p, Eigen::Vector2d(line * s, p.pos.y())});
     }
@@ -143,7 +141,7 @@ void OffsideRule::keep_offenders_back(Referee& referee) {
   const double s = rcss::sign(offender);
   const double area = world.params.offside_active_area_size;
   for (world::Player& p : world.players) {
-    if (!active(p) || p.side != offender) continue;
+    if (!p.in_play() || p.side != offender) continue;
     Eigen::Vector2d d = p.pos - offside_pos_;
     if (d.norm() < area) {
       if (d.norm() < 1.0e-10) d = Eigen::Vector2d(-s, 0.0);

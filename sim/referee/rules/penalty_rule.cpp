@@ -16,8 +16,6 @@ namespace {
 
 using rcss::PlayMode;
 
-bool active(const world::Player& p) { return p.connected && !p.sent_off; }
-
 bool is_result(PlayMode pm) {
   return pm == PlayMode::PenaltyMissL || pm == PlayMode::PenaltyMissR ||
          pm == PlayMode::PenaltyScoreL || pm == PlayMode::PenaltyScoreR;
@@ -62,7 +60,7 @@ void PenaltyRule::start(Referee& referee) {
   taker_ = coin(world.rng) < 0.5 ? rcss::Side::Left : rcss::Side::Right;
   const rcss::Side keeper_side = rcss::opposite(goal_);
   for (world::Player& player : world.players) {
-    if (active(player) && player.side == keeper_side && player.goalie) {
+    if (player.in_play() && player.side == keeper_side && player.goalie) {
       player.pos = {-rcss::sign(goal_) * (world::kPitchHalfLength - 10.0), 10.0};
     }
   }
@@ -297,7 +295,7 @@ bool PenaltyRule::players_ready(Referee& referee, rcss::Side side) const {
   const world::Player* outside_player = nullptr;
   const world::Player* goalie = nullptr;
   for (const world::Player& p : world.players) {
-    if (!active(p) || p.side != side) continue;
+    if (!p.in_play() || p.side != side) continue;
     if (p.goalie) {
       goalie = &p;
       continue;
@@ -349,7 +347,7 @@ const world::Player* PenaltyRule::candidate_taker(const Referee& referee) const 
   const world::Player* goalie = nullptr;
   double best = std::numeric_limits<double>::max();
   for (const world::Player& p : world.players) {
-    if (!active(p) || p.side != taker_ || taken.contains(p.unum)) continue;
+    if (!p.in_play() || p.side != taker_ || taken.contains(p.unum)) continue;
     if (p.goalie) {
       goalie = &p;
       continue;
@@ -370,7 +368,7 @@ void PenaltyRule::place_players(Referee& referee, rcss::Side side) {
   if (side == taker_) {
     const world::Player* taker = last_taker_ != nullptr ? last_taker_ : candidate_taker(referee);
     for (world::Player& p : world.players) {
-      if (!active(p) || p.side != side) continue;
+      if (!p.in_play() || p.side != side) continue;
       if (&p == taker) {
         if (!taken) keep_within(p, world.ball.pos, 2.0);
       } else if (p.goalie) {
@@ -385,7 +383,7 @@ void PenaltyRule::place_players(Referee& referee, rcss::Side side) {
   }
   const double goalie_line = -s * (world::kPitchHalfLength - world.params.pen_max_goalie_dist_x);
   for (world::Player& p : world.players) {
-    if (!active(p) || p.side != side) continue;
+    if (!p.in_play() || p.side != side) continue;
     if (p.goalie) {
       if (!taken && (p.pos.x() - goalie_line) * s > 0.0) {
         p.pos = {goalie_line - 1.5 * s, 0.0};
