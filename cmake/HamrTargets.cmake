@@ -21,7 +21,10 @@ function(hamr_add_library name)
   add_library(hamr::${name} ALIAS hamr_${name})
   target_include_directories(hamr_${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(hamr_${name} PUBLIC ${ARG_DEPS})
-  set_target_properties(hamr_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # Files compile in batches (see hamr_add_test): names local to a file must
+  # not repeat in its library.
+  set_target_properties(hamr_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON
+    UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   hamr_target_defaults(hamr_${name})
 endfunction()
 
