@@ -1,7 +1,5 @@
 #include "server/net/websocket_session.hpp"
 
-#include <algorithm>
-
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/beast/core/buffers_to_string.hpp>
@@ -34,7 +32,6 @@ void WebSocketSession::run(beast::http::request<beast::http::string_body> reques
     const std::lock_guard lock(mutex_);
     for (const auto& message : subscription.initial) {
       enqueue_locked(message);
-      ++pinned_;
     }
   }
   registry_id_ = registry_->add(shared_from_this());
@@ -57,7 +54,6 @@ void WebSocketSession::on_accept(beast::error_code ec) {
     closing_ = true;
     queue_.clear();
     waiting_droppable_.reset();
-    pinned_ = 0;
     return;
   }
   // Subscribing after the initial messages were queued keeps them first.
@@ -85,22 +81,17 @@ void WebSocketSession::on_accept(beast::error_code ec) {
 }
 
 void WebSocketSession::enqueue_locked(const HubMessage& message) {
-  // While a write is in flight queue_.front() belongs to it and must stay;
-  // the initial messages stay first.
-  const std::size_t first_free = std::max<std::size_t>(writing_ ? 1 : 0, pinned_);
+  // While a write is in flight queue_.front() belongs to it and must stay.
+  const std::size_t first_free = writing_ ? 1 : 0;
+  if (message.droppable && waiting_droppable_ && *waiting_droppable_ >= first_free) {
+    // The newer snapshot takes the waiting one's place in line.
+    queue_[*waiting_droppable_] = message;
+    ++dropped_;
+    return;
+  }
+  queue_.push_back(message);
   if (message.droppable) {
-    if (waiting_droppable_ && *waiting_droppable_ >= first_free) {
-      // The newer snapshot takes the waiting one's place.
-      queue_[*waiting_droppable_] = message;
-      ++dropped_;
-    } else {
-      // A snapshot is the client's freshest view: it goes next, ahead of
-      // any backlog of events.
-      queue_.insert(queue_.begin() + static_cast<std::ptrdiff_t>(first_free), message);
-      waiting_droppable_ = first_free;
-    }
-  } else {
-    queue_.push_back(message);
+    waiting_droppable_ = queue_.size() - 1;
   }
   while (queue_.size() > limits_.websocket_queue_limit) {
     // The oldest waiting event goes; the snapshot stays.
@@ -215,9 +206,6 @@ void WebSocketSession::on_write(beast::error_code ec, std::size_t /*bytes*/) {
     if (!queue_.empty()) {
       queue_.pop_front();
       on_erased_locked(0);
-      if (pinned_ > 0) {
-        --pinned_;
-      }
     }
     if (ec) {
       if (ec != asio::error::operation_aborted && ec != websocket::error::closed) {
@@ -228,7 +216,6 @@ void WebSocketSession::on_write(beast::error_code ec, std::size_t /*bytes*/) {
       open_ = false;
       queue_.clear();
       waiting_droppable_.reset();
-      pinned_ = 0;
       return;
     }
     if (close_wanted_) {
@@ -257,7 +244,6 @@ void WebSocketSession::do_close() {
     open_ = false;
     queue_.clear();
     waiting_droppable_.reset();
-    pinned_ = 0;
   }
   hub_.unsubscribe(this);
   ws_.async_close(websocket::close_code::going_away,

@@ -27,12 +27,13 @@ namespace hamr::server::net {
 // messages, subscribes to its topics and writes every delivered message as a
 // text frame, one write at a time. Client messages are read and discarded
 // (reading keeps control frames and the close handshake going).
-// Slow clients: a droppable message (a field frame) is a snapshot. It is
-// written next, ahead of waiting events, and a newer one replaces it while
-// it waits, so a lagging client still sees the newest frame at every other
-// write. Beyond limits.websocket_queue_limit waiting messages the oldest
-// event (not the one being written) goes. Every drop is counted; memory
-// stays bounded whatever the client does, and enqueueing is constant time.
+// Slow clients: a droppable message (a field frame) is a snapshot, so a
+// newer one takes the place of one still waiting: a lagging client gets the
+// newest frame each time it works through its backlog, never a stale one.
+// Beyond limits.websocket_queue_limit waiting messages the oldest event
+// (not the one being written, never the waiting frame) goes. Every drop is
+// counted; memory stays bounded whatever the client does, and enqueueing is
+// constant time.
 // Ownership: shared; kept alive by its pending read/write; the hub holds it
 // by weak pointer.
 // Thread-safety: network steps run on the socket's strand; deliver(),
@@ -81,7 +82,6 @@ class WebSocketSession : public Subscriber,
   mutable std::mutex mutex_;
   std::deque<HubMessage> queue_;
   std::optional<std::size_t> waiting_droppable_;  // its index in queue_
-  std::size_t pinned_ = 0;  // initial messages still in queue_ (they go first)
   std::uint64_t dropped_ = 0;
   bool open_ = false;       // handshake done, not yet closing: writes may start
   bool writing_ = false;    // queue_.front() is being written
