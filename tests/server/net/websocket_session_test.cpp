@@ -66,6 +66,15 @@ class WebSocketSessionTest : public ::testing::Test {
     return client;
   }
 
+  // A server whose queues hold `cap` messages and a client of "match/1"
+  // with a small receive buffer, so it falls behind at once.
+  std::unique_ptr<WebSocketClient> slow_client_behind_cap(std::size_t cap) {
+    SessionLimits limits;
+    limits.websocket_queue_limit = cap;
+    start(limits);
+    return subscribed("match/1", 4096);
+  }
+
   void TearDown() override {
     if (server_) {
       server_->stop();
@@ -151,10 +160,7 @@ TEST_F(WebSocketSessionTest, ClientThatNeverReadsKeepsOneWaitingFrame) {
 }
 
 TEST_F(WebSocketSessionTest, LaggingClientStillGetsTheNewestFrame) {
-  SessionLimits limits;
-  limits.websocket_queue_limit = 64;
-  start(limits);
-  auto client = subscribed("match/1", 4096);
+  auto client = slow_client_behind_cap(64);
   // Far more telemetry than the client takes, with a frame after each event:
   // the frames never starve behind the telemetry, and the last one arrives.
   const std::string event(1024, 'e');
@@ -183,10 +189,7 @@ TEST_F(WebSocketSessionTest, LaggingClientStillGetsTheNewestFrame) {
 }
 
 TEST_F(WebSocketSessionTest, KeptMessagesAreBoundedByTheCap) {
-  SessionLimits limits;
-  limits.websocket_queue_limit = 64;
-  start(limits);
-  auto client = subscribed("match/1", 4096);
+  auto client = slow_client_behind_cap(64);
   const std::string event(1024, 'e');
   // The writer takes messages off the queue meanwhile, so the queue is
   // watched after every publish: it reaches the cap and never exceeds it.
