@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <memory>
+#include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -66,6 +69,20 @@ class WebSocketSessionTest : public ::testing::Test {
     return client;
   }
 
+  // Every message `client` reads before "end" (a read error fails the test
+  // and ends the list).
+  static std::vector<std::string> read_until_end(WebSocketClient& client) {
+    std::vector<std::string> texts;
+    for (;;) {
+      auto text = client.read_text();
+      EXPECT_TRUE(text.has_value()) << (text ? "" : text.error());
+      if (!text || *text == "end") {
+        return texts;
+      }
+      texts.push_back(std::move(*text));
+    }
+  }
+
   // A server whose queues hold `cap` messages and a client of "match/1"
   // with a small receive buffer, so it falls behind at once.
   std::unique_ptr<WebSocketClient> slow_client_behind_cap(std::size_t cap) {
@@ -99,13 +116,8 @@ TEST_F(WebSocketSessionTest, EventsArriveInOrderAndFramesOnlyNewer) {
   int next_event = 1;
   int last_frame = -1;
   int frames = 0;
-  for (;;) {
-    const auto text = client->read_text();
-    ASSERT_TRUE(text.has_value()) << text.error();
-    if (*text == "end") {
-      break;
-    }
-    const int n = std::stoi(*text);
+  for (const auto& text : read_until_end(*client)) {
+    const int n = std::stoi(text);
     if (n % 2 == 1) {
       ASSERT_EQ(n, next_event);
       next_event += 2;
@@ -172,15 +184,10 @@ TEST_F(WebSocketSessionTest, LaggingClientStillGetsTheNewestFrame) {
   hub_.publish("match/1", HubMessage::make("end", false));
   std::string last_frame;
   int frames = 0;
-  for (;;) {
-    const auto text = client->read_text();
-    ASSERT_TRUE(text.has_value()) << text.error();
-    if (*text == "end") {
-      break;
-    }
-    if (text->starts_with("frame ")) {
+  for (const auto& text : read_until_end(*client)) {
+    if (text.starts_with("frame ")) {
       ++frames;
-      last_frame = *text;
+      last_frame = text;
     }
   }
   EXPECT_EQ(last_frame, "frame " + std::to_string(kRounds - 1));

@@ -20,7 +20,8 @@ inline NewMatch new_match(const std::string& left, const std::string& left_archi
                   .left_name = left,
                   .left_architecture = left_architecture,
                   .right_name = right,
-                  .right_architecture = right_architecture};
+                  .right_architecture = right_architecture,
+                  .created_at = {}};
 }
 
 // An in-memory store (writer + queries) with one match whose 2×`robots`
