@@ -186,13 +186,15 @@ tl::expected<HistoryQuery, ApiError> parse_history_query(const QueryParams& para
 
 tl::expected<FramesQuery, ApiError> parse_frames_query(const QueryParams& params) {
   QueryReader reader(params);
-  reader.reject_unknown({"from", "to"});
-  constexpr int kMaxCycle = std::numeric_limits<int>::max() - kMaxFramesPerPage;
+  reader.reject_unknown({"from", "to", "step"});
   FramesQuery query;
-  query.from = reader.integer("from", 0, kMaxCycle).value_or(0);
-  query.to = query.from + 299;
+  query.step = reader.integer("step", 1, kMaxFrameStep).value_or(1);
+  const int page_cycles = kMaxFramesPerPage * query.step;
+  const int max_cycle = std::numeric_limits<int>::max() - page_cycles;
+  query.from = reader.integer("from", 0, max_cycle).value_or(0);
+  query.to = query.from + 300 * query.step - 1;
   if (reader.text("to")) {
-    if (auto to = reader.integer("to", query.from, query.from + kMaxFramesPerPage - 1)) {
+    if (auto to = reader.integer("to", query.from, query.from + page_cycles - 1)) {
       query.to = *to;
     }
   }

@@ -55,12 +55,16 @@ struct HistoryQuery {
     const QueryParams& params);
 [[nodiscard]] tl::expected<HistoryQuery, ApiError> parse_history_query(const QueryParams& params,
                                                                        store::HistoryKind kind);
-// GET /matches/{id}/frames: cycles from..to (inclusive), from >= 0 (default
-// 0), to >= from (default from + 299) and at most kMaxFramesPerPage cycles.
+// GET /matches/{id}/frames: cycles from..to (inclusive), one frame every
+// `step` cycles (1..kMaxFrameStep, default 1); from >= 0 (default 0), to >=
+// from (default from + 300 * step - 1) and at most kMaxFramesPerPage frames
+// (to - from < kMaxFramesPerPage * step).
 inline constexpr int kMaxFramesPerPage = 1000;
+inline constexpr int kMaxFrameStep = 1000;
 struct FramesQuery {
   int from = 0;
   int to = 299;
+  int step = 1;
 };
 [[nodiscard]] tl::expected<FramesQuery, ApiError> parse_frames_query(const QueryParams& params);
 // GET .../log: tail 1..10000 lines (default 200).

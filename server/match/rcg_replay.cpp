@@ -29,7 +29,8 @@ std::optional<int> show_time(std::string_view line) {
 }  // namespace
 
 tl::expected<ReplayPage, std::string> read_replay_frames(const std::filesystem::path& path,
-                                                         int from, int to, bool complete) {
+                                                         int from, int to, bool complete,
+                                                         int step) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     return tl::make_unexpected("cannot open the game log " + path.string());
@@ -41,6 +42,8 @@ tl::expected<ReplayPage, std::string> read_replay_frames(const std::filesystem::
   }
   MonitorParser parser;
   ReplayPage page;
+  // The first cycle of the next slot that has no frame yet.
+  int next_slot = from;
   int number = 1;
   while (std::getline(in, line)) {
     ++number;
@@ -64,8 +67,12 @@ tl::expected<ReplayPage, std::string> read_replay_frames(const std::filesystem::
         page.next = *time;
         break;
       }
-      if (*time < from) {
+      const bool repeat = !page.frames.empty() && page.frames.back().cycle == *time;
+      if (*time < next_slot && !repeat) {
         continue;
+      }
+      if (!repeat) {
+        next_slot = from + ((*time - from) / step + 1) * step;
       }
     }
     auto parsed = parser.parse(text);

@@ -21,6 +21,9 @@ struct ReplayPage {
   std::optional<int> next;
 };
 
+// With `step` > 1 the page holds one frame per `step` cycles: for each
+// slot from + k * step, the first cycle at or after it (and before the next
+// slot) that the log shows; the other shows are skipped unparsed.
 // Reads the RCG at `path` with our MonitorParser (show, playmode and team
 // lines; msg and parameter lines are skipped unparsed; shows before `from`
 // are skipped by their time alone, so a page costs a scan of the file up to
@@ -29,6 +32,6 @@ struct ReplayPage {
 // Errors: the file cannot be opened, it is no text RCG, or a line is not
 // readable ("line 12: bad ball numbers").
 [[nodiscard]] tl::expected<ReplayPage, std::string> read_replay_frames(
-    const std::filesystem::path& path, int from, int to, bool complete = true);
+    const std::filesystem::path& path, int from, int to, bool complete = true, int step = 1);
 
 }  // namespace hamr::server::match

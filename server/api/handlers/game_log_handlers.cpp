@@ -62,7 +62,8 @@ net::RouteHandler game_log_handler(MatchService& service, GameLogKind kind,
 }
 
 // The frames of a page of cycles read from the match's stored RCG, each as
-// the live stream's frame message: a replay of the match.
+// the live stream's frame message: a replay of the match (every cycle), or
+// with `step` a sample of it (the history page's stamina plot).
 net::RouteHandler frames_handler(MatchService& service) {
   return on_match([&service](std::int64_t id, const net::RouteContext& context) -> net::Response {
     auto page_query = parse_frames_query(query(context));
@@ -74,7 +75,7 @@ net::RouteHandler frames_handler(MatchService& service) {
       return error_response(log.error());
     }
     auto page = match::read_replay_frames(log->path, page_query->from, page_query->to,
-                                          log->complete);
+                                          log->complete, page_query->step);
     if (!page) {
       return error_response(ApiError{500, "log.unreadable",
                                      fmt::format("the game log of match {} cannot be replayed: {}",
@@ -89,6 +90,7 @@ net::RouteHandler frames_handler(MatchService& service) {
                       {"match", id},
                       {"from", page_query->from},
                       {"to", page_query->to},
+                      {"step", page_query->step},
                       {"next", page->next ? nlohmann::json(*page->next) : nlohmann::json()},
                       {"frames", std::move(frames)}}),
                   http::status::ok);

@@ -633,6 +633,17 @@ TEST_F(ApiTest, FramesReplayTheStoredGameLogPageByPage) {
   EXPECT_EQ(rest["frames"].size(), 5U);
   EXPECT_TRUE(rest["next"].is_null());
 
+  // A sample of the match: one frame every 5 cycles, a page of at most 1000 frames.
+  const auto sampled = body_of(call(http::verb::get, "/api/v1/matches/1/frames?from=0&to=19&step=5"));
+  EXPECT_EQ(sampled.value("step", 0), 5);
+  std::vector<int> cycles;
+  for (const auto& frame : sampled["frames"]) cycles.push_back(frame.value("cycle", -1));
+  EXPECT_EQ(cycles, (std::vector<int>{0, 5, 10, 15}));
+  EXPECT_EQ(body_of(call(http::verb::get, "/api/v1/matches/1/frames?step=10")).value("to", -1), 2999);
+  const auto wide = body_of(call(http::verb::get, "/api/v1/matches/1/frames?from=0&to=10000&step=10"));
+  EXPECT_EQ(wide["error"]["details"][0].value("message", ""), "must be an integer in 0..9999");
+  EXPECT_EQ(code_of(call(http::verb::get, "/api/v1/matches/1/frames?step=0")), "request.invalid");
+
   const auto bad = call(http::verb::get, "/api/v1/matches/1/frames?from=-1&to=x&speed=4");
   EXPECT_EQ(bad.result(), http::status::bad_request);
   const auto refused = body_of(bad);

@@ -113,6 +113,28 @@ TEST(RcgReplayTest, TheLastPageHasNoNextAndAPageAfterTheEndIsEmpty) {
   EXPECT_FALSE(after->next);
 }
 
+TEST(RcgReplayTest, AStepKeepsTheFirstFrameOfEachSlotOfCycles) {
+  TempDir dir;
+  const std::string path = write_log(dir);
+  // Slots 1, 4, 7, 10 of cycles 1..10: one frame each; cycle 4's slot is 4..6.
+  const auto page = read_replay_frames(path, 1, 10, true, 3);
+  ASSERT_TRUE(page) << page.error();
+  std::vector<int> cycles;
+  for (const auto& frame : page->frames) cycles.push_back(frame.cycle);
+  EXPECT_EQ(cycles, (std::vector<int>{1, 4, 7, 10}));
+  EXPECT_DOUBLE_EQ(page->frames[1].players[0].x, -6.0);
+  EXPECT_FALSE(page->next);
+
+  // The goal's stoppage repeats cycle 5: its slot keeps the last show.
+  const auto goal = read_replay_frames(path, 5, 9, true, 5);
+  ASSERT_TRUE(goal) << goal.error();
+  ASSERT_EQ(goal->frames.size(), 1U);
+  EXPECT_EQ(goal->frames[0].cycle, 5);
+  EXPECT_DOUBLE_EQ(goal->frames[0].ball_x, 0.0);
+  ASSERT_TRUE(goal->next);
+  EXPECT_EQ(*goal->next, 10);
+}
+
 TEST(RcgReplayTest, AMissingOrCorruptLogIsAClearError) {
   TempDir dir;
   const auto missing = read_replay_frames(dir.path() / "none.rcg", 0, 10);
