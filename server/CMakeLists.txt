@@ -1,6 +1,7 @@
 # hamr-manager: storage, process supervision, match runner, HTTP/WebSocket, API, app.
 add_subdirectory(store)
 add_subdirectory(supervisor)
+add_subdirectory(rcssserver)
 add_subdirectory(match)
 add_subdirectory(net)
 add_subdirectory(api)

@@ -1,5 +1,6 @@
 add_subdirectory(store)
 add_subdirectory(supervisor)
+add_subdirectory(rcssserver)
 add_subdirectory(match)
 add_subdirectory(net)
 add_subdirectory(api)

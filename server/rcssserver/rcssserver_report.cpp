@@ -1,0 +1,66 @@
+#include "server/rcssserver/rcssserver_report.hpp"
+
+#include <charconv>
+#include <string_view>
+#include <system_error>
+
+namespace hamr::server::rcssserver {
+
+namespace {
+
+constexpr std::string_view kMissedCycle = "Someone missed a cycle at ";
+constexpr std::string_view kGaveUp = "Waiting too long for clients! Exiting";
+constexpr std::string_view kRandomSeed = "Simulator Random Seed: ";
+
+// The whole rest of `text` as a number of type T.
+template <typename T>
+std::optional<T> whole_number(std::string_view text) {
+  T value{};
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (error != std::errc() || stop != end || text.empty()) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::string_view trim_end(std::string_view line) {
+  while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) {
+    line.remove_suffix(1);
+  }
+  return line;
+}
+
+}  // namespace
+
+ReportLine read_report_line(std::string_view line) {
+  line = trim_end(line);
+  if (line.starts_with(kMissedCycle)) {
+    if (const auto cycle = whole_number<int>(line.substr(kMissedCycle.size()))) {
+      return ReportLine{ReportLine::Kind::MissedCycle, *cycle, 0};
+    }
+  } else if (line == kGaveUp) {
+    return ReportLine{ReportLine::Kind::GaveUpWaiting, 0, 0};
+  } else if (line.starts_with(kRandomSeed)) {
+    if (const auto seed = whole_number<long long>(line.substr(kRandomSeed.size()))) {
+      return ReportLine{ReportLine::Kind::RandomSeed, 0, *seed};
+    }
+  }
+  return ReportLine{};
+}
+
+bool MissedCycleRun::missed(int cycle) {
+  if (length_ > 0 && cycle == last_) {
+    return false;  // told twice
+  }
+  if (length_ > 0 && cycle == last_ + 1) {
+    ++length_;
+  } else {
+    first_ = cycle;
+    length_ = 1;
+  }
+  last_ = cycle;
+  return length_ == limit_;
+}
+
+}  // namespace hamr::server::rcssserver

@@ -1,0 +1,55 @@
+// rcssserver's report lines, written as rcssserver 19.0.0 wrote them in a
+// synchronous match whose right-5 was stopped (SIGSTOP) at cycle 324.
+#include "server/rcssserver/rcssserver_report.hpp"
+
+#include <gtest/gtest.h>
+
+namespace hamr::server::rcssserver {
+namespace {
+
+using Kind = ReportLine::Kind;
+
+TEST(RcssserverReportTest, ReadsTheLinesTheManagerActsOn) {
+  const ReportLine missed = read_report_line("Someone missed a cycle at 325");
+  EXPECT_EQ(missed.kind, Kind::MissedCycle);
+  EXPECT_EQ(missed.cycle, 325);
+  EXPECT_EQ(read_report_line("Waiting too long for clients! Exiting").kind, Kind::GaveUpWaiting);
+  const ReportLine seed = read_report_line("Simulator Random Seed: 1798093572");
+  EXPECT_EQ(seed.kind, Kind::RandomSeed);
+  EXPECT_EQ(seed.seed, 1798093572);
+}
+
+TEST(RcssserverReportTest, OtherLinesAreOther) {
+  for (const char* line :
+       {"", "A player disconnected : (HAMR 7)", "Kick_off_left", "Someone missed a cycle at",
+        "Someone missed a cycle at 12x", "Simulator Random Seed: ", "Game Over. Exiting...",
+        "Using given Simulator Random Seed: 5"}) {
+    EXPECT_EQ(read_report_line(line).kind, Kind::Other) << line;
+  }
+}
+
+TEST(RcssserverReportTest, ARunReachesItsLimitOnceInConsecutiveCycles) {
+  MissedCycleRun run(3);
+  EXPECT_FALSE(run.missed(325));
+  EXPECT_FALSE(run.missed(326));
+  EXPECT_TRUE(run.missed(327));
+  EXPECT_EQ(run.first(), 325);
+  EXPECT_EQ(run.last(), 327);
+  // It goes on missing: already told.
+  EXPECT_FALSE(run.missed(328));
+  EXPECT_FALSE(run.missed(328));
+}
+
+TEST(RcssserverReportTest, AGapStartsANewRun) {
+  MissedCycleRun run(3);
+  EXPECT_FALSE(run.missed(10));
+  EXPECT_FALSE(run.missed(11));
+  // Cycle 12 was played in time: one slow cycle now and then is no silence.
+  EXPECT_FALSE(run.missed(13));
+  EXPECT_EQ(run.first(), 13);
+  EXPECT_FALSE(run.missed(14));
+  EXPECT_TRUE(run.missed(15));
+}
+
+}  // namespace
+}  // namespace hamr::server::rcssserver
