@@ -36,6 +36,8 @@ ApiError from_runner(const match::MatchError& error) {
       return ApiError::conflict("robot.not_running", error.message);
     case match::MatchError::Code::RestartPending:
       return ApiError::conflict("robot.restart_pending", error.message);
+    case match::MatchError::Code::ExternalTeam:
+      return ApiError::conflict("team.external", error.message);
     case match::MatchError::Code::Busy:
       return ApiError::busy(error.message);
     case match::MatchError::Code::Internal:
@@ -74,6 +76,11 @@ void overlay_robot(json& robot, const match::RobotInfo& live) {
     robot["exit"] = nullptr;
   }
   robot["restart_pending"] = live.restart_pending ? json(*live.restart_pending) : json(nullptr);
+  // An external team's goalie is known from the frames only.
+  robot["goalie"] = live.goalie;
+  if (live.position) {
+    robot["position"] = {{"x", live.position->x}, {"y", live.position->y}};
+  }
   robot["last_cycle"] = std::max(live.last_cycle, robot.value("last_cycle", 0));
   if (live.stamina) {
     robot["stamina"] = *live.stamina;
@@ -310,9 +317,9 @@ tl::expected<json, ApiError> Manager::start_match(
   row.config = api::config_to_json(config);
   row.seed = config.seed;
   row.left_name = config.left.name;
-  row.left_architecture = match::to_string(config.left.architecture);
+  row.left_architecture = match::team_stack(config.left);
   row.right_name = config.right.name;
-  row.right_architecture = match::to_string(config.right.architecture);
+  row.right_architecture = match::team_stack(config.right);
   auto created = writer_->call([row, config](store::Recorder& recorder) -> store::Result<std::int64_t> {
     auto id = recorder.create_match(row);
     if (!id) {
@@ -320,8 +327,10 @@ tl::expected<json, ApiError> Manager::start_match(
     }
     for (const auto* team : {&config.left, &config.right}) {
       const std::string side = team == &config.left ? "left" : "right";
+      const auto goalie = match::goalie_unum(*team);
       for (int unum = 1; unum <= team->players; ++unum) {
-        auto added = recorder.add_robot(*id, {store::RobotId{side, unum}, team->name, unum == 1});
+        auto added =
+            recorder.add_robot(*id, {store::RobotId{side, unum}, team->name, goalie == unum});
         if (!added) {
           return tl::make_unexpected(added.error());
         }
@@ -512,6 +521,10 @@ tl::expected<json, ApiError> Manager::create_task(std::int64_t id, const api::Ta
   auto runner = live_runner(id);
   if (!runner) {
     return tl::make_unexpected(runner.error());
+  }
+  // Refused before the task is stored: an external team reads no tasks.
+  if (auto takes = (*runner)->takes_control(task.side); !takes) {
+    return tl::make_unexpected(from_runner(takes.error()));
   }
   if (task.robot) {
     auto live = (*runner)->robot(task.robot->str());

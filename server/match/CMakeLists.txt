@@ -1,10 +1,14 @@
 # hamr::server_match — one match's life: MatchConfig, the monitor and
 # trainer clients of the soccer server (both over a UdpHandshakeClient),
-# the MatchRunner that starts and follows the server and robot processes,
+# the MatchRunner that starts and follows the server, with one TeamLauncher
+# per side (AgentTeam: hamr-agent robots; CommandTeam: an external team),
 # the MatchRegistry, and the check of a match's options by hamr-sim.
 find_package(nlohmann_json 3 REQUIRED)
 hamr_add_library(server_match
   SOURCES
+    agent_team.cpp
+    command_placeholders.cpp
+    command_team.cpp
     frame.cpp
     match_config.cpp
     match_registry.cpp
@@ -13,6 +17,7 @@ hamr_add_library(server_match
     monitor_client.cpp
     rcg_replay.cpp
     server_option_check.cpp
+    team_launcher.cpp
     trainer_client.cpp
     udp_handshake_client.cpp
   DEPS hamr::server_supervisor hamr::rcss_core nlohmann_json::nlohmann_json Boost::boost)

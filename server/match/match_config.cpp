@@ -34,6 +34,17 @@ const char* to_string(Architecture architecture) {
   return architectures::kArchitectures[static_cast<std::size_t>(architecture)].name.data();
 }
 
+std::optional<int> goalie_unum(const TeamConfig& team) {
+  if (team.command) {
+    return std::nullopt;
+  }
+  return kAgentGoalieUnum;
+}
+
+std::string team_stack(const TeamConfig& team) {
+  return team.command ? "command" : to_string(team.architecture);
+}
+
 bool server_takes_seed(ServerKind kind) { return kind == ServerKind::Embedded; }
 
 std::optional<ServerKind> server_kind_from_string(const std::string& text) {

@@ -20,8 +20,27 @@ enum class ServerKind {
 // checks the two agree).
 enum class Architecture { Hamr, Lma, Reactive };
 
+// A team that is a command of its own (e.g. HELIOS base's start.sh): the
+// manager runs it once for the whole side, in its own process group, and
+// knows its players only from the monitor's frames. Every string may hold
+// the placeholders {host} {port} {coach_port} {olcoach_port} {team}
+// {log_dir} (command_team.hpp expands them); argv[0] is an absolute path.
+struct TeamCommand {
+  std::vector<std::string> argv;
+  // Working directory; empty: the match folder.
+  std::string cwd;
+  // Added to (or replacing in) the manager's environment.
+  std::map<std::string, std::string> env;
+  // The teams file entry it came from ("helios"), empty for one written
+  // into the request itself. For display only: the spec above is complete.
+  std::string registered_as;
+};
+
 // One team of a match, already validated by whoever parsed it (the API):
-// name 1..15 of [A-Za-z0-9_-], players 1..11.
+// name 1..15 of [A-Za-z0-9_-], players 1..11. Without `command` the team is
+// hamr-agent robots of `architecture`, one process per robot; with it, an
+// external team whose command puts `players` players on the pitch
+// (architecture, formation and comm_layers do not apply).
 struct TeamConfig {
   std::string name;
   Architecture architecture = Architecture::Hamr;
@@ -29,7 +48,19 @@ struct TeamConfig {
   std::optional<std::string> formation;
   // LMA layers allowed to talk (sent as set_comm once the robot runs).
   std::optional<std::vector<std::string>> comm_layers;
+  std::optional<TeamCommand> command;
 };
+
+// The uniform number hamr-agent robots give their goalie (the robot started
+// first, with --goalie).
+inline constexpr int kAgentGoalieUnum = 1;
+
+// The goalie's uniform number as known before the match: kAgentGoalieUnum
+// for hamr-agent robots, none for an external team (its frames tell).
+std::optional<int> goalie_unum(const TeamConfig& team);
+// What the store and the API call the team's stack: the architecture's
+// name, or "command" for an external team.
+std::string team_stack(const TeamConfig& team);
 
 // Everything needed to run one match. A plain value; the API normalises a
 // create body into it and stores it with the match (seed included).
@@ -49,8 +80,9 @@ struct MatchConfig {
   // Extra server options, name -> value, e.g. {"server::audio_cut_dist","200"}.
   // Given last, so they override the runner's own choices.
   std::map<std::string, std::string> options;
-  TeamConfig left{"HAMR", Architecture::Hamr, 11, std::nullopt, std::nullopt};
-  TeamConfig right{"Reactive", Architecture::Reactive, 11, std::nullopt, std::nullopt};
+  TeamConfig left{"HAMR", Architecture::Hamr, 11, std::nullopt, std::nullopt, std::nullopt};
+  TeamConfig right{"Reactive", Architecture::Reactive, 11, std::nullopt, std::nullopt,
+                   std::nullopt};
 };
 
 // "embedded", "rcssserver", "external".

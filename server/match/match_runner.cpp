@@ -1,5 +1,8 @@
 #include "server/match/match_runner.hpp"
 
+#include "server/match/agent_team.hpp"
+#include "server/match/command_team.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <system_error>
@@ -17,48 +20,23 @@ using supervisor::ProcessSpec;
 
 namespace {
 
-// Exit status of hamr-agent when it could not join the server.
-constexpr int kAgentNoConnection = 3;
-// Why a restart waits (RobotInfo::restart_pending).
-constexpr const char* kRestartAskedDuringPlay =
-    "the server refuses a reconnect during play_on: the robot restarts at the next stoppage";
-constexpr const char* kReconnectRefused =
-    "the server refused the reconnect (play resumed first): the robot restarts at the next "
-    "stoppage";
 // How often the monitor and trainer repeat their init until answered.
 constexpr std::chrono::milliseconds kClientRetry{100};
-
-// The integer after `"key":` in a JSON line, without parsing the whole line
-// (telemetry keys are unique and written compactly).
-std::optional<int> json_int(std::string_view line, std::string_view key) {
-  std::string pattern = "\"";
-  pattern += key;
-  pattern += "\":";
-  const auto at = line.find(pattern);
-  if (at == std::string_view::npos) {
-    return std::nullopt;
-  }
-  const char* begin = line.data() + at + pattern.size();
-  int value = 0;
-  const auto [end, error] = std::from_chars(begin, line.data() + line.size(), value);
-  if (error != std::errc() || end == begin) {
-    return std::nullopt;
-  }
-  return value;
-}
-
-std::string describe(const ExitStatus& status) {
-  if (status.signal) {
-    return "killed by signal " + std::to_string(*status.signal);
-  }
-  return "exit code " + std::to_string(status.code.value_or(-1));
-}
-
 
 // The RobotNotFound refusal of `robot_id`.
 MatchError robot_not_found(const std::string& robot_id) {
   return MatchError{MatchError::Code::RobotNotFound, "no robot " + robot_id};
 }
+
+std::unique_ptr<TeamLauncher> make_launcher(TeamHost& host, rcss::Side side,
+                                            const TeamConfig& team,
+                                            const std::filesystem::path& agent_path) {
+  if (team.command) {
+    return std::make_unique<CommandTeam>(host, side, team);
+  }
+  return std::make_unique<AgentTeam>(host, side, team, agent_path);
+}
+
 }  // namespace
 
 std::shared_ptr<MatchRunner> MatchRunner::create(asio::io_context& io, long long id,
@@ -83,29 +61,15 @@ MatchRunner::MatchRunner(Token, asio::io_context& io, long long id, MatchConfig 
   if (server_takes_seed(config_.kind)) {
     info_.seed = config_.seed;
   }
-  for (const auto side : {rcss::Side::Left, rcss::Side::Right}) {
-    const TeamConfig& team = side == rcss::Side::Left ? config_.left : config_.right;
-    for (int unum = 1; unum <= team.players; ++unum) {
-      Robot robot;
-      robot.info.id = std::string(side_name(side)) + "-" + std::to_string(unum);
-      robot.info.side = side;
-      robot.info.unum = unum;
-      robot.info.team = team.name;
-      robot.info.goalie = unum == 1;
-      robot.info.log = options_.match_dir / (robot.info.id + ".log");
-      robots_.push_back(std::move(robot));
-    }
-  }
+  left_ = make_launcher(*this, rcss::Side::Left, config_.left, options_.agent_path);
+  right_ = make_launcher(*this, rcss::Side::Right, config_.right, options_.agent_path);
 }
 
 MatchRunner::~MatchRunner() {
   // The processes' own handlers may outlive us; none of them may outlive
-  // the match.
-  for (Robot& robot : robots_) {
-    if (robot.process && robot.process->running()) {
-      robot.process->kill();
-    }
-  }
+  // the match (the launchers kill theirs as they go).
+  left_.reset();
+  right_.reset();
   if (server_ && server_->running()) {
     server_->kill();
   }
@@ -181,7 +145,7 @@ void MatchRunner::begin() {
     fail(spawned.error());
     return;
   }
-  notify_log("server_started", "pid " + std::to_string(server_->pid()));
+  log("server_started", "pid " + std::to_string(server_->pid()));
   // hamr-sim announces its ports once its sockets are bound; rcssserver
   // prints nothing reliable, so the monitor's dispinit retries find out.
   if (config_.kind == ServerKind::Rcssserver) {
@@ -309,7 +273,7 @@ void MatchRunner::server_ready() {
       strand_, TrainerClient::Options{host_, info_.trainer_port, kClientRetry, attempts},
       [weak](const std::string& reply) {
         if (auto self = weak.lock()) {
-          self->notify_log("trainer_reply", reply);
+          self->log("trainer_reply", reply);
         }
       },
       [weak](const std::string& error) {
@@ -329,7 +293,8 @@ void MatchRunner::on_monitor_connect(const std::string& error) {
     fail(error);
     return;
   }
-  start_next_robot();
+  starting_side_ = rcss::Side::Left;
+  left_->start();
 }
 
 void MatchRunner::on_trainer_connect(const std::string& error) {
@@ -347,217 +312,50 @@ void MatchRunner::on_ready_timeout(const boost::system::error_code& error) {
   }
   if (!monitor_) {
     fail("the server did not become ready");
-  } else if (next_robot_ < robots_.size()) {
-    fail("robot " + robots_[next_robot_].info.id + " did not start playing");
+  } else if (starting_side_) {
+    fail(launcher(*starting_side_).waiting_for());
   }
 }
 
-void MatchRunner::start_next_robot() {
-  if (over()) {
+void MatchRunner::team_ready(rcss::Side side) {
+  if (over() || starting_side_ != side) {
     return;
   }
-  if (next_robot_ >= robots_.size()) {
-    all_robots_in();
+  if (side == rcss::Side::Left) {
+    starting_side_ = rcss::Side::Right;
+    right_->start();
     return;
   }
-  arm_ready_timer();
-  Robot& robot = robots_[next_robot_];
-  if (auto spawned = spawn_robot(robot, false); !spawned) {
-    fail(spawned.error());
-  }
+  starting_side_.reset();
+  all_robots_in();
 }
 
-std::vector<std::string> MatchRunner::robot_argv(const Robot& robot, bool reconnect) const {
-  const TeamConfig& team = robot.info.side == rcss::Side::Left ? config_.left : config_.right;
-  const int side_offset = robot.info.side == rcss::Side::Left ? 0 : 100;
-  std::vector<std::string> argv = {options_.agent_path.string(),
-                                   "--host",
-                                   host_,
-                                   "--port",
-                                   std::to_string(info_.player_port),
-                                   "--team",
-                                   team.name,
-                                   "--arch",
-                                   to_string(team.architecture),
-                                   "--seed",
-                                   std::to_string(config_.seed + side_offset + robot.info.unum)};
-  if (team.comm_layers) {
-    // Talking layers from the first decision on (the set_comm line comes
-    // after the robot's first telemetry line), so that a silent team says,
-    // and blocks, nothing at all.
-    std::string layers;
-    for (const auto& layer : *team.comm_layers) {
-      layers += (layers.empty() ? "" : ",") + layer;
-    }
-    argv.emplace_back("--comm-layers");
-    argv.push_back(layers.empty() ? "none" : layers);
-  }
-  if (robot.info.goalie) {
-    argv.emplace_back("--goalie");
-  }
-  if (reconnect) {
-    argv.emplace_back("--reconnect");
-    argv.push_back(std::to_string(robot.info.unum));
-  }
-  return argv;
+TeamLauncher& MatchRunner::launcher(rcss::Side side) const {
+  return side == rcss::Side::Left ? *left_ : *right_;
 }
 
-tl::expected<void, std::string> MatchRunner::spawn_robot(Robot& robot, bool reconnect) {
-  const std::size_t index = static_cast<std::size_t>(&robot - robots_.data());
-  const int generation = ++robot.generation;
-  ProcessSpec spec;
-  spec.argv = robot_argv(robot, reconnect);
-  spec.cwd = options_.match_dir;
-  spec.stderr_log = robot.info.log;
-  auto weak = weak_from_this();
-  auto process = Process::spawn(
-      strand_, std::move(spec),
-      [weak, index, generation](std::string_view line) {
-        if (auto self = weak.lock()) {
-          std::lock_guard lock(self->mutex_);
-          self->on_robot_line(index, generation, line);
-        }
-      },
-      [weak, index, generation](const ExitStatus& status) {
-        if (auto self = weak.lock()) {
-          std::lock_guard lock(self->mutex_);
-          self->on_robot_exit(index, generation, status);
-        }
-      });
-  if (!process) {
-    return tl::unexpected("cannot start " + robot.info.id + ": " + process.error().message);
-  }
-  robot.process = *process;
-  robot.kill_requested = false;
-  robot.seen_line = false;
-  robot.info.state = RobotState::Starting;
-  robot.info.pid = robot.process->pid();
-  robot.info.exit.reset();
-  robot.info.killed_by_request = false;
-  notify_process(robot);
-  return {};
+TeamHost::Locked MatchRunner::locked() {
+  return [weak = weak_from_this()](const std::function<void()>& job) {
+    if (auto self = weak.lock()) {
+      std::lock_guard lock(self->mutex_);
+      job();
+    }
+  };
 }
 
-void MatchRunner::on_robot_line(std::size_t index, int generation, std::string_view line) {
-  Robot& robot = robots_[index];
-  if (generation != robot.generation) {
-    return;
-  }
-  if (const auto cycle = json_int(line, "cycle")) {
-    robot.info.last_cycle = *cycle;
-  }
-  if (!robot.seen_line) {
-    robot.seen_line = true;
-    // Checked on the first join only: a reconnected hamr-agent does not
-    // learn its number from the server's reply, so its telemetry may name
-    // another; the server took it as the unum given with --reconnect.
-    const auto unum = json_int(line, "robot");
-    if (robot.info.restarts == 0 && unum && *unum != robot.info.unum) {
-      fail(robot.info.id + " joined as uniform number " + std::to_string(*unum));
-      return;
-    }
-    robot.info.state = RobotState::Running;
-    notify_process(robot);
-    const TeamConfig& team = robot.info.side == rcss::Side::Left ? config_.left : config_.right;
-    if (team.formation) {
-      robot.process->write_line(
-          nlohmann::json{{"type", "set_goal"}, {"kind", "formation"}, {"name", *team.formation}}
-              .dump());
-    }
-    if (team.comm_layers) {
-      robot.process->write_line(
-          nlohmann::json{{"type", "set_comm"}, {"layers", *team.comm_layers}}.dump());
-    }
-    if (info_.status == MatchStatus::Starting && index == next_robot_) {
-      ++next_robot_;
-      start_next_robot();
-    }
-  }
-  if (observer_) {
-    asio::post(strand_, [observer = observer_, match = id_, robot_id = robot.info.id,
-                         text = std::string(line)] {
-      observer->on_telemetry(match, robot_id, text);
-    });
-  }
-}
-
-void MatchRunner::on_robot_exit(std::size_t index, int generation, const ExitStatus& status) {
-  Robot& robot = robots_[index];
-  if (generation != robot.generation) {
-    return;
-  }
-  const bool never_joined = !robot.seen_line;
-  robot.info.exit = RobotExit{status.code, status.signal, info_.cycle};
-  robot.info.pid.reset();
-  robot.info.killed_by_request = robot.kill_requested;
-  robot.info.state =
-      robot.kill_requested || status.signal ? RobotState::Killed : RobotState::Exited;
-  if (never_joined && status.code == kAgentNoConnection && robot.info.restarts > 0 &&
-      robot.restart == Robot::Restart::None && !over()) {
-    // A reconnect refused: play went on before it arrived. Once more at the
-    // next stoppage, not again and again during play.
-    defer_restart(robot, kReconnectRefused);
-  }
-  notify_process(robot);
-  if (robot.restart == Robot::Restart::AfterExit && !over()) {
-    robot.restart = Robot::Restart::None;
-    respawn(index);
-  } else if (robot.restart == Robot::Restart::AtStoppage) {
-    start_pending_restarts();
-  } else if (info_.status == MatchStatus::Starting && index == next_robot_ && never_joined) {
-    fail(robot.info.id + " exited before it joined (" + describe(status) + ")");
-  }
-  if (config_.kind == ServerKind::External && !over()) {
-    const bool any_alive = std::any_of(robots_.begin(), robots_.end(), [](const Robot& r) {
-      return r.process && r.process->running();
-    });
-    if (!any_alive && info_.status == MatchStatus::Running) {
-      if (time_over_seen_) {
-        finish(MatchStatus::Finished);
-      } else {
-        fail("every robot left before time_over");
-      }
+void MatchRunner::processes_changed() {
+  if (config_.kind == ServerKind::External && !over() && !any_team_alive() &&
+      info_.status == MatchStatus::Running) {
+    if (time_over_seen_) {
+      finish(MatchStatus::Finished);
+    } else {
+      fail("every robot left before time_over");
     }
   }
   check_done();
 }
 
-void MatchRunner::respawn(std::size_t index) {
-  Robot& robot = robots_[index];
-  robot.restart_stoppage = stoppages_;
-  if (auto spawned = spawn_robot(robot, true); !spawned) {
-    notify_log("spawn_failed", spawned.error());
-  }
-}
-
-void MatchRunner::defer_restart(Robot& robot, std::string reason) {
-  robot.restart = Robot::Restart::AtStoppage;
-  robot.info.restart_pending = std::move(reason);
-}
-
-void MatchRunner::start_pending_restarts() {
-  // time_over: the robots are leaving, not joining.
-  if (over() || play_on_ || time_over_seen_ || info_.status != MatchStatus::Running) {
-    return;
-  }
-  for (std::size_t index = 0; index < robots_.size(); ++index) {
-    Robot& robot = robots_[index];
-    if (robot.restart != Robot::Restart::AtStoppage || robot.restart_stoppage >= stoppages_ ||
-        (robot.process && robot.process->running())) {
-      continue;
-    }
-    robot.restart = Robot::Restart::None;
-    robot.info.restart_pending.reset();
-    respawn(index);
-  }
-}
-
-void MatchRunner::cancel_restarts() {
-  for (Robot& robot : robots_) {
-    robot.restart = Robot::Restart::None;
-    robot.info.restart_pending.reset();
-  }
-}
+bool MatchRunner::any_team_alive() const { return left_->alive() || right_->alive(); }
 
 void MatchRunner::all_robots_in() {
   ready_timer_.cancel();
@@ -587,13 +385,6 @@ void MatchRunner::on_frame(const Frame& frame) {
     ++stoppages_;
   }
   play_on_ = play_on;
-  for (const FramePlayer& player : frame.players) {
-    for (Robot& robot : robots_) {
-      if (robot.info.side == player.side && robot.info.unum == player.unum) {
-        robot.info.stamina = player.stamina;
-      }
-    }
-  }
   if (observer_) {
     asio::post(strand_, [observer = observer_, match = id_, frame] {
       observer->on_frame(match, frame);
@@ -602,12 +393,13 @@ void MatchRunner::on_frame(const Frame& frame) {
   if (score_changed && !result_seen_) {
     notify_status();
   }
-  start_pending_restarts();
+  left_->on_frame(frame);
+  right_->on_frame(frame);
 }
 
 void MatchRunner::on_server_exit(const ExitStatus& status) {
   server_exited_ = true;
-  notify_log("server_exited", describe(status));
+  log("server_exited", describe_exit(status.code, status.signal));
   if (monitor_) {
     monitor_->close();
   }
@@ -623,18 +415,17 @@ void MatchRunner::on_server_exit(const ExitStatus& status) {
       terminate_robots();
       finish(MatchStatus::Finished);
     } else {
-      fail("the server ended before time_over (" + describe(status) + ")");
+      fail("the server ended before time_over (" + describe_exit(status.code, status.signal) +
+           ")");
     }
   }
   check_done();
 }
 
 void MatchRunner::terminate_robots() {
-  cancel_restarts();
-  for (Robot& robot : robots_) {
-    if (robot.process && robot.process->running()) {
-      robot.process->terminate(options_.grace);
-    }
+  for (TeamLauncher* team : {left_.get(), right_.get()}) {
+    team->cancel_restarts();
+    team->terminate();
   }
 }
 
@@ -644,11 +435,9 @@ void MatchRunner::fail(const std::string& why) {
   }
   info_.error = why;
   ready_timer_.cancel();
-  cancel_restarts();
-  for (Robot& robot : robots_) {
-    if (robot.process && robot.process->running()) {
-      robot.process->kill();
-    }
+  for (TeamLauncher* team : {left_.get(), right_.get()}) {
+    team->cancel_restarts();
+    team->kill_all();
   }
   if (server_ && !server_exited_) {
     server_->kill();
@@ -689,13 +478,8 @@ MatchError MatchRunner::not_running() const {
 bool MatchRunner::server_alive() const { return server_ && !server_exited_; }
 
 void MatchRunner::check_done() {
-  if (!over() || server_alive()) {
+  if (!over() || server_alive() || any_team_alive()) {
     return;
-  }
-  for (const Robot& robot : robots_) {
-    if (robot.process && robot.process->running()) {
-      return;
-    }
   }
   if (!final_status()) {
     // A stop is complete once its processes are gone.
@@ -709,12 +493,7 @@ void MatchRunner::check_done() {
 
 bool MatchRunner::done() const {
   std::lock_guard lock(mutex_);
-  if (!final_status() || server_alive()) {
-    return false;
-  }
-  return std::none_of(robots_.begin(), robots_.end(), [](const Robot& robot) {
-    return robot.process && robot.process->running();
-  });
+  return final_status() && !server_alive() && !any_team_alive();
 }
 
 void MatchRunner::when_done(std::function<void()> handler) {
@@ -735,74 +514,51 @@ MatchInfo MatchRunner::info() const {
 
 std::vector<RobotInfo> MatchRunner::robots() const {
   std::lock_guard lock(mutex_);
-  std::vector<RobotInfo> result;
-  result.reserve(robots_.size());
-  for (const Robot& robot : robots_) {
-    result.push_back(robot.info);
-  }
+  auto result = left_->robots();
+  auto right = right_->robots();
+  result.insert(result.end(), right.begin(), right.end());
   return result;
 }
 
-MatchRunner::Robot* MatchRunner::find(const std::string& robot_id) {
-  for (Robot& robot : robots_) {
-    if (robot.info.id == robot_id) {
-      return &robot;
+tl::expected<TeamLauncher*, MatchError> MatchRunner::commandable(const std::string& robot_id) {
+  TeamLauncher* team = nullptr;
+  for (TeamLauncher* side : {left_.get(), right_.get()}) {
+    if (side->robot(robot_id)) {
+      team = side;
     }
   }
-  return nullptr;
-}
-
-const MatchRunner::Robot* MatchRunner::find(const std::string& robot_id) const {
-  for (const Robot& robot : robots_) {
-    if (robot.info.id == robot_id) {
-      return &robot;
-    }
-  }
-  return nullptr;
-}
-
-tl::expected<MatchRunner::Robot*, MatchError> MatchRunner::commandable(
-    const std::string& robot_id) {
-  Robot* robot = find(robot_id);
-  if (robot == nullptr) {
+  if (team == nullptr) {
     return tl::unexpected(robot_not_found(robot_id));
   }
   if (over()) {
     return tl::unexpected(not_running());
   }
-  return robot;
-}
-
-tl::expected<MatchRunner::Robot*, MatchError> MatchRunner::live_robot(
-    const std::string& robot_id) {
-  auto robot = commandable(robot_id);
-  if (robot && (!(*robot)->process || !(*robot)->process->running())) {
-    return tl::unexpected(MatchError{
-        MatchError::Code::RobotNotRunning,
-        "robot " + robot_id + " has no live process (it is " + to_string((*robot)->info.state) +
-            ")"});
-  }
-  return robot;
+  return team;
 }
 
 tl::expected<RobotInfo, MatchError> MatchRunner::robot(const std::string& robot_id) const {
   std::lock_guard lock(mutex_);
-  const Robot* robot = find(robot_id);
-  if (robot == nullptr) {
-    return tl::unexpected(robot_not_found(robot_id));
+  for (const TeamLauncher* side : {left_.get(), right_.get()}) {
+    if (auto found = side->robot(robot_id)) {
+      return *found;
+    }
   }
-  return robot->info;
+  return tl::unexpected(robot_not_found(robot_id));
+}
+
+tl::expected<void, MatchError> MatchRunner::takes_control(rcss::Side side) const {
+  std::lock_guard lock(mutex_);
+  return launcher(side).takes_control();
 }
 
 tl::expected<void, MatchError> MatchRunner::send_control(const std::string& robot_id,
                                                          const std::string& line) {
   std::lock_guard lock(mutex_);
-  auto robot = live_robot(robot_id);
-  if (!robot) {
-    return tl::unexpected(robot.error());
+  auto team = commandable(robot_id);
+  if (!team) {
+    return tl::unexpected(team.error());
   }
-  (*robot)->process->write_line(line);
-  return {};
+  return (*team)->send_control(robot_id, line);
 }
 
 tl::expected<int, MatchError> MatchRunner::send_control_side(rcss::Side side,
@@ -811,91 +567,31 @@ tl::expected<int, MatchError> MatchRunner::send_control_side(rcss::Side side,
   if (over()) {
     return tl::unexpected(not_running());
   }
-  int reached = 0;
-  for (Robot& robot : robots_) {
-    if (robot.info.side == side && robot.process && robot.process->running() &&
-        !robot.kill_requested) {
-      robot.process->write_line(line);
-      ++reached;
-    }
-  }
-  return reached;
+  return launcher(side).send_control_side(line);
 }
 
 tl::expected<RobotInfo, MatchError> MatchRunner::kill_robot(const std::string& robot_id) {
   std::lock_guard lock(mutex_);
-  // A robot whose restart waits for a stoppage has no process to kill: the
-  // kill is the user's wish that it stay dead, so the restart is dropped.
-  if (auto commanded = commandable(robot_id); commanded && (*commanded)->restart ==
-                                                              Robot::Restart::AtStoppage) {
-    Robot* robot = *commanded;
-    robot->restart = Robot::Restart::None;
-    robot->info.restart_pending.reset();
-    notify_restart_pending(*robot);
-    return robot->info;
+  auto team = commandable(robot_id);
+  if (!team) {
+    return tl::unexpected(team.error());
   }
-  auto live = live_robot(robot_id);
-  if (!live) {
-    return tl::unexpected(live.error());
-  }
-  Robot* robot = *live;
-  robot->kill_requested = true;
-  robot->process->kill();
-  if (trainer_) {
-    trainer_->disconnect_player(robot->info.team, robot->info.unum);
-  }
-  return robot->info;
+  return (*team)->kill_robot(robot_id);
 }
 
 tl::expected<RobotInfo, MatchError> MatchRunner::restart_robot(const std::string& robot_id) {
   std::lock_guard lock(mutex_);
-  auto commanded = commandable(robot_id);
-  if (!commanded) {
-    return tl::unexpected(commanded.error());
+  auto team = commandable(robot_id);
+  if (!team) {
+    return tl::unexpected(team.error());
   }
-  Robot* robot = *commanded;
   if (info_.status != MatchStatus::Running) {
     return tl::unexpected(MatchError{
         MatchError::Code::RobotNotRunning,
         "match " + std::to_string(id_) + " is still starting its robots; restart " + robot_id +
             " once it runs"});
   }
-  if (robot->restart != Robot::Restart::None) {
-    return tl::unexpected(MatchError{
-        MatchError::Code::RestartPending,
-        "robot " + robot_id + " already has a restart pending" +
-            (robot->info.restart_pending ? " (" + *robot->info.restart_pending + ")" : "")});
-  }
-  ++robot->info.restarts;
-  const bool live = robot->process && robot->process->running();
-  if (live) {
-    robot->kill_requested = true;
-    robot->process->kill();
-    if (trainer_) {
-      trainer_->disconnect_player(robot->info.team, robot->info.unum);
-    }
-  }
-  if (play_on_) {
-    defer_restart(*robot, kRestartAskedDuringPlay);
-    notify_restart_pending(*robot);
-  } else if (live) {
-    robot->restart = Robot::Restart::AfterExit;
-  } else {
-    robot->restart = Robot::Restart::Posted;
-    auto weak = weak_from_this();
-    const std::size_t index = static_cast<std::size_t>(robot - robots_.data());
-    asio::post(strand_, [weak, index] {
-      if (auto self = weak.lock()) {
-        std::lock_guard inner(self->mutex_);
-        Robot& posted = self->robots_[index];
-        if (posted.restart == Robot::Restart::Posted && !self->over()) {
-          posted.restart = Robot::Restart::None;
-          self->respawn(index);
-        }
-      }
-    });
-  }
-  return robot->info;
+  return (*team)->restart_robot(robot_id);
 }
 
 void MatchRunner::stop() {
@@ -905,12 +601,9 @@ void MatchRunner::stop() {
   }
   stop_requested_ = true;
   ready_timer_.cancel();
-  const std::string shutdown = nlohmann::json{{"type", "shutdown"}}.dump();
-  cancel_restarts();
-  for (Robot& robot : robots_) {
-    if (robot.process && robot.process->running()) {
-      robot.process->write_line(shutdown);
-    }
+  for (TeamLauncher* team : {left_.get(), right_.get()}) {
+    team->cancel_restarts();
+    team->ask_to_leave();
   }
   if (server_alive()) {
     // The robots follow when the server is gone (on_server_exit).
@@ -936,27 +629,41 @@ void MatchRunner::notify_status() {
   }
 }
 
-void MatchRunner::notify_process(const Robot& robot) {
+void MatchRunner::robot_changed(const RobotInfo& robot) {
   if (observer_) {
-    asio::post(strand_,
-               [observer = observer_, match = id_, info = robot.info] {
-                 observer->on_process(match, info);
-               });
+    asio::post(strand_, [observer = observer_, match = id_, info = robot] {
+      observer->on_process(match, info);
+    });
   }
 }
 
-void MatchRunner::notify_restart_pending(const Robot& robot) {
+void MatchRunner::restart_pending_changed(const RobotInfo& robot) {
   if (observer_) {
-    asio::post(strand_, [observer = observer_, match = id_, info = robot.info] {
+    asio::post(strand_, [observer = observer_, match = id_, info = robot] {
       observer->on_restart_pending(match, info);
     });
   }
 }
 
-void MatchRunner::notify_log(std::string kind, std::string text) {
+void MatchRunner::telemetry(const std::string& robot_id, std::string_view line) {
+  if (observer_) {
+    asio::post(strand_, [observer = observer_, match = id_, robot_id,
+                         text = std::string(line)] {
+      observer->on_telemetry(match, robot_id, text);
+    });
+  }
+}
+
+void MatchRunner::log(std::string kind, std::string text) {
   if (observer_) {
     asio::post(strand_, [observer = observer_, match = id_, kind = std::move(kind),
                          text = std::move(text)] { observer->on_log(match, kind, text); });
+  }
+}
+
+void MatchRunner::disconnect_player(const std::string& team, int unum) {
+  if (trainer_) {
+    trainer_->disconnect_player(team, unum);
   }
 }
 

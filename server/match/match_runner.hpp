@@ -19,30 +19,12 @@
 #include "server/match/match_observer.hpp"
 #include "server/match/match_state.hpp"
 #include "server/match/monitor_client.hpp"
+#include "server/match/team_launcher.hpp"
 #include "server/match/trainer_client.hpp"
 #include "server/supervisor/port_pool.hpp"
 #include "server/supervisor/process.hpp"
 
 namespace hamr::server::match {
-
-// Why a runner command was refused. The codes map onto the contract's
-// error codes (robot.not_found, match.not_running, robot.not_running,
-// robot.restart_pending, server.busy, internal). RobotNotRunning: the match goes on but the robot
-// cannot take the command yet or any more (no live process, or the match is
-// still starting its robots).
-struct MatchError {
-  enum class Code {
-    RobotNotFound,
-    NotRunning,
-    RobotNotRunning,
-    // A restart of the robot is already pending (robot.restart_pending).
-    RestartPending,
-    Busy,
-    Internal
-  };
-  Code code = Code::Internal;
-  std::string message;
-};
 
 // Where the runner finds its programs and puts its files.
 struct RunnerOptions {
@@ -61,16 +43,16 @@ struct RunnerOptions {
 
 // One match's life on the io_context: leases ports, starts the server
 // (hamr-sim or rcssserver; none for an external server), waits until it is
-// ready, connects a monitor and a trainer, starts the robots one by one (the
-// goalie first, the left team first, each after the previous one sent its
-// first telemetry line, so robot `left-N` is uniform number N), kicks off
-// with the trainer's `(start)` once everyone is in, and follows the match to
-// its end: finished (the server exited after time_over; score from
+// ready, connects a monitor and a trainer, puts the left side's players on
+// the pitch, then the right side's, each through its TeamLauncher (AgentTeam
+// for hamr-agent robots, CommandTeam for an external team's command), kicks
+// off with the trainer's `(start)` once everyone is in, and follows the
+// match to its end: finished (the server exited after time_over; score from
 // hamr-sim's result line or the last frame), failed (the server died
-// otherwise, or something could not start: every robot is killed) or stopped
-// (stop()). Robots that outlive the server are terminated. Commands: control
-// lines to a robot or a side, kill (SIGKILL + disconnect_player, recorded as
-// requested), restart (a fresh hamr-agent with --reconnect UNUM).
+// otherwise, or something could not start: every process is killed) or
+// stopped (stop()). Players that outlive the server are terminated.
+// Commands go to the robot's side: control lines, kill (recorded as
+// requested), restart.
 //
 // Ownership: create() returns a shared_ptr; the processes and clients it
 // owns die with it (their groups are killed). The PortPool must outlive it.
@@ -78,7 +60,7 @@ struct RunnerOptions {
 // Thread-safety: all I/O handlers and observer calls run on the runner's own
 // strand. The public methods are safe from any thread (a mutex guards the
 // state they read or change; observer calls are posted, never made under it).
-class MatchRunner : public std::enable_shared_from_this<MatchRunner> {
+class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private TeamHost {
  public:
   using Executor = boost::asio::strand<boost::asio::io_context::executor_type>;
 
@@ -96,19 +78,23 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner> {
   [[nodiscard]] tl::expected<void, MatchError> start();
 
   long long id() const { return id_; }
-  const MatchConfig& config() const { return config_; }
+  const MatchConfig& config() const override { return config_; }
   MatchInfo info() const;
   std::vector<RobotInfo> robots() const;
   [[nodiscard]] tl::expected<RobotInfo, MatchError> robot(const std::string& robot_id) const;
 
+  // Whether `side` takes control lines (tasks, goals): ExternalTeam with
+  // the reason for an external team.
+  [[nodiscard]] tl::expected<void, MatchError> takes_control(rcss::Side side) const;
   // Writes one control line (a JSON object, no newline) to a live robot.
   [[nodiscard]] tl::expected<void, MatchError> send_control(const std::string& robot_id,
                                                             const std::string& line);
   // Writes it to every live robot of `side`; returns how many got it.
   [[nodiscard]] tl::expected<int, MatchError> send_control_side(rcss::Side side,
                                                                 const std::string& line);
-  // SIGKILL to the robot's process group and `(disconnect_player TEAM UNUM)`
-  // to the server; the exit is recorded as killed_by_request. NotRunning
+  // Takes the robot off the pitch: a hamr-agent robot's process group gets
+  // SIGKILL, and the server `(disconnect_player TEAM UNUM)` (all an external
+  // team's robot gets); the exit is recorded as killed_by_request. NotRunning
   // when the match is over, RobotNotRunning when the robot has no live
   // process (still starting, or already exited).
   [[nodiscard]] tl::expected<RobotInfo, MatchError> kill_robot(const std::string& robot_id);
@@ -119,7 +105,8 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner> {
   // process is started at the next stoppage (a frame in another play mode
   // than play_on), at most one per stoppage. NotRunning when the match is
   // over, RobotNotRunning while the match is still starting its robots,
-  // RestartPending while an earlier restart has not started its process.
+  // RestartPending while an earlier restart has not started its process,
+  // ExternalTeam for a robot of an external team.
   [[nodiscard]] tl::expected<RobotInfo, MatchError> restart_robot(const std::string& robot_id);
   // Sends shutdown to every robot, terminates the server and the robots;
   // the status becomes stopped once every process is gone (until then it
@@ -139,30 +126,6 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner> {
               std::shared_ptr<MatchObserver> observer);
 
  private:
-  struct Robot {
-    RobotInfo info;
-    std::shared_ptr<supervisor::Process> process;
-    // Which spawn of this robot the process is, so late callbacks of a
-    // replaced process are told apart.
-    int generation = 0;
-    bool kill_requested = false;
-    bool seen_line = false;
-    // Where a restart_robot() stands until its process is spawned.
-    enum class Restart {
-      None,
-      // Outside play_on, of a live robot: spawn once the old one exited.
-      AfterExit,
-      // Outside play_on, of a robot without a process: a spawn is posted.
-      Posted,
-      // Waits for a stoppage (info.restart_pending says why).
-      AtStoppage,
-    };
-    Restart restart = Restart::None;
-    // The stoppage (see stoppages_) in which the last restart's process was
-    // spawned: a pending restart spawns once per stoppage.
-    int restart_stoppage = -1;
-  };
-
   // All private functions run on the strand with mutex_ held unless noted.
   void begin();
   tl::expected<void, std::string> spawn_server();
@@ -174,50 +137,50 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner> {
   // the ready timeout) fails the match.
   void on_trainer_connect(const std::string& error);
   void on_frame(const Frame& frame);
-  void start_next_robot();
-  tl::expected<void, std::string> spawn_robot(Robot& robot, bool reconnect);
-  void on_robot_line(std::size_t index, int generation, std::string_view line);
-  void on_robot_exit(std::size_t index, int generation, const supervisor::ExitStatus& status);
   // (Re)starts the ready timeout: on_ready_timeout() after options_.ready_timeout.
   void arm_ready_timer();
   void on_ready_timeout(const boost::system::error_code& error);
-  void respawn(std::size_t index);
-  // Spawns the pending restarts that may start now: outside play_on, the old
-  // process gone, none spawned yet in this stoppage.
-  void start_pending_restarts();
-  // Makes robot `index`'s restart wait for the next stoppage, for `reason`.
-  void defer_restart(Robot& robot, std::string reason);
-  // Drops every robot's restart that has not spawned (the match ends).
-  void cancel_restarts();
   void all_robots_in();
-  void fail(const std::string& why);
   void finish(MatchStatus status);
   void terminate_robots();
   void set_status(MatchStatus status);
   void check_done();
   std::vector<std::string> server_argv() const;
-  std::vector<std::string> robot_argv(const Robot& robot, bool reconnect) const;
-  Robot* find(const std::string& robot_id);
-  const Robot* find(const std::string& robot_id) const;
-  // With mutex_ held: the robot `robot_id` while the match takes commands;
+  TeamLauncher& launcher(rcss::Side side) const;
+  // The launcher of robot `robot_id` while the match takes commands;
   // RobotNotFound for an unknown id, NotRunning once over() holds.
-  tl::expected<Robot*, MatchError> commandable(const std::string& robot_id);
-  // commandable(), and RobotNotRunning (naming its state) unless the robot
-  // has a running process.
-  tl::expected<Robot*, MatchError> live_robot(const std::string& robot_id);
+  tl::expected<TeamLauncher*, MatchError> commandable(const std::string& robot_id);
   // The status is finished, failed, aborted or stopped.
   bool final_status() const;
-  // final_status() or a stop is under way: no new processes, no commands.
-  bool over() const;
   // The NotRunning refusal of a command once over() holds, naming the status.
   MatchError not_running() const;
   bool server_alive() const;
+  bool any_team_alive() const;
+
+  // TeamHost, for the launchers (on the strand, mutex_ held).
+  Strand strand() const override { return strand_; }
+  Locked locked() override;
+  const MatchInfo& match() const override { return info_; }
+  const std::string& host() const override { return host_; }
+  const std::filesystem::path& match_dir() const override { return options_.match_dir; }
+  std::chrono::milliseconds grace() const override { return options_.grace; }
+  // final_status() or a stop is under way: no new processes, no commands.
+  bool over() const override;
+  bool play_on() const override { return play_on_; }
+  int stoppages() const override { return stoppages_; }
+  bool time_over_seen() const override { return time_over_seen_; }
+  void starting_progress() override { arm_ready_timer(); }
+  void team_ready(rcss::Side side) override;
+  void fail(const std::string& why) override;
+  void robot_changed(const RobotInfo& robot) override;
+  void restart_pending_changed(const RobotInfo& robot) override;
+  void telemetry(const std::string& robot_id, std::string_view line) override;
+  void log(std::string kind, std::string text) override;
+  void disconnect_player(const std::string& team, int unum) override;
+  void processes_changed() override;
 
   // Observer calls, posted to the strand so they never run under mutex_.
   void notify_status();
-  void notify_process(const Robot& robot);
-  void notify_restart_pending(const Robot& robot);
-  void notify_log(std::string kind, std::string text);
 
   Executor strand_;
   const long long id_;
@@ -234,8 +197,11 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner> {
   bool server_exited_ = false;
   std::shared_ptr<MonitorClient> monitor_;
   std::shared_ptr<TrainerClient> trainer_;
-  std::vector<Robot> robots_;
-  std::size_t next_robot_ = 0;
+  // The left side's and the right side's players.
+  std::unique_ptr<TeamLauncher> left_;
+  std::unique_ptr<TeamLauncher> right_;
+  // The side being put on the pitch while starting.
+  std::optional<rcss::Side> starting_side_;
   bool time_over_seen_ = false;
   bool result_seen_ = false;
   bool stop_requested_ = false;

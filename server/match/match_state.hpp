@@ -30,6 +30,12 @@ struct RobotExit {
   int cycle = 0;
 };
 
+// Where a player stands on the pitch (metres, the monitor's frame).
+struct FramePosition {
+  double x = 0.0;
+  double y = 0.0;
+};
+
 // A copy of one robot's state (the contract's robot object minus the task,
 // which the API derives from telemetry).
 struct RobotInfo {
@@ -44,8 +50,11 @@ struct RobotInfo {
   bool killed_by_request = false;
   std::optional<RobotExit> exit;
   int last_cycle = 0;
+  // From the last monitor frame that showed the robot.
   std::optional<double> stamina;
-  std::filesystem::path log;  // its stderr log
+  std::optional<FramePosition> position;
+  // Its stderr log; for an external team's robots, the team command's log.
+  std::filesystem::path log;
   // Set while a restart waits for the next stoppage (the servers refuse a
   // reconnect during play_on): why it waits. One process is started then.
   std::optional<std::string> restart_pending;

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -102,16 +103,20 @@ class RunnerTest : public ::testing::Test {
   void start(int half_time, int players = 2,
              const std::map<std::string, std::string>& options = {},
              ServerKind kind = ServerKind::Embedded,
-             std::optional<TeamConfig> left = std::nullopt) {
+             std::optional<TeamConfig> left = std::nullopt,
+             std::optional<TeamConfig> right = std::nullopt) {
     MatchConfig config;
     config.kind = kind;
     config.binary = HAMR_SIM_PATH;
     config.half_time = half_time;
     config.seed = 11;
-    config.left = {"HAMR", Architecture::Hamr, players, std::nullopt, std::nullopt};
-    config.right = {"Reactive", Architecture::Reactive, players, std::nullopt, std::nullopt};
+    config.left.players = players;
+    config.right.players = players;
     if (left) {
       config.left = *left;
+    }
+    if (right) {
+      config.right = *right;
     }
     config.options["server::synch_timeout_ms"] = "500";
     config.options.insert(options.begin(), options.end());
@@ -160,8 +165,12 @@ class RunnerTest : public ::testing::Test {
 // blocks, nothing from its very first cycle: the layers go on the command
 // line, not only in the set_comm line that follows the first telemetry.
 TEST_F(RunnerTest, ASilentLmaTeamSaysAndBlocksNothingFromItsFirstCycle) {
-  start(3, 2, {}, ServerKind::Embedded,
-        TeamConfig{"LMA", Architecture::Lma, 2, std::nullopt, std::vector<std::string>{}});
+  TeamConfig lma;
+  lma.name = "LMA";
+  lma.architecture = Architecture::Lma;
+  lma.players = 2;
+  lma.comm_layers = std::vector<std::string>{};
+  start(3, 2, {}, ServerKind::Embedded, lma);
   ASSERT_TRUE(run_until_status(MatchStatus::Finished)) << runner_->info().error.value_or("");
   ASSERT_TRUE(run_until_done());
   for (const char* id : {"left-1", "left-2"}) {
@@ -463,6 +472,107 @@ TEST_F(RunnerTest, NoFreePortBlockIsBusy) {
   ASSERT_FALSE(started);
   EXPECT_EQ(started.error().code, MatchError::Code::Busy);
   EXPECT_EQ(runner_->info().status, MatchStatus::Failed);
+}
+
+// The suite's external team (issue 12): hamr-test-team started in the
+// background by a script, as HELIOS base's start.sh starts its players.
+TeamConfig external_team(int players) {
+  TeamConfig team;
+  team.name = "Scripted";
+  team.players = players;
+  team.command = TeamCommand{{"/bin/sh", HAMR_TEST_TEAM_START, HAMR_TEST_TEAM_PATH, "{team}",
+                              "{port}", std::to_string(players)},
+                             "",
+                             {},
+                             "scripted"};
+  return team;
+}
+
+// Whether any process of group `group` is left.
+bool group_exists(pid_t group) { return ::kill(-group, 0) == 0 || errno != ESRCH; }
+
+TEST_F(RunnerTest, PlaysAgainstAnExternalTeamKnownFromItsFrames) {
+  start(5, 2, {}, ServerKind::Embedded, std::nullopt, external_team(2));
+  ASSERT_TRUE(run_until_status(MatchStatus::Running)) << runner_->info().error.value_or("");
+  // Its robots are the frames' players: on the pitch, with a position, and
+  // the command's group as their process.
+  const auto robot = runner_->robot("right-2");
+  ASSERT_TRUE(robot);
+  EXPECT_EQ(robot->state, RobotState::Running);
+  EXPECT_EQ(robot->team, "Scripted");
+  ASSERT_TRUE(robot->position);
+  ASSERT_TRUE(robot->pid);
+  const pid_t group = *robot->pid;
+  EXPECT_EQ(robot->log, dir_ / "right-team.log");
+  // Restarts and tasks are refused, with the reason.
+  const auto restart = runner_->restart_robot("right-1");
+  ASSERT_FALSE(restart);
+  EXPECT_EQ(restart.error().code, MatchError::Code::ExternalTeam);
+  EXPECT_NE(restart.error().message.find("cannot be restarted"), std::string::npos);
+  const auto control = runner_->takes_control(rcss::Side::Right);
+  ASSERT_FALSE(control);
+  EXPECT_EQ(control.error().code, MatchError::Code::ExternalTeam);
+  EXPECT_TRUE(runner_->takes_control(rcss::Side::Left));
+  EXPECT_FALSE(runner_->send_control_side(rcss::Side::Right, R"({"type":"shutdown"})"));
+  // A kill is the trainer's disconnect_player: the robot is gone from the
+  // frames and recorded as killed on request.
+  ASSERT_TRUE(runner_->kill_robot("right-2"));
+  ASSERT_TRUE(run_until(io_, [&] {
+    return runner_->robot("right-2")->state == RobotState::Killed;
+  }, 30s)) << describe("right-2");
+  EXPECT_TRUE(runner_->robot("right-2")->killed_by_request);
+  EXPECT_EQ(runner_->robot("right-1")->state, RobotState::Running);
+  ASSERT_TRUE(run_until_status(MatchStatus::Finished)) << runner_->info().error.value_or("");
+  ASSERT_TRUE(run_until_done());
+  // The observer heard the kill (what the manager records).
+  EXPECT_TRUE(std::any_of(recorder_->processes.begin(), recorder_->processes.end(),
+                          [](const RobotInfo& r) {
+                            return r.id == "right-2" && r.state == RobotState::Killed &&
+                                   r.killed_by_request;
+                          }));
+  // The whole group is gone at the end, and its output is in the match folder.
+  EXPECT_FALSE(group_exists(group));
+  std::ifstream log(dir_ / "right-team.log");
+  EXPECT_NE(std::string(std::istreambuf_iterator<char>(log), {}).find("started Scripted"),
+            std::string::npos);
+  expect_no_process_left();
+}
+
+TEST_F(RunnerTest, AnExternalTeamWhoseCommandDoesNotExistFailsTheMatch) {
+  TeamConfig missing = external_team(2);
+  missing.command->argv = {"/nonexistent/start.sh", "-t", "{team}"};
+  start(3, 2, {}, ServerKind::Embedded, std::nullopt, missing);
+  ASSERT_TRUE(run_until_status(MatchStatus::Failed));
+  ASSERT_TRUE(run_until_done());
+  const auto error = runner_->info().error.value_or("");
+  EXPECT_NE(error.find("cannot start team Scripted (/nonexistent/start.sh)"), std::string::npos)
+      << error;
+  expect_no_process_left();
+}
+
+TEST_F(RunnerTest, AnExternalTeamWhoseCommandExitsAtOnceFailsTheMatch) {
+  TeamConfig quits = external_team(2);
+  quits.command->argv = {"/bin/sh", "-c", "echo no players here; exit 3"};
+  start(3, 2, {}, ServerKind::Embedded, std::nullopt, quits);
+  ASSERT_TRUE(run_until_status(MatchStatus::Failed));
+  ASSERT_TRUE(run_until_done());
+  const auto error = runner_->info().error.value_or("");
+  EXPECT_NE(error.find("team Scripted's command exited before its players were on the pitch "
+                       "(exit code 3; see right-team.log)"),
+            std::string::npos)
+      << error;
+  expect_no_process_left();
+}
+
+TEST_F(RunnerTest, AnExternalTeamThatLeavesNothingRunningFailsTheMatch) {
+  TeamConfig quits = external_team(2);
+  quits.command->argv = {"/bin/true"};
+  start(3, 2, {}, ServerKind::Embedded, std::nullopt, quits);
+  ASSERT_TRUE(run_until_status(MatchStatus::Failed));
+  ASSERT_TRUE(run_until_done());
+  const auto error = runner_->info().error.value_or("");
+  EXPECT_NE(error.find("team Scripted left no process running"), std::string::npos) << error;
+  expect_no_process_left();
 }
 
 }  // namespace

@@ -1,0 +1,444 @@
+#include "server/match/agent_team.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <system_error>
+#include <utility>
+
+#include <boost/asio/post.hpp>
+#include <nlohmann/json.hpp>
+
+namespace hamr::server::match {
+
+namespace asio = boost::asio;
+using supervisor::ExitStatus;
+using supervisor::Process;
+using supervisor::ProcessSpec;
+
+namespace {
+
+// Exit status of hamr-agent when it could not join the server.
+constexpr int kAgentNoConnection = 3;
+// Why a restart waits (RobotInfo::restart_pending).
+constexpr const char* kRestartAskedDuringPlay =
+    "the server refuses a reconnect during play_on: the robot restarts at the next stoppage";
+constexpr const char* kReconnectRefused =
+    "the server refused the reconnect (play resumed first): the robot restarts at the next "
+    "stoppage";
+
+// The integer after `"key":` in a JSON line, without parsing the whole line
+// (telemetry keys are unique and written compactly).
+std::optional<int> json_int(std::string_view line, std::string_view key) {
+  std::string pattern = "\"";
+  pattern += key;
+  pattern += "\":";
+  const auto at = line.find(pattern);
+  if (at == std::string_view::npos) {
+    return std::nullopt;
+  }
+  const char* begin = line.data() + at + pattern.size();
+  int value = 0;
+  const auto [end, error] = std::from_chars(begin, line.data() + line.size(), value);
+  if (error != std::errc() || end == begin) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+}  // namespace
+
+AgentTeam::AgentTeam(TeamHost& host, rcss::Side side, const TeamConfig& team,
+                     std::filesystem::path agent_path)
+    : host_(host), side_(side), team_(team), agent_path_(std::move(agent_path)) {
+  const auto goalie = goalie_unum(team_);
+  for (int unum = 1; unum <= team_.players; ++unum) {
+    Robot robot;
+    robot.info.id = std::string(side_name(side_)) + "-" + std::to_string(unum);
+    robot.info.side = side_;
+    robot.info.unum = unum;
+    robot.info.team = team_.name;
+    robot.info.goalie = goalie == unum;
+    robot.info.log = host_.match_dir() / (robot.info.id + ".log");
+    robots_.push_back(std::move(robot));
+  }
+}
+
+AgentTeam::~AgentTeam() {
+  // The processes' own handlers may outlive us; none of them may outlive
+  // the match.
+  kill_all();
+}
+
+void AgentTeam::start() {
+  started_ = true;
+  start_next_robot();
+}
+
+bool AgentTeam::starting() const { return started_ && next_robot_ < robots_.size(); }
+
+std::string AgentTeam::waiting_for() const {
+  if (!starting()) {
+    return {};
+  }
+  return "robot " + robots_[next_robot_].info.id + " did not start playing";
+}
+
+void AgentTeam::start_next_robot() {
+  if (host_.over()) {
+    return;
+  }
+  if (next_robot_ >= robots_.size()) {
+    host_.team_ready(side_);
+    return;
+  }
+  host_.starting_progress();
+  if (auto spawned = spawn_robot(robots_[next_robot_], false); !spawned) {
+    host_.fail(spawned.error());
+  }
+}
+
+std::vector<std::string> AgentTeam::robot_argv(const Robot& robot, bool reconnect) const {
+  const int side_offset = side_ == rcss::Side::Left ? 0 : 100;
+  std::vector<std::string> argv = {
+      agent_path_.string(),
+      "--host",
+      host_.host(),
+      "--port",
+      std::to_string(host_.match().player_port),
+      "--team",
+      team_.name,
+      "--arch",
+      to_string(team_.architecture),
+      "--seed",
+      std::to_string(host_.config().seed + side_offset + robot.info.unum)};
+  if (team_.comm_layers) {
+    // Talking layers from the first decision on (the set_comm line comes
+    // after the robot's first telemetry line), so that a silent team says,
+    // and blocks, nothing at all.
+    std::string layers;
+    for (const auto& layer : *team_.comm_layers) {
+      layers += (layers.empty() ? "" : ",") + layer;
+    }
+    argv.emplace_back("--comm-layers");
+    argv.push_back(layers.empty() ? "none" : layers);
+  }
+  if (robot.info.goalie) {
+    argv.emplace_back("--goalie");
+  }
+  if (reconnect) {
+    argv.emplace_back("--reconnect");
+    argv.push_back(std::to_string(robot.info.unum));
+  }
+  return argv;
+}
+
+tl::expected<void, std::string> AgentTeam::spawn_robot(Robot& robot, bool reconnect) {
+  const std::size_t index = static_cast<std::size_t>(&robot - robots_.data());
+  const int generation = ++robot.generation;
+  ProcessSpec spec;
+  spec.argv = robot_argv(robot, reconnect);
+  spec.cwd = host_.match_dir();
+  spec.stderr_log = robot.info.log;
+  auto locked = host_.locked();
+  auto process = Process::spawn(
+      host_.strand(), std::move(spec),
+      [this, locked, index, generation](std::string_view line) {
+        locked([&] { on_robot_line(index, generation, line); });
+      },
+      [this, locked, index, generation](const ExitStatus& status) {
+        locked([&] { on_robot_exit(index, generation, status); });
+      });
+  if (!process) {
+    return tl::unexpected("cannot start " + robot.info.id + ": " + process.error().message);
+  }
+  robot.process = *process;
+  robot.kill_requested = false;
+  robot.seen_line = false;
+  robot.info.state = RobotState::Starting;
+  robot.info.pid = robot.process->pid();
+  robot.info.exit.reset();
+  robot.info.killed_by_request = false;
+  host_.robot_changed(robot.info);
+  return {};
+}
+
+void AgentTeam::on_robot_line(std::size_t index, int generation, std::string_view line) {
+  Robot& robot = robots_[index];
+  if (generation != robot.generation) {
+    return;
+  }
+  if (const auto cycle = json_int(line, "cycle")) {
+    robot.info.last_cycle = *cycle;
+  }
+  if (!robot.seen_line) {
+    robot.seen_line = true;
+    // Checked on the first join only: a reconnected hamr-agent does not
+    // learn its number from the server's reply, so its telemetry may name
+    // another; the server took it as the unum given with --reconnect.
+    const auto unum = json_int(line, "robot");
+    if (robot.info.restarts == 0 && unum && *unum != robot.info.unum) {
+      host_.fail(robot.info.id + " joined as uniform number " + std::to_string(*unum));
+      return;
+    }
+    robot.info.state = RobotState::Running;
+    host_.robot_changed(robot.info);
+    if (team_.formation) {
+      robot.process->write_line(
+          nlohmann::json{{"type", "set_goal"}, {"kind", "formation"}, {"name", *team_.formation}}
+              .dump());
+    }
+    if (team_.comm_layers) {
+      robot.process->write_line(
+          nlohmann::json{{"type", "set_comm"}, {"layers", *team_.comm_layers}}.dump());
+    }
+    if (starting() && index == next_robot_) {
+      ++next_robot_;
+      start_next_robot();
+    }
+  }
+  host_.telemetry(robot.info.id, line);
+}
+
+void AgentTeam::on_robot_exit(std::size_t index, int generation, const ExitStatus& status) {
+  Robot& robot = robots_[index];
+  if (generation != robot.generation) {
+    return;
+  }
+  const bool never_joined = !robot.seen_line;
+  robot.info.exit = RobotExit{status.code, status.signal, host_.match().cycle};
+  robot.info.pid.reset();
+  robot.info.killed_by_request = robot.kill_requested;
+  robot.info.state =
+      robot.kill_requested || status.signal ? RobotState::Killed : RobotState::Exited;
+  if (never_joined && status.code == kAgentNoConnection && robot.info.restarts > 0 &&
+      robot.restart == Robot::Restart::None && !host_.over()) {
+    // A reconnect refused: play went on before it arrived. Once more at the
+    // next stoppage, not again and again during play.
+    defer_restart(robot, kReconnectRefused);
+  }
+  host_.robot_changed(robot.info);
+  if (robot.restart == Robot::Restart::AfterExit && !host_.over()) {
+    robot.restart = Robot::Restart::None;
+    respawn(index);
+  } else if (robot.restart == Robot::Restart::AtStoppage) {
+    start_pending_restarts();
+  } else if (starting() && index == next_robot_ && never_joined) {
+    host_.fail(robot.info.id + " exited before it joined (" +
+               describe_exit(status.code, status.signal) + ")");
+  }
+  host_.processes_changed();
+}
+
+void AgentTeam::respawn(std::size_t index) {
+  Robot& robot = robots_[index];
+  robot.restart_stoppage = host_.stoppages();
+  if (auto spawned = spawn_robot(robot, true); !spawned) {
+    host_.log("spawn_failed", spawned.error());
+  }
+}
+
+void AgentTeam::defer_restart(Robot& robot, std::string reason) {
+  robot.restart = Robot::Restart::AtStoppage;
+  robot.info.restart_pending = std::move(reason);
+}
+
+void AgentTeam::start_pending_restarts() {
+  // time_over: the robots are leaving, not joining.
+  if (host_.over() || host_.play_on() || host_.time_over_seen() ||
+      host_.match().status != MatchStatus::Running) {
+    return;
+  }
+  for (std::size_t index = 0; index < robots_.size(); ++index) {
+    Robot& robot = robots_[index];
+    if (robot.restart != Robot::Restart::AtStoppage ||
+        robot.restart_stoppage >= host_.stoppages() ||
+        (robot.process && robot.process->running())) {
+      continue;
+    }
+    robot.restart = Robot::Restart::None;
+    robot.info.restart_pending.reset();
+    respawn(index);
+  }
+}
+
+void AgentTeam::cancel_restarts() {
+  for (Robot& robot : robots_) {
+    robot.restart = Robot::Restart::None;
+    robot.info.restart_pending.reset();
+  }
+}
+
+void AgentTeam::on_frame(const Frame& frame) {
+  for (const FramePlayer& player : frame.players) {
+    if (player.side != side_) {
+      continue;
+    }
+    for (Robot& robot : robots_) {
+      if (robot.info.unum == player.unum) {
+        robot.info.stamina = player.stamina;
+        robot.info.position = FramePosition{player.x, player.y};
+      }
+    }
+  }
+  start_pending_restarts();
+}
+
+std::vector<RobotInfo> AgentTeam::robots() const {
+  std::vector<RobotInfo> result;
+  result.reserve(robots_.size());
+  for (const Robot& robot : robots_) {
+    result.push_back(robot.info);
+  }
+  return result;
+}
+
+std::optional<RobotInfo> AgentTeam::robot(const std::string& robot_id) const {
+  const Robot* robot = find(robot_id);
+  return robot ? std::optional<RobotInfo>(robot->info) : std::nullopt;
+}
+
+AgentTeam::Robot* AgentTeam::find(const std::string& robot_id) {
+  for (Robot& robot : robots_) {
+    if (robot.info.id == robot_id) {
+      return &robot;
+    }
+  }
+  return nullptr;
+}
+
+const AgentTeam::Robot* AgentTeam::find(const std::string& robot_id) const {
+  for (const Robot& robot : robots_) {
+    if (robot.info.id == robot_id) {
+      return &robot;
+    }
+  }
+  return nullptr;
+}
+
+tl::expected<AgentTeam::Robot*, MatchError> AgentTeam::live_robot(const std::string& robot_id) {
+  Robot* robot = find(robot_id);
+  if (robot == nullptr) {
+    return tl::unexpected(MatchError{MatchError::Code::RobotNotFound, "no robot " + robot_id});
+  }
+  if (!robot->process || !robot->process->running()) {
+    return tl::unexpected(MatchError{MatchError::Code::RobotNotRunning,
+                                     "robot " + robot_id + " has no live process (it is " +
+                                         to_string(robot->info.state) + ")"});
+  }
+  return robot;
+}
+
+tl::expected<void, MatchError> AgentTeam::takes_control() const { return {}; }
+
+tl::expected<void, MatchError> AgentTeam::send_control(const std::string& robot_id,
+                                                       const std::string& line) {
+  auto robot = live_robot(robot_id);
+  if (!robot) {
+    return tl::unexpected(robot.error());
+  }
+  (*robot)->process->write_line(line);
+  return {};
+}
+
+tl::expected<int, MatchError> AgentTeam::send_control_side(const std::string& line) {
+  int reached = 0;
+  for (Robot& robot : robots_) {
+    if (robot.process && robot.process->running() && !robot.kill_requested) {
+      robot.process->write_line(line);
+      ++reached;
+    }
+  }
+  return reached;
+}
+
+tl::expected<RobotInfo, MatchError> AgentTeam::kill_robot(const std::string& robot_id) {
+  // A robot whose restart waits for a stoppage has no process to kill: the
+  // kill is the user's wish that it stay dead, so the restart is dropped.
+  if (Robot* robot = find(robot_id); robot && robot->restart == Robot::Restart::AtStoppage) {
+    robot->restart = Robot::Restart::None;
+    robot->info.restart_pending.reset();
+    host_.restart_pending_changed(robot->info);
+    return robot->info;
+  }
+  auto live = live_robot(robot_id);
+  if (!live) {
+    return tl::unexpected(live.error());
+  }
+  Robot* robot = *live;
+  robot->kill_requested = true;
+  robot->process->kill();
+  host_.disconnect_player(robot->info.team, robot->info.unum);
+  return robot->info;
+}
+
+tl::expected<RobotInfo, MatchError> AgentTeam::restart_robot(const std::string& robot_id) {
+  Robot* robot = find(robot_id);
+  if (robot == nullptr) {
+    return tl::unexpected(MatchError{MatchError::Code::RobotNotFound, "no robot " + robot_id});
+  }
+  if (robot->restart != Robot::Restart::None) {
+    return tl::unexpected(MatchError{
+        MatchError::Code::RestartPending,
+        "robot " + robot_id + " already has a restart pending" +
+            (robot->info.restart_pending ? " (" + *robot->info.restart_pending + ")" : "")});
+  }
+  ++robot->info.restarts;
+  const bool live = robot->process && robot->process->running();
+  if (live) {
+    robot->kill_requested = true;
+    robot->process->kill();
+    host_.disconnect_player(robot->info.team, robot->info.unum);
+  }
+  if (host_.play_on()) {
+    defer_restart(*robot, kRestartAskedDuringPlay);
+    host_.restart_pending_changed(robot->info);
+  } else if (live) {
+    robot->restart = Robot::Restart::AfterExit;
+  } else {
+    robot->restart = Robot::Restart::Posted;
+    const std::size_t index = static_cast<std::size_t>(robot - robots_.data());
+    asio::post(host_.strand(), [this, locked = host_.locked(), index] {
+      locked([&] {
+        Robot& posted = robots_[index];
+        if (posted.restart == Robot::Restart::Posted && !host_.over()) {
+          posted.restart = Robot::Restart::None;
+          respawn(index);
+        }
+      });
+    });
+  }
+  return robot->info;
+}
+
+void AgentTeam::ask_to_leave() {
+  const std::string shutdown = nlohmann::json{{"type", "shutdown"}}.dump();
+  for (Robot& robot : robots_) {
+    if (robot.process && robot.process->running()) {
+      robot.process->write_line(shutdown);
+    }
+  }
+}
+
+void AgentTeam::terminate() {
+  for (Robot& robot : robots_) {
+    if (robot.process && robot.process->running()) {
+      robot.process->terminate(host_.grace());
+    }
+  }
+}
+
+void AgentTeam::kill_all() {
+  for (Robot& robot : robots_) {
+    if (robot.process && robot.process->running()) {
+      robot.process->kill();
+    }
+  }
+}
+
+bool AgentTeam::alive() const {
+  return std::any_of(robots_.begin(), robots_.end(), [](const Robot& robot) {
+    return robot.process && robot.process->running();
+  });
+}
+
+}  // namespace hamr::server::match
