@@ -356,6 +356,75 @@ describe('history plots', () => {
     assert.equal(plots.messages_csv(series).split('\r\n')[1], '0,9,left,coordinator,2');
     assert.equal(plots.csv(['a'], [['x,"y"']]), 'a\r\n"x,""y"""\r\n');
   });
+
+  it('stamina is sampled per frame: the robot against its team\'s lowest and highest', () => {
+    const player = (side, unum, stamina) => ({ side, unum, stamina });
+    const frames = [
+      { cycle: 0, players: [player('left', 1, 8000), player('left', 2, 7000), player('right', 1, 10)] },
+      { cycle: 50, players: [player('left', 2, 6500)] },
+      { cycle: 100, players: [player('right', 1, 20)] },
+    ];
+    assert.deepEqual(plots.stamina_band(frames, 'left-1'), [
+      { x: 0, value: 8000, low: 7000, high: 8000, robots: 2 },
+      { x: 50, value: null, low: 6500, high: 6500, robots: 1 }]);
+    assert.equal(plots.stamina_csv(frames), 'cycle,robot,stamina\r\n0,left-1,8000\r\n0,left-2,7000\r\n0,right-1,10\r\n'
+      + '50,left-2,6500\r\n100,right-1,20\r\n');
+  });
+});
+
+const auctions = await import('../../web/js/auction_timeline.js');
+
+describe('auction timeline', () => {
+  const task = { id: 3, side: 'left', kind: 'mark', status: 'completed', created_cycle: 100, ended_cycle: 300,
+    end_reason: 'completed by 4', events: [
+      { cycle: 101, to: 'bidding', assignees: [], applied: true },
+      { cycle: 120, to: 'awarded', assignees: [2], applied: true },
+      { cycle: 125, to: 'underway', assignees: [2], applied: true },
+      { cycle: 150, to: 'failed', assignees: [], applied: false },
+      { cycle: 200, to: 'awarded', assignees: [4], applied: true, reassigned: true },
+      { cycle: 300, to: 'completed', assignees: [], applied: true }] };
+  const bids = [
+    { cycle: 110, robot: 'left-2', task: 3, bidder: 2, utility: 40, own: true },
+    { cycle: 110, robot: 'left-4', task: 3, bidder: 2, utility: 40, own: false },
+    { cycle: 111, robot: 'left-4', task: 3, bidder: 4, utility: 30, own: true },
+    { cycle: 111, robot: 'right-4', task: 3, bidder: 4, utility: 99, own: true }];
+  const awards = [
+    { cycle: 120, robot: 'left-2', task: 3, assignees: [2], reassigned: false },
+    { cycle: 120, robot: 'left-4', task: 3, assignees: [2], reassigned: false },
+    { cycle: 200, robot: 'left-4', task: 3, assignees: [4], reassigned: true }];
+  const kills = [{ cycle: 190, robot: 'left-2' }, { cycle: 190, robot: 'right-2' }, { cycle: 400, robot: 'left-5' }];
+
+  it('a task\'s row: bidding, then each holder in turn, its marks once each, its team\'s kills in its span', () => {
+    const [row] = auctions.task_rows([task], bids, awards, kills, 500);
+    assert.deepEqual(row.phases, [
+      { from: 100, to: 120, phase: 'bidding', holders: [] },
+      { from: 120, to: 200, phase: 'held', holders: [2] },
+      { from: 200, to: 300, phase: 'held', holders: [4] }]);
+    assert.deepEqual(row.bids, [{ cycle: 110, bidder: 2, utility: 40, reporters: [2, 4] },
+      { cycle: 111, bidder: 4, utility: 30, reporters: [4] }]);
+    assert.deepEqual(row.awards.map((a) => [a.cycle, a.assignees, a.reassigned, a.reporters]),
+      [[120, [2], false, [2, 4]], [200, [4], true, [4]]]);
+    assert.deepEqual(row.kills, [{ cycle: 190, robot: 'left-2' }]);
+    assert.deepEqual(row.end, { cycle: 300, status: 'completed', reason: 'completed by 4' });
+    const open = auctions.task_rows([{ ...task, id: 4, ended_cycle: null, status: 'bidding', events: [] }], [], [], [], 500)[0];
+    assert.deepEqual(open.phases, [{ from: 100, to: 500, phase: 'bidding', holders: [] }]);
+    assert.equal(open.end, null);
+  });
+
+  it('its CSV has one line per mark in cycle order', () => {
+    const text = auctions.timeline_csv(auctions.task_rows([task], bids, awards, kills, 500));
+    assert.deepEqual(text.split('\r\n').filter(Boolean), [
+      'side,task,task_kind,cycle,event,robots,utility,detail',
+      'left,3,mark,100,created,,,',
+      'left,3,mark,110,bid,#2,40,reported by #2 #4',
+      'left,3,mark,111,bid,#4,30,reported by #4',
+      'left,3,mark,120,held,#2,,',
+      'left,3,mark,120,award,#2,,reported by #2 #4',
+      'left,3,mark,190,killed,left-2,,',
+      'left,3,mark,200,held,#4,,',
+      'left,3,mark,200,award (reassigned),#4,,reported by #4',
+      'left,3,mark,300,completed,,,completed by 4']);
+  });
 });
 
 describe('replayed tasks', () => {

@@ -6,6 +6,7 @@
 import { scoped } from './api.js';
 import { traffic_chart } from './charts.js';
 import * as plots from './history_plots.js';
+import { auction_timeline_chart, task_rows, timeline_csv } from './auction_timeline.js';
 import { el, replace, svg } from './dom.js';
 import { show_error } from './errors.js';
 import * as fmt from './format.js';
@@ -108,6 +109,8 @@ async function download_csv(api, match, kind, status) {
 // all_rows(api, match, kind, query) reads every page of a history list
 // (1000 rows each, at most kPlotPages pages) for the plots.
 const kPlotPages = 200;
+// The auction timeline draws at most this many tasks (a detail call each).
+const kTimelineTasks = 100;
 async function all_rows(api, match, kind, query = {}) {
   const head = await api.get(`/matches/${match}/${kind}`, { ...query, limit: 1000 });
   const offsets = [];
@@ -127,7 +130,9 @@ export function mount(main, [id_text]) {
   const traffic_host = el('div', {});
   const plot_robot = el('select', { id: 'plot-robot' });
   const utility_plot_host = el('div', { class: 'plot', id: 'utility-plot' }, el('p', {}, 'Loading…'));
+  const stamina_plot_host = el('div', { class: 'plot', id: 'stamina-plot' }, el('p', {}, 'Loading…'));
   const messages_plot_host = el('div', { class: 'plot', id: 'messages-plot' }, el('p', {}, 'Loading…'));
+  const auction_plot_host = el('div', { class: 'plot', id: 'auction-plot' }, el('p', {}, 'Loading…'));
   const csv_status = el('p', { class: 'notice', 'aria-live': 'polite' });
   const event_filter = { kind: el('input', { id: 'ev-kind', placeholder: 'e.g. goal' }),
     robot: el('input', { id: 'ev-robot', placeholder: 'e.g. left-4' }) };
@@ -160,8 +165,8 @@ export function mount(main, [id_text]) {
     el('section', { 'aria-labelledby': 'tasks-title' }, el('h3', { id: 'tasks-title' }, 'Tasks'), tasks_host),
     el('section', { 'aria-labelledby': 'msg-title' }, el('h3', { id: 'msg-title' }, 'Messages per layer'), traffic_host),
     el('section', { 'aria-labelledby': 'plots-title' }, el('h3', { id: 'plots-title' }, 'Over the match'),
-      el('div', { class: 'row' }, el('label', { for: 'plot-robot' }, 'Utility of'), plot_robot), utility_plot_host,
-      messages_plot_host),
+      el('div', { class: 'row' }, el('label', { for: 'plot-robot' }, 'Robot (utility and stamina)'), plot_robot),
+      utility_plot_host, stamina_plot_host, messages_plot_host, auction_plot_host),
     el('section', { 'aria-labelledby': 'csv-title' }, el('h3', { id: 'csv-title' }, 'Download as CSV'), csv_links, csv_status));
 
   // render_summary(m, s) shows the match m; s (the /summary answer) may be
@@ -250,35 +255,69 @@ export function mount(main, [id_text]) {
     }
   }
 
-  // ---- plots: built when their rows arrive, the utility plot again when
-  // another robot is picked.
+  // ---- plots: built when their rows arrive, the utility and stamina plots
+  // again when another robot is picked.
   let utility_rows = null;
-  function render_utility_plot() {
-    if (!utility_rows) return;
+  let stamina_frames = null;
+  function render_robot_plots() {
     const robot = plot_robot.value;
-    const band = plots.utility_band(utility_rows, robot, match?.cycle ?? 0);
     const side = robot.split('-')[0];
-    const figure = plots.band_chart({ title: `Best utility of ${robot} against the band of ${names()[side]}'s robots`, band, robot });
-    replace(utility_plot_host, figure, plots.save_links(figure, `match-${match_id}-utility-${robot}`, plots.utility_csv(band)));
+    if (utility_rows) {
+      const band = plots.utility_band(utility_rows, robot, match?.cycle ?? 0);
+      const figure = plots.band_chart({ title: `Best utility of ${robot} against the band of ${names()[side]}'s robots`,
+        points: plots.band_points(band), robot, y_label: 'utility', band_label: 'team: lowest to highest best utility',
+        kind: 'utility-band' });
+      replace(utility_plot_host, figure, plots.save_links(figure, `match-${match_id}-utility-${robot}`, plots.utility_csv(band)));
+    }
+    if (stamina_frames) {
+      const figure = plots.band_chart({ title: `Stamina of ${robot} against the band of ${names()[side]}'s robots`,
+        points: plots.stamina_band(stamina_frames, robot), robot, y_label: 'stamina',
+        band_label: 'team: lowest to highest stamina', kind: 'stamina-band' });
+      replace(stamina_plot_host, figure,
+        plots.save_links(figure, `match-${match_id}-stamina`, plots.stamina_csv(stamina_frames)));
+    }
   }
-  plot_robot.addEventListener('change', render_utility_plot);
+  plot_robot.addEventListener('change', render_robot_plots);
 
   async function load_plots() {
     const players = (side) => match?.config?.[side]?.players ?? 11;
+    const cycles = match?.cycle ?? 0;
     replace(plot_robot, ['left', 'right'].flatMap((side) => Array.from({ length: players(side) }, (_, i) =>
       el('option', { value: `${side}-${i + 1}` }, `${names()[side]} #${i + 1} (${side}-${i + 1})`))));
     try {
       utility_rows = await all_rows(api, match_id, 'utilities');
-      render_utility_plot();
+      render_robot_plots();
     } catch (error) {
       show_error('Loading the utilities for the plot', error);
     }
     try {
-      const series = plots.message_bins(await all_rows(api, match_id, 'messages', { direction: 'sent' }), match?.cycle ?? 0);
+      // One frame per bin of the stored game log (one page: `step`).
+      stamina_frames = (await api.get(`/matches/${match_id}/frames`,
+        { from: 0, to: cycles, step: plots.bin_width(cycles) })).frames;
+      render_robot_plots();
+    } catch (error) {
+      replace(stamina_plot_host, el('p', { class: 'empty' }, `No stamina plot: ${error.message}`));
+      if (error.code !== 'log.not_found') show_error('Loading the stamina for the plot', error);
+    }
+    try {
+      const series = plots.message_bins(await all_rows(api, match_id, 'messages', { direction: 'sent' }), cycles);
       const figure = plots.messages_chart(series, names());
       replace(messages_plot_host, figure, plots.save_links(figure, `match-${match_id}-messages`, plots.messages_csv(series)));
     } catch (error) {
       show_error('Loading the messages for the plot', error);
+    }
+    try {
+      const page = await api.get(`/matches/${match_id}/tasks`, { limit: 1000 });
+      const [tasks, bids, awards, kills] = await Promise.all([
+        Promise.all(page.items.slice(0, kTimelineTasks).map((t) => api.get(`/matches/${match_id}/tasks/${t.id}`))),
+        all_rows(api, match_id, 'bids'), all_rows(api, match_id, 'awards'),
+        all_rows(api, match_id, 'events', { kind: 'robot_killed' })]);
+      const rows = task_rows(tasks, bids, awards, kills, cycles);
+      const figure = auction_timeline_chart(rows, (side) => names()[side] || side);
+      replace(auction_plot_host, figure, plots.save_links(figure, `match-${match_id}-auctions`, timeline_csv(rows)),
+        page.items.length > kTimelineTasks ? el('p', { class: 'notice' }, `The first ${kTimelineTasks} of ${page.items.length} tasks.`) : null);
+    } catch (error) {
+      show_error('Loading the auctions for the timeline', error);
     }
   }
 

@@ -1,6 +1,7 @@
 // The history page's plots over the match, drawn as SVG from the stored
-// history: the utility of one robot against its team's band, and the
-// messages each team's layers sent. Each plot comes with its data as CSV
+// history: the utility and the stamina of one robot against its team's
+// band, and the messages each team's layers sent (the auction timeline is
+// auction_timeline.js). Each plot comes with its data as CSV
 // and can be saved as SVG. The binning functions are pure (module tests);
 // the figures are built once per call.
 
@@ -83,47 +84,85 @@ export function messages_csv(series) {
   return csv(['cycle_from', 'cycle_to', 'side', 'layer', 'sent'], rows);
 }
 
-// band_chart({title, band, robot}): the team's band (min..max of its
-// robots' best utilities per bin) shaded, the robot's line on top.
-export function band_chart({ title, band, robot, width = 720, height = 240 }) {
-  const pad = { left: 44, right: 10, top: 10, bottom: 34 };
+// band_points(band): the utility band as band_chart's points (each bin at
+// its middle cycle).
+export function band_points(band) {
+  return band.map((b) => ({ x: (b.cycle_from + b.cycle_to) / 2, value: b.robot_best, low: b.team_min, high: b.team_max }));
+}
+
+// stamina_band(frames, robot): per replay frame (GET …/frames with `step`,
+// the stream's frame shape), the stamina of `robot` (null when it is not on
+// the pitch) and the lowest and highest stamina of its team's robots on the
+// pitch: [{x, value, low, high, robots}], frames without any left out.
+export function stamina_band(frames, robot) {
+  const [side, unum] = robot.split('-');
+  const out = [];
+  for (const f of frames) {
+    const team = (f.players || []).filter((p) => p.side === side && typeof p.stamina === 'number');
+    if (!team.length) continue;
+    const values = team.map((p) => p.stamina);
+    const own = team.find((p) => p.unum === Number(unum));
+    out.push({ x: f.cycle, value: own ? own.stamina : null, low: Math.min(...values), high: Math.max(...values),
+      robots: values.length });
+  }
+  return out;
+}
+
+// stamina_csv(frames): every robot's stamina in every sampled frame.
+export function stamina_csv(frames) {
+  const rows = [];
+  for (const f of frames) {
+    for (const p of f.players || []) {
+      if (typeof p.stamina === 'number') rows.push([f.cycle, `${p.side}-${p.unum}`, p.stamina]);
+    }
+  }
+  return csv(['cycle', 'robot', 'stamina'], rows);
+}
+
+// band_chart({title, points, robot, y_label, band_label, kind}): the team's
+// band (low..high of its robots at each point) shaded, the robot's line on
+// top (broken where its value is null). points [{x, value, low, high}] in
+// x order; `kind` names the svg's class (utility-band, stamina-band).
+export function band_chart({ title, points, robot, y_label, band_label, kind, width = 720, height = 240 }) {
+  const pad = { left: 50, right: 10, top: 10, bottom: 34 };
   const figure = el('figure', { class: 'chart' }, el('figcaption', {}, title));
-  if (!band.length) {
-    figure.append(el('p', { class: 'empty' }, 'No utility reported.'));
+  if (!points.length) {
+    figure.append(el('p', { class: 'empty' }, `No ${y_label} recorded.`));
     return figure;
   }
-  const x_min = band[0].cycle_from;
-  const x_max = Math.max(x_min + 1, band[band.length - 1].cycle_to);
-  const y_top = Math.max(1, ...band.map((b) => b.team_max));
-  const y_low = Math.min(0, ...band.map((b) => b.team_min));
-  const mid = (b) => (b.cycle_from + b.cycle_to) / 2;
+  const x_min = points[0].x;
+  const x_max = Math.max(x_min + 1, points[points.length - 1].x);
+  const y_top = Math.max(1, ...points.map((p) => p.high));
+  const y_low = Math.min(0, ...points.map((p) => p.low));
   const sx = (x) => pad.left + ((x - x_min) / (x_max - x_min)) * (width - pad.left - pad.right);
   const sy = (y) => height - pad.bottom - ((y - y_low) / (y_top - y_low)) * (height - pad.top - pad.bottom);
-  const upper = band.map((b) => `${sx(mid(b)).toFixed(1)} ${sy(b.team_max).toFixed(1)}`);
-  const lower = band.map((b) => `${sx(mid(b)).toFixed(1)} ${sy(b.team_min).toFixed(1)}`).reverse();
+  const upper = points.map((p) => `${sx(p.x).toFixed(1)} ${sy(p.high).toFixed(1)}`);
+  const lower = points.map((p) => `${sx(p.x).toFixed(1)} ${sy(p.low).toFixed(1)}`).reverse();
   let line = '';
   let previous = null;
-  for (const b of band) {
-    if (b.robot_best === null) { previous = null; continue; }
-    line += `${previous === null ? 'M' : 'L'}${sx(mid(b)).toFixed(1)} ${sy(b.robot_best).toFixed(1)}`;
-    previous = b;
+  for (const p of points) {
+    if (p.value === null) { previous = null; continue; }
+    line += `${previous === null ? 'M' : 'L'}${sx(p.x).toFixed(1)} ${sy(p.value).toFixed(1)}`;
+    previous = p;
   }
   const label = (x, y, text, attrs = {}) => svg('text', { x, y, class: 'tick', text, ...attrs });
-  figure.append(svg('svg', { viewBox: `0 0 ${width} ${height}`, role: 'img', class: 'utility-band',
+  figure.append(svg('svg', { viewBox: `0 0 ${width} ${height}`, role: 'img', class: kind,
     'aria-label': `${title}: the band spans the team's robots, the line is ${robot}` },
   svg('line', { x1: pad.left, y1: sy(y_low), x2: width - pad.right, y2: sy(y_low), class: 'axis' }),
   svg('line', { x1: pad.left, y1: pad.top, x2: pad.left, y2: sy(y_low), class: 'axis' }),
-  label(pad.left, height - pad.bottom + 14, String(x_min), { 'text-anchor': 'start' }),
-  label(width - pad.right, height - pad.bottom + 14, String(x_max), { 'text-anchor': 'end' }),
+  label(pad.left, height - pad.bottom + 14, String(Math.round(x_min)), { 'text-anchor': 'start' }),
+  label(width - pad.right, height - pad.bottom + 14, String(Math.round(x_max)), { 'text-anchor': 'end' }),
   label(pad.left - 4, sy(y_top) + 4, String(Math.round(y_top * 100) / 100), { 'text-anchor': 'end' }),
   label(pad.left - 4, sy(y_low) + 4, String(y_low), { 'text-anchor': 'end' }),
   svg('text', { x: (width + pad.left) / 2, y: height - 4, 'text-anchor': 'middle', class: 'label', text: 'cycle' }),
+  svg('text', { x: 12, y: height / 2, transform: `rotate(-90 12 ${height / 2})`, 'text-anchor': 'middle',
+    class: 'label', text: y_label }),
   svg('path', { d: `M${upper.join('L')}L${lower.join('L')}Z`, fill: kSeries[0], 'fill-opacity': 0.2, stroke: 'none',
-    class: 'band' }, svg('title', { text: 'team: lowest to highest best utility' })),
+    class: 'band' }, svg('title', { text: band_label })),
   svg('path', { d: line, fill: 'none', stroke: kSeries[1], 'stroke-width': 2, class: 'robot-line' },
     svg('title', { text: robot }))));
   figure.append(el('ul', { class: 'legend' },
-    el('li', {}, el('span', { class: 'swatch', style: `border-top: 8px solid ${kSeries[0]}; opacity: 0.4` }), ' team band'),
+    el('li', {}, el('span', { class: 'swatch', style: `border-top: 8px solid ${kSeries[0]}; opacity: 0.4` }), ` ${band_label}`),
     el('li', {}, el('span', { class: 'swatch', style: `border-top: 3px solid ${kSeries[1]}` }), ` ${robot}`)));
   return figure;
 }
@@ -135,6 +174,11 @@ export function messages_chart(series, names) {
     series: series.map((s) => ({ label: `${names[s.side] ?? s.side} ${s.layer}`,
       points: s.counts.map((n, i) => [i * s.width, n]) })) });
 }
+
+// The stylesheet's rules for chart drawings (styles.css), put into a saved
+// SVG so that its axes and labels look as on the page.
+const kSavedSvgStyle = '.axis{stroke:#888;stroke-width:1}.lane{stroke:#ddd;stroke-width:1}'
+  + '.tick{font:11px sans-serif;fill:#333}.label{font:12px sans-serif;fill:#222}.holder{fill:#fff}';
 
 // save_links(figure, name, csv_text): "SVG" and "CSV" links that save the
 // figure's drawing and its data as match files.
@@ -151,6 +195,8 @@ export function save_links(figure, name, csv_text) {
     if (!node) return;
     const copy = node.cloneNode(true);
     copy.setAttribute('xmlns', 'http://www.w3.org/2000/svg');
+    // The page's stylesheet does not travel with the file: its chart rules do.
+    copy.prepend(svg('style', { text: kSavedSvgStyle }));
     save(new Blob([new XMLSerializer().serializeToString(copy)], { type: 'image/svg+xml' }), `${name}.svg`);
   };
   return el('p', { class: 'plot-links' },
