@@ -37,6 +37,12 @@ class ExperimentService {
       std::int64_t id) = 0;
   [[nodiscard]] virtual tl::expected<std::string, ApiError> experiment_report_csv(
       std::int64_t id) = 0;
+  // Merges shard result bundles (docs/bundles.md) named by the body
+  // {"bundles": [PATH...], "experiment": ID}; the import's result, or
+  // request.invalid, bundle.invalid, bundle.schema_mismatch,
+  // bundle.plan_mismatch, experiment.not_found, experiment.running.
+  [[nodiscard]] virtual tl::expected<nlohmann::json, ApiError> import_bundles(
+      const nlohmann::json& body) = 0;
 };
 
 }  // namespace hamr::server::api

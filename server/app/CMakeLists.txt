@@ -9,6 +9,7 @@ hamr_add_library(server_app
     app_options.cpp
     manager.cpp
     match_recorder.cpp
+    run_shard.cpp
     token.cpp
   DEPS
     hamr::server_api

@@ -139,17 +139,29 @@ tl::expected<AppOptions, ExitRequest> parse_app_options(int argc, char** argv) {
     options.token_file = token_file;
   }
   options.data_dir = data_dir.empty() ? db_directory(options.db_path) / "hamr-data" : std::filesystem::path(data_dir);
-  options.sim_path = absolute_path(sim.empty() ? default_path(HAMR_DEFAULT_SIM, "hamr-sim") : std::filesystem::path(sim));
-  options.agent_path = absolute_path(agent.empty() ? default_path(HAMR_DEFAULT_AGENT, "hamr-agent") : std::filesystem::path(agent));
   options.web_root = absolute_path(options.web_root);
   options.data_dir = absolute_path(options.data_dir);
-  for (const auto& [flag, path] : {std::pair{"--sim", options.sim_path}, std::pair{"--agent", options.agent_path}}) {
+  auto programs = resolve_programs(sim, agent);
+  if (!programs) {
+    std::fprintf(stderr, "%s\n", programs.error().c_str());
+    return tl::make_unexpected(ExitRequest{2});
+  }
+  options.sim_path = programs->sim;
+  options.agent_path = programs->agent;
+  return options;
+}
+
+tl::expected<Programs, std::string> resolve_programs(const std::string& sim,
+                                                     const std::string& agent) {
+  Programs programs{
+      absolute_path(sim.empty() ? default_path(HAMR_DEFAULT_SIM, "hamr-sim") : std::filesystem::path(sim)),
+      absolute_path(agent.empty() ? default_path(HAMR_DEFAULT_AGENT, "hamr-agent") : std::filesystem::path(agent))};
+  for (const auto& [flag, path] : {std::pair{"--sim", programs.sim}, std::pair{"--agent", programs.agent}}) {
     if (!is_executable(path)) {
-      std::fprintf(stderr, "%s: %s is not an executable program\n", flag, path.c_str());
-      return tl::make_unexpected(ExitRequest{2});
+      return tl::make_unexpected(std::string(flag) + ": " + path.string() + " is not an executable program");
     }
   }
-  return options;
+  return programs;
 }
 
 }  // namespace hamr::server::app

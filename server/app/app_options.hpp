@@ -51,6 +51,17 @@ struct ExitRequest {
 [[nodiscard]] std::optional<std::pair<std::string, std::uint16_t>> parse_listen(
     const std::string& text);
 
+// The simulator and agent programs a manager starts: `sim` and `agent`
+// made absolute, or when empty the defaults (the build tree's, else next to
+// the running binary); the error names the flag (--sim, --agent) of one
+// that is not an executable program.
+struct Programs {
+  std::filesystem::path sim;
+  std::filesystem::path agent;
+};
+[[nodiscard]] tl::expected<Programs, std::string> resolve_programs(const std::string& sim,
+                                                                   const std::string& agent);
+
 // The directory holding the database file ("." for a bare name or :memory:).
 [[nodiscard]] std::filesystem::path db_directory(const std::string& db_path);
 

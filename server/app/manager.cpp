@@ -158,12 +158,14 @@ tl::expected<std::unique_ptr<Manager>, std::string> Manager::open(ManagerOptions
     return tl::make_unexpected(fmt::format("cannot read experiments of {}: {}", options.db_path,
                                            experiment_queries.error().message));
   }
+  const auto matches_dir = options.data_dir / "matches";
   auto manager = std::make_unique<Manager>(std::move(options), hub, std::move(*writer),
                                            std::move(*queries), *aborted);
   // A game keeps about two cores busy (hamr-sim and 2 x 11 robots).
   experiment::Experiments::Options experiment_options;
   experiment_options.default_parallel =
       std::max(1, static_cast<int>(std::thread::hardware_concurrency() / 2));
+  experiment_options.matches_dir = matches_dir;
   manager->experiments_ = std::make_unique<experiment::Experiments>(
       *manager, *manager->writer_, hub, std::move(*experiment_queries), experiment_options);
   auto resumed = manager->experiments_->resume();

@@ -125,6 +125,9 @@ class Manager : public api::MatchService, public experiment::GameHost {
   // deleted (a match that could not be deleted is logged and kept).
   std::vector<std::int64_t> apply_retention(std::chrono::system_clock::time_point now);
   [[nodiscard]] api::ExperimentService& experiments() override { return *experiments_; }
+  // The same as the runner itself (hamr-manager run-shard plays a shard's
+  // games with it).
+  [[nodiscard]] experiment::Experiments& experiment_runner() { return *experiments_; }
 
   // experiment::GameHost: an experiment's game is a match like any other.
   [[nodiscard]] tl::expected<std::int64_t, std::string> start_game(

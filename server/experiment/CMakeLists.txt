@@ -32,10 +32,13 @@ find_package(spdlog REQUIRED)
 find_package(SQLiteCpp REQUIRED)
 hamr_add_library(server_experiment
   SOURCES
+    bundle_import.cpp
+    bundle_manifest.cpp
     experiment_store.cpp
     experiments.cpp
     plan.cpp
     possession.cpp
+    shard.cpp
   DEPS
     hamr::server_experiment_stats
     hamr::server_experiment_report
@@ -48,3 +51,6 @@ hamr_add_library(server_experiment
     spdlog::spdlog
     fmt::fmt
     Threads::Threads)
+# The bundles' manifests name the programs' version.
+target_compile_definitions(hamr_server_experiment PRIVATE
+  HAMR_PROGRAM_VERSION="${PROJECT_VERSION}")

@@ -130,6 +130,11 @@ namespace writes {
 // Writes throw on a storage failure: the writer rolls the whole batch back
 // and hands the waiter the exception, so nothing half-written is kept.
 store::Result<std::int64_t> create(store::Database& db, const Plan& plan) {
+  return create(db, plan, plan_games(plan));
+}
+
+store::Result<std::int64_t> create(store::Database& db, const Plan& plan,
+                                   const std::vector<GameSpec>& games) {
   auto& experiment = db.statement(
       "INSERT INTO experiments (name, created_at, plan, studied, seed, side_policy, parallel) "
       "VALUES (?, ?, ?, ?, ?, ?, ?)");
@@ -150,7 +155,7 @@ store::Result<std::int64_t> create(store::Database& db, const Plan& plan) {
                  plan.arms[a].games);
     arm.exec();
   }
-  for (const GameSpec& game : plan_games(plan)) {
+  for (const GameSpec& game : games) {
     auto& row = db.statement(
         "INSERT INTO experiment_games (experiment_id, arm, game, seed, studied_side) "
         "VALUES (?, ?, ?, ?, ?)");

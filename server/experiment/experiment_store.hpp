@@ -43,6 +43,10 @@ namespace writes {
 // Inserts the experiment (status running), its arms and every game
 // (pending, with its seed and studied side); returns its id.
 [[nodiscard]] store::Result<std::int64_t> create(store::Database& db, const Plan& plan);
+// The same with only `games` of the plan as rows (a shard's, shard_games):
+// the runner and resume() then play those and no others.
+[[nodiscard]] store::Result<std::int64_t> create(store::Database& db, const Plan& plan,
+                                                 const std::vector<GameSpec>& games);
 // The game's match started: running, linked, one more attempt.
 [[nodiscard]] store::Result<void> game_started(store::Database& db, std::int64_t experiment,
                                                const GameSpec& game, std::int64_t match);

@@ -292,6 +292,7 @@ Experiments::Experiments(GameHost& host, store::TelemetryWriter& writer, net::Ev
       hub_(hub),
       queries_(std::move(queries)),
       options_(options),
+      importer_(writer, options_.matches_dir),
       context_{host_, writer_, hub_, *queries_, worker_, shutting_down_},
       seed_rng_(std::random_device{}()) {}
 
@@ -372,6 +373,35 @@ tl::expected<json, ApiError> Experiments::create_experiment(const json& body) {
   }
   start_runner(*id, *plan, plan_games(*plan));
   return experiment(*id);
+}
+
+tl::expected<std::int64_t, ApiError> Experiments::run_games(const Plan& plan,
+                                                           std::vector<GameSpec> games) {
+  auto id = store_call(writer_, [&plan, &games](store::Recorder& recorder) {
+    return writes::create(recorder.database(), plan, games);
+  });
+  if (!id) {
+    return tl::make_unexpected(from_store(id.error()));
+  }
+  start_runner(*id, plan, std::move(games));
+  return *id;
+}
+
+tl::expected<json, ApiError> Experiments::import_bundles(const json& body) {
+  auto request = parse_import_request(body);
+  if (!request) {
+    return tl::make_unexpected(request.error());
+  }
+  auto result = importer_.import(*request);
+  if (!result) {
+    return result;
+  }
+  auto object = checked(queries_->experiment((*result)["experiment"].get<std::int64_t>(), false));
+  if (!object) {
+    return object;
+  }
+  (*result)["experiment"] = std::move(*object);
+  return result;
 }
 
 tl::expected<json, ApiError> Experiments::list_experiments(const store::Page& page) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <atomic>
+#include <filesystem>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -14,6 +15,7 @@
 #include <tl/expected.hpp>
 
 #include "server/api/experiment_service.hpp"
+#include "server/experiment/bundle_import.hpp"
 #include "server/experiment/experiment_store.hpp"
 #include "server/experiment/plan.hpp"
 #include "server/match/match_config.hpp"
@@ -87,6 +89,9 @@ class Experiments : public api::ExperimentService {
     int default_parallel = 1;
     // Seeds the bootstrap of every report with the experiment's seed.
     int bootstrap_resamples = 10000;
+    // The manager's match folders, where imported games' files go (empty:
+    // not copied).
+    std::filesystem::path matches_dir;
   };
 
   Experiments(GameHost& host, store::TelemetryWriter& writer, net::EventHub& hub,
@@ -111,6 +116,16 @@ class Experiments : public api::ExperimentService {
       std::int64_t id) override;
   [[nodiscard]] tl::expected<std::string, api::ApiError> experiment_report_csv(
       std::int64_t id) override;
+  // POST /experiments/import (BundleImporter): {"experiment": the
+  // experiment object without games, "created", "bundles"}.
+  [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> import_bundles(
+      const nlohmann::json& body) override;
+
+  // Records `plan` with only `games` (a shard's, shard_games) and plays
+  // them as create_experiment plays a whole plan; the experiment's id.
+  // hamr-manager run-shard's entry point.
+  [[nodiscard]] tl::expected<std::int64_t, api::ApiError> run_games(
+      const Plan& plan, std::vector<GameSpec> games);
   // The games `matches` are the latest matches of (ExperimentQueries::links);
   // empty when the store cannot say.
   [[nodiscard]] std::map<std::int64_t, nlohmann::json> links(
@@ -134,6 +149,7 @@ class Experiments : public api::ExperimentService {
   net::EventHub& hub_;
   std::unique_ptr<ExperimentQueries> queries_;
   Options options_;
+  BundleImporter importer_;
   std::atomic<bool> shutting_down_{false};
   boost::asio::thread_pool worker_{1};
   Context context_;

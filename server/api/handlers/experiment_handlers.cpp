@@ -88,6 +88,16 @@ std::vector<Route> experiment_routes(ExperimentService& service) {
                       }
                       return render(service.create_experiment(*body), http::status::created);
                     }});
+  // Bundles travel as paths on the manager's machine (docs/bundles.md): a
+  // shard's database holds whole games' histories, far beyond a body limit.
+  routes.push_back({http::verb::post, "/api/v1/experiments/import", Access::Write,
+                    [&service](const net::RouteContext& context) {
+                      auto body = json_body(context);
+                      if (!body) {
+                        return error_response(body.error());
+                      }
+                      return render(service.import_bundles(*body), http::status::ok);
+                    }});
   routes.push_back({http::verb::get, "/api/v1/experiments", Access::Read,
                     [&service](const net::RouteContext& context) {
                       auto page = parse_page(query(context));

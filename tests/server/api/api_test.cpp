@@ -207,7 +207,7 @@ TEST_F(ApiTest, EveryMutatingCallNeedsTheRightToken) {
     EXPECT_EQ(wrong.result(), http::status::unauthorized) << target;
     EXPECT_EQ(code_of(wrong), "auth.invalid") << target;
   }
-  EXPECT_EQ(checked, 9);
+  EXPECT_EQ(checked, 10);
 }
 
 // Issue 9: a token that was given is checked even where none is needed, so

@@ -24,3 +24,11 @@ hamr_add_test(server_experiment_plan_test
 hamr_add_test(server_experiment_report_html_test
   SOURCES kill_summary_test.cpp report_html_test.cpp
   DEPS hamr::server_experiment_report)
+
+# Shards and bundles (docs/bundles.md): every game in exactly one shard,
+# plan digests and manifests; imports equal to the local run's report,
+# idempotent, and refusing bundles of another plan or schema version.
+find_package(SQLiteCpp REQUIRED)
+hamr_add_test(server_experiment_bundle_test
+  SOURCES shard_test.cpp bundle_import_test.cpp
+  DEPS hamr::server_experiment SQLiteCpp)

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+
+#include <tl/expected.hpp>
+
+#include "server/app/app_options.hpp"
+
+namespace hamr::server::app {
+
+// `hamr-manager run-shard` (docs/bundles.md): plays one shard of an
+// experiment plan headless — no HTTP, the embedded simulator, the manager's
+// own runner — into a result bundle directory.
+struct ShardOptions {
+  // A plan document, or a POST /experiments body ({"plan": NAME | DOCUMENT,
+  // overrides}); it must name its seed, so every shard derives the same
+  // game seeds.
+  std::filesystem::path plan_file;
+  int shard = 0;
+  int of = 1;
+  // The bundle directory: created, and refused when it already holds a
+  // bundle.
+  std::filesystem::path out;
+  std::filesystem::path sim_path;
+  std::filesystem::path agent_path;
+  std::uint16_t port_base = 6000;
+  int port_blocks = 32;
+};
+
+// Parses `run-shard`'s own argv (argv[0] is "run-shard"); defaults as
+// parse_app_options'. Never throws.
+[[nodiscard]] tl::expected<ShardOptions, ExitRequest> parse_shard_options(int argc, char** argv);
+
+// Plays the shard and writes its bundle: exit status 0 when every game of
+// the shard finished, 1 when some failed (the bundle is written and
+// importable all the same) or the shard could not run (a message on
+// stderr), 2 for a bad plan or directory, 130 after SIGINT/SIGTERM (no
+// manifest: the bundle is incomplete). The stop signals must be blocked
+// (block_stop_signals()).
+[[nodiscard]] int run_shard(const ShardOptions& options);
+
+}  // namespace hamr::server::app
