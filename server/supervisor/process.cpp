@@ -171,18 +171,21 @@ tl::expected<std::shared_ptr<Process>, SpawnError> Process::spawn(Executor execu
     return failure("pipe");
   }
   Fd stderr_fd;
-  if (spec.stderr_log.empty()) {
+  if (spec.stderr_to_stdout) {
+    stderr_fd = Fd(::fcntl(stdout_write.get(), F_DUPFD_CLOEXEC, 0));
+  } else if (spec.stderr_log.empty()) {
     stderr_fd = Fd(::open("/dev/null", O_WRONLY | O_CLOEXEC));
   } else {
     stderr_fd = Fd(::open(spec.stderr_log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644));
   }
   if (stderr_fd.get() < 0) {
-    return failure("open " + (spec.stderr_log.empty() ? std::string("/dev/null")
-                                                      : spec.stderr_log.string()));
+    return failure(spec.stderr_to_stdout ? std::string("dup")
+                   : "open " + (spec.stderr_log.empty() ? std::string("/dev/null")
+                                                        : spec.stderr_log.string()));
   }
   Fd stdout_copy_fd;
   if (spec.copy_stdout_to_log && !spec.stderr_log.empty()) {
-    stdout_copy_fd = Fd(::open(spec.stderr_log.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC));
+    stdout_copy_fd = Fd(::open(spec.stderr_log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644));
     if (stdout_copy_fd.get() < 0) {
       return failure("open " + spec.stderr_log.string());
     }

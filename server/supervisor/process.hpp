@@ -31,12 +31,17 @@ struct ProcessSpec {
   std::vector<std::pair<std::string, std::string>> env;
   // Working directory; empty keeps the manager's.
   std::filesystem::path cwd;
-  // stderr is appended to this file (created 0644); empty sends it to /dev/null.
+  // stderr is appended to this file (created 0644); empty sends it to
+  // /dev/null (see stderr_to_stdout).
   std::filesystem::path stderr_log;
   // Also append every byte the process writes to stdout to `stderr_log`
   // (as read, overlong lines included), so the log holds both streams:
   // rcssserver reports on stdout. Ignored without a stderr_log.
   bool copy_stdout_to_log = false;
+  // Send stderr into the stdout pipe instead of `stderr_log`, so its lines
+  // reach the line handler too (and the log, with copy_stdout_to_log):
+  // rcssserver writes its missed-cycle reports on stderr.
+  bool stderr_to_stdout = false;
   // stdout lines longer than this are counted and skipped.
   std::size_t max_line = 64 * 1024;
 };

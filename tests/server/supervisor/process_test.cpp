@@ -190,6 +190,25 @@ TEST(ProcessTest, StdoutIsCopiedToTheLogWhenAsked) {
   std::filesystem::remove(log);
 }
 
+TEST(ProcessTest, StderrJoinsStdoutWhenAsked) {
+  // rcssserver writes its missed-cycle reports on stderr: the handler gets
+  // them as lines, and the log holds them once.
+  const auto log = std::filesystem::temp_directory_path() /
+                   ("hamr-process-stderr-test-" + std::to_string(::getpid()) + ".log");
+  std::filesystem::remove(log);
+  Child run;
+  ProcessSpec spec = sh_spec("echo out; echo err >&2; echo end");
+  spec.stderr_log = log;
+  spec.copy_stdout_to_log = true;
+  spec.stderr_to_stdout = true;
+  run.spawn(std::move(spec));
+  ASSERT_TRUE(run.wait_exit());
+  EXPECT_EQ(run.lines, (std::vector<std::string>{"out", "err", "end"}));
+  std::ifstream in(log);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "out\nerr\nend\n");
+  std::filesystem::remove(log);
+}
+
 TEST(ProcessTest, EnvironmentAndWorkingDirectoryApply) {
   Child run;
   ProcessSpec spec = sh_spec("echo \"$HAMR_PROCESS_TEST\"; pwd");
