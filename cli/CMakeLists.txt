@@ -22,6 +22,7 @@ hamr_add_library(cli
     render/text.cpp
     render/thesis_chapter5.cpp
     watch/field_renderer.cpp
+    watch/replay_history.cpp
     watch/replay_source.cpp
     watch/watch_screen.cpp
   DEPS hamr::rcss_geometry CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt Boost::boost

@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <vector>
 
 #include "cli/api_error.hpp"
 #include "cli/experiment_commands.hpp"
@@ -15,6 +17,7 @@
 #include "cli/render/match_views.hpp"
 #include "cli/render/robot_views.hpp"
 #include "cli/render/task_views.hpp"
+#include "cli/watch/replay_history.hpp"
 #include "cli/watch/replay_source.hpp"
 #include "cli/watch/watch_screen.hpp"
 
@@ -396,14 +399,78 @@ ExitCode App::watch(const Invocation& invocation, net::Transport& transport,
   }
 }
 
+tl::expected<int, ExitCode> App::event_cycle(const Invocation& invocation,
+                                             net::Transport& transport) {
+  const auto& options = invocation.watch;
+  const auto colon = options.from_event.find(':');
+  const std::string kind = options.from_event.substr(0, colon);
+  const int nth = colon == std::string::npos ? 1 : std::stoi(options.from_event.substr(colon + 1));
+  const std::string target =
+      kind == "award"
+          ? fmt::format("/api/v1/matches/{}/tasks?limit=1000", options.match)
+          : fmt::format("/api/v1/matches/{}/events?kind={}&limit=1000", options.match,
+                        kind == "goal" ? "goal" : "robot_killed");
+  auto response = transport.send({"GET", target, std::nullopt});
+  if (!response) {
+    err_ << format_transport_error(response.error());
+    return tl::make_unexpected(exit_code_for(response.error()));
+  }
+  if (response->status / 100 != 2) {
+    err_ << format_api_error(*response);
+    return tl::make_unexpected(exit_code_for_status(response->status));
+  }
+  const auto body = json::parse(response->body, nullptr, false);
+  std::vector<int> cycles;
+  for (const auto& item : body.is_object() ? body.value("items", json::array()) : json::array()) {
+    const auto& cycle = item.contains(kind == "award" ? "awarded_cycle" : "cycle")
+                            ? item[kind == "award" ? "awarded_cycle" : "cycle"]
+                            : json();
+    if (cycle.is_number_integer()) {
+      cycles.push_back(cycle.get<int>());
+    }
+  }
+  std::sort(cycles.begin(), cycles.end());
+  if (cycles.size() < static_cast<std::size_t>(nth)) {
+    err_ << fmt::format("error: match {} has {} {}{}: there is no {} {}\n", options.match,
+                        cycles.size(), kind, cycles.size() == 1 ? "" : "s", kind, nth);
+    return tl::make_unexpected(ExitCode::NotFound);
+  }
+  return cycles[static_cast<std::size_t>(nth - 1)];
+}
+
 ExitCode App::replay(const Invocation& invocation, net::Transport& transport,
                      watch::WatchScreen& screen, const std::function<void()>& draw) {
   const auto& options = invocation.watch;
   const bool json_lines = invocation.globals.json;
+  int from = options.from;
+  if (!options.from_event.empty()) {
+    auto cycle = event_cycle(invocation, transport);
+    if (!cycle) {
+      return cycle.error();
+    }
+    from = *cycle;
+  }
   // Frame k is due (cycle_k - first cycle) / (10 * speed) seconds after the first.
   const auto per_cycle = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::milliseconds(100)) / options.speed;
-  watch::ReplaySource source(transport, options.match);
+  const auto fail = [this](const watch::ReplayError& error) {
+    if (const auto* answer = std::get_if<net::ApiResponse>(&error)) {
+      err_ << format_api_error(*answer);
+      return exit_code_for_status(answer->status);
+    }
+    const auto& failure = std::get<net::TransportError>(error);
+    err_ << format_transport_error(failure);
+    return exit_code_for(failure);
+  };
+  watch::ReplaySource source(transport, options.match, from);
+  // The coordination lines (not with --json, which prints the frames only).
+  std::optional<watch::ReplayHistory> history;
+  if (!json_lines) {
+    history.emplace(transport, options.match, from);
+    if (auto loaded = history->load(); !loaded) {
+      return fail(loaded.error());
+    }
+  }
   std::optional<std::chrono::steady_clock::time_point> start;
   std::optional<std::chrono::steady_clock::time_point> last_draw;
   int first_cycle = 0;
@@ -411,13 +478,7 @@ ExitCode App::replay(const Invocation& invocation, net::Transport& transport,
   for (;;) {
     auto next = source.next();
     if (!next) {
-      if (const auto* answer = std::get_if<net::ApiResponse>(&next.error())) {
-        err_ << format_api_error(*answer);
-        return exit_code_for_status(answer->status);
-      }
-      const auto& failure = std::get<net::TransportError>(next.error());
-      err_ << format_transport_error(failure);
-      return exit_code_for(failure);
+      return fail(next.error());
     }
     if (!*next) {
       break;
@@ -430,6 +491,15 @@ ExitCode App::replay(const Invocation& invocation, net::Transport& transport,
     } else if (const auto wait = *start + per_cycle * (cycle - first_cycle) - hooks_.clock();
                wait > std::chrono::steady_clock::duration::zero()) {
       hooks_.sleep(wait);
+    }
+    if (history) {
+      auto lines = history->until(cycle);
+      if (!lines) {
+        return fail(lines.error());
+      }
+      for (const auto& line : *lines) {
+        (void)screen.apply(line);
+      }
     }
     if (screen.apply(message) != watch::WatchScreen::Update::Frame) {
       continue;

@@ -71,9 +71,15 @@ class App {
   [[nodiscard]] ExitCode watch(const Invocation& invocation, net::Transport& transport,
                                const net::ApiResponse& match);
   // watch of a match that is over: its stored frames (GET …/frames) at
-  // --speed times 10 cycles a second, drawn as the live view draws them.
+  // --speed times 10 cycles a second from --from or --from-event's cycle,
+  // with the coordination lines of the stored history up to each frame,
+  // drawn as the live view draws them.
   [[nodiscard]] ExitCode replay(const Invocation& invocation, net::Transport& transport,
                                 watch::WatchScreen& screen, const std::function<void()>& draw);
+  // The cycle --from-event KIND[:N] names (the Nth goal, kill or task
+  // award of the match), or the exit status after printing why not.
+  [[nodiscard]] tl::expected<int, ExitCode> event_cycle(const Invocation& invocation,
+                                                        net::Transport& transport);
 
   Hooks hooks_;
   std::ostream& out_;

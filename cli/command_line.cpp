@@ -8,6 +8,7 @@
 #include <charconv>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <type_traits>
 
 #include "agent/architecture_names.hpp"
@@ -130,7 +131,8 @@ struct Values {
   std::string output, what;
   bool rcl = false;
   // watch
-  int frames = 0, speed = 1;
+  int frames = 0, speed = 1, from_cycle = 0;
+  std::string from_event;
   bool plain = false, no_color = false;
   double timeout_s = 10;
 };
@@ -379,6 +381,22 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
   watch->add_option("--speed", v.speed,
                     "Replay speed of a match that is over, times 10 cycles a second (default 1)")
       ->check(integer_in(1, 100, "speed"));
+  auto* from_cycle = watch->add_option("--from", v.from_cycle,
+                                       "Replay of a match that is over: start at this cycle");
+  from_cycle->check(integer_in(0, std::numeric_limits<int>::max(), "cycles"));
+  watch
+      ->add_option("--from-event", v.from_event,
+                   "Replay of a match that is over: start at the Nth goal, kill or task award "
+                   "(goal, kill:2, award:3)")
+      ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            static const std::regex kEvent("(goal|kill|award)(:[1-9][0-9]{0,5})?");
+            return std::regex_match(value, kEvent)
+                       ? std::string()
+                       : value + " is not goal, kill or award with an optional :N";
+          },
+          "goal|kill|award[:N]"))
+      ->excludes(from_cycle);
 
   const ExperimentCommands experiments(app);
 
@@ -646,7 +664,7 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
   } else if (watch->parsed()) {
     request.target = match_path(v.match);
     invocation.view = View::Watch;
-    invocation.watch = {v.match, v.frames, v.plain, v.no_color, v.speed};
+    invocation.watch = {v.match, v.frames, v.plain, v.no_color, v.speed, v.from_cycle, v.from_event};
   } else if (experiments.parsed()) {
     if (auto filled = experiments.fill(invocation); !filled) {
       return usage(filled.error());

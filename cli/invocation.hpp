@@ -65,8 +65,13 @@ struct WatchOptions {
   bool plain = false;
   // Redraw in place, without colours.
   bool no_color = false;
-  // A match that is over is replayed at this many times 10 cycles a second.
+  // A match that is over is replayed at this many times 10 cycles a second,
   int speed = 1;
+  // from this cycle,
+  int from = 0;
+  // or from the cycle of this event: goal, kill or award, ":N" for the Nth
+  // (1 when left out); empty for none.
+  std::string from_event;
 };
 
 // One parsed command line: the call to make and how to show its answer.

@@ -23,7 +23,9 @@ class ReplaySource {
  public:
   static constexpr int kPageCycles = 300;
 
-  ReplaySource(net::Transport& transport, int match) : transport_(transport), match_(match) {}
+  // Frames from cycle `from` on.
+  ReplaySource(net::Transport& transport, int match, int from = 0)
+      : transport_(transport), match_(match), next_from_(from) {}
 
   // The next frame message (the stream's frame shape), nullopt after the
   // log's last frame.
@@ -32,7 +34,7 @@ class ReplaySource {
  private:
   net::Transport& transport_;
   int match_;
-  std::optional<int> next_from_ = 0;
+  std::optional<int> next_from_;
   nlohmann::json page_ = nlohmann::json::array();
   std::size_t at_ = 0;
 };

@@ -59,7 +59,9 @@ bool WatchScreen::apply_telemetry(const std::string& robot, const json& event) {
   const std::string cycle = text(event, "cycle");
   if (kind == "bid") {
     const auto key = std::make_tuple(robot, integer(event, "task", -1), integer(event, "unum", -1));
-    const int utility = integer(event, "utility", -1);
+    const double utility = event.contains("utility") && event["utility"].is_number()
+                               ? event["utility"].get<double>()
+                               : -1.0;
     const auto it = last_bid_.find(key);
     if (it != last_bid_.end() && it->second == utility) {
       return false;
@@ -133,7 +135,9 @@ WatchScreen::Update WatchScreen::apply(const json& message) {
     if (ended) {
       how += " (exit status unknown)";
     }
-    log(fmt::format("{:>5} {:<8} robot  {}{}", cycle_, message.value("robot", "?"), how,
+    // A replayed process event says its own cycle; a live one happens now.
+    log(fmt::format("{:>5} {:<8} robot  {}{}", integer(message, "cycle", cycle_),
+                    message.value("robot", "?"), how,
                     pid == "-" ? "" : ", pid " + pid));
     return Update::Other;
   }

@@ -64,7 +64,7 @@ class WatchScreen {
   std::deque<std::string> log_;
   // The last bid utility logged per (robot, task, bidder): holders repeat
   // their bid every cycle, and only changes are worth a line.
-  std::map<std::tuple<std::string, int, int>, int> last_bid_;
+  std::map<std::tuple<std::string, int, int>, double> last_bid_;
   FieldRenderer field_;
 };
 

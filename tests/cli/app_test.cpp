@@ -40,6 +40,28 @@ std::size_t count(const std::string& text, const std::string& what) {
 
 class AppTest : public ::testing::Test {
  protected:
+  // The stored history a replay reads beside its frames, empty unless given.
+  void route_history(const std::string& tasks = "[]", const std::string& bids = "[]",
+                     const std::string& awards = "[]", const std::string& events = "[]") {
+    const auto list = [](const std::string& items) {
+      const auto parsed = nlohmann::json::parse(items);
+      return json_response(200, nlohmann::json{{"items", parsed}, {"total", parsed.size()}}.dump());
+    };
+    script_.routes["/api/v1/matches/1/tasks"] = list(tasks);
+    script_.routes["/api/v1/matches/1/bids"] = list(bids);
+    script_.routes["/api/v1/matches/1/awards"] = list(awards);
+    script_.routes["/api/v1/matches/1/events"] = list(events);
+  }
+
+  // The targets asked for that start with `prefix`, in order.
+  std::vector<std::string> targets(const std::string& prefix) const {
+    std::vector<std::string> out;
+    for (const auto& request : script_.requests) {
+      if (request.target.rfind(prefix, 0) == 0) out.push_back(request.target);
+    }
+    return out;
+  }
+
   ExitCode run(const std::vector<std::string>& args) {
     App::Hooks hooks;
     hooks.transport = [this](const net::Url& url, const std::optional<std::string>& token,
@@ -391,11 +413,12 @@ TEST_F(AppTest, WatchOfAFinishedMatchReplaysItsFramesAtTheSpeedAsked) {
                "," + frame(2) + "]}"));
   script_.responses.push_back(
       json_response(200, R"({"match":1,"from":300,"to":599,"next":null,"frames":[)" + frame(300) + "]}"));
+  route_history();
   EXPECT_EQ(run({"watch", "1", "--plain", "--speed", "4"}), ExitCode::Ok) << err_.str();
   EXPECT_TRUE(script_.stream_targets.empty());
-  ASSERT_EQ(script_.requests.size(), 3U);
-  EXPECT_EQ(script_.requests[1].target, "/api/v1/matches/1/frames?from=0&to=299");
-  EXPECT_EQ(script_.requests[2].target, "/api/v1/matches/1/frames?from=300&to=599");
+  EXPECT_EQ(targets("/api/v1/matches/1/frames"),
+            (std::vector<std::string>{"/api/v1/matches/1/frames?from=0&to=299",
+                                      "/api/v1/matches/1/frames?from=300&to=599"}));
   // 4 x 10 cycles a second: 25 ms a cycle, waited before each frame.
   EXPECT_EQ(slept_, (std::vector<std::chrono::milliseconds>{std::chrono::milliseconds(25),
                                                             std::chrono::milliseconds(25),
@@ -430,9 +453,87 @@ TEST_F(AppTest, WatchReplayOfAMatchWithoutAGameLogSaysSo) {
   script_.responses.push_back(json_response(200, finished));
   script_.responses.push_back(json_response(
       404, R"({"error":{"code":"log.not_found","message":"match 1 has no RCG game log"}})"));
+  route_history();
   EXPECT_EQ(run({"watch", "1", "--plain"}), ExitCode::NotFound);
   EXPECT_NE(err_.str().find("match 1 has no RCG game log"), std::string::npos) << err_.str();
   EXPECT_EQ(run({"watch", "1", "--speed", "0"}), ExitCode::Usage);
+}
+
+// Issue 13: the replay's coordination lines follow the replayed cycle,
+// from the stored history: each bid once, each award once, the lifecycle
+// the manager applied, and the robots' process events in words.
+TEST_F(AppTest, WatchReplayShowsTheStoredCoordinationUpToEachFrame) {
+  std::string finished = kRunningMatch;
+  finished.replace(finished.find("running"), 7, "finished");
+  finished.replace(finished.find(R"("cycle":0)"), 9, R"("cycle":30)");
+  script_.responses.push_back(json_response(200, finished));
+  script_.responses.push_back(json_response(
+      200, R"({"match":1,"from":0,"to":299,"next":null,"frames":[)" + frame(10) + "," + frame(20) +
+               "," + frame(30) + "]}"));
+  route_history(
+      R"([{"id":1}])",
+      R"([{"cycle":12,"robot":"left-2","task":1,"bidder":2,"utility":40.0,"own":true},)"
+      R"({"cycle":12,"robot":"left-3","task":1,"bidder":2,"utility":40.0,"own":false},)"
+      R"({"cycle":13,"robot":"left-2","task":1,"bidder":2,"utility":42.5,"own":true}])",
+      R"([{"cycle":14,"robot":"left-2","task":1,"assignees":[2],"reassigned":false},)"
+      R"({"cycle":14,"robot":"left-3","task":1,"assignees":[2],"reassigned":false}])",
+      R"([{"cycle":25,"robot":"left-3","kind":"robot_killed","data":{"code":null,"signal":9}}])");
+  script_.routes["/api/v1/matches/1/tasks/1"] = json_response(
+      200, R"({"id":1,"events":[)"
+           R"({"cycle":11,"robot":"left-2","to":"bidding","reason":"bidding","applied":true},)"
+           R"({"cycle":11,"robot":"left-3","to":"bidding","reason":"bidding","applied":true},)"
+           R"({"cycle":14,"robot":"left-2","to":"awarded","reason":"awarded","applied":true},)"
+           R"({"cycle":16,"robot":"left-3","to":"failed","reason":"x","applied":false}]})");
+  EXPECT_EQ(run({"watch", "1", "--plain", "--speed", "100"}), ExitCode::Ok) << err_.str();
+  const auto text = out_.str();
+  const auto at_10 = text.substr(0, text.find("cycle 20 (0:02)"));
+  EXPECT_NE(at_10.find("no auction activity yet"), std::string::npos) << text;
+  const auto last = text.substr(text.rfind("match 1  finished"));
+  EXPECT_EQ(last.substr(last.find("o ball\n") + 7),
+            "   11 left-2   task   1 - -> bidding (bidding)\n"
+            "   12 left-2   bid    task 1 by 2 utility 40.0 (own)\n"
+            "   13 left-2   bid    task 1 by 2 utility 42.5 (own)\n"
+            "   14 left-2   task   1 bidding -> awarded (awarded)\n"
+            "   14 left-2   award  task 1 to 2\n"
+            "   25 left-3   robot  killed by signal 9 (requested)\n\n")
+      << text;
+  // A process event kind each, then one window of bids and awards.
+  EXPECT_EQ(targets("/api/v1/matches/1/bids"),
+            std::vector<std::string>{"/api/v1/matches/1/bids?from=0&to=299&limit=1000&offset=0"});
+  EXPECT_EQ(targets("/api/v1/matches/1/events").size(), 4U);
+}
+
+// Issue 13: seek by event: --from-event starts at the Nth goal, kill or
+// task award; an event the match does not have is said in words (exit 3).
+TEST_F(AppTest, WatchReplayStartsAtTheEventAsked) {
+  std::string finished = kRunningMatch;
+  finished.replace(finished.find("running"), 7, "finished");
+  finished.replace(finished.find(R"("cycle":0)"), 9, R"("cycle":900)");
+  script_.responses.push_back(json_response(200, finished));
+  script_.responses.push_back(json_response(
+      200, R"({"match":1,"from":640,"to":939,"next":null,"frames":[)" + frame(640) + "]}"));
+  route_history(R"([{"id":1,"awarded_cycle":700},{"id":2,"awarded_cycle":640},{"id":3,"awarded_cycle":null}])");
+  script_.routes["/api/v1/matches/1/tasks/1"] = json_response(200, R"({"id":1,"events":[]})");
+  script_.routes["/api/v1/matches/1/tasks/2"] = json_response(200, R"({"id":2,"events":[]})");
+  script_.routes["/api/v1/matches/1/tasks/3"] = json_response(200, R"({"id":3,"events":[]})");
+  EXPECT_EQ(run({"watch", "1", "--plain", "--from-event", "award"}), ExitCode::Ok) << err_.str();
+  EXPECT_EQ(targets("/api/v1/matches/1/frames"),
+            std::vector<std::string>{"/api/v1/matches/1/frames?from=640&to=939"});
+  // The history from the window before the first frame (its last lines).
+  EXPECT_EQ(targets("/api/v1/matches/1/bids"),
+            std::vector<std::string>{"/api/v1/matches/1/bids?from=600&to=899&limit=1000&offset=0"});
+  EXPECT_NE(out_.str().find("cycle 640 (1:04)"), std::string::npos);
+
+  script_.responses.push_back(json_response(200, finished));
+  script_.routes["/api/v1/matches/1/events"] = json_response(
+      200, R"({"items":[{"cycle":300,"kind":"goal"}],"total":1})");
+  err_.str("");
+  EXPECT_EQ(run({"watch", "1", "--plain", "--from-event", "goal:2"}), ExitCode::NotFound);
+  EXPECT_EQ(err_.str(), "error: match 1 has 1 goal: there is no goal 2\n");
+  err_.str("");
+  EXPECT_EQ(run({"watch", "1", "--from-event", "corner"}), ExitCode::Usage);
+  EXPECT_NE(err_.str().find("corner is not goal, kill or award"), std::string::npos) << err_.str();
+  EXPECT_EQ(run({"watch", "1", "--from-event", "kill", "--from", "3"}), ExitCode::Usage);
 }
 
 TEST_F(AppTest, WatchOnATerminalRedrawsInPlaceInColour) {

@@ -2,6 +2,7 @@
 
 #include <deque>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +18,9 @@ class FakeTransport final : public net::Transport {
  public:
   struct Script {
     std::deque<tl::expected<net::ApiResponse, net::TransportError>> responses;
+    // Standing answers by path (the target before '?'): a request to one
+    // of them gets it every time, and takes nothing from `responses`.
+    std::map<std::string, net::ApiResponse> routes;
     std::vector<std::string> stream_messages;
     // What the stream says after its messages (a closed connection).
     net::TransportError stream_end{net::TransportError::Kind::Io, "closed by the manager", {}};
@@ -30,6 +34,10 @@ class FakeTransport final : public net::Transport {
   tl::expected<net::ApiResponse, net::TransportError> send(
       const net::ApiRequest& request) override {
     script_.requests.push_back(request);
+    if (const auto route = script_.routes.find(request.target.substr(0, request.target.find('?')));
+        route != script_.routes.end()) {
+      return route->second;
+    }
     if (script_.responses.empty()) {
       return tl::make_unexpected(
           net::TransportError{net::TransportError::Kind::Connect, "no scripted response", {}});

@@ -235,6 +235,19 @@ TEST_F(HamrctlTest, ShortMatchRunsToTheEndAndIsSummarised) {
   EXPECT_EQ(replayed.status, 0) << replayed.err;
   EXPECT_NE(replayed.out.find("cycle 200 (0:20)"), std::string::npos) << replayed.out;
   EXPECT_EQ(replayed.out.find("no field frame yet"), std::string::npos) << replayed.out;
+  // Its coordination lines come from the stored history: the robots started
+  // at cycle 0, then exited when the match ended.
+  EXPECT_NE(replayed.out.find("    0 left-1   robot  started, pid "), std::string::npos)
+      << replayed.out;
+  EXPECT_NE(replayed.out.find("robot  exited with code 0"), std::string::npos) << replayed.out;
+  // Seek by cycle; a kill the match does not have is said (exit 3).
+  const auto later = hamrctl({"watch", std::to_string(id), "--plain", "--from", "150",
+                              "--frames", "1"});
+  EXPECT_EQ(later.status, 0) << later.err;
+  EXPECT_NE(later.out.find("cycle 150 (0:15)"), std::string::npos) << later.out;
+  const auto no_kill = hamrctl({"watch", std::to_string(id), "--from-event", "kill"});
+  EXPECT_EQ(no_kill.status, 3) << no_kill.out;
+  EXPECT_EQ(no_kill.err, "error: match " + std::to_string(id) + " has 0 kills: there is no kill 1\n");
   const auto shown = hamrctl({"match", "show", std::to_string(id)});
   EXPECT_EQ(shown.status, 0) << shown.err;
   EXPECT_NE(shown.out.find("finished"), std::string::npos) << shown.out;
