@@ -303,12 +303,28 @@ describe('web console', { concurrency: false }, () => {
       .every((node) => Number(node.textContent.slice(1)) <= 200), null, { timeout: kWaitMs });
     // The task table too: the goto this test injected late is not created yet.
     await page.waitForSelector('text=No task created by cycle 200.', { timeout: kWaitMs });
+    // So do the robots and their process events: left-7 runs, nothing after cycle 200 is listed.
+    await page.waitForSelector('button[data-robot="left-7"][data-state="running"]', { timeout: kWaitMs });
+    await page.evaluate(() => { window.left7_button = document.querySelector('button[data-robot="left-7"]'); });
+    const early = await page.$$eval('.process-log li', (items) => items.map((li) => li.textContent));
+    assert.ok(early.length > 0 && early.every((line) => /^c\d+ /.test(line) && Number(line.slice(1, line.indexOf(' '))) <= 200),
+      `process events up to cycle 200 only: ${early.slice(0, 3).join(' | ')}`);
+    assert.equal(await page.$('.process-log li.robot_killed'), null, 'the kill is not listed before it happened');
     assert.ok(kills.items.length > 0, 'the test killed left-7');
     const kill = kills.items[0].cycle;
     const option = await page.waitForSelector(`#replay-event option[data-kind="kill"][value="${kill}"]`, { state: 'attached', timeout: kWaitMs });
     assert.match(await option.textContent(), /left-7 killed/);
     await page.selectOption('#replay-event', String(kill));
     await page.waitForFunction((c) => Number(document.getElementById('pitch').dataset.cycle) === c, kill, { timeout: kWaitMs });
+    // At the kill the robot list says left-7 is killed, updated in place (the same button).
+    await page.waitForSelector('button[data-robot="left-7"][data-state="killed"]', { timeout: kWaitMs });
+    assert.ok(await page.evaluate(() => window.left7_button === document.querySelector('button[data-robot="left-7"]')),
+      'the robot list is updated in place, not rebuilt');
+    await page.click('button[data-robot="left-7"]');
+    await page.waitForSelector('dl.facts[data-robot="left-7"]');
+    assert.match(await page.textContent('dl.facts[data-robot="left-7"]'), /Processkilled, killed on request/);
+    assert.equal(await page.isDisabled('#kill-robot'), true, 'no kill in a replay');
+    assert.equal(await page.isDisabled('#restart-robot'), true, 'no restart in a replay');
     await shot('replay');
     // Issue 13: the stored process events in words, never their JSON.
     const kill_line = await page.textContent('.process-log li.robot_killed');
@@ -342,8 +358,39 @@ describe('web console', { concurrency: false }, () => {
     const sent = rows.slice(1).reduce((total, row) => total + Number(row.split(',')[4]), 0);
     const messages = await api('GET', `/matches/${match.id}/messages?direction=sent&limit=1`);
     assert.equal(sent, messages.total, 'every sent message counted once');
+    // Issue 13: stamina of the picked robot against its team's band, from a sampled replay page.
+    await page.waitForSelector('#stamina-plot svg.stamina-band path.band', { timeout: kWaitMs });
+    await page.waitForSelector('#stamina-plot figcaption:has-text("left-9")', { timeout: kWaitMs });
+    const [stamina] = await Promise.all([page.waitForEvent('download', { timeout: kWaitMs }),
+      page.click('#stamina-plot button[data-save="csv"]')]);
+    const stamina_rows = fs.readFileSync(await stamina.path(), 'utf8').split('\r\n').filter((line) => line !== '');
+    assert.equal(stamina_rows[0], 'cycle,robot,stamina');
+    const left9 = stamina_rows.slice(1).filter((row) => row.split(',')[1] === 'left-9');
+    assert.ok(left9.length >= 20, `left-9's stamina sampled across the match (${left9.length} rows)`);
+    assert.ok(left9.every((row) => { const v = Number(row.split(',')[2]); return v >= 0 && v <= 8000; }), 'stamina within 0..8000');
+    // The auction timeline: a row per task with its award; its CSV lists the same award.
+    const tasks = (await api('GET', `/matches/${match.id}/tasks?limit=1000`)).items;
+    const awarded = tasks.find((t) => Number.isInteger(t.awarded_cycle));
+    assert.ok(awarded, 'the injected goto was awarded');
+    await page.waitForSelector(`#auction-plot svg.auction-timeline g.task-row[data-task="left-${awarded.id}"] path.award`,
+      { state: 'attached', timeout: kWaitMs });
+    assert.equal(await page.$$eval('#auction-plot g.task-row', (rows) => rows.length), tasks.length, 'one row per task');
+    const [timeline] = await Promise.all([page.waitForEvent('download', { timeout: kWaitMs }),
+      page.click('#auction-plot button[data-save="csv"]')]);
+    assert.equal(timeline.suggestedFilename(), `match-${match.id}-auctions.csv`);
+    const marks = fs.readFileSync(await timeline.path(), 'utf8').split('\r\n').filter((line) => line !== '');
+    assert.equal(marks[0], 'side,task,task_kind,cycle,event,robots,utility,detail');
+    assert.ok(marks.some((line) => line.startsWith(`left,${awarded.id},goto,${awarded.awarded_cycle},award,`)),
+      `the award of task ${awarded.id} at cycle ${awarded.awarded_cycle}: ${marks.slice(0, 6).join(' | ')}`);
+    assert.ok(marks.some((line) => line.startsWith(`left,${awarded.id},goto,${awarded.created_cycle},created`)), 'its creation');
+    const [timeline_svg] = await Promise.all([page.waitForEvent('download', { timeout: kWaitMs }),
+      page.click('#auction-plot button[data-save="svg"]')]);
+    assert.match(fs.readFileSync(await timeline_svg.path(), 'utf8'), /^<svg[^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"[^>]*><style>/);
     await (await page.$('#plots-title')).scrollIntoViewIfNeeded();
     await shot('history-plots');
+    await (await page.$('#auction-plot')).scrollIntoViewIfNeeded();
+    await page.screenshot({ path: path.join(opts.artifacts, 'history-auctions.png') });
+    console.log(`# screenshot of history-auctions: ${path.join(opts.artifacts, 'history-auctions.png')}`);
     assert.deepEqual(page_errors.filter((e) => !/status of 4\d\d/.test(e)), [], 'no script error on the plots');
   }));
 });

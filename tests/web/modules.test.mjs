@@ -427,6 +427,29 @@ describe('auction timeline', () => {
   });
 });
 
+describe('replayed robots', () => {
+  const events = [
+    { cycle: 0, kind: 'robot_started', data: { pid: 10 } },
+    { cycle: 100, kind: 'robot_killed', data: { code: null, signal: 9, tasks: [] } },
+    { cycle: 120, kind: 'restart_pending', data: { reason: 'waiting for a stoppage' } },
+    { cycle: 150, kind: 'robot_restarted', data: { pid: 11 } },
+    { cycle: 300, kind: 'robot_exited', data: { code: 0, signal: null } }];
+  const robot = { id: 'left-7', state: 'exited', restarts: 1, stamina: 7000, task: 3, last_cycle: 300 };
+  it('a robot is shown as it stood at the replayed cycle, from its process events', () => {
+    assert.equal(replay.robot_at({ id: 'left-7' }, events, -1).state, 'starting');
+    assert.deepEqual([replay.robot_at(robot, events, 50)].map((r) => [r.state, r.pid, r.restarts, r.stamina, r.task])[0],
+      ['running', 10, 0, undefined, null]);
+    const killed = replay.robot_at(robot, events, 130);
+    assert.deepEqual([killed.state, killed.pid, killed.killed_by_request, killed.exit, killed.restart_pending],
+      ['killed', null, true, { code: null, signal: 9, cycle: 100 }, 'waiting for a stoppage']);
+    const back = replay.robot_at(robot, events, 200);
+    assert.deepEqual([back.state, back.pid, back.restarts, back.exit, back.restart_pending, back.killed_by_request],
+      ['running', 11, 1, null, null, false]);
+    assert.deepEqual(replay.robot_at(robot, events, 300).exit, { code: 0, signal: null, cycle: 300 });
+    assert.equal(fmt.process_event('restart_pending', { reason: 'waiting for a stoppage' }), 'restart pending: waiting for a stoppage');
+  });
+});
+
 describe('replayed tasks', () => {
   const task = { id: 1, status: 'completed', final: true, created_cycle: 100, awarded_cycle: 110, ended_cycle: 200,
     assignees: [], end_reason: 'completed by 2', events: [

@@ -57,6 +57,8 @@ export function process_exit(how, exit) {
 // process_event(kind, data) describes a stored robot_* event: "started,
 // pid 4121", "exited with code 3", "killed by signal 9, held task #3".
 export function process_event(kind, data = {}) {
+  if (kind === 'restart_pending') return `restart pending${data?.reason ? `: ${data.reason}` : ''}`;
+  if (kind === 'restart_cancelled') return 'restart cancelled';
   const how = kind.replace('robot_', '');
   const parts = [kind === 'robot_exited' || kind === 'robot_killed' ? process_exit(how, data) : how];
   if (data?.pid) parts.push(`pid ${data.pid}`);

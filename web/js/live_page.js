@@ -13,7 +13,7 @@ import * as fmt from './format.js';
 import { kStatusClass } from './palette.js';
 import { Pitch } from './pitch.js';
 import { RenderLoop } from './render_loop.js';
-import { ReplayClock, ReplayFrames, kReplaySpeeds, seek_events, task_at } from './replay.js';
+import { ReplayClock, ReplayFrames, kReplaySpeeds, robot_at, seek_events, task_at } from './replay.js';
 import { MatchStream } from './stream.js';
 import { live_task_table, params_text, task_done } from './task_table.js';
 
@@ -24,7 +24,8 @@ const kPollMs = 3000;
 const kUtilityGap = 50;
 const kTerminal = new Set(['finished', 'failed', 'aborted', 'stopped']);
 const kTaskKinds = ['goto', 'guard', 'mark', 'intercept', 'defend_goal', 'pass_to'];
-const kProcessKinds = ['robot_started', 'robot_exited', 'robot_killed', 'robot_restarted'];
+const kProcessKinds = ['robot_started', 'robot_exited', 'robot_killed', 'robot_restarted', 'restart_pending',
+  'restart_cancelled'];
 const kKeep = 200;
 // The telemetry events the live view shows (the rest reach it through
 // /summary and the task messages).
@@ -56,6 +57,8 @@ export function mount(main, [id_text]) {
   const robots = new Map();
   const tasks = new Map();
   const process_events = [];
+  // Every stored process event, in cycle order (a replay shows those up to its cycle).
+  let stored_process = [];
   const timers = [];
   let match = null;
   let frame = null;
@@ -252,9 +255,18 @@ export function mount(main, [id_text]) {
     }
   }
 
+  // robot_now(id): the robot as the page shows it: its row from the API
+  // (live), or as it stood at the replayed cycle.
+  function robot_now(id) {
+    const robot = robots.get(id);
+    if (!replay) return robot;
+    return robot_at(robot || { id }, stored_process.filter((e) => e.robot === id), replay.clock.cycle);
+  }
+
   function robot_state(id) {
-    if (robots.get(id)?.restart_pending) return 'restart pending';
-    return robots.get(id)?.state || (frame?.players.some((p) => robot_key(p.side, p.unum) === id) ? 'on pitch' : 'unknown');
+    const robot = robot_now(id);
+    if (robot?.restart_pending) return 'restart pending';
+    return robot?.state || (frame?.players.some((p) => robot_key(p.side, p.unum) === id) ? 'on pitch' : 'unknown');
   }
 
   // A robot button's changing attributes and its off-the-pitch mark.
@@ -302,9 +314,11 @@ export function mount(main, [id_text]) {
 
   function held_task(id) {
     const [side, unum] = id.split('-');
-    for (const task of tasks.values()) {
+    const shown = replay ? replay.tasks.map((t) => task_at(t, replay.clock.cycle)).filter(Boolean) : tasks.values();
+    for (const task of shown) {
       if (task.side === side && !task_done(task) && (task.assignees || []).includes(Number(unum))) return task;
     }
+    if (replay) return null;
     const robot = robots.get(id);
     return robot?.task ? [...tasks.values()].find((t) => t.id === robot.task) || { id: robot.task } : null;
   }
@@ -358,12 +372,12 @@ export function mount(main, [id_text]) {
     }
     const [side, unum_text] = selected.split('-');
     const unum = Number(unum_text);
-    const robot = robots.get(selected) || {};
+    const robot = robot_now(selected) || {};
     const player = frame?.players.find((p) => p.side === side && p.unum === unum);
     const task = held_task(selected);
     const utility = log.last_utility(selected);
     const stamina = player?.stamina ?? robot.stamina;
-    const exit = robot.exit ? `${fmt.process_exit('exited', robot.exit)}${robot.exit.cycle === null || robot.exit.cycle === undefined ? '' : ` at cycle ${robot.exit.cycle}`}` : '—';
+    const exit = robot.exit ? `${fmt.process_exit(robot.state === 'killed' ? 'killed' : 'exited', robot.exit)}${robot.exit.cycle === null || robot.exit.cycle === undefined ? '' : ` at cycle ${robot.exit.cycle}`}` : '—';
     const alive = robot.state === 'running' || robot.state === 'starting';
     const values = [
       fmt.process_state(robot),
@@ -377,7 +391,7 @@ export function mount(main, [id_text]) {
     ];
     values.forEach((value, i) => set_text(robot_view.values[i], value));
     set_text(robot_view.title, `${team_name(side)} #${unum}${robot.goalie || player?.goalie ? ' (goalie)' : ''}`);
-    robot_view.kill.disabled = !alive;
+    robot_view.kill.disabled = !alive || kTerminal.has(match?.status);
     robot_view.restart.disabled = alive || Boolean(robot.restart_pending) || kTerminal.has(match?.status);
   }
 
@@ -528,6 +542,11 @@ export function mount(main, [id_text]) {
     render_tasks();
     if (selected) render_robot_panel();
     render_stats();
+    if (replay && process_cycle !== replay.clock.cycle) {
+      // The robots and their process events follow the replayed cycle.
+      render_robot_lists();
+      render_process_log();
+    }
     if (!panels_dirty) return;
     panels_dirty = false;
     const side = utility_side.value;
@@ -553,7 +572,7 @@ export function mount(main, [id_text]) {
     if (traffic) {
       replace(traffic_host, traffic_chart(traffic, { left: team_name('left'), right: team_name('right') }));
     }
-    replace(process_host, process_events.slice(0, kKeep).map((e) => el('li', { class: e.kind }, e.text)));
+    render_process_log();
     const auction_list = auction_host.querySelector('ol');
     if (auction_list) auction_list.scrollTop = auction_scroll;
     process_host.scrollTop = process_scroll;
@@ -564,6 +583,22 @@ export function mount(main, [id_text]) {
     set_text(stats_host, `frames received ${s.frames_received}, drawn ${s.frames_drawn}, superseded ${s.frames_superseded}; `
       + `animation frames ${s.animation_frames}, dropped ${s.animation_frames_dropped}; draw ${s.draw_ms_mean.toFixed(2)} ms mean, `
       + `${s.draw_ms_max.toFixed(2)} ms max; first full render ${s.first_full_render_ms === null ? '—' : fmt.ms(s.first_full_render_ms)} after page start`);
+  }
+
+  // The process events, newest first: all of them live, those up to the
+  // replayed cycle in a replay. Patched in place.
+  let process_cycle = null;
+  function render_process_log() {
+    const cycle = replay ? replay.clock.cycle : null;
+    const shown = replay ? stored_process.filter((e) => e.cycle <= cycle).slice(-kKeep).reverse().map(stored_process_line)
+      : process_events;
+    patch(process_host, shown.length ? shown.slice(0, kKeep).map((e) => el('li', { class: e.kind }, e.text))
+      : el('li', { class: 'empty' }, replay ? `No process event by cycle ${cycle}.` : 'No process event yet.'));
+    process_cycle = cycle;
+  }
+
+  function stored_process_line(e) {
+    return { kind: e.kind, text: `c${e.cycle} ${e.robot ?? ''} ${fmt.process_event(e.kind, e.data || {})}` };
   }
 
   function add_process_event(kind, text) {
@@ -655,6 +690,7 @@ export function mount(main, [id_text]) {
       replay.history_ms = now;
       load_history_until(replay.clock.cycle);
     }
+    if (settled) render_panels();
   }
 
   function show_replay_cycle() {
@@ -799,8 +835,11 @@ export function mount(main, [id_text]) {
       const events = (await Promise.all(kProcessKinds.map((kind) => latest('events', { kind })))).flat()
         .sort((a, b) => a.cycle - b.cycle);
       for (const e of events) {
-        add_process_event(e.kind, `c${e.cycle} ${e.robot ?? ''} ${fmt.process_event(e.kind, e.data || {})}`);
+        const line = stored_process_line(e);
+        add_process_event(line.kind, line.text);
       }
+      stored_process = events;
+      if (replay) render_robot_lists();
       panels_dirty = true;
     } catch (error) {
       show_error('Loading the Coordinator history', error);

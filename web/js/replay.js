@@ -135,3 +135,32 @@ export function task_at(task, cycle) {
     end_reason: null, ended_cycle: null,
     awarded_cycle: Number.isInteger(task.awarded_cycle) && task.awarded_cycle <= cycle ? task.awarded_cycle : null };
 }
+
+// robot_at(robot, events, cycle): the robot (GET …/robots item, or {id})
+// as it stood at `cycle`, from its stored process events (robot_started,
+// robot_restarted, robot_killed, robot_exited, restart_pending,
+// restart_cancelled) in cycle order: state ('starting' before any), pid,
+// restarts, exit {code, signal, cycle}, restart_pending, killed_by_request.
+// The stamina, task and last cycle of the robot's row are the match's end,
+// not the cycle's: they are left out.
+export function robot_at(robot, events, cycle) {
+  const at = { ...robot, state: 'starting', pid: null, restarts: 0, exit: null, restart_pending: null,
+    killed_by_request: false, stamina: undefined, task: null, last_cycle: null };
+  for (const e of events) {
+    if (e.cycle > cycle) break;
+    const data = e.data || {};
+    if (e.kind === 'robot_started' || e.kind === 'robot_restarted') {
+      Object.assign(at, { state: 'running', pid: data.pid ?? null, exit: null, restart_pending: null, killed_by_request: false });
+      if (e.kind === 'robot_restarted') at.restarts += 1;
+    } else if (e.kind === 'robot_killed' || e.kind === 'robot_exited') {
+      Object.assign(at, { state: e.kind === 'robot_killed' ? 'killed' : 'exited', pid: null,
+        exit: { code: data.code ?? null, signal: data.signal ?? null, cycle: e.cycle } });
+      if (e.kind === 'robot_killed') at.killed_by_request = true;
+    } else if (e.kind === 'restart_pending') {
+      at.restart_pending = data.reason ?? 'waiting for a stoppage';
+    } else if (e.kind === 'restart_cancelled') {
+      at.restart_pending = null;
+    }
+  }
+  return at;
+}
