@@ -11,6 +11,14 @@ using V = Eigen::Vector2d;
 
 constexpr double kShiftX = 0.5;
 constexpr double kShiftY = 0.25;
+// With the ball in our half the block closes up on the ball's side.
+constexpr double kDefendShiftY = 0.5;
+// With the ball within this x of our goal line's side (x < −20) the back
+// line (home x ≤ −30) stays at most this far behind the ball, so it stands
+// between the ball and the goal instead of on the goal area's edge.
+constexpr double kDeepBall = -20.0;
+constexpr double kBackLineX = -30.0;
+constexpr double kBehindBall = 6.0;
 constexpr double kMinX = -48.0;
 constexpr double kMaxY = 32.0;
 constexpr double kGoalieX = -50.0;
@@ -96,8 +104,14 @@ Eigen::Vector2d Formation::home(int unum, const Eigen::Vector2d& ball, double of
   if (unum == 1) {
     return {kGoalieX, ball.y() / 10.0};
   }
-  const double x = std::clamp(at.x() + kShiftX * ball.x(), kMinX, std::max(kMinX, offside_line - 1.0));
-  const double y = std::clamp(at.y() + kShiftY * ball.y(), -kMaxY, kMaxY);
+  double lowest = kMinX;
+  if (ball.x() < kDeepBall && at.x() <= kBackLineX) {
+    lowest = std::max(kMinX, ball.x() - kBehindBall);
+  }
+  const double x =
+      std::clamp(at.x() + kShiftX * ball.x(), lowest, std::max(lowest, offside_line - 1.0));
+  const double shift_y = ball.x() < 0.0 ? kDefendShiftY : kShiftY;
+  const double y = std::clamp(at.y() + shift_y * ball.y(), -kMaxY, kMaxY);
   return {x, y};
 }
 

@@ -18,8 +18,11 @@ std::optional<FormationKind> formation_from_string(std::string_view text);
 // A formation: a table of home positions per uniform number (1 = goalie,
 // then defenders, midfielders, forwards) for the ball on the centre spot,
 // in the team frame (we attack +x), and the ball-dependent shift that moves
-// the block with the ball: x += 0.5·ball.x, y += 0.25·ball.y, then x is
-// kept within [−48, offside_line − 1] and y within ±32. The goalie stays
+// the block with the ball: x += 0.5·ball.x, y += 0.25·ball.y (0.5·ball.y
+// with the ball in our half: the block closes up on the ball's side), then
+// x is kept within [−48, offside_line − 1] and y within ±32; with the ball
+// at x < −20 the back line (base x ≤ −30) stays no more than 6 m behind
+// the ball, between it and the goal. The goalie stays
 // 2.5 m off the goal line, y = ball.y/10. The kickoff formation does not
 // shift and keeps everyone in our half outside the centre circle. A plain
 // value.

@@ -30,7 +30,7 @@ constexpr double kPlayBias = 1.2;
 const std::set<std::string, std::less<>>& movement_names() {
   static const std::set<std::string, std::less<>> kNames = {
       "go_to",           "go_to_ball", "move_to_pos", "move_to_pos_along_line", "intercept",
-      "mark",            "task_mark",  "defend_goal_line", "search_ball"};
+      "mark",            "task_mark",  "defend_goal_line", "search_ball", "block_ball_holder"};
   return kNames;
 }
 
@@ -64,7 +64,8 @@ Sequencer::Sequencer(beh::BodyModel model)
       defend_goal_line_(set_.emplace<beh::DefendGoalLine>("defend_goal_line", model_)),
       intercept_shot_(set_.emplace<beh::InterceptScoringAttempt>("intercept_scoring_attempt", model_)),
       catch_ball_(set_.emplace<beh::CatchBall>("catch_ball", model_)),
-      tackle_(set_.emplace<beh::Tackle>("tackle", model_)) {
+      tackle_(set_.emplace<beh::Tackle>("tackle", model_)),
+      block_(set_.emplace<beh::BlockBallHolder>("block_ball_holder", model_)) {
   root_ = &set_.emplace<controller::Composite>(
       "sequencer", std::make_unique<controller::arbiters::UtilityFusion>());
   static_cast<void>(set_.set_root(*root_));
@@ -242,6 +243,7 @@ void Sequencer::add_imposed(const State& state, BehaviorSetKind kind) {
     case BehaviorSetKind::Chase:
       add(intercept_close_);
       add(intercept_);
+      add(block_);
       break;
     case BehaviorSetKind::Mark:
       add(tackle_);
@@ -300,6 +302,7 @@ void Sequencer::add_open_play(const State& state) {
   const bool presser = type == PlayType::ReclaimBall && hl.self_cycles <= hl.teammate_cycles + 3;
   if (fastest || presser) {
     add(intercept_, type == PlayType::ReclaimBall ? kPlayBias : 1.0);
+    add(block_, type == PlayType::ReclaimBall ? kPlayBias : 1.0);
   }
   if (hl.possession != Possession::Us) {
     add(tackle_, type == PlayType::ReclaimBall ? kPlayBias : 1.0);

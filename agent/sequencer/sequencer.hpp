@@ -2,6 +2,7 @@
 
 #include "agent/controller/behavior_set.hpp"
 #include "agent/controller/behaviors/align_neck_with_body.hpp"
+#include "agent/controller/behaviors/block_ball_holder.hpp"
 #include "agent/controller/behaviors/body_model.hpp"
 #include "agent/controller/behaviors/catch_ball.hpp"
 #include "agent/controller/behaviors/clear_ball.hpp"
@@ -177,6 +178,7 @@ class Sequencer {
   controller::behaviors::InterceptScoringAttempt& intercept_shot_;
   controller::behaviors::CatchBall& catch_ball_;
   controller::behaviors::Tackle& tackle_;
+  controller::behaviors::BlockBallHolder& block_;
 
   std::optional<Play> play_;
   std::optional<coordinator::Task> task_;

@@ -4,6 +4,7 @@ hamr_add_library(agent_behaviors
   SOURCES
     accelerate_ball_to_velocity.cpp
     align_neck_with_body.cpp
+    block_ball_holder.cpp
     body_model.cpp
     catch_ball.cpp
     clear_ball.cpp
@@ -16,7 +17,9 @@ hamr_add_library(agent_behaviors
     intercept.cpp
     intercept_close.cpp
     intercept_scoring_attempt.cpp
+    interception.cpp
     kick_ball_close_to_body.cpp
+    kick_planner.cpp
     kick_to.cpp
     leading_pass.cpp
     mark.cpp

@@ -1,5 +1,7 @@
 #include "agent/controller/behaviors/body_model.hpp"
 
+#include "agent/controller/behaviors/interception.hpp"
+
 #include "rcss/geometry/angles.hpp"
 
 #include <algorithm>
@@ -163,26 +165,31 @@ std::optional<InterceptPlan> BodyModel::intercept(const State& state, int horizo
   if (!state.ball.known()) {
     return std::nullopt;
   }
-  for (int n = 0; n <= horizon; ++n) {
-    const Eigen::Vector2d ball = ball_after(state, n);
-    if (cycles_to_reach(state, ball, kickable_area()) <= n) {
-      return InterceptPlan{n, ball};
-    }
+  const BallPath path(server_, state.ball.position, state.ball.velocity, horizon);
+  Chaser self;
+  self.position = state.self().position;
+  self.velocity = state.self_velocity;
+  self.body_deg = state.self_body_deg;
+  self.type = type_;
+  self.reach = kickable_area();
+  const auto cycles = first_reach_cycle(server_, self, path);
+  if (!cycles) {
+    return std::nullopt;
   }
-  return std::nullopt;
+  return InterceptPlan{*cycles, path.at(*cycles)};
 }
 
 int BodyModel::opponent_cycles_to_ball(const State& state, const Eigen::Vector2d& from,
                                        int horizon) const {
-  const auto other = rcss::params::PlayerType::from_defaults(server_);
-  for (int n = 0; n <= horizon; ++n) {
-    const Eigen::Vector2d ball = ball_after(state, n);
-    const double distance = (ball - from).norm() - other.kickable_area(server_);
-    if (distance <= 0.0 || reach_cycles(server_, other, 0.0, 0.0, distance) <= n) {
-      return n;
-    }
+  if (!state.ball.known()) {
+    return horizon + 1;
   }
-  return horizon + 1;
+  const BallPath path(server_, state.ball.position, state.ball.velocity, horizon);
+  Chaser opponent;
+  opponent.position = from;
+  opponent.type = rcss::params::PlayerType::from_defaults(server_);
+  opponent.reach = opponent.type.kickable_area(server_);
+  return first_reach_cycle(server_, opponent, path).value_or(horizon + 1);
 }
 
 std::optional<BodyCommand> BodyModel::go_to(const State& state, const Eigen::Vector2d& target,

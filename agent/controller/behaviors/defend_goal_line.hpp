@@ -4,10 +4,12 @@
 
 namespace hamr::agent::controller::behaviors {
 
-// DefendGoalLine (goalie): keeps between the ball and the goal, 1 m in
-// front of the goal line, at the ball's y scaled into the goal mouth
-// (|y| ≤ goal_width/2 − 0.5). Utility 0.45; declines for field players,
-// without the ball, or within 0.5 m of the spot.
+// DefendGoalLine (goalie): stands on the line from our goal centre to the
+// ball, narrowing the shooter's angle: 15% of the ball's distance out from
+// the goal centre, between 1 m and 5 m, at least 1 m in front of the goal
+// line and within the goal mouth (|y| ≤ goal_width/2 − 0.5). Utility 0.45;
+// declines for field players, without the ball, or within 0.5 m of the
+// spot.
 class DefendGoalLine : public SoccerBehavior {
  public:
   using SoccerBehavior::SoccerBehavior;

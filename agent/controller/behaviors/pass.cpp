@@ -1,9 +1,12 @@
 #include "agent/controller/behaviors/pass.hpp"
 
+#include "agent/controller/behaviors/interception.hpp"
+#include "agent/controller/behaviors/kick_planner.hpp"
 #include "agent/controller/behaviors/kick_to.hpp"
 #include "agent/controller/behaviors/situation.hpp"
 #include "rcss/geometry/field.hpp"
 
+#include <cmath>
 #include <utility>
 
 namespace hamr::agent::controller::behaviors {
@@ -12,6 +15,29 @@ namespace {
 
 constexpr double kMaxPass = 35.0;
 constexpr double kMinPass = 3.0;
+constexpr int kPassHorizon = 40;
+// Our receiver is credited with a slightly smaller reach than the server's
+// (its estimate and the kick carry noise).
+constexpr double kOwnReachMargin = -0.2;
+// Cycles the receiver should be ahead of every opponent for a pass to be
+// fully safe.
+constexpr int kSafeCycles = 4;
+// A pass an opponent gets to first keeps this share of its rating.
+constexpr double kContested = 0.3;
+
+// True when the ball on `path` rolls into our goal area: a miss there is
+// a goal or a corner.
+bool rolls_into_our_goal_area(const BallPath& path) {
+  namespace geo = rcss::geometry;
+  for (int k = 0; k <= path.horizon(); ++k) {
+    const Eigen::Vector2d& at = path.at(k);
+    if (at.x() < -geo::kPitchHalfLength + geo::kGoalAreaLength &&
+        std::fabs(at.y()) < geo::kGoalAreaWidth / 2.0) {
+      return true;
+    }
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -22,6 +48,9 @@ std::optional<PassChoice> Pass::choose(const State& state) const {
   if (!state.ball.known()) {
     return std::nullopt;
   }
+  const auto& server = model().server();
+  const auto mate_type = rcss::params::PlayerType::from_defaults(server);
+  const KickPlanner planner(model());
   const Eigen::Vector2d from = state.ball.position;
   const double offside = offside_line(state);
   std::optional<PassChoice> best;
@@ -38,10 +67,30 @@ std::optional<PassChoice> Pass::choose(const State& state) const {
     if (length > kMaxPass || length < kMinPass) {
       continue;
     }
-    double utility = base_utility_ + 0.25 * ramp(lane_clearance(state, from, *point), 1.0, 6.0) +
+    const Eigen::Vector2d velocity =
+        (*point - from) / length * model().first_speed(length, end_speed_);
+    const auto sequence = planner.plan(state, velocity);
+    if (!sequence) {
+      continue;
+    }
+    const int delay = sequence->steps - 1;
+    const BallPath path(server, from, sequence->final_velocity, kPassHorizon);
+    if (rolls_into_our_goal_area(path)) {
+      continue;
+    }
+    Chaser receiver = chaser_for(server, mate, state.cycle, mate_type, kOwnReachMargin, 0);
+    receiver.head_start = delay;
+    const auto received = first_reach_cycle(server, receiver, path);
+    if (!received) {
+      continue;
+    }
+    const auto taken =
+        first_opponent_cycle(server, state, path, *received + kSafeCycles, false, delay);
+    const int margin = taken ? *taken - *received : kSafeCycles + 1;
+    double utility = base_utility_ + 0.25 * ramp(margin, 0.0, kSafeCycles) +
                      0.25 * ramp(point->x() - from.x(), -10.0, 20.0);
-    if (nearest_opponent(state, *point) < (mate.position - *point).norm()) {
-      utility *= 0.5;
+    if (margin <= 0) {
+      utility *= kContested;
     }
     if (unum == preferred_) {
       utility += 0.1;

@@ -13,11 +13,17 @@ struct PassChoice {
 
 // The common part of DirectPass, LeadingPass and ThroughPass: for every
 // known team-mate within 35 m who is not offside, the subclass names the
-// point the ball should reach (receive_point) and the pass is rated
-// base + 0.25·ramp(lane, 1 m, 6 m) + 0.25·ramp(gain in x, −10 m, 20 m),
-// halved when an opponent is nearer that point than the receiver, +0.1 for
-// the Play's preferred ball handler. The best is kicked there arriving at
-// the subclass's end speed. Declines when the ball is not kickable.
+// point the ball should reach (receive_point). The ball is kicked (one or
+// two kicks, KickPlanner) to arrive there at the subclass's end speed, and
+// the pass is raced on the ball's path (first_reach_cycle): the receiver
+// (default type, reach 0.2 m short of the kickable area) against every
+// opponent (with the age of its estimate as a head start). The margin is
+// the cycles the receiver gets there before the first opponent (4 or more
+// = safe); the pass is rated base + 0.25·ramp(margin, 0, 4) + 0.25·ramp(gain
+// in x of the point, −10 m, 20 m), ×0.3 when an opponent gets
+// there first or with him, +0.1 for the Play's preferred ball handler.
+// Passes whose ball would roll into our own goal area are never made.
+// Declines when the ball is not kickable.
 class Pass : public SoccerBehavior {
  public:
   Pass(std::string name, const BodyModel& model, double base_utility, double end_speed);

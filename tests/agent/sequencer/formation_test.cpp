@@ -45,6 +45,19 @@ TEST(FormationTest, HomeShiftsWithTheBall) {
   EXPECT_DOUBLE_EQ(Formation::of(FormationKind::F244).home(7, {0, 34}, 0.0).y(), 32.0);
 }
 
+TEST(FormationTest, DefendingCloseToOurGoalTheBlockStaysBetweenBallAndGoal) {
+  const Formation& f442 = Formation::of(FormationKind::F442);
+  // Ball at (−40, −10): the back line would drop to the −48 floor, 8 m
+  // behind the ball; it stays 6 m behind it instead, and the whole block
+  // shifts half the ball's y towards it.
+  EXPECT_EQ(f442.home(3, {-40, -10}, 0.0), Eigen::Vector2d(-46, -12));
+  EXPECT_EQ(f442.home(4, {-40, -10}, 0.0), Eigen::Vector2d(-46, 2));
+  // Midfielders keep the ordinary shift in x.
+  EXPECT_EQ(f442.home(7, {-40, -10}, 0.0), Eigen::Vector2d(-37, -12));
+  // Ball at −10 (our half, not deep): only the y shift differs.
+  EXPECT_EQ(f442.home(3, {-10, 8}, 0.0), Eigen::Vector2d(-43, -3));
+}
+
 TEST(FormationTest, KickoffStaysInOurHalfOutsideTheCircle) {
   const Formation& kickoff = Formation::of(FormationKind::Kickoff);
   for (int unum = 1; unum <= 11; ++unum) {

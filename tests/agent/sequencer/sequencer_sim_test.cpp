@@ -7,6 +7,7 @@
 
 #include "rcss/geometry/angles.hpp"
 #include "sim/physics/simulator.hpp"
+#include "tests/agent/sequencer/sim_loop.hpp"
 #include "tests/sim/physics/sim_fixture.hpp"
 
 #include <algorithm>
@@ -26,70 +27,13 @@ namespace {
 
 namespace geo = rcss::geometry;
 using controller::State;
+using testing::execute;
+using testing::model_for;
+using testing::true_state;
 using sim::testing::make_test_world;
 using sim::testing::noiseless_params;
 using sim::testing::place;
 using sim::testing::RecordingListener;
-
-// What a perfect world model would tell left player `me` (the left team's
-// frame is the global one).
-State true_state(const sim::world::World& world, const sim::world::Player& me) {
-  State state;
-  state.cycle = world.time;
-  state.self_unum = me.unum;
-  state.side = me.side;
-  state.self_goalie = me.goalie;
-  state.play_mode = world.play_mode;
-  state.self_body_deg = geo::rad_to_deg(me.body);
-  state.self_neck_deg = geo::rad_to_deg(me.neck);
-  state.self_velocity = me.vel;
-  state.self_effort = me.effort;
-  for (const auto& player : world.players) {
-    if (!player.connected) {
-      continue;
-    }
-    auto& team = player.side == me.side ? state.teammates : state.opponents;
-    auto& estimate = team[static_cast<std::size_t>(player.unum - 1)];
-    estimate.position = player.pos;
-    estimate.velocity = player.vel;
-    estimate.seen_cycle = world.time;
-    estimate.stamina = player.stamina;
-  }
-  state.ball.position = world.ball.pos;
-  state.ball.velocity = world.ball.vel;
-  state.ball.seen_cycle = world.time;
-  state.high_level.situation = world.play_mode == rcss::PlayMode::FreeKickL
-                                   ? world::PlaySituation::FreeKickUs
-                                   : world::PlaySituation::PlayOn;
-  state.high_level.possession = world::Possession::Us;
-  state.high_level.fastest_teammate = me.unum;
-  return state;
-}
-
-// Executes the body command of `vote` for `player`.
-void execute(sim::physics::Simulator& sim, sim::world::Player& player, const controller::Vote& vote) {
-  if (!vote.action.body) {
-    return;
-  }
-  std::visit(
-      [&](const auto& command) {
-        using T = std::decay_t<decltype(command)>;
-        if constexpr (std::is_same_v<T, rcss::commands::Dash>) {
-          sim.dash(player, command.power, command.direction.value_or(0.0));
-        } else if constexpr (std::is_same_v<T, rcss::commands::Turn>) {
-          sim.turn(player, command.moment);
-        } else if constexpr (std::is_same_v<T, rcss::commands::Kick>) {
-          sim.kick(player, command.power, command.direction);
-        } else if constexpr (std::is_same_v<T, rcss::commands::Catch>) {
-          sim.catch_ball(player, command.direction);
-        }
-      },
-      *vote.action.body);
-}
-
-controller::behaviors::BodyModel model_for(const sim::world::World& world) {
-  return controller::behaviors::BodyModel(world.params, world.player_types.front());
-}
 
 TEST(SequencerSimTest, KickToDeliversTheBallAtItsEndSpeed) {
   auto world = make_test_world(noiseless_params());

@@ -93,7 +93,7 @@ TEST(SequencerTest, DefendingWithoutBeingFastest) {
   state.high_level.self_cycles = 5;
   static_cast<void>(sequencer.run_play(state));
   EXPECT_EQ(sequencer.candidate_names(),
-            with_always({"intercept_close", "intercept", "tackle", "mark",
+            with_always({"intercept_close", "intercept", "block_ball_holder", "tackle", "mark",
                          "intercept_scoring_attempt", "move_to_pos"}));
 }
 
@@ -149,8 +149,9 @@ TEST(SequencerTest, TheirSetPlayKeepsTheKickOffDistance) {
   state.high_level.situation = PlaySituation::FreeKickThem;
   static_cast<void>(sequencer.run_play(state));
   EXPECT_EQ(sequencer.candidate_names(), with_always({"move_to_pos", "mark"}));
-  // Home (−17 − 12.5, −7 − 1.25) is 5.5 m from the ball: pushed out to 10.15.
-  EXPECT_EQ(sequencer.home(state, 7), Eigen::Vector2d(-29.5, -8.25));
+  // Home (−17 − 12.5, −7 − 2.5: the ball is in our half) is 5.6 m from the
+  // ball: pushed out to 10.15.
+  EXPECT_EQ(sequencer.home(state, 7), Eigen::Vector2d(-29.5, -9.5));
   const auto* move = dynamic_cast<const controller::behaviors::MoveToPos*>(
       sequencer.root().candidates()[3].behavior);
   ASSERT_NE(move, nullptr);

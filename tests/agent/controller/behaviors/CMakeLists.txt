@@ -2,6 +2,7 @@ hamr_add_test(agent_behaviors_test
   SOURCES
     accelerate_ball_to_velocity_test.cpp
     align_neck_with_body_test.cpp
+    block_ball_holder_test.cpp
     body_model_test.cpp
     catch_ball_test.cpp
     clear_ball_test.cpp

@@ -14,16 +14,28 @@ using testing::put_opponent;
 using testing::put_teammate;
 namespace cmd = rcss::commands;
 
-TEST(DefendGoalLineTest, GoalieShadowsTheBallOnTheLine) {
+TEST(DefendGoalLineTest, GoalieNarrowsTheAngleOnTheLineToTheBall) {
   const BodyModel model = default_model();
   DefendGoalLine defend("defend", model);
   State state = crafted_state({-51.5, 0}, 0.0, {-30, 17});
   EXPECT_EQ(defend.gen_action(state).utility, 0.0);
   state.self_goalie = true;
-  EXPECT_NEAR(defend.spot(state).y(), 14.02 / 2.0 - 0.5, 1e-12);
-  EXPECT_DOUBLE_EQ(defend.spot(state).x(), -51.5);
+  // The ball 28.2 m out: 15% of that (4.23 m) from the goal centre towards
+  // it.
+  const Eigen::Vector2d to_ball(22.5, 17.0);
+  const Eigen::Vector2d expected = Eigen::Vector2d(-52.5, 0) + 0.15 * to_ball;
+  EXPECT_NEAR((defend.spot(state) - expected).norm(), 0.0, 1e-12);
   EXPECT_DOUBLE_EQ(defend.gen_action(state).utility, 0.45);
+  // Far away: at most 5 m out; near the corner flag: at least 1 m off the
+  // line (4.5 m towards the flag).
+  state.ball.position = {10, 0};
+  EXPECT_NEAR((defend.spot(state) - Eigen::Vector2d(-47.5, 0)).norm(), 0.0, 1e-12);
+  state.ball.position = {-52, 30};
+  EXPECT_DOUBLE_EQ(defend.spot(state).x(), -51.5);
+  EXPECT_NEAR(defend.spot(state).y(), 4.5, 1e-9);
+  // Standing there already: nothing to do.
   state.ball.position = {-30, 0};
+  state.teammates[6].position = defend.spot(state);
   EXPECT_EQ(defend.gen_action(state).utility, 0.0);
 }
 

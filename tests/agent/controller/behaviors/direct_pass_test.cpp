@@ -30,7 +30,7 @@ TEST(DirectPassTest, RatesAnOpenForwardPass) {
   State state = pass_state();
   put_teammate(state, 9, {15.5, 0});
   const Vote vote = pass.gen_action(state);
-  // 0.3 + 0.25·(open lane) + 0.25·(15 + 10)/30.
+  // 0.3 + 0.25·(no opponent near: safe by 4 cycles or more) + 0.25·(15 + 10)/30.
   EXPECT_NEAR(vote.utility, 0.3 + 0.25 + 0.25 * 25.0 / 30.0, 1e-12);
   // 15 m arriving at 1.0: first speed 1.9.
   EXPECT_NEAR(body_as<cmd::Kick>(vote).power, 1.9 / kRateAhead, 1e-9);
@@ -49,15 +49,25 @@ TEST(DirectPassTest, SkipsOffsideTeamMatesAndPrefersTheHandler) {
   EXPECT_EQ(pass.choose(state)->receiver, 10);
 }
 
-TEST(DirectPassTest, ABlockedLaneLosesItsBonus) {
+TEST(DirectPassTest, AnOpponentWhoGetsThereFirstCutsTheRating) {
   const BodyModel model = default_model();
   DirectPass pass("direct_pass", model);
   State state = pass_state();
   put_teammate(state, 9, {15.5, 0});
+  // Half-way, half a metre off the line: the ball passes within his reach
+  // long before the receiver has it.
   put_opponent(state, 5, {8, 0.5});
-  const auto choice = pass.choose(state);
+  auto choice = pass.choose(state);
   ASSERT_TRUE(choice);
-  EXPECT_NEAR(choice->utility, 0.3 + 0.25 * 25.0 / 30.0, 1e-12);
+  EXPECT_NEAR(choice->utility, 0.3 * (0.3 + 0.25 * 25.0 / 30.0), 1e-12);
+  // Behind the receiver: the receiver has the ball first, by 3 cycles (the
+  // opponent could only catch it rolling on past him): 3/4 of the safety
+  // bonus.
+  state.opponents[4].seen_cycle = -1;
+  put_opponent(state, 6, {21.5, 3});
+  choice = pass.choose(state);
+  ASSERT_TRUE(choice);
+  EXPECT_NEAR(choice->utility, 0.3 + 0.25 * 3.0 / 4.0 + 0.25 * 25.0 / 30.0, 1e-12);
 }
 
 }  // namespace

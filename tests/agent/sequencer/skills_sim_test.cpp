@@ -1,0 +1,150 @@
+#include "agent/controller/behaviors/intercept.hpp"
+#include "agent/controller/behaviors/kick_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include "rcss/geometry/angles.hpp"
+#include "sim/physics/simulator.hpp"
+#include "tests/agent/sequencer/sim_loop.hpp"
+#include "tests/sim/physics/sim_fixture.hpp"
+
+#include <cmath>
+#include <optional>
+#include <vector>
+
+// The Controller's skills checked against hamr-sim's simulation core, with
+// every noise source off: the interception cycle the model predicts is the
+// one a simulated chase gets the ball at, and a kick sequence gives the
+// ball the speed the kick planner promised.
+
+namespace hamr::agent::sequencer {
+namespace {
+
+namespace beh = controller::behaviors;
+namespace geo = rcss::geometry;
+using sim::testing::make_test_world;
+using sim::testing::noiseless_params;
+using sim::testing::place;
+using sim::testing::RecordingListener;
+using testing::execute;
+using testing::model_for;
+using testing::true_state;
+
+struct Chase {
+  Eigen::Vector2d self;
+  double body_deg;
+  Eigen::Vector2d ball;
+  Eigen::Vector2d ball_velocity;
+};
+
+// The first cycle at which the robot, running the Intercept behavior every
+// cycle, has the ball kickable; nothing within 60 cycles.
+std::optional<int> chase(const Chase& setup, int* predicted) {
+  auto world = make_test_world(noiseless_params());
+  RecordingListener listener;
+  sim::physics::Simulator sim(world, listener);
+  auto& me = place(world, rcss::Side::Left, 7, setup.self, geo::deg_to_rad(setup.body_deg));
+  world.play_mode = rcss::PlayMode::PlayOn;
+  world.ball.pos = setup.ball;
+  world.ball.vel = setup.ball_velocity;
+  const auto model = model_for(world);
+  beh::Intercept intercept("intercept", model);
+  const auto plan = model.intercept(true_state(world, me), 60);
+  *predicted = plan ? plan->cycles : -1;
+  for (int cycle = 0; cycle <= 60; ++cycle) {
+    const auto state = true_state(world, me);
+    if (model.kickable(state)) {
+      return cycle;
+    }
+    execute(sim, me, intercept.gen_action(state));
+    sim.step();
+  }
+  return std::nullopt;
+}
+
+TEST(SkillsSimTest, TheInterceptionCycleIsTheCycleASimulatedChaseGetsTheBall) {
+  const std::vector<Chase> setups = {
+      // Ball rolling across in front, facing it; then facing away.
+      {{0, 0}, 90.0, {10, -10}, {0, 1.5}},
+      {{0, 0}, -90.0, {10, -10}, {0, 1.5}},
+      // A pass coming straight at us, and one we run onto from behind.
+      {{0, 0}, 0.0, {20, 0}, {-2.0, 0}},
+      {{0, 0}, 0.0, {-3, 2}, {2.2, 0}},
+      // A slow ball far off, a ball at rest behind us.
+      {{-10, 5}, 45.0, {5, -5}, {0.5, 0.3}},
+      {{0, 0}, 0.0, {-6, 0}, {0, 0}},
+  };
+  for (const auto& setup : setups) {
+    int predicted = -1;
+    const auto actual = chase(setup, &predicted);
+    ASSERT_TRUE(actual) << "ball at " << setup.ball.transpose();
+    ASSERT_GE(predicted, 0);
+    // The model's cycle, give or take one (the chase's last dashes are cut
+    // so as not to overshoot; the model counts full ones).
+    EXPECT_NEAR(*actual, predicted, 1) << "ball at " << setup.ball.transpose();
+  }
+}
+
+// Kicks the ball with the planner's sequence for `wanted` (re-planned each
+// cycle, as the behaviors do) until the ball has left; returns the ball's
+// speed right after the last kick and the number of kicks.
+std::pair<double, int> kick_sequence(const Eigen::Vector2d& ball, const Eigen::Vector2d& wanted,
+                                     double* promised) {
+  auto world = make_test_world(noiseless_params());
+  RecordingListener listener;
+  sim::physics::Simulator sim(world, listener);
+  auto& me = place(world, rcss::Side::Left, 7, {0.0, 0.0}, 0.0);
+  world.play_mode = rcss::PlayMode::PlayOn;
+  world.ball.pos = ball;
+  const auto model = model_for(world);
+  const beh::KickPlanner planner(model);
+  *promised = planner.plan(true_state(world, me), wanted)->final_velocity.norm();
+  int kicks = 0;
+  double speed = 0.0;
+  while (kicks < 3) {
+    const auto state = true_state(world, me);
+    const auto plan = planner.plan(state, wanted);
+    if (!plan) {
+      break;
+    }
+    controller::Vote vote;
+    vote.action.body = plan->kick;
+    execute(sim, me, vote);
+    ++kicks;
+    sim.step();
+    speed = world.ball.vel.norm() / world.params.ball_decay;
+    if (plan->steps == 1) {
+      break;
+    }
+  }
+  return {speed, kicks};
+}
+
+TEST(SkillsSimTest, AKickSequenceGivesTheBallThePlannedSpeed) {
+  const auto world = make_test_world(noiseless_params());
+  const auto model = model_for(world);
+  // Ball 0.9 m behind, 2.6 m/cycle wanted straight ahead: one kick gets
+  // 1.528; two kicks, the first bringing the ball round in front, get it.
+  double promised = 0.0;
+  auto [speed, kicks] = kick_sequence({-0.9, 0.0}, {2.6, 0.0}, &promised);
+  EXPECT_EQ(kicks, 2);
+  EXPECT_NEAR(promised, 2.6, 1e-9);
+  EXPECT_NEAR(speed, 2.6, 1e-6);
+  // Ball beside the body, the fastest shot ahead: two kicks beat one.
+  std::tie(speed, kicks) = kick_sequence({0.0, 0.8}, {3.0, 0.0}, &promised);
+  EXPECT_EQ(kicks, 2);
+  EXPECT_NEAR(speed, promised, 1e-6);
+  auto world_one = make_test_world(noiseless_params());
+  auto& me = place(world_one, rcss::Side::Left, 7, {0.0, 0.0}, 0.0);
+  world_one.ball.pos = {0.0, 0.8};
+  const double one_kick =
+      beh::KickPlanner(model).plan(true_state(world_one, me), {3.0, 0.0}, 1)->final_velocity.norm();
+  EXPECT_GT(speed, one_kick + 0.2);
+  // Ball in front, an easy pass: one kick, at exactly that speed.
+  std::tie(speed, kicks) = kick_sequence({0.5, 0.0}, {1.5, 0.5}, &promised);
+  EXPECT_EQ(kicks, 1);
+  EXPECT_NEAR(speed, std::hypot(1.5, 0.5), 1e-6);
+}
+
+}  // namespace
+}  // namespace hamr::agent::sequencer
