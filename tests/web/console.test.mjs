@@ -237,6 +237,9 @@ describe('web console', { concurrency: false }, () => {
     await page.waitForSelector('table.tasks tbody tr[data-task]');
     await page.waitForSelector('#sum-title ~ dl.facts', { timeout: kWaitMs });
     await page.waitForSelector('svg.timeline', { timeout: kWaitMs });
+    // Issue 13: the events table says every kind in words (replans, plays, server lines), never JSON.
+    await page.waitForSelector('table.events tbody tr', { timeout: kWaitMs });
+    assert.doesNotMatch(await page.textContent('table.events tbody'), /[{}]/);
     await shot('history');
     const awards = await api('GET', `/matches/${match.id}/awards`, undefined);
     const [download] = await Promise.all([page.waitForEvent('download', { timeout: kWaitMs }), page.click('a[data-csv="awards"]')]);

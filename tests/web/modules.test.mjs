@@ -172,6 +172,16 @@ describe('event_text', () => {
       'goal, Reactive (0:1)');
     assert.equal(fmt.event_text({ kind: 'play_mode', data: { from: 'play_on', to: 'free_kick_l' } }), 'play on → free kick, left');
     assert.equal(fmt.event_text({ kind: 'robot_exited', data: { code: 3, signal: null } }), 'exited with code 3');
+    // Issue 13: every kind in words, never its JSON.
+    assert.equal(fmt.event_text({ kind: 'replan', data: { layer: 'sequencer', reason: 'play_type_changed' } }),
+      'replan (sequencer): play type changed');
+    assert.equal(fmt.event_text({ kind: 'play', data: { deadline: 200, formation: 'kickoff', handler: 0, type: 'KICKOFF_THEM' } }),
+      'play KICKOFF_THEM, formation kickoff, deadline 200 cycles');
+    assert.equal(fmt.event_text({ kind: 'server_started', data: { text: 'pid 5387' } }), 'server started: pid 5387');
+    assert.equal(fmt.event_text({ kind: 'match_started', data: { player_port: 31003, seed: 5 } }),
+      'match started: player port 31003, seed 5');
+    assert.equal(fmt.event_text({ kind: 'restart_cancelled', data: {} }), 'restart cancelled');
+    assert.doesNotMatch(fmt.event_text({ kind: 'new_kind', data: { a: { b: 1 }, c: null } }), /[{}"]/);
   });
 });
 

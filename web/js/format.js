@@ -68,16 +68,28 @@ export function process_event(kind, data = {}) {
 }
 
 // event_text(event, team_name) describes a stored event in words: "goal,
-// HAMR (1:0)", "play on → free kick, left", "killed by signal 9"; kinds
-// without words show their data.
+// HAMR (1:0)", "play on → free kick, left", "killed by signal 9",
+// "replan (sequencer): no play"; other kinds their fields as words
+// ("match started: player port 31003, seed 5"), never JSON.
 export function event_text(event, team_name = (side) => side) {
   const data = event.data || {};
   if (event.kind === 'goal') {
     return `goal, ${team_name(data.side)}${data.score ? ` (${data.score.left}:${data.score.right})` : ''}`;
   }
   if (event.kind === 'play_mode') return `${play_mode(data.from)} → ${play_mode(data.to)}`;
-  if (String(event.kind).startsWith('robot_')) return process_event(event.kind, data);
-  return Object.keys(data).length ? JSON.stringify(data) : event.kind;
+  if (String(event.kind).startsWith('robot_') || String(event.kind).startsWith('restart_')) return process_event(event.kind, data);
+  const kind = String(event.kind).replaceAll('_', ' ');
+  if (event.kind === 'replan') return `replan (${data.layer ?? 'a layer'}): ${String(data.reason ?? 'no reason').replaceAll('_', ' ')}`;
+  if (event.kind === 'play') {
+    return [`play ${data.type ?? '?'}`, data.formation ? `formation ${data.formation}` : '',
+      Number.isInteger(data.handler) && data.handler > 0 ? `handler #${data.handler}` : '',
+      data.deadline ? `deadline ${data.deadline} cycles` : ''].filter(Boolean).join(', ');
+  }
+  if (typeof data.text === 'string' && Object.keys(data).length === 1) return `${kind}: ${data.text}`;
+  // Any other kind: its fields as words, never JSON.
+  const value = (v) => (v === null || v === undefined ? 'none' : typeof v === 'object' ? JSON.stringify(v).replace(/[{}"]/g, '') : String(v));
+  const fields = Object.entries(data).map(([k, v]) => `${k.replaceAll('_', ' ')} ${value(v)}`);
+  return fields.length ? `${kind}: ${fields.join(', ')}` : kind;
 }
 
 // process_state(robot) describes a robot's process as GET …/robots and the
