@@ -28,6 +28,8 @@ hamr_add_library(server_app
 target_compile_definitions(hamr_server_app PRIVATE
   HAMR_DEFAULT_SIM="${PROJECT_BINARY_DIR}/sim/match/hamr-sim"
   HAMR_DEFAULT_AGENT="${PROJECT_BINARY_DIR}/agent/hamr-agent"
+  HAMR_DEFAULT_LOOPBACK_BIND="$<TARGET_FILE:hamr-loopback-bind>"
   HAMR_DEFAULT_WEB_ROOT="${PROJECT_SOURCE_DIR}/web")
 
 hamr_add_executable(hamr-manager SOURCES main.cpp DEPS hamr::server_app)
+add_dependencies(hamr-manager hamr-loopback-bind)

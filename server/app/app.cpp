@@ -68,6 +68,7 @@ int run(const AppOptions& options) {
   manager_options.data_dir = options.data_dir;
   manager_options.sim_path = options.sim_path;
   manager_options.agent_path = options.agent_path;
+  manager_options.loopback_bind = options.loopback_bind;
   manager_options.port_base = options.port_base;
   manager_options.port_blocks = options.port_blocks;
   manager_options.keep_matches = options.keep_matches;

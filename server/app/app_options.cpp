@@ -148,6 +148,7 @@ tl::expected<AppOptions, ExitRequest> parse_app_options(int argc, char** argv) {
   }
   options.sim_path = programs->sim;
   options.agent_path = programs->agent;
+  options.loopback_bind = programs->loopback_bind;
   return options;
 }
 
@@ -155,7 +156,8 @@ tl::expected<Programs, std::string> resolve_programs(const std::string& sim,
                                                      const std::string& agent) {
   Programs programs{
       absolute_path(sim.empty() ? default_path(HAMR_DEFAULT_SIM, "hamr-sim") : std::filesystem::path(sim)),
-      absolute_path(agent.empty() ? default_path(HAMR_DEFAULT_AGENT, "hamr-agent") : std::filesystem::path(agent))};
+      absolute_path(agent.empty() ? default_path(HAMR_DEFAULT_AGENT, "hamr-agent") : std::filesystem::path(agent)),
+      absolute_path(default_path(HAMR_DEFAULT_LOOPBACK_BIND, "libhamr-loopback-bind.so"))};
   for (const auto& [flag, path] : {std::pair{"--sim", programs.sim}, std::pair{"--agent", programs.agent}}) {
     if (!is_executable(path)) {
       return tl::make_unexpected(std::string(flag) + ": " + path.string() + " is not an executable program");

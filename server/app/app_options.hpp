@@ -30,6 +30,7 @@ struct AppOptions {
   std::filesystem::path data_dir;
   std::filesystem::path sim_path;
   std::filesystem::path agent_path;
+  std::filesystem::path loopback_bind;
   std::uint16_t port_base = 6000;
   int port_blocks = 32;
   std::size_t threads = 2;
@@ -58,6 +59,9 @@ struct ExitRequest {
 struct Programs {
   std::filesystem::path sim;
   std::filesystem::path agent;
+  // libhamr-loopback-bind.so, preloaded into rcssserver (the build tree's,
+  // else next to the binary); checked only when an rcssserver match starts.
+  std::filesystem::path loopback_bind;
 };
 [[nodiscard]] tl::expected<Programs, std::string> resolve_programs(const std::string& sim,
                                                                    const std::string& agent);

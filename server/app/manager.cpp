@@ -360,6 +360,7 @@ tl::expected<json, ApiError> Manager::start_match(
   match::RunnerOptions runner_options;
   runner_options.sim_path = options_.sim_path;
   runner_options.agent_path = options_.agent_path;
+  runner_options.loopback_bind = options_.loopback_bind;
   runner_options.match_dir = options_.data_dir / "matches" / std::to_string(id);
   auto runner = match::MatchRunner::create(io_, id, config, runner_options, &ports_, recorder);
   registry_.add(runner);

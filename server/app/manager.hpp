@@ -36,6 +36,8 @@ struct ManagerOptions {
   std::filesystem::path data_dir = "hamr-data";
   std::filesystem::path sim_path;
   std::filesystem::path agent_path;
+  // The loopback preload library for rcssserver (RunnerOptions::loopback_bind).
+  std::filesystem::path loopback_bind;
   std::uint16_t port_base = 6000;
   int port_blocks = 32;
   // Threads running the match runners' I/O.

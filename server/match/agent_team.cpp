@@ -435,6 +435,20 @@ void AgentTeam::kill_all() {
   }
 }
 
+std::vector<std::string> AgentTeam::end_silent_robots(int cycle) {
+  std::vector<std::string> ended;
+  for (Robot& robot : robots_) {
+    // last_cycle is the cycle of its latest telemetry line: a robot that
+    // plays reports every cycle.
+    if (robot.process && robot.process->running() && robot.seen_line &&
+        !robot.kill_requested && robot.info.last_cycle <= cycle) {
+      robot.process->kill();
+      ended.push_back(robot.info.id);
+    }
+  }
+  return ended;
+}
+
 bool AgentTeam::alive() const {
   return std::any_of(robots_.begin(), robots_.end(), [](const Robot& robot) {
     return robot.process && robot.process->running();

@@ -43,6 +43,7 @@ class AgentTeam : public TeamLauncher {
   void terminate() override;
   void kill_all() override;
   void cancel_restarts() override;
+  [[nodiscard]] std::vector<std::string> end_silent_robots(int cycle) override;
   [[nodiscard]] bool alive() const override;
 
  private:

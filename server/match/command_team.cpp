@@ -288,6 +288,8 @@ void CommandTeam::kill_all() { signal_group(SIGKILL); }
 
 void CommandTeam::cancel_restarts() {}
 
+std::vector<std::string> CommandTeam::end_silent_robots(int) { return {}; }
+
 bool CommandTeam::alive() const {
   return process_ && (process_->running() || !group_gone_);
 }

@@ -53,6 +53,7 @@ class CommandTeam : public TeamLauncher {
   void terminate() override;
   void kill_all() override;
   void cancel_restarts() override;
+  [[nodiscard]] std::vector<std::string> end_silent_robots(int cycle) override;
   [[nodiscard]] bool alive() const override;
 
   // The command's argv, cwd and environment with the match's values in.

@@ -5,11 +5,14 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdlib>
 #include <system_error>
 #include <utility>
 
 #include <boost/asio/post.hpp>
 #include <nlohmann/json.hpp>
+
+#include "server/rcssserver/rcssserver_launch.hpp"
 
 namespace hamr::server::match {
 
@@ -22,6 +25,10 @@ namespace {
 
 // How often the monitor and trainer repeat their init until answered.
 constexpr std::chrono::milliseconds kClientRetry{100};
+// rcssserver's cycles missed in a row after which the runner says a client
+// is silent (docs/rcssserver.md): one slow cycle now and then is load, three
+// in a row (3.75 s) are a client that stopped; rcssserver quits after 20.
+constexpr int kSilentClientCycles = 3;
 
 // The RobotNotFound refusal of `robot_id`.
 MatchError robot_not_found(const std::string& robot_id) {
@@ -56,6 +63,7 @@ MatchRunner::MatchRunner(Token, asio::io_context& io, long long id, MatchConfig 
       options_(std::move(options)),
       ports_(ports),
       observer_(std::move(observer)),
+      missed_cycles_(kSilentClientCycles),
       ready_timer_(strand_) {
   info_.id = id_;
   if (server_takes_seed(config_.kind)) {
@@ -202,6 +210,22 @@ tl::expected<void, std::string> MatchRunner::spawn_server() {
   // rcssserver reports on stdout (hamr-sim its banner and result): the log
   // keeps both streams.
   spec.copy_stdout_to_log = true;
+  if (config_.kind == ServerKind::Rcssserver) {
+    // docs/rcssserver.md: its configuration folder in the match folder (not
+    // ~/.rcssserver), its sockets on loopback, and its stderr read for the
+    // missed-cycle reports.
+    std::error_code missing;
+    if (options_.loopback_bind.empty() ||
+        !std::filesystem::is_regular_file(options_.loopback_bind, missing)) {
+      return tl::unexpected("cannot keep rcssserver on loopback: the preload library " +
+                            options_.loopback_bind.string() + " is not there");
+    }
+    const char* inherited = std::getenv("LD_PRELOAD");
+    spec.env = rcssserver::environment(
+        options_.match_dir, options_.loopback_bind,
+        inherited != nullptr ? std::optional<std::string_view>(inherited) : std::nullopt);
+    spec.stderr_to_stdout = true;
+  }
   auto weak = weak_from_this();
   auto process = Process::spawn(
       strand_, std::move(spec),
@@ -225,6 +249,10 @@ tl::expected<void, std::string> MatchRunner::spawn_server() {
 }
 
 void MatchRunner::on_server_line(std::string_view line) {
+  if (config_.kind == ServerKind::Rcssserver) {
+    on_rcssserver_line(line);
+    return;
+  }
   if (config_.kind == ServerKind::Embedded && !monitor_ &&
       line.find("players on port ") != std::string_view::npos) {
     server_ready();
@@ -414,12 +442,51 @@ void MatchRunner::on_server_exit(const ExitStatus& status) {
       // SIGTERM (and SIGKILL after the grace).
       terminate_robots();
       finish(MatchStatus::Finished);
+    } else if (rcssserver_gave_up_) {
+      fail("rcssserver quit before time_over: it waited 1.25 s in each of 20 cycles in a row "
+           "for a silent client (" + describe_exit(status.code, status.signal) + ")");
     } else {
       fail("the server ended before time_over (" + describe_exit(status.code, status.signal) +
            ")");
     }
   }
   check_done();
+}
+
+void MatchRunner::on_rcssserver_line(std::string_view line) {
+  const rcssserver::ReportLine report = rcssserver::read_report_line(line);
+  switch (report.kind) {
+    case rcssserver::ReportLine::Kind::MissedCycle:
+      if (missed_cycles_.missed(report.cycle)) {
+        // A robot of ours that stopped answering is ended (as a dead one
+        // costs rcssserver nothing: its closed socket disables the player),
+        // so the match goes on at full speed instead of rcssserver quitting.
+        std::string ended;
+        for (TeamLauncher* team : {left_.get(), right_.get()}) {
+          for (const std::string& id : team->end_silent_robots(missed_cycles_.first())) {
+            ended += (ended.empty() ? "" : ", ") + id;
+          }
+        }
+        log("clients_silent",
+            "rcssserver waited 1.25 s for a (done) in cycles " +
+                std::to_string(missed_cycles_.first()) + " to " +
+                std::to_string(missed_cycles_.last()) + " (synch mode): " +
+                (ended.empty() ? "no robot of ours is silent; rcssserver quits after 20 such "
+                                 "cycles in a row"
+                               : "killed the silent " + ended));
+      }
+      break;
+    case rcssserver::ReportLine::Kind::GaveUpWaiting:
+      rcssserver_gave_up_ = true;
+      break;
+    case rcssserver::ReportLine::Kind::RandomSeed:
+      // It takes no seed (the match has none): the one it chose is kept in
+      // the event log, for whoever compares runs.
+      log("server_seed", "rcssserver chose its own random seed " + std::to_string(report.seed));
+      break;
+    case rcssserver::ReportLine::Kind::Other:
+      break;
+  }
 }
 
 void MatchRunner::terminate_robots() {

@@ -21,6 +21,7 @@
 #include "server/match/monitor_client.hpp"
 #include "server/match/team_launcher.hpp"
 #include "server/match/trainer_client.hpp"
+#include "server/rcssserver/rcssserver_report.hpp"
 #include "server/supervisor/port_pool.hpp"
 #include "server/supervisor/process.hpp"
 
@@ -39,6 +40,10 @@ struct RunnerOptions {
   // SIGTERM -> SIGKILL grace for stop() and for robots left after the
   // server ended.
   std::chrono::milliseconds grace{2000};
+  // libhamr-loopback-bind.so, preloaded into an rcssserver so that it
+  // answers on loopback only (docs/rcssserver.md). An rcssserver match
+  // fails to start when it is not there.
+  std::filesystem::path loopback_bind;
 };
 
 // One match's life on the io_context: leases ports, starts the server
@@ -146,6 +151,9 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   void set_status(MatchStatus status);
   void check_done();
   std::vector<std::string> server_argv() const;
+  // One line of an rcssserver's stdout or stderr (docs/rcssserver.md):
+  // missed cycles, giving up on silent clients, its seed.
+  void on_rcssserver_line(std::string_view line);
   TeamLauncher& launcher(rcss::Side side) const;
   // The launcher of robot `robot_id` while the match takes commands;
   // RobotNotFound for an unknown id, NotRunning once over() holds.
@@ -204,6 +212,10 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   std::optional<rcss::Side> starting_side_;
   bool time_over_seen_ = false;
   bool result_seen_ = false;
+  // rcssserver's missed cycles in a row, and whether it said it quits
+  // because clients were silent.
+  rcssserver::MissedCycleRun missed_cycles_;
+  bool rcssserver_gave_up_ = false;
   bool stop_requested_ = false;
   // The last frame's play mode was play_on (reconnects are refused).
   bool play_on_ = false;

@@ -139,6 +139,13 @@ class TeamLauncher {
   virtual void kill_all() = 0;
   // Drops every restart that has not started (the match ends).
   virtual void cancel_restarts() = 0;
+  // The server has waited in vain for someone's (done) since `cycle`
+  // (rcssserver in synch mode: 1.25 s a cycle, docs/rcssserver.md): ends the
+  // side's robots that have said nothing after that cycle, a hung process,
+  // and returns their ids. AgentTeam: SIGKILL, recorded as killed but not on
+  // request; CommandTeam: none (it cannot tell which of its players is
+  // silent, nor end one alone).
+  [[nodiscard]] virtual std::vector<std::string> end_silent_robots(int cycle) = 0;
   // Some process of the side still runs.
   [[nodiscard]] virtual bool alive() const = 0;
 };

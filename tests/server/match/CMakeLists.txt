@@ -42,5 +42,6 @@ target_compile_definitions(server_match_runner_test PRIVATE
   HAMR_SIM_PATH="$<TARGET_FILE:hamr-sim>"
   HAMR_AGENT_PATH="$<TARGET_FILE:hamr-agent>"
   HAMR_TEST_TEAM_PATH="$<TARGET_FILE:hamr-test-team>"
-  HAMR_TEST_TEAM_START="${PROJECT_SOURCE_DIR}/tests/support/test_team_start.sh")
-add_dependencies(server_match_runner_test hamr-sim hamr-agent hamr-test-team)
+  HAMR_TEST_TEAM_START="${PROJECT_SOURCE_DIR}/tests/support/test_team_start.sh"
+  HAMR_LOOPBACK_BIND_PATH="$<TARGET_FILE:hamr-loopback-bind>")
+add_dependencies(server_match_runner_test hamr-sim hamr-agent hamr-test-team hamr-loopback-bind)

@@ -107,7 +107,7 @@ class RunnerTest : public ::testing::Test {
              std::optional<TeamConfig> right = std::nullopt) {
     MatchConfig config;
     config.kind = kind;
-    config.binary = HAMR_SIM_PATH;
+    config.binary = rcssserver_binary_;
     config.half_time = half_time;
     config.seed = 11;
     config.left.players = players;
@@ -121,6 +121,7 @@ class RunnerTest : public ::testing::Test {
     config.options["server::synch_timeout_ms"] = "500";
     config.options.insert(options.begin(), options.end());
     RunnerOptions runner_options{HAMR_SIM_PATH, HAMR_AGENT_PATH, dir_, 20s, 2s};
+    runner_options.loopback_bind = HAMR_LOOPBACK_BIND_PATH;
     runner_ = MatchRunner::create(io_, 1, config, runner_options, pool_.get(), recorder_);
     auto started = runner_->start();
     ASSERT_TRUE(started) << started.error().message;
@@ -157,6 +158,18 @@ class RunnerTest : public ::testing::Test {
   boost::asio::io_context io_;
   std::unique_ptr<supervisor::PortPool> pool_;
   fs::path dir_;
+  // The program a match of kind rcssserver runs (write_fake_rcssserver).
+  std::string rcssserver_binary_ = HAMR_SIM_PATH;
+
+  // Makes the rcssserver of the next start() a shell script in the match
+  // folder that runs `body` (rcssserver's behaviour, scripted).
+  void write_fake_rcssserver(const std::string& body) {
+    fs::create_directories(dir_);
+    const fs::path script = dir_ / "fake-rcssserver.sh";
+    std::ofstream(script) << "#!/bin/sh\n" << body << "\n";
+    fs::permissions(script, fs::perms::owner_all);
+    rcssserver_binary_ = script.string();
+  }
   std::shared_ptr<Recorder> recorder_ = std::make_shared<Recorder>();
   std::shared_ptr<MatchRunner> runner_;
 };
@@ -254,6 +267,44 @@ TEST_F(RunnerTest, AnRcssserverBinaryPlaysWithoutASeedAndLogsItsStdout) {
   EXPECT_NE(server_log.find("Score: "), std::string::npos) << server_log;
   // No hamr::seed went to it: the banner names a seed it drew itself.
   EXPECT_EQ(server_log.find(", seed 11\n"), std::string::npos) << server_log;
+  expect_no_process_left();
+}
+
+TEST_F(RunnerTest, AnRcssserverGetsItsOwnConfigurationFolderAndTheLoopbackLibrary) {
+  // It would write ~/.rcssserver (or "~/" in its working directory when
+  // USER is unset), and it binds 0.0.0.0 (docs/rcssserver.md).
+  write_fake_rcssserver("env > server-env.txt\nexec '" HAMR_SIM_PATH "' \"$@\"");
+  start(2, 1, {}, ServerKind::Rcssserver);
+  ASSERT_TRUE(run_until_status(MatchStatus::Finished)) << runner_->info().error.value_or("");
+  ASSERT_TRUE(run_until_done());
+  std::ifstream env_file(dir_ / "server-env.txt");
+  const std::string env(std::istreambuf_iterator<char>(env_file), {});
+  EXPECT_NE(env.find("RCSS_CONF_DIR=" + (dir_ / "rcssserver-conf").string() + "\n"),
+            std::string::npos)
+      << env;
+  EXPECT_NE(env.find("LD_PRELOAD=" HAMR_LOOPBACK_BIND_PATH), std::string::npos) << env;
+  expect_no_process_left();
+}
+
+TEST_F(RunnerTest, AnRcssserverThatGivesUpOnASilentClientFailsTheMatchSayingSo) {
+  // rcssserver's own words on stderr, as it writes them when a client stops
+  // answering in synch mode (20 cycles of 1.25 s, here three and the end).
+  write_fake_rcssserver(
+      "echo 'Simulator Random Seed: 1798093572'\n"
+      "for cycle in 325 326 327; do echo \"Someone missed a cycle at $cycle\" >&2; done\n"
+      "echo 'Waiting too long for clients! Exiting' >&2");
+  start(2, 1, {}, ServerKind::Rcssserver);
+  ASSERT_TRUE(run_until_status(MatchStatus::Failed));
+  ASSERT_TRUE(run_until_done());
+  EXPECT_NE(runner_->info().error.value_or("").find("silent client"), std::string::npos)
+      << runner_->info().error.value_or("");
+  std::map<std::string, std::string> logs(recorder_->logs.begin(), recorder_->logs.end());
+  EXPECT_EQ(logs["server_seed"], "rcssserver chose its own random seed 1798093572");
+  // No robot had joined: none of ours was the silent one.
+  EXPECT_NE(logs["clients_silent"].find("cycles 325 to 327"), std::string::npos)
+      << logs["clients_silent"];
+  EXPECT_NE(logs["clients_silent"].find("no robot of ours is silent"), std::string::npos)
+      << logs["clients_silent"];
   expect_no_process_left();
 }
 
