@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
@@ -58,6 +59,20 @@ ExperimentCommands::ExperimentCommands(CLI::App& app) {
                    "html (a self-contained page with the tables and histograms)")
       ->check(CLI::IsMember({"table", "json", "csv", "html"}))
       ->capture_default_str();
+
+  import_ = experiment_->add_subcommand(
+      "import",
+      "Merge shard result bundles (hamr-manager run-shard --out DIR) into the manager's history");
+  import_
+      ->add_option("bundles", v_.bundles,
+                   "Bundle directories, as the manager's machine sees them (relative paths are "
+                   "taken from here)")
+      ->required();
+  into_ = import_
+              ->add_option("--experiment", v_.into,
+                           "The experiment to merge into (default: the newest of the bundles' "
+                           "plan, else a new one)")
+              ->check(CLI::Range(1LL, 9223372036854775807LL));
 }
 
 bool ExperimentCommands::parsed() const { return experiment_->parsed(); }
@@ -107,6 +122,20 @@ tl::expected<void, std::string> ExperimentCommands::fill(Invocation& invocation)
   } else if (stop_->parsed()) {
     request = {"POST", one + "/stop", std::nullopt};
     options.action = ExperimentOptions::Action::Stopping;
+  } else if (import_->parsed()) {
+    nlohmann::json paths = nlohmann::json::array();
+    for (const auto& bundle : v_.bundles) {
+      std::error_code error;
+      const auto absolute = std::filesystem::absolute(bundle, error);
+      paths.push_back((error ? std::filesystem::path(bundle) : absolute.lexically_normal())
+                          .string());
+    }
+    nlohmann::json body = {{"bundles", std::move(paths)}};
+    if (into_->count() > 0) {
+      body["experiment"] = v_.into;
+    }
+    request = {"POST", fmt::format("{}/import", kExperiments), body.dump()};
+    options.action = ExperimentOptions::Action::Imported;
   } else if (report_->parsed()) {
     if (v_.format == "csv" || v_.format == "html") {
       request = {"GET", fmt::format("{}/report.{}", one, v_.format), std::nullopt};

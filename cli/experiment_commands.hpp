@@ -2,6 +2,7 @@
 
 #include <string>
 #include <tl/expected.hpp>
+#include <vector>
 
 #include "cli/invocation.hpp"
 
@@ -18,6 +19,7 @@ namespace hamr::cli {
 //   experiment list [--limit N] [--offset N]
 //   experiment show ID | stop ID
 //   experiment report ID [--format table|json|csv|html]
+//   experiment import BUNDLE... [--experiment ID]
 // The constructor registers them on hamrctl's CLI::App (whose parse writes
 // into this object, so it must outlive the parse and stays where it was
 // built); fill() turns the one given into the Invocation. Ranges are the
@@ -41,6 +43,8 @@ class ExperimentCommands {
     long long seed = 0, id = 0;
     bool wait = false;
     std::string format = "table";
+    std::vector<std::string> bundles;
+    long long into = 0;
   };
   Values v_;
   CLI::App* experiment_ = nullptr;
@@ -49,6 +53,8 @@ class ExperimentCommands {
   CLI::App* show_ = nullptr;
   CLI::App* stop_ = nullptr;
   CLI::App* report_ = nullptr;
+  CLI::App* import_ = nullptr;
+  CLI::Option* into_ = nullptr;
   CLI::Option* plan_ = nullptr;
   CLI::Option* plan_file_ = nullptr;
   CLI::Option* games_ = nullptr;

@@ -182,6 +182,9 @@ ExitCode show_experiment(const Invocation& invocation, net::Transport& transport
       case ExperimentOptions::Action::Report:
         console.out << render::experiment_report(body);
         break;
+      case ExperimentOptions::Action::Imported:
+        console.out << render::experiment_imported(body);
+        break;
     }
   }
   if (options.action != ExperimentOptions::Action::Created || !options.wait) {

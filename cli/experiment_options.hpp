@@ -14,6 +14,8 @@ struct ExperimentOptions {
     Stopping,
     // `report --format table`: the statistics beside the thesis' figures.
     Report,
+    // `import BUNDLE...`: what each bundle brought.
+    Imported,
   };
   Action action = Action::Details;
   bool wait = false;

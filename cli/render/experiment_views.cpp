@@ -99,6 +99,26 @@ std::string experiment_created(const nlohmann::json& experiment) {
                      field(experiment, "seed"));
 }
 
+std::string experiment_imported(const nlohmann::json& result) {
+  std::string text;
+  const auto& bundles = member(result, "bundles");
+  if (bundles.is_array()) {
+    for (const auto& bundle : bundles) {
+      text += fmt::format("shard {} of {}: {} games imported, {} already there, {} not played ({})\n",
+                          field(bundle, "shard"), field(bundle, "of"), field(bundle, "imported"),
+                          field(bundle, "already"), field(bundle, "unplayed"),
+                          field(bundle, "path"));
+    }
+  }
+  const auto& experiment = member(result, "experiment");
+  const bool created = result.contains("created") && result["created"].is_boolean() &&
+                       result["created"].get<bool>();
+  text += fmt::format("experiment {} {} {}{}: {}\n", field(experiment, "id"),
+                      field(experiment, "name"), field(experiment, "status"),
+                      created ? " (new)" : "", progress_counts(member(experiment, "progress")));
+  return text;
+}
+
 std::string experiment_stopping(const nlohmann::json& experiment) {
   return fmt::format("experiment {}: {} ({})\n", field(experiment, "id"),
                      field(experiment, "status"), progress_counts(member(experiment, "progress")));

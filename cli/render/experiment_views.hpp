@@ -15,6 +15,10 @@ namespace hamr::cli::render {
 [[nodiscard]] std::string experiment_created(const nlohmann::json& experiment);
 // After `experiment stop`: "experiment 3: stopped (4 of 30 games done, …)".
 [[nodiscard]] std::string experiment_stopping(const nlohmann::json& experiment);
+// After `experiment import`: one line per bundle ("shard 0 of 4: 3 games
+// imported, 0 already there, 0 not played (/data/shard-0)"), then the
+// experiment's state ("experiment 5 small finished: 12 of 12 games done").
+[[nodiscard]] std::string experiment_imported(const nlohmann::json& result);
 // `experiment list`: one row per experiment, or "no experiments".
 [[nodiscard]] std::string experiment_list(const nlohmann::json& list);
 // `experiment show`: the experiment's fields, then one row per game.

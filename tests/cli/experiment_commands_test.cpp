@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -106,6 +107,25 @@ TEST(ExperimentCommandLine, ListShowStopReport) {
             std::string::npos);
   EXPECT_NE(experiment_usage({"experiment", "show", "0"}).find("experiment"), std::string::npos);
   EXPECT_NE(experiment_usage({"experiment"}).find("subcommand"), std::string::npos);
+}
+
+TEST(ExperimentCommandLine, ImportPostsTheBundlesAsAbsolutePaths) {
+  const auto into = experiment_invocation(
+      {"experiment", "import", "/data/shard-0", "/data/shard-1", "--experiment", "5"});
+  EXPECT_EQ(into.request.method, "POST");
+  EXPECT_EQ(into.request.target, "/api/v1/experiments/import");
+  EXPECT_EQ(json::parse(*into.request.body),
+            json({{"bundles", {"/data/shard-0", "/data/shard-1"}}, {"experiment", 5}}));
+  EXPECT_EQ(into.view, View::Experiment);
+  EXPECT_EQ(into.experiment.action, ExperimentOptions::Action::Imported);
+  // A relative path is taken from where hamrctl runs.
+  const auto here = experiment_invocation({"experiment", "import", "bundles/./shard-0"});
+  EXPECT_EQ(json::parse(*here.request.body),
+            json({{"bundles", {(std::filesystem::current_path() / "bundles/shard-0").string()}}}));
+  EXPECT_NE(experiment_usage({"experiment", "import"}).find("bundles"), std::string::npos);
+  EXPECT_NE(experiment_usage({"experiment", "import", "/b", "--experiment", "0"})
+                .find("--experiment"),
+            std::string::npos);
 }
 
 TEST(ExperimentCommandLine, PlanFileIsReadIntoTheBodyBesideTheOverrides) {

@@ -141,6 +141,23 @@ TEST(ExperimentViews, ProgressLineHasBarCountsAndEta) {
   EXPECT_EQ(progress_line(done, 0, 4), "[####] 4 of 4 games done, 0 running, 0 pending, ETA 0s");
 }
 
+TEST(ExperimentViews, ImportSaysWhatEachBundleBrought) {
+  const json result = {
+      {"created", true},
+      {"bundles",
+       {{{"path", "/data/shard-0"}, {"shard", 0}, {"of", 2}, {"games", 3}, {"imported", 3},
+         {"already", 0}, {"unplayed", 0}},
+        {{"path", "/data/shard-1"}, {"shard", 1}, {"of", 2}, {"games", 3}, {"imported", 1},
+         {"already", 1}, {"unplayed", 1}}}},
+      {"experiment",
+       {{"id", 5}, {"name", "small"}, {"status", "stopped"},
+        {"progress", {{"games", 6}, {"pending", 1}, {"finished", 5}}}}}};
+  EXPECT_EQ(experiment_imported(result),
+            "shard 0 of 2: 3 games imported, 0 already there, 0 not played (/data/shard-0)\n"
+            "shard 1 of 2: 1 games imported, 1 already there, 1 not played (/data/shard-1)\n"
+            "experiment 5 small stopped (new): 5 of 6 games done, 0 running, 1 pending\n");
+}
+
 TEST(ExperimentViews, ListCreatedStoppingAndDetails) {
   json experiment = two_arm_report()["experiment"];
   experiment["seed"] = 7;

@@ -37,3 +37,15 @@ target_compile_definitions(server_app_experiment_test PRIVATE
   HAMR_SIM_PATH="$<TARGET_FILE:hamr-sim>"
   HAMR_AGENT_PATH="$<TARGET_FILE:hamr-agent>")
 add_dependencies(server_app_experiment_test hamr-manager hamr-sim hamr-agent)
+
+# Shards on real processes: two hamr-manager run-shard bundles imported by a
+# real hamr-manager (small 3-v-3 synchronous games).
+hamr_add_test(server_app_shard_test
+  SOURCES shard_test.cpp
+  DEPS hamr::test_support hamr::test_http nlohmann_json::nlohmann_json
+  LABELS integration)
+target_compile_definitions(server_app_shard_test PRIVATE
+  HAMR_MANAGER_PATH="$<TARGET_FILE:hamr-manager>"
+  HAMR_SIM_PATH="$<TARGET_FILE:hamr-sim>"
+  HAMR_AGENT_PATH="$<TARGET_FILE:hamr-agent>")
+add_dependencies(server_app_shard_test hamr-manager hamr-sim hamr-agent)
