@@ -254,6 +254,10 @@ tl::expected<RobotInfo, MatchError> CommandTeam::kill_robot(const std::string& r
             std::string(robot->kill_requested ? "being killed" : to_string(robot->info.state)) +
             ")"});
   }
+  if (!host_.server_disconnects_players()) {
+    return tl::unexpected(external(
+        "on rcssserver, which has no disconnect_player, its players cannot be killed one by one"));
+  }
   robot->kill_requested = true;
   host_.disconnect_player(team_.name, robot->info.unum);
   return robot->info;

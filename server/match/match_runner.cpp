@@ -728,8 +728,15 @@ void MatchRunner::log(std::string kind, std::string text) {
   }
 }
 
+bool MatchRunner::server_disconnects_players() const {
+  // An external server may be either; the command is tried.
+  return config_.kind != ServerKind::Rcssserver;
+}
+
 void MatchRunner::disconnect_player(const std::string& team, int unum) {
-  if (trainer_) {
+  // rcssserver would answer (error unknown_command): a killed hamr-agent
+  // leaves through its closed socket instead.
+  if (trainer_ && server_disconnects_players()) {
     trainer_->disconnect_player(team, unum);
   }
 }

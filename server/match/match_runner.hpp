@@ -185,6 +185,7 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   void telemetry(const std::string& robot_id, std::string_view line) override;
   void log(std::string kind, std::string text) override;
   void disconnect_player(const std::string& team, int unum) override;
+  bool server_disconnects_players() const override;
   void processes_changed() override;
 
   // Observer calls, posted to the strand so they never run under mutex_.

@@ -87,8 +87,13 @@ class TeamHost {
   virtual void telemetry(const std::string& robot_id, std::string_view line) = 0;
   // A runner event for the event log (on_log).
   virtual void log(std::string kind, std::string text) = 0;
-  // `(disconnect_player TEAM UNUM)` to the server's trainer port.
+  // `(disconnect_player TEAM UNUM)` to the server's trainer port; nothing
+  // for a server that has no such command (server_disconnects_players).
   virtual void disconnect_player(const std::string& team, int unum) = 0;
+  // Whether the trainer can take a player off: hamr-sim can; rcssserver
+  // has no disconnect_player (docs/rcssserver.md), so only a player whose
+  // own process ends leaves its pitch.
+  virtual bool server_disconnects_players() const = 0;
   // A process of the side ended: the runner checks whether the match ended.
   virtual void processes_changed() = 0;
 };

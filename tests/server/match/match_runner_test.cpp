@@ -589,6 +589,30 @@ TEST_F(RunnerTest, PlaysAgainstAnExternalTeamKnownFromItsFrames) {
   expect_no_process_left();
 }
 
+TEST_F(RunnerTest, OnRcssserverAnExternalTeamsPlayerCannotBeKilledAlone) {
+  // rcssserver has no disconnect_player (it answers unknown_command), and
+  // the team's players are one command's: the kill is refused, not lost
+  // (hamr-sim stands in for rcssserver here).
+  start(2, 1, {}, ServerKind::Rcssserver, std::nullopt, external_team(1));
+  ASSERT_TRUE(run_until_status(MatchStatus::Running)) << runner_->info().error.value_or("");
+  const auto kill = runner_->kill_robot("right-1");
+  ASSERT_FALSE(kill);
+  EXPECT_EQ(kill.error().code, MatchError::Code::ExternalTeam);
+  EXPECT_NE(kill.error().message.find("no disconnect_player"), std::string::npos)
+      << kill.error().message;
+  EXPECT_EQ(runner_->robot("right-1")->state, RobotState::Running);
+  // A hamr-agent robot is still killed: its process, not the trainer.
+  ASSERT_TRUE(runner_->kill_robot("left-1"));
+  ASSERT_TRUE(run_until_status(MatchStatus::Finished)) << runner_->info().error.value_or("");
+  ASSERT_TRUE(run_until_done());
+  EXPECT_EQ(runner_->robot("left-1")->state, RobotState::Killed);
+  // No disconnect_player went to the server: no unknown_command answer.
+  for (const auto& [kind, text] : recorder_->logs) {
+    EXPECT_EQ(text.find("disconnect"), std::string::npos) << kind << ": " << text;
+  }
+  expect_no_process_left();
+}
+
 TEST_F(RunnerTest, AnExternalTeamWhoseCommandDoesNotExistFailsTheMatch) {
   TeamConfig missing = external_team(2);
   missing.command->argv = {"/nonexistent/start.sh", "-t", "{team}"};
