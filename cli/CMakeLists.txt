@@ -22,8 +22,10 @@ hamr_add_library(cli
     render/text.cpp
     render/thesis_chapter5.cpp
     watch/field_renderer.cpp
+    watch/replay_control.cpp
     watch/replay_history.cpp
     watch/replay_source.cpp
+    watch/terminal_keys.cpp
     watch/watch_screen.cpp
   DEPS hamr::rcss_geometry CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt Boost::boost
        Threads::Threads)

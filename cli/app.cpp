@@ -17,8 +17,10 @@
 #include "cli/render/match_views.hpp"
 #include "cli/render/robot_views.hpp"
 #include "cli/render/task_views.hpp"
+#include "cli/watch/replay_control.hpp"
 #include "cli/watch/replay_history.hpp"
 #include "cli/watch/replay_source.hpp"
+#include "cli/watch/terminal_keys.hpp"
 #include "cli/watch/watch_screen.hpp"
 
 namespace hamr::cli {
@@ -347,7 +349,8 @@ ExitCode App::watch(const Invocation& invocation, net::Transport& transport,
   };
   if (screen.final()) {
     if (match_json.value("cycle", 0) > 0) {
-      return replay(invocation, transport, screen, std::function<void()>(draw));
+      return replay(invocation, transport, screen, std::function<void()>(draw),
+                    match_json.value("cycle", 0));
     }
     if (!json_lines) {
       draw();
@@ -399,17 +402,12 @@ ExitCode App::watch(const Invocation& invocation, net::Transport& transport,
   }
 }
 
-tl::expected<int, ExitCode> App::event_cycle(const Invocation& invocation,
-                                             net::Transport& transport) {
-  const auto& options = invocation.watch;
-  const auto colon = options.from_event.find(':');
-  const std::string kind = options.from_event.substr(0, colon);
-  const int nth = colon == std::string::npos ? 1 : std::stoi(options.from_event.substr(colon + 1));
+tl::expected<std::vector<int>, ExitCode> App::event_cycles(const std::string& kind, int match,
+                                                           net::Transport& transport) {
   const std::string target =
-      kind == "award"
-          ? fmt::format("/api/v1/matches/{}/tasks?limit=1000", options.match)
-          : fmt::format("/api/v1/matches/{}/events?kind={}&limit=1000", options.match,
-                        kind == "goal" ? "goal" : "robot_killed");
+      kind == "award" ? fmt::format("/api/v1/matches/{}/tasks?limit=1000", match)
+                      : fmt::format("/api/v1/matches/{}/events?kind={}&limit=1000", match,
+                                    kind == "goal" ? "goal" : "robot_killed");
   auto response = transport.send({"GET", target, std::nullopt});
   if (!response) {
     err_ << format_transport_error(response.error());
@@ -420,26 +418,38 @@ tl::expected<int, ExitCode> App::event_cycle(const Invocation& invocation,
     return tl::make_unexpected(exit_code_for_status(response->status));
   }
   const auto body = json::parse(response->body, nullptr, false);
+  const char* key = kind == "award" ? "awarded_cycle" : "cycle";
   std::vector<int> cycles;
   for (const auto& item : body.is_object() ? body.value("items", json::array()) : json::array()) {
-    const auto& cycle = item.contains(kind == "award" ? "awarded_cycle" : "cycle")
-                            ? item[kind == "award" ? "awarded_cycle" : "cycle"]
-                            : json();
-    if (cycle.is_number_integer()) {
-      cycles.push_back(cycle.get<int>());
+    if (item.contains(key) && item[key].is_number_integer()) {
+      cycles.push_back(item[key].get<int>());
     }
   }
   std::sort(cycles.begin(), cycles.end());
-  if (cycles.size() < static_cast<std::size_t>(nth)) {
+  return cycles;
+}
+
+tl::expected<int, ExitCode> App::event_cycle(const Invocation& invocation,
+                                             net::Transport& transport) {
+  const auto& options = invocation.watch;
+  const auto colon = options.from_event.find(':');
+  const std::string kind = options.from_event.substr(0, colon);
+  const int nth = colon == std::string::npos ? 1 : std::stoi(options.from_event.substr(colon + 1));
+  auto cycles = event_cycles(kind, options.match, transport);
+  if (!cycles) {
+    return tl::make_unexpected(cycles.error());
+  }
+  if (cycles->size() < static_cast<std::size_t>(nth)) {
     err_ << fmt::format("error: match {} has {} {}{}: there is no {} {}\n", options.match,
-                        cycles.size(), kind, cycles.size() == 1 ? "" : "s", kind, nth);
+                        cycles->size(), kind, cycles->size() == 1 ? "" : "s", kind, nth);
     return tl::make_unexpected(ExitCode::NotFound);
   }
-  return cycles[static_cast<std::size_t>(nth - 1)];
+  return (*cycles)[static_cast<std::size_t>(nth - 1)];
 }
 
 ExitCode App::replay(const Invocation& invocation, net::Transport& transport,
-                     watch::WatchScreen& screen, const std::function<void()>& draw) {
+                     watch::WatchScreen& screen, const std::function<void()>& draw,
+                     int last_cycle) {
   const auto& options = invocation.watch;
   const bool json_lines = invocation.globals.json;
   int from = options.from;
@@ -450,9 +460,6 @@ ExitCode App::replay(const Invocation& invocation, net::Transport& transport,
     }
     from = *cycle;
   }
-  // Frame k is due (cycle_k - first cycle) / (10 * speed) seconds after the first.
-  const auto per_cycle = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::milliseconds(100)) / options.speed;
   const auto fail = [this](const watch::ReplayError& error) {
     if (const auto* answer = std::get_if<net::ApiResponse>(&error)) {
       err_ << format_api_error(*answer);
@@ -462,35 +469,131 @@ ExitCode App::replay(const Invocation& invocation, net::Transport& transport,
     err_ << format_transport_error(failure);
     return exit_code_for(failure);
   };
-  watch::ReplaySource source(transport, options.match, from);
-  // The coordination lines (not with --json, which prints the frames only).
-  std::optional<watch::ReplayHistory> history;
-  if (!json_lines) {
-    history.emplace(transport, options.match, from);
-    if (auto loaded = history->load(); !loaded) {
-      return fail(loaded.error());
+  // On a terminal, drawn in place: keys pause, speed up and seek.
+  std::unique_ptr<watch::KeyReader> keys;
+  std::optional<watch::ReplayControl> control;
+  if (!json_lines && !options.plain && hooks_.out_is_terminal && hooks_.open_keys) {
+    std::vector<int> events;
+    for (const char* kind : {"goal", "kill", "award"}) {
+      auto cycles = event_cycles(kind, options.match, transport);
+      if (!cycles) {
+        return cycles.error();
+      }
+      events.insert(events.end(), cycles->begin(), cycles->end());
+    }
+    keys = hooks_.open_keys();
+    if (keys) {
+      control.emplace(options.speed, std::move(events), last_cycle);
     }
   }
+  const watch::WatchScreen initial = screen;
+  std::optional<watch::ReplaySource> source;
+  // The coordination lines (not with --json, which prints the frames only).
+  std::optional<watch::ReplayHistory> history;
+  // Frame k is due (cycle_k - first cycle) / (10 * speed) seconds after the first.
   std::optional<std::chrono::steady_clock::time_point> start;
-  std::optional<std::chrono::steady_clock::time_point> last_draw;
   int first_cycle = 0;
+  int shown_cycle = from;
+  const auto per_cycle = [&] {
+    return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+               std::chrono::milliseconds(100)) /
+           (control ? control->speed() : options.speed);
+  };
+  const auto open_at = [&](int cycle) -> tl::expected<void, watch::ReplayError> {
+    source.emplace(transport, options.match, cycle);
+    screen = initial;
+    start.reset();
+    shown_cycle = cycle;
+    if (json_lines) {
+      return {};
+    }
+    history.emplace(transport, options.match, cycle);
+    return history->load();
+  };
+  const auto redraw = [&] {
+    if (control) {
+      screen.set_footer(control->status_line());
+    }
+    draw();
+  };
+  // While paused or before a frame is due: the keys. Returns the command
+  // that ends the wait (None: the frame is due).
+  const auto wait_keys = [&](std::optional<std::chrono::steady_clock::time_point> due) {
+    using Kind = watch::ReplayControl::Command::Kind;
+    for (;;) {
+      const auto now = hooks_.clock();
+      if (control->playing() && due && now >= *due) {
+        return watch::ReplayControl::Command{};
+      }
+      const auto key = keys->wait(control->playing() && due ? *due - now : kRedrawInterval);
+      if (!key) {
+        continue;
+      }
+      const auto command = control->key(*key, shown_cycle);
+      if (command.kind == Kind::Changed) {
+        // Paced from now at the new speed (or from the resume).
+        start = hooks_.clock();
+        first_cycle = shown_cycle;
+        redraw();
+        if (due && control->playing()) {
+          return watch::ReplayControl::Command{Kind::Changed, 0};
+        }
+      } else if (command.kind != Kind::None) {
+        return command;
+      }
+    }
+  };
+  if (auto opened = open_at(from); !opened) {
+    return fail(opened.error());
+  }
+  std::optional<std::chrono::steady_clock::time_point> last_draw;
   int frames = 0;
   for (;;) {
-    auto next = source.next();
+    auto next = source->next();
     if (!next) {
       return fail(next.error());
     }
     if (!*next) {
-      break;
+      if (!control) {
+        break;
+      }
+      // The end: paused on the last frame until a seek or quit.
+      control->ended();
+      redraw();
+      const auto command = wait_keys(std::nullopt);
+      if (command.kind == watch::ReplayControl::Command::Kind::Quit) {
+        return ExitCode::Ok;
+      }
+      if (auto opened = open_at(command.cycle); !opened) {
+        return fail(opened.error());
+      }
+      continue;
     }
     const auto& message = **next;
     const int cycle = message.value("cycle", 0);
     if (!start) {
       start = hooks_.clock();
       first_cycle = cycle;
-    } else if (const auto wait = *start + per_cycle * (cycle - first_cycle) - hooks_.clock();
-               wait > std::chrono::steady_clock::duration::zero()) {
-      hooks_.sleep(wait);
+    } else {
+      const auto due = *start + per_cycle() * (cycle - first_cycle);
+      if (control) {
+        auto command = wait_keys(due);
+        while (command.kind == watch::ReplayControl::Command::Kind::Changed) {
+          command = wait_keys(*start + per_cycle() * (cycle - first_cycle));
+        }
+        if (command.kind == watch::ReplayControl::Command::Kind::Quit) {
+          return ExitCode::Ok;
+        }
+        if (command.kind == watch::ReplayControl::Command::Kind::Seek) {
+          if (auto opened = open_at(command.cycle); !opened) {
+            return fail(opened.error());
+          }
+          continue;
+        }
+      } else if (const auto wait = due - hooks_.clock();
+                 wait > std::chrono::steady_clock::duration::zero()) {
+        hooks_.sleep(wait);
+      }
     }
     if (history) {
       auto lines = history->until(cycle);
@@ -504,12 +607,13 @@ ExitCode App::replay(const Invocation& invocation, net::Transport& transport,
     if (screen.apply(message) != watch::WatchScreen::Update::Frame) {
       continue;
     }
+    shown_cycle = cycle;
     ++frames;
     if (json_lines) {
       print_raw(out_, message.dump());
       out_.flush();
     } else if (const auto now = hooks_.clock(); !last_draw || now - *last_draw >= kRedrawInterval) {
-      draw();
+      redraw();
       last_draw = now;
     }
     if (options.frames > 0 && frames >= options.frames) {
@@ -517,7 +621,7 @@ ExitCode App::replay(const Invocation& invocation, net::Transport& transport,
     }
   }
   if (!json_lines) {
-    draw();
+    redraw();
   }
   return ExitCode::Ok;
 }

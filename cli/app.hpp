@@ -20,6 +20,7 @@
 namespace hamr::cli {
 
 namespace watch {
+class KeyReader;
 class WatchScreen;
 }  // namespace watch
 
@@ -49,6 +50,9 @@ class App {
     // token is given and the URL is loopback (main: ./data/hamr-token,
     // scripts/run's when run from the repository).
     std::vector<std::string> local_token_files;
+    // The keys of the terminal, for a replay drawn in place (main: stdin
+    // when it is a terminal); empty or null: a replay just plays.
+    std::function<std::unique_ptr<watch::KeyReader>()> open_keys;
   };
 
   // Shortest time between two watch redraws (at most 10 a second).
@@ -74,8 +78,16 @@ class App {
   // --speed times 10 cycles a second from --from or --from-event's cycle,
   // with the coordination lines of the stored history up to each frame,
   // drawn as the live view draws them.
+  // On a terminal drawn in place, keys play, pause, change the speed and
+  // seek (watch::ReplayControl); `last_cycle` is the match's.
   [[nodiscard]] ExitCode replay(const Invocation& invocation, net::Transport& transport,
-                                watch::WatchScreen& screen, const std::function<void()>& draw);
+                                watch::WatchScreen& screen, const std::function<void()>& draw,
+                                int last_cycle);
+  // The cycles of a match's goals, kills or task awards ("goal", "kill",
+  // "award"), in order, or the exit status after printing why not.
+  [[nodiscard]] tl::expected<std::vector<int>, ExitCode> event_cycles(const std::string& kind,
+                                                                      int match,
+                                                                      net::Transport& transport);
   // The cycle --from-event KIND[:N] names (the Nth goal, kill or task
   // award of the match), or the exit status after printing why not.
   [[nodiscard]] tl::expected<int, ExitCode> event_cycle(const Invocation& invocation,

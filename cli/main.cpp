@@ -8,6 +8,7 @@
 
 #include "cli/app.hpp"
 #include "cli/net/http_transport.hpp"
+#include "cli/watch/terminal_keys.hpp"
 
 int main(int argc, char** argv) {
   using namespace hamr::cli;
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   };
   hooks.environment = process_environment;
   hooks.out_is_terminal = isatty(STDOUT_FILENO) == 1;
+  hooks.open_keys = watch::open_terminal_keys;
   // scripts/run keeps its database, and so the token, in data/ of the
   // repository, where hamrctl is usually run from. Only the working
   // directory is searched, so what hamrctl sends does not depend on where

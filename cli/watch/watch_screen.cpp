@@ -181,6 +181,9 @@ std::string WatchScreen::render(bool color) const {
   for (const auto& line : log_) {
     out += line + '\n';
   }
+  if (!footer_.empty()) {
+    out += footer_ + '\n';
+  }
   return out;
 }
 

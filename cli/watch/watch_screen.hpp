@@ -46,6 +46,10 @@ class WatchScreen {
   // legend and the coordination lines; every line ends with '\n'.
   [[nodiscard]] std::string render(bool color) const;
 
+  // A last line under the coordination lines (an interactive replay's
+  // keys); empty for none.
+  void set_footer(std::string footer) { footer_ = std::move(footer); }
+
  private:
   // Appends a coordination line unless it repeats the last; true if added.
   bool log(std::string line);
@@ -66,6 +70,7 @@ class WatchScreen {
   // their bid every cycle, and only changes are worth a line.
   std::map<std::tuple<std::string, int, int>, double> last_bid_;
   FieldRenderer field_;
+  std::string footer_;
 };
 
 // True for the statuses after which a match changes no more.

@@ -19,6 +19,7 @@ hamr_add_test(cli_test
     render/task_views_test.cpp
     render/text_test.cpp
     watch/field_renderer_test.cpp
+    watch/replay_control_test.cpp
     watch/watch_screen_test.cpp
   DEPS hamr::cli nlohmann_json::nlohmann_json)
 

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli/watch/terminal_keys.hpp"
 #include "tests/cli/fake_terminal.hpp"
 #include "tests/cli/fake_transport.hpp"
 
@@ -76,6 +77,11 @@ class AppTest : public ::testing::Test {
       return it == environment_.end() ? std::nullopt : std::optional<std::string>(it->second);
     };
     hooks.out_is_terminal = terminal_;
+    if (keys_) {
+      hooks.open_keys = [this]() -> std::unique_ptr<watch::KeyReader> {
+        return std::make_unique<ScriptedKeys>(*this);
+      };
+    }
     hooks.local_token_files = local_token_files_;
     hooks.clock = [this] {
       const auto now = now_;
@@ -90,6 +96,34 @@ class AppTest : public ::testing::Test {
     return app.run(args);
   }
 
+  // Keys pressed during a replay: each at the time given (the test's clock).
+  struct Press {
+    std::chrono::milliseconds at;
+    char key;
+  };
+  // Answers wait() from presses_ on the test's clock.
+  class ScriptedKeys final : public watch::KeyReader {
+   public:
+    explicit ScriptedKeys(AppTest& test) : test_(test) {}
+    std::optional<char> wait(std::chrono::steady_clock::duration timeout) override {
+      const auto until = test_.now_ + timeout;
+      if (!test_.presses_.empty() &&
+          std::chrono::steady_clock::time_point{} + test_.presses_.front().at <= until) {
+        const auto press = test_.presses_.front();
+        test_.presses_.erase(test_.presses_.begin());
+        test_.now_ = std::max(test_.now_, std::chrono::steady_clock::time_point{} + press.at);
+        return press.key;
+      }
+      test_.now_ = until;
+      return std::nullopt;
+    }
+
+   private:
+    AppTest& test_;
+  };
+
+  bool keys_ = false;
+  std::vector<Press> presses_;
   FakeTransport::Script script_;
   std::map<std::string, std::string> environment_;
   bool terminal_ = false;
@@ -534,6 +568,44 @@ TEST_F(AppTest, WatchReplayStartsAtTheEventAsked) {
   EXPECT_EQ(run({"watch", "1", "--from-event", "corner"}), ExitCode::Usage);
   EXPECT_NE(err_.str().find("corner is not goal, kill or award"), std::string::npos) << err_.str();
   EXPECT_EQ(run({"watch", "1", "--from-event", "kill", "--from", "3"}), ExitCode::Usage);
+}
+
+// Issue 13: on a terminal the replay takes keys: space pauses, s speeds
+// up, ] jumps to the next event (here the kill at cycle 250), q quits.
+TEST_F(AppTest, WatchReplayOnATerminalPausesSpeedsUpSeeksAndQuitsByKey) {
+  terminal_ = true;
+  keys_ = true;
+  std::string finished = kRunningMatch;
+  finished.replace(finished.find("running"), 7, "finished");
+  finished.replace(finished.find(R"("cycle":0)"), 9, R"("cycle":400)");
+  script_.responses.push_back(json_response(200, finished));
+  route_history();
+  script_.routes["/api/v1/matches/1/events"] = json_response(
+      200, R"({"items":[{"cycle":250,"kind":"robot_killed","robot":"left-2","data":{"signal":9}}],"total":1})");
+  std::string page = R"({"match":1,"from":0,"to":299,"next":null,"frames":[)";
+  for (int cycle = 0; cycle < 10; ++cycle) page += frame(cycle) + ",";
+  page.back() = ']';
+  script_.responses.push_back(json_response(200, page + "}"));
+  script_.responses.push_back(json_response(
+      200, R"({"match":1,"from":250,"to":549,"next":null,"frames":[)" + frame(250) + "," + frame(251) + "]}"));
+  using std::chrono::milliseconds;
+  // Cycle 1 is due at 100 ms: a pause at 150 ms holds cycle 2 until the
+  // play at 1150 ms; then 4x (25 ms a cycle); then the next event.
+  presses_ = {{milliseconds(150), ' '}, {milliseconds(1150), ' '}, {milliseconds(1160), 's'},
+              {milliseconds(1200), ']'}, {milliseconds(5000), 'q'}};
+  EXPECT_EQ(run({"watch", "1"}), ExitCode::Ok) << err_.str();
+  const auto text = out_.str();
+  EXPECT_NE(text.find("replay: paused at 1x  space play"), std::string::npos) << text;
+  EXPECT_NE(text.find("replay: playing at 4x  space pause"), std::string::npos) << text;
+  // Seeking to the kill reads frames from its cycle, and the screen shows it.
+  EXPECT_EQ(targets("/api/v1/matches/1/frames"),
+            (std::vector<std::string>{"/api/v1/matches/1/frames?from=0&to=299",
+                                      "/api/v1/matches/1/frames?from=250&to=549"}));
+  EXPECT_NE(text.find("cycle 251 (0:25)"), std::string::npos) << text;
+  EXPECT_EQ(text.find("cycle 9 (0:00)"), std::string::npos) << "the seek left cycles 4..9 unplayed";
+  // At the end it waits, paused, until q.
+  EXPECT_NE(text.rfind("replay: paused at 4x"), std::string::npos);
+  EXPECT_TRUE(presses_.empty());
 }
 
 TEST_F(AppTest, WatchOnATerminalRedrawsInPlaceInColour) {
