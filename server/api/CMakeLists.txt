@@ -21,6 +21,7 @@ hamr_add_library(server_api
     list_query.cpp
     match_request.cpp
     task_request.cpp
+    team_catalog.cpp
     handlers/game_log_handlers.cpp
     handlers/experiment_handlers.cpp
     handlers/health_handlers.cpp

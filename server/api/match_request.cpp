@@ -15,6 +15,7 @@
 
 #include "agent/sequencer/formation.hpp"
 #include "server/api/field_reader.hpp"
+#include "server/match/command_placeholders.hpp"
 #include "agent/telemetry/control_message.hpp"
 #include "rcss/params/path_params.hpp"
 
@@ -62,13 +63,6 @@ bool valid_option_key(std::string_view key) {
   return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
   });
-}
-
-bool is_executable_file(const std::string& path) {
-  struct stat info {};
-  // access() alone says yes to root for files without any execute bit.
-  return ::stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode) &&
-         (info.st_mode & (S_IXUSR | S_IXGRP | S_IXOTH)) != 0 && ::access(path.c_str(), X_OK) == 0;
 }
 
 // The program `binary` names, as the runner will exec it: absolute. The
@@ -170,14 +164,8 @@ void parse_server(FieldReader& body, match::MatchConfig& server, std::vector<Fie
   }
 }
 
-void parse_team(FieldReader& body, std::string_view side, match::TeamConfig& team,
-                std::vector<FieldError>& errors) {
-  const json* object = body.object(side);
-  if (object == nullptr) {
-    return;
-  }
-  FieldReader reader(*object, std::string(side), errors);
-  reader.reject_unknown({"name", "architecture", "players", "options"});
+// The name and players fields every kind of team object has.
+void parse_name_and_players(FieldReader& reader, match::TeamConfig& team) {
   if (auto name = reader.string("name")) {
     if (valid_team_name(*name)) {
       team.name = *name;
@@ -185,15 +173,131 @@ void parse_team(FieldReader& body, std::string_view side, match::TeamConfig& tea
       reader.fail("name", std::string(kTeamNameRule));
     }
   }
+  if (auto players = reader.integer("players", 1, 11)) {
+    team.players = static_cast<int>(*players);
+  }
+}
+
+// A string of a command spec: no braces but the placeholders'.
+bool check_placeholders(FieldReader& reader, const std::string& field, const std::string& text) {
+  if (const auto unknown = match::unknown_placeholder(text)) {
+    reader.fail(field, fmt::format("{} is not a placeholder (use {{host}} {{port}} {{coach_port}} "
+                                   "{{olcoach_port}} {{team}} {{log_dir}})",
+                                   *unknown));
+    return false;
+  }
+  return true;
+}
+
+// An environment variable's name: [A-Za-z_][A-Za-z0-9_]*.
+bool valid_env_name(std::string_view name) {
+  return !name.empty() && !(name.front() >= '0' && name.front() <= '9') &&
+         std::all_of(name.begin(), name.end(), [](char c) {
+           return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+                  c == '_';
+         });
+}
+
+void parse_command_team(FieldReader& reader, match::TeamConfig& team) {
+  reader.reject_unknown({"kind", "name", "players", "argv", "cwd", "env", "registered_as"});
+  parse_name_and_players(reader, team);
+  match::TeamCommand command;
+  if (!reader.has("argv")) {
+    reader.fail("argv", "required: the command that starts the team, e.g. "
+                        "[\"/opt/helios/start.sh\", \"-h\", \"{host}\", \"-p\", \"{port}\", "
+                        "\"-t\", \"{team}\"]");
+  } else if (const json* argv = reader.array("argv")) {
+    bool ok = !argv->empty();
+    for (std::size_t i = 0; i < argv->size(); ++i) {
+      const json& arg = (*argv)[i];
+      const std::string field = fmt::format("argv[{}]", i);
+      if (!arg.is_string()) {
+        reader.fail(field, fmt::format("must be a string, not {}", arg.type_name()));
+        ok = false;
+        continue;
+      }
+      ok = check_placeholders(reader, field, arg.get<std::string>()) && ok;
+      command.argv.push_back(arg.get<std::string>());
+    }
+    if (argv->empty()) {
+      reader.fail("argv", "must name the program at least");
+    } else if (ok && !command.argv.front().starts_with("/")) {
+      reader.fail("argv[0]",
+                  "must be an absolute path (the command runs in the match folder and no PATH "
+                  "is searched)");
+      ok = false;
+    }
+    if (!ok) {
+      command.argv.clear();
+    }
+  }
+  if (auto cwd = reader.string("cwd")) {
+    if (check_placeholders(reader, "cwd", *cwd)) {
+      if (cwd->starts_with("/") || cwd->starts_with("{log_dir}")) {
+        command.cwd = *cwd;
+      } else {
+        reader.fail("cwd", "must be an absolute path");
+      }
+    }
+  }
+  if (const json* env = reader.object("env")) {
+    for (const auto& [name, value] : env->items()) {
+      const std::string field = fmt::format("env.{}", name);
+      if (!valid_env_name(name)) {
+        reader.fail(field, "must be a name of [A-Za-z0-9_] not starting with a digit");
+      } else if (!value.is_string()) {
+        reader.fail(field, fmt::format("must be a string, not {}", value.type_name()));
+      } else if (check_placeholders(reader, field, value.get<std::string>())) {
+        command.env.emplace(name, value.get<std::string>());
+      }
+    }
+  }
+  if (auto registered = reader.string("registered_as")) {
+    command.registered_as = *registered;
+  }
+  team.command = std::move(command);
+  team.formation.reset();
+  team.comm_layers.reset();
+}
+
+// {"team": NAME, "name"?, "players"?}: the catalog's entry.
+void parse_named_team(FieldReader& reader, const TeamCatalog& teams, match::TeamConfig& team) {
+  reader.reject_unknown({"team", "name", "players"});
+  const auto name = reader.string("team");
+  if (!name) {
+    return;
+  }
+  const match::TeamConfig* registered = teams.find(*name);
+  if (registered == nullptr) {
+    const auto known = teams.names();
+    std::string list;
+    for (const auto& one : known) {
+      list += (list.empty() ? "" : ", ") + one;
+    }
+    reader.fail("team", known.empty()
+                            ? fmt::format("no team {} (the manager was started without --teams)",
+                                          *name)
+                            : fmt::format("no team {} in the teams file (it has {})", *name, list));
+    return;
+  }
+  team = *registered;
+  if (team.command && team.command->registered_as.empty()) {
+    team.command->registered_as = *name;
+  }
+  parse_name_and_players(reader, team);
+}
+
+void parse_agent_team(FieldReader& reader, match::TeamConfig& team,
+                      std::vector<FieldError>& errors) {
+  reader.reject_unknown({"kind", "name", "architecture", "players", "options"});
+  parse_name_and_players(reader, team);
+  team.command.reset();
   if (auto architecture = reader.string("architecture")) {
     if (auto parsed = match::architecture_from_string(*architecture)) {
       team.architecture = *parsed;
     } else {
       reader.fail("architecture", "must be one of " + architectures::joined_names());
     }
-  }
-  if (auto players = reader.integer("players", 1, 11)) {
-    team.players = static_cast<int>(*players);
   }
   const json* options = reader.object("options");
   if (options == nullptr) {
@@ -233,7 +337,48 @@ void parse_team(FieldReader& body, std::string_view side, match::TeamConfig& tea
   }
 }
 
-json team_json(const match::TeamConfig& team) {
+}  // namespace
+
+void parse_team_object(const json& object, const std::string& prefix, const TeamCatalog& teams,
+                       match::TeamConfig& team, std::vector<FieldError>& errors) {
+  if (!object.is_object()) {
+    errors.push_back({prefix, fmt::format("must be an object, not {}", object.type_name())});
+    return;
+  }
+  FieldReader reader(object, prefix, errors);
+  if (reader.has("team")) {
+    parse_named_team(reader, teams, team);
+    return;
+  }
+  const auto kind = reader.string("kind");
+  if (kind && *kind == "command") {
+    parse_command_team(reader, team);
+  } else if (!kind || *kind == "agents") {
+    parse_agent_team(reader, team, errors);
+  } else {
+    reader.fail("kind", "must be agents (hamr-agent robots) or command (an external team)");
+  }
+}
+
+json team_to_json(const match::TeamConfig& team) {
+  if (team.command) {
+    json env = json::object();
+    for (const auto& [name, value] : team.command->env) {
+      env[name] = value;
+    }
+    json object = {{"kind", "command"},
+                   {"name", team.name},
+                   {"players", team.players},
+                   {"argv", team.command->argv},
+                   {"env", std::move(env)}};
+    if (!team.command->cwd.empty()) {
+      object["cwd"] = team.command->cwd;
+    }
+    if (!team.command->registered_as.empty()) {
+      object["registered_as"] = team.command->registered_as;
+    }
+    return object;
+  }
   json options = json::object();
   if (team.formation) {
     options["formation"] = *team.formation;
@@ -246,8 +391,6 @@ json team_json(const match::TeamConfig& team) {
           {"players", team.players},
           {"options", std::move(options)}};
 }
-
-}  // namespace
 
 json config_to_json(const match::MatchConfig& config) {
   json options = json::object();
@@ -269,12 +412,13 @@ json config_to_json(const match::MatchConfig& config) {
     server["port"] = config.port;
   }
   return {{"server", std::move(server)},
-          {"left", team_json(config.left)},
-          {"right", team_json(config.right)}};
+          {"left", team_to_json(config.left)},
+          {"right", team_to_json(config.right)}};
 }
 
 tl::expected<match::MatchConfig, ApiError> parse_match_request(const json& body,
-                                                               std::uint32_t default_seed) {
+                                                               std::uint32_t default_seed,
+                                                               const TeamCatalog& teams) {
   if (!body.is_object()) {
     return tl::make_unexpected(
         ApiError::invalid({{"body", fmt::format("must be an object, not {}", body.type_name())}}));
@@ -285,8 +429,13 @@ tl::expected<match::MatchConfig, ApiError> parse_match_request(const json& body,
   match::MatchConfig request;
   request.seed = default_seed;
   parse_server(reader, request, errors);
-  parse_team(reader, "left", request.left, errors);
-  parse_team(reader, "right", request.right, errors);
+  const std::array<std::pair<const char*, match::TeamConfig*>, 2> sides{
+      {{"left", &request.left}, {"right", &request.right}}};
+  for (const auto& [side, team] : sides) {
+    if (const json* object = reader.object(side)) {
+      parse_team_object(*object, side, teams, *team, errors);
+    }
+  }
   if (request.left.name == request.right.name) {
     errors.push_back({"right.name", "must differ from left.name"});
   }

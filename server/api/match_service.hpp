@@ -12,6 +12,7 @@
 #include "server/api/experiment_service.hpp"
 #include "server/api/list_query.hpp"
 #include "server/api/task_request.hpp"
+#include "server/api/team_catalog.hpp"
 #include "server/match/match_config.hpp"
 #include "server/net/handler.hpp"
 #include "server/store/queries.hpp"
@@ -41,6 +42,9 @@ class MatchService {
 
   // A seed for a match whose body names none.
   [[nodiscard]] virtual std::uint32_t choose_seed() = 0;
+  // The named teams a match request may name ({"team": NAME}): the
+  // manager's teams file; none by default.
+  [[nodiscard]] virtual const TeamCatalog& teams() const { return TeamCatalog::none(); }
   // Records and starts a match; the match object (status starting), or
   // server.busy when no port block is free.
   [[nodiscard]] virtual tl::expected<nlohmann::json, ApiError> create_match(

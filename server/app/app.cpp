@@ -73,6 +73,7 @@ int run(const AppOptions& options) {
   manager_options.port_blocks = options.port_blocks;
   manager_options.keep_matches = options.keep_matches;
   manager_options.keep_days = options.keep_days;
+  manager_options.teams = options.teams;
   auto manager = Manager::open(manager_options, hub);
   if (!manager) {
     std::fprintf(stderr, "hamr-manager: %s\n", manager.error().c_str());

@@ -88,6 +88,7 @@ tl::expected<AppOptions, ExitRequest> parse_app_options(int argc, char** argv) {
   std::string data_dir;
   std::string sim;
   std::string agent;
+  std::string teams_file;
   cli.add_option("--listen", listen, "HOST:PORT to serve HTTP on (port 0: any free port)")
       ->capture_default_str();
   cli.add_option("--db", options.db_path, "SQLite database file")->capture_default_str();
@@ -103,6 +104,9 @@ tl::expected<AppOptions, ExitRequest> parse_app_options(int argc, char** argv) {
   cli.add_option("--data-dir", data_dir, "match files (default <db dir>/hamr-data)");
   cli.add_option("--sim", sim, "hamr-sim binary");
   cli.add_option("--agent", agent, "hamr-agent binary");
+  cli.add_option("--teams", teams_file,
+                 "JSON file of named teams (name -> team spec, e.g. an external team's command) "
+                 "that matches and experiments may name; see docs/opponents.md");
   cli.add_option("--port-base", options.port_base, "first UDP port leased to matches")
       ->capture_default_str();
   cli.add_option("--port-blocks", options.port_blocks, "blocks of three UDP ports to lease")
@@ -122,6 +126,14 @@ tl::expected<AppOptions, ExitRequest> parse_app_options(int argc, char** argv) {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     return tl::make_unexpected(ExitRequest{cli.exit(error)});
+  }
+  if (!teams_file.empty()) {
+    auto teams = api::load_team_catalog(teams_file);
+    if (!teams) {
+      std::fprintf(stderr, "--teams: %s\n", teams.error().c_str());
+      return tl::make_unexpected(ExitRequest{2});
+    }
+    options.teams = std::move(*teams);
   }
   const auto endpoint = parse_listen(listen);
   if (!endpoint) {

@@ -8,6 +8,8 @@
 
 #include <tl/expected.hpp>
 
+#include "server/api/team_catalog.hpp"
+
 namespace hamr::server::app {
 
 // hamr-manager's command line (the contract's options), parsed and with
@@ -37,6 +39,8 @@ struct AppOptions {
   // Retention (--keep-matches N, --keep-days D; ManagerOptions).
   std::optional<int> keep_matches;
   std::optional<int> keep_days;
+  // The named teams of --teams FILE (docs/opponents.md).
+  api::TeamCatalog teams;
 };
 
 // What parsing decided when it did not produce options: the exit code

@@ -166,6 +166,7 @@ tl::expected<std::unique_ptr<Manager>, std::string> Manager::open(ManagerOptions
   experiment_options.default_parallel =
       std::max(1, static_cast<int>(std::thread::hardware_concurrency() / 2));
   experiment_options.matches_dir = matches_dir;
+  experiment_options.teams = &manager->options_.teams;
   manager->experiments_ = std::make_unique<experiment::Experiments>(
       *manager, *manager->writer_, hub, std::move(*experiment_queries), experiment_options);
   auto resumed = manager->experiments_->resume();

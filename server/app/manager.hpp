@@ -49,6 +49,8 @@ struct ManagerOptions {
   // matches are kept until deleted.
   std::optional<int> keep_matches;
   std::optional<int> keep_days;
+  // The named teams of --teams FILE, for match requests and experiment arms.
+  api::TeamCatalog teams;
   // The wall clock retention reads (tests pass their own).
   std::function<std::chrono::system_clock::time_point()> clock = [] {
     return std::chrono::system_clock::now();
@@ -86,6 +88,7 @@ class Manager : public api::MatchService, public experiment::GameHost {
   [[nodiscard]] int aborted_at_start() const { return aborted_at_start_; }
 
   [[nodiscard]] std::uint32_t choose_seed() override;
+  [[nodiscard]] const api::TeamCatalog& teams() const override { return options_.teams; }
   [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> create_match(
       const match::MatchConfig& config) override;
   [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> list_matches(

@@ -361,7 +361,8 @@ tl::expected<json, ApiError> Experiments::create_experiment(const json& body) {
     seed = std::uniform_int_distribution<std::uint32_t>(
         0, static_cast<std::uint32_t>(api::kMaxSeed))(seed_rng_);
   }
-  auto plan = parse_experiment_request(body, seed, options_.default_parallel);
+  auto plan = parse_experiment_request(body, seed, options_.default_parallel,
+                                       options_.teams ? *options_.teams : api::TeamCatalog::none());
   if (!plan) {
     return tl::make_unexpected(plan.error());
   }

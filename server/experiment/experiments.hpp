@@ -89,6 +89,9 @@ class Experiments : public api::ExperimentService {
     int default_parallel = 1;
     // Seeds the bootstrap of every report with the experiment's seed.
     int bootstrap_resamples = 10000;
+    // The named teams an arm may name (the manager's teams file); must
+    // outlive the Experiments. None when null.
+    const api::TeamCatalog* teams = nullptr;
     // The manager's match folders, where imported games' files go (empty:
     // not copied).
     std::filesystem::path matches_dir;

@@ -193,8 +193,8 @@ json faults_json(const Faults& faults) {
 }
 
 // Parses arm `index` of a document into `out`; errors under `prefix`.
-void parse_arm(const json& object, const std::string& prefix, int index, PlanArm& out,
-               std::vector<FieldError>& errors) {
+void parse_arm(const json& object, const std::string& prefix, int index,
+               const api::TeamCatalog& teams, PlanArm& out, std::vector<FieldError>& errors) {
   FieldReader reader(object, prefix, errors);
   if (!object.is_object()) {
     errors.push_back({prefix, fmt::format("must be an object, not {}", object.type_name())});
@@ -223,7 +223,7 @@ void parse_arm(const json& object, const std::string& prefix, int index, PlanArm
                       "is derived for each game from the experiment's seed"});
     server->erase("seed");
   }
-  auto config = api::parse_match_request(body, 0);
+  auto config = api::parse_match_request(body, 0, teams);
   if (!config) {
     for (const auto& detail : config.error().details) {
       errors.push_back({join(prefix, detail.field), detail.message});
@@ -352,7 +352,8 @@ json plan_to_json(const Plan& plan) {
 
 tl::expected<Plan, ApiError> parse_plan_document(const json& document, std::string_view prefix,
                                                  std::uint32_t default_seed,
-                                                 int default_parallel) {
+                                                 int default_parallel,
+                                                 const api::TeamCatalog& teams) {
   std::vector<FieldError> errors;
   if (!document.is_object()) {
     errors.push_back({prefix.empty() ? std::string("body") : std::string(prefix),
@@ -401,7 +402,7 @@ tl::expected<Plan, ApiError> parse_plan_document(const json& document, std::stri
       const std::string arm_prefix = fmt::format("{}[{}]", reader.path("arms"), i);
       const std::size_t before = errors.size();
       PlanArm arm;
-      parse_arm((*arms)[i], arm_prefix, static_cast<int>(i), arm, errors);
+      parse_arm((*arms)[i], arm_prefix, static_cast<int>(i), teams, arm, errors);
       arms_valid = arms_valid && errors.size() == before;
       plan.arms.push_back(std::move(arm));
     }
@@ -424,8 +425,14 @@ tl::expected<Plan, ApiError> parse_plan_document(const json& document, std::stri
           continue;
         }
         const auto& kill = plan.arms[i].faults.kill;
-        const int players =
-            (config.left.name == plan.studied ? config.left : config.right).players;
+        const auto& studied_team = config.left.name == plan.studied ? config.left : config.right;
+        const int players = studied_team.players;
+        if (plan.arms[i].faults.task && studied_team.command) {
+          errors.push_back({fmt::format("{}[{}].faults.task", reader.path("arms"), i),
+                            fmt::format("the studied team {} is an external command: it takes "
+                                        "no tasks",
+                                        plan.studied)});
+        }
         if (kill && (kill->count > players - 1 ||
                      std::any_of(kill->robots.begin(), kill->robots.end(),
                                  [players](int unum) { return unum > players; }))) {
@@ -445,13 +452,14 @@ tl::expected<Plan, ApiError> parse_plan_document(const json& document, std::stri
 
 tl::expected<Plan, ApiError> parse_experiment_request(const json& body,
                                                       std::uint32_t default_seed,
-                                                      int default_parallel) {
+                                                      int default_parallel,
+                                                      const api::TeamCatalog& teams) {
   if (!body.is_object()) {
     return tl::make_unexpected(
         ApiError::invalid({{"body", fmt::format("must be an object, not {}", body.type_name())}}));
   }
   if (!body.contains("plan")) {
-    return parse_plan_document(body, "", default_seed, default_parallel);
+    return parse_plan_document(body, "", default_seed, default_parallel, teams);
   }
   std::vector<FieldError> errors;
   FieldReader reader(body, "", errors);
@@ -505,7 +513,8 @@ tl::expected<Plan, ApiError> parse_experiment_request(const json& body,
         }
       }
     }
-    auto parsed = parse_plan_document(*document, "plan", default_seed, default_parallel);
+    auto parsed =
+        parse_plan_document(*document, "plan", default_seed, default_parallel, teams);
     if (!parsed) {
       for (auto& detail : parsed.error().details) {
         errors.push_back(std::move(detail));

@@ -11,6 +11,7 @@
 
 #include "rcss/side.hpp"
 #include "server/api/api_error.hpp"
+#include "server/api/team_catalog.hpp"
 #include "server/match/match_config.hpp"
 
 namespace hamr::server::experiment {
@@ -86,15 +87,18 @@ struct GameSpec {
 // applied to every arm), or a plan document by itself. `default_seed` and
 // `default_parallel` fill a document that names none. Every problem is one
 // detail of a 400 request.invalid, with the arms' match errors under
-// `plan.arms[i].` (or `arms[i].` for a document given by itself). Never throws.
+// `plan.arms[i].` (or `arms[i].` for a document given by itself). An arm's
+// side may name a team of `teams` ({"team": "helios"}); the plan keeps its
+// spec inline. Never throws.
 [[nodiscard]] tl::expected<Plan, api::ApiError> parse_experiment_request(
-    const nlohmann::json& body, std::uint32_t default_seed, int default_parallel);
+    const nlohmann::json& body, std::uint32_t default_seed, int default_parallel,
+    const api::TeamCatalog& teams = api::TeamCatalog::none());
 
 // Validates a plan document (the shape plan_to_json writes); `prefix` is
 // the dotted path of its errors ("plan", or "" at the top).
 [[nodiscard]] tl::expected<Plan, api::ApiError> parse_plan_document(
     const nlohmann::json& document, std::string_view prefix, std::uint32_t default_seed,
-    int default_parallel);
+    int default_parallel, const api::TeamCatalog& teams = api::TeamCatalog::none());
 
 // The normalised plan document: every field, each arm's match as the
 // normalised create body without a seed. parse_plan_document reads it back

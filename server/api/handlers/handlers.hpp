@@ -13,7 +13,7 @@ namespace hamr::server::api::handlers {
 
 // GET /health, GET /openapi.json.
 [[nodiscard]] std::vector<Route> health_routes(MatchService& service);
-// POST/GET /matches, GET /matches/{id}, POST /matches/{id}/stop.
+// POST/GET /matches, GET /matches/{id}, POST /matches/{id}/stop, GET /teams.
 [[nodiscard]] std::vector<Route> match_routes(MatchService& service);
 // GET /matches/{id}/robots, POST .../{robot}/kill, .../restart, GET .../log.
 [[nodiscard]] std::vector<Route> robot_routes(MatchService& service);

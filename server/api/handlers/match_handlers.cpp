@@ -2,6 +2,7 @@
 #include "server/api/handlers/match_route.hpp"
 #include "server/api/handlers/request_context.hpp"
 #include "server/api/match_request.hpp"
+#include "server/net/responses.hpp"
 
 namespace hamr::server::api::handlers {
 
@@ -15,11 +16,19 @@ std::vector<Route> match_routes(MatchService& service) {
                       if (!body) {
                         return error_response(body.error());
                       }
-                      auto config = parse_match_request(*body, service.choose_seed());
+                      auto config =
+                          parse_match_request(*body, service.choose_seed(), service.teams());
                       if (!config) {
                         return error_response(config.error());
                       }
                       return render(service.create_match(*config), http::status::created);
+                    }});
+  routes.push_back({http::verb::get, "/api/v1/teams", Access::Read,
+                    [&service](const net::RouteContext& context) {
+                      if (auto none = parse_no_query(query(context)); !none) {
+                        return error_response(none.error());
+                      }
+                      return net::json_response(http::status::ok, service.teams().to_json());
                     }});
   routes.push_back({http::verb::get, "/api/v1/matches", Access::Read,
                     [&service](const net::RouteContext& context) {

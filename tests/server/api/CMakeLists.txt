@@ -6,4 +6,5 @@ hamr_add_test(server_api_test
     list_query_test.cpp
     match_request_test.cpp
     task_request_test.cpp
+    team_catalog_test.cpp
   DEPS hamr::server_api hamr::server_app ZLIB::ZLIB)

@@ -19,8 +19,10 @@ hamr_add_test(server_app_test
 target_compile_definitions(server_app_test PRIVATE
   HAMR_MANAGER_PATH="$<TARGET_FILE:hamr-manager>"
   HAMR_SIM_PATH="$<TARGET_FILE:hamr-sim>"
-  HAMR_AGENT_PATH="$<TARGET_FILE:hamr-agent>")
-add_dependencies(server_app_test hamr-manager hamr-sim hamr-agent)
+  HAMR_AGENT_PATH="$<TARGET_FILE:hamr-agent>"
+  HAMR_TEST_TEAM_PATH="$<TARGET_FILE:hamr-test-team>"
+  HAMR_TEST_TEAM_START="${PROJECT_SOURCE_DIR}/tests/support/test_team_start.sh")
+add_dependencies(server_app_test hamr-manager hamr-sim hamr-agent hamr-test-team)
 
 hamr_add_test(server_app_token_test
   SOURCES token_test.cpp

@@ -61,12 +61,16 @@ inline int port_base() { return 20000 + static_cast<int>(getpid() % 1500) * 24; 
 // A running hamr-manager and an HTTP client of it.
 class ManagerProcess {
  public:
-  static std::unique_ptr<ManagerProcess> start(const Scratch& scratch) {
-    auto child = test_support::ChildProcess::spawn(
-        {HAMR_MANAGER_PATH, "--listen", "127.0.0.1:0", "--db",
-         (scratch.path() / "hamr.db").string(), "--token-file", (scratch.path() / "token").string(),
-         "--sim", HAMR_SIM_PATH, "--agent", HAMR_AGENT_PATH, "--port-base",
-         std::to_string(port_base()), "--port-blocks", "8"});
+  // `extra`: more hamr-manager options.
+  static std::unique_ptr<ManagerProcess> start(const Scratch& scratch,
+                                               const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> argv = {
+        HAMR_MANAGER_PATH, "--listen", "127.0.0.1:0", "--db",
+        (scratch.path() / "hamr.db").string(), "--token-file", (scratch.path() / "token").string(),
+        "--sim", HAMR_SIM_PATH, "--agent", HAMR_AGENT_PATH, "--port-base",
+        std::to_string(port_base()), "--port-blocks", "8"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    auto child = test_support::ChildProcess::spawn(argv);
     if (!child) {
       return nullptr;
     }

@@ -235,6 +235,95 @@ TEST(ManagerTest, KilledRobotIsRecordedAndTheMatchGoesOn) {
   }
 }
 
+// Issue 12: a named team of the teams file that is a command (the suite's
+// scripted test team, started like HELIOS base's start.sh) plays HAMR; its
+// robots come from the frames, one is killed through the trainer, and what
+// it cannot do is a clear 409.
+TEST(ManagerTest, ANamedExternalTeamPlaysAndIsKilledThroughTheTrainer) {
+  Scratch scratch;
+  const auto teams_file = scratch.path() / "teams.json";
+  std::ofstream(teams_file)
+      << json{{"scripted",
+               {{"kind", "command"},
+                {"name", "Scripted"},
+                {"players", 2},
+                {"argv", {"/bin/sh", HAMR_TEST_TEAM_START, HAMR_TEST_TEAM_PATH, "{team}",
+                          "{port}", "2"}}}},
+              {"missing", {{"kind", "command"}, {"argv", {"/nonexistent/start.sh"}}}}}
+             .dump();
+  auto manager = ManagerProcess::start(scratch, {"--teams", teams_file.string()});
+  ASSERT_TRUE(manager);
+  const auto teams = manager->call("GET", "/api/v1/teams").second;
+  ASSERT_EQ(teams["items"].size(), 2U) << teams.dump();
+  EXPECT_EQ(teams["items"][0].value("name", ""), "missing");
+  EXPECT_FALSE(teams["items"][0].value("binary_exists", true));
+  EXPECT_EQ(teams["items"][1].value("binary", ""), "/bin/sh");
+  EXPECT_TRUE(teams["items"][1].value("binary_exists", false));
+
+  auto [status, match] = manager->call(
+      "POST", "/api/v1/matches",
+      R"({"server":{"half_time":30,"seed":7},"left":{"name":"HAMR","players":2},
+          "right":{"team":"scripted"}})");
+  ASSERT_EQ(status, 201) << match.dump();
+  EXPECT_EQ(match["config"]["right"].value("registered_as", ""), "scripted") << match.dump();
+  EXPECT_EQ(match["right"].value("architecture", ""), "command") << match.dump();
+  const auto robots = manager->wait_for(match_target(match, "/robots"), [](const json& list) {
+    for (const auto& robot : list["items"]) {
+      if (robot.value("id", "") == "right-2") {
+        return robot.value("state", "") == "running" && robot["position"].is_object();
+      }
+    }
+    return false;
+  });
+  for (const auto& robot : robots["items"]) {
+    if (robot.value("side", "") == "right") {
+      EXPECT_EQ(robot.value("team", ""), "Scripted") << robot.dump();
+      EXPECT_TRUE(robot["stamina"].is_number()) << robot.dump();
+    }
+  }
+  auto [task_status, task] = manager->call("POST", match_target(match, "/tasks"),
+                                           R"({"side":"right","kind":"intercept"})");
+  EXPECT_EQ(task_status, 409) << task.dump();
+  EXPECT_EQ(task["error"].value("code", ""), "team.external") << task.dump();
+  EXPECT_EQ(manager->call("GET", match_target(match, "/tasks")).second.value("total", -1), 0);
+  auto [restart_status, restart] =
+      manager->call("POST", match_target(match, "/robots/right-1/restart"));
+  EXPECT_EQ(restart_status, 409) << restart.dump();
+  EXPECT_EQ(restart["error"].value("code", ""), "team.external") << restart.dump();
+  auto [kill_status, killed] = manager->call("POST", match_target(match, "/robots/right-2/kill"));
+  ASSERT_EQ(kill_status, 202) << killed.dump();
+  EXPECT_TRUE(killed.value("killed_by_request", false)) << killed.dump();
+  const auto kills = manager->wait_for(
+      match_target(match, "/events?kind=robot_killed"),
+      [](const json& list) { return list.value("total", 0) == 1; });
+  EXPECT_EQ(kills["items"][0].value("robot", ""), "right-2") << kills.dump();
+  const auto done = manager->wait_for(
+      match_target(match), [](const json& m) { return m.value("status", "") == "finished"; });
+  EXPECT_EQ(done.value("status", ""), "finished") << done.dump();
+  const auto after = manager->call("GET", match_target(match, "/robots")).second;
+  for (const auto& robot : after["items"]) {
+    if (robot.value("id", "") == "right-2") {
+      EXPECT_EQ(robot.value("state", ""), "killed") << robot.dump();
+      EXPECT_TRUE(robot.value("killed_by_request", false));
+    }
+  }
+  // A named team whose command does not exist: a failed match with the reason.
+  auto [missing_status, missing] = manager->call(
+      "POST", "/api/v1/matches",
+      R"({"server":{"half_time":5},"left":{"name":"HAMR","players":1},"right":{"team":"missing"}})");
+  ASSERT_EQ(missing_status, 201) << missing.dump();
+  const auto failed = manager->wait_for(
+      match_target(missing), [](const json& m) { return m.value("status", "") == "failed"; });
+  EXPECT_NE(failed.value("error", "").find("cannot start team missing (/nonexistent/start.sh)"),
+            std::string::npos)
+      << failed.dump();
+  auto [unknown_status, unknown] =
+      manager->call("POST", "/api/v1/matches", R"({"right":{"team":"helios"}})");
+  EXPECT_EQ(unknown_status, 400) << unknown.dump();
+  manager->process().signal(SIGTERM);
+  EXPECT_EQ(manager->process().wait(30s), 0);
+}
+
 TEST(ManagerTest, KillOrRestartOfAStartingRobotIsRefusedAsRobotNotRunning) {
   Scratch scratch;
   auto manager = ManagerProcess::start(scratch);

@@ -208,5 +208,36 @@ TEST(PlanTest, BadFaultsAreRefusedWithEveryFieldError) {
   EXPECT_EQ(fields(oversized.error()), std::vector<std::string>{"arms[0].faults.kill"});
 }
 
+// Issue 12: an arm may name a team of the teams file; the plan keeps its
+// spec inline, and a task cannot be a fault of an external studied team.
+TEST(PlanTest, AnArmMayNameATeamOfTheTeamsFile) {
+  auto teams = api::parse_team_catalog(json::parse(
+      R"({"helios":{"kind":"command","name":"HELIOS","argv":["/opt/helios/start.sh","-p","{port}"]}})"));
+  ASSERT_TRUE(teams) << teams.error().message;
+  json arm = small_arm("vs-helios", 2);
+  arm["right"] = {{"team", "helios"}};
+  auto plan = parse_experiment_request(json{{"name", "helios"}, {"arms", json::array({arm})}}, 1,
+                                       1, *teams);
+  ASSERT_TRUE(plan) << plan.error().message;
+  ASSERT_TRUE(plan->arms[0].config.right.command);
+  EXPECT_EQ(plan->arms[0].config.right.name, "HELIOS");
+  const json document = plan_to_json(*plan);
+  EXPECT_EQ(document["arms"][0]["right"].value("registered_as", ""), "helios");
+  auto again = parse_plan_document(document, "plan", 1, 1);
+  ASSERT_TRUE(again) << again.error().message;
+  EXPECT_EQ(plan_to_json(*again), document);
+  json studied = arm;
+  studied["faults"] = {{"task", {{"cycle", 10}, {"kind", "intercept"}}}};
+  auto refused = parse_experiment_request(
+      json{{"name", "helios"}, {"studied", "HELIOS"}, {"arms", json::array({studied})}}, 1, 1,
+      *teams);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(fields(refused.error()), std::vector<std::string>{"arms[0].faults.task"});
+  auto unknown = parse_experiment_request(json{{"name", "helios"}, {"arms", json::array({arm})}},
+                                          1, 1);
+  ASSERT_FALSE(unknown);
+  EXPECT_EQ(fields(unknown.error()), std::vector<std::string>{"arms[0].right.team"});
+}
+
 }  // namespace
 }  // namespace hamr::server::experiment
