@@ -24,6 +24,9 @@ namespace {
 constexpr double kSetPlayClearance = rcss::geometry::kKickOffClearDistance + 1.0;
 // In a Trap the back four step up this far.
 constexpr double kTrapStepUp = 6.0;
+// In open play a robot marks its assigned opponent only while he is this
+// close to the robot's home: following him anywhere emptied our box.
+constexpr double kMarkZone = 15.0;
 // Weights that tilt the self-rated behaviors towards the play's purpose.
 constexpr double kPlayBias = 1.2;
 
@@ -233,6 +236,14 @@ void Sequencer::impose_set(BehaviorSetKind kind, int until_cycle) {
   imposed_over_.reset();
 }
 
+bool Sequencer::marks_in_zone(const State& state) const {
+  const auto marked = state.opponent(mark_.opponent());
+  if (!marked || !marked->known()) {
+    return true;
+  }
+  return (marked->position - home(state, state.self_unum)).norm() <= kMarkZone;
+}
+
 void Sequencer::add_imposed(const State& state, BehaviorSetKind kind) {
   switch (kind) {
     case BehaviorSetKind::Attack:
@@ -306,7 +317,9 @@ void Sequencer::add_open_play(const State& state) {
   }
   if (hl.possession != Possession::Us) {
     add(tackle_, type == PlayType::ReclaimBall ? kPlayBias : 1.0);
-    add(mark_);
+    if (marks_in_zone(state)) {
+      add(mark_);
+    }
     add(intercept_shot_);
     const bool defending_goal = task_ && task_->kind == coordinator::TaskKind::DefendGoal;
     if (!defending_goal && state.self_unum >= 2 && state.self_unum <= 5 && state.ball.known() &&

@@ -137,6 +137,9 @@ class Sequencer {
   void add_task(const controller::State& state);
   // The open-play set the situation calls for a field player.
   [[nodiscard]] BehaviorSetKind open_play_set(const controller::State& state) const;
+  // True unless our assigned opponent is known and more than 15 m from our
+  // home (then open play leaves him to the team-mates of his zone).
+  [[nodiscard]] bool marks_in_zone(const controller::State& state) const;
   // The candidates of an imposed set.
   void add_imposed(const controller::State& state, BehaviorSetKind kind);
   [[nodiscard]] int taker(const controller::State& state) const;

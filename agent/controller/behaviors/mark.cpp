@@ -2,9 +2,16 @@
 
 #include "agent/controller/behaviors/situation.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace hamr::agent::controller::behaviors {
+
+namespace {
+
+constexpr double kCalmPower = 60.0;
+
+}  // namespace
 
 Mark::Mark(std::string name, const BodyModel& model, double distance)
     : SoccerBehavior(std::move(name), model), distance_(distance) {}
@@ -20,13 +27,16 @@ Vote Mark::do_gen_action(const State& state) {
   if (!target || !target->known()) {
     return {};
   }
-  const auto command =
-      model().go_to(state, spot(target->position), 1.0, model().server().max_dash_power);
+  const bool threat =
+      state.ball.known() && (state.ball.position - target->position).norm() < 20.0;
+  // Marking a man far from the ball is no sprint: dash as MoveToPos does.
+  const double power =
+      threat ? model().server().max_dash_power
+             : std::min(kCalmPower, model().sustainable_power(state));
+  const auto command = model().go_to(state, spot(target->position), 1.0, power);
   if (!command) {
     return {};
   }
-  const bool threat =
-      state.ball.known() && (state.ball.position - target->position).norm() < 20.0;
   return body_vote(*command, threat ? 0.7 : 0.6);
 }
 

@@ -6,8 +6,10 @@ namespace hamr::agent::controller::behaviors {
 
 // Mark: man-to-man defence of the opponent the Coordinator assigned: stands
 // `distance` metres from him on the line to our goal. Utility 0.6 (0.7 when
-// he is within 20 m of the ball, a threat); declines without an assignment,
-// when he is unknown, or when already within 1 m of the marking spot.
+// he is within 20 m of the ball, a threat: then at full power, else at no
+// more than 60 and BodyModel::sustainable_power); declines without an
+// assignment, when he is unknown, or when already within 1 m of the
+// marking spot.
 class Mark : public SoccerBehavior {
  public:
   Mark(std::string name, const BodyModel& model, double distance = 2.0);

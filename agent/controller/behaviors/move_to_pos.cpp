@@ -11,6 +11,10 @@ namespace {
 
 constexpr double kTolerance = 1.0;
 constexpr double kFarOut = 10.0;
+// Far from the ball a home need not be held exactly: the tolerance grows by
+// this share of the distance to the ball, up to kMostTolerance.
+constexpr double kToleranceShare = 0.1;
+constexpr double kMostTolerance = 4.0;
 
 }  // namespace
 
@@ -25,7 +29,10 @@ Vote MoveToPos::do_gen_action(const State& state) {
   const double power =
       std::min(distance > kFarOut ? model().server().max_dash_power : max_power_,
                model().sustainable_power(state));
-  const auto command = model().go_to(state, *home_, kTolerance, power);
+  const double to_ball =
+      state.ball.known() ? (state.ball.position - state.self().position).norm() : 0.0;
+  const double tolerance = std::min(kTolerance + kToleranceShare * to_ball, kMostTolerance);
+  const auto command = model().go_to(state, *home_, tolerance, power);
   if (!command) {
     return {};
   }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "tests/agent/controller/behaviors/crafted_state.hpp"
 
 namespace hamr::agent::sequencer {
@@ -107,6 +109,25 @@ TEST(SequencerTest, DefendersCoverTheGoalWhenTheBallIsInOurHalf) {
   EXPECT_EQ(sequencer.candidate_names(),
             with_always({"intercept_close", "tackle", "mark", "intercept_scoring_attempt",
                          "move_to_pos_along_line", "move_to_pos"}));
+}
+
+TEST(SequencerTest, OpenPlayMarksOnlyAnOpponentInTheRobotsZone) {
+  Sequencer sequencer(default_model());
+  sequencer.set_play(make_play(PlayType::ReclaimBall, FormationKind::F442));
+  // Defender 3 with the ball deep in our half: home (−46, −12); his man
+  // 5 m from it is marked, one upfield at (−13, 1) is left to others.
+  State state = open_state({-40, -8}, {-40, -10}, Possession::Them);
+  state.self_unum = 3;
+  put_teammate(state, 3, {-40, -8});
+  sequencer.set_mark(9);
+  put_opponent(state, 9, {-43, -8});
+  static_cast<void>(sequencer.run_play(state));
+  const auto with_mark = sequencer.candidate_names();
+  EXPECT_NE(std::find(with_mark.begin(), with_mark.end(), "mark"), with_mark.end());
+  put_opponent(state, 9, {-13, 1});
+  static_cast<void>(sequencer.run_play(state));
+  const auto without = sequencer.candidate_names();
+  EXPECT_EQ(std::find(without.begin(), without.end(), "mark"), without.end());
 }
 
 TEST(SequencerTest, GoalieKeepsGoal) {

@@ -31,5 +31,19 @@ TEST(MarkTest, StandsGoalSideOfTheOpponent) {
   EXPECT_EQ(mark.gen_action(state).utility, 0.0);
 }
 
+TEST(MarkTest, SprintsOnlyWhenHisManIsNearTheBall) {
+  const BodyModel model = default_model();
+  Mark mark("mark", model);
+  mark.set_opponent(9);
+  // 10 m behind the marking spot, facing it; the ball 60 m away: 60.
+  const Eigen::Vector2d spot = mark.spot({-30, 10});
+  State state = crafted_state(spot + Eigen::Vector2d(10, 0), 180.0, {30, 0});
+  put_opponent(state, 9, {-30, 10});
+  EXPECT_DOUBLE_EQ(body_as<cmd::Dash>(mark.gen_action(state)).power, 60.0);
+  // His man near the ball: full power.
+  state.ball.position = {-20, 10};
+  EXPECT_DOUBLE_EQ(body_as<cmd::Dash>(mark.gen_action(state)).power, 100.0);
+}
+
 }  // namespace
 }  // namespace hamr::agent::controller::behaviors

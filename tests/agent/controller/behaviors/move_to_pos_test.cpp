@@ -40,5 +40,15 @@ TEST(MoveToPosTest, TiredRobotsWalkBackAtTheRecoveryRate) {
   EXPECT_EQ(body_as<cmd::Dash>(move.gen_action(state)).power, 45.0);
 }
 
+TEST(MoveToPosTest, FarFromTheBallAHomeIsHeldLoosely) {
+  const BodyModel model = default_model();
+  MoveToPos move("move_to_pos", model);
+  move.set_home({-2.5, 0});
+  // 2.5 m from home: near the ball (10 m) the tolerance is 2 m, so it moves;
+  // 30 m from the ball it is 4 m, so it stays.
+  EXPECT_GT(move.gen_action(crafted_state({0, 0}, 180.0, {10, 0})).utility, 0.0);
+  EXPECT_EQ(move.gen_action(crafted_state({0, 0}, 180.0, {30, 0})).utility, 0.0);
+}
+
 }  // namespace
 }  // namespace hamr::agent::controller::behaviors
