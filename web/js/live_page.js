@@ -250,7 +250,7 @@ export function mount(main, [id_text]) {
       show_stream_state();
       if (!replay && m.cycle > 0) start_replay(m.cycle);
       banner.hidden = false;
-      replace(banner, `The match is ${m.status}${m.error ? ` (${m.error})` : ''}. `,
+      patch(banner, `The match is ${m.status}${m.error ? ` (${m.error})` : ''}. `,
         el('a', { href: `#/matches/${m.id}/history` }, 'Open its history.'));
     }
   }
@@ -556,26 +556,22 @@ export function mount(main, [id_text]) {
     const xs = series.flatMap((one) => [one.points[0][0], one.points[one.points.length - 1][0]]);
     // Thinned series have points up to span/kSeriesPoints apart: break only well beyond that.
     const gap = Math.max(kUtilityGap, xs.length ? (3 * (Math.max(...xs) - Math.min(...xs))) / kSeriesPoints : 0);
-    replace(utility_host, line_chart({ title: `Utility per robot, ${team_name(side)}`,
+    // Patched, not rebuilt: the nodes that stay keep their identity (and a
+    // list its scroll position) from one redraw to the next.
+    patch(utility_host, line_chart({ title: `Utility per robot, ${team_name(side)}`,
       series, x_label: 'cycle', y_label: 'utility', gap }));
     const task = auction_task.value === '' ? null : Number(auction_task.value);
     const rows = log.auction(task).slice(0, 100);
-    const scroll = (host) => host.querySelector('ol')?.scrollTop ?? host.scrollTop;
-    const auction_scroll = scroll(auction_host);
-    const process_scroll = process_host.scrollTop;
-    replace(auction_host, rows.length ? el('ol', { class: 'auction-log' }, rows.map((r) => el('li', { class: r.type },
+    patch(auction_host, rows.length ? el('ol', { class: 'auction-log' }, rows.map((r) => el('li', { class: r.type },
       el('span', { class: 'cyc' }, `c${r.cycle}`), ' ',
       r.type === 'bid'
         ? `${team_name(r.side)}: bid of #${r.bidder} on task ${r.task}: utility ${fmt.utility(r.utility)} — ${r.heard_by.length ? `heard by ${r.heard_by.map((u) => `#${u}`).join(', ')}` : 'heard by no team-mate yet'}`
         : `${team_name(r.side)}: task ${r.task} awarded to ${r.assignees.map((u) => `#${u}`).join(', ') || 'nobody'}${r.reassigned ? ' (reassigned)' : ''} — reported by ${r.reported_by.map((u) => `#${u}`).join(', ')}`)))
       : el('p', { class: 'empty' }, 'No bid or award yet.'));
     if (traffic) {
-      replace(traffic_host, traffic_chart(traffic, { left: team_name('left'), right: team_name('right') }));
+      patch(traffic_host, traffic_chart(traffic, { left: team_name('left'), right: team_name('right') }));
     }
     render_process_log();
-    const auction_list = auction_host.querySelector('ol');
-    if (auction_list) auction_list.scrollTop = auction_scroll;
-    process_host.scrollTop = process_scroll;
   }
 
   function render_stats() {
