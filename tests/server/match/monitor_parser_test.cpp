@@ -47,6 +47,39 @@ TEST(MonitorParserTest, ReadsAShowFrame) {
   EXPECT_EQ(f.players[1].stamina, 6500.5);
 }
 
+// Written by hand after what rcssserver 19.0.0 sent a v4 monitor with
+// HELIOS base on the left: its goalie (0x9) attending (f l 5), "-0"
+// velocities, heterogeneous types; the right side not connected yet, shown
+// as rcssserver shows a disabled player (state 0, parked off the pitch at
+// x = -3 unum * side, y = -37).
+constexpr const char* kRcssserverShow =
+    "(show 27 (pm 4) (tm HEL_A null 0 0) ((b) 0 0 0 0)"
+    " ((l 1) 0 0x9 -49.4135 0.0234 -0 -0 90.883 -90 (v h 180) (s 8000 1 1 130555) (f l 5)"
+    " (c 0 1 132 0 1 134 1 3 0 0 27))"
+    " ((l 2) 7 0x1 -15.4262 -4.3184 0 0 15.736 -45 (v h 60) (s 8000 0.940064 1 129703) (f l 11)"
+    " (c 0 9 106 0 1 116 3 3 0 0 27))"
+    " ((r 1) 0 0 3 -37 0 0 0 0 (v h 90) (s 8000 1 1 130600) (c 0 0 0 0 0 0 0 0 0 0 0)))";
+
+TEST(MonitorParserTest, ReadsAShowFrameAsRcssserverWritesIt) {
+  MonitorParser parser;
+  auto frame = parser.parse(std::string(kRcssserverShow) + '\0');
+  ASSERT_TRUE(frame) << frame.error().message;
+  ASSERT_TRUE(*frame);
+  const Frame& f = **frame;
+  EXPECT_EQ(f.cycle, 27);
+  EXPECT_EQ(f.play_mode, rcss::PlayMode::KickOffL);
+  EXPECT_EQ(f.left_team, "HEL_A");
+  EXPECT_EQ(f.right_team, "");
+  // The disabled right player is not on the pitch.
+  ASSERT_EQ(f.players.size(), 2U);
+  EXPECT_TRUE(f.players[0].goalie);
+  EXPECT_DOUBLE_EQ(f.players[0].x, -49.4135);
+  EXPECT_DOUBLE_EQ(f.players[0].neck, -90.0);
+  EXPECT_EQ(f.players[1].unum, 2);
+  EXPECT_FALSE(f.players[1].goalie);
+  EXPECT_EQ(f.players[1].stamina, 8000.0);
+}
+
 TEST(MonitorParserTest, ParametersAndMessagesYieldNoFrame) {
   MonitorParser parser;
   for (const char* text : {"(server_param (goal_width 14.02))", "(player_param (player_types 18))",
