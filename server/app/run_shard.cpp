@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -83,6 +84,13 @@ void fold_wal(const std::filesystem::path& database) {
 
 }  // namespace
 
+std::uint16_t default_shard_port_base(int shard, int port_blocks) {
+  constexpr int kFirst = 6000;
+  const int span = 3 * port_blocks;
+  const int ranges = std::max(1, (65535 - kFirst + 1) / span);
+  return static_cast<std::uint16_t>(kFirst + (shard % ranges) * span);
+}
+
 tl::expected<ShardOptions, ExitRequest> parse_shard_options(int argc, char** argv) {
   ShardOptions options;
   CLI::App cli{
@@ -102,8 +110,10 @@ tl::expected<ShardOptions, ExitRequest> parse_shard_options(int argc, char** arg
       ->required();
   cli.add_option("--sim", sim, "hamr-sim binary");
   cli.add_option("--agent", agent, "hamr-agent binary");
-  cli.add_option("--port-base", options.port_base, "first UDP port leased to matches")
-      ->capture_default_str();
+  auto* port_base = cli.add_option(
+      "--port-base", options.port_base,
+      "first UDP port leased to matches (default: 6000 + shard x 3 x port blocks, so shards on "
+      "one node lease apart)");
   cli.add_option("--port-blocks", options.port_blocks, "blocks of three UDP ports to lease")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
@@ -123,6 +133,9 @@ tl::expected<ShardOptions, ExitRequest> parse_shard_options(int argc, char** arg
   }
   options.sim_path = programs->sim;
   options.agent_path = programs->agent;
+  if (port_base->count() == 0) {
+    options.port_base = default_shard_port_base(options.shard, options.port_blocks);
+  }
   options.plan_file = plan;
   std::error_code error;
   options.out = std::filesystem::absolute(out, error);

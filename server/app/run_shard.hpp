@@ -28,6 +28,12 @@ struct ShardOptions {
   int port_blocks = 32;
 };
 
+// The first UDP port of shard `shard`'s matches when --port-base is not
+// given: 6000 + shard x 3 x port_blocks (wrapping before 65536), so the
+// shards of one array on one node lease disjoint ranges — two processes
+// probing one free range at the same moment could both take it.
+[[nodiscard]] std::uint16_t default_shard_port_base(int shard, int port_blocks);
+
 // Parses `run-shard`'s own argv (argv[0] is "run-shard"); defaults as
 // parse_app_options'. Never throws.
 [[nodiscard]] tl::expected<ShardOptions, ExitRequest> parse_shard_options(int argc, char** argv);

@@ -24,6 +24,10 @@ target_compile_definitions(server_app_test PRIVATE
   HAMR_TEST_TEAM_START="${PROJECT_SOURCE_DIR}/tests/support/test_team_start.sh")
 add_dependencies(server_app_test hamr-manager hamr-sim hamr-agent hamr-test-team)
 
+hamr_add_test(server_app_run_shard_options_test
+  SOURCES run_shard_options_test.cpp
+  DEPS hamr::server_app)
+
 hamr_add_test(server_app_token_test
   SOURCES token_test.cpp
   DEPS hamr::server_app)
