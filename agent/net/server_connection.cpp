@@ -182,6 +182,14 @@ tl::expected<void, NetError> ServerConnection::send(std::string_view commands) {
 
 tl::expected<void, NetError> ServerConnection::done() { return send("(done)"); }
 
+tl::expected<void, NetError> ServerConnection::send_with_done(std::string_view commands) {
+  std::string datagram;
+  datagram.reserve(commands.size() + 6);
+  datagram.append(commands);
+  datagram.append("(done)");
+  return send(datagram);
+}
+
 tl::expected<void, NetError> ServerConnection::bye() { return send("(bye)"); }
 
 }  // namespace hamr::agent::net

@@ -110,6 +110,12 @@ class ServerConnection {
   [[nodiscard]] tl::expected<void, NetError> send(std::string_view commands);
   // `(done)`: ends our part of a synchronous-mode cycle.
   [[nodiscard]] tl::expected<void, NetError> done();
+  // The cycle's commands and `(done)` in one datagram, e.g. "(dash 80)(done)",
+  // or `(done)` alone when `commands` is empty: one datagram per robot and
+  // cycle instead of two. Player commands are a sequence in rcssserver's
+  // grammar as in hamr-sim's, so the server executes the same commands and
+  // counts the same (done).
+  [[nodiscard]] tl::expected<void, NetError> send_with_done(std::string_view commands);
   // `(bye)`: leaves the match.
   [[nodiscard]] tl::expected<void, NetError> bye();
 

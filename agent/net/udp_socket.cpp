@@ -13,8 +13,8 @@
 namespace hamr::agent::net {
 namespace {
 
-// Larger than any RCSS datagram (rcssserver's MaxMesg is 8192).
-constexpr std::size_t kReceiveBuffer = 65536;
+// One slot: larger than any RCSS datagram (rcssserver's MaxMesg is 8192).
+constexpr std::size_t kSlotSize = 65536;
 
 }  // namespace
 
@@ -61,15 +61,18 @@ tl::expected<UdpSocket, SocketError> UdpSocket::open(const std::string& host,
   return UdpSocket(fd, init);
 }
 
-UdpSocket::UdpSocket(int fd, sockaddr_in init) : fd_(fd), init_(init), server_(init) {
-  buffer_.resize(kReceiveBuffer);
-}
+UdpSocket::UdpSocket(int fd, sockaddr_in init)
+    : fd_(fd), init_(init), server_(init), slots_(kBatch * kSlotSize) {}
 
 UdpSocket::UdpSocket(UdpSocket&& other) noexcept
     : fd_(std::exchange(other.fd_, -1)),
       init_(other.init_),
       server_(other.server_),
-      buffer_(std::move(other.buffer_)) {}
+      slots_(std::move(other.slots_)),
+      lengths_(other.lengths_),
+      sources_(other.sources_),
+      next_(std::exchange(other.next_, 0)),
+      taken_(std::exchange(other.taken_, 0)) {}
 
 UdpSocket& UdpSocket::operator=(UdpSocket&& other) noexcept {
   if (this != &other) {
@@ -79,7 +82,11 @@ UdpSocket& UdpSocket::operator=(UdpSocket&& other) noexcept {
     fd_ = std::exchange(other.fd_, -1);
     init_ = other.init_;
     server_ = other.server_;
-    buffer_ = std::move(other.buffer_);
+    slots_ = std::move(other.slots_);
+    lengths_ = other.lengths_;
+    sources_ = other.sources_;
+    next_ = std::exchange(other.next_, 0);
+    taken_ = std::exchange(other.taken_, 0);
   }
   return *this;
 }
@@ -109,9 +116,49 @@ tl::expected<void, SocketError> UdpSocket::send_to(std::string_view text, const 
   return {};
 }
 
+int UdpSocket::take_queued() {
+  std::array<mmsghdr, kBatch> headers{};
+  std::array<iovec, kBatch> pieces{};
+  for (std::size_t i = 0; i < kBatch; ++i) {
+    pieces[i] = {slots_.data() + i * kSlotSize, kSlotSize};
+    headers[i].msg_hdr.msg_iov = &pieces[i];
+    headers[i].msg_hdr.msg_iovlen = 1;
+    headers[i].msg_hdr.msg_name = &sources_[i];
+    headers[i].msg_hdr.msg_namelen = sizeof(sockaddr_in);
+  }
+  const int got = ::recvmmsg(fd_, headers.data(), kBatch, MSG_DONTWAIT, nullptr);
+  for (int i = 0; i < got; ++i) {
+    lengths_[static_cast<std::size_t>(i)] = headers[static_cast<std::size_t>(i)].msg_len;
+  }
+  return got;
+}
+
 tl::expected<std::string, SocketError> UdpSocket::receive(std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (true) {
+    while (next_ < taken_) {
+      const std::size_t slot = next_++;
+      if (sources_[slot].sin_addr.s_addr != init_.sin_addr.s_addr) {
+        continue;
+      }
+      server_ = sources_[slot];
+      std::string_view text(slots_.data() + slot * kSlotSize, lengths_[slot]);
+      while (!text.empty() && text.back() == '\0') {
+        text.remove_suffix(1);
+      }
+      return std::string(text);
+    }
+    next_ = taken_ = 0;
+    const int got = take_queued();
+    if (got > 0) {
+      taken_ = static_cast<std::size_t>(got);
+      continue;
+    }
+    if (got < 0 && errno == EINTR) {
+      return tl::make_unexpected(SocketError::Interrupted);
+    }
+    // Nothing queued (EAGAIN), or ECONNREFUSED and friends from an earlier
+    // send: the next datagram may still come, so wait until the deadline.
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
         deadline - std::chrono::steady_clock::now());
     pollfd entry{fd_, POLLIN, 0};
@@ -127,27 +174,6 @@ tl::expected<std::string, SocketError> UdpSocket::receive(std::chrono::milliseco
     if (ready == 0) {
       return tl::make_unexpected(SocketError::Timeout);
     }
-    sockaddr_in from{};
-    socklen_t from_size = sizeof(from);
-    const auto got = ::recvfrom(fd_, buffer_.data(), buffer_.size(), 0,
-                                reinterpret_cast<sockaddr*>(&from), &from_size);
-    if (got < 0) {
-      if (errno == EINTR || errno == EAGAIN) {
-        continue;
-      }
-      // ECONNREFUSED and friends from an earlier send: the next datagram
-      // may still come, so keep waiting until the deadline.
-      continue;
-    }
-    if (from.sin_addr.s_addr != init_.sin_addr.s_addr) {
-      continue;
-    }
-    server_ = from;
-    std::string text(buffer_.data(), static_cast<std::size_t>(got));
-    while (!text.empty() && text.back() == '\0') {
-      text.pop_back();
-    }
-    return text;
   }
 }
 

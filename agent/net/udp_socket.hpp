@@ -1,10 +1,13 @@
 #pragma once
 
+#include <array>
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <netinet/in.h>
 
@@ -29,9 +32,12 @@ std::string_view to_string(SocketError error);
 // A connectionless IPv4 UDP socket talking to one RCSS server. It sends to
 // the server's well-known port until a datagram comes back, then to the port
 // that datagram came from (rcssserver answers every client from a socket of
-// its own). receive() waits in poll(2), so an idle robot uses no CPU.
-// Owns its descriptor (closed by the destructor); movable, not copyable;
-// not thread-safe.
+// its own). receive() waits in poll(2), so an idle robot uses no CPU, and
+// takes every datagram already queued with one recvmmsg(2): a server sends
+// a cycle's sensations (sense_body, see, hears, think) at once, so a robot
+// makes about one call per cycle instead of a poll and a recvfrom per
+// datagram. Owns its descriptor (closed by the destructor); movable, not
+// copyable; not thread-safe.
 class UdpSocket {
  public:
   // Opens a socket bound to an ephemeral local port, aimed at host:port.
@@ -51,8 +57,9 @@ class UdpSocket {
   [[nodiscard]] tl::expected<void, SocketError> send_to_init_port(std::string_view text);
 
   // Waits up to `timeout` for one datagram and returns its text without
-  // trailing NULs. The sender becomes the server endpoint. Timeout when
-  // nothing arrived; datagrams from other hosts are dropped.
+  // trailing NULs, in arrival order (datagrams taken by an earlier call
+  // come first, without waiting). The sender becomes the server endpoint.
+  // Timeout when nothing arrived; datagrams from other hosts are dropped.
   [[nodiscard]] tl::expected<std::string, SocketError> receive(std::chrono::milliseconds timeout);
 
   // The port replies currently go to (the well-known port until a reply).
@@ -64,13 +71,26 @@ class UdpSocket {
  private:
   UdpSocket(int fd, sockaddr_in init);
 
+  // Datagrams one recvmmsg(2) takes at most.
+  static constexpr std::size_t kBatch = 8;
+
   [[nodiscard]] tl::expected<void, SocketError> send_to(std::string_view text,
                                                         const sockaddr_in& to);
+  // Takes the datagrams queued on the socket without waiting; returns how
+  // many (0 when none), or -1 with errno set.
+  int take_queued();
 
   int fd_ = -1;
   sockaddr_in init_{};
   sockaddr_in server_{};
-  std::string buffer_;
+  // kBatch slots of one datagram each, contiguous; slot i holds
+  // lengths_[i] bytes from sources_[i]. Slots next_ .. taken_-1 are not
+  // returned yet.
+  std::vector<char> slots_;
+  std::array<std::size_t, kBatch> lengths_{};
+  std::array<sockaddr_in, kBatch> sources_{};
+  std::size_t next_ = 0;
+  std::size_t taken_ = 0;
 };
 
 }  // namespace hamr::agent::net

@@ -79,6 +79,9 @@ class Robot {
 
   // One decision cycle at the world model's current time.
   [[nodiscard]] CycleOutput decide();
+  // Hands the telemetry emitted so far to the stream's writer (the robot
+  // loop calls it once a cycle, after the commands went out).
+  void flush_telemetry() { telemetry_.flush(); }
 
   [[nodiscard]] bool shutdown_requested() const { return shutdown_; }
   // True once the referee announced time_over.

@@ -80,15 +80,15 @@ ExitReason run_robot(net::ServerConnection& connection, Robot& robot,
       continue;
     }
     const CycleOutput output = robot.decide();
-    if (auto sent = connection.send(output.commands); !sent) {
+    // In synchronous mode `(done)` rides in the commands' datagram.
+    auto sent = pacer.synchronous() ? connection.send_with_done(output.commands)
+                                    : connection.send(output.commands);
+    if (!sent) {
       spdlog::error("send: {}", sent.error().detail);
       return ExitReason::SocketError;
     }
-    if (pacer.synchronous()) {
-      if (auto done = connection.done(); !done) {
-        return ExitReason::SocketError;
-      }
-    }
+    // The cycle's telemetry goes out together, after the commands.
+    robot.flush_telemetry();
   }
 }
 

@@ -37,8 +37,9 @@ struct LoopOptions {
 // Plays one robot on `connection` until the match ends, the manager shuts
 // it down, `stop` becomes true or the server falls silent: feeds the init
 // messages and then every datagram to `robot` (unparsable ones are logged
-// and skipped), decides when the CyclePacer says so, sends the commands and,
-// in synchronous mode, `(done)`; applies control lines from `control` (may
+// and skipped), decides when the CyclePacer says so, sends the commands
+// (in synchronous mode with `(done)` in the same datagram) and flushes the
+// cycle's telemetry; applies control lines from `control` (may
 // be null) before each decision. Says `(bye)` on shutdown and stop. Every
 // wait is a receive with a timeout; nothing spins.
 ExitReason run_robot(net::ServerConnection& connection, Robot& robot,

@@ -1,5 +1,6 @@
 #include "agent/telemetry/telemetry.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace hamr::agent::telemetry {
@@ -47,9 +48,35 @@ bool Telemetry::emit(std::string_view name, int cycle, nlohmann::json fields) {
       unreported_drops_ = 0;
     }
     queue_.push_back(std::move(fields));
+    if (!writer_due()) {
+      return true;
+    }
   }
   wake_.notify_one();
   return true;
+}
+
+void Telemetry::flush() {
+  {
+    std::lock_guard lock(mutex_);
+    flushed_by_caller_ = true;
+    if (queue_.empty()) {
+      return;
+    }
+    flush_pending_ = true;
+  }
+  wake_.notify_one();
+}
+
+bool Telemetry::writer_due() const {
+  if (stopping_) {
+    return true;
+  }
+  if (queue_.empty()) {
+    return false;
+  }
+  return !flushed_by_caller_ || flush_pending_ ||
+         queue_.size() >= std::max<std::size_t>(1, capacity_ / 2);
 }
 
 void Telemetry::run_writer() {
@@ -57,10 +84,11 @@ void Telemetry::run_writer() {
   while (true) {
     {
       std::unique_lock lock(mutex_);
-      wake_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+      wake_.wait(lock, [this] { return writer_due(); });
       if (queue_.empty() && stopping_) {
         return;
       }
+      flush_pending_ = false;
       // Take the whole queue at once so emit() finds room again while we
       // write (which may block on a slow reader of the pipe).
       batch.swap(queue_);

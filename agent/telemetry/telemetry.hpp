@@ -31,6 +31,11 @@ struct TelemetryCounts {
 // buffer and writes the final `telemetry_end` event {sent, dropped}, so a
 // reader can check that it received exactly `sent` events before it.
 //
+// Until the first flush() every emit() wakes the writer. A caller that
+// calls flush() (the robot loop, once a cycle) has its events written in
+// one go per flush instead, so the writer wakes once a cycle rather than
+// once an event; a half-full buffer wakes it anyway.
+//
 // Owns the writer thread; the stream must outlive the object. emit(),
 // set_robot() and counts() are thread-safe; finish() is called once, from
 // the owning thread (the destructor calls it if nobody did).
@@ -52,6 +57,10 @@ class Telemetry {
   // finish().
   bool emit(std::string_view name, int cycle, nlohmann::json fields = nlohmann::json::object());
 
+  // Wakes the writer for everything queued; from now on emit() leaves the
+  // waking to flush() (see the class comment). Never waits for the stream.
+  void flush();
+
   // Writes everything queued, then `telemetry_end` {sent, dropped} for
   // `cycle` with the fields of `extra` (an object; e.g. the robot's blocked
   // message totals), flushes and stops the writer. Later emit() calls are
@@ -62,6 +71,8 @@ class Telemetry {
 
  private:
   void run_writer();
+  // Whether the writer should take the queue now (mutex_ held).
+  [[nodiscard]] bool writer_due() const;
   void write_line(const nlohmann::json& event);
 
   std::ostream& out_;
@@ -74,6 +85,10 @@ class Telemetry {
   std::deque<nlohmann::json> queue_;
   bool stopping_ = false;
   bool finished_ = false;
+  // flush() was called once: emit() no longer wakes the writer itself.
+  bool flushed_by_caller_ = false;
+  // A flush() the writer has not served yet.
+  bool flush_pending_ = false;
   // Drops not yet reported in a telemetry_overflow event.
   std::uint64_t unreported_drops_ = 0;
   std::uint64_t dropped_ = 0;

@@ -281,14 +281,18 @@ void MatchRecorder::on_frame(long long, const match::Frame& frame) {
 
 void MatchRecorder::on_telemetry(long long, const std::string& robot_id, std::string_view line) {
   writer_.submit(match_, robot_id, std::string(line));
-  const json event = json::parse(line, nullptr, false);
-  if (!event.is_object()) {
+  if (line_fields_.parse(line) != store::TelemetryFields::Shape::Object) {
     return;
   }
-  const std::string kind = event.value("event", "");
+  const auto* kind_field = line_fields_.find("event");
+  const std::string kind = kind_field != nullptr &&
+                                   kind_field->type == store::TelemetryFields::Type::String
+                               ? std::string(kind_field->text)
+                               : std::string();
   if (kind == "cycle_stats" || kind == "heard") {
     return;
   }
+  const json event = json::parse(line, nullptr, false);
   publish({{"type", "telemetry"}, {"match", match_}, {"robot", robot_id}, {"event", event}},
           false);
   if (kind != "task_state") {

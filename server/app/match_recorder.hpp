@@ -16,6 +16,7 @@
 #include "server/experiment/possession.hpp"
 #include "server/match/match_observer.hpp"
 #include "server/net/event_hub.hpp"
+#include "server/store/telemetry_fields.hpp"
 #include "server/store/telemetry_writer.hpp"
 
 namespace hamr::server::app {
@@ -124,6 +125,10 @@ class MatchRecorder : public match::MatchObserver,
   std::vector<int> watched_cycles_;
   std::function<void(std::size_t)> cycle_reached_;
   std::size_t next_watched_ = 0;
+  // Reads each telemetry line's event kind in one pass, so the lines that
+  // are stored but never published (cycle_stats, heard: most of them) are
+  // not parsed into a JSON DOM.
+  store::TelemetryFields line_fields_;
 
   struct PublishedTask {
     std::string state;  // status and assignees as last published

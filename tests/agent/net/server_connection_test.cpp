@@ -107,6 +107,53 @@ TEST(ServerConnectionTest, AnswersThinkWithDoneOnThePerClientPort) {
   EXPECT_EQ(server.receive(kWait), "(bye)");
 }
 
+TEST(ServerConnectionTest, SendsTheCommandsAndDoneInOneDatagram) {
+  FakeServer server;
+  auto client =
+      std::async(std::launch::async, [&] { return ServerConnection::connect(options_for(server)); });
+  ASSERT_TRUE(server.receive_init(kWait));
+  server.send("(init l 4 before_kick_off)");
+  send_init_sequence(server, 1);
+  auto connection = client.get();
+  ASSERT_TRUE(connection) << connection.error().detail;
+
+  ASSERT_TRUE(connection->send_with_done("(dash 80)(turn_neck 30)"));
+  EXPECT_EQ(server.receive(kWait), "(dash 80)(turn_neck 30)(done)");
+  // Nothing to do this cycle: (done) alone.
+  ASSERT_TRUE(connection->send_with_done(""));
+  EXPECT_EQ(server.receive(kWait), "(done)");
+}
+
+TEST(ServerConnectionTest, DatagramsQueuedTogetherComeOutOneByOneInOrder) {
+  FakeServer server;
+  auto client =
+      std::async(std::launch::async, [&] { return ServerConnection::connect(options_for(server)); });
+  ASSERT_TRUE(server.receive_init(kWait));
+  server.send("(init l 4 before_kick_off)");
+  send_init_sequence(server, 1);
+  auto connection = client.get();
+  ASSERT_TRUE(connection) << connection.error().detail;
+
+  // More than one batch of the socket (8) waits in the kernel at once, as a
+  // cycle's sensations do: each comes out once, in the order sent.
+  for (int i = 0; i < 12; ++i) {
+    server.send("(hear " + std::to_string(i) + " referee play_on)");
+  }
+  server.send("(think)");
+  for (int i = 0; i < 12; ++i) {
+    auto hear = connection->receive(kWait);
+    ASSERT_TRUE(hear) << i;
+    EXPECT_EQ(hear->text, "(hear " + std::to_string(i) + " referee play_on)");
+  }
+  auto think = connection->receive(kWait);
+  ASSERT_TRUE(think && think->message);
+  EXPECT_TRUE(std::holds_alternative<rcss::sensors::Think>(*think->message));
+  // Then nothing: the wait times out.
+  auto silent = connection->receive(milliseconds(50));
+  ASSERT_FALSE(silent);
+  EXPECT_EQ(silent.error().kind, NetErrorKind::Silent);
+}
+
 TEST(ServerConnectionTest, RetriesTheInitUntilTheServerAnswers) {
   FakeServer server;
   auto options = options_for(server);

@@ -55,13 +55,13 @@ struct Session {
   }
 };
 
-TEST(RobotLoopTest, SynchronousModeDecidesOnThinkAndAnswersDone) {
+TEST(RobotLoopTest, SynchronousModeDecidesOnThinkAndAnswersDoneWithTheCommands) {
   Session session(true);
   auto loop = session.run();
   session.server.send(sense_body(0));
   session.server.send("(think)");
-  EXPECT_EQ(session.server.receive(kWait), "(move -35 20)");
-  EXPECT_EQ(session.server.receive(kWait), "(done)");
+  // The commands and (done) in one datagram.
+  EXPECT_EQ(session.server.receive(kWait), "(move -35 20)(done)");
   session.server.send("(hear 0 referee time_over)");
   ASSERT_EQ(loop.wait_for(kWait), std::future_status::ready);
   EXPECT_EQ(loop.get(), ExitReason::TimeOver);

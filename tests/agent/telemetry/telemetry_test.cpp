@@ -150,6 +150,42 @@ TEST(TelemetryTest, TheNextEventWithRoomCarriesAnOverflowReport) {
   EXPECT_EQ(events.back()["dropped"], telemetry.counts().dropped);
 }
 
+// Counts the stream's flushes (sync), one per batch the writer wrote.
+class CountingBuffer : public std::stringbuf {
+ public:
+  [[nodiscard]] int syncs() const { return syncs_; }
+
+ protected:
+  int sync() override {
+    ++syncs_;
+    return std::stringbuf::sync();
+  }
+
+ private:
+  int syncs_ = 0;
+};
+
+TEST(TelemetryTest, AfterAFlushEventsGoOutOneBatchPerFlush) {
+  CountingBuffer buffer;
+  std::ostream out(&buffer);
+  Telemetry telemetry(out, "HAMR");
+  // The caller flushes: from now on only flush() wakes the writer.
+  telemetry.flush();
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_TRUE(telemetry.emit("heard", 7, {{"from", i}}));
+  }
+  telemetry.flush();
+  telemetry.finish(8);
+  // One batch for the five events, one write for telemetry_end.
+  EXPECT_EQ(buffer.syncs(), 2);
+  const auto events = parse_lines(buffer.str());
+  ASSERT_EQ(events.size(), 6U);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(events[static_cast<std::size_t>(i)]["from"], i);
+  }
+  EXPECT_EQ(events.back()["sent"], 5);
+}
+
 TEST(TelemetryTest, NothingIsAcceptedAfterFinish) {
   std::ostringstream out;
   Telemetry telemetry(out, "HAMR");

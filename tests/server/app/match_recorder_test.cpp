@@ -207,6 +207,28 @@ TEST_F(MatchRecorderTest, TheEndIsToldAfterTheFinalStatusIsPublished) {
                                              "ended finished"}));
 }
 
+TEST_F(MatchRecorderTest, TelemetryIsPublishedExceptCycleStatsHeardAndNonObjects) {
+  subscribe([](const json&) {});
+  const std::vector<std::string> lines = {
+      R"({"blocked":{},"cycle":3,"decision_us":20,"dropped":0,"event":"cycle_stats","robot":1,"situation":"play_on","task":null,"team":"HAMR"})",
+      R"({"cycle":3,"decoded":true,"event":"heard","from":2,"kind":"ball_status","robot":1,"team":"HAMR","text":"aa4"})",
+      R"({"cycle":3,"event":"say","kind":"ball_status","layer":"coordinator","robot":1,"team":"HAMR","text":"aa4"})",
+      "not json",
+      "[1,2]",
+      // "event" is not a string: published as the line says, as any other kind.
+      R"({"cycle":4,"event":7,"robot":1,"team":"HAMR"})",
+      R"({"cycle":5,"event":"replan","layer":"sequencer","reason":"no_play","robot":1,"team":"HAMR"})"};
+  for (const auto& line : lines) {
+    recorder_->on_telemetry(match_, "left-1", line);
+  }
+  const auto published = subscriber_->of_type("telemetry");
+  ASSERT_EQ(published.size(), 3U);
+  EXPECT_EQ(published[0]["robot"], "left-1");
+  EXPECT_EQ(published[0]["event"], json::parse(lines[2]));
+  EXPECT_EQ(published[1]["event"]["event"], 7);
+  EXPECT_EQ(published[2]["event"]["reason"], "no_play");
+}
+
 TEST_F(MatchRecorderTest, LeasedPortsAreStored) {
   recorder_->on_status(info(match::MatchStatus::Running, 0));
   EXPECT_TRUE(writer_->flush());
