@@ -20,37 +20,54 @@ ReplayControl::ReplayControl(int speed, std::vector<int> events, int last_cycle)
 
 ReplayControl::Command ReplayControl::key(char key, int cycle) {
   using Kind = Command::Kind;
+  Command command;
   switch (key) {
     case ' ':
-      if (!playing_ && cycle >= last_cycle_) {
+      if (at_end_) {
         playing_ = true;
-        return {Kind::Seek, 0};
+        command = {Kind::Seek, 0};
+      } else {
+        playing_ = !playing_;
+        command = {Kind::Changed, 0};
       }
-      playing_ = !playing_;
-      return {Kind::Changed, 0};
+      break;
     case 's': {
       // The next of 1x, 4x, 16x above the speed now, else back to 1x.
       const auto* next = std::upper_bound(kSpeeds.begin(), kSpeeds.end(), speed_);
       speed_ = next == kSpeeds.end() ? kSpeeds.front() : *next;
-      return {Kind::Changed, 0};
+      command = {Kind::Changed, 0};
+      break;
     }
     case ',':
-      return {Kind::Seek, std::max(0, cycle - kSeekCycles)};
+      command = {Kind::Seek, std::max(0, cycle - kSeekCycles)};
+      break;
     case '.':
-      return {Kind::Seek, std::min(last_cycle_, cycle + kSeekCycles)};
+      command = {Kind::Seek, std::min(last_cycle_, cycle + kSeekCycles)};
+      break;
     case '[': {
       const auto at = std::lower_bound(events_.begin(), events_.end(), cycle);
-      return at == events_.begin() ? Command{} : Command{Kind::Seek, *(at - 1)};
+      if (at != events_.begin()) {
+        command = {Kind::Seek, *(at - 1)};
+      }
+      break;
     }
     case ']': {
       const auto at = std::upper_bound(events_.begin(), events_.end(), cycle);
-      return at == events_.end() ? Command{} : Command{Kind::Seek, *at};
+      if (at != events_.end()) {
+        command = {Kind::Seek, *at};
+      }
+      break;
     }
     case 'q':
-      return {Kind::Quit, 0};
+      command = {Kind::Quit, 0};
+      break;
     default:
-      return {};
+      break;
   }
+  if (command.kind == Kind::Seek) {
+    at_end_ = false;
+  }
+  return command;
 }
 
 std::string ReplayControl::status_line() const {

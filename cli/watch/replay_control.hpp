@@ -36,8 +36,12 @@ class ReplayControl {
 
   // The key pressed while the replay shows `cycle`.
   [[nodiscard]] Command key(char key, int cycle);
-  // The frames ran out: the replay pauses at the end.
-  void ended() { playing_ = false; }
+  // The frames ran out: the replay pauses at the end (space then plays
+  // again from cycle 0, whatever cycle the log's last frame had).
+  void ended() {
+    playing_ = false;
+    at_end_ = true;
+  }
 
   [[nodiscard]] bool playing() const { return playing_; }
   [[nodiscard]] int speed() const { return speed_; }
@@ -49,6 +53,7 @@ class ReplayControl {
   std::vector<int> events_;
   int last_cycle_;
   bool playing_ = true;
+  bool at_end_ = false;
 };
 
 }  // namespace hamr::cli::watch

@@ -16,11 +16,14 @@ TEST(ReplayControlTest, SpacePausesAndPlaysAndAtTheEndPlaysAgainFromTheStart) {
             "replay: paused at 1x  space play  s speed  , . 100 cycles  [ ] event  q quit");
   EXPECT_EQ(control.key(' ', 100).kind, Kind::Changed);
   EXPECT_TRUE(control.playing());
+  // The log's last frame may come before the match's last cycle.
   control.ended();
-  const auto again = control.key(' ', 600);
+  EXPECT_EQ(control.key('s', 598).kind, Kind::Changed);
+  const auto again = control.key(' ', 598);
   EXPECT_EQ(again.kind, Kind::Seek);
   EXPECT_EQ(again.cycle, 0);
   EXPECT_TRUE(control.playing());
+  EXPECT_EQ(control.key(' ', 10).kind, Kind::Changed) << "after the restart space pauses again";
 }
 
 TEST(ReplayControlTest, TheSpeedStepsThroughOneFourSixteen) {
