@@ -26,6 +26,9 @@ class ExperimentService {
       const nlohmann::json& body) = 0;
   [[nodiscard]] virtual tl::expected<nlohmann::json, ApiError> list_experiments(
       const store::Page& page) = 0;
+  // The ready-made plans, each as the plan document a create takes:
+  // {"plans": [DOCUMENT...]}, by name.
+  [[nodiscard]] virtual nlohmann::json plans() const = 0;
   // The experiment object with its games. experiment.not_found.
   [[nodiscard]] virtual tl::expected<nlohmann::json, ApiError> experiment(std::int64_t id) = 0;
   // Stops its running games and keeps the finished; experiment.not_running

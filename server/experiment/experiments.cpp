@@ -409,6 +409,14 @@ tl::expected<json, ApiError> Experiments::list_experiments(const store::Page& pa
   return checked(queries_->list(page.limit, page.offset));
 }
 
+json Experiments::plans() const {
+  json documents = json::array();
+  for (const auto& name : ready_made_plan_names()) {
+    documents.push_back(*ready_made_plan(name));
+  }
+  return {{"plans", std::move(documents)}};
+}
+
 tl::expected<json, ApiError> Experiments::experiment(std::int64_t id) {
   return checked(queries_->experiment(id, true));
 }

@@ -112,6 +112,7 @@ class Experiments : public api::ExperimentService {
       const nlohmann::json& body) override;
   [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> list_experiments(
       const store::Page& page) override;
+  [[nodiscard]] nlohmann::json plans() const override;
   [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> experiment(std::int64_t id) override;
   [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> stop_experiment(
       std::int64_t id) override;

@@ -106,6 +106,13 @@ std::vector<Route> experiment_routes(ExperimentService& service) {
                       }
                       return render(service.list_experiments(*page), http::status::ok);
                     }});
+  routes.push_back({http::verb::get, "/api/v1/experiment-plans", Access::Read,
+                    [&service](const net::RouteContext& context) {
+                      if (auto none = parse_no_query(query(context)); !none) {
+                        return error_response(none.error());
+                      }
+                      return render(service.plans(), http::status::ok);
+                    }});
   routes.push_back({http::verb::get, "/api/v1/experiments/{id}", Access::Read,
                     on_experiment([&service](std::int64_t id) {
                       return render(service.experiment(id), http::status::ok);

@@ -322,6 +322,29 @@ TEST_F(ApiTest, ExperimentRequestsAreValidatedBeforeAnythingRuns) {
             "request.invalid");
 }
 
+// The ready-made plans are documents a create takes as they are: the
+// thesis' chapter V is 8 arms of 30 games, 240 in all.
+TEST_F(ApiTest, ExperimentPlansListsTheReadyMadePlansAsDocuments) {
+  const auto response = call(http::verb::get, "/api/v1/experiment-plans");
+  EXPECT_EQ(response.result(), http::status::ok);
+  const auto body = body_of(response);
+  std::vector<std::string> names;
+  for (const auto& plan : body["plans"]) {
+    names.push_back(plan.value("name", ""));
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"aa", "robustness", "thesis-ch5"}));
+  const auto& thesis = body["plans"][2];
+  ASSERT_EQ(thesis["arms"].size(), 8U);
+  int games = 0;
+  for (const auto& arm : thesis["arms"]) {
+    games += arm.value("games", 0);
+  }
+  EXPECT_EQ(games, 240);
+  EXPECT_EQ(thesis["studied"], "HAMR");
+  EXPECT_EQ(code_of(call(http::verb::get, "/api/v1/experiment-plans?name=aa")),
+            "request.invalid");
+}
+
 TEST_F(ApiTest, UnknownRoutesAndMethods) {
   const auto missing = call(http::verb::get, "/api/v1/nothing");
   EXPECT_EQ(missing.result(), http::status::not_found);
