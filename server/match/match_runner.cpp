@@ -442,6 +442,9 @@ void MatchRunner::on_server_exit(const ExitStatus& status) {
       // SIGTERM (and SIGKILL after the grace).
       terminate_robots();
       finish(MatchStatus::Finished);
+    } else if (rcssserver_option_error_) {
+      fail("rcssserver refused its command line: " + *rcssserver_option_error_ + " (" +
+           describe_exit(status.code, status.signal) + "; server.log has the rest)");
     } else if (rcssserver_gave_up_) {
       fail("rcssserver quit before time_over: it waited 1.25 s in each of 20 cycles in a row "
            "for a silent client (" + describe_exit(status.code, status.signal) + ")");
@@ -483,6 +486,9 @@ void MatchRunner::on_rcssserver_line(std::string_view line) {
       // It takes no seed (the match has none): the one it chose is kept in
       // the event log, for whoever compares runs.
       log("server_seed", "rcssserver chose its own random seed " + std::to_string(report.seed));
+      break;
+    case rcssserver::ReportLine::Kind::OptionError:
+      rcssserver_option_error_ = report.text;
       break;
     case rcssserver::ReportLine::Kind::Other:
       break;

@@ -217,6 +217,9 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   // because clients were silent.
   rcssserver::MissedCycleRun missed_cycles_;
   bool rcssserver_gave_up_ = false;
+  // What rcssserver said against its command line ("'server' has no
+  // parameter called 'x'"), the last one: why it exits at once.
+  std::optional<std::string> rcssserver_option_error_;
   bool stop_requested_ = false;
   // The last frame's play mode was play_on (reconnects are refused).
   bool play_on_ = false;

@@ -11,6 +11,8 @@ namespace {
 constexpr std::string_view kMissedCycle = "Someone missed a cycle at ";
 constexpr std::string_view kGaveUp = "Waiting too long for clients! Exiting";
 constexpr std::string_view kRandomSeed = "Simulator Random Seed: ";
+constexpr std::string_view kCommandLine = "cmd line args: ";
+constexpr std::string_view kError = "error: ";
 
 // The whole rest of `text` as a number of type T.
 template <typename T>
@@ -37,13 +39,19 @@ ReportLine read_report_line(std::string_view line) {
   line = trim_end(line);
   if (line.starts_with(kMissedCycle)) {
     if (const auto cycle = whole_number<int>(line.substr(kMissedCycle.size()))) {
-      return ReportLine{ReportLine::Kind::MissedCycle, *cycle, 0};
+      return ReportLine{ReportLine::Kind::MissedCycle, *cycle, 0, {}};
     }
   } else if (line == kGaveUp) {
-    return ReportLine{ReportLine::Kind::GaveUpWaiting, 0, 0};
+    return ReportLine{ReportLine::Kind::GaveUpWaiting, 0, 0, {}};
   } else if (line.starts_with(kRandomSeed)) {
     if (const auto seed = whole_number<long long>(line.substr(kRandomSeed.size()))) {
-      return ReportLine{ReportLine::Kind::RandomSeed, 0, *seed};
+      return ReportLine{ReportLine::Kind::RandomSeed, 0, *seed, {}};
+    }
+  } else if (line.starts_with(kCommandLine)) {
+    // "cmd line args: 1: error: 'server' has no parameter called 'x'".
+    if (const auto at = line.find(kError); at != std::string_view::npos) {
+      return ReportLine{ReportLine::Kind::OptionError, 0, 0,
+                        std::string(line.substr(at + kError.size()))};
     }
   }
   return ReportLine{};

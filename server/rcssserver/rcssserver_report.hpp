@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace hamr::server::rcssserver {
@@ -11,17 +12,20 @@ namespace hamr::server::rcssserver {
 // a cycle at N" (stderr), and after 20 such cycles in a row "Waiting too
 // long for clients! Exiting" and quits. At start-up it writes "Simulator
 // Random Seed: N" (it takes no seed; this is the one it chose from the
-// clock).
+// clock). An option it does not take ends it at once (exit code 1) after
+// "cmd line args: 1: error: 'server' has no parameter called 'x'".
 struct ReportLine {
   enum class Kind {
     Other,
     MissedCycle,    // `cycle` is the cycle it waited in
     GaveUpWaiting,  // it is quitting because clients were silent
     RandomSeed,     // `seed` is the seed it chose
+    OptionError,    // `text` is its complaint about the command line
   };
   Kind kind = Kind::Other;
   int cycle = 0;
   long long seed = 0;
+  std::string text;
 };
 
 // Reads one line (without its newline); anything it does not know is Other.

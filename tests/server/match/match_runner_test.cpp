@@ -308,6 +308,21 @@ TEST_F(RunnerTest, AnRcssserverThatGivesUpOnASilentClientFailsTheMatchSayingSo) 
   expect_no_process_left();
 }
 
+TEST_F(RunnerTest, AnOptionRcssserverDoesNotTakeFailsTheMatchNamingIt) {
+  // rcssserver's words for a hamr-sim option such as the one start() adds.
+  write_fake_rcssserver(
+      "echo 'cmd line args: 1: error: while parsing \"server::synch_timeout_ms\"' >&2\n"
+      "echo \"cmd line args: 1: error: 'server' has no parameter called 'synch_timeout_ms'\" >&2\n"
+      "exit 1");
+  start(2, 1, {}, ServerKind::Rcssserver);
+  ASSERT_TRUE(run_until_status(MatchStatus::Failed));
+  ASSERT_TRUE(run_until_done());
+  EXPECT_EQ(runner_->info().error.value_or(""),
+            "rcssserver refused its command line: 'server' has no parameter called "
+            "'synch_timeout_ms' (exit code 1; server.log has the rest)");
+  expect_no_process_left();
+}
+
 TEST_F(RunnerTest, AServerThatRefusesTheTrainerFailsTheMatchOnce) {
   // Without a coach mode the trainer's (start) never arrives: the match
   // used to stay running at cycle 0 while the refusal was logged 201 times.

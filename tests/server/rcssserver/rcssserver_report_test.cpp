@@ -19,6 +19,17 @@ TEST(RcssserverReportTest, ReadsTheLinesTheManagerActsOn) {
   EXPECT_EQ(seed.seed, 1798093572);
 }
 
+TEST(RcssserverReportTest, ReadsItsComplaintAboutAnOption) {
+  // What it wrote for server::synch_timeout_ms (a hamr-sim option) before
+  // exiting with code 1; the line before names the option being parsed.
+  const ReportLine refused =
+      read_report_line("cmd line args: 1: error: 'server' has no parameter called 'synch_timeout_ms'");
+  EXPECT_EQ(refused.kind, Kind::OptionError);
+  EXPECT_EQ(refused.text, "'server' has no parameter called 'synch_timeout_ms'");
+  EXPECT_EQ(read_report_line("cmd line args: 1: error: while parsing \"server::synch_timeout_ms\"").text,
+            "while parsing \"server::synch_timeout_ms\"");
+}
+
 TEST(RcssserverReportTest, OtherLinesAreOther) {
   for (const char* line :
        {"", "A player disconnected : (HAMR 7)", "Kick_off_left", "Someone missed a cycle at",
