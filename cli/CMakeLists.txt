@@ -19,6 +19,7 @@ hamr_add_library(cli
     render/robot_views.cpp
     render/table.cpp
     render/task_views.cpp
+    render/team_views.cpp
     render/text.cpp
     render/thesis_chapter5.cpp
     watch/field_renderer.cpp

@@ -17,6 +17,7 @@
 #include "cli/render/match_views.hpp"
 #include "cli/render/robot_views.hpp"
 #include "cli/render/task_views.hpp"
+#include "cli/render/team_views.hpp"
 #include "cli/watch/replay_control.hpp"
 #include "cli/watch/replay_history.hpp"
 #include "cli/watch/replay_source.hpp"
@@ -311,6 +312,9 @@ ExitCode App::show(const Invocation& invocation, const net::ApiResponse& respons
       break;
     case View::Health:
       out_ << render::health(body);
+      break;
+    case View::TeamList:
+      out_ << render::team_list(body);
       break;
     case View::Text:
     case View::Watch:

@@ -111,6 +111,8 @@ std::string robot_path(int match, const std::string& robot) {
 struct Values {
   // match start
   std::string left_name, right_name, left_arch, right_arch, left_formation, right_formation;
+  // --left/--right: named teams of the manager's teams file.
+  std::string left_team, right_team;
   std::vector<std::string> left_comm, right_comm, server_options;
   int players = 0, left_players = 0, right_players = 0, half_time = 0;
   long long seed = 0;
@@ -209,6 +211,10 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
   auto* match = app.add_subcommand("match", "Start, list, show and stop matches");
   match->require_subcommand(1);
   auto* match_start = match->add_subcommand("start", "Start a match; prints the new match id");
+  match_start->add_option("--left", v.left_team,
+                          "Left team: a name of the manager's teams file (hamrctl team list)");
+  match_start->add_option("--right", v.right_team,
+                          "Right team: a name of the manager's teams file, e.g. helios");
   match_start->add_option("--left-name", v.left_name, "Left team name (1-15 of [A-Za-z0-9_-])");
   match_start->add_option("--left-arch", v.left_arch, "Left architecture")
       ->check(CLI::IsMember(kArchitectures));
@@ -372,6 +378,11 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
   auto* summary = add_match_command(
       &app, "summary", "A match's score, messages, tasks, kills and auction agreement");
   auto* health = app.add_subcommand("health", "Is the manager up?");
+  // team ...
+  auto* team_command = app.add_subcommand("team", "The manager's named teams (--teams FILE)");
+  team_command->require_subcommand(1);
+  auto* team_list = team_command->add_subcommand(
+      "list", "List the named teams a match may play (match start --right NAME)");
   auto* watch = add_match_command(&app, "watch", "Live view of a match: field, score, auction");
   watch->add_option("--frames", v.frames, "Stop after this many frames")
       ->check(integer_in(1, std::numeric_limits<int>::max(), "frames"));
@@ -460,10 +471,21 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
       }
       server["options"] = *options;
     }
-    const auto side = [&](const std::string& team_name, const std::string& arch,
-                          const CLI::Option* side_players, int side_count,
-                          const std::string& formation, const std::vector<std::string>& comm) {
+    // A side's body; a named team takes only a name and players besides.
+    const auto side = [&](const std::string& named, const std::string& team_name,
+                          const std::string& arch, const CLI::Option* side_players,
+                          int side_count, const std::string& formation,
+                          const std::vector<std::string>& comm) -> tl::expected<json, std::string> {
       json out = json::object();
+      if (!named.empty()) {
+        if (!arch.empty() || !formation.empty() || !comm.empty()) {
+          return tl::make_unexpected(fmt::format(
+              "{} is a team of the manager's teams file: its architecture, formation and "
+              "talking layers are the file's",
+              named));
+        }
+        out["team"] = named;
+      }
       if (!team_name.empty()) {
         out["name"] = team_name;
       }
@@ -490,15 +512,18 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
     if (!server.empty()) {
       body["server"] = server;
     }
-    if (auto left = side(v.left_name, v.left_arch, left_players, v.left_players, v.left_formation,
-                         v.left_comm);
-        !left.empty()) {
-      body["left"] = left;
+    const auto left = side(v.left_team, v.left_name, v.left_arch, left_players, v.left_players,
+                           v.left_formation, v.left_comm);
+    const auto right = side(v.right_team, v.right_name, v.right_arch, right_players,
+                            v.right_players, v.right_formation, v.right_comm);
+    if (!left || !right) {
+      return usage(!left ? left.error() : right.error());
     }
-    if (auto right = side(v.right_name, v.right_arch, right_players, v.right_players,
-                          v.right_formation, v.right_comm);
-        !right.empty()) {
-      body["right"] = right;
+    if (!left->empty()) {
+      body["left"] = *left;
+    }
+    if (!right->empty()) {
+      body["right"] = *right;
     }
     request = {"POST", fmt::format("{}/matches", kApi), body.dump()};
     invocation.view = View::MatchCreated;
@@ -661,6 +686,9 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
   } else if (health->parsed()) {
     request.target = fmt::format("{}/health", kApi);
     invocation.view = View::Health;
+  } else if (team_list->parsed()) {
+    request.target = fmt::format("{}/teams", kApi);
+    invocation.view = View::TeamList;
   } else if (watch->parsed()) {
     request.target = match_path(v.match);
     invocation.view = View::Watch;

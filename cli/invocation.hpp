@@ -38,6 +38,8 @@ enum class View {
   History,
   Summary,
   Health,
+  // `team list`: the manager's named teams.
+  TeamList,
   // The request fetches the match; then the stream is watched.
   Watch,
   // The answer's body goes to a file (Invocation::download).

@@ -17,6 +17,7 @@ hamr_add_test(cli_test
     render/robot_views_test.cpp
     render/table_test.cpp
     render/task_views_test.cpp
+    render/team_views_test.cpp
     render/text_test.cpp
     watch/field_renderer_test.cpp
     watch/replay_control_test.cpp

@@ -102,6 +102,26 @@ TEST(CommandLineTest, MatchStartSidePlayersOverrideBoth) {
                  "/api/v1/matches", json{{"left", {{"players", 3}}}, {"right", {{"players", 5}}}});
 }
 
+// Issue 12: a side may be a named team of the manager's teams file.
+TEST(CommandLineTest, MatchStartNamesATeamOfTheTeamsFile) {
+  expect_request({"match", "start", "--right", "helios"}, "POST", "/api/v1/matches",
+                 json{{"right", {{"team", "helios"}}}});
+  expect_request({"match", "start", "--left", "helios", "--left-name", "HELIOS-B", "--right",
+                  "helios", "--players", "5"},
+                 "POST", "/api/v1/matches",
+                 json{{"left", {{"team", "helios"}, {"name", "HELIOS-B"}, {"players", 5}}},
+                      {"right", {{"team", "helios"}, {"players", 5}}}});
+  const auto stop = parse_stop({"match", "start", "--right", "helios", "--right-arch", "lma"});
+  EXPECT_EQ(stop.code, ExitCode::Usage);
+  EXPECT_NE(stop.text.find("helios is a team of the manager's teams file"), std::string::npos)
+      << stop.text;
+}
+
+TEST(CommandLineTest, TeamListGetsTheNamedTeams) {
+  expect_request({"team", "list"}, "GET", "/api/v1/teams");
+  EXPECT_EQ(parse_ok({"team", "list"}).view, View::TeamList);
+}
+
 TEST(CommandLineTest, MatchStartServerKinds) {
   expect_request({"match", "start", "--rcssserver", "/usr/bin/rcssserver"}, "POST",
                  "/api/v1/matches",
