@@ -41,7 +41,20 @@ spec:
   completionMode: Indexed
   completions: 4      # N shards; SHARDS below says the same
   parallelism: 4      # shards played at once
-  backoffLimit: 8     # failed pods retried (a shard replays its games from scratch)
+  # Each shard is retried on its own, twice at most, and a failed one does
+  # not stop the others (Kubernetes 1.29 and later; on older clusters drop
+  # these two fields and podFailurePolicy, and set backoffLimit).
+  backoffLimitPerIndex: 2
+  podFailurePolicy:
+    rules:
+      # run-shard's 1 (a game failed; the bundle is written and importable)
+      # and 2 (a bad plan or option, or a finished bundle already there):
+      # playing the shard again cannot do better.
+      - action: FailIndex
+        onExitCodes:
+          containerName: shard
+          operator: In
+          values: [1, 2]
   template:
     metadata:
       labels:
@@ -54,6 +67,29 @@ spec:
         runAsUser: 10001    # the image's hamr user
         runAsGroup: 10001
         fsGroup: 10001      # so the user may write the bundle volume
+      initContainers:
+        # A pod that died mid-shard (evicted, out of memory) left a bundle
+        # without its manifest, which run-shard refuses to write over: the
+        # retry starts from an empty folder (docs/bundles.md).
+        - name: clear-unfinished-bundle
+          image: hamr:latest
+          imagePullPolicy: IfNotPresent
+          command:
+            - sh
+            - -c
+            - test -e "$BUNDLE/manifest.json" || rm -rf "$BUNDLE"
+          env:
+            - name: SHARDS
+              value: "4"
+            - name: JOB_COMPLETION_INDEX
+              valueFrom:
+                fieldRef:
+                  fieldPath: metadata.annotations['batch.kubernetes.io/job-completion-index']
+            - name: BUNDLE
+              value: /bundles/shard-$(JOB_COMPLETION_INDEX)-of-$(SHARDS)
+          volumeMounts:
+            - name: bundles
+              mountPath: /bundles
       containers:
         - name: shard
           image: hamr:latest

@@ -93,6 +93,16 @@ class CheckK8sJobTest(unittest.TestCase):
                     volume["persistentVolumeClaim"]["claimName"] = "elsewhere"
         self.assert_reported(other_claim, "PersistentVolumeClaim 'elsewhere' is not in the file")
 
+    def test_fail_index_needs_a_limit_per_index(self):
+        self.assert_reported(lambda d: find(d, "Job")["spec"].pop("backoffLimitPerIndex"),
+                             "FailIndex needs backoffLimitPerIndex")
+
+    def test_an_env_value_uses_a_variable_defined_after_it(self):
+        def reorder(d):
+            init = find(d, "Job")["spec"]["template"]["spec"]["initContainers"][0]
+            init["env"].reverse()
+        self.assert_reported(reorder, "is not defined before it")
+
     def test_a_claim_one_node_at_a_time(self):
         self.assert_reported(
             lambda d: find(d, "PersistentVolumeClaim")["spec"].update(accessModes=["ReadWriteOnce"]),
