@@ -40,7 +40,11 @@ function module_bytes(dir) {
 
 describe('web console', { concurrency: false }, () => {
   before(async () => {
-    base = await harness.start_manager();
+    // A teams file with one external team (issue 12): the start form lists it.
+    const teams = path.join(harness.temp, 'teams.json');
+    fs.writeFileSync(teams, JSON.stringify({ helios: { kind: 'command', name: 'HELIOS',
+      argv: ['/opt/helios/start.sh', '-h', '{host}', '-p', '{port}', '-t', '{team}'] } }));
+    base = await harness.start_manager(['--teams', teams]);
     match = await api('POST', '/matches', {
       server: { kind: 'embedded', synch_mode: true, half_time: 3600, seed: 5 },
       left: { name: 'HAMR', architecture: 'hamr', players: 11 },
@@ -183,6 +187,14 @@ describe('web console', { concurrency: false }, () => {
     const message = await page.waitForSelector('[data-error-for="left.name"]:not(:empty)', { timeout: kWaitMs });
     assert.match(await message.textContent(), /character/);
     assert.equal(await page.getAttribute('#fld-left-name', 'aria-invalid'), 'true');
+    // Issue 12: either side may play a named team of the teams file; its
+    // stack is the file's, so only name and robots stay.
+    await page.waitForSelector('#fld-right-team option[value="helios"]', { state: 'attached', timeout: kWaitMs });
+    assert.equal(await page.locator('#fld-left-team option[value="helios"]').count(), 1, 'the left side lists it too');
+    await page.selectOption('#fld-right-team', 'helios');
+    assert.equal(await page.inputValue('#fld-right-name'), 'HELIOS');
+    assert.equal(await page.isHidden('#fld-right-architecture'), true, 'no architecture for a named team');
+    assert.match(await page.textContent('#fld-right-team-hint'), /start\.sh — not found/);
     // Issue 13: every drop-down shows its whole choice ("embedded (hamr-sim)"
     // was cut off), and the server and both teams share the page's width.
     const clipped = await page.$$eval('form.start select', (selects) => selects.filter((select) => {

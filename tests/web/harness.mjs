@@ -64,11 +64,12 @@ export class Harness {
   }
 
   // Starts the manager and resolves to its base URL once it listens.
-  async start_manager() {
+  // start_manager(extra) starts hamr-manager with more options `extra`.
+  async start_manager(extra = []) {
     const { opts } = this;
     const args = ['--listen', '127.0.0.1:0', '--db', path.join(this.temp, 'hamr.db'), '--web-root', opts['web-root'],
       '--data-dir', path.join(this.temp, 'data'),
-      '--port-base', String(this.port_base + (process.pid % 1000) * 30), '--port-blocks', '8'];
+      '--port-base', String(this.port_base + (process.pid % 1000) * 30), '--port-blocks', '8', ...extra];
     if (opts.sim) args.push('--sim', opts.sim);
     if (opts.agent) args.push('--agent', opts.agent);
     const manager = spawn(opts.manager, args, {

@@ -23,7 +23,16 @@ function field(path, label, control, hint = '') {
     hint ? el('span', { class: 'hint', id: `${id}-hint` }, hint) : null, error);
 }
 
+// team_fieldset(side, defaults) is one side of the form: hamr-agent robots
+// (architecture, formation, talking layers), or a named team of the
+// manager's teams file (GET /teams; issue 12), which brings its own stack:
+// then only its name and robot count may be changed. add_named(teams) adds
+// the named teams to the Team drop-down, in place.
 function team_fieldset(side, defaults) {
+  const source = el('select', { name: `${side}.team` },
+    el('option', { value: '' }, 'hamr-agent robots'));
+  const source_hint = el('span', { class: 'hint', id: `fld-${side}-team-hint` }, '');
+  const named = new Map();
   const name = el('input', { name: `${side}.name`, value: defaults.name, maxlength: 15, autocomplete: 'off' });
   const architecture = el('select', { name: `${side}.architecture` },
     kArchitectures.map((a) => el('option', { value: a }, a)));
@@ -42,14 +51,43 @@ function team_fieldset(side, defaults) {
   const layer_group = el('fieldset', { class: 'inline', 'data-field': `${side}.options.comm_layers` },
     el('legend', {}, 'Layers allowed to talk'), layers,
     el('span', { class: 'field-error', 'data-error-for': `${side}.options.comm_layers` }));
+  const source_field = field(`${side}.team`, 'Team', source);
+  source_field.insertBefore(source_hint, source_field.querySelector('.field-error'));
+  const agent_fields = [field(`${side}.architecture`, 'Architecture', architecture),
+    field(`${side}.options.formation`, 'Formation', formation), layer_group];
+  source.addEventListener('change', () => {
+    const entry = named.get(source.value);
+    for (const node of agent_fields) node.hidden = Boolean(entry);
+    if (entry) {
+      name.value = entry.team.name ?? entry.name;
+      players.value = entry.team.players ?? 11;
+      source_hint.textContent = entry.binary
+        ? `${entry.binary}${entry.binary_exists ? '' : ' — not found on the manager'}` : '';
+    } else {
+      name.value = defaults.name;
+      players.value = 11;
+      source_hint.textContent = '';
+    }
+  });
   return {
     node: el('fieldset', { class: 'team' }, el('legend', {}, side === 'left' ? 'Left team' : 'Right team'),
+      source_field,
       field(`${side}.name`, 'Name', name, '1–15 characters: letters, digits, _ or -'),
-      field(`${side}.architecture`, 'Architecture', architecture),
+      agent_fields[0],
       field(`${side}.players`, 'Robots', players, '1–11'),
-      field(`${side}.options.formation`, 'Formation', formation),
-      layer_group),
+      agent_fields[1], agent_fields[2]),
+    add_named(teams) {
+      for (const entry of teams) {
+        if (named.has(entry.name)) continue;
+        named.set(entry.name, entry);
+        const kind = entry.team.kind === 'command' ? 'command' : entry.team.architecture ?? 'hamr';
+        source.append(el('option', { value: entry.name }, `${entry.name} (${kind})`));
+      }
+    },
     value() {
+      if (named.has(source.value)) {
+        return { team: source.value, name: name.value.trim(), players: Number(players.value) };
+      }
       const team = { name: name.value.trim(), architecture: architecture.value,
         players: Number(players.value), options: {} };
       if (formation.value) team.options.formation = formation.value;
@@ -113,6 +151,11 @@ export function mount(main) {
 
   const left = team_fieldset('left', { name: 'HAMR', architecture: 'hamr' });
   const right = team_fieldset('right', { name: 'Reactive', architecture: 'reactive' });
+  // The named teams (either side may play one); a manager without a teams
+  // file lists none, and the form works as before.
+  api.get('/teams').then((teams) => {
+    for (const team of [left, right]) team.add_named(teams.items ?? []);
+  }).catch(() => {});
   const form_errors = el('ul', { class: 'form-errors', 'aria-live': 'polite' });
   const submit = el('button', { type: 'submit', class: 'primary' }, 'Start match');
 
