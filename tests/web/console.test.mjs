@@ -104,6 +104,9 @@ describe('web console', { concurrency: false }, () => {
   it('kills a robot from the page: it leaves the pitch and the API reports it killed', step('kill', async () => {
     await page.click('button[data-robot="left-7"]');
     await page.waitForSelector('dl.facts[data-robot="left-7"]');
+    // Issue 13: the utility panel shows the selected robot against its team's band, not eleven lines.
+    await page.waitForSelector('#util-robot option[value="left-7"]:checked', { state: 'attached', timeout: kWaitMs });
+    await page.waitForSelector('.panel svg.utility-band path.band', { timeout: kWaitMs });
     await page.click('#kill-robot');
     // The kill is the first mutating call of this tab: the page asks for the token.
     await page.waitForSelector('#token-dialog[open]');

@@ -367,6 +367,15 @@ describe('history plots', () => {
     assert.equal(plots.csv(['a'], [['x,"y"']]), 'a\r\n"x,""y"""\r\n');
   });
 
+  it('the live band bins the robots\' series: the robot\'s highest against the team\'s range', () => {
+    const series = [{ label: 'left-1', points: [[100, 10], [104, 30], [120, 5]] },
+      { label: 'left-2', points: [[101, 20], [119, 50]] }];
+    assert.deepEqual(plots.series_band(series, 'left-1', 2), [
+      { x: 105, value: 30, low: 20, high: 30 }, { x: 116, value: 5, low: 5, high: 50 }]);
+    assert.deepEqual(plots.series_band(series, 'left-3', 2).map((p) => p.value), [null, null]);
+    assert.deepEqual(plots.series_band([], 'left-1'), []);
+  });
+
   it('stamina is sampled per frame: the robot against its team\'s lowest and highest', () => {
     const player = (side, unum, stamina) => ({ side, unum, stamina });
     const frames = [

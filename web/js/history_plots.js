@@ -90,6 +90,32 @@ export function band_points(band) {
   return band.map((b) => ({ x: (b.cycle_from + b.cycle_to) / 2, value: b.robot_best, low: b.team_min, high: b.team_max }));
 }
 
+// series_band(series, robot, bins): the live view's utility band, from
+// CoordinatorLog series ([{label: robot, points: [[cycle, utility]…]}]):
+// per bin of cycles over their span, each robot's highest point; the band
+// spans the team's robots, the value is `robot`'s (null where it said
+// nothing): band_chart's points, bins without any point left out.
+export function series_band(series, robot, bins = 60) {
+  const xs = series.flatMap((s) => s.points.map((p) => p[0]));
+  if (!xs.length) return [];
+  const first = Math.min(...xs);
+  const width = bin_width(Math.max(...xs) - first, bins);
+  const best = new Map();  // bin -> Map(robot -> highest)
+  for (const s of series) {
+    for (const [x, y] of s.points) {
+      const bin = Math.floor((x - first) / width);
+      let robots = best.get(bin);
+      if (!robots) best.set(bin, (robots = new Map()));
+      robots.set(s.label, Math.max(robots.get(s.label) ?? -Infinity, y));
+    }
+  }
+  return [...best.keys()].sort((a, b) => a - b).map((bin) => {
+    const values = [...best.get(bin).values()];
+    return { x: first + bin * width + (width - 1) / 2, value: best.get(bin).get(robot) ?? null,
+      low: Math.min(...values), high: Math.max(...values) };
+  });
+}
+
 // stamina_band(frames, robot): per replay frame (GET …/frames with `step`,
 // the stream's frame shape), the stamina of `robot` (null when it is not on
 // the pitch) and the lowest and highest stamina of its team's robots on the

@@ -7,6 +7,7 @@
 import { scoped } from './api.js';
 import { CoordinatorLog, kSeriesPoints } from './coordinator_log.js';
 import { line_chart, traffic_chart } from './charts.js';
+import { band_chart, series_band } from './history_plots.js';
 import { el, patch, replace } from './dom.js';
 import { show_error } from './errors.js';
 import * as fmt from './format.js';
@@ -139,8 +140,11 @@ export function mount(main, [id_text]) {
   const utility_side = el('select', { id: 'util-side' },
     el('option', { value: 'left' }, 'left'), el('option', { value: 'right' }, 'right'));
   const utility_target = el('select', { id: 'util-target' }, el('option', { value: '' }, 'best of any target'));
+  // '' draws every robot's line; a robot, its line against its team's band
+  // (eleven tangled lines are hard to read). Follows the robot selected.
+  const utility_robot = el('select', { id: 'util-robot' }, el('option', { value: '' }, 'every robot'));
   const auction_task = el('select', { id: 'auction-task' }, el('option', { value: '' }, 'all tasks'));
-  for (const control of [utility_side, utility_target, auction_task]) {
+  for (const control of [utility_side, utility_target, utility_robot, auction_task]) {
     control.addEventListener('change', () => { panels_dirty = true; render_panels(); });
   }
 
@@ -165,7 +169,8 @@ export function mount(main, [id_text]) {
     el('div', { class: 'panels' },
       el('section', { class: 'panel' }, el('h4', {}, 'Utilities per robot'),
         el('div', { class: 'row' }, el('label', { for: 'util-side' }, 'Team'), utility_side,
-          el('label', { for: 'util-target' }, 'Target'), utility_target), utility_host),
+          el('label', { for: 'util-target' }, 'Target'), utility_target,
+          el('label', { for: 'util-robot' }, 'Show'), utility_robot), utility_host),
       el('section', { class: 'panel' }, el('h4', {}, 'Auction log (newest first)'),
         el('div', { class: 'row' }, el('label', { for: 'auction-task' }, 'Task'), auction_task), auction_host),
       el('section', { class: 'panel' }, el('h4', {}, 'Message traffic'), traffic_host),
@@ -407,6 +412,10 @@ export function mount(main, [id_text]) {
 
   function select(id) {
     selected = id;
+    // The utility panel shows the selected robot against its team's band.
+    utility_side.value = id.split('-')[0];
+    utility_robot_wanted = id;
+    panels_dirty = true;
     pitch.select(id);
     loop.redraw();
     render_robot_lists();
@@ -538,6 +547,8 @@ export function mount(main, [id_text]) {
   }
 
   let traffic = null;
+  // The robot the utility panel is to show at its next redraw (a selection).
+  let utility_robot_wanted = null;
   function render_panels() {
     render_tasks();
     if (selected) render_robot_panel();
@@ -553,13 +564,23 @@ export function mount(main, [id_text]) {
     sync_options(utility_target, log.targets(side), (v) => v);
     sync_options(auction_task, log.auction_tasks(), (v) => `task ${v}`);
     const series = log.series(side, utility_target.value);
+    const robots = [...new Set([...series.map((one) => one.label), ...(selected?.startsWith(`${side}-`) ? [selected] : [])])]
+      .sort((a, b) => Number(a.split('-')[1]) - Number(b.split('-')[1]));
+    sync_options(utility_robot, robots, (v) => `${v} against the team's band`);
+    if (utility_robot_wanted !== null) {
+      utility_robot.value = robots.includes(utility_robot_wanted) ? utility_robot_wanted : '';
+      utility_robot_wanted = null;
+    }
     const xs = series.flatMap((one) => [one.points[0][0], one.points[one.points.length - 1][0]]);
     // Thinned series have points up to span/kSeriesPoints apart: break only well beyond that.
     const gap = Math.max(kUtilityGap, xs.length ? (3 * (Math.max(...xs) - Math.min(...xs))) / kSeriesPoints : 0);
+    const robot = utility_robot.value;
     // Patched, not rebuilt: the nodes that stay keep their identity (and a
     // list its scroll position) from one redraw to the next.
-    patch(utility_host, line_chart({ title: `Utility per robot, ${team_name(side)}`,
-      series, x_label: 'cycle', y_label: 'utility', gap }));
+    patch(utility_host, robot
+      ? band_chart({ title: `Utility of ${robot} against ${team_name(side)}'s band`, points: series_band(series, robot),
+        robot, y_label: 'utility', band_label: 'team: lowest to highest', kind: 'utility-band', width: 560, height: 220 })
+      : line_chart({ title: `Utility per robot, ${team_name(side)}`, series, x_label: 'cycle', y_label: 'utility', gap }));
     const task = auction_task.value === '' ? null : Number(auction_task.value);
     const rows = log.auction(task).slice(0, 100);
     patch(auction_host, rows.length ? el('ol', { class: 'auction-log' }, rows.map((r) => el('li', { class: r.type },
