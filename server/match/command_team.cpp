@@ -182,9 +182,17 @@ void CommandTeam::on_frame(const Frame& frame) {
       host_.robot_changed(info);
     }
   }
-  if (started_ && !ready_ && !host_.over() && on_pitch >= team_.players) {
+  if (!started_ || ready_ || host_.over()) {
+    return;
+  }
+  if (on_pitch >= team_.players) {
     ready_ = true;
     host_.team_ready(side_);
+  } else if (on_pitch > on_pitch_while_starting_) {
+    // Players are still coming (start.sh starts them one by one): the
+    // ready timeout is for the next one, as for hamr-agent robots.
+    on_pitch_while_starting_ = on_pitch;
+    host_.starting_progress();
   }
 }
 

@@ -85,6 +85,8 @@ class CommandTeam : public TeamLauncher {
   pid_t group_ = 0;
   bool started_ = false;
   bool ready_ = false;
+  // The most players a frame showed before the side was ready.
+  int on_pitch_while_starting_ = 0;
   bool command_exited_ = false;
   bool group_gone_ = false;
   boost::asio::steady_timer group_timer_;
