@@ -9,8 +9,9 @@
 // Checks: an experiment of two arms of two 3-v-3 synchronous games (two at a
 // time) shows its progress, then for each arm the report's row (n, mean…),
 // the comparison between the arms, one SVG histogram per arm whose bars count
-// that arm's games, and every game linked to its match page; report.csv
-// downloads with its header and a row per game; a second, long experiment is
+// that arm's games, the robustness table of the arm that kills a robot, and
+// every game linked to its match page; report.csv downloads with its header
+// and a row per game, report.html with its SVGs; a second, long experiment is
 // stopped from the page (the token dialog first) and the list shows both;
 // the list's start form shows the API's field errors next to its fields,
 // then starts one game of the ready-made aa plan and opens it.
@@ -34,8 +35,9 @@ const step = (name, body) => harness.step(name, body);
 let base = '';
 let page = null;
 
-// A plan of `arms` arms of `games` 3-v-3 games of `half_time` seconds.
-function small_plan(name, arms, games, half_time) {
+// A plan of `arms` arms of `games` 3-v-3 games of `half_time` seconds; the
+// arms of index in `killing` kill one studied robot at cycle 100.
+function small_plan(name, arms, games, half_time, killing = []) {
   return {
     plan: {
       name, studied: 'HAMR', seed: 7, parallel: 2,
@@ -43,6 +45,7 @@ function small_plan(name, arms, games, half_time) {
         name: `arm-${a}`, games, server: { half_time },
         left: { name: 'HAMR', architecture: 'hamr', players: 3 },
         right: { name: 'Reactive', architecture: 'reactive', players: 3 },
+        ...(killing.includes(a) ? { faults: { kill: { cycle: 100, count: 1 } } } : {}),
       })),
     },
   };
@@ -61,7 +64,7 @@ describe('console experiments pages', { concurrency: false }, () => {
   after(() => harness.close());
 
   it('shows a running experiment\'s progress, then its report, histograms and game links', step('report', async () => {
-    small = await api('POST', '/experiments', small_plan('tiny', 2, 2, 30));
+    small = await api('POST', '/experiments', small_plan('tiny', 2, 2, 30, [1]));
     await page.goto(`${base}#/experiments/${small.id}`);
     const line = await page.waitForSelector('#experiment-progress-text[data-games="4"]', { timeout: kWaitMs });
     assert.match(await line.textContent(), /of 4 games done, \d+ running, \d+ pending/);
@@ -85,6 +88,10 @@ describe('console experiments pages', { concurrency: false }, () => {
     assert.equal(await count('table.report-arms tbody tr'), 2);
     assert.equal(await count('table.report-comparisons tbody tr[data-first="arm-0"][data-second="arm-1"]'), 1);
     assert.equal(await count('svg.histogram'), 2);
+    // arm-1 kills one robot: the robustness table pools it as hamr, k = 1.
+    assert.equal(report.by_kills.length, 1);
+    const kills = await page.locator('table.report-kills tr[data-architecture="hamr"][data-k="1"] td').allTextContents();
+    assert.deepEqual(kills.slice(0, 3), ['1', 'arm-1', String(report.by_kills[0].n)]);
 
     const matches = done.games.map((g) => g.match).sort((a, b) => a - b);
     const linked = (await page.locator('table.games a[data-match]').evaluateAll((links) => links.map((a) => a.getAttribute('href'))))
@@ -92,10 +99,15 @@ describe('console experiments pages', { concurrency: false }, () => {
     assert.deepEqual(linked, matches, 'every game linked to its match page');
     await shot('experiment-report');
 
-    const [download] = await Promise.all([page.waitForEvent('download', { timeout: kWaitMs }), page.click('a[data-csv="report"]')]);
+    const [download] = await Promise.all([page.waitForEvent('download', { timeout: kWaitMs }), page.click('a[data-report="report.csv"]')]);
     const csv = fs.readFileSync(await download.path(), 'utf8').split(/\r?\n/).filter((l) => l !== '');
     assert.equal(csv[0].split(',').slice(0, kCsvColumns.length).join(','), kCsvColumns.join(','), 'the documented columns first');
     assert.equal(csv.length, 5, 'a header and one row per game');
+    const [page_file] = await Promise.all([page.waitForEvent('download', { timeout: kWaitMs }), page.click('a[data-report="report.html"]')]);
+    assert.equal(page_file.suggestedFilename(), `experiment-${small.id}.html`);
+    const html = fs.readFileSync(await page_file.path(), 'utf8');
+    assert.match(html, /<svg/, 'report.html draws its histograms');
+    assert.match(html, /Robustness: per k robots killed/, 'and the per-k table');
 
     await page.click(`table.games a[data-match="${matches[0]}"]`);
     await page.waitForFunction((id) => location.hash === `#/matches/${id}`, matches[0]);

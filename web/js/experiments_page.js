@@ -252,6 +252,29 @@ function comparisons_table(report) {
     { class: 'report-comparisons' });
 }
 
+// kills_table(report) the report's `by_kills` (robustness plans): per studied
+// architecture and k robots killed, the pooled arms' games; null when no arm
+// kills.
+function kills_table(report) {
+  const rows = report.by_kills || [];
+  if (rows.length === 0) return null;
+  return table('Robustness: per k robots of the studied team killed (the arms pooled per architecture and k; ' +
+    're-award delay from a holder\'s death to the re-award)',
+  ['Architecture', 'k killed', 'Arms', 'n', 'Mean goal differential', 'Task completion',
+    'Median re-award delay (cycles)', 'Kills not re-awarded'],
+  rows.map((r) => el('tr', { dataset: { architecture: r.architecture, k: String(r.k) } },
+    el('th', { scope: 'row' }, r.architecture),
+    el('td', { class: 'num' }, String(r.k)),
+    el('td', {}, (r.arms || []).join(', ')),
+    el('td', { class: 'num' }, String(r.n)),
+    el('td', { class: 'num' }, stats.fixed(r.mean_goal_diff)),
+    el('td', { class: 'num' }, stats.fixed(r.task_completion)),
+    el('td', { class: 'num' }, stats.fixed(r.median_reaward_cycles, 1)),
+    el('td', { class: 'num' }, r.kills_not_reawarded === null || r.kills_not_reawarded === undefined
+      ? '—' : String(r.kills_not_reawarded)))),
+  { class: 'report-kills' });
+}
+
 // histograms(report, samples) one histogram per arm over a shared range and
 // count scale.
 function histograms(report, samples) {
@@ -275,12 +298,16 @@ function mount_experiment(main, id) {
   const status = el('span', { class: 'status' }, '…');
   const stop_button = el('button', { type: 'button', class: 'danger', id: 'stop-experiment', disabled: true,
     on: { click: () => stop() } }, 'Stop');
-  // Fetched through the API client (so the token flow applies), then saved.
-  const csv_link = el('a', { href: `/api/v1/experiments/${id}/report.csv`, 'data-csv': 'report',
+  // The report files: fetched through the API client (so the token flow
+  // applies), then saved.
+  const report_link = (file, type, label) => el('a', { href: `/api/v1/experiments/${id}/${file}`,
+    dataset: { report: file },
     on: { click: (event) => {
       event.preventDefault();
-      save_csv().catch((error) => show_error(`Downloading experiment #${id}'s report.csv`, error));
-    } } }, 'report.csv (one row per game)');
+      save_report(file, type).catch((error) => show_error(`Downloading experiment #${id}'s ${file}`, error));
+    } } }, label);
+  const csv_link = report_link('report.csv', 'text/csv', 'report.csv (one row per game)');
+  const html_link = report_link('report.html', 'text/html', 'report.html (tables and histograms, one page)');
   const bar = el('progress', { id: 'experiment-progress', max: 1, value: 0, 'aria-label': 'Games over',
     'aria-describedby': 'experiment-progress-text' });
   const progress_line = el('p', { class: 'progress', 'aria-live': 'polite', id: 'experiment-progress-text' }, 'Loading…');
@@ -291,10 +318,10 @@ function mount_experiment(main, id) {
     el('p', { class: 'empty' }, 'Loading…'));
   const games = new GamesTable();
 
-  async function save_csv() {
-    const text = await api.get_text(`/experiments/${id}/report.csv`, {}, 'text/csv');
-    const link = el('a', { href: URL.createObjectURL(new Blob([text], { type: 'text/csv' })),
-      download: `experiment-${id}.csv` });
+  async function save_report(file, type) {
+    const text = await api.get_text(`/experiments/${id}/${file}`, {}, type);
+    const link = el('a', { href: URL.createObjectURL(new Blob([text], { type })),
+      download: `experiment-${id}.${file.split('.').pop()}` });
     document.body.append(link);
     link.click();
     link.remove();
@@ -344,7 +371,8 @@ function mount_experiment(main, id) {
     report_key = key;
     const samples = stats.arm_samples(x.games, report.arms.length);
     replace(histogram_host, el('h3', { id: 'hist-title' }, 'Histograms of the goal differential'), histograms(report, samples));
-    replace(report_host, el('h3', { id: 'report-title' }, 'Statistics'), arms_table(report), comparisons_table(report));
+    replace(report_host, el('h3', { id: 'report-title' }, 'Statistics'), arms_table(report), comparisons_table(report),
+      kills_table(report));
     report_host.dataset.finished = x.progress?.finished ?? 0;
   }
 
@@ -368,7 +396,7 @@ function mount_experiment(main, id) {
     el('div', { class: 'live-head' }, title, status, stop_button),
     el('div', { class: 'experiment-progress' }, bar, progress_line),
     notice, facts,
-    el('ul', { class: 'csv-links' }, el('li', {}, csv_link)),
+    el('ul', { class: 'csv-links' }, el('li', {}, csv_link), el('li', {}, html_link)),
     histogram_host, report_host,
     el('section', { 'aria-labelledby': 'games-title' }, el('h3', { id: 'games-title' }, 'Games'),
       el('div', { class: 'table-host games-host' }, games.node)));
