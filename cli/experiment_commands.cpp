@@ -42,6 +42,9 @@ ExperimentCommands::ExperimentCommands(CLI::App& app) {
                ->check(CLI::Range(1, 1000));
   offset_ = list_->add_option("--offset", v_.offset, "Rows to skip")->check(CLI::NonNegativeNumber);
 
+  plans_ = experiment_->add_subcommand(
+      "plans", "The ready-made plans (with --json: their documents, for --plan-file)");
+
   const auto with_id = [this](CLI::App* command) {
     command->add_option("experiment", v_.id, "Experiment id")
         ->required()
@@ -116,6 +119,9 @@ tl::expected<void, std::string> ExperimentCommands::fill(Invocation& invocation)
     request = {"GET", query.empty() ? kExperiments : fmt::format("{}?{}", kExperiments, query),
                std::nullopt};
     options.action = ExperimentOptions::Action::List;
+  } else if (plans_->parsed()) {
+    request = {"GET", "/api/v1/experiment-plans", std::nullopt};
+    options.action = ExperimentOptions::Action::Plans;
   } else if (show_->parsed()) {
     request = {"GET", one, std::nullopt};
     options.action = ExperimentOptions::Action::Details;

@@ -17,6 +17,7 @@ namespace hamr::cli {
 //   experiment run --plan NAME | --plan-file FILE [--games N] [--parallel K]
 //                  [--half-time S] [--seed N] [--wait]
 //   experiment list [--limit N] [--offset N]
+//   experiment plans
 //   experiment show ID | stop ID
 //   experiment report ID [--format table|json|csv|html]
 //   experiment import BUNDLE... [--experiment ID]
@@ -50,6 +51,7 @@ class ExperimentCommands {
   CLI::App* experiment_ = nullptr;
   CLI::App* run_ = nullptr;
   CLI::App* list_ = nullptr;
+  CLI::App* plans_ = nullptr;
   CLI::App* show_ = nullptr;
   CLI::App* stop_ = nullptr;
   CLI::App* report_ = nullptr;

@@ -185,6 +185,9 @@ ExitCode show_experiment(const Invocation& invocation, net::Transport& transport
       case ExperimentOptions::Action::Imported:
         console.out << render::experiment_imported(body);
         break;
+      case ExperimentOptions::Action::Plans:
+        console.out << render::experiment_plans(body);
+        break;
     }
   }
   if (options.action != ExperimentOptions::Action::Created || !options.wait) {

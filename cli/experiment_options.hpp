@@ -16,6 +16,8 @@ struct ExperimentOptions {
     Report,
     // `import BUNDLE...`: what each bundle brought.
     Imported,
+    // `plans`: the ready-made plans.
+    Plans,
   };
   Action action = Action::Details;
   bool wait = false;

@@ -124,6 +124,32 @@ std::string experiment_stopping(const nlohmann::json& experiment) {
                      field(experiment, "status"), progress_counts(member(experiment, "progress")));
 }
 
+std::string experiment_plans(const nlohmann::json& plans) {
+  const auto& items = member(plans, "plans");
+  if (!items.is_array() || items.empty()) {
+    return "no plans\n";
+  }
+  Table table({"NAME", "STUDIED", "ARMS", "GAMES", "ARM NAMES"});
+  table.align_right(2);
+  table.align_right(3);
+  for (const auto& plan : items) {
+    const auto& arms = member(plan, "arms");
+    long games = 0;
+    std::string names;
+    if (arms.is_array()) {
+      for (const auto& arm : arms) {
+        const auto& count = member(arm, "games");
+        games += count.is_number_integer() ? count.get<long>() : 0;
+        names += (names.empty() ? "" : ", ") + field(arm, "name");
+      }
+    }
+    table.add_row({field(plan, "name"), field(plan, "studied"),
+                   std::to_string(arms.is_array() ? arms.size() : 0), std::to_string(games),
+                   names.empty() ? "-" : names});
+  }
+  return table.render();
+}
+
 std::string experiment_list(const nlohmann::json& list) {
   const auto& items = member(list, "items");
   if (!items.is_array() || items.empty()) {

@@ -19,6 +19,9 @@ namespace hamr::cli::render {
 // imported, 0 already there, 0 not played (/data/shard-0)"), then the
 // experiment's state ("experiment 5 small finished: 12 of 12 games done").
 [[nodiscard]] std::string experiment_imported(const nlohmann::json& result);
+// `experiment plans`: one row per ready-made plan (name, studied team,
+// arms, games in all, the arms' names).
+[[nodiscard]] std::string experiment_plans(const nlohmann::json& plans);
 // `experiment list`: one row per experiment, or "no experiments".
 [[nodiscard]] std::string experiment_list(const nlohmann::json& list);
 // `experiment show`: the experiment's fields, then one row per game.

@@ -80,6 +80,10 @@ TEST(ExperimentCommandLine, ListShowStopReport) {
   EXPECT_EQ(list.experiment.action, ExperimentOptions::Action::List);
   EXPECT_EQ(experiment_invocation({"experiment", "list"}).request.target, "/api/v1/experiments");
 
+  const auto plans = experiment_invocation({"experiment", "plans"});
+  EXPECT_EQ(plans.request, (net::ApiRequest{"GET", "/api/v1/experiment-plans", std::nullopt}));
+  EXPECT_EQ(plans.experiment.action, ExperimentOptions::Action::Plans);
+
   const auto show = experiment_invocation({"experiment", "show", "3"});
   EXPECT_EQ(show.request, (net::ApiRequest{"GET", "/api/v1/experiments/3", std::nullopt}));
   EXPECT_EQ(show.experiment.action, ExperimentOptions::Action::Details);

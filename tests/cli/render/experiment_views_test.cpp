@@ -158,6 +158,23 @@ TEST(ExperimentViews, ImportSaysWhatEachBundleBrought) {
             "experiment 5 small stopped (new): 5 of 6 games done, 0 running, 1 pending\n");
 }
 
+TEST(ExperimentViews, PlansShowEachPlansArmsAndGames) {
+  const json plans = {
+      {"plans",
+       {{{"name", "aa"},
+         {"studied", "HAMR"},
+         {"arms", {{{"name", "hamr-vs-hamr"}, {"games", 30}}}}},
+        {{"name", "thesis-ch5"},
+         {"studied", "HAMR"},
+         {"arms", {{{"name", "lma-all"}, {"games", 30}}, {{"name", "reactive"}, {"games", 20}}}}}}}};
+  const std::string rows = experiment_plans(plans);
+  EXPECT_NE(rows.find("NAME        STUDIED  ARMS  GAMES  ARM NAMES"), std::string::npos) << rows;
+  EXPECT_NE(rows.find("aa          HAMR        1     30  hamr-vs-hamr"), std::string::npos) << rows;
+  EXPECT_NE(rows.find("thesis-ch5  HAMR        2     50  lma-all, reactive"), std::string::npos)
+      << rows;
+  EXPECT_EQ(experiment_plans({{"plans", json::array()}}), "no plans\n");
+}
+
 TEST(ExperimentViews, ListCreatedStoppingAndDetails) {
   json experiment = two_arm_report()["experiment"];
   experiment["seed"] = 7;
