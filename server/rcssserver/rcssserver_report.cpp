@@ -3,6 +3,7 @@
 #include <charconv>
 #include <string_view>
 #include <system_error>
+#include <utility>
 
 namespace hamr::server::rcssserver {
 
@@ -13,6 +14,8 @@ constexpr std::string_view kGaveUp = "Waiting too long for clients! Exiting";
 constexpr std::string_view kRandomSeed = "Simulator Random Seed: ";
 constexpr std::string_view kCommandLine = "cmd line args: ";
 constexpr std::string_view kError = "error: ";
+constexpr std::string_view kGameOver = "Game Over. Exiting...";
+constexpr std::string_view kScore = "Score: ";
 
 // The whole rest of `text` as a number of type T.
 template <typename T>
@@ -26,17 +29,34 @@ std::optional<T> whole_number(std::string_view text) {
   return value;
 }
 
-std::string_view trim_end(std::string_view line) {
-  while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) {
+std::string_view trim(std::string_view line) {
+  while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) {
     line.remove_suffix(1);
   }
+  while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) {
+    line.remove_prefix(1);
+  }
   return line;
+}
+
+// "L - R" as two scores.
+std::optional<std::pair<int, int>> score_pair(std::string_view text) {
+  const auto dash = text.find(" - ");
+  if (dash == std::string_view::npos) {
+    return std::nullopt;
+  }
+  const auto left = whole_number<int>(text.substr(0, dash));
+  const auto right = whole_number<int>(text.substr(dash + 3));
+  if (!left || !right) {
+    return std::nullopt;
+  }
+  return std::pair{*left, *right};
 }
 
 }  // namespace
 
 ReportLine read_report_line(std::string_view line) {
-  line = trim_end(line);
+  line = trim(line);
   if (line.starts_with(kMissedCycle)) {
     if (const auto cycle = whole_number<int>(line.substr(kMissedCycle.size()))) {
       return ReportLine{ReportLine::Kind::MissedCycle, *cycle, 0, {}};
@@ -46,6 +66,15 @@ ReportLine read_report_line(std::string_view line) {
   } else if (line.starts_with(kRandomSeed)) {
     if (const auto seed = whole_number<long long>(line.substr(kRandomSeed.size()))) {
       return ReportLine{ReportLine::Kind::RandomSeed, 0, *seed, {}};
+    }
+  } else if (line == kGameOver) {
+    return ReportLine{ReportLine::Kind::GameOver, 0, 0, {}};
+  } else if (line.starts_with(kScore)) {
+    if (const auto score = score_pair(line.substr(kScore.size()))) {
+      ReportLine report{ReportLine::Kind::FinalScore, 0, 0, {}};
+      report.left = score->first;
+      report.right = score->second;
+      return report;
     }
   } else if (line.starts_with(kCommandLine)) {
     // "cmd line args: 1: error: 'server' has no parameter called 'x'".

@@ -13,7 +13,10 @@ namespace hamr::server::rcssserver {
 // long for clients! Exiting" and quits. At start-up it writes "Simulator
 // Random Seed: N" (it takes no seed; this is the one it chose from the
 // clock). An option it does not take ends it at once (exit code 1) after
-// "cmd line args: 1: error: 'server' has no parameter called 'x'".
+// "cmd line args: 1: error: 'server' has no parameter called 'x'". A
+// match that ran its time ends with "Game Over. Exiting..." (a quit for
+// another reason says "Quit Server. Exiting...") and, in its results,
+// "\tScore: L - R".
 struct ReportLine {
   enum class Kind {
     Other,
@@ -21,11 +24,15 @@ struct ReportLine {
     GaveUpWaiting,  // it is quitting because clients were silent
     RandomSeed,     // `seed` is the seed it chose
     OptionError,    // `text` is its complaint about the command line
+    GameOver,       // the match ran its time
+    FinalScore,     // `left`, `right`: the score of its results
   };
   Kind kind = Kind::Other;
   int cycle = 0;
   long long seed = 0;
   std::string text;
+  int left = 0;
+  int right = 0;
 };
 
 // Reads one line (without its newline); anything it does not know is Other.

@@ -308,6 +308,22 @@ TEST_F(RunnerTest, AnRcssserverThatGivesUpOnASilentClientFailsTheMatchSayingSo) 
   expect_no_process_left();
 }
 
+TEST_F(RunnerTest, RcssserversGameOverAndScoreEndTheMatchWhateverTheMonitorSaw) {
+  // Under load the monitor's last frames (time_over, the last goal) trail
+  // the server's exit; its own "Game Over" and results decide, as
+  // rcssserver writes them (here after a short hamr-sim match, with a
+  // score the frames never showed).
+  write_fake_rcssserver("'" HAMR_SIM_PATH "' \"$@\" > /dev/null\n"
+                        "echo 'Game Over. Exiting...'\n"
+                        "printf '\\tScore: 7 - 3\\n '");
+  start(2, 1, {}, ServerKind::Rcssserver);
+  ASSERT_TRUE(run_until_status(MatchStatus::Finished)) << runner_->info().error.value_or("");
+  ASSERT_TRUE(run_until_done());
+  EXPECT_EQ(runner_->info().left_score, 7);
+  EXPECT_EQ(runner_->info().right_score, 3);
+  expect_no_process_left();
+}
+
 TEST_F(RunnerTest, AnOptionRcssserverDoesNotTakeFailsTheMatchNamingIt) {
   // rcssserver's words for a hamr-sim option such as the one start() adds.
   write_fake_rcssserver(

@@ -30,10 +30,22 @@ TEST(RcssserverReportTest, ReadsItsComplaintAboutAnOption) {
             "while parsing \"server::synch_timeout_ms\"");
 }
 
+TEST(RcssserverReportTest, ReadsTheEndOfAMatchThatRanItsTime) {
+  EXPECT_EQ(read_report_line("Game Over. Exiting...").kind, Kind::GameOver);
+  // Its results block, tab-indented.
+  const ReportLine score = read_report_line("\tScore: 12 - 0");
+  EXPECT_EQ(score.kind, Kind::FinalScore);
+  EXPECT_EQ(score.left, 12);
+  EXPECT_EQ(score.right, 0);
+  // A quit for silent clients is no game over.
+  EXPECT_EQ(read_report_line("Quit Server. Exiting...").kind, Kind::Other);
+  EXPECT_EQ(read_report_line("\tScore: 1 -").kind, Kind::Other);
+}
+
 TEST(RcssserverReportTest, OtherLinesAreOther) {
   for (const char* line :
        {"", "A player disconnected : (HAMR 7)", "Kick_off_left", "Someone missed a cycle at",
-        "Someone missed a cycle at 12x", "Simulator Random Seed: ", "Game Over. Exiting...",
+        "Someone missed a cycle at 12x", "Simulator Random Seed: ", "Quit Server. Exiting...",
         "Using given Simulator Random Seed: 5"}) {
     EXPECT_EQ(read_report_line(line).kind, Kind::Other) << line;
   }
