@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "agent/architecture_names.hpp"
+#include "server/match/match_config.hpp"
 #include "server/store/robot_id.hpp"
 
 namespace hamr::server::api {
@@ -57,11 +58,13 @@ class QueryReader {
     return value;
   }
 
-  // One of the architectures of agent/architecture_names.hpp.
+  // One of the architectures of agent/architecture_names.hpp, or an
+  // external team's match::kCommandStack.
   std::optional<std::string> architecture(std::string_view name) {
     auto value = text(name);
-    if (value && !architectures::index_of(*value)) {
-      fail(name, "must be one of " + architectures::joined_names());
+    if (value && !architectures::index_of(*value) && *value != match::kCommandStack) {
+      fail(name, fmt::format("must be one of {} or {} (an external team)",
+                             architectures::joined_names(), match::kCommandStack));
       return std::nullopt;
     }
     return value;

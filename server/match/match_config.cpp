@@ -42,7 +42,7 @@ std::optional<int> goalie_unum(const TeamConfig& team) {
 }
 
 std::string team_stack(const TeamConfig& team) {
-  return team.command ? "command" : to_string(team.architecture);
+  return team.command ? std::string(kCommandStack) : to_string(team.architecture);
 }
 
 bool server_takes_seed(ServerKind kind) { return kind == ServerKind::Embedded; }

@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hamr::server::match {
@@ -58,8 +59,11 @@ inline constexpr int kAgentGoalieUnum = 1;
 // The goalie's uniform number as known before the match: kAgentGoalieUnum
 // for hamr-agent robots, none for an external team (its frames tell).
 std::optional<int> goalie_unum(const TeamConfig& team);
+// What the store and the API call an external team's stack (a match's
+// side architecture, and the match list's architecture filter).
+inline constexpr std::string_view kCommandStack = "command";
 // What the store and the API call the team's stack: the architecture's
-// name, or "command" for an external team.
+// name, or kCommandStack for an external team.
 std::string team_stack(const TeamConfig& team);
 
 // Everything needed to run one match. A plain value; the API normalises a

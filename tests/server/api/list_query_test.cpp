@@ -22,6 +22,12 @@ TEST(ListQueryTest, PagingDefaultsAndBounds) {
   ASSERT_FALSE(bad);
   EXPECT_EQ(fields(bad.error()),
             (std::vector<std::string>{"limit", "offset", "status", "architecture"}));
+  // An external team's side is stored as architecture command (issue 12).
+  auto external = parse_match_list_query({{"architecture", "command"}});
+  ASSERT_TRUE(external);
+  EXPECT_EQ(external->filter.architecture, "command");
+  EXPECT_EQ(message_of(bad.error(), "architecture"),
+            "must be one of hamr, lma, reactive or command (an external team)");
   EXPECT_FALSE(parse_match_list_query({{"limit", "10x"}}));
   EXPECT_FALSE(parse_match_list_query({{"limit", ""}}));
 }
