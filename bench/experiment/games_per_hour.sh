@@ -17,7 +17,10 @@ levels=("$@")
 [ ${#levels[@]} -gt 0 ] || levels=(1 2 3)
 
 dir="$(mktemp -d)"
+# The simulator and the robots of BUILD_DIR too, whatever the manager was
+# built with (a copy of a build measures what it holds).
 "$build/server/app/hamr-manager" --listen 127.0.0.1:0 --db "$dir/hamr.db" \
+  --sim "$build/sim/match/hamr-sim" --agent "$build/agent/hamr-agent" \
   --port-base 21000 --port-blocks 8 >"$dir/out" 2>"$dir/err" &
 manager=$!
 trap 'kill "$manager" 2>/dev/null || true; wait "$manager" 2>/dev/null || true; rm -rf "$dir"' EXIT
