@@ -204,6 +204,21 @@ tl::expected<FramesQuery, ApiError> parse_frames_query(const QueryParams& params
   return reader.finish(query);
 }
 
+tl::expected<CycleWindow, ApiError> parse_cycle_window(const QueryParams& params) {
+  QueryReader reader(params);
+  reader.reject_unknown({"from", "to"});
+  CycleWindow window;
+  window.from = reader.integer("from", 0, std::numeric_limits<int>::max() - kMaxCountCycles)
+                    .value_or(0);
+  window.to = window.from + kMaxCountCycles - 1;
+  if (reader.text("to")) {
+    if (auto to = reader.integer("to", window.from, window.from + kMaxCountCycles - 1)) {
+      window.to = *to;
+    }
+  }
+  return reader.finish(window);
+}
+
 tl::expected<int, ApiError> parse_log_tail(const QueryParams& params) {
   QueryReader reader(params);
   reader.reject_unknown({"tail"});

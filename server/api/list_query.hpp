@@ -67,6 +67,15 @@ struct FramesQuery {
   int step = 1;
 };
 [[nodiscard]] tl::expected<FramesQuery, ApiError> parse_frames_query(const QueryParams& params);
+// GET /matches/{id}/message-counts: cycles from..to (inclusive); from >= 0
+// (default 0), to >= from (default from + kMaxCountCycles - 1) and at most
+// kMaxCountCycles cycles, so one answer scans a bounded part of the messages.
+inline constexpr int kMaxCountCycles = 1000;
+struct CycleWindow {
+  int from = 0;
+  int to = kMaxCountCycles - 1;
+};
+[[nodiscard]] tl::expected<CycleWindow, ApiError> parse_cycle_window(const QueryParams& params);
 // GET .../log: tail 1..10000 lines (default 200).
 [[nodiscard]] tl::expected<int, ApiError> parse_log_tail(const QueryParams& params);
 // A query with no parameters but the token.

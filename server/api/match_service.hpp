@@ -87,6 +87,9 @@ class MatchService {
       std::int64_t match, store::HistoryKind kind, const store::HistoryFilter& filter,
       std::optional<store::HistoryCursor> after, std::int64_t offset, int rows) = 0;
   [[nodiscard]] virtual tl::expected<nlohmann::json, ApiError> summary(std::int64_t match) = 0;
+  // Messages per side and layer in cycles from..to (store::Queries::message_counts).
+  [[nodiscard]] virtual tl::expected<nlohmann::json, ApiError> message_counts(std::int64_t match,
+                                                                              int from, int to) = 0;
   // The match's game log of `kind` in its folder: match.not_found, or
   // log.not_found when the folder holds none (logging off, an external
   // server, a match that failed before its server started).

@@ -625,6 +625,10 @@ tl::expected<store::HistoryCsvChunk, ApiError> Manager::history_csv_chunk(
   return from_store(queries_->history_csv_chunk(id, kind, filter, after, offset, rows));
 }
 
+tl::expected<json, ApiError> Manager::message_counts(std::int64_t id, int from, int to) {
+  return from_store(queries_->message_counts(id, from, to));
+}
+
 tl::expected<json, ApiError> Manager::summary(std::int64_t id) {
   auto object = from_store(queries_->summary(id));
   if (object) {

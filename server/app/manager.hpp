@@ -120,6 +120,9 @@ class Manager : public api::MatchService, public experiment::GameHost {
       std::int64_t match, store::HistoryKind kind, const store::HistoryFilter& filter,
       std::optional<store::HistoryCursor> after, std::int64_t offset, int rows) override;
   [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> summary(std::int64_t match) override;
+  [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> message_counts(std::int64_t match,
+                                                                           int from,
+                                                                           int to) override;
   [[nodiscard]] tl::expected<api::GameLogFile, api::ApiError> game_log(
       std::int64_t match, api::GameLogKind kind) override;
   [[nodiscard]] tl::expected<net::Subscription, api::ApiError> subscribe(

@@ -17,6 +17,11 @@ bool repeats(int say_cycle, int heard_cycle) {
 void MessageTally::said(std::int64_t match, const std::string& side, int unum, int cycle,
                         const std::string& text, const std::string& layer) {
   ++deltas_[{match, side, layer, "sent"}];
+  recall(match, side, unum, cycle, text, layer);
+}
+
+void MessageTally::recall(std::int64_t match, const std::string& side, int unum, int cycle,
+                          const std::string& text, const std::string& layer) {
   auto& memory = senders_[{match, side, unum}];
   auto& unresolved = memory.unresolved;
   // A say of this cycle resolves the heards it is repeated by; none older

@@ -40,6 +40,12 @@ class MessageTally {
   void said(std::int64_t match, const std::string& side, int unum, int cycle,
             const std::string& text, const std::string& layer);
 
+  // The same say remembered without counting it: a count over a cycle
+  // window recalls the says of the kHeardWindowCycles cycles before it, so
+  // the heards in the window that repeat them get their layer.
+  void recall(std::int64_t match, const std::string& side, int unum, int cycle,
+              const std::string& text, const std::string& layer);
+
   // A message on `layer` was blocked.
   void blocked(std::int64_t match, const std::string& side, const std::string& layer);
 

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <exception>
 #include <functional>
+#include <tuple>
 #include <map>
 #include <utility>
 
 #include <fmt/format.h>
 
 #include "server/store/csv.hpp"
+#include "server/store/message_tally.hpp"
 #include "server/store/robot_id.hpp"
 #include "server/store/task_agreement.hpp"
 #include "server/store/task_lifecycle.hpp"
@@ -587,6 +589,52 @@ Result<std::vector<std::int64_t>> Queries::matches_past_retention(std::optional<
         while (select.executeStep()) ids.push_back(select.getColumn(0).getInt64());
         return ids;
       });
+}
+
+Result<nlohmann::json> Queries::message_counts(std::int64_t match, int from, int to) {
+  return with_match<nlohmann::json>(match, [&](Database& db) -> Result<nlohmann::json> {
+    auto& rows = db.statement(
+        "SELECT cycle, side, unum, direction, layer, text, from_unum FROM messages "
+        "WHERE match_id = ? AND cycle BETWEEN ? AND ? ORDER BY cycle, id");
+    rows.bind(1, match);
+    rows.bind(2, std::max(0, from - MessageTally::kHeardWindowCycles));
+    rows.bind(3, to);
+    MessageTally tally;
+    while (rows.executeStep()) {
+      const int cycle = rows.getColumn(0).getInt();
+      const auto side = rows.getColumn(1).getString();
+      const auto direction = rows.getColumn(3).getString();
+      const auto text = rows.getColumn(5).getString();
+      if (direction == "sent") {
+        const int unum = rows.getColumn(2).getInt();
+        const auto layer = rows.getColumn(4).getString();
+        if (cycle < from) {
+          tally.recall(match, side, unum, cycle, text, layer);
+        } else {
+          tally.said(match, side, unum, cycle, text, layer);
+        }
+      } else if (cycle < from) {
+        continue;
+      } else if (direction == "blocked") {
+        tally.blocked(match, side, rows.getColumn(4).getString());
+      } else {
+        tally.heard(match, side, rows.getColumn(6).getInt(), cycle, text);
+      }
+    }
+    std::map<std::tuple<std::string, std::string, std::string>, std::int64_t> counted;
+    for (const auto& [key, delta] : tally.take()) {
+      counted[{std::get<1>(key), std::get<2>(key), std::get<3>(key)}] += delta;
+    }
+    json messages{{"left", json::object()}, {"right", json::object()}};
+    for (const auto& [key, count] : counted) {
+      if (count == 0) continue;
+      const auto& [side, layer, direction] = key;
+      auto& counts = messages[side][layer];
+      if (counts.is_null()) counts = json{{"sent", 0}, {"heard", 0}, {"blocked", 0}};
+      counts[direction] = count;
+    }
+    return json{{"match", match}, {"from", from}, {"to", to}, {"messages", std::move(messages)}};
+  });
 }
 
 Result<nlohmann::json> Queries::summary(std::int64_t match) {

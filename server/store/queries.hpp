@@ -140,6 +140,15 @@ class Queries {
   // kMatchNotFound.
   [[nodiscard]] Result<nlohmann::json> summary(std::int64_t match);
 
+  // {"match":M,"from":F,"to":T,"messages":{"left":{layer:{sent,heard,blocked}},
+  // "right":…}}: the messages stored for cycles from..to (inclusive), per
+  // side and layer as the summary counts them (a heard under the layer of
+  // the say it repeats, found among the says from kHeardWindowCycles before
+  // `from` on; else "unknown"); the rows are read in cycle order, so a
+  // replay sums windows into the counts up to a cycle. Costs a scan of the
+  // window's rows on the messages_by_cycle index. kMatchNotFound.
+  [[nodiscard]] Result<nlohmann::json> message_counts(std::int64_t match, int from, int to);
+
   // The column names of a history kind, in item and CSV order.
   [[nodiscard]] static std::vector<std::string> history_columns(HistoryKind kind);
 

@@ -53,6 +53,15 @@ std::vector<Route> history_routes(MatchService& service) {
   }
   routes.push_back({http::verb::get, "/api/v1/matches/{id}/summary", Access::Read,
                     match_resource([&service](std::int64_t id) { return service.summary(id); })});
+  routes.push_back(
+      {http::verb::get, "/api/v1/matches/{id}/message-counts", Access::Read,
+       on_match([&service](std::int64_t id, const net::RouteContext& context) {
+         auto window = parse_cycle_window(query(context));
+         if (!window) {
+           return error_response(window.error());
+         }
+         return render(service.message_counts(id, window->from, window->to), http::status::ok);
+       })});
   return routes;
 }
 

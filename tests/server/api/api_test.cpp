@@ -432,6 +432,19 @@ TEST_F(ApiTest, HistoryWithFiltersAndCsv) {
   EXPECT_EQ(summary.value("match", 0), 1);
   EXPECT_EQ(code_of(call(http::verb::get, "/api/v1/matches/1/events?from=9&to=3")),
             "request.invalid");
+  // Messages per side and layer of a window of cycles (a replay's traffic panel).
+  EXPECT_EQ(body_of(call(http::verb::get, "/api/v1/matches/1/message-counts?to=12")),
+            json::parse(R"({"match":1,"from":0,"to":12,"messages":{
+              "left":{"coordinator":{"sent":1,"heard":0,"blocked":0}},"right":{}}})"));
+  const auto later = body_of(call(http::verb::get, "/api/v1/matches/1/message-counts?from=13"));
+  EXPECT_EQ(later.value("to", -1), 1012);
+  EXPECT_EQ(later["messages"]["left"]["coordinator"],
+            json::parse(R"({"sent":0,"heard":0,"blocked":1})"));
+  for (const char* bad : {"from=9&to=3", "from=0&to=1000", "from=-1", "cycle=3"}) {
+    EXPECT_EQ(code_of(call(http::verb::get, std::string("/api/v1/matches/1/message-counts?") + bad)),
+              "request.invalid")
+        << bad;
+  }
 }
 
 TEST_F(ApiTest, RobotLogTail) {

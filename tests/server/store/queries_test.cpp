@@ -358,6 +358,38 @@ TEST_F(QueriesTest, SummaryCountsAHeardBeforeItsSayUnderTheSaysLayer) {
             json::parse(R"({"coordinator":{"sent":1,"heard":1,"blocked":0}})"));
 }
 
+// A replay counts the messages of a window of cycles; a heard at the start
+// of a window gets the layer of the say it repeats from just before it, and
+// the windows of a match add up to the summary's counts.
+TEST_F(QueriesTest, MessageCountsOfACycleWindowAddUpToTheSummary) {
+  emit("left-1", 10, {{"event", "say"}, {"kind", "bid"}, {"layer", "coordinator"}, {"text", "x"}});
+  emit("left-2", 11, {{"event", "heard"}, {"kind", "bid"}, {"from", 1}, {"text", "x"},
+                      {"decoded", true}});
+  emit("left-3", 20, {{"event", "blocked"}, {"kind", "ball_status"}, {"layer", "sequencer"},
+                      {"text", "z"}});
+  emit("left-2", 22, {{"event", "heard"}, {"kind", "malformed"}, {"from", 3}, {"text", "?"},
+                      {"decoded", false}});
+  emit("right-1", 30, {{"event", "say"}, {"kind", "utility"}, {"layer", "deliberator"},
+                       {"text", "u"}});
+  EXPECT_TRUE(writer_->flush());
+  const auto counts = [&](int from, int to) {
+    auto answer = queries_->message_counts(match_, from, to);
+    EXPECT_TRUE(answer) << answer.error().message;
+    return answer ? *answer : json();
+  };
+  EXPECT_EQ(counts(0, 10), json::parse(R"({"match":1,"from":0,"to":10,"messages":{
+    "left":{"coordinator":{"sent":1,"heard":0,"blocked":0}},"right":{}}})"));
+  const auto rest = counts(11, 30);
+  EXPECT_EQ(rest["messages"], json::parse(R"({
+    "left":{"coordinator":{"sent":0,"heard":1,"blocked":0},
+            "sequencer":{"sent":0,"heard":0,"blocked":1},
+            "unknown":{"sent":0,"heard":1,"blocked":0}},
+    "right":{"deliberator":{"sent":1,"heard":0,"blocked":0}}})"));
+  EXPECT_EQ(counts(0, 30)["messages"], (*queries_->summary(match_))["messages"]);
+  EXPECT_EQ(counts(31, 100)["messages"], json::parse(R"({"left":{},"right":{}})"));
+  EXPECT_EQ(queries_->message_counts(5, 0, 10).error().code, kMatchNotFound);
+}
+
 TEST_F(QueriesTest, SummaryOnCraftedData) {
   writer_->call([&](Recorder& r) {
     return r.update_match(match_, {.status = "finished", .left_score = 2, .cycle = 6000});
