@@ -15,8 +15,9 @@ kind: ConfigMap
 metadata:
   name: hamr-experiment-plan
 data:
-  # A plan document (docs/experiments.md): a ready-made plan by name with
-  # overrides, or a whole plan with arms.
+  # The plan (docs/experiments.md): a POST /experiments body (a ready-made
+  # plan by name with overrides) or a whole plan document; it must name its
+  # seed, which every shard shares.
   plan.json: |
     {"plan": "aa", "games": 40, "half_time": 300, "seed": 7}
 ---
