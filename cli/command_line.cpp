@@ -92,6 +92,13 @@ const std::vector<std::string> kArchitectures = [] {
   }
   return names;
 }();
+// What `match list --architecture` may ask for: the architectures, and the
+// API's name for an external team's side (docs/opponents.md).
+const std::vector<std::string> kListedStacks = [] {
+  auto names = kArchitectures;
+  names.emplace_back("command");
+  return names;
+}();
 const std::vector<std::string> kStatuses = {"starting", "running", "finished",
                                             "failed",   "aborted", "stopped"};
 const std::vector<std::string> kTaskStatuses = {"queued",    "bidding", "awarded", "underway",
@@ -258,8 +265,9 @@ tl::expected<Invocation, ParseStop> parse_command_line(const std::vector<std::st
   auto* team = match_list->add_option("--team", v.team, "Only matches this team played");
   auto* architecture =
       match_list
-          ->add_option("--architecture", v.architecture, "Only matches with this architecture")
-          ->check(CLI::IsMember(kArchitectures));
+          ->add_option("--architecture", v.architecture,
+                        "Only matches with this architecture (command: an external team)")
+          ->check(CLI::IsMember(kListedStacks));
   const auto match_paging = add_paging(match_list);
   auto* match_show = add_match_command(match, "show", "Show one match");
   auto* match_stop = add_match_command(match, "stop", "Stop a match (its processes are ended)");

@@ -117,6 +117,11 @@ TEST(CommandLineTest, MatchStartNamesATeamOfTheTeamsFile) {
       << stop.text;
 }
 
+TEST(CommandLineTest, MatchListFiltersTheMatchesOfExternalTeams) {
+  expect_request({"match", "list", "--architecture", "command"}, "GET",
+                 "/api/v1/matches?architecture=command");
+}
+
 TEST(CommandLineTest, TeamListGetsTheNamedTeams) {
   expect_request({"team", "list"}, "GET", "/api/v1/teams");
   EXPECT_EQ(parse_ok({"team", "list"}).view, View::TeamList);
