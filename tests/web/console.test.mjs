@@ -295,6 +295,26 @@ describe('web console', { concurrency: false }, () => {
 
   it('replays the stopped match: play at 16x, pause, seek by cycle and by event', step('replay', async () => {
     const kills = await api('GET', `/matches/${match.id}/events?kind=robot_killed`);
+    const stored = await api('GET', `/matches/${match.id}`);
+    // The traffic panel's bars ("HAMR · coordinator sent: 12"), and the same
+    // lines from the API's counts of cycles 0..cycle (windows of 1000 cycles).
+    const traffic_panel = (cycle) => page.waitForSelector(`#traffic-panel[data-cycle="${cycle}"]`, { state: 'attached', timeout: kWaitMs })
+      .then(() => page.$$eval('#traffic-panel svg rect title', (titles) => titles.map((t) => t.textContent).sort()));
+    const traffic_expected = async (cycle) => {
+      const lines = new Map();
+      for (let from = 0; from <= cycle; from += 1000) {
+        const window = await api('GET', `/matches/${match.id}/message-counts?from=${from}&to=${Math.min(cycle, from + 999)}`);
+        for (const side of ['left', 'right']) {
+          for (const [layer, counts] of Object.entries(window.messages[side])) {
+            for (const k of ['sent', 'heard', 'blocked']) {
+              const key = `${stored[side].name} · ${layer} ${k}`;
+              lines.set(key, (lines.get(key) ?? 0) + counts[k]);
+            }
+          }
+        }
+      }
+      return [...lines].map(([key, n]) => `${key}: ${n}`).sort();
+    };
     await page.goto(`${base}#/matches/${match.id}`);
     await page.waitForSelector('#replay-controls:not([hidden]) #replay-play', { timeout: kWaitMs });
     await page.evaluate(() => { window.replay_play_button = document.getElementById('replay-play'); });
@@ -328,6 +348,11 @@ describe('web console', { concurrency: false }, () => {
     assert.ok(early.length > 0 && early.every((line) => /^c\d+ /.test(line) && Number(line.slice(1, line.indexOf(' '))) <= 200),
       `process events up to cycle 200 only: ${early.slice(0, 3).join(' | ')}`);
     assert.equal(await page.$('.process-log li.robot_killed'), null, 'the kill is not listed before it happened');
+    // The message traffic follows the replayed cycle too: the counts up to it, not the match's.
+    const traffic_200 = await traffic_panel(200);
+    assert.deepEqual(traffic_200, await traffic_expected(200));
+    assert.match(await page.textContent('#traffic-panel figcaption'), /up to cycle 200/);
+    await page.evaluate(() => { window.traffic_figure = document.querySelector('#traffic-panel figure'); });
     assert.ok(kills.items.length > 0, 'the test killed left-7');
     const kill = kills.items[0].cycle;
     const option = await page.waitForSelector(`#replay-event option[data-kind="kill"][value="${kill}"]`, { state: 'attached', timeout: kWaitMs });
@@ -336,6 +361,23 @@ describe('web console', { concurrency: false }, () => {
     await page.waitForFunction((c) => Number(document.getElementById('pitch').dataset.cycle) === c, kill, { timeout: kWaitMs });
     // At the kill the robot list says left-7 is killed, updated in place (the same button).
     await page.waitForSelector('button[data-robot="left-7"][data-state="killed"]', { timeout: kWaitMs });
+    const traffic_kill = await traffic_panel(kill);
+    assert.deepEqual(traffic_kill, await traffic_expected(kill));
+    assert.notDeepEqual(traffic_kill, traffic_200, `more messages by cycle ${kill} than by cycle 200`);
+    const counted = (lines) => lines.reduce((n, line) => n + Number(line.slice(line.lastIndexOf(' ') + 1)), 0);
+    console.log(`# traffic panel in the replay: ${counted(traffic_200)} messages (sent + heard + blocked) by cycle 200, `
+      + `${counted(traffic_kill)} by cycle ${kill}`);
+    // What the windows cost, and whether those of the whole match add up to the summary (a measure, not a check).
+    const asked = Date.now();
+    const whole = await traffic_expected(stored.cycle);
+    const took = Date.now() - asked;
+    const summary = await api('GET', `/matches/${match.id}/summary`);
+    const totals = Object.entries(summary.messages).flatMap(([side, layers]) => Object.entries(layers)
+      .flatMap(([layer, counts]) => ['sent', 'heard', 'blocked'].map((k) => `${stored[side].name} · ${layer} ${k}: ${counts[k]}`))).sort();
+    console.log(`# message-counts of cycles 0..${stored.cycle} in ${Math.ceil((stored.cycle + 1) / 1000)} windows: ${took} ms, `
+      + `${JSON.stringify(whole) === JSON.stringify(totals) ? 'equal to' : 'different from'} the summary's counts`);
+    assert.ok(await page.evaluate(() => window.traffic_figure === document.querySelector('#traffic-panel figure')),
+      'the traffic panel is patched in place, not rebuilt');
     assert.ok(await page.evaluate(() => window.left7_button === document.querySelector('button[data-robot="left-7"]')),
       'the robot list is updated in place, not rebuilt');
     await page.click('button[data-robot="left-7"]');

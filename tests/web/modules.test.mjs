@@ -323,6 +323,28 @@ describe('replay', () => {
     assert.equal(frames.frame_at(301).cycle, 300);
   });
 
+  it('message counts up to a cycle add the windows before it (asked once) to the part of its own', async () => {
+    const asked = [];
+    // One coordinator say per cycle on the left; a heard of it from cycle 1500 on.
+    const traffic = new replay.ReplayTraffic(async (from, to) => {
+      asked.push([from, to]);
+      const heard = Math.max(0, to - Math.max(from, 1500) + 1);
+      return { left: { coordinator: { sent: to - from + 1, heard, blocked: 0 } }, right: {} };
+    });
+    assert.deepEqual(await traffic.until(10), { left: { coordinator: { sent: 11, heard: 0, blocked: 0 } }, right: {} });
+    assert.deepEqual(asked, [[0, 10]]);
+    assert.deepEqual(await traffic.until(2500), { left: { coordinator: { sent: 2501, heard: 1001, blocked: 0 } }, right: {} });
+    assert.deepEqual(await traffic.until(2600), { left: { coordinator: { sent: 2601, heard: 1101, blocked: 0 } }, right: {} });
+    assert.deepEqual(asked, [[0, 10], [2000, 2500], [0, 999], [1000, 1999], [2000, 2600]],
+      'the whole windows are asked once');
+    assert.deepEqual(replay.add_message_counts([
+      { left: { sequencer: { sent: 1, heard: 2, blocked: 0 } }, right: {} },
+      { left: { coordinator: { sent: 0, heard: 0, blocked: 3 }, sequencer: { sent: 1, heard: 0, blocked: 0 } },
+        right: { unknown: { sent: 0, heard: 4, blocked: 0 } } },
+    ]), { left: { coordinator: { sent: 0, heard: 0, blocked: 3 }, sequencer: { sent: 2, heard: 2, blocked: 0 } },
+      right: { unknown: { sent: 0, heard: 4, blocked: 0 } } });
+  });
+
   it('seek events are goals, kills and task awards in cycle order', () => {
     const events = replay.seek_events(
       [{ cycle: 900, data: { side: 'left', score: { left: 1, right: 0 } } }],

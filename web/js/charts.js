@@ -93,10 +93,10 @@ export function bar_chart({ title, groups, unit = '', width = 560 }) {
   return figure;
 }
 
-// traffic_chart(messages, names) draws a summary's `messages` object
+// traffic_chart(messages, names, title) draws a summary's `messages` object
 // ({left: {layer: {sent, heard, blocked}}, right: …}) as one group of three
 // bars per side and layer; names maps side → team name for the labels.
-export function traffic_chart(messages, names = {}) {
+export function traffic_chart(messages, names = {}, title = 'Messages per layer (count)') {
   const groups = [];
   for (const side of ['left', 'right']) {
     for (const [layer, counts] of Object.entries(messages?.[side] || {})) {
@@ -104,7 +104,7 @@ export function traffic_chart(messages, names = {}) {
         bars: ['sent', 'heard', 'blocked'].map((k) => ({ label: k, value: counts[k] || 0, color: kTraffic[k] })) });
     }
   }
-  return bar_chart({ title: 'Messages per layer (count)', groups });
+  return bar_chart({ title, groups });
 }
 
 // histogram_chart({title, bins: [{x, count}], mean, x_label, y_max}) draws

@@ -14,7 +14,7 @@ import * as fmt from './format.js';
 import { kStatusClass } from './palette.js';
 import { Pitch } from './pitch.js';
 import { RenderLoop } from './render_loop.js';
-import { ReplayClock, ReplayFrames, kReplaySpeeds, robot_at, seek_events, task_at } from './replay.js';
+import { ReplayClock, ReplayFrames, ReplayTraffic, kReplaySpeeds, robot_at, seek_events, task_at } from './replay.js';
 import { MatchStream } from './stream.js';
 import { live_task_table, params_text, task_done } from './task_table.js';
 
@@ -93,7 +93,7 @@ export function mount(main, [id_text]) {
   const task_host = el('div', { class: 'table-host' });
   const utility_host = el('div', {});
   const auction_host = el('div', {});
-  const traffic_host = el('div', {});
+  const traffic_host = el('div', { id: 'traffic-panel' });
   const process_host = el('ol', { class: 'process-log', reversed: true });
   const stats_host = el('output', { class: 'stats', id: 'render-stats' });
 
@@ -546,7 +546,10 @@ export function mount(main, [id_text]) {
     select_node.value = want.includes(keep) ? keep : '';
   }
 
+  // The message counts the traffic panel shows: the match's totals live, in
+  // a replay those up to traffic_cycle.
   let traffic = null;
+  let traffic_cycle = null;
   // The robot the utility panel is to show at its next redraw (a selection).
   let utility_robot_wanted = null;
   function render_panels() {
@@ -590,7 +593,10 @@ export function mount(main, [id_text]) {
         : `${team_name(r.side)}: task ${r.task} awarded to ${r.assignees.map((u) => `#${u}`).join(', ') || 'nobody'}${r.reassigned ? ' (reassigned)' : ''} — reported by ${r.reported_by.map((u) => `#${u}`).join(', ')}`)))
       : el('p', { class: 'empty' }, 'No bid or award yet.'));
     if (traffic) {
-      patch(traffic_host, traffic_chart(traffic, { left: team_name('left'), right: team_name('right') }));
+      const names = { left: team_name('left'), right: team_name('right') };
+      patch(traffic_host, traffic_chart(traffic, names,
+        traffic_cycle === null ? undefined : `Messages per layer up to cycle ${traffic_cycle} (count)`));
+      if (traffic_cycle !== null) traffic_host.dataset.cycle = traffic_cycle;
     }
     render_process_log();
   }
@@ -658,7 +664,10 @@ export function mount(main, [id_text]) {
         el('label', { for: 'replay-event' }, 'Event'), jump));
     replay_host.hidden = false;
     inject_form.hidden = true;
-    replay = { clock, frames, play, slider, at, jump, tasks: [], history_at: -1, history_ms: 0, history_busy: false };
+    const counts = new ReplayTraffic((from, to) => api.get(`/matches/${match_id}/message-counts`, { from, to })
+      .then((answer) => answer.messages));
+    replay = { clock, frames, counts, play, slider, at, jump, tasks: [], history_at: -1, history_ms: 0,
+      history_busy: false };
     timers.push(setInterval(() => {
       if (closed || !clock.playing) return;
       clock.advance(kReplayTickMs);
@@ -727,19 +736,22 @@ export function mount(main, [id_text]) {
   }
 
   // The Coordinator panels as they were at `cycle`: the newest 1000
-  // utilities, bids and awards up to it.
+  // utilities, bids and awards up to it, and the messages counted up to it.
   async function load_history_until(cycle) {
     if (replay.history_busy || replay.history_at === cycle) return;
     replay.history_busy = true;
     try {
       const to = { to: cycle };
-      const [utilities, bids, awards] = await Promise.all([latest('utilities', to), latest('bids', to), latest('awards', to)]);
+      const [utilities, bids, awards, messages] = await Promise.all([latest('utilities', to), latest('bids', to),
+        latest('awards', to), replay.counts.until(cycle)]);
       const fresh = new CoordinatorLog();
       for (const row of utilities) fresh.add_utility(row);
       const auction = [...bids.map((r) => ({ ...r, type: 'bid' })), ...awards.map((r) => ({ ...r, type: 'award' }))]
         .sort((a, b) => a.cycle - b.cycle);
       for (const row of auction) (row.type === 'bid' ? fresh.add_bid(row) : fresh.add_award(row));
       log = fresh;
+      traffic = messages;
+      traffic_cycle = cycle;
       replay.history_at = cycle;
       panels_dirty = true;
       render_panels();
@@ -822,9 +834,13 @@ export function mount(main, [id_text]) {
     }
   }
 
+  // The match's message totals, while it is not replayed (a replay counts
+  // up to its cycle in load_history_until).
   async function load_summary() {
+    if (replay) return;
     try {
       const summary = await api.get(`/matches/${match_id}/summary`);
+      if (replay) return;
       traffic = summary.messages;
       panels_dirty = true;
     } catch (error) {

@@ -164,3 +164,48 @@ export function robot_at(robot, events, cycle) {
   }
   return at;
 }
+
+// add_message_counts(parts) sums summaries' `messages` objects ({left:
+// {layer: {sent, heard, blocked}}, right: …}) into one of the same shape,
+// each side's layers in name order (as the summary lists them).
+export function add_message_counts(parts) {
+  const out = { left: {}, right: {} };
+  for (const side of ['left', 'right']) {
+    const sums = {};
+    for (const part of parts) {
+      for (const [layer, counts] of Object.entries(part?.[side] || {})) {
+        const sum = sums[layer] ?? (sums[layer] = { sent: 0, heard: 0, blocked: 0 });
+        for (const k of ['sent', 'heard', 'blocked']) sum[k] += counts[k] || 0;
+      }
+    }
+    for (const layer of Object.keys(sums).sort()) out[side][layer] = sums[layer];
+  }
+  return out;
+}
+
+export const kCountCycles = 1000;
+
+// The messages per side and layer from cycle 0 up to a replayed cycle, from
+// windows of GET /matches/{id}/message-counts: fetch_counts(from, to) →
+// Promise<messages>. The windows of kCountCycles cycles aligned on multiples
+// of it that end before the cycle are asked once and kept (the history of a
+// match that is over does not change); the window the cycle is in is asked
+// up to the cycle each time.
+export class ReplayTraffic {
+  constructor(fetch_counts) {
+    this.fetch_ = fetch_counts;
+    this.windows_ = new Map();
+  }
+
+  async until(cycle) {
+    const start = Math.floor(cycle / kCountCycles) * kCountCycles;
+    const whole = [];
+    for (let from = 0; from < start; from += kCountCycles) whole.push(from);
+    const [partial, ...kept] = await Promise.all([this.fetch_(start, cycle),
+      ...whole.map(async (from) => {
+        if (!this.windows_.has(from)) this.windows_.set(from, await this.fetch_(from, from + kCountCycles - 1));
+        return this.windows_.get(from);
+      })]);
+    return add_message_counts([...kept, partial]);
+  }
+}
