@@ -511,8 +511,12 @@ tl::expected<std::string, ApiError> Manager::robot_log(std::int64_t id,
   if (auto known = robot_json(id, robot); !known) {
     return tl::make_unexpected(known.error());
   }
-  std::filesystem::path path =
-      options_.data_dir / "matches" / std::to_string(id) / (robot.str() + ".log");
+  const auto folder = options_.data_dir / "matches" / std::to_string(id);
+  std::filesystem::path path = folder / (robot.str() + ".log");
+  // An external team's robots share their command's log (CommandTeam).
+  if (std::error_code error; !std::filesystem::exists(path, error)) {
+    path = folder / (robot.side + "-team.log");
+  }
   if (auto runner = registry_.find(id)) {
     if (auto live = runner->robot(robot.str()); live && !live->log.empty()) {
       path = live->log;

@@ -307,6 +307,9 @@ TEST(ManagerTest, ANamedExternalTeamPlaysAndIsKilledThroughTheTrainer) {
       EXPECT_TRUE(robot.value("killed_by_request", false));
     }
   }
+  // Its robots' log is the command's output.
+  EXPECT_NE(manager->text(match_target(match, "/robots/right-1/log")).find("started Scripted"),
+            std::string::npos);
   // A named team whose command does not exist: a failed match with the reason.
   auto [missing_status, missing] = manager->call(
       "POST", "/api/v1/matches",
