@@ -6,8 +6,9 @@ namespace hamr::agent::controller::behaviors {
 
 // InterceptScoringAttempt: the ball is on its way into our goal (its decaying
 // path crosses our goal line between the posts, plus 1 m): run to the point
-// of that path nearest to us. Utility 0.92 for the goalie, 0.75 for a field
-// player; declines when no shot is on.
+// of that path nearest to us (a goalie whose point lies behind it, more than
+// 150° off its body, dashes backwards instead of turning). Utility 0.92 for
+// the goalie, 0.75 for a field player; declines when no shot is on.
 class InterceptScoringAttempt : public SoccerBehavior {
  public:
   using SoccerBehavior::SoccerBehavior;

@@ -18,6 +18,13 @@ constexpr double kStoppedSpeed = 0.01;
 constexpr double kOutMargin = 5.0;
 // An estimate this many cycles old lets its player be this much nearer.
 constexpr int kMaxHeadStart = 3;
+// Opponents' player types are unknown (RCSS tells only our own): every
+// opponent is raced as the default type with this many cycles' head start,
+// which covers the faster heterogeneous types a coach puts forward.
+constexpr int kOpponentCaution = 1;
+// A goalie learns of a shot from the next see at the earliest: it is
+// raced with this many cycles less (and without the caution above).
+constexpr int kShotReaction = 1;
 // Estimates older than this (cycles) are not raced against.
 constexpr int kMaxAge = 15;
 // Without a goalie marker, the opponent nearest their goal within this
@@ -153,8 +160,10 @@ std::optional<int> first_opponent_cycle(const rcss::params::ServerParams& server
     if (!opponent.known() || state.cycle - opponent.seen_cycle > kMaxAge) {
       continue;
     }
-    Chaser chaser = chaser_for(server, opponent, state.cycle, type, 0.0, extra_cycles);
-    if (goalie_catches && unum == goalie) {
+    const bool catching = goalie_catches && unum == goalie;
+    Chaser chaser = chaser_for(server, opponent, state.cycle, type, 0.0,
+                               extra_cycles + (catching ? -kShotReaction : kOpponentCaution));
+    if (catching) {
       chaser.reach = std::max(chaser.reach, catch_reach);
     }
     const int limit = first ? std::min(last_cycle, *first - 1) : last_cycle;

@@ -116,7 +116,7 @@ Vote KickTo::do_gen_action(const State& state) {
   const double distance = (shot->point - state.ball.position).norm();
   const double utility =
       shot->safe ? 0.97 * (1.0 - ramp(distance, 25.0, 35.0))
-                 : 0.4 * ramp(shot->clearance, 0.5, 3.0) * (1.0 - ramp(distance, 12.0, 25.0));
+                 : 0.85 * ramp(shot->clearance, 0.5, 3.0) * (1.0 - ramp(distance, 18.0, 30.0));
   return kick_vote(model(), state, shot->point, model().server().ball_speed_max, utility);
 }
 

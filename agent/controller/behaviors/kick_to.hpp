@@ -24,7 +24,7 @@ struct ShotChoice {
 // goal mouth (0.8 m inside the posts), each at the fastest speed the kick
 // planner gives in its direction, it prefers a safe one, then the widest
 // lane; a safe shot rates 0.97·(1 − ramp(distance, 25 m, 35 m)), an unsafe
-// one 0.4·ramp(lane, 0.5 m, 3 m)·(1 − ramp(distance, 12 m, 25 m)). A kick
+// one 0.85·ramp(lane, 0.5 m, 3 m)·(1 − ramp(distance, 18 m, 30 m)). A kick
 // that cannot get the ball there (too weak for the distance, or off the
 // line because of the ball's own motion) is proposed at 0.7× the utility.
 // Declines when the ball is not kickable.

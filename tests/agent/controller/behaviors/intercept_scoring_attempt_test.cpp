@@ -31,5 +31,21 @@ TEST(InterceptScoringAttemptTest, FindsWhereAShotCrossesTheLine) {
   EXPECT_FALSE(save.goal_crossing(state));
 }
 
+TEST(InterceptScoringAttemptTest, TheGoalieDashesBackwardsToAPointBehindIt) {
+  const BodyModel model = default_model();
+  InterceptScoringAttempt save("save", model);
+  // Side-on, facing +y, the shot crossing 3 m to its right (−y): a back dash.
+  State state = crafted_state({-51, 3}, 90.0, {-40, 0}, {-2.0, 0.0});
+  state.self_goalie = true;
+  Vote vote = save.gen_action(state);
+  EXPECT_DOUBLE_EQ(vote.utility, 0.92);
+  EXPECT_DOUBLE_EQ(body_as<cmd::Dash>(vote).power, 100.0);
+  EXPECT_DOUBLE_EQ(*body_as<cmd::Dash>(vote).direction, 180.0);
+  // Facing the other way the same point is ahead: a plain dash.
+  state.self_body_deg = -90.0;
+  vote = save.gen_action(state);
+  EXPECT_FALSE(body_as<cmd::Dash>(vote).direction.has_value());
+}
+
 }  // namespace
 }  // namespace hamr::agent::controller::behaviors

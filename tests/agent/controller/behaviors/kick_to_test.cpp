@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "tests/agent/controller/behaviors/crafted_state.hpp"
 
 namespace hamr::agent::controller::behaviors {
@@ -76,22 +78,26 @@ TEST(KickToTest, ShootsAtTheOpenGoal) {
   Vote vote = shoot.gen_action(state);
   EXPECT_NEAR(vote.utility, 0.97, 1e-12);
   EXPECT_NEAR(body_as<cmd::Kick>(vote).direction, 0.0, 1e-9);
-  // A goalie a little off centre to the left (y > 0) reaches every point
-  // but the far corner: the shot goes there, still safe.
-  put_opponent(state, 1, {51, 2.5});
+  // A goalie off centre to the left (y > 0) reaches every point but the far
+  // corner: the shot goes there, still safe.
+  put_opponent(state, 1, {51, 3.5});
   state.opponents[0].goalie = true;
   auto shot = KickTo::best_shot(model, state);
   ASSERT_TRUE(shot);
   EXPECT_NEAR(shot->point.y(), -(14.02 / 2.0 - 0.8), 1e-12);
   EXPECT_TRUE(shot->safe);
   EXPECT_NEAR(shot->speed, 100.0 * kRateAhead, 1e-9);
-  // A defender on that corner's line as well: no safe shot is left, and an
-  // unsafe one rates below a fair pass (0.4 at most).
+  // A defender on that corner's line as well: no safe shot is left; the
+  // unsafe one is rated by its lane and distance (15 m: all of 0.85).
   put_opponent(state, 2, {45, -3.0});
   shot = KickTo::best_shot(model, state);
   ASSERT_TRUE(shot);
   EXPECT_FALSE(shot->safe);
-  EXPECT_LT(shoot.gen_action(state).utility, 0.4);
+  const double distance = (shot->point - state.ball.position).norm();
+  EXPECT_NEAR(shoot.gen_action(state).utility,
+              0.85 * std::clamp((shot->clearance - 0.5) / 2.5, 0.0, 1.0) *
+                  (1.0 - std::clamp((distance - 18.0) / 12.0, 0.0, 1.0)),
+              1e-12);
   // Too far out (40 m): no shot.
   EXPECT_EQ(shoot.gen_action(crafted_state({12, 0}, 0.0, {12.5, 0})).utility, 0.0);
   EXPECT_EQ(shoot.gen_action(crafted_state({37, 0}, 0.0, {40, 0})).utility, 0.0);
