@@ -268,6 +268,12 @@ tl::expected<std::int64_t, std::string> Manager::start_game(const match::MatchCo
   return object->value("id", std::int64_t{0});
 }
 
+void Manager::release_game(std::int64_t id, int cycle) {
+  if (auto runner = registry_.find(id)) {
+    runner->release_hold(cycle);
+  }
+}
+
 void Manager::stop_game(std::int64_t id) {
   if (auto runner = registry_.find(id)) {
     runner->stop();
@@ -355,6 +361,8 @@ tl::expected<json, ApiError> Manager::start_match(
         boost::asio::post(strand, std::move(job));
       },
       std::move(ended));
+  // A synchronous game holds at each watched cycle until release_game().
+  const std::vector<int> hold_cycles = watch.cycles;
   if (!watch.cycles.empty()) {
     recorder->watch_cycles(std::move(watch.cycles), std::move(watch.reached));
   }
@@ -364,6 +372,7 @@ tl::expected<json, ApiError> Manager::start_match(
   runner_options.loopback_bind = options_.loopback_bind;
   runner_options.match_dir = options_.data_dir / "matches" / std::to_string(id);
   auto runner = match::MatchRunner::create(io_, id, config, runner_options, &ports_, recorder);
+  runner->hold_at(hold_cycles);
   registry_.add(runner);
   if (auto started = runner->start(); !started) {
     const auto error = from_runner(started.error());

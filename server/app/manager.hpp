@@ -145,6 +145,7 @@ class Manager : public api::MatchService, public experiment::GameHost {
                                                             const nlohmann::json& body) override;
   [[nodiscard]] tl::expected<void, std::string> kill_robot(std::int64_t match, rcss::Side side,
                                                            int unum) override;
+  void release_game(std::int64_t match, int cycle) override;
   void stop_game(std::int64_t match) override;
   [[nodiscard]] std::optional<nlohmann::json> game_summary(std::int64_t match) override;
 

@@ -161,8 +161,10 @@ CycleWatch ExperimentRunner::fault_watch(const GameSpec& game,
   }
   if (!actions.empty()) {
     watch.reached = [self = shared_from_this(), game, match, actions](std::size_t i) {
-      boost::asio::post(self->context_.worker, [self, game, match, kill = actions.at(i).second] {
-        self->on_fault(game, *match, kill);
+      boost::asio::post(self->context_.worker, [self, game, match, action = actions.at(i)] {
+        self->on_fault(game, *match, action.second);
+        // Whatever on_fault did or refused, the game goes on from here.
+        self->context_.host.release_game(*match, action.first);
       });
     };
   }

@@ -38,7 +38,9 @@ struct GameEnd {
 
 // Cycles of a running game at which the runner acts (a fault's cycle):
 // `reached(i)` is called once, from any thread, when the match's frames
-// first show cycle `cycles[i]` or later (ascending).
+// first show cycle `cycles[i]` or later (ascending). A synchronous game
+// waits at each such cycle until GameHost::release_game() is called for it,
+// so the actions land at exactly that cycle.
 struct CycleWatch {
   std::vector<int> cycles;
   std::function<void(std::size_t)> reached;
@@ -61,6 +63,9 @@ class GameHost {
   // Kills robot `unum` of `side` (it stays dead).
   [[nodiscard]] virtual tl::expected<void, std::string> kill_robot(std::int64_t match,
                                                                    rcss::Side side, int unum) = 0;
+  // The actions at watched cycle `cycle` (and every earlier one) are done:
+  // the game may go on past it.
+  virtual void release_game(std::int64_t match, int cycle) = 0;
   // Asks a running match to stop.
   virtual void stop_game(std::int64_t match) = 0;
   // The match's summary (GET /matches/{id}/summary), nullopt when unknown.

@@ -205,7 +205,8 @@ void AgentTeam::on_robot_exit(std::size_t index, int generation, const ExitStatu
     return;
   }
   const bool never_joined = !robot.seen_line;
-  robot.info.exit = RobotExit{status.code, status.signal, host_.match().cycle};
+  robot.info.exit = RobotExit{status.code, status.signal,
+                              robot.kill_requested ? robot.kill_cycle : host_.match().cycle};
   robot.info.pid.reset();
   robot.info.killed_by_request = robot.kill_requested;
   robot.info.state =
@@ -366,6 +367,7 @@ tl::expected<RobotInfo, MatchError> AgentTeam::kill_robot(const std::string& rob
   }
   Robot* robot = *live;
   robot->kill_requested = true;
+  robot->kill_cycle = host_.match().cycle;
   robot->process->kill();
   host_.disconnect_player(robot->info.team, robot->info.unum);
   return robot->info;
@@ -386,6 +388,7 @@ tl::expected<RobotInfo, MatchError> AgentTeam::restart_robot(const std::string& 
   const bool live = robot->process && robot->process->running();
   if (live) {
     robot->kill_requested = true;
+    robot->kill_cycle = host_.match().cycle;
     robot->process->kill();
     host_.disconnect_player(robot->info.team, robot->info.unum);
   }

@@ -54,6 +54,10 @@ class AgentTeam : public TeamLauncher {
     // replaced process are told apart.
     int generation = 0;
     bool kill_requested = false;
+    // The match's cycle when the kill was asked: a killed robot's exit
+    // cycle (the exit itself is seen a few cycles later, or, while the
+    // runner holds the match for the kill, after the hold).
+    int kill_cycle = 0;
     bool seen_line = false;
     // Where a restart_robot() stands until its process is spawned.
     enum class Restart {

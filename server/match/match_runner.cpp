@@ -193,6 +193,11 @@ std::vector<std::string> MatchRunner::server_argv() const {
   if (embedded) {
     options["hamr::result_file"] = (options_.match_dir / "result.json").string();
   }
+  if (holds()) {
+    // A hold lasts as long as its actions take (a database write, a kill),
+    // which under load can be far more than hamr-sim's 200 ms default.
+    options["server::synch_timeout_ms"] = "10000";
+  }
   for (const auto& [name, value] : config_.options) {
     options[name] = value;
   }
@@ -301,7 +306,8 @@ void MatchRunner::server_ready() {
       strand_, TrainerClient::Options{host_, info_.trainer_port, kClientRetry, attempts},
       [weak](const std::string& reply) {
         if (auto self = weak.lock()) {
-          self->log("trainer_reply", reply);
+          std::lock_guard lock(self->mutex_);
+          self->on_trainer_reply(reply);
         }
       },
       [weak](const std::string& error) {
@@ -311,6 +317,63 @@ void MatchRunner::server_ready() {
         }
       });
   trainer_->start();
+  if (holds()) {
+    trainer_->send("(eye on)");
+    trainer_eye_ = true;
+  }
+}
+
+bool MatchRunner::holds() const {
+  return config_.kind == ServerKind::Embedded && config_.synch_mode && !hold_cycles_.empty();
+}
+
+void MatchRunner::hold_at(std::vector<int> cycles) {
+  std::lock_guard lock(mutex_);
+  hold_cycles_ = std::move(cycles);
+}
+
+void MatchRunner::release_hold(int cycle) {
+  std::lock_guard lock(mutex_);
+  released_through_ = std::max(released_through_, cycle);
+  if (awaiting_release_) {
+    awaiting_release_ = false;
+    answer_think();
+  }
+}
+
+void MatchRunner::on_trainer_reply(const std::string& reply) {
+  if (reply.starts_with("(see_global ")) {
+    const char* first = reply.data() + std::string_view("(see_global ").size();
+    int time = 0;
+    if (std::from_chars(first, reply.data() + reply.size(), time).ec == std::errc{}) {
+      trainer_cycle_ = time;
+    }
+    return;
+  }
+  if (reply.starts_with("(think)")) {
+    answer_think();
+    return;
+  }
+  log("trainer_reply", reply);
+}
+
+void MatchRunner::answer_think() {
+  if (!trainer_ || awaiting_release_) {
+    return;
+  }
+  const auto pending = std::find_if(hold_cycles_.begin(), hold_cycles_.end(),
+                                    [this](int cycle) { return cycle > released_through_; });
+  if (pending != hold_cycles_.end() && trainer_cycle_ >= *pending) {
+    awaiting_release_ = true;
+    return;
+  }
+  if (pending == hold_cycles_.end() && trainer_eye_) {
+    // Executed on arrival, before the (done): the next cycles wait for the
+    // players only.
+    trainer_->send("(eye off)");
+    trainer_eye_ = false;
+  }
+  trainer_->send("(done)");
 }
 
 void MatchRunner::on_monitor_connect(const std::string& error) {

@@ -113,6 +113,21 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   // RestartPending while an earlier restart has not started its process,
   // ExternalTeam for a robot of an external team.
   [[nodiscard]] tl::expected<RobotInfo, MatchError> restart_robot(const std::string& robot_id);
+  // Holds a synchronous hamr-sim match at each of `cycles` (ascending)
+  // until release_hold() says that cycle's actions are done, so that what
+  // is done meanwhile through this runner (a control line, a kill's
+  // disconnect) is in the game at exactly that cycle: the trainer turns its
+  // eye on (the simulator then waits for its (done) each cycle), answers
+  // each (think) at once, except from the cycle of a hold on, until the
+  // hold is released; after the last hold its eye goes off again. A hold
+  // not released within server::synch_timeout_ms (10 s here unless the
+  // match's options say otherwise) lets the match go on. Other kinds and
+  // asynchronous matches ignore it. Call before start().
+  void hold_at(std::vector<int> cycles);
+  // The actions of the hold at `cycle` (and of every earlier one) are done:
+  // the simulator may step past it. Thread-safe; a cycle no hold is at, or
+  // a release before the hold began, is fine.
+  void release_hold(int cycle);
   // Sends shutdown to every robot, terminates the server and the robots;
   // the status becomes stopped once every process is gone (until then it
   // stays starting/running, and commands are refused as NotRunning). No-op
@@ -142,6 +157,14 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   // the ready timeout) fails the match.
   void on_trainer_connect(const std::string& error);
   void on_frame(const Frame& frame);
+  // A datagram from the trainer port after the init: see_global's time and
+  // (think) serve the holds, the rest goes to the event log.
+  void on_trainer_reply(const std::string& reply);
+  // Answers the trainer's (think) of trainer_cycle_: (done), unless a hold
+  // not yet released is at or before that cycle.
+  void answer_think();
+  // hold_at() applies: a synchronous hamr-sim match with holds.
+  bool holds() const;
   // (Re)starts the ready timeout: on_ready_timeout() after options_.ready_timeout.
   void arm_ready_timer();
   void on_ready_timeout(const boost::system::error_code& error);
@@ -225,6 +248,15 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   bool play_on_ = false;
   // How many times play stopped (play_on -> another mode) so far.
   int stoppages_ = 0;
+  // hold_at()'s cycles; released_through_: the last release_hold() cycle;
+  // trainer_cycle_: the time of the trainer's last see_global; a (think) is
+  // unanswered while awaiting_release_; the trainer's eye is on while
+  // trainer_eye_.
+  std::vector<int> hold_cycles_;
+  int released_through_ = -1;
+  int trainer_cycle_ = -1;
+  bool awaiting_release_ = false;
+  bool trainer_eye_ = false;
   boost::asio::steady_timer ready_timer_;
   std::vector<std::function<void()>> done_handlers_;
 };

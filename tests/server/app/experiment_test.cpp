@@ -353,12 +353,13 @@ TEST(ExperimentTest, FaultsInjectATaskAndKillTheStudiedTeamsRobots) {
     ASSERT_EQ(game["kills"].size(), 1U) << game.dump();
     const std::string robot = game["kills"][0].value("robot", "");
     EXPECT_EQ(robot.substr(0, robot.find('-')), game.value("studied_side", "")) << robot;
-    EXPECT_GE(game["kills"][0].value("cycle", 0), 40);
+    // The synchronous game waits at a fault's cycle until it is applied.
+    EXPECT_EQ(game["kills"][0].value("cycle", 0), 40) << game.dump();
     const auto match = std::to_string(game.value("match", 0));
     const auto tasks = manager->call("GET", "/api/v1/matches/" + match + "/tasks").second;
     ASSERT_EQ(tasks.value("total", 0), 1) << tasks.dump();
     EXPECT_EQ(tasks["items"][0].value("side", ""), game.value("studied_side", ""));
-    EXPECT_GE(tasks["items"][0].value("created_cycle", 0), 20);
+    EXPECT_EQ(tasks["items"][0].value("created_cycle", 0), 20) << tasks.dump();
     // The injected task was bid for by the studied team's robots.
     EXPECT_GT(game["auction"]["studied"].value("bids", 0), 0) << game.dump();
   }
@@ -374,6 +375,41 @@ TEST(ExperimentTest, FaultsInjectATaskAndKillTheStudiedTeamsRobots) {
   EXPECT_EQ(report["by_kills"][0].value("k", -1), 1);
   EXPECT_EQ(report["by_kills"][0].value("n", 0), 2);
   EXPECT_EQ(report["by_kills"][0]["task_completion"], outcomes["task_completion"]);
+}
+
+TEST(ExperimentTest, TheSamePlanWithFaultsPlaysTheSameGameTwice) {
+  Scratch scratch;
+  auto manager = ManagerProcess::start(scratch);
+  ASSERT_TRUE(manager);
+  // One game, a task at cycle 30 and a kill at cycle 60, played by two
+  // experiments of the same plan one after the other.
+  json plan = small_plan({1}, 5, 1);
+  plan["plan"]["arms"][0]["faults"] = {
+      {"task", {{"cycle", 30}, {"kind", "goto"}, {"params", {{"x", -10}, {"y", 5}}}}},
+      {"kill", {{"cycle", 60}, {"count", 1}}}};
+  std::vector<json> games;
+  std::vector<json> tasks;
+  for (int run = 0; run < 2; ++run) {
+    auto [status, experiment] = manager->call("POST", "/api/v1/experiments", plan.dump());
+    ASSERT_EQ(status, 201) << experiment.dump();
+    const auto done = manager->wait_for(experiment_target(experiment), over);
+    ASSERT_EQ(done.value("status", ""), "finished") << done.dump();
+    ASSERT_EQ(done["games"].size(), 1U) << done.dump();
+    const json& game = done["games"][0];
+    ASSERT_EQ(game.value("state", ""), "finished") << game.dump();
+    const auto match = std::to_string(game.value("match", 0));
+    const auto list = manager->call("GET", "/api/v1/matches/" + match + "/tasks").second;
+    ASSERT_EQ(list.value("total", 0), 1) << list.dump();
+    games.push_back(game);
+    tasks.push_back(list["items"][0]);
+  }
+  for (int run = 0; run < 2; ++run) {
+    EXPECT_EQ(tasks[run].value("created_cycle", 0), 30) << tasks[run].dump();
+    ASSERT_EQ(games[run]["kills"].size(), 1U) << games[run].dump();
+    EXPECT_EQ(games[run]["kills"][0].value("cycle", 0), 60) << games[run].dump();
+  }
+  EXPECT_EQ(games[0].value("seed", 0), games[1].value("seed", 0));
+  EXPECT_EQ(games[0]["kills"][0].value("robot", ""), games[1]["kills"][0].value("robot", ""));
 }
 
 }  // namespace

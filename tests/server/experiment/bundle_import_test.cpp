@@ -69,6 +69,7 @@ class NoGamesHost : public GameHost {
   tl::expected<void, std::string> kill_robot(std::int64_t, rcss::Side, int) override {
     return tl::make_unexpected(std::string("this test plays no games"));
   }
+  void release_game(std::int64_t, int) override {}
   void stop_game(std::int64_t) override {}
   std::optional<json> game_summary(std::int64_t) override { return std::nullopt; }
 };
