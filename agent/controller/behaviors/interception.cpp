@@ -18,12 +18,8 @@ constexpr double kStoppedSpeed = 0.01;
 constexpr double kOutMargin = 5.0;
 // An estimate this many cycles old lets its player be this much nearer.
 constexpr int kMaxHeadStart = 3;
-// Opponents' player types are unknown (RCSS tells only our own): every
-// opponent is raced as the default type with this many cycles' head start,
-// which covers the faster heterogeneous types a coach puts forward.
-constexpr int kOpponentCaution = 1;
 // A goalie learns of a shot from the next see at the earliest: it is
-// raced with this many cycles less (and without the caution above).
+// raced with this many cycles less.
 constexpr int kShotReaction = 1;
 // Estimates older than this (cycles) are not raced against.
 constexpr int kMaxAge = 15;
@@ -162,7 +158,7 @@ std::optional<int> first_opponent_cycle(const rcss::params::ServerParams& server
     }
     const bool catching = goalie_catches && unum == goalie;
     Chaser chaser = chaser_for(server, opponent, state.cycle, type, 0.0,
-                               extra_cycles + (catching ? -kShotReaction : kOpponentCaution));
+                               extra_cycles - (catching ? kShotReaction : 0));
     if (catching) {
       chaser.reach = std::max(chaser.reach, catch_reach);
     }

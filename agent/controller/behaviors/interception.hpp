@@ -66,12 +66,10 @@ struct Chaser {
 
 // The first cycle any known opponent reaches the ball on `path` (by
 // `last_cycle`), their goalie with its catchable reach when `goalie_catches`:
-// nothing when none can. Opponents are raced as the default type with one
-// cycle's head start beyond their estimate's age (their types are unknown
-// to us; the fast ones a coach puts forward gain about that much), except
-// their catching goalie, who reacts to a shot a cycle late (one cycle less);
-// `extra_cycles` is added to it (a kick that leaves only after a first,
-// positioning kick).
+// nothing when none can. Opponents are raced as the default type with their
+// estimate's age as head start, their catching goalie with a cycle less (it
+// sees a shot a cycle late); `extra_cycles` is added to every head start (a
+// kick that leaves only after a first, positioning kick).
 [[nodiscard]] std::optional<int> first_opponent_cycle(const rcss::params::ServerParams& server,
                                                       const State& state, const BallPath& path,
                                                       int last_cycle, bool goalie_catches,

@@ -60,14 +60,14 @@ TEST(DirectPassTest, AnOpponentWhoGetsThereFirstCutsTheRating) {
   auto choice = pass.choose(state);
   ASSERT_TRUE(choice);
   EXPECT_NEAR(choice->utility, 0.3 * (0.3 + 0.25 * 25.0 / 30.0), 1e-12);
-  // Behind the receiver: the receiver has the ball first, by 2 cycles (the
-  // opponent, raced with a cycle's head start for his unknown type, could
-  // only catch it rolling on past him): half the safety bonus.
+  // Behind the receiver: the receiver has the ball first, by 3 cycles (the
+  // opponent could only catch it rolling on past him): 3/4 of the safety
+  // bonus.
   state.opponents[4].seen_cycle = -1;
   put_opponent(state, 6, {21.5, 3});
   choice = pass.choose(state);
   ASSERT_TRUE(choice);
-  EXPECT_NEAR(choice->utility, 0.3 + 0.25 * 2.0 / 4.0 + 0.25 * 25.0 / 30.0, 1e-12);
+  EXPECT_NEAR(choice->utility, 0.3 + 0.25 * 3.0 / 4.0 + 0.25 * 25.0 / 30.0, 1e-12);
 }
 
 }  // namespace

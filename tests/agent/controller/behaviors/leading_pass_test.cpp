@@ -43,12 +43,11 @@ TEST(LeadingPassTest, RatedByWhoGetsToTheBallFirst) {
   State state = pass_state();
   put_teammate(state, 9, {15.5, 0});
   // Near the spot 3 m ahead, but the ball rolls over the receiver's feet
-  // first: he has it a cycle before the opponent (raced with a cycle's head
-  // start for his unknown type), a quarter of the safety bonus.
+  // first: he has it 2 cycles before the opponent, half the safety bonus.
   put_opponent(state, 5, {19, 2});
   auto choice = pass.choose(state);
   ASSERT_TRUE(choice);
-  EXPECT_NEAR(choice->utility, 0.28 + 0.25 * 1.0 / 4.0 + 0.25 * 28.0 / 30.0, 1e-12);
+  EXPECT_NEAR(choice->utility, 0.28 + 0.25 * 2.0 / 4.0 + 0.25 * 28.0 / 30.0, 1e-12);
   // On the lane 10 m out: he has it first.
   put_opponent(state, 6, {10, 1});
   choice = pass.choose(state);
