@@ -133,6 +133,7 @@ tl::expected<ShardOptions, ExitRequest> parse_shard_options(int argc, char** arg
   }
   options.sim_path = programs->sim;
   options.agent_path = programs->agent;
+  options.loopback_bind = programs->loopback_bind;
   if (port_base->count() == 0) {
     options.port_base = default_shard_port_base(options.shard, options.port_blocks);
   }
@@ -187,6 +188,7 @@ int run_shard(const ShardOptions& options) {
     manager_options.data_dir = options.out;
     manager_options.sim_path = options.sim_path;
     manager_options.agent_path = options.agent_path;
+    manager_options.loopback_bind = options.loopback_bind;
     manager_options.port_base = options.port_base;
     manager_options.port_blocks = options.port_blocks;
     auto manager = Manager::open(manager_options, hub);

@@ -24,6 +24,8 @@ struct ShardOptions {
   std::filesystem::path out;
   std::filesystem::path sim_path;
   std::filesystem::path agent_path;
+  // The rcssserver loopback preload library (Programs::loopback_bind).
+  std::filesystem::path loopback_bind;
   std::uint16_t port_base = 6000;
   int port_blocks = 32;
 };

@@ -1,5 +1,6 @@
 // hamr-manager run-shard's command line (docs/bundles.md): what it needs,
 // what it refuses, and the port ranges shards lease apart by default.
+#include "server/app/app_options.hpp"
 #include "server/app/run_shard.hpp"
 
 #include <gtest/gtest.h>
@@ -36,6 +37,11 @@ TEST(RunShardOptionsTest, TakesThePlanTheShardAndTheBundleDirectory) {
   EXPECT_EQ(options->of, 4);
   EXPECT_EQ(options->out, std::filesystem::current_path() / "bundles/shard-2");
   EXPECT_EQ(options->sim_path, std::filesystem::path("/bin/sh"));
+  // rcssserver's loopback library goes with a shard as with the manager.
+  const auto programs = resolve_programs("/bin/sh", "/bin/sh");
+  ASSERT_TRUE(programs);
+  EXPECT_FALSE(options->loopback_bind.empty());
+  EXPECT_EQ(options->loopback_bind, programs->loopback_bind);
   // Shard 2 of an array on one node: its own range of 32 blocks.
   EXPECT_EQ(options->port_base, 6000 + 2 * 96);
   const auto given = parse(with_programs({"--plan", "p", "--shard", "2", "--of", "4", "--out",
