@@ -1,6 +1,8 @@
 // hamr-agent: one HAMR robot on an RCSS server (hamr-sim or rcssserver).
 // Control JSON lines on stdin, telemetry JSON lines on stdout, logs on
-// stderr. See docs/agent.md.
+// stderr. With --coach, the team's online coach instead: it chooses the
+// heterogeneous player types, reports them as one JSON line and leaves.
+// See docs/agent.md.
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -17,6 +19,7 @@
 #include <spdlog/spdlog.h>
 
 #include "agent/architecture_names.hpp"
+#include "agent/coach/online_coach.hpp"
 #include "agent/net/server_connection.hpp"
 #include "agent/robot/architecture.hpp"
 #include "agent/robot/robot.hpp"
@@ -48,11 +51,15 @@ int main(int argc, char** argv) {
   std::string control_path;
   std::string log_level = "info";
   int reconnect = 0;
+  bool coach = false;
   app.add_option("--host", connect.host, "Server host")->capture_default_str();
   app.add_option("--port", connect.port, "Server player port")->capture_default_str();
   app.add_option("--team", connect.team, "Team name (1-15 of [A-Za-z0-9+_-])")
       ->capture_default_str();
   app.add_flag("--goalie", connect.goalie, "Connect as the goalie");
+  app.add_flag("--coach", coach,
+               "Be the team's online coach on --port (the server's olcoach_port): choose the "
+               "team's player types before the kick-off, print them as one JSON line, leave");
   std::string arch_help = "Architecture:";
   for (const auto& known : hamr::architectures::kArchitectures) {
     arch_help += fmt::format("\n  {:<9} {}", known.name, known.description);
@@ -85,6 +92,20 @@ int main(int argc, char** argv) {
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+
+  if (coach) {
+    coach::CoachOptions options;
+    options.host = connect.host;
+    options.port = connect.port;
+    options.team = connect.team;
+    auto report = coach::choose_player_types(options);
+    if (!report) {
+      std::cerr << "hamr-agent --coach: " << report.error() << "\n";
+      return kExitNoConnection;
+    }
+    std::cout << coach::report_json(*report, options.team) << std::endl;
+    return 0;
+  }
 
   const robot::Architecture& architecture = **robot::find_architecture(arch);
   auto talking = architecture.default_talking;
