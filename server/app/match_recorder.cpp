@@ -98,6 +98,7 @@ MatchRecorder::MatchRecorder(std::int64_t match, store::TelemetryWriter& writer,
                              net::EventHub& hub, TaskLookup task_lookup, Post post,
                              Ended ended)
     : match_(match),
+      topic_(match_topic(match)),
       writer_(writer),
       hub_(hub),
       task_lookup_(std::move(task_lookup)),
@@ -128,8 +129,10 @@ void MatchRecorder::commit_then(Work work, Then then, int attempt) {
 }
 
 void MatchRecorder::publish(const json& message, bool droppable) const {
-  hub_.publish(match_topic(match_), net::HubMessage::make(message.dump(), droppable));
+  hub_.publish(topic_, net::HubMessage::make(message.dump(), droppable));
 }
+
+bool MatchRecorder::watched() const { return hub_.subscriber_count(topic_) > 0; }
 
 void MatchRecorder::on_status(const match::MatchInfo& info) {
   store::MatchUpdate update;
@@ -214,7 +217,7 @@ void MatchRecorder::on_status(const match::MatchInfo& info) {
 
 void MatchRecorder::publish_status(const json& message) const {
   const auto text = net::HubMessage::make(message.dump());
-  hub_.publish(match_topic(match_), text);
+  hub_.publish(topic_, text);
   hub_.publish(std::string(net::EventHub::kAllTopic), text);
 }
 
@@ -226,7 +229,9 @@ void MatchRecorder::watch_cycles(std::vector<int> cycles,
 }
 
 void MatchRecorder::on_frame(long long, const match::Frame& frame) {
-  publish(match::frame_to_json(frame, match_), true);
+  if (watched()) {
+    publish(match::frame_to_json(frame, match_), true);
+  }
   cycle_ = std::max(cycle_, frame.cycle);
   possession_.add(frame);
   while (cycle_reached_ && next_watched_ < watched_cycles_.size() &&
@@ -285,17 +290,26 @@ void MatchRecorder::on_telemetry(long long, const std::string& robot_id, std::st
     return;
   }
   const auto* kind_field = line_fields_.find("event");
-  const std::string kind = kind_field != nullptr &&
-                                   kind_field->type == store::TelemetryFields::Type::String
-                               ? std::string(kind_field->text)
-                               : std::string();
+  const std::string_view kind = kind_field != nullptr &&
+                                        kind_field->type == store::TelemetryFields::Type::String
+                                    ? kind_field->text
+                                    : std::string_view();
   if (kind == "cycle_stats" || kind == "heard") {
     return;
   }
+  // Nobody watches the match: nothing to build for the stream but what a
+  // task_state line does for the task's own message.
+  const bool is_task_state = kind == "task_state";
+  const bool watching = watched();
+  if (!watching && !is_task_state) {
+    return;
+  }
   const json event = json::parse(line, nullptr, false);
-  publish({{"type", "telemetry"}, {"match", match_}, {"robot", robot_id}, {"event", event}},
-          false);
-  if (kind != "task_state") {
+  if (watching) {
+    publish({{"type", "telemetry"}, {"match", match_}, {"robot", robot_id}, {"event", event}},
+            false);
+  }
+  if (!is_task_state) {
     return;
   }
   const auto task = event.find("task");

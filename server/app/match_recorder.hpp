@@ -90,6 +90,10 @@ class MatchRecorder : public match::MatchObserver,
 
  private:
   void publish(const nlohmann::json& message, bool droppable) const;
+  // Whether any client subscribes to the match's topic now: frames and
+  // telemetry messages, the bulk of the stream, are built only then (a
+  // client that subscribes later sees the messages from then on anyway).
+  [[nodiscard]] bool watched() const;
   // A status message on the match's topic and the all-matches topic.
   void publish_status(const nlohmann::json& message) const;
   // Commits `work` (a Result-returning Recorder job) and then, on `post`,
@@ -105,6 +109,7 @@ class MatchRecorder : public match::MatchObserver,
   void publish_task_now(int task);
 
   const std::int64_t match_;
+  const std::string topic_;  // match_topic(match_)
   store::TelemetryWriter& writer_;
   net::EventHub& hub_;
   TaskLookup task_lookup_;

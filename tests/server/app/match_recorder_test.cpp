@@ -229,6 +229,27 @@ TEST_F(MatchRecorderTest, TelemetryIsPublishedExceptCycleStatsHeardAndNonObjects
   EXPECT_EQ(published[2]["event"]["reason"], "no_play");
 }
 
+TEST_F(MatchRecorderTest, UnwatchedMatchStoresEverythingAndStreamsFromTheSubscription) {
+  const std::string say =
+      R"({"cycle":3,"event":"say","kind":"ball_status","layer":"coordinator","robot":1,"team":"HAMR","text":"aa4"})";
+  // Nobody subscribes yet: nothing is built for the stream, all is stored.
+  recorder_->on_telemetry(match_, "left-1", say);
+  recorder_->on_frame(match_, frame(3, 7000.0));
+  subscribe([](const json&) {});
+  recorder_->on_telemetry(match_, "left-1", say);
+  recorder_->on_frame(match_, frame(4, 6999.0));
+  EXPECT_EQ(subscriber_->of_type("telemetry").size(), 1U);
+  const auto frames = subscriber_->of_type("frame");
+  ASSERT_EQ(frames.size(), 1U);
+  EXPECT_EQ(frames[0]["cycle"], 4);
+  recorder_->on_status(info(match::MatchStatus::Finished, 4));
+  EXPECT_TRUE(writer_->flush());
+  const auto messages = queries_->history(match_, store::HistoryKind::Messages, {}, {});
+  ASSERT_TRUE(messages) << messages.error().message;
+  EXPECT_EQ((*messages)["total"], 2);
+  EXPECT_EQ(robot("left-2")["stamina"], 6999.0);
+}
+
 TEST_F(MatchRecorderTest, LeasedPortsAreStored) {
   recorder_->on_status(info(match::MatchStatus::Running, 0));
   EXPECT_TRUE(writer_->flush());
