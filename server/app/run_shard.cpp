@@ -42,7 +42,8 @@ void print_plan_error(const api::ApiError& error) {
   }
 }
 
-tl::expected<experiment::Plan, int> read_plan(const std::filesystem::path& file) {
+tl::expected<experiment::Plan, int> read_plan(const std::filesystem::path& file,
+                                              const api::TeamCatalog& teams) {
   std::ifstream in(file);
   if (!in) {
     std::fprintf(stderr, "hamr-manager run-shard: --plan %s cannot be read\n", file.c_str());
@@ -62,7 +63,7 @@ tl::expected<experiment::Plan, int> read_plan(const std::filesystem::path& file)
                  file.c_str());
     return tl::make_unexpected(2);
   }
-  auto plan = experiment::parse_experiment_request(body, 0, 1);
+  auto plan = experiment::parse_experiment_request(body, 0, 1, teams);
   if (!plan) {
     print_plan_error(plan.error());
     return tl::make_unexpected(2);
@@ -96,7 +97,7 @@ tl::expected<ShardOptions, ExitRequest> parse_shard_options(int argc, char** arg
   CLI::App cli{
       "hamr-manager run-shard: plays one shard of an experiment plan headless (no HTTP) and "
       "writes its result bundle (docs/bundles.md)"};
-  std::string plan, out, sim, agent;
+  std::string plan, out, sim, agent, teams_file;
   cli.add_option("--plan", plan, "the plan: a plan document or a POST /experiments body; it "
                                  "must name its seed")
       ->required();
@@ -110,6 +111,9 @@ tl::expected<ShardOptions, ExitRequest> parse_shard_options(int argc, char** arg
       ->required();
   cli.add_option("--sim", sim, "hamr-sim binary");
   cli.add_option("--agent", agent, "hamr-agent binary");
+  cli.add_option("--teams", teams_file,
+                 "JSON file of named teams (name -> team spec) that the plan's sides may name, "
+                 "as hamr-manager --teams; see docs/opponents.md");
   auto* port_base = cli.add_option(
       "--port-base", options.port_base,
       "first UDP port leased to matches (default: 6000 + shard x 3 x port blocks, so shards on "
@@ -125,6 +129,14 @@ tl::expected<ShardOptions, ExitRequest> parse_shard_options(int argc, char** arg
   if (options.shard >= options.of) {
     std::fprintf(stderr, "--shard %d: must be below --of %d\n", options.shard, options.of);
     return tl::make_unexpected(ExitRequest{2});
+  }
+  if (!teams_file.empty()) {
+    auto teams = api::load_team_catalog(teams_file);
+    if (!teams) {
+      std::fprintf(stderr, "--teams: %s\n", teams.error().c_str());
+      return tl::make_unexpected(ExitRequest{2});
+    }
+    options.teams = std::move(*teams);
   }
   auto programs = resolve_programs(sim, agent);
   if (!programs) {
@@ -147,7 +159,7 @@ tl::expected<ShardOptions, ExitRequest> parse_shard_options(int argc, char** arg
 }
 
 int run_shard(const ShardOptions& options) {
-  auto plan = read_plan(options.plan_file);
+  auto plan = read_plan(options.plan_file, options.teams);
   if (!plan) {
     return plan.error();
   }
@@ -191,6 +203,7 @@ int run_shard(const ShardOptions& options) {
     manager_options.loopback_bind = options.loopback_bind;
     manager_options.port_base = options.port_base;
     manager_options.port_blocks = options.port_blocks;
+    manager_options.teams = options.teams;
     auto manager = Manager::open(manager_options, hub);
     if (!manager) {
       std::fprintf(stderr, "hamr-manager run-shard: %s\n", manager.error().c_str());

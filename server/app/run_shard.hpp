@@ -5,6 +5,7 @@
 
 #include <tl/expected.hpp>
 
+#include "server/api/team_catalog.hpp"
 #include "server/app/app_options.hpp"
 
 namespace hamr::server::app {
@@ -28,6 +29,9 @@ struct ShardOptions {
   std::filesystem::path loopback_bind;
   std::uint16_t port_base = 6000;
   int port_blocks = 32;
+  // The named teams of --teams FILE (docs/opponents.md), read as the
+  // manager's --teams: a plan's {"team": NAME} sides are looked up here.
+  api::TeamCatalog teams;
 };
 
 // The first UDP port of shard `shard`'s matches when --port-base is not

@@ -45,7 +45,8 @@ target_compile_definitions(server_app_experiment_test PRIVATE
 add_dependencies(server_app_experiment_test hamr-manager hamr-sim hamr-agent)
 
 # Shards on real processes: two hamr-manager run-shard bundles imported by a
-# real hamr-manager (small 3-v-3 synchronous games).
+# real hamr-manager (small 3-v-3 synchronous games), and a shard of a plan
+# naming an external team (hamr-test-team as a command) through --teams.
 hamr_add_test(server_app_shard_test
   SOURCES shard_test.cpp
   DEPS hamr::test_support hamr::test_http nlohmann_json::nlohmann_json
@@ -53,5 +54,7 @@ hamr_add_test(server_app_shard_test
 target_compile_definitions(server_app_shard_test PRIVATE
   HAMR_MANAGER_PATH="$<TARGET_FILE:hamr-manager>"
   HAMR_SIM_PATH="$<TARGET_FILE:hamr-sim>"
-  HAMR_AGENT_PATH="$<TARGET_FILE:hamr-agent>")
-add_dependencies(server_app_shard_test hamr-manager hamr-sim hamr-agent)
+  HAMR_AGENT_PATH="$<TARGET_FILE:hamr-agent>"
+  HAMR_TEST_TEAM_PATH="$<TARGET_FILE:hamr-test-team>"
+  HAMR_TEST_TEAM_START="${PROJECT_SOURCE_DIR}/tests/support/test_team_start.sh")
+add_dependencies(server_app_shard_test hamr-manager hamr-sim hamr-agent hamr-test-team)

@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -67,6 +70,36 @@ TEST(RunShardOptionsTest, RefusesAShardOutsideNAndMissingOptions) {
                 .error()
                 .code,
             2);
+}
+
+// --teams is read as hamr-manager's: its named teams for the plan's sides,
+// and a file that cannot be read or holds a bad entry is exit 2.
+TEST(RunShardOptionsTest, ReadsTheTeamsFileAsTheManagerDoes) {
+  const auto folder = std::filesystem::temp_directory_path() /
+                      ("hamr-run-shard-teams-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  const auto good = folder / "teams.json";
+  std::ofstream(good) << R"({"helios": {"kind": "command", "name": "HELIOS",
+                              "argv": ["/opt/helios/start.sh", "-p", "{port}"]}})";
+  const auto bad = folder / "bad.json";
+  std::ofstream(bad) << R"({"helios": {"kind": "command", "argv": ["start.sh"]}})";
+  const std::vector<std::string> shard = {"--plan", "p", "--shard", "0", "--of", "1", "--out", "o"};
+
+  auto with_good = with_programs(shard);
+  with_good.insert(with_good.end(), {"--teams", good.string()});
+  const auto options = parse(with_good);
+  ASSERT_TRUE(options);
+  EXPECT_EQ(options->teams.names(), std::vector<std::string>{"helios"});
+  ASSERT_NE(options->teams.find("helios"), nullptr);
+  EXPECT_TRUE(parse(with_programs(shard))->teams.empty());
+
+  auto with_bad = with_programs(shard);
+  with_bad.insert(with_bad.end(), {"--teams", bad.string()});
+  EXPECT_EQ(parse(with_bad).error().code, 2);
+  auto with_missing = with_programs(shard);
+  with_missing.insert(with_missing.end(), {"--teams", (folder / "none.json").string()});
+  EXPECT_EQ(parse(with_missing).error().code, 2);
+  std::filesystem::remove_all(folder);
 }
 
 TEST(RunShardOptionsTest, DefaultPortRangesOfShardsAreDisjointAndFitUdp) {

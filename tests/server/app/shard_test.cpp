@@ -126,6 +126,71 @@ TEST(ShardRunTest, TwoShardsPlayedApartAndImportedAreTheWholeExperiment) {
             202);
 }
 
+// A plan whose arm names an external team of a teams file ({"team":
+// "scripted"}: the suite's scripted team wrapped as a command, as
+// docs/opponents.md registers HELIOS) plays as a shard given --teams, and
+// its bundle imports into a manager that has no teams file (the plan keeps
+// the spec inline). Without --teams the shard refuses the plan, naming the
+// unknown team.
+TEST(ShardRunTest, AShardOfAPlanNamingAnExternalTeamPlaysWithTheTeamsFile) {
+  Scratch scratch;
+  const auto teams_file = scratch.path() / "teams.json";
+  std::ofstream(teams_file)
+      << json{{"scripted",
+               {{"kind", "command"},
+                {"name", "Scripted"},
+                {"players", 2},
+                {"argv", {"/bin/sh", HAMR_TEST_TEAM_START, HAMR_TEST_TEAM_PATH, "{team}",
+                          "{port}", "2"}}}}}
+             .dump();
+  const json plan = {{"name", "vs-scripted"},
+                     {"studied", "HAMR"},
+                     {"seed", 11},
+                     {"parallel", 1},
+                     {"arms",
+                      {{{"name", "vs-scripted"},
+                        {"games", 2},
+                        {"server", {{"half_time", 5}}},
+                        {"left", {{"name", "HAMR"}, {"players", 2}}},
+                        {"right", {{"team", "scripted"}}}}}}};
+  const auto plan_file = scratch.path() / "plan.json";
+  std::ofstream(plan_file) << plan.dump();
+  const auto out = scratch.path() / "shard-0";
+  const std::vector<std::string> shard = {
+      "--plan", plan_file.string(), "--shard", "0", "--of", "1", "--out", out.string(),
+      "--port-base", std::to_string(port_base() + 12), "--port-blocks", "2"};
+
+  EXPECT_EQ(run_shard(shard).first, 2);
+  EXPECT_FALSE(std::filesystem::exists(out / "bundle.sqlite"));
+
+  std::vector<std::string> with_teams = shard;
+  with_teams.insert(with_teams.end(), {"--teams", teams_file.string()});
+  const auto [status, output] = run_shard(with_teams);
+  ASSERT_EQ(status, 0) << output;
+  EXPECT_NE(output.find("2 of 2 games finished"), std::string::npos) << output;
+
+  auto manager = ManagerProcess::start(scratch);
+  ASSERT_TRUE(manager);
+  auto [imported_status, imported] = manager->call(
+      "POST", "/api/v1/experiments/import", json{{"bundles", {out.string()}}}.dump());
+  ASSERT_EQ(imported_status, 200) << imported.dump();
+  EXPECT_EQ(imported["experiment"].value("status", ""), "finished") << imported.dump();
+  const std::string target =
+      "/api/v1/experiments/" + std::to_string(imported["experiment"].value("id", 0));
+  const auto games = manager->call("GET", target).second;
+  ASSERT_EQ(games["games"].size(), 2U) << games.dump();
+  for (const auto& game : games["games"]) {
+    EXPECT_EQ(game.value("state", ""), "finished") << games.dump();
+    const auto match =
+        manager->call("GET", "/api/v1/matches/" + std::to_string(game.value("match", 0))).second;
+    // The studied team swaps sides game by game, and the scripted team with it.
+    const std::string external = game.value("studied_side", "") == "left" ? "right" : "left";
+    EXPECT_EQ(match[external].value("architecture", ""), "command") << match.dump();
+    EXPECT_EQ(match[external].value("name", ""), "Scripted") << match.dump();
+    EXPECT_EQ(match["config"][external].value("registered_as", ""), "scripted") << match.dump();
+  }
+}
+
 TEST(ShardRunTest, APlanWithoutASeedIsRefused) {
   Scratch scratch;
   const auto plan_file = scratch.path() / "plan.json";
