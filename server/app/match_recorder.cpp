@@ -286,6 +286,14 @@ void MatchRecorder::on_frame(long long, const match::Frame& frame) {
 
 void MatchRecorder::on_telemetry(long long, const std::string& robot_id, std::string_view line) {
   writer_.submit(match_, robot_id, std::string(line));
+  const bool watching = watched();
+  // Unwatched, only a task_state line has work left here, and one holds
+  // "task_state" as written, or escapes (a "\u" JSON may spell it with):
+  // any other line needs no parse.
+  if (!watching && line.find("task_state") == std::string_view::npos &&
+      line.find("\\u") == std::string_view::npos) {
+    return;
+  }
   if (line_fields_.parse(line) != store::TelemetryFields::Shape::Object) {
     return;
   }
@@ -300,7 +308,6 @@ void MatchRecorder::on_telemetry(long long, const std::string& robot_id, std::st
   // Nobody watches the match: nothing to build for the stream but what a
   // task_state line does for the task's own message.
   const bool is_task_state = kind == "task_state";
-  const bool watching = watched();
   if (!watching && !is_task_state) {
     return;
   }

@@ -406,5 +406,30 @@ TEST_F(MatchRecorderTest, ReportsAfterAFinalStatusPublishNoTaskChange) {
   EXPECT_EQ((*queries_->task(match_, task))["status"], "completed");
 }
 
+// Unwatched, a task_state line (also one whose kind is spelt with a JSON
+// escape) is still followed up: the task's final status is remembered, so a
+// client that subscribes later is not sent a change that did not happen.
+TEST_F(MatchRecorderTest, TaskStatesOfAnUnwatchedMatchCountTowardsWhatWasPublished) {
+  const auto recorder = looking_up_tasks(match_, *writer_, hub_, *queries_);
+  const int task = create_task(*writer_, match_);
+  recorder->on_status(info(match::MatchStatus::Running, 0));
+  auto escaped = task_state(task, 40, "completed", "completed by 1");
+  const auto kind = escaped.find("task_state");
+  ASSERT_NE(kind, std::string::npos);
+  escaped.replace(kind, 10, "task\\u005fstate");
+  recorder->on_telemetry(match_, "left-1", escaped);
+  EXPECT_TRUE(writer_->flush());
+  EXPECT_EQ((*queries_->task(match_, task))["status"], "completed");
+  std::vector<std::string> statuses;
+  subscribe([&](const json& message) {
+    if (message.value("type", "") == "task") {
+      statuses.push_back(message["task"].value("status", ""));
+    }
+  });
+  recorder->on_telemetry(match_, "left-2", task_state(task, 44, "bidding", "assignee 1 silent"));
+  EXPECT_TRUE(writer_->flush());
+  EXPECT_TRUE(statuses.empty());
+}
+
 }  // namespace
 }  // namespace hamr::server::app
