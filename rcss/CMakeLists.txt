@@ -5,6 +5,7 @@ hamr_add_library(rcss_core
   SOURCES
     format/number.cpp
     play_mode.cpp
+    sexpr/document.cpp
     sexpr/reader.cpp
     sexpr/value.cpp
     sexpr/writer.cpp

@@ -6,14 +6,14 @@
 
 namespace hamr::rcss::sensors {
 
-std::optional<double> real_at(const sexpr::Value& list, std::size_t index) {
+std::optional<double> real_at(sexpr::Node list, std::size_t index) {
   if (index >= list.size()) {
     return std::nullopt;
   }
   return list[index].as_double();
 }
 
-std::optional<int> int_at(const sexpr::Value& list, std::size_t index) {
+std::optional<int> int_at(sexpr::Node list, std::size_t index) {
   if (index >= list.size()) {
     return std::nullopt;
   }
@@ -25,7 +25,7 @@ std::optional<int> int_at(const sexpr::Value& list, std::size_t index) {
   return static_cast<int>(*value);
 }
 
-std::optional<int> int_field(const sexpr::Value& field) {
+std::optional<int> int_field(sexpr::Node field) {
   if (field.size() != 2) {
     return std::nullopt;
   }
@@ -42,7 +42,7 @@ std::optional<Side> side_from(std::string_view name) {
   return std::nullopt;
 }
 
-std::string join_from(const sexpr::Value& list, std::size_t first) {
+std::string join_from(sexpr::Node list, std::size_t first) {
   std::string out;
   for (std::size_t i = first; i < list.size(); ++i) {
     if (i != first) {

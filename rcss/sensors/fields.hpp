@@ -8,7 +8,7 @@
 #include <tl/expected.hpp>
 
 #include "rcss/sensors/sensor_error.hpp"
-#include "rcss/sexpr/value.hpp"
+#include "rcss/sexpr/document.hpp"
 #include "rcss/side.hpp"
 
 namespace hamr::rcss::sensors {
@@ -17,20 +17,20 @@ namespace hamr::rcss::sensors {
 // index out of range).
 
 // The number at `list[index]`, or nothing if absent or not a number.
-std::optional<double> real_at(const sexpr::Value& list, std::size_t index);
+std::optional<double> real_at(sexpr::Node list, std::size_t index);
 
 // The integer at `list[index]` if it fits an int.
-std::optional<int> int_at(const sexpr::Value& list, std::size_t index);
+std::optional<int> int_at(sexpr::Node list, std::size_t index);
 
 // `(NAME N)`: the integer of a one-number field.
-std::optional<int> int_field(const sexpr::Value& field);
+std::optional<int> int_field(sexpr::Node field);
 
 // The side named `l` or `r`.
 std::optional<Side> side_from(std::string_view name);
 
 // Joins the texts of `list[first…]` with single spaces; lists are written
 // back as S-expressions.
-std::string join_from(const sexpr::Value& list, std::size_t first);
+std::string join_from(sexpr::Node list, std::size_t first);
 
 // An error value with `message`.
 tl::unexpected<SensorError> fail(std::string message);

@@ -14,14 +14,14 @@ Result bad_fullstate(std::string_view what) {
 }
 
 // Reads `(NAME N)` sub-fields of the arm.
-std::optional<Fullstate::Arm> read_arm(const sexpr::Value& field) {
+std::optional<Fullstate::Arm> read_arm(sexpr::Node field) {
   Fullstate::Arm arm;
   bool movable = false;
   bool expires = false;
   bool target = false;
   bool count = false;
   for (std::size_t i = 1; i < field.size(); ++i) {
-    const sexpr::Value& sub = field[i];
+    sexpr::Node sub = field[i];
     const std::string_view name = sub.head();
     if (name == "target" && sub.size() == 3 && real_at(sub, 1) && real_at(sub, 2)) {
       arm.target_distance = *real_at(sub, 1);
@@ -47,7 +47,7 @@ std::optional<Fullstate::Arm> read_arm(const sexpr::Value& field) {
 }
 
 // `(l_1 …)` (v5–7) or `((p l 1 [g] [TYPE]) …)` (v8+) into `player`.
-bool read_player_name(const sexpr::Value& name, Fullstate::Player& player) {
+bool read_player_name(sexpr::Node name, Fullstate::Player& player) {
   if (name.is_symbol()) {
     const std::string_view text = name.text();
     if (text.size() < 3 || text[1] != '_') {
@@ -87,7 +87,7 @@ bool read_player_name(const sexpr::Value& name, Fullstate::Player& player) {
   return next == name.size();
 }
 
-Result read_player(const sexpr::Value& entry, Fullstate& state) {
+Result read_player(sexpr::Node entry, Fullstate& state) {
   Fullstate::Player player;
   if (!read_player_name(entry[0], player)) {
     return bad_fullstate("player name");
@@ -96,7 +96,7 @@ Result read_player(const sexpr::Value& entry, Fullstate& state) {
   std::size_t count = 0;
   bool stamina_list = false;
   for (std::size_t i = 1; i < entry.size(); ++i) {
-    const sexpr::Value& item = entry[i];
+    sexpr::Node item = entry[i];
     if (auto number = item.as_double()) {
       if (count == 9) {
         return bad_fullstate("player numbers");
@@ -154,7 +154,7 @@ Result read_player(const sexpr::Value& entry, Fullstate& state) {
   return {};
 }
 
-Result read_ball(const sexpr::Value& entry, Fullstate& state) {
+Result read_ball(sexpr::Node entry, Fullstate& state) {
   if (entry.size() != 5) {
     return bad_fullstate("ball");
   }
@@ -169,11 +169,11 @@ Result read_ball(const sexpr::Value& entry, Fullstate& state) {
   return {};
 }
 
-Result read_entry(const sexpr::Value& entry, Fullstate& state, bool& has_ball) {
+Result read_entry(sexpr::Node entry, Fullstate& state, bool& has_ball) {
   if (!entry.is_list() || entry.size() == 0) {
     return bad_fullstate("entry");
   }
-  const sexpr::Value& first = entry[0];
+  sexpr::Node first = entry[0];
   const std::string_view name = entry.head();
   if (name == "pmode" && entry.size() == 2 && entry[1].is_symbol()) {
     state.play_mode_name = entry[1].text();
@@ -222,7 +222,7 @@ Result read_entry(const sexpr::Value& entry, Fullstate& state, bool& has_ball) {
 
 }  // namespace
 
-tl::expected<Fullstate, SensorError> parse_fullstate(const sexpr::Value& message) {
+tl::expected<Fullstate, SensorError> parse_fullstate(sexpr::Node message) {
   if (message.head() != "fullstate") {
     return fail("not a fullstate message");
   }

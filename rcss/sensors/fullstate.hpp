@@ -10,7 +10,7 @@
 #include "rcss/commands/view_mode.hpp"
 #include "rcss/play_mode.hpp"
 #include "rcss/sensors/sensor_error.hpp"
-#include "rcss/sexpr/value.hpp"
+#include "rcss/sexpr/document.hpp"
 #include "rcss/side.hpp"
 
 namespace hamr::rcss::sensors {
@@ -85,6 +85,6 @@ struct Fullstate {
 
 // Reads a parsed `(fullstate …)` expression. Fails on a wrong head, a bad
 // time, a missing ball or a malformed entry. Never throws.
-[[nodiscard]] tl::expected<Fullstate, SensorError> parse_fullstate(const sexpr::Value& message);
+[[nodiscard]] tl::expected<Fullstate, SensorError> parse_fullstate(sexpr::Node message);
 
 }  // namespace hamr::rcss::sensors

@@ -10,7 +10,7 @@ using Result = tl::expected<void, SensorError>;
 
 // Fills source, team and unum from a named sender: a keyword or, for
 // coaches, `(p "TEAM" UNUM)`. Returns false for anything else.
-bool read_sender(const sexpr::Value& sender, Hear& hear) {
+bool read_sender(sexpr::Node sender, Hear& hear) {
   if (sender.is_list()) {
     if (sender.head() != "p" || sender.size() != 3 || sender[1].is_list()) {
       return false;
@@ -41,12 +41,12 @@ bool read_sender(const sexpr::Value& sender, Hear& hear) {
 }
 
 // The message from `message[first…]`: a CLANG list is kept as a value too.
-Result read_text(const sexpr::Value& message, std::size_t first, Hear& hear) {
+Result read_text(sexpr::Node message, std::size_t first, Hear& hear) {
   if (first >= message.size()) {
     return fail("hear without a message");
   }
   if (first + 1 == message.size() && message[first].is_list()) {
-    hear.clang = message[first];
+    hear.clang = message[first].to_value();
     hear.message = sexpr::write(message[first]);
     return {};
   }
@@ -56,7 +56,7 @@ Result read_text(const sexpr::Value& message, std::size_t first, Hear& hear) {
 
 // `(hear TIME DIR our UNUM "MSG")`, `(hear TIME DIR opp "MSG")`, or the old
 // `(hear TIME DIR MSG)`.
-Result read_directed(const sexpr::Value& message, double direction, Hear& hear) {
+Result read_directed(sexpr::Node message, double direction, Hear& hear) {
   hear.direction = direction;
   if (message.size() > 3 && message[3].is_symbol("our")) {
     hear.source = HearSource::Teammate;
@@ -79,7 +79,7 @@ Result read_directed(const sexpr::Value& message, double direction, Hear& hear) 
 
 }  // namespace
 
-tl::expected<Hear, SensorError> parse_hear(const sexpr::Value& message) {
+tl::expected<Hear, SensorError> parse_hear(sexpr::Node message) {
   if (message.head() != "hear" || message.size() < 3) {
     return fail("not a hear message");
   }
@@ -100,7 +100,7 @@ tl::expected<Hear, SensorError> parse_hear(const sexpr::Value& message) {
     return fail("hear without an integer time");
   }
   hear.time = *time;
-  const sexpr::Value& second = message[2];
+  sexpr::Node second = message[2];
   Result result;
   if (second.is_symbol("our")) {
     hear.source = HearSource::Teammate;

@@ -6,6 +6,7 @@
 #include <tl/expected.hpp>
 
 #include "rcss/sensors/sensor_error.hpp"
+#include "rcss/sexpr/document.hpp"
 #include "rcss/sexpr/value.hpp"
 
 namespace hamr::rcss::sensors {
@@ -48,6 +49,6 @@ struct Hear {
 
 // Reads a parsed `(hear …)` expression. Fails on a wrong head or a form not
 // listed above. Never throws.
-[[nodiscard]] tl::expected<Hear, SensorError> parse_hear(const sexpr::Value& message);
+[[nodiscard]] tl::expected<Hear, SensorError> parse_hear(sexpr::Node message);
 
 }  // namespace hamr::rcss::sensors

@@ -26,7 +26,7 @@ constexpr NameKind kNameKinds[] = {
 
 // Reads the name list `(f r t 30)`, `(p "Team" 3 goalie)`, `(B)` into
 // `object`.
-tl::expected<void, SensorError> read_name(const sexpr::Value& name, SeenObject& object) {
+tl::expected<void, SensorError> read_name(sexpr::Node name, SeenObject& object) {
   if (!name.is_list() || name.size() == 0 || !name[0].is_symbol()) {
     return fail("object name is not a list starting with a symbol");
   }
@@ -79,7 +79,7 @@ tl::expected<void, SensorError> read_name(const sexpr::Value& name, SeenObject& 
   return {};
 }
 
-tl::expected<SeenObject, SensorError> read_object(const sexpr::Value& entry) {
+tl::expected<SeenObject, SensorError> read_object(sexpr::Node entry) {
   if (!entry.is_list() || entry.size() == 0) {
     return fail("a seen object is a non-empty list");
   }
@@ -141,7 +141,7 @@ tl::expected<SeenObject, SensorError> read_object(const sexpr::Value& entry) {
 
 }  // namespace
 
-tl::expected<See, SensorError> parse_see(const sexpr::Value& message) {
+tl::expected<See, SensorError> parse_see(sexpr::Node message) {
   if (message.head() != "see") {
     return fail("not a see message");
   }

@@ -7,7 +7,7 @@
 #include <tl/expected.hpp>
 
 #include "rcss/sensors/sensor_error.hpp"
-#include "rcss/sexpr/value.hpp"
+#include "rcss/sexpr/document.hpp"
 
 namespace hamr::rcss::sensors {
 
@@ -53,6 +53,6 @@ struct See {
 // Reads a parsed `(see …)` expression. Fails on a wrong head, a missing or
 // non-integer time, or an object whose name or numbers do not match any
 // form of §3.1.3. Never throws.
-[[nodiscard]] tl::expected<See, SensorError> parse_see(const sexpr::Value& message);
+[[nodiscard]] tl::expected<See, SensorError> parse_see(sexpr::Node message);
 
 }  // namespace hamr::rcss::sensors

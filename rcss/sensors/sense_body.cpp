@@ -9,20 +9,20 @@ namespace {
 
 using Result = tl::expected<void, SensorError>;
 
-// The sub-field `(NAME …)` of `field` whose head is `name`, or nullptr.
-const sexpr::Value* sub_field(const sexpr::Value& field, std::string_view name) {
+// The sub-field `(NAME …)` of `field` whose head is `name`, if any.
+std::optional<sexpr::Node> sub_field(sexpr::Node field, std::string_view name) {
   for (std::size_t i = 1; i < field.size(); ++i) {
     if (field[i].head() == name) {
-      return &field[i];
+      return field[i];
     }
   }
-  return nullptr;
+  return std::nullopt;
 }
 
 // Reads `(NAME N)` inside `field` into `out`.
-bool sub_int(const sexpr::Value& field, std::string_view name, int& out) {
-  const sexpr::Value* sub = sub_field(field, name);
-  if (sub == nullptr) {
+bool sub_int(sexpr::Node field, std::string_view name, int& out) {
+  const std::optional<sexpr::Node> sub = sub_field(field, name);
+  if (!sub) {
     return false;
   }
   auto value = int_field(*sub);
@@ -37,11 +37,11 @@ Result bad_sense_body(std::string_view name) {
   return fail(fmt::format("malformed sense_body {}", name));
 }
 
-Result read_arm(const sexpr::Value& field, SenseBody& body) {
+Result read_arm(sexpr::Node field, SenseBody& body) {
   SenseBody::Arm arm;
-  const sexpr::Value* target = sub_field(field, "target");
+  const std::optional<sexpr::Node> target = sub_field(field, "target");
   if (!sub_int(field, "movable", arm.movable) || !sub_int(field, "expires", arm.expires) ||
-      !sub_int(field, "count", arm.count) || target == nullptr || target->size() != 3) {
+      !sub_int(field, "count", arm.count) || !target || target->size() != 3) {
     return bad_sense_body("arm");
   }
   auto distance = real_at(*target, 1);
@@ -55,10 +55,10 @@ Result read_arm(const sexpr::Value& field, SenseBody& body) {
   return {};
 }
 
-Result read_focus(const sexpr::Value& field, SenseBody& body) {
+Result read_focus(sexpr::Node field, SenseBody& body) {
   SenseBody::Focus focus;
-  const sexpr::Value* target = sub_field(field, "target");
-  if (!sub_int(field, "count", focus.count) || target == nullptr) {
+  const std::optional<sexpr::Node> target = sub_field(field, "target");
+  if (!sub_int(field, "count", focus.count) || !target) {
     return bad_sense_body("focus");
   }
   if (target->size() == 3) {
@@ -75,7 +75,7 @@ Result read_focus(const sexpr::Value& field, SenseBody& body) {
   return {};
 }
 
-Result read_tackle(const sexpr::Value& field, SenseBody& body) {
+Result read_tackle(sexpr::Node field, SenseBody& body) {
   SenseBody::Tackle tackle;
   if (!sub_int(field, "expires", tackle.expires) || !sub_int(field, "count", tackle.count)) {
     return bad_sense_body("tackle");
@@ -84,7 +84,7 @@ Result read_tackle(const sexpr::Value& field, SenseBody& body) {
   return {};
 }
 
-Result read_collision(const sexpr::Value& field, SenseBody& body) {
+Result read_collision(sexpr::Node field, SenseBody& body) {
   SenseBody::Collision collision;
   if (field.size() == 2 && field[1].is_symbol("none")) {
     body.collision = collision;
@@ -94,7 +94,7 @@ Result read_collision(const sexpr::Value& field, SenseBody& body) {
     return bad_sense_body("collision");
   }
   for (std::size_t i = 1; i < field.size(); ++i) {
-    const sexpr::Value& item = field[i];
+    sexpr::Node item = field[i];
     if (item.size() != 1) {
       return bad_sense_body("collision");
     }
@@ -113,10 +113,10 @@ Result read_collision(const sexpr::Value& field, SenseBody& body) {
   return {};
 }
 
-Result read_foul(const sexpr::Value& field, SenseBody& body) {
+Result read_foul(sexpr::Node field, SenseBody& body) {
   SenseBody::Foul foul;
-  const sexpr::Value* card = sub_field(field, "card");
-  if (!sub_int(field, "charged", foul.charged) || card == nullptr || card->size() != 2) {
+  const std::optional<sexpr::Node> card = sub_field(field, "card");
+  if (!sub_int(field, "charged", foul.charged) || !card || card->size() != 2) {
     return bad_sense_body("foul");
   }
   if ((*card)[1].is_symbol("yellow")) {
@@ -141,7 +141,7 @@ struct Seen {
   bool say = false;
 };
 
-Result read_field(const sexpr::Value& field, SenseBody& body, Seen& seen) {
+Result read_field(sexpr::Node field, SenseBody& body, Seen& seen) {
   const std::string_view name = field.head();
   if (name == "view_mode") {
     if (field.size() != 3) {
@@ -256,7 +256,7 @@ Result read_field(const sexpr::Value& field, SenseBody& body, Seen& seen) {
 
 }  // namespace
 
-tl::expected<SenseBody, SensorError> parse_sense_body(const sexpr::Value& message) {
+tl::expected<SenseBody, SensorError> parse_sense_body(sexpr::Node message) {
   if (message.head() != "sense_body") {
     return fail("not a sense_body message");
   }

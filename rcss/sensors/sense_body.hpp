@@ -7,7 +7,7 @@
 #include "rcss/commands/card.hpp"
 #include "rcss/commands/view_mode.hpp"
 #include "rcss/sensors/sensor_error.hpp"
-#include "rcss/sexpr/value.hpp"
+#include "rcss/sexpr/document.hpp"
 #include "rcss/side.hpp"
 
 namespace hamr::rcss::sensors {
@@ -94,6 +94,6 @@ struct SenseBody {
 // Reads a parsed `(sense_body …)` expression. Fails on a wrong head, a
 // malformed known field, or a missing view_mode, stamina, speed or kick,
 // dash, turn, say counter. Never throws.
-[[nodiscard]] tl::expected<SenseBody, SensorError> parse_sense_body(const sexpr::Value& message);
+[[nodiscard]] tl::expected<SenseBody, SensorError> parse_sense_body(sexpr::Node message);
 
 }  // namespace hamr::rcss::sensors

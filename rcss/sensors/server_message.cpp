@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "rcss/sensors/fields.hpp"
-#include "rcss/sexpr/reader.hpp"
+#include "rcss/sexpr/document.hpp"
 
 namespace hamr::rcss::sensors {
 namespace {
@@ -20,7 +20,7 @@ Parsed lift(tl::expected<T, SensorError> result) {
 }
 
 // `(init SIDE UNUM MODE)`, `(init ok)`, `(init SIDE ok)`.
-Parsed parse_init(const sexpr::Value& message) {
+Parsed parse_init(sexpr::Node message) {
   if (message.size() == 2 && message[1].is_symbol("ok")) {
     return CoachInitReply{std::nullopt};
   }
@@ -36,30 +36,34 @@ Parsed parse_init(const sexpr::Value& message) {
   if (message.size() != 4 || !unum || !message[3].is_symbol()) {
     return fail("malformed init reply");
   }
-  return PlayerInitReply{*side, *unum, message[3].text(), play_mode_from_string(message[3].text())};
+  return PlayerInitReply{*side, *unum, std::string(message[3].text()),
+                         play_mode_from_string(message[3].text())};
 }
 
-Parsed parse_reconnect(const sexpr::Value& message) {
+Parsed parse_reconnect(sexpr::Node message) {
   auto side = message.size() == 3 && message[1].is_symbol() ? side_from(message[1].text())
                                                              : std::nullopt;
   if (!side || !message[2].is_symbol()) {
     return fail("malformed reconnect reply");
   }
-  return ReconnectReply{*side, message[2].text(), play_mode_from_string(message[2].text())};
+  return ReconnectReply{*side, std::string(message[2].text()),
+                        play_mode_from_string(message[2].text())};
 }
 
 // `(ok|error|warning TOKEN ARGS…)`.
 template <typename Reply>
-Parsed parse_reply(const sexpr::Value& message) {
+Parsed parse_reply(sexpr::Node message) {
   if (message.size() < 2 || !message[1].is_symbol()) {
     return fail(fmt::format("malformed {} reply", message.head()));
   }
-  Reply reply{message[1].text(), {}};
-  reply.args.assign(message.items().begin() + 2, message.items().end());
+  Reply reply{std::string(message[1].text()), {}};
+  for (std::size_t i = 2; i < message.size(); ++i) {
+    reply.args.push_back(message[i].to_value());
+  }
   return reply;
 }
 
-Parsed parse_change_player_type(const sexpr::Value& message) {
+Parsed parse_change_player_type(sexpr::Node message) {
   if (message.size() == 4) {
     auto side = message[1].is_symbol() ? side_from(message[1].text()) : std::nullopt;
     auto unum = int_at(message, 2);
@@ -82,7 +86,7 @@ Parsed parse_change_player_type(const sexpr::Value& message) {
   return change;
 }
 
-Parsed parse_score(const sexpr::Value& message) {
+Parsed parse_score(sexpr::Node message) {
   auto time = int_at(message, 1);
   auto our = int_at(message, 2);
   auto opp = int_at(message, 3);
@@ -92,7 +96,7 @@ Parsed parse_score(const sexpr::Value& message) {
   return Score{*time, *our, *opp};
 }
 
-Parsed parse_player_type(const sexpr::Value& message) {
+Parsed parse_player_type(sexpr::Node message) {
   if (message.size() < 2 || message[1].head() != "id") {
     return fail("player_type without an id");
   }
@@ -100,10 +104,10 @@ Parsed parse_player_type(const sexpr::Value& message) {
   if (!id) {
     return fail("player_type without an integer id");
   }
-  return PlayerTypeMessage{*id, message};
+  return PlayerTypeMessage{*id, message.to_value()};
 }
 
-Parsed dispatch(const sexpr::Value& message) {
+Parsed dispatch(sexpr::Node message) {
   const std::string_view head = message.head();
   if (head == "see") {
     return lift(parse_see(message));
@@ -142,10 +146,10 @@ Parsed dispatch(const sexpr::Value& message) {
     return parse_score(message);
   }
   if (head == "server_param") {
-    return ServerParamMessage{message};
+    return ServerParamMessage{message.to_value()};
   }
   if (head == "player_param") {
-    return PlayerParamMessage{message};
+    return PlayerParamMessage{message.to_value()};
   }
   if (head == "player_type") {
     return parse_player_type(message);
@@ -156,7 +160,10 @@ Parsed dispatch(const sexpr::Value& message) {
 }  // namespace
 
 tl::expected<ServerMessage, SensorError> parse_server_message(std::string_view text) {
-  auto message = sexpr::read_one(text);
+  // Reused by every message this thread reads, so reading allocates nothing;
+  // the typed message copies what it keeps out of the text.
+  thread_local sexpr::Document document;
+  auto message = document.read_one(text);
   if (!message) {
     return fail(fmt::format("unreadable at byte {}: {}", message.error().offset,
                             message.error().message));

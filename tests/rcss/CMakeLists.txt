@@ -1,5 +1,5 @@
 hamr_add_test(rcss_core_test
-  SOURCES sexpr/reader_test.cpp sexpr/value_test.cpp format/number_test.cpp play_mode_test.cpp
+  SOURCES sexpr/document_test.cpp sexpr/reader_test.cpp sexpr/value_test.cpp format/number_test.cpp play_mode_test.cpp
   DEPS hamr::rcss_core)
 add_subdirectory(params)
 add_subdirectory(geometry)

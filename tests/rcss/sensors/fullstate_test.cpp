@@ -2,13 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include "rcss/sexpr/document.hpp"
 #include "rcss/sexpr/reader.hpp"
 
 namespace hamr::rcss::sensors {
 namespace {
 
 tl::expected<Fullstate, SensorError> fullstate(std::string_view text) {
-  auto value = sexpr::read_one(text);
+  sexpr::Document document;
+  auto value = document.read_one(text);
   EXPECT_TRUE(value) << text;
   return parse_fullstate(*value);
 }
@@ -116,7 +118,8 @@ TEST(FullstateTest, RefusesMalformedStates) {
            "(fullstate 0 ((b) 0 0 0 0) (arm (movable 0)))",
            "(fullstate 0 ((b) 0 0 0 0) what)",
        }) {
-    auto value = sexpr::read_one(text);
+    sexpr::Document document;
+    auto value = document.read_one(text);
     ASSERT_TRUE(value) << text;
     EXPECT_FALSE(parse_fullstate(*value)) << text;
   }

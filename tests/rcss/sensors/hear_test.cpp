@@ -2,13 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include "rcss/sexpr/document.hpp"
 #include "rcss/sexpr/reader.hpp"
 
 namespace hamr::rcss::sensors {
 namespace {
 
 Hear hear(std::string_view text) {
-  auto value = sexpr::read_one(text);
+  sexpr::Document document;
+  auto value = document.read_one(text);
   EXPECT_TRUE(value) << text;
   auto parsed = parse_hear(*value);
   EXPECT_TRUE(parsed) << text << ": " << (parsed ? "" : parsed.error().message);
@@ -88,7 +90,8 @@ TEST(HearTest, RefusesMalformedMessages) {
            "(hear 1 (p \"T\") \"x\")",
            "(see 1 referee play_on)",
        }) {
-    auto value = sexpr::read_one(text);
+    sexpr::Document document;
+    auto value = document.read_one(text);
     ASSERT_TRUE(value) << text;
     EXPECT_FALSE(parse_hear(*value)) << text;
   }

@@ -4,13 +4,15 @@
 
 #include <fmt/format.h>
 
+#include "rcss/sexpr/document.hpp"
 #include "rcss/sexpr/reader.hpp"
 
 namespace hamr::rcss::sensors {
 namespace {
 
 tl::expected<See, SensorError> see(std::string_view text) {
-  auto value = sexpr::read_one(text);
+  sexpr::Document document;
+  auto value = document.read_one(text);
   EXPECT_TRUE(value) << text;
   return parse_see(*value);
 }
@@ -174,7 +176,8 @@ TEST(SeeTest, RefusesMalformedObjects) {
            "(see 0 ((f \"c\") 1 2))",
            "(see 0 (() 1 2))",
        }) {
-    auto value = sexpr::read_one(text);
+    sexpr::Document document;
+    auto value = document.read_one(text);
     ASSERT_TRUE(value) << text;
     EXPECT_FALSE(parse_see(*value)) << text;
   }

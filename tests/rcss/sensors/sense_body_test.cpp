@@ -2,13 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include "rcss/sexpr/document.hpp"
 #include "rcss/sexpr/reader.hpp"
 
 namespace hamr::rcss::sensors {
 namespace {
 
 tl::expected<SenseBody, SensorError> sense_body(std::string_view text) {
-  auto value = sexpr::read_one(text);
+  sexpr::Document document;
+  auto value = document.read_one(text);
   EXPECT_TRUE(value) << text;
   return parse_sense_body(*value);
 }
@@ -122,7 +124,8 @@ TEST(SenseBodyTest, RefusesMalformedFields) {
            "(sense_body 1 (view_mode high normal) (stamina 1 1) (speed 0) (kick 0) (dash 0) "
            "(turn 0) (say 0) oops)",
        }) {
-    auto value = sexpr::read_one(text);
+    sexpr::Document document;
+    auto value = document.read_one(text);
     ASSERT_TRUE(value) << text;
     EXPECT_FALSE(parse_sense_body(*value)) << text;
   }
