@@ -12,6 +12,7 @@ set(HAMR_SCHEMA_MIGRATIONS
   ${PROJECT_SOURCE_DIR}/schema/0002_task_lifecycle.sql
   ${PROJECT_SOURCE_DIR}/schema/0003_experiments.sql
   ${PROJECT_SOURCE_DIR}/schema/0004_experiment_game_summary.sql
+  ${PROJECT_SOURCE_DIR}/schema/0005_cycle_stats_by_match.sql
 )
 
 # Embed every migration as a raw string in a generated source file; editing

@@ -34,11 +34,16 @@ struct WriterOptions {
   // Manager work (post/call) is never dropped and does not count here.
   std::size_t queue_capacity = 65536;
   // A batch (one transaction) is committed when it holds this many records
-  // (at high rates: each commit rewrites the index pages it touched, so
-  // fewer, larger commits write far less)...
-  std::size_t batch_records = 4096;
-  // ...or when this much time has passed since its first record.
-  std::chrono::milliseconds batch_window{50};
+  // (each commit rewrites every index page it touched to the WAL, so fewer,
+  // larger commits write far less)...
+  std::size_t batch_records = 16384;
+  // ...or when this much time has passed since its first record. A match
+  // sends its lines steadily (about 20 000 a second on a quiet machine), so
+  // at the rates of a game this window, not batch_records, sets how many
+  // commits a match costs: 50 ms made about 300 a game (1 500 on a loaded
+  // machine), 250 ms a fifth of that. History trails a live match by as
+  // much; call() and flush() never wait for it.
+  std::chrono::milliseconds batch_window{250};
 };
 
 // Counters since the writer started (all records, every match).

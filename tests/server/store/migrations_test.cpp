@@ -137,5 +137,58 @@ TEST(MigrationsTest, ADatabaseOfSchemaTwoUpgradesInPlace) {
   std::filesystem::remove(path.string() + "-shm");
 }
 
+// A database of schema 0004 opens in place: its cycle_stats rows are all
+// kept, as they were, their index is (match_id) alone, and deleting a match
+// still takes its rows with it.
+TEST(MigrationsTest, ADatabaseOfSchemaFourKeepsItsCycleStatsUnderTheMatchIndex) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("hamr-migration-4-" + std::to_string(::getpid()) + ".db");
+  std::filesystem::remove(path);
+  const char* rows_in_order =
+      "SELECT group_concat(match_id || ' ' || side || ' ' || unum || ' ' || cycle || ' ' || "
+      "decision_us, ';') FROM (SELECT * FROM cycle_stats ORDER BY rowid)";
+  std::string before;
+  {
+    SQLite::Database old(path.string(), SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+    for (const auto& migration : embedded_migrations()) {
+      if (migration.version <= 4) {
+        old.exec(std::string(migration.sql));
+      }
+    }
+    old.exec("PRAGMA user_version = 4");
+    old.exec(
+        "INSERT INTO matches (id, created_at, config, seed, left_name, left_architecture, "
+        "right_name, right_architecture, status, cycle) VALUES "
+        "(1, 't', '{}', 1, 'A', 'hamr', 'B', 'hamr', 'finished', 6000), "
+        "(2, 't', '{}', 1, 'A', 'hamr', 'B', 'hamr', 'finished', 6000)");
+    // A robot may report a cycle twice (before kick-off): both rows stay.
+    old.exec(
+        "INSERT INTO cycle_stats (match_id, side, unum, cycle, decision_us) VALUES "
+        "(1, 'left', 1, 0, 40), (2, 'right', 3, 0, 7), (1, 'left', 1, 0, 41), "
+        "(1, 'right', 11, 5, 300), (2, 'left', 2, 1, 12)");
+    before = old.execAndGet(rows_in_order).getString();
+  }
+  {
+    auto db = Database::open(path.string(), Database::Mode::Write);
+    ASSERT_TRUE(db) << db.error().message;
+    auto& sql = db->sqlite();
+    EXPECT_EQ(sql.execAndGet("PRAGMA user_version").getInt(), latest_schema_version());
+    EXPECT_EQ(sql.execAndGet(rows_in_order).getString(), before);
+    EXPECT_EQ(sql.execAndGet("SELECT group_concat(name) FROM sqlite_master WHERE type = 'index' "
+                             "AND tbl_name = 'cycle_stats'")
+                  .getString(),
+              "cycle_stats_by_match");
+    SQLite::Statement plan(sql, "EXPLAIN QUERY PLAN SELECT * FROM cycle_stats WHERE match_id = 2");
+    ASSERT_TRUE(plan.executeStep());
+    EXPECT_EQ(plan.getColumn(3).getString(),
+              "SEARCH cycle_stats USING INDEX cycle_stats_by_match (match_id=?)");
+    sql.exec("DELETE FROM matches WHERE id = 1");
+    EXPECT_EQ(sql.execAndGet(rows_in_order).getString(), "2 right 3 0 7;2 left 2 1 12");
+  }
+  std::filesystem::remove(path);
+  std::filesystem::remove(path.string() + "-wal");
+  std::filesystem::remove(path.string() + "-shm");
+}
+
 }  // namespace
 }  // namespace hamr::server::store
