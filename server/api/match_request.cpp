@@ -304,7 +304,10 @@ void parse_agent_team(FieldReader& reader, match::TeamConfig& team,
     return;
   }
   FieldReader option_reader(*options, reader.path("options"), errors);
-  option_reader.reject_unknown({"formation", "comm_layers"});
+  option_reader.reject_unknown({"formation", "comm_layers", "coach"});
+  if (auto coach = option_reader.boolean("coach")) {
+    team.coach = *coach;
+  }
   if (auto formation = option_reader.string("formation")) {
     if (agent::sequencer::formation_from_string(*formation)) {
       team.formation = *formation;
@@ -385,6 +388,9 @@ json team_to_json(const match::TeamConfig& team) {
   }
   if (team.comm_layers) {
     options["comm_layers"] = *team.comm_layers;
+  }
+  if (!team.coach) {
+    options["coach"] = false;
   }
   return {{"name", team.name},
           {"architecture", match::to_string(team.architecture)},

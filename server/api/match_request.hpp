@@ -35,7 +35,7 @@ inline constexpr int kMaxHalfTime = 3600;
 // Validates one team object into `team` (which holds the defaults), every
 // problem one FieldError under `prefix`:
 // - hamr-agent robots (no kind, or "kind": "agents"): name, architecture,
-//   players, options {formation, comm_layers};
+//   players, options {formation, comm_layers, coach (boolean, default true)};
 // - an external team ("kind": "command"): name, players (how many it puts
 //   on the pitch, default 11), argv (non-empty strings, argv[0] an absolute
 //   path), cwd (absolute), env (NAME -> string), registered_as (the teams

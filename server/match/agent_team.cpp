@@ -77,10 +77,13 @@ void AgentTeam::start() {
 bool AgentTeam::starting() const { return started_ && next_robot_ < robots_.size(); }
 
 std::string AgentTeam::waiting_for() const {
-  if (!starting()) {
-    return {};
+  if (starting()) {
+    return "robot " + robots_[next_robot_].info.id + " did not start playing";
   }
-  return "robot " + robots_[next_robot_].info.id + " did not start playing";
+  if (coach_ && !coach_done_) {
+    return "the coach of team " + team_.name + " did not choose the player types";
+  }
+  return {};
 }
 
 void AgentTeam::start_next_robot() {
@@ -88,13 +91,62 @@ void AgentTeam::start_next_robot() {
     return;
   }
   if (next_robot_ >= robots_.size()) {
-    host_.team_ready(side_);
+    if (team_.coach) {
+      start_coach();
+    } else {
+      host_.team_ready(side_);
+    }
     return;
   }
   host_.starting_progress();
   if (auto spawned = spawn_robot(robots_[next_robot_], false); !spawned) {
     host_.fail(spawned.error());
   }
+}
+
+std::vector<std::string> AgentTeam::coach_argv() const {
+  return {agent_path_.string(), "--coach", "--host", host_.host(), "--port",
+          std::to_string(host_.match().coach_port), "--team", team_.name};
+}
+
+void AgentTeam::start_coach() {
+  host_.starting_progress();
+  ProcessSpec spec;
+  spec.argv = coach_argv();
+  spec.cwd = host_.match_dir();
+  spec.stderr_log = host_.match_dir() / (std::string(side_name(side_)) + "-coach.log");
+  auto locked = host_.locked();
+  auto process = Process::spawn(
+      host_.strand(), std::move(spec),
+      [this, locked](std::string_view line) { locked([&] { on_coach_line(line); }); },
+      [this, locked](const ExitStatus& status) { locked([&] { on_coach_exit(status); }); });
+  if (!process) {
+    host_.fail("cannot start the coach of team " + team_.name + ": " + process.error().message);
+    return;
+  }
+  coach_ = *process;
+}
+
+void AgentTeam::on_coach_line(std::string_view line) {
+  if (line.find(R"("type":"coach_types")") == std::string_view::npos) {
+    return;
+  }
+  coach_reported_ = true;
+  host_.log("coach_types", std::string(line));
+}
+
+void AgentTeam::on_coach_exit(const ExitStatus& status) {
+  coach_done_ = true;
+  if (!host_.over()) {
+    if (status.code == 0 && !status.signal && coach_reported_) {
+      host_.team_ready(side_);
+    } else {
+      host_.fail("the coach of team " + team_.name + " exited before it chose the player types (" +
+                 describe_exit(status.code, status.signal) + "; see " +
+                 std::string(side_name(side_)) + "-coach.log)");
+    }
+  }
+  host_.processes_changed();
 }
 
 std::vector<std::string> AgentTeam::robot_argv(const Robot& robot, bool reconnect) const {
@@ -428,6 +480,9 @@ void AgentTeam::terminate() {
       robot.process->terminate(host_.grace());
     }
   }
+  if (coach_ && coach_->running()) {
+    coach_->terminate(host_.grace());
+  }
 }
 
 void AgentTeam::kill_all() {
@@ -435,6 +490,9 @@ void AgentTeam::kill_all() {
     if (robot.process && robot.process->running()) {
       robot.process->kill();
     }
+  }
+  if (coach_ && coach_->running()) {
+    coach_->kill();
   }
 }
 
@@ -453,9 +511,10 @@ std::vector<std::string> AgentTeam::end_silent_robots(int cycle) {
 }
 
 bool AgentTeam::alive() const {
-  return std::any_of(robots_.begin(), robots_.end(), [](const Robot& robot) {
-    return robot.process && robot.process->running();
-  });
+  return (coach_ && coach_->running()) ||
+         std::any_of(robots_.begin(), robots_.end(), [](const Robot& robot) {
+           return robot.process && robot.process->running();
+         });
 }
 
 }  // namespace hamr::server::match

@@ -19,7 +19,12 @@ namespace hamr::server::match {
 // hamr-agent with --reconnect UNUM, which the servers refuse during
 // play_on, so a restart asked then (or one whose process was refused)
 // waits for the next stoppage (a frame in another play mode than play_on),
-// at most one process per stoppage. See TeamLauncher for the threading.
+// at most one process per stoppage. With TeamConfig::coach, once every robot
+// is in, `hamr-agent --coach` chooses the team's player types on the
+// server's online-coach port; the side is ready when it has reported them
+// (its JSON line goes to the event log as coach_types) and exited 0, and
+// the match fails when it exits otherwise. See TeamLauncher for the
+// threading.
 class AgentTeam : public TeamLauncher {
  public:
   AgentTeam(TeamHost& host, rcss::Side side, const TeamConfig& team,
@@ -76,6 +81,11 @@ class AgentTeam : public TeamLauncher {
   };
 
   void start_next_robot();
+  // Starts the coach; the side is ready when it exits after its report.
+  void start_coach();
+  std::vector<std::string> coach_argv() const;
+  void on_coach_line(std::string_view line);
+  void on_coach_exit(const supervisor::ExitStatus& status);
   tl::expected<void, std::string> spawn_robot(Robot& robot, bool reconnect);
   std::vector<std::string> robot_argv(const Robot& robot, bool reconnect) const;
   void on_robot_line(std::size_t index, int generation, std::string_view line);
@@ -100,6 +110,9 @@ class AgentTeam : public TeamLauncher {
   std::vector<Robot> robots_;
   std::size_t next_robot_ = 0;
   bool started_ = false;
+  std::shared_ptr<supervisor::Process> coach_;
+  bool coach_reported_ = false;
+  bool coach_done_ = false;
 };
 
 }  // namespace hamr::server::match

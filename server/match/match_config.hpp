@@ -41,7 +41,7 @@ struct TeamCommand {
 // name 1..15 of [A-Za-z0-9_-], players 1..11. Without `command` the team is
 // hamr-agent robots of `architecture`, one process per robot; with it, an
 // external team whose command puts `players` players on the pitch
-// (architecture, formation and comm_layers do not apply).
+// (architecture, formation, comm_layers and coach do not apply).
 struct TeamConfig {
   std::string name;
   Architecture architecture = Architecture::Hamr;
@@ -50,6 +50,10 @@ struct TeamConfig {
   // LMA layers allowed to talk (sent as set_comm once the robot runs).
   std::optional<std::vector<std::string>> comm_layers;
   std::optional<TeamCommand> command;
+  // hamr-agent robots: the team's online coach (`hamr-agent --coach`)
+  // chooses the heterogeneous player types once every robot is in, before
+  // the kick-off (docs/agent.md). Off: the server assigns them.
+  bool coach = true;
 };
 
 // The uniform number hamr-agent robots give their goalie (the robot started

@@ -30,6 +30,25 @@ TEST(MatchRequestTest, EmptyBodyGetsTheContractDefaults) {
   EXPECT_EQ(config->right.architecture, match::Architecture::Reactive);
   EXPECT_EQ(config->right.players, 11);
   EXPECT_FALSE(config->left.formation);
+  EXPECT_TRUE(config->left.coach);
+  EXPECT_TRUE(config->right.coach);
+}
+
+TEST(MatchRequestTest, TheOnlineCoachIsOnUnlessTheTeamTurnsItOff) {
+  auto config =
+      parse_match_request(json::parse(R"({"left":{"name":"A","options":{"coach":false}}})"), 1);
+  ASSERT_TRUE(config) << config.error().message;
+  EXPECT_FALSE(config->left.coach);
+  EXPECT_TRUE(config->right.coach);
+  const json stored = config_to_json(*config);
+  EXPECT_EQ(stored["left"]["options"], json::parse(R"({"coach":false})"));
+  EXPECT_EQ(stored["right"]["options"], json::object());
+  auto again = parse_match_request(stored, 1);
+  ASSERT_TRUE(again) << again.error().message;
+  EXPECT_FALSE(again->left.coach);
+  auto bad = parse_match_request(json::parse(R"({"left":{"options":{"coach":"no"}}})"), 1);
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(fields(bad.error()), std::vector<std::string>{"left.options.coach"});
 }
 
 TEST(MatchRequestTest, NormalisedConfigCarriesTheChosenSeed) {

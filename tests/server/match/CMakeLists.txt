@@ -36,7 +36,7 @@ hamr_add_test(server_match_runner_test
   SOURCES
     match_registry_test.cpp
     match_runner_test.cpp
-  DEPS hamr::server_match hamr::test_support
+  DEPS hamr::server_match hamr::agent_coach hamr::test_support
   LABELS integration)
 target_compile_definitions(server_match_runner_test PRIVATE
   HAMR_SIM_PATH="$<TARGET_FILE:hamr-sim>"

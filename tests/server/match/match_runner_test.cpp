@@ -15,6 +15,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "agent/coach/type_assignment.hpp"
+#include "rcss/params/player_params.hpp"
+#include "rcss/params/player_type.hpp"
+#include "rcss/params/server_params.hpp"
+#include "rcss/sexpr/reader.hpp"
 #include "tests/support/free_ports.hpp"
 #include "tests/support/wait.hpp"
 
@@ -250,6 +255,111 @@ TEST_F(RunnerTest, PlaysAMatchToTheEnd) {
   const std::string server_log(std::istreambuf_iterator<char>(log), {});
   EXPECT_NE(server_log.find("hamr-sim: players on port "), std::string::npos) << server_log;
   EXPECT_NE(server_log.find("Score: "), std::string::npos) << server_log;
+}
+
+// What a finished match's RCG says about the player types: the types of
+// its header, the parameters, and each side's types in its last show.
+struct LoggedTypes {
+  std::vector<rcss::params::PlayerType> types;
+  rcss::params::ServerParams server;
+  rcss::params::PlayerParams player;
+  std::map<std::pair<char, int>, int> shown;  // (side, unum) -> type
+};
+
+LoggedTypes logged_types(const fs::path& dir) {
+  LoggedTypes logged;
+  fs::path rcg;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() == ".rcg") {
+      rcg = entry.path();
+    }
+  }
+  std::ifstream in(rcg);
+  std::string line;
+  std::string last_show;
+  rcss::sexpr::ReadLimits limits;
+  limits.max_bytes = 1 << 16;
+  limits.max_nodes = 1 << 16;
+  while (std::getline(in, line)) {
+    if (line.rfind("(show ", 0) == 0) {
+      last_show = line;
+      continue;
+    }
+    auto value = rcss::sexpr::read_one(line, limits);
+    if (!value) {
+      continue;
+    }
+    if (value->head() == "player_type") {
+      logged.types.push_back(*rcss::params::PlayerType::from_message(*value));
+    } else if (value->head() == "server_param") {
+      logged.server = *rcss::params::ServerParams::from_message(*value);
+    } else if (value->head() == "player_param") {
+      logged.player = *rcss::params::PlayerParams::from_message(*value);
+    }
+  }
+  auto show = rcss::sexpr::read_one(last_show, limits);
+  if (show) {
+    // ((SIDE UNUM) TYPE STATE X Y …) after (show TIME (pm) (tm) ((b) …)).
+    for (const auto& item : show->items()) {
+      if (item.is_list() && item.size() > 1 && item[0].is_list() && item[0].size() == 2 &&
+          (item[0][0].is_symbol("l") || item[0][0].is_symbol("r"))) {
+        logged.shown[{item[0][0].text()[0], static_cast<int>(*item[0][1].as_int())}] =
+            static_cast<int>(*item[1].as_int());
+      }
+    }
+  }
+  return logged;
+}
+
+// Issue 15: the online coach of a hamr-agent team chooses its types before
+// the kick-off, by the coach's rule over the types this match's server
+// drew; a team whose coach is off gets the server's assignment at the
+// kick-off (goalie type 0, then 1, 2 by number).
+TEST_F(RunnerTest, TheCoachChoosesTheTeamsTypesBeforeTheKickOff) {
+  TeamConfig left;
+  left.name = "HAMR";
+  left.players = 3;
+  TeamConfig right;
+  right.name = "Plain";
+  right.architecture = Architecture::Reactive;
+  right.players = 3;
+  right.coach = false;
+  start(1, 3, {}, ServerKind::Embedded, left, right);
+  ASSERT_TRUE(run_until_status(MatchStatus::Finished)) << runner_->info().error.value_or("");
+  ASSERT_TRUE(run_until_done());
+
+  const LoggedTypes logged = logged_types(dir_);
+  ASSERT_EQ(logged.types.size(), static_cast<std::size_t>(logged.player.player_types));
+  const auto expected =
+      agent::coach::assign_types(logged.types, logged.server, logged.player, {1, 2, 3}, 1);
+  ASSERT_EQ(expected.size(), 3U);
+  for (const auto& choice : expected) {
+    EXPECT_EQ(logged.shown.at({'l', choice.unum}), choice.type) << "left " << choice.unum;
+  }
+  // The rule's choice is not the server's own.
+  EXPECT_NE(logged.shown.at({'l', 2}) * 100 + logged.shown.at({'l', 3}), 1 * 100 + 2);
+  EXPECT_EQ(logged.shown.at({'r', 1}), 0);
+  EXPECT_EQ(logged.shown.at({'r', 2}), 1);
+  EXPECT_EQ(logged.shown.at({'r', 3}), 2);
+
+  // The coach's report is the match's coach_types event, once.
+  int reports = 0;
+  for (const auto& [kind, text] : recorder_->logs) {
+    if (kind != "coach_types") {
+      continue;
+    }
+    ++reports;
+    const auto report = nlohmann::json::parse(text);
+    EXPECT_EQ(report["side"], "l");
+    EXPECT_EQ(report["on_pitch"], nlohmann::json::parse("[1,2,3]"));
+    ASSERT_EQ(report["types"].size(), 3U);
+    EXPECT_EQ(report["types"][0]["type"], 0);
+    EXPECT_TRUE(report["refused"].empty());
+  }
+  EXPECT_EQ(reports, 1);
+  EXPECT_TRUE(fs::exists(dir_ / "left-coach.log"));
+  EXPECT_FALSE(fs::exists(dir_ / "right-coach.log"));
+  expect_no_process_left();
 }
 
 TEST_F(RunnerTest, AnRcssserverBinaryPlaysWithoutASeedAndLogsItsStdout) {
