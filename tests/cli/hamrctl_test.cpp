@@ -14,6 +14,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -351,6 +352,10 @@ TEST_F(HamrctlTest, LiveMatchRobotsTasksAndStop) {
     EXPECT_NE(robots.out.find(robot), std::string::npos) << robots.out;
   }
   EXPECT_NE(robots.out.find("running"), std::string::npos) << robots.out;
+  // Where the frames show the robots (x, y in metres), beside their stamina.
+  EXPECT_NE(robots.out.find("POSITION  STAMINA"), std::string::npos) << robots.out;
+  EXPECT_TRUE(std::regex_search(robots.out, std::regex(R"(  -?\d+\.\d, -?\d+\.\d  )")))
+      << robots.out;
 
   const auto killed = hamrctl({"robot", "kill", match, "left-2"});
   EXPECT_EQ(killed.status, 0) << killed.err;
