@@ -73,18 +73,18 @@ void Robot::hear_alone(const rcss::sensors::Hear& hear) {
   const int now = world_.time();
   auto decoded = coord::MessageCodec::decode(hear.message, now);
   if (!decoded) {
-    telemetry_.emit("heard", now,
-                    {{"from", *hear.unum},
-                     {"text", hear.message},
-                     {"kind", coord::to_string(decoded.error())},
-                     {"decoded", false}});
+    telemetry_.emit_fields("heard", now,
+                           {{"from", *hear.unum},
+                            {"text", hear.message},
+                            {"kind", coord::to_string(decoded.error())},
+                            {"decoded", false}});
     return;
   }
-  telemetry_.emit("heard", now,
-                  {{"from", *hear.unum},
-                   {"text", hear.message},
-                   {"kind", coord::MessageCodec::kind(*decoded)},
-                   {"decoded", true}});
+  telemetry_.emit_fields("heard", now,
+                         {{"from", *hear.unum},
+                          {"text", hear.message},
+                          {"kind", coord::MessageCodec::kind(*decoded)},
+                          {"decoded", true}});
   // The same fusion as HAMR's: kept only if newer than our own sighting.
   if (const auto* ball = std::get_if<coord::BallStatusMessage>(&*decoded)) {
     world_.receive_ball(ball->cycle, ball->position, ball->velocity);
@@ -212,23 +212,24 @@ void Robot::report_task_events(const std::vector<coord::TaskEvent>& events, int 
 
 void Robot::report(const coord::CoordinatorReport& report, int cycle) {
   for (const auto& utility : report.utilities) {
-    telemetry_.emit("utility", cycle,
-                    {{"what", utility.what},
-                     {"target", utility.target},
-                     {"utility", utility.utility},
-                     {"wire", utility.wire}});
+    telemetry_.emit_fields("utility", cycle,
+                           {{"what", utility.what},
+                            {"target", utility.target},
+                            {"utility", utility.utility},
+                            {"wire", utility.wire}});
   }
   for (const auto& bid : report.bids) {
-    telemetry_.emit("bid", cycle,
-                    {{"task", bid.task}, {"unum", bid.unum}, {"utility", bid.utility}, {"own", bid.own}});
+    telemetry_.emit_fields(
+        "bid", cycle,
+        {{"task", bid.task}, {"unum", bid.unum}, {"utility", bid.utility}, {"own", bid.own}});
   }
   report_task_events(report.task_events, cycle);
   for (const auto& heard : report.heard) {
-    telemetry_.emit("heard", cycle,
-                    {{"from", heard.unum},
-                     {"text", heard.text},
-                     {"kind", heard.kind},
-                     {"decoded", heard.decoded}});
+    telemetry_.emit_fields("heard", cycle,
+                           {{"from", heard.unum},
+                            {"text", heard.text},
+                            {"kind", heard.kind},
+                            {"decoded", heard.decoded}});
   }
   for (const auto& alert : report.alerts) {
     layers_->alert(alert);
@@ -293,35 +294,37 @@ CycleOutput Robot::decide() {
     telemetry_.emit(event.name, cycle, std::move(event.fields));
   }
   if (pick.said) {
-    telemetry_.emit("say", cycle,
-                    {{"text", pick.said->text},
-                     {"layer", coord::to_string(pick.said->layer)},
-                     {"kind", pick.said->kind}});
+    telemetry_.emit_fields("say", cycle,
+                           {{"text", pick.said->text},
+                            {"layer", coord::to_string(pick.said->layer)},
+                            {"kind", pick.said->kind}});
   }
   std::array<std::uint64_t, coord::kAllLayers.size()> blocked_now{};
   for (const auto& blocked : pick.blocked) {
     ++blocked_now[static_cast<std::size_t>(blocked.layer)];
-    telemetry_.emit("blocked", cycle,
-                    {{"text", blocked.text},
-                     {"layer", coord::to_string(blocked.layer)},
-                     {"kind", blocked.kind}});
+    telemetry_.emit_fields("blocked", cycle,
+                           {{"text", blocked.text},
+                            {"layer", coord::to_string(blocked.layer)},
+                            {"kind", blocked.kind}});
   }
   // Only the layers that had messages blocked this cycle.
-  json blocked_fields = json::object();
+  std::array<telemetry::Field, coord::kAllLayers.size()> blocked_fields{};
+  std::size_t blocked_layers = 0;
   for (std::size_t i = 0; i < coord::kAllLayers.size(); ++i) {
     blocked_totals_[i] += blocked_now[i];
     if (blocked_now[i] > 0) {
-      blocked_fields[std::string(coord::to_string(coord::kAllLayers[i]))] = blocked_now[i];
+      blocked_fields[blocked_layers++] = {coord::to_string(coord::kAllLayers[i]), blocked_now[i]};
     }
   }
   const auto counts = telemetry_.counts();
-  telemetry_.emit(
+  telemetry_.emit_fields(
       "cycle_stats", cycle,
       {{"decision_us",
         std::chrono::duration_cast<std::chrono::microseconds>(output.decision_time).count()},
        {"situation", world::to_string(world.high_level.situation)},
-       {"task", context.task ? json(context.task->id) : json(nullptr)},
-       {"blocked", std::move(blocked_fields)},
+       {"task", context.task ? telemetry::FieldValue(context.task->id)
+                             : telemetry::FieldValue(nullptr)},
+       {"blocked", std::span<const telemetry::Field>(blocked_fields.data(), blocked_layers)},
        {"dropped", counts.dropped}});
   return output;
 }

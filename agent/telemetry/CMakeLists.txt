@@ -7,5 +7,6 @@ hamr_add_library(agent_telemetry
   SOURCES
     control_message.cpp
     control_reader.cpp
+    event_fields.cpp
     telemetry.cpp
   DEPS hamr::agent_coordinator nlohmann_json::nlohmann_json Threads::Threads fmt::fmt)

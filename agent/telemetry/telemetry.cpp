@@ -1,12 +1,17 @@
 #include "agent/telemetry/telemetry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <utility>
 
 namespace hamr::agent::telemetry {
 
-Telemetry::Telemetry(std::ostream& out, std::string team, std::size_t capacity)
-    : out_(out), team_(std::move(team)), capacity_(capacity == 0 ? 1 : capacity) {
+Telemetry::Telemetry(std::ostream& out, std::string team, std::size_t capacity,
+                     std::chrono::milliseconds flush_interval)
+    : out_(out),
+      team_(std::move(team)),
+      capacity_(capacity == 0 ? 1 : capacity),
+      flush_policy_(flush_interval) {
   writer_ = std::thread([this] { run_writer(); });
 }
 
@@ -14,6 +19,12 @@ Telemetry::~Telemetry() {
   if (writer_.joinable()) {
     finish(last_cycle_);
   }
+}
+
+void Telemetry::render(std::string& out, const nlohmann::json& event) {
+  // Invalid UTF-8 (a garbled heard text) is replaced, never thrown.
+  out += event.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  out += '\n';
 }
 
 bool Telemetry::emit(std::string_view name, int cycle, nlohmann::json fields) {
@@ -24,30 +35,55 @@ bool Telemetry::emit(std::string_view name, int cycle, nlohmann::json fields) {
   fields["cycle"] = cycle;
   fields["team"] = team_;
   fields["robot"] = robot_.load();
+  // Rendered here, not on the writer: the line is what the queue holds.
+  thread_local std::string line;
+  line.clear();
+  render(line, fields);
+  return enqueue(line, cycle);
+}
+
+bool Telemetry::emit_fields(std::string_view name, int cycle,
+                            std::initializer_list<Field> fields) {
+  const std::array<Field, 4> stamps{{{"event", name},
+                                     {"cycle", cycle},
+                                     {"team", team_},
+                                     {"robot", robot_.load()}}};
+  thread_local std::string line;
+  line.clear();
+  // The stamps come first, so they win over a caller's field of their name
+  // as they do in emit().
+  append_json_object(line, stamps, std::span<const Field>(fields.begin(), fields.size()));
+  line += '\n';
+  return enqueue(line, cycle);
+}
+
+bool Telemetry::enqueue(const std::string& line, int cycle) {
   {
-    // Held only to push: the decision thread never waits for the stream.
+    // Held only to append: the decision thread never waits for the stream.
     std::lock_guard lock(mutex_);
     if (stopping_) {
       return false;
     }
     last_cycle_ = cycle;
-    if (queue_.size() >= capacity_) {
+    if (queued_ >= capacity_) {
       ++dropped_;
       ++unreported_drops_;
       return false;
     }
-    if (unreported_drops_ > 0 && queue_.size() + 1 < capacity_) {
+    if (unreported_drops_ > 0 && queued_ + 1 < capacity_) {
       // Report the drops ahead of the event that found room again, so the
       // overflow is visible while the match runs, not only at the end.
-      queue_.push_back(nlohmann::json{{"event", "telemetry_overflow"},
-                                      {"cycle", cycle},
-                                      {"team", team_},
-                                      {"robot", robot_.load()},
-                                      {"dropped", unreported_drops_},
-                                      {"dropped_total", dropped_}});
+      render(queue_, nlohmann::json{{"event", "telemetry_overflow"},
+                                    {"cycle", cycle},
+                                    {"team", team_},
+                                    {"robot", robot_.load()},
+                                    {"dropped", unreported_drops_},
+                                    {"dropped_total", dropped_}});
+      ++queued_;
       unreported_drops_ = 0;
     }
-    queue_.push_back(std::move(fields));
+    queue_ += line;
+    ++queued_;
     if (!writer_due()) {
       return true;
     }
@@ -60,9 +96,14 @@ void Telemetry::flush() {
   {
     std::lock_guard lock(mutex_);
     flushed_by_caller_ = true;
-    if (queue_.empty()) {
+    if (queued_ == 0) {
       return;
     }
+    const auto now = FlushPolicy::Clock::now();
+    if (!flush_policy_.due(now)) {
+      return;
+    }
+    flush_policy_.woke(now);
     flush_pending_ = true;
   }
   wake_.notify_one();
@@ -72,39 +113,36 @@ bool Telemetry::writer_due() const {
   if (stopping_) {
     return true;
   }
-  if (queue_.empty()) {
+  if (queued_ == 0) {
     return false;
   }
   return !flushed_by_caller_ || flush_pending_ ||
-         queue_.size() >= std::max<std::size_t>(1, capacity_ / 2);
+         queued_ >= std::max<std::size_t>(1, capacity_ / 2);
 }
 
 void Telemetry::run_writer() {
-  std::deque<nlohmann::json> batch;
+  // Swapped with the queue, so both keep their capacity: writing a batch
+  // allocates nothing once they have grown.
+  std::string batch;
   while (true) {
+    std::size_t events = 0;
     {
       std::unique_lock lock(mutex_);
       wake_.wait(lock, [this] { return writer_due(); });
-      if (queue_.empty() && stopping_) {
+      if (queued_ == 0 && stopping_) {
         return;
       }
       flush_pending_ = false;
       // Take the whole queue at once so emit() finds room again while we
       // write (which may block on a slow reader of the pipe).
       batch.swap(queue_);
+      events = std::exchange(queued_, 0);
     }
-    for (const auto& event : batch) {
-      write_line(event);
-      sent_.fetch_add(1);
-    }
+    out_.write(batch.data(), static_cast<std::streamsize>(batch.size()));
+    sent_.fetch_add(events);
     out_.flush();
     batch.clear();
   }
-}
-
-void Telemetry::write_line(const nlohmann::json& event) {
-  // Invalid UTF-8 (a garbled heard text) is replaced, never thrown.
-  out_ << event.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
 }
 
 void Telemetry::finish(int cycle, nlohmann::json extra) {
@@ -128,7 +166,9 @@ void Telemetry::finish(int cycle, nlohmann::json extra) {
   end["robot"] = robot_.load();
   end["sent"] = counts.sent;
   end["dropped"] = counts.dropped;
-  write_line(end);
+  std::string line;
+  render(line, end);
+  out_.write(line.data(), static_cast<std::streamsize>(line.size()));
   out_.flush();
 }
 

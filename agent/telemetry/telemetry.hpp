@@ -1,16 +1,21 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
-#include <deque>
+#include <initializer_list>
 #include <mutex>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <thread>
 
 #include <nlohmann/json.hpp>
+
+#include "agent/telemetry/event_fields.hpp"
+#include "agent/telemetry/flush_policy.hpp"
 
 namespace hamr::agent::telemetry {
 
@@ -24,17 +29,19 @@ struct TelemetryCounts {
 
 // The robot's telemetry stream: one JSON object per line, each stamped with
 // "event", "cycle", "team" and "robot" (see docs/telemetry.md). emit() never
-// waits for the stream: it appends to a bounded buffer and returns; a writer
-// thread drains the buffer, serialises and writes. When the buffer is full
-// the event is dropped and counted; the count goes out in the next
+// waits for the stream: it renders the line and appends it to a bounded
+// buffer; a writer thread drains the buffer and writes. When the buffer is
+// full the event is dropped and counted; the count goes out in the next
 // `telemetry_overflow` event and in the final event. finish() drains the
 // buffer and writes the final `telemetry_end` event {sent, dropped}, so a
 // reader can check that it received exactly `sent` events before it.
 //
 // Until the first flush() every emit() wakes the writer. A caller that
 // calls flush() (the robot loop, once a cycle) has its events written in
-// one go per flush instead, so the writer wakes once a cycle rather than
-// once an event; a half-full buffer wakes it anyway.
+// one go per flush instead, and only when `flush_interval` has passed since
+// the last wake (FlushPolicy), so at synchronous pace the writer wakes once
+// every few cycles rather than once an event; a half-full buffer wakes it
+// anyway.
 //
 // Owns the writer thread; the stream must outlive the object. emit(),
 // set_robot() and counts() are thread-safe; finish() is called once, from
@@ -42,8 +49,10 @@ struct TelemetryCounts {
 class Telemetry {
  public:
   static constexpr std::size_t kDefaultCapacity = 4096;
+  static constexpr std::chrono::milliseconds kDefaultFlushInterval{20};
 
-  Telemetry(std::ostream& out, std::string team, std::size_t capacity = kDefaultCapacity);
+  Telemetry(std::ostream& out, std::string team, std::size_t capacity = kDefaultCapacity,
+            std::chrono::milliseconds flush_interval = kDefaultFlushInterval);
   Telemetry(const Telemetry&) = delete;
   Telemetry& operator=(const Telemetry&) = delete;
   ~Telemetry();
@@ -57,8 +66,14 @@ class Telemetry {
   // finish().
   bool emit(std::string_view name, int cycle, nlohmann::json fields = nlohmann::json::object());
 
-  // Wakes the writer for everything queued; from now on emit() leaves the
-  // waking to flush() (see the class comment). Never waits for the stream.
+  // The same without a JSON document: `fields` (keys other than the stamps,
+  // distinct) are rendered straight into the line, byte for byte what
+  // emit() writes for the same object. For the events of every cycle.
+  bool emit_fields(std::string_view name, int cycle, std::initializer_list<Field> fields);
+
+  // Wakes the writer for everything queued if the flush interval has passed
+  // since the last wake; from now on emit() leaves the waking to flush()
+  // (see the class comment). Never waits for the stream.
   void flush();
 
   // Writes everything queued, then `telemetry_end` {sent, dropped} for
@@ -73,7 +88,10 @@ class Telemetry {
   void run_writer();
   // Whether the writer should take the queue now (mutex_ held).
   [[nodiscard]] bool writer_due() const;
-  void write_line(const nlohmann::json& event);
+  // Queues one rendered line (with its newline) of `cycle`.
+  bool enqueue(const std::string& line, int cycle);
+  // The line of a JSON event, newline included.
+  static void render(std::string& out, const nlohmann::json& event);
 
   std::ostream& out_;
   std::string team_;
@@ -82,7 +100,10 @@ class Telemetry {
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;
-  std::deque<nlohmann::json> queue_;
+  // The queued lines, back to back, and how many there are.
+  std::string queue_;
+  std::size_t queued_ = 0;
+  FlushPolicy flush_policy_;
   bool stopping_ = false;
   bool finished_ = false;
   // flush() was called once: emit() no longer wakes the writer itself.

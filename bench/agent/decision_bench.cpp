@@ -25,7 +25,8 @@ namespace {
 using namespace hamr::agent;
 namespace sensors = hamr::rcss::sensors;
 
-// Telemetry goes nowhere: the writer thread still serialises every event.
+// Telemetry goes nowhere: every event is still rendered (on the deciding
+// thread) and written by the writer thread.
 class NullBuffer : public std::streambuf {
  protected:
   int overflow(int c) override { return c; }

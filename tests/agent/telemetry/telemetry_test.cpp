@@ -186,6 +186,62 @@ TEST(TelemetryTest, AfterAFlushEventsGoOutOneBatchPerFlush) {
   EXPECT_EQ(events.back()["sent"], 5);
 }
 
+TEST(TelemetryTest, EmitFieldsWritesTheLineEmitWritesForTheSameObject) {
+  std::ostringstream fast;
+  std::ostringstream general;
+  {
+    Telemetry a(fast, "HAMR");
+    Telemetry b(general, "HAMR");
+    a.set_robot(4);
+    b.set_robot(4);
+    const Field blocked[] = {{"coordinator", 1U}};
+    a.emit_fields("cycle_stats", 12,
+                  {{"decision_us", 131L},
+                   {"situation", "play_on"},
+                   {"task", nullptr},
+                   {"blocked", std::span<const Field>(blocked)},
+                   {"dropped", 0U},
+                   {"event", "ignored"}});
+    b.emit("cycle_stats", 12,
+           {{"decision_us", 131},
+            {"situation", "play_on"},
+            {"task", nullptr},
+            {"blocked", {{"coordinator", 1}}},
+            {"dropped", 0},
+            {"event", "ignored"}});
+    a.emit_fields("utility", 13, {{"what", "mark"}, {"target", 9}, {"utility", 80.0}, {"wire", 80}});
+    b.emit("utility", 13, {{"what", "mark"}, {"target", 9}, {"utility", 80.0}, {"wire", 80}});
+    a.finish(14);
+    b.finish(14);
+  }
+  EXPECT_EQ(fast.str(), general.str());
+  EXPECT_EQ(parse_lines(fast.str()).front(),
+            json::parse(R"({"blocked":{"coordinator":1},"cycle":12,"decision_us":131,"dropped":0,)"
+                        R"("event":"cycle_stats","robot":4,"situation":"play_on","task":null,)"
+                        R"("team":"HAMR"})"));
+}
+
+TEST(TelemetryTest, WithinTheFlushIntervalEventsWaitForALaterFlushOrFinish) {
+  CountingBuffer buffer;
+  std::ostream out(&buffer);
+  Telemetry telemetry(out, "HAMR", Telemetry::kDefaultCapacity, std::chrono::hours(1));
+  telemetry.flush();
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_TRUE(telemetry.emit_fields("heard", 7, {{"from", i}}));
+    // Only the first of these wakes the writer; an hour never passes.
+    telemetry.flush();
+  }
+  telemetry.finish(8);
+  // At most the first flush's batch and the rest at finish, then the end.
+  EXPECT_LE(buffer.syncs(), 3);
+  const auto events = parse_lines(buffer.str());
+  ASSERT_EQ(events.size(), 6U);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(events[static_cast<std::size_t>(i)]["from"], i);
+  }
+  EXPECT_EQ(events.back()["sent"], 5);
+}
+
 TEST(TelemetryTest, NothingIsAcceptedAfterFinish) {
   std::ostringstream out;
   Telemetry telemetry(out, "HAMR");
