@@ -68,6 +68,8 @@ inline void execute(sim::physics::Simulator& sim, sim::world::Player& player, co
           sim.turn(player, command.moment);
         } else if constexpr (std::is_same_v<T, rcss::commands::Kick>) {
           sim.kick(player, command.power, command.direction);
+        } else if constexpr (std::is_same_v<T, rcss::commands::Tackle>) {
+          sim.tackle(player, command.direction, command.foul.value_or(false));
         } else if constexpr (std::is_same_v<T, rcss::commands::Catch>) {
           sim.catch_ball(player, command.direction);
         }

@@ -1,5 +1,6 @@
 #include "agent/controller/behaviors/intercept.hpp"
 #include "agent/controller/behaviors/kick_planner.hpp"
+#include "agent/controller/behaviors/tackle.hpp"
 
 #include <gtest/gtest.h>
 
@@ -144,6 +145,48 @@ TEST(SkillsSimTest, AKickSequenceGivesTheBallThePlannedSpeed) {
   std::tie(speed, kicks) = kick_sequence({0.5, 0.0}, {1.5, 0.5}, &promised);
   EXPECT_EQ(kicks, 1);
   EXPECT_NEAR(speed, std::hypot(1.5, 0.5), 1e-6);
+}
+
+TEST(SkillsSimTest, ATackleGivesTheBallThePredictedVelocity) {
+  // Running back beside a dribbler who has the ball kickable, the ball in
+  // front (1.2 m: p = 1 − 0.6^6 = 0.95) rolling towards our goal: the
+  // tackle the behavior picks leaves the ball with the velocity its model
+  // predicted, away from our goal. The tackle succeeds by
+  // chance: five seeds, each success checked, most of them successes.
+  int successes = 0;
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    auto world = make_test_world(noiseless_params(), 1, seed);
+    RecordingListener listener;
+    sim::physics::Simulator sim(world, listener);
+    auto& me = place(world, rcss::Side::Left, 4, {-30.0, 0.0}, geo::deg_to_rad(180.0));
+    place(world, rcss::Side::Right, 9, {-31.0, 0.9}, geo::deg_to_rad(180.0));
+    world.play_mode = rcss::PlayMode::PlayOn;
+    world.ball.pos = {-31.2, 0.0};
+    world.ball.vel = {-0.5, 0.0};
+    const auto model = model_for(world);
+    beh::Tackle tackle("tackle", model);
+    const auto state = true_state(world, me);
+    const auto choice = tackle.best_direction(state);
+    ASSERT_TRUE(choice);
+    const auto vote = tackle.gen_action(state);
+    ASSERT_TRUE(vote.action.body);
+    ASSERT_TRUE(std::holds_alternative<rcss::commands::Tackle>(*vote.action.body));
+    execute(sim, me, vote);
+    sim.step();
+    ASSERT_EQ(me.counts.tackle, 1);
+    if ((me.state & sim::world::state_bits::kTackleFault) != 0U) {
+      continue;
+    }
+    ++successes;
+    const Eigen::Vector2d after = world.ball.vel / world.params.ball_decay;
+    EXPECT_NEAR((after - choice->ball_velocity).norm(), 0.0, 1e-6) << seed;
+    // Its course turns well away (> 45°) from our goal, where the dribble
+    // was taking it.
+    const Eigen::Vector2d to_goal = Eigen::Vector2d(-52.5, 0.0) - Eigen::Vector2d(-31.2, 0.0);
+    EXPECT_LT(after.normalized().dot(to_goal.normalized()), std::cos(geo::deg_to_rad(45.0)))
+        << seed << ": " << after.transpose();
+  }
+  EXPECT_GE(successes, 4);
 }
 
 }  // namespace
