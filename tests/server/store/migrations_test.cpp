@@ -6,9 +6,12 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <SQLiteCpp/Database.h>
 
 #include "server/store/database.hpp"
+#include "server/store/queries.hpp"
+#include "server/store/telemetry_writer.hpp"
 
 namespace hamr::server::store {
 namespace {
@@ -188,6 +191,101 @@ TEST(MigrationsTest, ADatabaseOfSchemaFourKeepsItsCycleStatsUnderTheMatchIndex) 
   std::filesystem::remove(path);
   std::filesystem::remove(path.string() + "-wal");
   std::filesystem::remove(path.string() + "-shm");
+}
+
+// What the API answers of a match is the same on its 0004 file, read as it
+// is, and after 0005 upgraded the file in place: history of every kind,
+// message counts, summary and robots.
+TEST(MigrationsTest, MigrationFiveChangesNoAnswerOfTheApi) {
+  using nlohmann::json;
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("hamr-migration-5-" + std::to_string(::getpid()) + ".db");
+  auto remove = [&] {
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);
+  };
+  remove();
+  std::int64_t match = 0;
+  {
+    auto writer = TelemetryWriter::open(path.string());
+    ASSERT_TRUE(writer) << writer.error().message;
+    auto created = (*writer)->call([](Recorder& recorder) -> Result<std::int64_t> {
+      NewMatch row;
+      row.config = json::object();
+      row.left_name = "HAMR";
+      row.left_architecture = "hamr";
+      row.right_name = "HAMR-B";
+      row.right_architecture = "hamr";
+      auto id = recorder.create_match(row);
+      for (int unum = 1; unum <= 3 && id; ++unum) {
+        for (const char* side : {"left", "right"}) {
+          EXPECT_TRUE(recorder.add_robot(*id, {RobotId{side, unum}, "HAMR", unum == 1}));
+          EXPECT_TRUE(recorder.robot_started(*id, RobotId{side, unum}, 100 + unum, 0));
+        }
+      }
+      return id;
+    }).get();
+    ASSERT_TRUE(created) << created.error().message;
+    match = *created;
+    for (int cycle = 0; cycle < 40; ++cycle) {
+      for (const char* side : {"left", "right"}) {
+        for (int unum = 1; unum <= 3; ++unum) {
+          const auto robot = std::string(side) + "-" + std::to_string(unum);
+          auto line = [&](json event) {
+            event["cycle"] = cycle;
+            event["robot"] = unum;
+            event["team"] = "HAMR";
+            (*writer)->submit(match, robot, event.dump());
+          };
+          const std::string text = "t" + std::to_string(cycle % 5) + std::to_string(unum);
+          line({{"event", "say"}, {"kind", "bid"}, {"layer", "coordinator"}, {"text", text}});
+          line({{"event", "heard"}, {"kind", "bid"}, {"from", unum % 3 + 1}, {"text", text}});
+          if (cycle % 3 == 0) {
+            line({{"event", "blocked"}, {"kind", "ball_status"}, {"layer", "sequencer"},
+                  {"text", "b"}});
+          }
+          line({{"event", "utility"}, {"what", "mark"}, {"target", unum + 1},
+                {"utility", cycle * 0.5}, {"wire", cycle}});
+          line({{"event", "cycle_stats"}, {"decision_us", 100 + cycle}, {"dropped", 0},
+                {"task", nullptr}});
+          if (cycle % 10 == 0) line({{"event", "replan"}, {"reason", "no_play"}});
+        }
+      }
+    }
+    ASSERT_TRUE((*writer)->flush());
+  }
+  auto answers = [&] {
+    auto queries = Queries::open(path.string());
+    EXPECT_TRUE(queries) << queries.error().message;
+    json all;
+    for (const auto kind : {HistoryKind::Events, HistoryKind::Utilities, HistoryKind::Bids,
+                            HistoryKind::Awards, HistoryKind::Messages}) {
+      all["history"].push_back(*(*queries)->history(match, kind, {}, Page{.limit = 1000}));
+    }
+    all["robot"] = *(*queries)->history(match, HistoryKind::Messages,
+                                        {.robot = "right-2", .from = 5, .to = 30},
+                                        Page{.limit = 1000});
+    all["counts"] = *(*queries)->message_counts(match, 10, 30);
+    all["summary"] = *(*queries)->summary(match);
+    all["robots"] = *(*queries)->robots(match);
+    return all;
+  };
+  const json now = answers();
+  ASSERT_EQ(now["history"][4]["total"], 40 * 6 * 2 + 14 * 6);
+  {
+    // The same rows as a 0004 database holds them.
+    SQLite::Database file(path.string(), SQLite::OPEN_READWRITE);
+    file.exec("DROP INDEX cycle_stats_by_match");
+    file.exec("CREATE INDEX cycle_stats_by_robot ON cycle_stats (match_id, side, unum, cycle)");
+    file.exec("PRAGMA user_version = 4");
+  }
+  EXPECT_EQ(answers(), now);
+  {
+    auto db = Database::open(path.string(), Database::Mode::Write);
+    ASSERT_TRUE(db) << db.error().message;
+    EXPECT_EQ(db->sqlite().execAndGet("SELECT COUNT(*) FROM cycle_stats").getInt(), 40 * 6);
+  }
+  EXPECT_EQ(answers(), now);
+  remove();
 }
 
 }  // namespace
