@@ -12,7 +12,7 @@
 # (docs/cluster.md): `hamr-manager run-shard ...` in place of the default
 # command's arguments.
 
-# ---- build: compile the four programs from the source tree -----------------
+# ---- build: compile the four programs (and rcssserver's loopback library) ---
 FROM debian:bookworm AS build
 
 # The build packages of scripts/install-deps, less the test, benchmark and
@@ -32,10 +32,11 @@ COPY . /src
 ARG JOBS=2
 RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DHAMR_BUILD_TESTS=OFF -DHAMR_BUILD_BENCHMARKS=OFF \
- && cmake --build /build -j"${JOBS}" --target hamr-manager hamr-sim hamr-agent hamrctl \
+ && cmake --build /build -j"${JOBS}" \
+      --target hamr-manager hamr-sim hamr-agent hamrctl hamr-loopback-bind \
  && mkdir -p /opt/hamr \
  && cp /build/server/app/hamr-manager /build/sim/match/hamr-sim /build/agent/hamr-agent \
-       /build/cli/hamrctl /opt/hamr/ \
+       /build/cli/hamrctl /build/server/rcssserver/libhamr-loopback-bind.so /opt/hamr/ \
  && strip /opt/hamr/* \
  && cp -r /src/web /opt/hamr/web
 
@@ -51,7 +52,11 @@ RUN apt-get update \
  && apt-get clean && rm -rf /var/lib/apt/lists/*
 
 # The manager finds hamr-sim, hamr-agent and the web root (web/) next to
-# its own binary, so /opt/hamr needs no path options.
+# its own binary, so /opt/hamr needs no path options; so is
+# libhamr-loopback-bind.so, which it preloads into an rcssserver a match
+# names (server.kind rcssserver, docs/rcssserver.md). The image ships no
+# rcssserver: a user mounts one (-v /opt/rcssserver:/opt/rcssserver:ro),
+# and without the library its matches would fail at start.
 COPY --from=build /opt/hamr /opt/hamr
 ENV PATH=/opt/hamr:$PATH
 
