@@ -65,9 +65,14 @@ HighLevelWorldModel::Interception HighLevelWorldModel::intercept(
   // dash_reach[n]: distance covered by n full-power dashes from rest.
   std::array<double, HighLevelState::kUnreachable> dash_reach{};
   double speed = 0.0;
+  // Whether more dashes never reach less (true unless the parameters make
+  // the speed negative): then a cycle the ball is out of reach without a
+  // turn is out of reach with one too, and the turn need not be worked out.
+  bool reach_grows = true;
   for (std::size_t n = 1; n < dash_reach.size(); ++n) {
     speed = std::min(speed + accel, type.player_speed_max);
     dash_reach[n] = dash_reach[n - 1] + speed;
+    reach_grows = reach_grows && dash_reach[n] >= dash_reach[n - 1];
     speed *= type.player_decay;
   }
   Eigen::Vector2d ball_position = ball.position;
@@ -81,6 +86,9 @@ HighLevelWorldModel::Interception HighLevelWorldModel::intercept(
     player_velocity *= type.player_decay;
     const Eigen::Vector2d to_ball = ball_position - drift;
     const double distance = to_ball.norm();
+    if (reach_grows && distance - kickable > dash_reach[static_cast<std::size_t>(k)]) {
+      continue;
+    }
     int turns = 0;
     if (body && distance > kickable) {
       const double off = std::fabs(
