@@ -2,10 +2,11 @@
 
 #include <arpa/inet.h>
 #include <netdb.h>
-#include <poll.h>
+#include <sys/time.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <utility>
@@ -72,7 +73,8 @@ UdpSocket::UdpSocket(UdpSocket&& other) noexcept
       lengths_(other.lengths_),
       sources_(other.sources_),
       next_(std::exchange(other.next_, 0)),
-      taken_(std::exchange(other.taken_, 0)) {}
+      taken_(std::exchange(other.taken_, 0)),
+      receive_timeout_(other.receive_timeout_) {}
 
 UdpSocket& UdpSocket::operator=(UdpSocket&& other) noexcept {
   if (this != &other) {
@@ -87,6 +89,7 @@ UdpSocket& UdpSocket::operator=(UdpSocket&& other) noexcept {
     sources_ = other.sources_;
     next_ = std::exchange(other.next_, 0);
     taken_ = std::exchange(other.taken_, 0);
+    receive_timeout_ = other.receive_timeout_;
   }
   return *this;
 }
@@ -116,7 +119,24 @@ tl::expected<void, SocketError> UdpSocket::send_to(std::string_view text, const 
   return {};
 }
 
-int UdpSocket::take_queued() {
+bool UdpSocket::set_receive_timeout(std::chrono::milliseconds wait) {
+  if (wait == receive_timeout_) {
+    return true;
+  }
+  const timeval limit{static_cast<time_t>(wait.count() / 1000),
+                      static_cast<suseconds_t>((wait.count() % 1000) * 1000)};
+  if (::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &limit, sizeof(limit)) != 0) {
+    return false;
+  }
+  receive_timeout_ = wait;
+  return true;
+}
+
+int UdpSocket::take_queued(std::chrono::milliseconds wait) {
+  // Blocking: wait for the first datagram (up to SO_RCVTIMEO), then take
+  // whatever else is queued without waiting; one call where a poll(2) and
+  // two recvmmsg(2) were needed.
+  const int flags = wait.count() > 0 ? MSG_WAITFORONE : MSG_DONTWAIT;
   std::array<mmsghdr, kBatch> headers{};
   std::array<iovec, kBatch> pieces{};
   for (std::size_t i = 0; i < kBatch; ++i) {
@@ -126,7 +146,7 @@ int UdpSocket::take_queued() {
     headers[i].msg_hdr.msg_name = &sources_[i];
     headers[i].msg_hdr.msg_namelen = sizeof(sockaddr_in);
   }
-  const int got = ::recvmmsg(fd_, headers.data(), kBatch, MSG_DONTWAIT, nullptr);
+  const int got = ::recvmmsg(fd_, headers.data(), kBatch, flags, nullptr);
   for (int i = 0; i < got; ++i) {
     lengths_[static_cast<std::size_t>(i)] = headers[static_cast<std::size_t>(i)].msg_len;
   }
@@ -149,31 +169,32 @@ tl::expected<std::string, SocketError> UdpSocket::receive(std::chrono::milliseco
       return std::string(text);
     }
     next_ = taken_ = 0;
-    const int got = take_queued();
+    // Rounded up, so that a first wait is `timeout` itself.
+    const auto left = std::max(std::chrono::milliseconds(0),
+                               std::chrono::ceil<std::chrono::milliseconds>(
+                                   deadline - std::chrono::steady_clock::now()));
+    // Blocks in the kernel until a datagram or the deadline: no busy polling.
+    // The option is set only when the wait changes (the robot loop always
+    // waits as long).
+    if (left.count() > 0 && !set_receive_timeout(left)) {
+      return tl::make_unexpected(SocketError::System);
+    }
+    const int got = take_queued(left);
     if (got > 0) {
       taken_ = static_cast<std::size_t>(got);
       continue;
     }
     if (got < 0 && errno == EINTR) {
+      // A signal (SIGTERM) woke us: let the caller look at its flags.
       return tl::make_unexpected(SocketError::Interrupted);
     }
-    // Nothing queued (EAGAIN), or ECONNREFUSED and friends from an earlier
-    // send: the next datagram may still come, so wait until the deadline.
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
-    pollfd entry{fd_, POLLIN, 0};
-    // Block in the kernel until a datagram or the deadline: no busy polling.
-    const int ready = ::poll(&entry, 1, static_cast<int>(std::max<long>(0, left.count())));
-    if (ready < 0) {
-      if (errno == EINTR) {
-        // A signal (SIGTERM) woke us: let the caller look at its flags.
-        return tl::make_unexpected(SocketError::Interrupted);
-      }
-      return tl::make_unexpected(SocketError::System);
+    if (got < 0 && errno != EAGAIN && errno != EWOULDBLOCK && left.count() > 0) {
+      // ECONNREFUSED and friends from an earlier send: the next datagram
+      // may still come, so wait on until the deadline.
+      continue;
     }
-    if (ready == 0) {
-      return tl::make_unexpected(SocketError::Timeout);
-    }
+    // Nothing came within the wait.
+    return tl::make_unexpected(SocketError::Timeout);
   }
 }
 

@@ -19,7 +19,7 @@ namespace hamr::agent::net {
 enum class SocketError {
   // The host name did not resolve to an IPv4 address.
   Resolve,
-  // socket(2), bind(2), sendto(2) or poll(2) failed.
+  // socket(2), bind(2), sendto(2) or setsockopt(2) failed.
   System,
   // Nothing arrived within the timeout.
   Timeout,
@@ -32,11 +32,11 @@ std::string_view to_string(SocketError error);
 // A connectionless IPv4 UDP socket talking to one RCSS server. It sends to
 // the server's well-known port until a datagram comes back, then to the port
 // that datagram came from (rcssserver answers every client from a socket of
-// its own). receive() waits in poll(2), so an idle robot uses no CPU, and
-// takes every datagram already queued with one recvmmsg(2): a server sends
-// a cycle's sensations (sense_body, see, hears, think) at once, so a robot
-// makes about one call per cycle instead of a poll and a recvfrom per
-// datagram. Owns its descriptor (closed by the destructor); movable, not
+// its own). receive() waits in a blocking recvmmsg(2) (MSG_WAITFORONE, the
+// wait set with SO_RCVTIMEO), so an idle robot uses no CPU, and that call
+// also takes every datagram already queued: a server sends a cycle's
+// sensations (sense_body, see, hears, think) at once, so a robot makes
+// about one call per cycle instead of a poll and a recvfrom per datagram. Owns its descriptor (closed by the destructor); movable, not
 // copyable; not thread-safe.
 class UdpSocket {
  public:
@@ -76,9 +76,12 @@ class UdpSocket {
 
   [[nodiscard]] tl::expected<void, SocketError> send_to(std::string_view text,
                                                         const sockaddr_in& to);
-  // Takes the datagrams queued on the socket without waiting; returns how
-  // many (0 when none), or -1 with errno set.
-  int take_queued();
+  // Takes the datagrams queued on the socket, waiting up to `wait` for the
+  // first (not at all for 0); returns how many, or -1 with errno set
+  // (EAGAIN: none came).
+  int take_queued(std::chrono::milliseconds wait);
+  // Sets SO_RCVTIMEO to `wait` (> 0) unless it is set so already.
+  [[nodiscard]] bool set_receive_timeout(std::chrono::milliseconds wait);
 
   int fd_ = -1;
   sockaddr_in init_{};
@@ -91,6 +94,9 @@ class UdpSocket {
   std::array<sockaddr_in, kBatch> sources_{};
   std::size_t next_ = 0;
   std::size_t taken_ = 0;
+  // The SO_RCVTIMEO last set (0: never set, the socket blocks unbounded,
+  // which no wait uses).
+  std::chrono::milliseconds receive_timeout_{0};
 };
 
 }  // namespace hamr::agent::net
