@@ -13,8 +13,8 @@ namespace geo = rcss::geometry;
 
 namespace {
 
-constexpr int kDirections = 36;
-constexpr int kHorizon = 30;
+constexpr int kTackleDirections = 36;
+constexpr int kTackleHorizon = 30;
 // A tackle this sure is worth its freeze; nearer our goal, a less sure one.
 constexpr double kSure = 0.8;
 constexpr double kSureNearGoal = 0.6;
@@ -102,23 +102,23 @@ Eigen::Vector2d Tackle::ball_velocity_after(const State& state, double direction
 std::optional<double> Tackle::rating(const State& state, double direction) const {
   const auto& server = model().server();
   const Eigen::Vector2d velocity = ball_velocity_after(state, direction);
-  const BallPath path(server, state.ball.position, velocity, kHorizon);
+  const BallPath path(server, state.ball.position, velocity, kTackleHorizon);
   if (rolls_into_our_goal(path, server.goal_width)) {
     return std::nullopt;
   }
   // The race starts once the tackled ball has moved: from its next
   // position, every opponent with the cycle it runs meanwhile.
-  const BallPath moved(server, path.at(1), velocity * server.ball_decay, kHorizon - 1);
+  const BallPath moved(server, path.at(1), velocity * server.ball_decay, kTackleHorizon - 1);
   const int reached =
-      first_opponent_cycle(server, state, moved, moved.horizon(), false, 1).value_or(kHorizon);
+      first_opponent_cycle(server, state, moved, moved.horizon(), false, 1).value_or(kTackleHorizon);
   return away_from_our_goal(state.ball.position, velocity) * time_rate(reached);
 }
 
 std::optional<Tackle::Choice> Tackle::best_direction(const State& state) const {
   std::optional<Choice> best;
   double best_score = -1.0;
-  for (int i = 0; i < kDirections; ++i) {
-    const double direction = -180.0 + 360.0 * i / kDirections;
+  for (int i = 0; i < kTackleDirections; ++i) {
+    const double direction = -180.0 + 360.0 * i / kTackleDirections;
     const auto score = rating(state, direction);
     if (score && *score > best_score) {
       best_score = *score;

@@ -1,3 +1,4 @@
+#include "agent/controller/behaviors/dribble.hpp"
 #include "agent/controller/behaviors/intercept.hpp"
 #include "agent/controller/behaviors/kick_planner.hpp"
 #include "agent/controller/behaviors/tackle.hpp"
@@ -187,6 +188,42 @@ TEST(SkillsSimTest, ATackleGivesTheBallThePredictedVelocity) {
         << seed << ": " << after.transpose();
   }
   EXPECT_GE(successes, 4);
+}
+
+TEST(SkillsSimTest, ADribbleKickIsOursAgainWhenTheRacePredicted) {
+  // The dribble's kick, then Intercept every cycle: the robot has the ball
+  // kickable again by the cycle the race promised (give or take one, as
+  // for the interception), ahead of an opponent standing off the line.
+  for (const Eigen::Vector2d opponent : {Eigen::Vector2d(40.0, 30.0), Eigen::Vector2d(5.0, 0.5)}) {
+    auto world = make_test_world(noiseless_params());
+    RecordingListener listener;
+    sim::physics::Simulator sim(world, listener);
+    auto& me = place(world, rcss::Side::Left, 7, {0.0, 0.0}, 0.0);
+    auto& them = place(world, rcss::Side::Right, 4, opponent, geo::deg_to_rad(180.0));
+    world.play_mode = rcss::PlayMode::PlayOn;
+    world.ball.pos = {0.5, 0.0};
+    const auto model = model_for(world);
+    beh::Dribble dribble("dribble", model);
+    beh::Intercept intercept("intercept", model);
+    const auto plan = dribble.safe_plan(true_state(world, me));
+    ASSERT_TRUE(plan) << opponent.transpose();
+    execute(sim, me, dribble.gen_action(true_state(world, me)));
+    sim.step();
+    EXPECT_NEAR((world.ball.vel / world.params.ball_decay - plan->velocity).norm(), 0.0, 1e-6);
+    std::optional<int> back;
+    for (int cycle = 0; cycle <= 20 && !back; ++cycle) {
+      const auto state = true_state(world, me);
+      if (model.kickable(state)) {
+        back = cycle;
+        break;
+      }
+      EXPECT_GT((world.ball.pos - them.pos).norm(), model.kickable_area()) << cycle;
+      execute(sim, me, intercept.gen_action(state));
+      sim.step();
+    }
+    ASSERT_TRUE(back) << opponent.transpose();
+    EXPECT_NEAR(*back, plan->cycles, 1) << opponent.transpose();
+  }
 }
 
 }  // namespace
