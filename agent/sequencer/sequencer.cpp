@@ -29,6 +29,14 @@ constexpr double kTrapStepUp = 6.0;
 constexpr double kMarkZone = 15.0;
 // Weights that tilt the self-rated behaviors towards the play's purpose.
 constexpr double kPlayBias = 1.2;
+// Our goal kick and the goalie's free kick go long, to a wide team-mate's
+// home at least this wide, arriving at this speed, with this utility: above
+// any pass to a team-mate who is not the preferred handler (at most 0.8), so
+// a short pass out of our box — into the forwards an opponent keeps at its
+// edge — is played only when the long kick cannot get there (0.7×).
+constexpr double kLongKickMinWidth = 15.0;
+constexpr double kLongKickEndSpeed = 0.5;
+constexpr double kLongKickUtility = 0.85;
 
 const std::set<std::string, std::less<>>& movement_names() {
   static const std::set<std::string, std::less<>> kNames = {
@@ -129,6 +137,20 @@ int Sequencer::taker(const State& state) const {
   return state.self_unum;
 }
 
+int Sequencer::long_kick_receiver(const State& state) const {
+  const double side = state.ball.position.y() < 0.0 ? -1.0 : 1.0;
+  int receiver = 0;
+  double furthest = 0.0;
+  for (int unum = 2; unum <= Formation::kPlayers; ++unum) {
+    const Eigen::Vector2d at = home(state, unum);
+    if (at.y() * side >= kLongKickMinWidth && (receiver == 0 || at.x() > furthest)) {
+      receiver = unum;
+      furthest = at.x();
+    }
+  }
+  return receiver;
+}
+
 Eigen::Vector2d Sequencer::clear_of_ball(const State& state, const Eigen::Vector2d& at) const {
   const Eigen::Vector2d away = at - state.ball.position;
   if (!state.ball.known() || away.norm() >= kSetPlayClearance) {
@@ -191,6 +213,11 @@ void Sequencer::add_set_play(const State& state, PlayType type) {
     if (model_.kickable(state)) {
       if (state.self_goalie) {
         add(hold_ball_);
+      }
+      const bool long_kick =
+          type == PlayType::GoalKickUs || (type == PlayType::FreekickUs && state.self_goalie);
+      if (const int receiver = long_kick ? long_kick_receiver(state) : 0; receiver != 0) {
+        shoot_.set_target(home(state, receiver), kLongKickEndSpeed, kLongKickUtility);
       }
       add_with_ball(state, true);
     } else if (state.ball.known()) {
@@ -371,6 +398,8 @@ void Sequencer::add_task(const State& state) {
 
 Vote Sequencer::run_play(const State& state) {
   root_->clear();
+  // kick_to shoots unless a set play aims it this cycle.
+  shoot_.clear_target();
   if (!play_) {
     active_set_.reset();
     return {};

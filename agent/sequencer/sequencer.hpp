@@ -113,6 +113,10 @@ class Sequencer {
   // The home position of `unum` in the current play's formation for
   // `state`'s ball and offside line (the kickoff formation without a play).
   [[nodiscard]] Eigen::Vector2d home(const controller::State& state, int unum) const;
+  // Our goal kick or the goalie's free kick: the team-mate the taker kicks
+  // long to (of the homes at least 15 m out on the ball's side, the
+  // furthest up), 0 when the formation has none.
+  [[nodiscard]] int long_kick_receiver(const controller::State& state) const;
 
   // Names of the candidates of the last run_play, in insertion order.
   [[nodiscard]] std::vector<std::string> candidate_names() const;

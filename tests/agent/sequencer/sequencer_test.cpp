@@ -162,6 +162,50 @@ TEST(SequencerTest, OurFreeKickTakerGoesToTheBallAndPasses) {
             with_always({"kick_to", "direct_pass", "leading_pass", "through_pass", "clear_ball"}));
 }
 
+// Issue 15: HELIOS base scored 4 of 14 goals within 60 cycles of our goal
+// kicks, each a short pass from the box picked up at its edge. The goal
+// kick (and the goalie's free kick) now goes long to the formation's winger
+// on the ball's side, over a safe short pass.
+TEST(SequencerTest, OurGoalKickGoesLongToTheWingerOnTheBallsSide) {
+  Sequencer sequencer(default_model());
+  sequencer.set_play(make_play(PlayType::GoalKickUs, FormationKind::F433, 1));
+  State state = open_state({-47.5, 9.16}, {-47.0, 9.16}, Possession::Us);
+  // We are the goalie, number 1.
+  state.self_unum = 1;
+  state.teammates[0] = state.teammates[6];
+  state.teammates[6] = world::PlayerEstimate{};
+  state.self_goalie = true;
+  state.play_mode = rcss::PlayMode::GoalKickL;
+  state.high_level.situation = PlaySituation::GoalKickUs;
+  // A free team-mate 12 m away: a safe short pass.
+  put_teammate(state, 2, {-38.0, 17.0});
+  // 4-3-3's number 11 at (5, 20) shifted with the ball: (5 − 23.5, 20 + 4.58).
+  EXPECT_EQ(sequencer.long_kick_receiver(state), 11);
+  EXPECT_TRUE(sequencer.home(state, 11).isApprox(Eigen::Vector2d(-18.5, 24.58)));
+  static_cast<void>(sequencer.run_play(state));
+  EXPECT_EQ(sequencer.candidate_names(),
+            with_always({"hold_ball", "kick_to", "direct_pass", "leading_pass", "through_pass",
+                         "clear_ball"}));
+  const auto* winner = sequencer.root().last_arbitration().source(controller::Channel::Body);
+  ASSERT_NE(winner, nullptr);
+  EXPECT_EQ(winner->name(), "kick_to");
+  // On the other side, number 9 (4-3-3's (5, −20)).
+  state.teammates[0].position.y() = -9.16;
+  state.ball.position.y() = -9.16;
+  EXPECT_EQ(sequencer.long_kick_receiver(state), 9);
+  // A field player's free kick is not a goal kick: kick_to shoots again,
+  // and from midfield there is no shot, so the pass wins.
+  sequencer.set_play(make_play(PlayType::FreekickUs, FormationKind::F433, 7));
+  State free_kick = open_state({-20.5, 0}, {-20, 0}, Possession::Us);
+  free_kick.play_mode = rcss::PlayMode::FreeKickL;
+  free_kick.high_level.situation = PlaySituation::FreeKickUs;
+  put_teammate(free_kick, 6, {-10.0, 5.0});
+  static_cast<void>(sequencer.run_play(free_kick));
+  const auto* pass = sequencer.root().last_arbitration().source(controller::Channel::Body);
+  ASSERT_NE(pass, nullptr);
+  EXPECT_NE(pass->name(), "kick_to");
+}
+
 TEST(SequencerTest, TheirSetPlayKeepsTheKickOffDistance) {
   Sequencer sequencer(default_model());
   sequencer.set_play(make_play(PlayType::FreekickThem, FormationKind::F442));
