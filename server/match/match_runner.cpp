@@ -29,6 +29,11 @@ constexpr std::chrono::milliseconds kClientRetry{100};
 // is silent (docs/rcssserver.md): one slow cycle now and then is load, three
 // in a row (3.75 s) are a client that stopped; rcssserver quits after 20.
 constexpr int kSilentClientCycles = 3;
+// Stopped cycles (before_kick_off, TIME 0) between the moment every player
+// of both sides is in and the kick-off, unless the match's options set
+// server::kick_off_wait: the players' (move)s and an online coach's player
+// types (HELIOS base's coach substitutes after more than 10) need them.
+constexpr int kKickOffWait = 50;
 
 // The RobotNotFound refusal of `robot_id`.
 MatchError robot_not_found(const std::string& robot_id) {
@@ -173,11 +178,14 @@ std::vector<std::string> MatchRunner::server_argv() const {
       {"server::half_time", std::to_string(config_.half_time)},
       {"server::nr_extra_halfs", "0"},
       {"server::penalty_shoot_outs", "false"},
-      // The match ends by itself at time_over; the kick-off is the
-      // trainer's `(start)` once every robot is in (connect_wait is only the
-      // fallback, far beyond any start-up).
+      // The match ends by itself at time_over. The kick-off comes
+      // kick_off_wait stopped cycles after every player is in: hamr-sim's
+      // own (it is told how many players to expect), other servers' by the
+      // trainer's `(start)` after that many before_kick_off frames
+      // (connect_wait is only the fallback, far beyond any start-up).
       {"server::auto_mode", "true"},
       {"server::connect_wait", "30000"},
+
       {"server::game_over_wait", "1"},
       // A trainer port that answers (for kill's disconnect_player and the
       // kick-off) while the referee still rules as in a normal match.
@@ -193,9 +201,17 @@ std::vector<std::string> MatchRunner::server_argv() const {
   if (embedded) {
     options["hamr::result_file"] = (options_.match_dir / "result.json").string();
   }
-  if (holds()) {
-    // A hold lasts as long as its actions take (a database write, a kill),
-    // which under load can be far more than hamr-sim's 200 ms default.
+  if (kick_off_hold()) {
+    // Each robot joins before the same step whatever its start-up takes
+    // (docs/bundles.md, Determinism), and the kick-off follows the last.
+    options["hamr::expected_players"] =
+        std::to_string(config_.left.players + config_.right.players);
+    options["server::kick_off_wait"] = std::to_string(kKickOffWait);
+  }
+  if (kick_off_hold()) {
+    // A hold lasts as long as its actions take (a team's coach, a database
+    // write, a kill), which under load can be far more than hamr-sim's
+    // 200 ms default.
     options["server::synch_timeout_ms"] = "10000";
   }
   for (const auto& [name, value] : config_.options) {
@@ -317,14 +333,22 @@ void MatchRunner::server_ready() {
         }
       });
   trainer_->start();
-  if (holds()) {
+  if (kick_off_hold()) {
     trainer_->send("(eye on)");
     trainer_eye_ = true;
   }
 }
 
-bool MatchRunner::holds() const {
-  return config_.kind == ServerKind::Embedded && config_.synch_mode && !hold_cycles_.empty();
+bool MatchRunner::kick_off_hold() const {
+  // Not yet with an external team: HELIOS base's players went silent after
+  // its coach's substitution in such a start (docs/opponents.md).
+  return config_.kind == ServerKind::Embedded && config_.synch_mode &&
+         !config_.left.command && !config_.right.command;
+}
+
+bool MatchRunner::holding_for_sides() const {
+  return kick_off_hold() && !all_in_ &&
+         trainer_thinks_ >= config_.left.players + config_.right.players;
 }
 
 void MatchRunner::hold_at(std::vector<int> cycles) {
@@ -351,6 +375,7 @@ void MatchRunner::on_trainer_reply(const std::string& reply) {
     return;
   }
   if (reply.starts_with("(think)")) {
+    ++trainer_thinks_;
     answer_think();
     return;
   }
@@ -361,13 +386,17 @@ void MatchRunner::answer_think() {
   if (!trainer_ || awaiting_release_) {
     return;
   }
+  if (holding_for_sides()) {
+    awaiting_release_ = true;
+    return;
+  }
   const auto pending = std::find_if(hold_cycles_.begin(), hold_cycles_.end(),
                                     [this](int cycle) { return cycle > released_through_; });
   if (pending != hold_cycles_.end() && trainer_cycle_ >= *pending) {
     awaiting_release_ = true;
     return;
   }
-  if (pending == hold_cycles_.end() && trainer_eye_) {
+  if (pending == hold_cycles_.end() && trainer_eye_ && all_in_) {
     // Executed on arrival, before the (done): the next cycles wait for the
     // players only.
     trainer_->send("(eye off)");
@@ -384,17 +413,30 @@ void MatchRunner::on_monitor_connect(const std::string& error) {
     fail(error);
     return;
   }
-  starting_side_ = rcss::Side::Left;
-  left_->start();
+  monitor_connected_ = true;
+  start_left_when_clients_in();
 }
 
 void MatchRunner::on_trainer_connect(const std::string& error) {
+  if (over()) {
+    return;
+  }
   if (error.empty()) {
+    trainer_connected_ = true;
+    start_left_when_clients_in();
     return;
   }
   // Without a trainer there is no kick-off: the match would stay at cycle 0.
   fail("the trainer could not connect to port " + std::to_string(info_.trainer_port) + ": " +
        error + " (the server must run with server::coach_w_referee=true)");
+}
+
+void MatchRunner::start_left_when_clients_in() {
+  if (!monitor_connected_ || !trainer_connected_ || starting_side_) {
+    return;
+  }
+  starting_side_ = rcss::Side::Left;
+  left_->start();
 }
 
 void MatchRunner::on_ready_timeout(const boost::system::error_code& error) {
@@ -450,11 +492,27 @@ bool MatchRunner::any_team_alive() const { return left_->alive() || right_->aliv
 
 void MatchRunner::all_robots_in() {
   ready_timer_.cancel();
-  if (trainer_) {
-    trainer_->send("(start)");
+  all_in_ = true;
+  if (awaiting_release_) {
+    // The step after the last player's join waited for the sides to be
+    // ready (a coach's player types): it may come now.
+    awaiting_release_ = false;
+    answer_think();
+  }
+  // With the kick-off hold hamr-sim kicks off by itself kick_off_wait
+  // steps after the players it expects are in; otherwise the trainer's
+  // `(start)` kicks off now.
+  if (!kick_off_hold()) {
+    send_start();
   }
   info_.started_at = std::chrono::system_clock::now();
   set_status(MatchStatus::Running);
+}
+
+void MatchRunner::send_start() {
+  if (trainer_) {
+    trainer_->send("(start)");
+  }
 }
 
 void MatchRunner::on_frame(const Frame& frame) {

@@ -51,7 +51,9 @@ struct RunnerOptions {
 // ready, connects a monitor and a trainer, puts the left side's players on
 // the pitch, then the right side's, each through its TeamLauncher (AgentTeam
 // for hamr-agent robots, CommandTeam for an external team's command), kicks
-// off with the trainer's `(start)` once everyone is in, and follows the
+// off once everyone is in (a synchronous hamr-sim match of hamr-agent teams:
+// hamr-sim itself, 50 stopped cycles after the last join, kick_off_hold();
+// else the trainer's `(start)` at once), and follows the
 // match to its end: finished (the server exited after time_over; score from
 // hamr-sim's result line or the last frame), failed (the server died
 // otherwise, or something could not start: every process is killed) or
@@ -116,8 +118,8 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   // Holds a synchronous hamr-sim match at each of `cycles` (ascending)
   // until release_hold() says that cycle's actions are done, so that what
   // is done meanwhile through this runner (a control line, a kill's
-  // disconnect) is in the game at exactly that cycle: the trainer turns its
-  // eye on (the simulator then waits for its (done) each cycle), answers
+  // disconnect) is in the game at exactly that cycle: the trainer's eye is
+  // on (the simulator then waits for its (done) each cycle), it answers
   // each (think) at once, except from the cycle of a hold on, until the
   // hold is released; after the last hold its eye goes off again. A hold
   // not released within server::synch_timeout_ms (10 s here unless the
@@ -163,12 +165,29 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   // Answers the trainer's (think) of trainer_cycle_: (done), unless a hold
   // not yet released is at or before that cycle.
   void answer_think();
-  // hold_at() applies: a synchronous hamr-sim match with holds.
-  bool holds() const;
+  // A synchronous hamr-sim match of hamr-agent teams (no external team):
+  // hamr-sim is told how many players to expect and kicks off by itself
+  // 50 stopped cycles after the last join; the trainer's eye is
+  // on from the start,
+  // and the step after the one every player joined before (the trainer's
+  // (think) number left + right players) waits until every side is ready
+  // (its coach too, TeamHost::team_ready), so what a side does before it is
+  // ready lands before the same step however long it takes. The eye goes
+  // off after that unless a hold_at() cycle is still to come.
+  bool kick_off_hold() const;
+  // The trainer's (think) is to wait for the sides (kick_off_hold).
+  bool holding_for_sides() const;
   // (Re)starts the ready timeout: on_ready_timeout() after options_.ready_timeout.
   void arm_ready_timer();
   void on_ready_timeout(const boost::system::error_code& error);
+  // Every player of both sides is in: the match runs, and the kick-off
+  // follows kick_off_wait stopped cycles later.
   void all_robots_in();
+  // The trainer's `(start)`: the kick-off without the kick-off hold.
+  void send_start();
+  // The left side starts once the monitor and the trainer are connected,
+  // so that no step of the server passes before (the trainer's eye, holds).
+  void start_left_when_clients_in();
   void finish(MatchStatus status);
   void terminate_robots();
   void set_status(MatchStatus status);
@@ -234,6 +253,8 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   std::unique_ptr<TeamLauncher> right_;
   // The side being put on the pitch while starting.
   std::optional<rcss::Side> starting_side_;
+  bool monitor_connected_ = false;
+  bool trainer_connected_ = false;
   bool time_over_seen_ = false;
   bool result_seen_ = false;
   // rcssserver's missed cycles in a row, and whether it said it quits
@@ -257,6 +278,9 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   int trainer_cycle_ = -1;
   bool awaiting_release_ = false;
   bool trainer_eye_ = false;
+  // (think)s the trainer got so far; every side is ready (all_robots_in).
+  int trainer_thinks_ = 0;
+  bool all_in_ = false;
   boost::asio::steady_timer ready_timer_;
   std::vector<std::function<void()>> done_handlers_;
 };

@@ -88,6 +88,14 @@ tl::expected<void, std::string> apply(Options& options, std::string_view key,
     options.seed = static_cast<std::uint32_t>(*seed);
     return {};
   }
+  if (name == "expected_players") {
+    auto players = parse_long(key, value);
+    if (!players || *players < 0 || *players > 22) {
+      return tl::make_unexpected(fmt::format("bad value '{}' for {} (expects 0…22)", value, key));
+    }
+    options.expected_players = static_cast<int>(*players);
+    return {};
+  }
   if (name == "result_file") {
     options.result_file = std::string(value);
     return {};
@@ -153,6 +161,9 @@ std::string options_help() {
       "  hamr::bind_address=ADDR      address of every socket (default 127.0.0.1)\n"
       "  hamr::seed=N                 random seed of the match (default: random)\n"
       "  hamr::result_file=PATH       result JSON file (default: next to the game log)\n"
+      "  hamr::expected_players=N     players of both teams the kick-off waits for; synch\n"
+      "                               mode: step S at TIME 0 waits for min(S, N) of them\n"
+      "                               (default 0: 22, and no wait)\n"
       "  server::synch_timeout_ms=N   synch mode: longest wait for (done) per cycle (default "
       "200)\n"
       "  --check-options              check the options as a start would, then exit (0, or 2\n"

@@ -30,6 +30,14 @@ struct Options {
   // hamr::result_file — where the result JSON is written; empty: into the
   // game log folder as <log name>.json (nowhere but stdout without a game log).
   std::string result_file;
+  // hamr::expected_players — how many players the match is waiting for
+  // (both teams together, 1..22); 0: not said. Before the first kick-off,
+  // kick_off_wait counts once that many are connected (instead of 22), and
+  // in synch mode step S at TIME 0 is not taken before min(S, N) players
+  // are connected: a team whose players join one after another, each once
+  // the previous one has decided, gets each of them in before the same
+  // step however long it takes to start (docs/simulator.md, Determinism).
+  int expected_players = 0;
   // --help / -h was given.
   bool help = false;
   // --check-options was given: parse and validate, then exit (0, or the

@@ -52,6 +52,8 @@ constexpr int kMaxMonitorVersion = 5;
 // rcssserver sleeps this long in every think round at TIME 0; we hold each
 // synchronous before-kick-off cycle this long while players are missing.
 constexpr auto kConnectPace = std::chrono::milliseconds(50);
+// How long one socket wait lasts while a step is held for a player's join.
+constexpr auto kJoinWaitSlice = std::chrono::milliseconds(500);
 
 Side side_of_slot(int slot) { return slot < 11 ? Side::Left : Side::Right; }
 int unum_of_slot(int slot) { return slot % 11 + 1; }
@@ -240,8 +242,10 @@ tl::expected<MatchResult, std::string> Server::run() {
       // Idle cycles are paced instead of spun: waiting for players before
       // the first kick-off, and after time_over when no auto mode will end
       // the process.
+      // With expected players the steps wait for their joins instead.
       const bool waiting_for_players = world_.time == 0 &&
                                        world_.play_mode == rcss::PlayMode::BeforeKickOff &&
+                                       options_.expected_players == 0 &&
                                        connected_players() < 22;
       const bool pace = waiting_for_players || (world_.play_mode == rcss::PlayMode::TimeOver &&
                                                 !options_.server.auto_mode);
@@ -291,8 +295,11 @@ void Server::request_stop() {
 
 void Server::wait_for_step() {
   auto now = time_.now();
-  while (!finished() && !clock_->step_due(now)) {
-    for (const auto& datagram : network_.wait(clock_->wake_time())) {
+  while (!finished() && (!clock_->step_due(now) || awaiting_players())) {
+    // Held for a join: nothing is due until a datagram comes (a stop or a
+    // signal wakes the wait too; the deadline only bounds it).
+    const auto wake = clock_->step_due(now) ? now + kJoinWaitSlice : clock_->wake_time();
+    for (const auto& datagram : network_.wait(wake)) {
       receive(datagram);
     }
     now = time_.now();
@@ -351,7 +358,8 @@ void Server::check_auto_mode() {
   const int regular_time = params.half_time_cycles() * params.nr_normal_halfs +
                            params.extra_half_time_cycles() * params.nr_extra_halfs;
   if (world_.play_mode == rcss::PlayMode::BeforeKickOff && world_.time < regular_time) {
-    if (connected_players() == 22 || world_.time > 0) {
+    const int in = options_.expected_players > 0 ? joined_players() : connected_players();
+    if (in >= kick_off_players() || world_.time > 0) {
       if (kick_off_wait_ > 0) {
         --kick_off_wait_;
       }
@@ -483,6 +491,25 @@ void Server::send_think() {
 int Server::connected_players() const {
   return static_cast<int>(std::count_if(player_clients_.begin(), player_clients_.end(),
                                         [](const auto& id) { return id.has_value(); }));
+}
+
+int Server::joined_players() const {
+  return static_cast<int>(std::count(slot_used_.begin(), slot_used_.end(), true));
+}
+
+int Server::kick_off_players() const {
+  return options_.expected_players > 0 ? options_.expected_players : 22;
+}
+
+bool Server::awaiting_players() const {
+  if (!options_.server.synch_mode || options_.expected_players == 0 || world_.kicked_off ||
+      world_.time != 0 || world_.play_mode != rcss::PlayMode::BeforeKickOff) {
+    return false;
+  }
+  // Players that joined, not those still connected: one taken off before
+  // the kick-off (a kill) must not hold the match for good.
+  const long step = cycles_run_ + 1;
+  return joined_players() < std::min<long>(step, options_.expected_players);
 }
 
 sensors::CoachListeners Server::coach_listeners() const {

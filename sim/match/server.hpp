@@ -137,6 +137,16 @@ class Server final : public referee::RefereeListener, public sensors::AudioSink 
   void send_think();
   bool finished() const { return finished_ || stop_requested_.load(); }
   int connected_players() const;
+  // Players that joined so far (with init), connected or not any more.
+  int joined_players() const;
+  // How many players start the kick_off_wait count (with expected players:
+  // that many joined, else that many connected):
+  // hamr::expected_players, or 22 when it is not given.
+  int kick_off_players() const;
+  // Synch mode, hamr::expected_players given, TIME 0 before the first
+  // kick-off: the next step waits because fewer than min(S, N) players are
+  // connected (S the step's number, N the players expected).
+  bool awaiting_players() const;
   sensors::CoachListeners coach_listeners() const;
 
   void send(const Client& client, std::string_view text);

@@ -125,7 +125,7 @@ class RunnerTest : public ::testing::Test {
     }
     config.options["server::synch_timeout_ms"] = "500";
     config.options.insert(options.begin(), options.end());
-    RunnerOptions runner_options{HAMR_SIM_PATH, HAMR_AGENT_PATH, dir_, 20s, 2s};
+    RunnerOptions runner_options{HAMR_SIM_PATH, agent_path_, dir_, 20s, 2s};
     runner_options.loopback_bind = HAMR_LOOPBACK_BIND_PATH;
     runner_ = MatchRunner::create(io_, 1, config, runner_options, pool_.get(), recorder_);
     auto started = runner_->start();
@@ -165,6 +165,8 @@ class RunnerTest : public ::testing::Test {
   fs::path dir_;
   // The program a match of kind rcssserver runs (write_fake_rcssserver).
   std::string rcssserver_binary_ = HAMR_SIM_PATH;
+  // The robots' program.
+  fs::path agent_path_ = HAMR_AGENT_PATH;
 
   // Makes the rcssserver of the next start() a shell script in the match
   // folder that runs `body` (rcssserver's behaviour, scripted).
@@ -255,6 +257,105 @@ TEST_F(RunnerTest, PlaysAMatchToTheEnd) {
   const std::string server_log(std::istreambuf_iterator<char>(log), {});
   EXPECT_NE(server_log.find("hamr-sim: players on port "), std::string::npos) << server_log;
   EXPECT_NE(server_log.find("Score: "), std::string::npos) << server_log;
+}
+
+// What a match played from a seed leaves that another play of it must
+// repeat: every command the server took, in its cycle and order (the text
+// log), the game log's play modes, scores and every cycle's positions (its
+// header, which names ports and folders, left out), and the result.
+struct Replayable {
+  std::vector<std::string> text_log;
+  std::vector<std::string> game_log;
+  nlohmann::json result;
+};
+
+std::vector<std::string> lines_of(const fs::path& file, bool game_log_body) {
+  std::vector<std::string> lines;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    if (game_log_body && (line.starts_with("ULG") || line.starts_with("(server_param") ||
+                          line.starts_with("(player_param") ||
+                          line.starts_with("(player_type"))) {
+      continue;
+    }
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+Replayable read_replayable(const fs::path& dir) {
+  Replayable played;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() == ".rcl") {
+      played.text_log = lines_of(entry.path(), false);
+    } else if (entry.path().extension() == ".rcg") {
+      played.game_log = lines_of(entry.path(), true);
+    }
+  }
+  std::ifstream in(dir / "result.json");
+  played.result = nlohmann::json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
+  played.result.erase("game_log");
+  played.result.erase("text_log");
+  return played;
+}
+
+// "" when the two are equal, else the first line where they differ.
+std::string first_difference(const std::vector<std::string>& a,
+                             const std::vector<std::string>& b) {
+  for (std::size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
+    const std::string left = i < a.size() ? a[i] : "(end)";
+    const std::string right = i < b.size() ? b[i] : "(end)";
+    if (left != right) {
+      return "line " + std::to_string(i + 1) + ": " + left.substr(0, 200) + " | " +
+             right.substr(0, 200);
+    }
+  }
+  return "";
+}
+
+TEST_F(RunnerTest, TheSameSeedPlaysTheSameMatchHoweverSlowlyItsRobotsStart) {
+  // Issue 14, determinism cause 2: each robot joined at whatever TIME-0
+  // step its start-up took (hamr-sim stepped every 50 ms meanwhile) and the
+  // kick-off came when the runner saw the last one in, so a loaded machine
+  // played another game from the same seed. Now hamr-sim holds each step
+  // until the robot it waits for is in and kicks off kick_off_wait steps
+  // after the last. The second play's robots take 0.3 s longer each to
+  // start, as on a loaded machine. No missed (done) may decide either.
+  const std::map<std::string, std::string> options = {{"server::synch_timeout_ms", "10000"}};
+  start(3, 3, options);
+  ASSERT_TRUE(run_until_status(MatchStatus::Finished)) << runner_->info().error.value_or("");
+  ASSERT_TRUE(run_until_done());
+  const Replayable first = read_replayable(dir_);
+  const fs::path first_dir = dir_;
+  runner_.reset();
+
+  dir_ = first_dir.string() + "-again";
+  fs::remove_all(dir_);
+  fs::create_directories(dir_);
+  agent_path_ = dir_ / "slow-agent.sh";
+  std::ofstream(agent_path_) << "#!/bin/sh\nsleep 0.3\nexec '" HAMR_AGENT_PATH "' \"$@\"\n";
+  fs::permissions(agent_path_, fs::perms::owner_all);
+  recorder_ = std::make_shared<Recorder>();
+  start(3, 3, options);
+  ASSERT_TRUE(run_until_status(MatchStatus::Finished)) << runner_->info().error.value_or("");
+  ASSERT_TRUE(run_until_done());
+  const Replayable second = read_replayable(dir_);
+  fs::remove_all(first_dir);
+
+  ASSERT_FALSE(first.text_log.empty());
+  ASSERT_FALSE(first.game_log.empty());
+  EXPECT_EQ(first.result, second.result);
+  EXPECT_EQ(first_difference(first.text_log, second.text_log), "");
+  EXPECT_EQ(first_difference(first.game_log, second.game_log), "");
+  // The kick-off came after the runner's 50 stopped cycles, not before.
+  const auto kick_off = std::find_if(first.text_log.begin(), first.text_log.end(),
+                                     [](const std::string& line) {
+                                       return line.ends_with("(referee kick_off_l)");
+                                     });
+  ASSERT_NE(kick_off, first.text_log.end());
+  EXPECT_TRUE(kick_off->starts_with("0,")) << *kick_off;
+  EXPECT_GE(std::stoi(kick_off->substr(2)), 50) << *kick_off;
+  expect_no_process_left();
 }
 
 // What a finished match's RCG says about the player types: the types of

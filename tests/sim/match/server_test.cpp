@@ -462,6 +462,50 @@ TEST(ServerTest, OnlineCoachNamesTheGoalieBeforeKickOff) {
   EXPECT_EQ(receive_starting(coach, "(error"), "(error goalie_already_exists)");
 }
 
+TEST(ServerTest, ExpectedPlayersHoldEachStepForTheNextJoinThenKickOffAfterTheWait) {
+  // hamr::expected_players (docs/simulator.md): step S at TIME 0 waits for
+  // min(S, N) players, and kick_off_wait counts from the step the N-th
+  // joined before. Without it the server steps every 50 ms while players
+  // are missing and never kicks off with fewer than 22.
+  Options options = test_options();
+  options.expected_players = 2;
+  options.server.auto_mode = true;
+  options.server.kick_off_wait = 3;
+  RunningServer running(options);
+  UdpClient a(running.server().player_port());
+  a.send("(init TeamA (version 19))");
+  ASSERT_TRUE(receive_starting(a, "(think)"));  // after step 1, A's
+  a.send("(done)");
+  // Step 2 waits for the second player however long it takes: no think.
+  bool stepped = false;
+  const auto quiet_until = std::chrono::steady_clock::now() + milliseconds(300);
+  while (std::chrono::steady_clock::now() < quiet_until) {
+    if (const auto text = a.receive(milliseconds(50))) {
+      stepped = stepped || text->starts_with("(think)");
+    }
+  }
+  EXPECT_FALSE(stepped) << "a TIME-0 step passed before the second player joined";
+  UdpClient b(running.server().player_port());
+  b.send("(init TeamB (version 19))");
+  ASSERT_TRUE(receive_starting(b, "(init r 1 before_kick_off)"));
+  // Steps 2, 3 and 4 count the wait down; the kick-off comes with step 4's
+  // messages, after A's thinks of steps 2 and 3. B never answers: after one
+  // synch timeout it is not waited for.
+  int thinks = 0;
+  bool kicked_off = false;
+  while (!kicked_off) {
+    const auto text = a.receive(kWait);
+    ASSERT_TRUE(text) << "no kick-off after " << thinks << " thinks";
+    if (text->find("referee kick_off_l") != std::string::npos) {
+      kicked_off = true;
+    } else if (text->starts_with("(think)")) {
+      ++thinks;
+      a.send("(done)");
+    }
+  }
+  EXPECT_EQ(thinks, 2);
+}
+
 TEST(ServerTest, RequestStopEndsRunWithTheResult) {
   RunningServer running(test_options());
   UdpClient player(running.server().player_port());
