@@ -128,11 +128,31 @@ void AgentTeam::start_coach() {
 }
 
 void AgentTeam::on_coach_line(std::string_view line) {
-  if (line.find(R"("type":"coach_types")") == std::string_view::npos) {
+  const auto report = nlohmann::json::parse(line, nullptr, false);
+  if (!report.is_object() || report.value("type", "") != "coach_types") {
     return;
   }
   coach_reported_ = true;
-  host_.log("coach_types", std::string(line));
+  // In words, as every event of the log: "player types of HAMR (unum role
+  // type): 1 goalie 0, 11 forward 10, …; refused: 3 defender 9
+  // (no_such_player)".
+  const auto choices = [](const nlohmann::json& list, bool reasons) {
+    std::string text;
+    for (const auto& choice : list) {
+      text += (text.empty() ? "" : ", ") + std::to_string(choice.value("unum", 0)) + " " +
+              choice.value("role", "") + " " + std::to_string(choice.value("type", 0));
+      if (reasons) {
+        text += " (" + choice.value("reason", "") + ")";
+      }
+    }
+    return text;
+  };
+  std::string text = "player types of " + team_.name + " (unum role type): " +
+                     choices(report.value("types", nlohmann::json::array()), false);
+  if (const auto refused = report.value("refused", nlohmann::json::array()); !refused.empty()) {
+    text += "; refused: " + choices(refused, true);
+  }
+  host_.log("coach_types", text);
 }
 
 void AgentTeam::on_coach_exit(const ExitStatus& status) {

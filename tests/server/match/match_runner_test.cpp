@@ -443,19 +443,20 @@ TEST_F(RunnerTest, TheCoachChoosesTheTeamsTypesBeforeTheKickOff) {
   EXPECT_EQ(logged.shown.at({'r', 2}), 1);
   EXPECT_EQ(logged.shown.at({'r', 3}), 2);
 
-  // The coach's report is the match's coach_types event, once.
+  // The coach's report is the match's coach_types event, once, in words.
+  std::string expected_text = "player types of HAMR (unum role type): ";
+  for (const auto& choice : expected) {
+    expected_text += (choice.unum == expected.front().unum ? "" : ", ") +
+                     std::to_string(choice.unum) + " " +
+                     std::string(agent::coach::to_string(choice.role)) + " " +
+                     std::to_string(choice.type);
+  }
   int reports = 0;
   for (const auto& [kind, text] : recorder_->logs) {
-    if (kind != "coach_types") {
-      continue;
+    if (kind == "coach_types") {
+      ++reports;
+      EXPECT_EQ(text, expected_text);
     }
-    ++reports;
-    const auto report = nlohmann::json::parse(text);
-    EXPECT_EQ(report["side"], "l");
-    EXPECT_EQ(report["on_pitch"], nlohmann::json::parse("[1,2,3]"));
-    ASSERT_EQ(report["types"].size(), 3U);
-    EXPECT_EQ(report["types"][0]["type"], 0);
-    EXPECT_TRUE(report["refused"].empty());
   }
   EXPECT_EQ(reports, 1);
   EXPECT_TRUE(fs::exists(dir_ / "left-coach.log"));
