@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   unsigned seed = 1;
   int silence_ms = 10000;
   std::size_t telemetry_capacity = telemetry::Telemetry::kDefaultCapacity;
+  int telemetry_flush_ms = static_cast<int>(telemetry::Telemetry::kDefaultFlushInterval.count());
   bool no_control = false;
   std::string control_path;
   std::string log_level = "info";
@@ -85,6 +86,11 @@ int main(int argc, char** argv) {
   app.add_option("--telemetry-capacity", telemetry_capacity,
                  "Events buffered before telemetry drops (counted)")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--telemetry-flush-ms", telemetry_flush_ms,
+                 "Write telemetry at most this often (0: every cycle; more saves wake-ups, and a "
+                 "robot killed with SIGKILL loses up to this much of its last events)")
+      ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   app.add_flag("--no-control", no_control, "Do not read control messages from stdin");
   app.add_option("--control", control_path,
@@ -148,7 +154,8 @@ int main(int argc, char** argv) {
                connection->welcome().side == hamr::rcss::Side::Left ? "left" : "right",
                connection->welcome().unum, connection->server_port());
 
-  telemetry::Telemetry telemetry(std::cout, connect.team, telemetry_capacity);
+  telemetry::Telemetry telemetry(std::cout, connect.team, telemetry_capacity,
+                                 std::chrono::milliseconds(telemetry_flush_ms));
   robot::RobotConfig config;
   config.team = connect.team;
   config.goalie = connect.goalie;

@@ -39,9 +39,12 @@ struct TelemetryCounts {
 // Until the first flush() every emit() wakes the writer. A caller that
 // calls flush() (the robot loop, once a cycle) has its events written in
 // one go per flush instead, and only when `flush_interval` has passed since
-// the last wake (FlushPolicy), so at synchronous pace the writer wakes once
-// every few cycles rather than once an event; a half-full buffer wakes it
-// anyway.
+// the last wake (FlushPolicy); a half-full buffer wakes it anyway. The
+// default interval, 0, wakes it at every flush: a robot killed with SIGKILL
+// (a kill fault) then loses at most the cycle it died in, so the record of
+// its last bids and messages does not depend on timing. A longer interval
+// saves the wake-ups of synchronous pace and may lose that many
+// milliseconds of events of a killed robot.
 //
 // Owns the writer thread; the stream must outlive the object. emit(),
 // set_robot() and counts() are thread-safe; finish() is called once, from
@@ -49,7 +52,7 @@ struct TelemetryCounts {
 class Telemetry {
  public:
   static constexpr std::size_t kDefaultCapacity = 4096;
-  static constexpr std::chrono::milliseconds kDefaultFlushInterval{20};
+  static constexpr std::chrono::milliseconds kDefaultFlushInterval{0};
 
   Telemetry(std::ostream& out, std::string team, std::size_t capacity = kDefaultCapacity,
             std::chrono::milliseconds flush_interval = kDefaultFlushInterval);
