@@ -127,14 +127,11 @@ tl::expected<AppOptions, ExitRequest> parse_app_options(int argc, char** argv) {
   } catch (const CLI::ParseError& error) {
     return tl::make_unexpected(ExitRequest{cli.exit(error)});
   }
-  if (!teams_file.empty()) {
-    auto teams = api::load_team_catalog(teams_file);
-    if (!teams) {
-      std::fprintf(stderr, "--teams: %s\n", teams.error().c_str());
-      return tl::make_unexpected(ExitRequest{2});
-    }
-    options.teams = std::move(*teams);
+  auto teams = read_teams_option(teams_file);
+  if (!teams) {
+    return tl::make_unexpected(teams.error());
   }
+  options.teams = std::move(*teams);
   const auto endpoint = parse_listen(listen);
   if (!endpoint) {
     std::fprintf(stderr, "--listen: expected HOST:PORT, got %s\n", listen.c_str());
@@ -162,6 +159,18 @@ tl::expected<AppOptions, ExitRequest> parse_app_options(int argc, char** argv) {
   options.agent_path = programs->agent;
   options.loopback_bind = programs->loopback_bind;
   return options;
+}
+
+tl::expected<api::TeamCatalog, ExitRequest> read_teams_option(const std::string& file) {
+  if (file.empty()) {
+    return api::TeamCatalog{};
+  }
+  auto teams = api::load_team_catalog(file);
+  if (!teams) {
+    std::fprintf(stderr, "--teams: %s\n", teams.error().c_str());
+    return tl::make_unexpected(ExitRequest{2});
+  }
+  return std::move(*teams);
 }
 
 tl::expected<Programs, std::string> resolve_programs(const std::string& sim,

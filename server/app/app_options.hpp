@@ -70,6 +70,12 @@ struct Programs {
 [[nodiscard]] tl::expected<Programs, std::string> resolve_programs(const std::string& sim,
                                                                    const std::string& agent);
 
+// The teams of `--teams FILE` as hamr-manager and run-shard read them: an
+// empty catalog when `file` is empty; a bad file prints "--teams: <why>" and
+// asks for exit 2.
+[[nodiscard]] tl::expected<api::TeamCatalog, ExitRequest> read_teams_option(
+    const std::string& file);
+
 // The directory holding the database file ("." for a bare name or :memory:).
 [[nodiscard]] std::filesystem::path db_directory(const std::string& db_path);
 

@@ -130,14 +130,11 @@ tl::expected<ShardOptions, ExitRequest> parse_shard_options(int argc, char** arg
     std::fprintf(stderr, "--shard %d: must be below --of %d\n", options.shard, options.of);
     return tl::make_unexpected(ExitRequest{2});
   }
-  if (!teams_file.empty()) {
-    auto teams = api::load_team_catalog(teams_file);
-    if (!teams) {
-      std::fprintf(stderr, "--teams: %s\n", teams.error().c_str());
-      return tl::make_unexpected(ExitRequest{2});
-    }
-    options.teams = std::move(*teams);
+  auto teams = read_teams_option(teams_file);
+  if (!teams) {
+    return tl::make_unexpected(teams.error());
   }
+  options.teams = std::move(*teams);
   auto programs = resolve_programs(sim, agent);
   if (!programs) {
     std::fprintf(stderr, "%s\n", programs.error().c_str());
