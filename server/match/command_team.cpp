@@ -61,7 +61,10 @@ ProcessSpec CommandTeam::process_spec() const {
     spec.env.emplace_back(name, expand_placeholders(value, values));
   }
   spec.stderr_log = log_;
-  spec.copy_stdout_to_log = true;
+  // Its players outlive it and print on stdout for the whole match (HELIOS
+  // base's librcsc players and coach do): a pipe the manager stops reading
+  // at the command's exit would kill each with SIGPIPE at its next line.
+  spec.stdout_to_log = true;
   return spec;
 }
 

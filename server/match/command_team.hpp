@@ -17,9 +17,10 @@ namespace hamr::server::match {
 // An external team (HELIOS base's start.sh, any script that starts its
 // players): its TeamCommand runs once, placeholders expanded, in its own
 // process group (the supervisor's Process: parent-death signal on the
-// command itself), stdout and stderr to `<side>-team.log` in the match
-// folder. It has no telemetry: the side is ready when a monitor frame shows
-// `players` players of its side, and its robots' state, position, stamina
+// command itself), stdout and stderr straight to `<side>-team.log` in the
+// match folder (no pipe: ProcessSpec::stdout_to_log). It has no telemetry:
+// the side is ready when a monitor frame shows `players` players of its
+// side, and its robots' state, position, stamina
 // and goalie flag come from the frames. A kill is the trainer's
 // disconnect_player (the robot is killed once a frame no longer shows it);
 // restarts, tasks and control lines are refused (ExternalTeam).

@@ -178,14 +178,13 @@ std::vector<std::string> MatchRunner::server_argv() const {
       {"server::half_time", std::to_string(config_.half_time)},
       {"server::nr_extra_halfs", "0"},
       {"server::penalty_shoot_outs", "false"},
-      // The match ends by itself at time_over. The kick-off comes
-      // kick_off_wait stopped cycles after every player is in: hamr-sim's
-      // own (it is told how many players to expect), other servers' by the
-      // trainer's `(start)` after that many before_kick_off frames
-      // (connect_wait is only the fallback, far beyond any start-up).
+      // The match ends by itself at time_over. The kick-off comes once
+      // every player is in: kick_off_wait stopped cycles later from hamr-sim
+      // itself with the kick-off hold, else at once by the trainer's
+      // `(start)` (connect_wait is only the fallback, far beyond any
+      // start-up).
       {"server::auto_mode", "true"},
       {"server::connect_wait", "30000"},
-
       {"server::game_over_wait", "1"},
       // A trainer port that answers (for kill's disconnect_player and the
       // kick-off) while the referee still rules as in a normal match.
@@ -207,8 +206,6 @@ std::vector<std::string> MatchRunner::server_argv() const {
     options["hamr::expected_players"] =
         std::to_string(config_.left.players + config_.right.players);
     options["server::kick_off_wait"] = std::to_string(kKickOffWait);
-  }
-  if (kick_off_hold()) {
     // A hold lasts as long as its actions take (a team's coach, a database
     // write, a kill), which under load can be far more than hamr-sim's
     // 200 ms default.
@@ -340,10 +337,9 @@ void MatchRunner::server_ready() {
 }
 
 bool MatchRunner::kick_off_hold() const {
-  // Not yet with an external team: HELIOS base's players went silent after
-  // its coach's substitution in such a start (docs/opponents.md).
-  return config_.kind == ServerKind::Embedded && config_.synch_mode &&
-         !config_.left.command && !config_.right.command;
+  // External teams too: HELIOS base's coach picks its player types in the
+  // stopped cycles before the kick-off (docs/opponents.md).
+  return config_.kind == ServerKind::Embedded && config_.synch_mode;
 }
 
 bool MatchRunner::holding_for_sides() const {

@@ -51,8 +51,8 @@ struct RunnerOptions {
 // ready, connects a monitor and a trainer, puts the left side's players on
 // the pitch, then the right side's, each through its TeamLauncher (AgentTeam
 // for hamr-agent robots, CommandTeam for an external team's command), kicks
-// off once everyone is in (a synchronous hamr-sim match of hamr-agent teams:
-// hamr-sim itself, 50 stopped cycles after the last join, kick_off_hold();
+// off once everyone is in (a synchronous hamr-sim match: hamr-sim itself,
+// 50 stopped cycles after the last join, kick_off_hold();
 // else the trainer's `(start)` at once), and follows the
 // match to its end: finished (the server exited after time_over; score from
 // hamr-sim's result line or the last frame), failed (the server died
@@ -165,15 +165,15 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   // Answers the trainer's (think) of trainer_cycle_: (done), unless a hold
   // not yet released is at or before that cycle.
   void answer_think();
-  // A synchronous hamr-sim match of hamr-agent teams (no external team):
+  // A synchronous hamr-sim match, of hamr-agent robots or external teams:
   // hamr-sim is told how many players to expect and kicks off by itself
-  // 50 stopped cycles after the last join; the trainer's eye is
-  // on from the start,
-  // and the step after the one every player joined before (the trainer's
-  // (think) number left + right players) waits until every side is ready
-  // (its coach too, TeamHost::team_ready), so what a side does before it is
-  // ready lands before the same step however long it takes. The eye goes
-  // off after that unless a hold_at() cycle is still to come.
+  // 50 stopped cycles after the last join; the trainer's eye is on from the
+  // start, and the step after the one every player joined before (the
+  // trainer's (think) number left + right players) waits until every side
+  // is ready (TeamHost::team_ready: a hamr-agent team's coach too, an
+  // external team once frames show its players), so what a side does
+  // before it is ready lands before the same step however long it takes.
+  // The eye goes off after that unless a hold_at() cycle is still to come.
   bool kick_off_hold() const;
   // The trainer's (think) is to wait for the sides (kick_off_hold).
   bool holding_for_sides() const;

@@ -170,6 +170,9 @@ tl::expected<std::shared_ptr<Process>, SpawnError> Process::spawn(Executor execu
       !make_pipe(error_read, error_write)) {
     return failure("pipe");
   }
+  if (spec.stdout_to_log && spec.stderr_to_stdout) {
+    return tl::unexpected(SpawnError{"stdout_to_log with stderr_to_stdout", EINVAL});
+  }
   Fd stderr_fd;
   if (spec.stderr_to_stdout) {
     stderr_fd = Fd(::fcntl(stdout_write.get(), F_DUPFD_CLOEXEC, 0));
@@ -198,7 +201,10 @@ tl::expected<std::shared_ptr<Process>, SpawnError> Process::spawn(Executor execu
     return failure("fork");
   }
   if (pid == 0) {
-    run_child(parent, stdin_read.get(), stdout_write.get(), stderr_fd.get(), error_write.get(),
+    // With stdout_to_log the pipe's write end stays unused: the parent's
+    // read end sees the end of file at once.
+    const int child_stdout = spec.stdout_to_log ? stderr_fd.get() : stdout_write.get();
+    run_child(parent, stdin_read.get(), child_stdout, stderr_fd.get(), error_write.get(),
               cwd.empty() ? nullptr : cwd.c_str(), image.argv.data(), image.envp.data());
   }
   // Also from this side, so a kill() right after spawn() reaches the group

@@ -42,6 +42,13 @@ struct ProcessSpec {
   // reach the line handler too (and the log, with copy_stdout_to_log):
   // rcssserver writes its missed-cycle reports on stderr.
   bool stderr_to_stdout = false;
+  // stdout is the stderr_log file itself (appended; /dev/null without one)
+  // instead of a pipe: the line handler gets nothing, and nothing is left
+  // to drain at the exit. For a command whose background children outlive
+  // it (HELIOS base's start.sh): they inherit stdout, and a pipe the
+  // manager stops reading after the command's exit kills each of them with
+  // SIGPIPE at its next line. Not with stderr_to_stdout.
+  bool stdout_to_log = false;
   // stdout lines longer than this are counted and skipped.
   std::size_t max_line = 64 * 1024;
 };
@@ -62,7 +69,8 @@ struct SpawnError {
 // with the manager (PR_SET_PDEATHSIG SIGKILL), every descriptor but its three
 // standard ones closed. stdin is a pipe fed by queued asynchronous writes
 // (a reader that went away costs an EPIPE, never a SIGPIPE); stdout is read
-// line by line (and copied to the log when asked); stderr goes to a log file. The exit is observed through a
+// line by line (and copied to the log when asked), unless it goes straight to
+// the log (stdout_to_log); stderr goes to a log file. The exit is observed through a
 // pidfd (no global SIGCHLD handler) and reported exactly once, after the
 // stdout lines the process wrote (a short drain after the exit bounds the
 // wait when a grandchild keeps stdout open).

@@ -33,6 +33,8 @@ class ScriptedPlayer {
   int unum() const { return unum_; }
   rcss::Side side() const { return side_; }
   int cycles_seen() const { return last_time_; }
+  // The play mode the referee announced last ("before_kick_off" at first).
+  const std::string& play_mode() const { return play_mode_; }
 
  private:
   // The command for this cycle, from the latest see.

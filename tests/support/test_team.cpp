@@ -66,6 +66,12 @@ bool TestTeam::run() {
         if (auto reply = member.brain.on_message(*text); reply && !reply->empty()) {
           member.socket->send(*reply);
         }
+        if (options_.announce != nullptr && !half_time_announced_ &&
+            member.brain.play_mode() == "half_time") {
+          half_time_announced_ = true;
+          *options_.announce << options_.team << ": half_time at cycle "
+                             << member.brain.cycles_seen() << std::endl;
+        }
       }
     }
   }

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ class TestTeam {
     std::uint16_t port = 6000;
     int players = 11;
     std::chrono::milliseconds idle_timeout{10000};
+    // Where the team says `TEAM: half_time at cycle N` once, when its first
+    // player hears the half time (as HELIOS base's players print during the
+    // match); nowhere when null.
+    std::ostream* announce = nullptr;
   };
 
   explicit TestTeam(Options options);
@@ -42,6 +47,7 @@ class TestTeam {
 
   Options options_;
   std::vector<Member> members_;
+  bool half_time_announced_ = false;
 };
 
 }  // namespace hamr::test_support

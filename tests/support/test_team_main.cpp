@@ -1,6 +1,7 @@
 // hamr-test-team: connects a team of scripted players to an RCSS server.
 //   hamr-test-team [TEAM] [PORT] [PLAYERS]
-// Exits 0 once every player heard time_over, 1 otherwise.
+// Prints "TEAM: half_time at cycle N" at the half time and how it ended;
+// exits 0 once every player heard time_over, 1 otherwise.
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
     std::cerr << "usage: hamr-test-team [TEAM] [PORT] [PLAYERS 1-11]\n";
     return 2;
   }
+  options.announce = &std::cout;
   hamr::test_support::TestTeam team(options);
   const bool ok = team.run();
   std::cout << options.team << ": " << (ok ? "played to time_over" : "stopped early")

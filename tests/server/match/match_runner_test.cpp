@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -128,6 +129,9 @@ class RunnerTest : public ::testing::Test {
     RunnerOptions runner_options{HAMR_SIM_PATH, agent_path_, dir_, 20s, 2s};
     runner_options.loopback_bind = HAMR_LOOPBACK_BIND_PATH;
     runner_ = MatchRunner::create(io_, 1, config, runner_options, pool_.get(), recorder_);
+    if (!holds_.empty()) {
+      runner_->hold_at(holds_);
+    }
     auto started = runner_->start();
     ASSERT_TRUE(started) << started.error().message;
   }
@@ -167,6 +171,8 @@ class RunnerTest : public ::testing::Test {
   std::string rcssserver_binary_ = HAMR_SIM_PATH;
   // The robots' program.
   fs::path agent_path_ = HAMR_AGENT_PATH;
+  // The cycles the next start()'s runner holds at (MatchRunner::hold_at).
+  std::vector<int> holds_;
 
   // Makes the rcssserver of the next start() a shell script in the match
   // folder that runs `body` (rcssserver's behaviour, scripted).
@@ -829,6 +835,47 @@ TEST_F(RunnerTest, PlaysAgainstAnExternalTeamKnownFromItsFrames) {
   std::ifstream log(dir_ / "right-team.log");
   EXPECT_NE(std::string(std::istreambuf_iterator<char>(log), {}).find("started Scripted"),
             std::string::npos);
+  expect_no_process_left();
+}
+
+TEST_F(RunnerTest, AnExternalTeamGetsTheKickOffHoldAndKeepsPrintingAfterItsCommandExited) {
+  // Issue 12. HELIOS base's coach picks its player types in the stopped
+  // cycles before the kick-off, which the trainer's (start) at once denied
+  // it; and its players, left in the background by start.sh, print on
+  // stdout all match long, which killed each of them with SIGPIPE once the
+  // manager stopped reading the command's stdout at its exit (with the
+  // hold, HELIOS went still at its coach's first substitution). The test
+  // team prints at half time; the hold at cycle 10 keeps the match until
+  // the command's exit is reported, so that line comes after it.
+  holds_ = {10};
+  start(5, 2, {{"server::synch_timeout_ms", "10000"}}, ServerKind::Embedded, std::nullopt,
+        external_team(2));
+  ASSERT_TRUE(run_until(io_, [&] {
+    const bool exited = std::any_of(recorder_->logs.begin(), recorder_->logs.end(),
+                                    [](const auto& log) {
+                                      return log.first == "team_command_exited";
+                                    });
+    return exited && runner_->info().cycle >= 10;
+  }, 30s)) << runner_->info().error.value_or("");
+  runner_->release_hold(10);
+  ASSERT_TRUE(run_until_status(MatchStatus::Finished)) << runner_->info().error.value_or("");
+  ASSERT_TRUE(run_until_done());
+  // hamr-sim kicked off by itself, 50 stopped cycles after the last join.
+  for (const auto& [kind, text] : recorder_->logs) {
+    EXPECT_NE(text, "(ok start)") << kind;
+  }
+  const Replayable played = read_replayable(dir_);
+  const auto kick_off = std::find_if(played.text_log.begin(), played.text_log.end(),
+                                     [](const std::string& line) {
+                                       return line.find("(referee kick_off_") != std::string::npos;
+                                     });
+  ASSERT_NE(kick_off, played.text_log.end());
+  EXPECT_TRUE(kick_off->starts_with("0,")) << *kick_off;
+  EXPECT_GE(std::stoi(kick_off->substr(2)), 50) << *kick_off;
+  // Its players lived to write their half-time line into the match folder.
+  std::ifstream log(dir_ / "right-team.log");
+  const std::string team_log(std::istreambuf_iterator<char>(log), {});
+  EXPECT_NE(team_log.find("Scripted: half_time at cycle"), std::string::npos) << team_log;
   expect_no_process_left();
 }
 

@@ -2,9 +2,11 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -188,6 +190,49 @@ TEST(ProcessTest, StdoutIsCopiedToTheLogWhenAsked) {
   }
   EXPECT_EQ(text.size(), std::string("out\nerr\n00000000000000000000\ntail").size());
   std::filesystem::remove(log);
+}
+
+TEST(ProcessTest, BackgroundChildrenKeepWritingToTheLogAfterTheCommandExited) {
+  // Issue 12: HELIOS base's start.sh starts its players in the background
+  // and exits, and they print on stdout for the whole match. Through a pipe
+  // (copy_stdout_to_log) the manager stopped reading at the command's exit,
+  // and each player died of SIGPIPE at its next line; with stdout_to_log
+  // their stdout is the log file.
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("hamr-process-orphans-test-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto go = dir / "go";
+  ASSERT_EQ(::mkfifo(go.c_str(), 0600), 0);
+  Child run;
+  ProcessSpec spec = sh_spec("(read line < '" + go.string() + "'; echo late; echo lived > '" +
+                             (dir / "mark").string() + "') & echo early");
+  spec.stderr_log = dir / "team.log";
+  spec.stdout_to_log = true;
+  run.spawn(std::move(spec));
+  ASSERT_TRUE(run.wait_exit());
+  EXPECT_EQ(run.exit->code, 0);
+  EXPECT_TRUE(run.lines.empty());
+  // The command is gone and its exit reported: now the child writes.
+  std::ofstream(go) << "now\n";
+  ASSERT_TRUE(run_until(run.io, [&] {
+    std::ifstream mark(dir / "mark");
+    return std::string(std::istreambuf_iterator<char>(mark), {}) == "lived\n";
+  })) << "the background child died before it wrote its mark";
+  std::ifstream in(dir / "team.log");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "early\nlate\n");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ProcessTest, StdoutToLogRefusesStderrToStdout) {
+  Child run;
+  ProcessSpec spec = sh_spec("true");
+  spec.stderr_log = std::filesystem::temp_directory_path() / "hamr-process-unused.log";
+  spec.stdout_to_log = true;
+  spec.stderr_to_stdout = true;
+  const auto result = Process::spawn(run.strand, std::move(spec), nullptr, nullptr);
+  ASSERT_FALSE(result);
+  EXPECT_EQ(result.error().error_number, EINVAL);
 }
 
 TEST(ProcessTest, StderrJoinsStdoutWhenAsked) {
