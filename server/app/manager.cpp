@@ -161,10 +161,9 @@ tl::expected<std::unique_ptr<Manager>, std::string> Manager::open(ManagerOptions
   const auto matches_dir = options.data_dir / "matches";
   auto manager = std::make_unique<Manager>(std::move(options), hub, std::move(*writer),
                                            std::move(*queries), *aborted);
-  // A game keeps about two cores busy (hamr-sim and 2 x 11 robots).
   experiment::Experiments::Options experiment_options;
   experiment_options.default_parallel =
-      std::max(1, static_cast<int>(std::thread::hardware_concurrency() / 2));
+      experiment::default_parallel(std::thread::hardware_concurrency());
   experiment_options.matches_dir = matches_dir;
   experiment_options.teams = &manager->options_.teams;
   manager->experiments_ = std::make_unique<experiment::Experiments>(

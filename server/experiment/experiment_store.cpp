@@ -228,6 +228,11 @@ store::Result<std::vector<std::int64_t>> requeue_interrupted(store::Database& db
   db.sqlite().exec(
       "UPDATE experiment_games SET state = 'pending' WHERE state = 'running' AND experiment_id IN "
       "(SELECT id FROM experiments WHERE status = 'running')");
+  // An experiment stopped while its games still ran (the manager ended
+  // before they did): nobody plays them again, and its record is over.
+  db.sqlite().exec(
+      "UPDATE experiment_games SET state = 'stopped' WHERE state = 'running' AND experiment_id IN "
+      "(SELECT id FROM experiments WHERE status <> 'running')");
   std::vector<std::int64_t> ids;
   SQLite::Statement running(db.sqlite(),
                             "SELECT id FROM experiments WHERE status = 'running' ORDER BY id");

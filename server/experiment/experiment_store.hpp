@@ -61,7 +61,9 @@ namespace writes {
                                         const std::optional<std::string>& error);
 // At start-up: the games left running by experiments still running (a
 // previous manager died or stopped) go back to pending, to be played again
-// with their seeds. Returns the ids of those experiments, oldest first.
+// with their seeds; those left running by an experiment already over (it
+// was stopped and the manager ended before its games did) are recorded
+// stopped. Returns the ids of the running experiments, oldest first.
 [[nodiscard]] store::Result<std::vector<std::int64_t>> requeue_interrupted(store::Database& db);
 
 }  // namespace writes

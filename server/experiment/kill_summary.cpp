@@ -21,6 +21,10 @@ struct Pool {
   long long injected = 0;
   long long completed = 0;
   long long not_reawarded = 0;
+  // The studied team's messages summed over the pool's finished games
+  // (each arm's per-game mean times its games), and those games.
+  double sent = 0, heard = 0, blocked = 0;
+  std::size_t message_games = 0;
 };
 
 // The architecture of the plan's studied team in `arm` (left or right by
@@ -78,6 +82,14 @@ json kill_summary(const json& plan, const json& arms) {
     for (const auto& delay : outcomes.value("reawarded_after_cycles", json::array())) {
       pool->delays.push_back(delay.get<double>());
     }
+    const json messages = outcomes.value("studied_messages_per_game", json::object());
+    const std::size_t games = report.value("goal_diffs", json::array()).size();
+    if (messages.is_object() && messages.value("sent", json()).is_number() && games > 0) {
+      pool->sent += messages.value("sent", 0.0) * static_cast<double>(games);
+      pool->heard += messages.value("heard", 0.0) * static_cast<double>(games);
+      pool->blocked += messages.value("blocked", 0.0) * static_cast<double>(games);
+      pool->message_games += games;
+    }
   }
   // Architectures in the order first met, each one's k ascending.
   std::vector<std::string> order;
@@ -110,7 +122,13 @@ json kill_summary(const json& plan, const json& arms) {
               ? json(static_cast<double>(pool.completed) / static_cast<double>(pool.injected))
               : json(nullptr)},
          {"median_reaward_cycles", median(std::move(pool.delays))},
-         {"kills_not_reawarded", pool.not_reawarded}});
+         {"kills_not_reawarded", pool.not_reawarded},
+         {"studied_messages_per_game",
+          pool.message_games > 0
+              ? json{{"sent", pool.sent / static_cast<double>(pool.message_games)},
+                     {"heard", pool.heard / static_cast<double>(pool.message_games)},
+                     {"blocked", pool.blocked / static_cast<double>(pool.message_games)}}
+              : json(nullptr)}});
   }
   return rows;
 }

@@ -265,6 +265,10 @@ std::vector<int> kill_targets(const Plan& plan, const GameSpec& game) {
   return unums;
 }
 
+int default_parallel(unsigned cores) {
+  return static_cast<int>(std::clamp(cores / 2, 1U, static_cast<unsigned>(kMaxParallel)));
+}
+
 const char* to_string(SidePolicy policy) {
   switch (policy) {
     case SidePolicy::Alternate:

@@ -73,6 +73,12 @@ inline constexpr int kMaxGamesPerArm = 1000;
 inline constexpr int kMaxArms = 64;
 inline constexpr int kMaxParallel = 16;
 
+// The `parallel` of a plan that names none on a machine of `cores` cores
+// (std::thread::hardware_concurrency(), 0 when unknown): a game keeps about
+// two cores busy (hamr-sim and 2 x 11 robots), so half of them, within
+// 1..kMaxParallel.
+[[nodiscard]] int default_parallel(unsigned cores);
+
 // One game of a plan: which arm, its index in the arm, its derived seed and
 // the side its studied team plays.
 struct GameSpec {

@@ -108,7 +108,8 @@ std::string comparisons_table(const json& comparisons) {
       "<table class=\"comparisons\"><tr><th>first</th><th>second</th>"
       "<th>z (eq. 5.3): x</th><th>μ</th><th>σ</th><th>n</th><th>z</th><th>p</th>"
       "<th>significant</th><th>Welch t</th><th>df</th><th>p</th><th>p (Holm)</th>"
-      "<th>Mann–Whitney U</th><th>p</th><th>p (Holm)</th><th>Cohen's d</th></tr>\n";
+      "<th>Mann–Whitney U</th><th>p (exact without ties)</th><th>p (Holm)</th>"
+      "<th>Cohen's d</th></tr>\n";
   for (const auto& c : comparisons) {
     const json& z = member(c, "z");
     const json& welch = member(c, "welch");
@@ -123,7 +124,8 @@ std::string comparisons_table(const json& comparisons) {
         yes_no(member(z, "significant")), cell(c, "welch", number(member(welch, "t"))),
         number(member(welch, "df"), 2), number(member(welch, "p"), 4),
         number(member(welch, "p_holm"), 4), cell(c, "mann_whitney", number(member(u, "u"))),
-        number(member(u, "p"), 4), number(member(u, "p_holm"), 4),
+        number(member(u, "p_exact").is_number() ? member(u, "p_exact") : member(u, "p"), 4),
+        number(member(u, "p_holm"), 4),
         cell(c, "cohens_d", number(member(c, "cohens_d"))));
   }
   return out + "</table>\n";
@@ -135,19 +137,22 @@ std::string kills_table(const json& rows) {
   std::string out =
       "<table class=\"kills\"><tr><th>architecture</th><th>k killed</th><th>arms</th>"
       "<th>n</th><th>mean goal differential</th><th>task completion</th>"
-      "<th>median re-award delay (cycles)</th><th>kills not re-awarded</th></tr>\n";
+      "<th>median re-award delay (cycles)</th><th>kills not re-awarded</th>"
+      "<th>studied messages a game: sent / heard / blocked</th></tr>\n";
   for (const auto& row : rows) {
+    const json& messages = member(row, "studied_messages_per_game");
     std::string arms;
     for (const auto& arm : member(row, "arms")) {
       arms += (arms.empty() ? "" : ", ") + html_escape(arm.is_string() ? arm.get<std::string>() : "");
     }
     out += fmt::format(
         "<tr><td class=\"name\">{}</td><td>{}</td><td class=\"name\">{}</td><td>{}</td>"
-        "<td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+        "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{} / {} / {}</td></tr>\n",
         html_escape(row.value("architecture", "")), number(member(row, "k")), arms,
         number(member(row, "n")), number(member(row, "mean_goal_diff")),
         number(member(row, "task_completion")), number(member(row, "median_reaward_cycles"), 1),
-        number(member(row, "kills_not_reawarded")));
+        number(member(row, "kills_not_reawarded")), number(member(messages, "sent"), 0),
+        number(member(messages, "heard"), 0), number(member(messages, "blocked"), 0));
   }
   return out + "</table>\n";
 }

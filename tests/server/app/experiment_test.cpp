@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -49,6 +50,21 @@ bool over(const json& experiment) {
   return status == "finished" || status == "stopped" || status == "failed";
 }
 
+// The fields of one CSV record (RFC 4180: a quoted field may hold commas and
+// doubled quotes), without its line end.
+std::size_t csv_field_count(const std::string& line) {
+  std::size_t fields = 1;
+  bool quoted = false;
+  for (const char c : line) {
+    if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      ++fields;
+    }
+  }
+  return fields;
+}
+
 const json& game_of(const json& experiment, int arm, int game) {
   for (const auto& row : experiment["games"]) {
     if (row.value("arm", -1) == arm && row.value("game", -1) == game) {
@@ -76,8 +92,12 @@ TEST(ExperimentTest, RunsTwoGamesAtATimeWithProgressAndReportsThem) {
   // Progress on the stream: two games run at once, then all four finish.
   int most_running = 0;
   json last;
+  std::set<std::int64_t> finished_on_stream;  // matches whose final status came
   while (auto text = stream.read_text(120s)) {
     const auto message = json::parse(*text);
+    if (message.value("type", "") == "status" && message.value("status", "") == "finished") {
+      finished_on_stream.insert(message.value("match", std::int64_t{0}));
+    }
     if (message.value("type", "") != "experiment") {
       continue;
     }
@@ -113,6 +133,15 @@ TEST(ExperimentTest, RunsTwoGamesAtATimeWithProgressAndReportsThem) {
               json({{"id", experiment.value("id", 0)}, {"arm", game.value("arm", -1)},
                     {"game", game.value("game", -1)}}));
     EXPECT_EQ(match["config"]["server"].value("seed", -1), game.value("seed", -2));
+    // ...on the stream and in the history like any match.
+    EXPECT_TRUE(finished_on_stream.count(game.value("match", std::int64_t{0})))
+        << game.dump();
+    const auto finished_event =
+        manager
+            ->call("GET", "/api/v1/matches/" + std::to_string(game.value("match", 0)) +
+                              "/events?kind=match_finished")
+            .second;
+    EXPECT_EQ(finished_event.value("total", 0), 1) << finished_event.dump();
     const std::string side = game.value("studied_side", "");
     const std::string other = side == "left" ? "right" : "left";
     EXPECT_EQ(match[side].value("name", ""), "HAMR") << match.dump();
@@ -195,6 +224,7 @@ TEST(ExperimentTest, RunsTwoGamesAtATimeWithProgressAndReportsThem) {
   int rows = 0;
   for (std::string line; std::getline(lines, line);) {
     ++rows;
+    EXPECT_EQ(csv_field_count(line), csv_field_count(header)) << line;
   }
   EXPECT_EQ(rows, 4);
 
@@ -221,17 +251,23 @@ TEST(ExperimentTest, RunsTwoGamesAtATimeWithProgressAndReportsThem) {
   EXPECT_FALSE(list["items"][0].contains("games"));
 }
 
-TEST(ExperimentTest, GoesOnAfterTheManagerIsKilledAndReplaysTheInterruptedGame) {
+// Ends the manager with `signal` while the second of three games of
+// `half_time` s halves plays (the first finished), starts a new one on the
+// same database and checks the experiment went on: the finished game kept
+// as it was, the interrupted one played again with its seed in a new match
+// (its first match `first_match_status`), the third played once.
+void restarts_mid_experiment(int signal, int exit_code, const std::string& first_match_status,
+                             int half_time) {
   Scratch scratch;
   json experiment;
   json before;
   {
     auto manager = ManagerProcess::start(scratch);
     ASSERT_TRUE(manager);
-    auto created = manager->call("POST", "/api/v1/experiments", small_plan({3}, 10, 1).dump());
+    auto created =
+        manager->call("POST", "/api/v1/experiments", small_plan({3}, half_time, 1).dump());
     ASSERT_EQ(created.first, 201) << created.second.dump();
     experiment = created.second;
-    // Killed while the second game plays, the first one finished.
     before = manager->wait_for(experiment_target(experiment), [&](const json& e) {
       const auto& second = game_of(e, 0, 1);
       if (second.value("state", "") != "running" || !second["match"].is_number()) {
@@ -242,8 +278,8 @@ TEST(ExperimentTest, GoesOnAfterTheManagerIsKilledAndReplaysTheInterruptedGame) 
                              .second;
       return match.value("status", "") == "running" && match.value("cycle", 0) > 20;
     });
-    manager->process().signal(SIGKILL);
-    EXPECT_EQ(manager->process().wait(10s), 128 + SIGKILL);
+    manager->process().signal(signal);
+    EXPECT_EQ(manager->process().wait(30s), exit_code);
   }
   ASSERT_EQ(game_of(before, 0, 0).value("state", ""), "finished") << before.dump();
   const auto interrupted_match = game_of(before, 0, 1).value("match", 0);
@@ -252,8 +288,6 @@ TEST(ExperimentTest, GoesOnAfterTheManagerIsKilledAndReplaysTheInterruptedGame) 
   const auto done = manager->wait_for(experiment_target(experiment), over, 180s);
   EXPECT_EQ(done.value("status", ""), "finished") << done.dump();
   EXPECT_EQ(done["progress"].value("finished", 0), 3) << done.dump();
-  // The finished game is kept as it was; the interrupted one was played
-  // again, in a new match with the same seed; its first match is aborted.
   EXPECT_EQ(game_of(done, 0, 0), game_of(before, 0, 0));
   const auto& replayed = game_of(done, 0, 1);
   EXPECT_EQ(replayed.value("attempts", 0), 2) << replayed.dump();
@@ -264,19 +298,34 @@ TEST(ExperimentTest, GoesOnAfterTheManagerIsKilledAndReplaysTheInterruptedGame) 
   EXPECT_EQ(again["config"]["server"].value("seed", -1), replayed.value("seed", -2));
   EXPECT_EQ(manager->call("GET", "/api/v1/matches/" + std::to_string(interrupted_match))
                 .second.value("status", ""),
-            "aborted");
+            first_match_status);
   EXPECT_EQ(game_of(done, 0, 2).value("attempts", 0), 1);
+}
+
+TEST(ExperimentTest, GoesOnAfterTheManagerIsKilledAndReplaysTheInterruptedGame) {
+  restarts_mid_experiment(SIGKILL, 128 + SIGKILL, "aborted", 10);
+}
+
+// A graceful restart (SIGTERM): the shutdown stops the game's match, and the
+// next manager plays the game again rather than counting it stopped. Halves
+// of 60 s (1200 cycles a game): a game of 200 synchronous cycles may well
+// finish, as it should, before the shutdown reaches it.
+TEST(ExperimentTest, GoesOnAfterAGracefulRestartAndReplaysTheGameItStopped) {
+  restarts_mid_experiment(SIGTERM, 0, "stopped", 60);
 }
 
 TEST(ExperimentTest, StopStopsTheRunningGamesAndKeepsTheRest) {
   Scratch scratch;
   auto manager = ManagerProcess::start(scratch);
   ASSERT_TRUE(manager);
-  auto [status, experiment] =
-      manager->call("POST", "/api/v1/experiments", small_plan({4}, 120, 2).dump());
+  // Arm 0: one short game; arm 1: three long ones; two at a time. Stopped
+  // once the short game finished and two long ones run.
+  json plan = small_plan({1, 3}, 120, 2);
+  plan["plan"]["arms"][0]["server"]["half_time"] = 5;
+  auto [status, experiment] = manager->call("POST", "/api/v1/experiments", plan.dump());
   ASSERT_EQ(status, 201) << experiment.dump();
   manager->wait_for(experiment_target(experiment), [](const json& e) {
-    return e["progress"].value("running", 0) == 2;
+    return e["progress"].value("finished", 0) == 1 && e["progress"].value("running", 0) == 2;
   });
   auto [stop_status, stopped] = manager->call("POST", experiment_target(experiment, "/stop"));
   EXPECT_EQ(stop_status, 202) << stopped.dump();
@@ -285,8 +334,9 @@ TEST(ExperimentTest, StopStopsTheRunningGamesAndKeepsTheRest) {
     return e["progress"].value("running", 1) == 0;
   });
   EXPECT_EQ(done.value("status", ""), "stopped");
+  EXPECT_EQ(done["progress"].value("finished", 0), 1) << done.dump();
   EXPECT_EQ(done["progress"].value("stopped", 0), 2) << done.dump();
-  EXPECT_EQ(done["progress"].value("pending", 0), 2) << done.dump();
+  EXPECT_EQ(done["progress"].value("pending", 0), 1) << done.dump();
   for (const auto& game : done["games"]) {
     if (game.value("state", "") == "stopped") {
       const auto match =
@@ -295,6 +345,13 @@ TEST(ExperimentTest, StopStopsTheRunningGamesAndKeepsTheRest) {
       EXPECT_EQ(match.value("status", ""), "stopped") << match.dump();
     }
   }
+  // What finished is kept: the short game, with its outcome, in the report.
+  const auto& kept = game_of(done, 0, 0);
+  ASSERT_EQ(kept.value("state", ""), "finished") << done.dump();
+  const auto report = manager->call("GET", experiment_target(experiment, "/report")).second;
+  EXPECT_EQ(report["arms"][0].value("n", 0), 1) << report.dump();
+  EXPECT_EQ(report["arms"][0]["goal_diffs"], json::array({kept["goal_diff"]})) << report.dump();
+  EXPECT_EQ(report["arms"][1].value("n", -1), 0) << report.dump();
   EXPECT_EQ(manager->call("GET", "/api/v1/matches?status=running").second.value("total", -1), 0);
   auto [again_status, again] = manager->call("POST", experiment_target(experiment, "/stop"));
   EXPECT_EQ(again_status, 409) << again.dump();
@@ -375,6 +432,16 @@ TEST(ExperimentTest, FaultsInjectATaskAndKillTheStudiedTeamsRobots) {
   EXPECT_EQ(report["by_kills"][0].value("k", -1), 1);
   EXPECT_EQ(report["by_kills"][0].value("n", 0), 2);
   EXPECT_EQ(report["by_kills"][0]["task_completion"], outcomes["task_completion"]);
+  // The CSV of a game with kills (a JSON list of delays in a field) parses
+  // to the header's fields, one kill a row.
+  std::istringstream csv(manager->text(experiment_target(experiment, "/report.csv")));
+  std::string header;
+  std::getline(csv, header);
+  int rows = 0;
+  for (std::string line; std::getline(csv, line); ++rows) {
+    EXPECT_EQ(csv_field_count(line), csv_field_count(header)) << line;
+  }
+  EXPECT_EQ(rows, 2);
 }
 
 TEST(ExperimentTest, TheSamePlanWithFaultsPlaysTheSameGameTwice) {
@@ -410,6 +477,12 @@ TEST(ExperimentTest, TheSamePlanWithFaultsPlaysTheSameGameTwice) {
   }
   EXPECT_EQ(games[0].value("seed", 0), games[1].value("seed", 0));
   EXPECT_EQ(games[0]["kills"][0].value("robot", ""), games[1]["kills"][0].value("robot", ""));
+  // The same game both times, as its record tells it (issue 14): the
+  // messages, bids and awards come from the robots' telemetry, all of it.
+  for (const char* field : {"studied_score", "opponent_score", "cycles", "messages", "auction",
+                            "tasks", "kills"}) {
+    EXPECT_EQ(games[0][field], games[1][field]) << field;
+  }
 }
 
 }  // namespace

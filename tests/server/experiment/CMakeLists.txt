@@ -14,10 +14,12 @@ hamr_add_test(server_experiment_stats_test
   DEPS hamr::server_experiment_stats)
 
 # Experiment plans (ready-made plans, overrides, derived seeds, faults, field
-# errors) and the possession tally of a game.
+# errors, the default parallel), the possession tally of a game, the
+# record's repair at a manager's start and a schema-0003 experiment upgraded.
+find_package(SQLiteCpp REQUIRED)
 hamr_add_test(server_experiment_plan_test
-  SOURCES plan_test.cpp possession_test.cpp
-  DEPS hamr::server_experiment)
+  SOURCES experiment_store_test.cpp plan_test.cpp possession_test.cpp
+  DEPS hamr::server_experiment SQLiteCpp)
 
 # The report as an HTML page (one histogram per arm, escaped plan texts, no
 # external resource) and its per-k summary of the arms that kill robots.
@@ -28,7 +30,6 @@ hamr_add_test(server_experiment_report_html_test
 # Shards and bundles (docs/bundles.md): every game in exactly one shard,
 # plan digests and manifests; imports equal to the local run's report,
 # idempotent, and refusing bundles of another plan or schema version.
-find_package(SQLiteCpp REQUIRED)
 hamr_add_test(server_experiment_bundle_test
   SOURCES shard_test.cpp bundle_import_test.cpp
   DEPS hamr::server_experiment SQLiteCpp)

@@ -61,6 +61,35 @@ TEST(KillSummaryTest, PoolsTheArmsOfOneArchitectureAndKAndOrdersByK) {
   EXPECT_EQ(k1["kills_not_reawarded"], 1);
   EXPECT_DOUBLE_EQ(rows[0]["median_reaward_cycles"].get<double>(), 20.0);
   EXPECT_DOUBLE_EQ(rows[0]["task_completion"].get<double>(), 0.5);
+  // No arm said how many messages it sent: none for the pool either.
+  EXPECT_TRUE(k1["studied_messages_per_game"].is_null()) << k1.dump();
+}
+
+// The messages per k: the studied team's per-game means of the pooled arms,
+// weighted by their finished games.
+TEST(KillSummaryTest, PoolsTheStudiedTeamsMessagesPerGame) {
+  const json plan = {{"studied", "Studied"},
+                     {"arms", {killing_arm("hamr-k2", "hamr", 2),
+                               killing_arm("hamr-k2-right", "hamr", 2, false),
+                               killing_arm("hamr-k3", "hamr", 3)}}};
+  json left = report_arm({1, 2, 3}, 0, 0, json::array(), 0);
+  left["outcomes"]["studied_messages_per_game"] = {{"sent", 100.0}, {"heard", 300.0}, {"blocked", 10.0}};
+  json right = report_arm({0}, 0, 0, json::array(), 0);
+  right["outcomes"]["studied_messages_per_game"] = {{"sent", 200.0}, {"heard", 100.0}, {"blocked", 30.0}};
+  json none = report_arm(json::array(), 0, 0, json::array(), 0);
+  none["outcomes"]["studied_messages_per_game"] = {{"sent", nullptr}, {"heard", nullptr}, {"blocked", nullptr}};
+  const json rows = kill_summary(plan, json::array({left, right, none}));
+  ASSERT_EQ(rows.size(), 2U) << rows.dump();
+  const json& k2 = rows[0]["studied_messages_per_game"];
+  EXPECT_DOUBLE_EQ(k2["sent"].get<double>(), (3 * 100.0 + 200.0) / 4);
+  EXPECT_DOUBLE_EQ(k2["heard"].get<double>(), (3 * 300.0 + 100.0) / 4);
+  EXPECT_DOUBLE_EQ(k2["blocked"].get<double>(), (3 * 10.0 + 30.0) / 4);
+  // An arm without finished games has no messages to pool.
+  EXPECT_TRUE(rows[1]["studied_messages_per_game"].is_null()) << rows.dump();
+  const json report = {{"experiment", {{"plan", plan}}}, {"arms", json::array({left, right, none})},
+                       {"by_kills", rows}};
+  EXPECT_NE(report_html(report).find("<td>125 / 250 / 15</td></tr>"), std::string::npos)
+      << report_html(report);
 }
 
 TEST(KillSummaryTest, IsEmptyWithoutKillsAndThePageThenHasNoRobustnessTable) {

@@ -208,6 +208,61 @@ TEST(PlanTest, BadFaultsAreRefusedWithEveryFieldError) {
   EXPECT_EQ(fields(oversized.error()), std::vector<std::string>{"arms[0].faults.kill"});
 }
 
+// The issue's own example: thesis-ch5 with games and half_time for every
+// arm, parallel and seed.
+TEST(PlanTest, TheThesisPlanTakesTheIssuesOverrides) {
+  auto plan = parse_experiment_request(
+      json::parse(R"({"plan":"thesis-ch5","games":30,"half_time":300,"parallel":2,"seed":7})"), 1,
+      1);
+  ASSERT_TRUE(plan) << plan.error().to_json().dump();
+  EXPECT_EQ(plan->parallel, 2);
+  EXPECT_EQ(plan->seed, 7U);
+  for (const auto& arm : plan->arms) {
+    EXPECT_EQ(arm.games, 30) << arm.name;
+    EXPECT_EQ(arm.config.half_time, 300) << arm.name;
+  }
+}
+
+// Plans are data: every ready-made plan is a document that parses, and the
+// normalised document the API returns reads back to the same plan.
+TEST(PlanTest, EveryReadyMadePlanIsADocumentThatReadsBack) {
+  for (const auto& name : ready_made_plan_names()) {
+    const auto document = ready_made_plan(name);
+    ASSERT_TRUE(document) << name;
+    auto plan = parse_plan_document(*document, "", 3, 1);
+    ASSERT_TRUE(plan) << name << ": " << plan.error().to_json().dump();
+    EXPECT_EQ(plan->name, name);
+    auto again = parse_plan_document(plan_to_json(*plan), "plan", 1, 1);
+    ASSERT_TRUE(again) << name << ": " << again.error().to_json().dump();
+    EXPECT_EQ(plan_to_json(*again), plan_to_json(*plan)) << name;
+  }
+  EXPECT_FALSE(ready_made_plan("nope"));
+}
+
+// Roles chosen: an arm's listed robots are the ones killed, in every game.
+TEST(PlanTest, ListedKillTargetsAreKilledInEveryGame) {
+  json arm = small_arm("a", 2);
+  arm["faults"] = {{"kill", {{"cycle", 40}, {"count", 2}, {"robots", json::array({3, 2})}}}};
+  auto plan = parse_plan_document(
+      json{{"name", "x"}, {"studied", "HAMR"}, {"arms", json::array({arm})}}, "", 1, 1);
+  ASSERT_TRUE(plan) << plan.error().to_json().dump();
+  for (const auto& game : plan_games(*plan)) {
+    EXPECT_EQ(kill_targets(*plan, game), (std::vector<int>{3, 2}));
+  }
+}
+
+// A plan without `parallel` runs half the machine's cores at a time (a game
+// keeps two busy), at least one and at most the largest parallel allowed.
+TEST(PlanTest, TheDefaultParallelIsHalfTheCoresWithinItsRange) {
+  EXPECT_EQ(default_parallel(0), 1);  // hardware_concurrency() unknown
+  EXPECT_EQ(default_parallel(1), 1);
+  EXPECT_EQ(default_parallel(2), 1);
+  EXPECT_EQ(default_parallel(3), 1);
+  EXPECT_EQ(default_parallel(8), 4);
+  EXPECT_EQ(default_parallel(32), kMaxParallel);
+  EXPECT_EQ(default_parallel(128), kMaxParallel);
+}
+
 // Issue 12: an arm may name a team of the teams file; the plan keeps its
 // spec inline, and a task cannot be a fault of an external studied team.
 TEST(PlanTest, AnArmMayNameATeamOfTheTeamsFile) {

@@ -122,6 +122,19 @@ TEST(ReportHtmlTest, IsSelfContainedWithTheStatisticsTables) {
   EXPECT_NE(html.find("<td>-3.380</td><td>0.0007</td><td>yes</td>"), std::string::npos);
 }
 
+// Holm adjusts Mann-Whitney's exact p where there is one (no ties): the
+// page shows that p beside it, else the normal approximation's.
+TEST(ReportHtmlTest, ShowsTheMannWhitneyPThatHolmAdjusted) {
+  json report = two_arm_report();
+  EXPECT_NE(report_html(report).find("<td>1.500</td><td>0.1000</td><td>0.1000</td>"),
+            std::string::npos)
+      << report_html(report);
+  report["comparisons"][0]["mann_whitney"] = {
+      {"u", 1.5}, {"p", 0.1}, {"p_exact", 0.0625}, {"p_holm", 0.0625}};
+  const std::string html = report_html(report);
+  EXPECT_NE(html.find("<td>1.500</td><td>0.0625</td><td>0.0625</td>"), std::string::npos) << html;
+}
+
 TEST(ReportHtmlTest, AnExperimentWithoutFinishedGamesHasEmptyHistograms) {
   json report = two_arm_report();
   for (auto& arm : report["arms"]) {
