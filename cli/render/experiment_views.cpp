@@ -57,6 +57,37 @@ std::string yes_no(const nlohmann::json& value, const char* yes, const char* no)
   return value.is_boolean() ? (value.get<bool>() ? yes : no) : "-";
 }
 
+// The report's `by_kills` (robustness plans) as a table with its legend;
+// empty when no arm kills.
+std::string kills_table(const nlohmann::json& rows) {
+  if (!rows.is_array() || rows.empty()) {
+    return "";
+  }
+  Table table({"ARCH", "K", "ARMS", "N", "MEAN", "TASKS DONE", "RE-AWARD", "NOT RE-AWARDED",
+               "SENT", "HEARD", "BLOCKED"});
+  for (const std::size_t column : {1U, 3U, 4U, 5U, 6U, 7U, 8U, 9U, 10U}) {
+    table.align_right(column);
+  }
+  for (const auto& row : rows) {
+    std::string arms;
+    for (const auto& arm : member(row, "arms")) {
+      arms += (arms.empty() ? "" : ",") + (arm.is_string() ? arm.get<std::string>() : "-");
+    }
+    const auto& messages = member(row, "studied_messages_per_game");
+    table.add_row({field(row, "architecture"), field(row, "k"), arms.empty() ? "-" : arms,
+                   field(row, "n"), decimal(member(row, "mean_goal_diff")),
+                   decimal(member(row, "task_completion")),
+                   decimal(member(row, "median_reaward_cycles"), 1),
+                   field(row, "kills_not_reawarded"), decimal(member(messages, "sent"), 0),
+                   decimal(member(messages, "heard"), 0), decimal(member(messages, "blocked"), 0)});
+  }
+  return "\n" + table.render() +
+         "K: robots of the studied team killed (arms pooled per architecture and k); MEAN: goal "
+         "differential; TASKS DONE: share of the injected tasks completed; RE-AWARD: median "
+         "cycles from a holder's death to the re-award; SENT, HEARD, BLOCKED: the studied team's "
+         "messages a game.\n";
+}
+
 std::string arm_count(const nlohmann::json& experiment) {
   const auto& arms = member(member(experiment, "plan"), "arms");
   const std::size_t n = arms.is_array() ? arms.size() : 0;
@@ -260,6 +291,7 @@ std::string experiment_report(const nlohmann::json& report) {
                       "section 5.2.3 (Trilearn base team).\n"
                     : "T.: no arm reproduces a configuration of the thesis' Table 5.2.\n";
   out += "NORMAL: the chi2 of eq. 5.1 does not reject normality (threshold 5).\n";
+  out += kills_table(member(report, "by_kills"));
 
   const auto& comparisons = member(report, "comparisons");
   if (!comparisons.is_array() || comparisons.empty()) {
@@ -283,7 +315,11 @@ std::string experiment_report(const nlohmann::json& report) {
     table.add_row({first, second, decimal(member(z, "z")), yes_no(member(z, "significant"), "yes", "no"),
                    thesis ? decimal(*thesis) : "-", decimal(member(welch, "t")),
                    p_value(member(welch, "p")), p_value(member(welch, "p_holm")),
-                   decimal(member(mann_whitney, "u"), 1), p_value(member(mann_whitney, "p")),
+                   decimal(member(mann_whitney, "u"), 1),
+                   // The p Holm adjusted: the exact one where there is one.
+                   p_value(member(mann_whitney, "p_exact").is_number()
+                               ? member(mann_whitney, "p_exact")
+                               : member(mann_whitney, "p")),
                    p_value(member(mann_whitney, "p_holm")), decimal(member(comparison, "cohens_d"))});
   }
   out += '\n';

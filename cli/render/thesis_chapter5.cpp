@@ -32,6 +32,13 @@ bool full_team(const nlohmann::json& team) {
   return players == team.end() || !players->is_number_integer() || players->get<int>() == 11;
 }
 
+// The thesis' games had no faults: an arm that injects a task or kills
+// robots (the robustness plan's) plays another game.
+bool has_faults(const nlohmann::json& arm) {
+  const auto faults = arm.find("faults");
+  return faults != arm.end() && faults->is_object() && !faults->empty();
+}
+
 }  // namespace
 
 const std::vector<ThesisArm>& thesis_arms() {
@@ -51,7 +58,7 @@ const std::vector<ThesisArm>& thesis_arms() {
 }
 
 std::optional<ThesisArm> thesis_arm_for(const nlohmann::json& arm, const std::string& studied) {
-  if (!arm.is_object()) {
+  if (!arm.is_object() || has_faults(arm)) {
     return std::nullopt;
   }
   const auto* ours = team_of(arm, true, studied);

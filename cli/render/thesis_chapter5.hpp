@@ -28,7 +28,8 @@ struct ThesisArm {
 // The thesis row an experiment arm reproduces, if any: the studied team is
 // `hamr` and its opponent `lma` with an explicit `options.comm_layers` set
 // equal to a row's, or `reactive` (section 5.2.3), both teams of 11 robots
-// (the thesis' games; the half time may differ). `arm` is a plan arm as
+// (the thesis' games; the half time may differ), and no faults (a task
+// injected or robots killed: the thesis had none). `arm` is a plan arm as
 // the experiment object gives it (left, right team specs); `studied` the
 // studied team's name.
 [[nodiscard]] std::optional<ThesisArm> thesis_arm_for(const nlohmann::json& arm,

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include "cli/render/thesis_chapter5.hpp"
 
 namespace hamr::cli::render {
@@ -82,6 +86,19 @@ TEST(ThesisChapter5, OtherArmsHaveNoThesisRow) {
   full["left"]["players"] = 11;
   EXPECT_TRUE(thesis_arm_for(full, "HAMR").has_value());
   EXPECT_EQ(thesis_arms().size(), 8U);
+  // Not the thesis' game either: the robustness plan's arms, HAMR against
+  // the reactive team with a task injected and robots killed (k = 0 too).
+  json robustness = {{"left", {{"name", "Studied"}, {"architecture", "hamr"}}},
+                     {"right", {{"name", "Reactive"}, {"architecture", "reactive"}}}};
+  ASSERT_TRUE(thesis_arm_for(robustness, "Studied").has_value());
+  robustness["faults"] = {{"task", {{"cycle", 900}, {"kind", "mark"}, {"params", {{"unum", 9}}}}},
+                          {"kill", {{"cycle", 1000}, {"count", 0}}}};
+  EXPECT_FALSE(thesis_arm_for(robustness, "Studied").has_value());
+  robustness["faults"] = {{"kill", {{"cycle", 1000}, {"count", 2}}}};
+  EXPECT_FALSE(thesis_arm_for(robustness, "Studied").has_value());
+  json with_lma_faults = lma_arm("x", {"controller"});
+  with_lma_faults["faults"] = {{"kill", {{"cycle", 10}, {"count", 1}}}};
+  EXPECT_FALSE(thesis_arm_for(with_lma_faults, "HAMR").has_value());
 }
 
 TEST(ThesisChapter5, Table56HasEveryPairInOrder) {
@@ -114,6 +131,65 @@ TEST(ExperimentViews, ReportTableShowsOursBesideTheThesis) {
   EXPECT_NE(text.find("lma-all  lma-cont+seq  6.52  yes  5.22     5.31  <0.0001  0.0123  747.0  <0.0001  "
                       "<0.0001     1.37"), std::string::npos) << text;
   EXPECT_NE(text.find("T.: the thesis' Table 5.2"), std::string::npos) << text;
+}
+
+// The words of the line of `text` that starts with `prefix`; empty when none.
+std::vector<std::string> words_of_line(const std::string& text, const std::string& prefix) {
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind(prefix, 0) == 0) {
+      std::istringstream words(line);
+      std::vector<std::string> out;
+      for (std::string word; words >> word;) {
+        out.push_back(word);
+      }
+      return out;
+    }
+  }
+  return {};
+}
+
+// A robustness report: its `by_kills` per architecture and k, messages too.
+TEST(ExperimentViews, ReportTableShowsTheRobustnessPerK) {
+  json report = two_arm_report();
+  EXPECT_EQ(experiment_report(report).find("ARCH"), std::string::npos);
+  report["by_kills"] = json::array(
+      {{{"architecture", "hamr"}, {"k", 2}, {"arms", {"hamr-k2", "hamr-k2b"}}, {"n", 30},
+        {"mean_goal_diff", 5.733}, {"task_completion", 1.0}, {"median_reaward_cycles", 134.0},
+        {"kills_not_reawarded", 0},
+        {"studied_messages_per_game", {{"sent", 25433.2}, {"heard", 40000.0}, {"blocked", 18849.0}}}},
+       {{"architecture", "lma"}, {"k", 0}, {"arms", {"lma-k0"}}, {"n", 0},
+        {"mean_goal_diff", nullptr}, {"task_completion", nullptr},
+        {"median_reaward_cycles", nullptr}, {"kills_not_reawarded", 0},
+        {"studied_messages_per_game", nullptr}}});
+  const std::string text = experiment_report(report);
+  EXPECT_EQ(words_of_line(text, "ARCH"),
+            (std::vector<std::string>{"ARCH", "K", "ARMS", "N", "MEAN", "TASKS", "DONE",
+                                      "RE-AWARD", "NOT", "RE-AWARDED", "SENT", "HEARD",
+                                      "BLOCKED"}))
+      << text;
+  EXPECT_EQ(words_of_line(text, "hamr "),
+            (std::vector<std::string>{"hamr", "2", "hamr-k2,hamr-k2b", "30", "5.73", "1.00",
+                                      "134.0", "0", "25433", "40000", "18849"}))
+      << text;
+  EXPECT_EQ(words_of_line(text, "lma "),
+            (std::vector<std::string>{"lma", "0", "lma-k0", "0", "-", "-", "-", "0", "-", "-",
+                                      "-"}))
+      << text;
+  EXPECT_NE(text.find("K: robots of the studied team killed"), std::string::npos) << text;
+  // The comparisons still follow.
+  EXPECT_NE(text.find("FIRST"), std::string::npos) << text;
+}
+
+// Without ties Holm adjusts Mann-Whitney's exact p: the table shows that p
+// beside it, not the normal approximation.
+TEST(ExperimentViews, ReportTableShowsTheMannWhitneyPHolmAdjusted) {
+  json report = two_arm_report();
+  report["comparisons"][0]["mann_whitney"] = {
+      {"u", 3}, {"p", 0.0358}, {"p_exact", 0.0303}, {"ties", false}, {"p_holm", 0.0303}};
+  const std::string text = experiment_report(report);
+  EXPECT_NE(text.find("0.0303  0.0303"), std::string::npos) << text;
+  EXPECT_EQ(text.find("0.0358"), std::string::npos) << text;
 }
 
 TEST(ExperimentViews, ReportWithoutThesisArmsSaysSoAndHasNoComparisons) {
