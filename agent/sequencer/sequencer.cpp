@@ -4,6 +4,7 @@
 #include "agent/controller/behaviors/situation.hpp"
 #include "rcss/geometry/field.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <set>
@@ -37,6 +38,29 @@ constexpr double kPlayBias = 1.2;
 constexpr double kLongKickMinWidth = 15.0;
 constexpr double kLongKickEndSpeed = 0.5;
 constexpr double kLongKickUtility = 0.85;
+
+// With the ball ours the formation's forwards (base x ≥ kForwardBaseX) run
+// ahead of it, up to the offside line, and its midfielders (base x ≥
+// kMidfieldBaseX) come up close behind it: the formation's 0.5·ball.x shift
+// alone left the forwards level with or behind a ball at x > 10, with no
+// forward pass to play (HAMR never got the ball beyond x = 25 against HELIOS
+// base, issue 15).
+constexpr double kForwardBaseX = -5.0;
+constexpr double kMidfieldBaseX = -25.0;
+constexpr double kForwardLead = 10.0;
+constexpr double kMidfieldBehind = 6.0;
+
+// The attacking x of a home: `shifted` (the formation's), pushed up by the
+// role its `base_x` gives, never beyond offside_line − 1.
+double attacking_x(double base_x, double shifted, double ball_x, double offside_line) {
+  double wanted = shifted;
+  if (base_x >= kForwardBaseX) {
+    wanted = ball_x + kForwardLead;
+  } else if (base_x >= kMidfieldBaseX) {
+    wanted = ball_x - kMidfieldBehind;
+  }
+  return std::max(shifted, std::min(wanted, offside_line - 1.0));
+}
 
 const std::set<std::string, std::less<>>& movement_names() {
   static const std::set<std::string, std::less<>> kNames = {
@@ -118,6 +142,10 @@ Eigen::Vector2d Sequencer::home(const State& state, int unum) const {
   if (play_ && play_->type == PlayType::Trap && unum >= 2 && unum <= 5) {
     at.x() = std::min(at.x() + kTrapStepUp, std::max(ball.x(), at.x()));
   }
+  if (play_ && (play_->type == PlayType::Drive || play_->type == PlayType::Scoring)) {
+    at.x() = attacking_x(Formation::of(kind).base(unum).x(), at.x(), ball.x(),
+                         beh::offside_line(state));
+  }
   return at;
 }
 
@@ -186,6 +214,7 @@ void Sequencer::add_with_ball(const State& state, bool set_play) {
   add(outplay_, driving);
   add(close_to_body_);
   add(freeze_ball_);
+  add(hold_ball_);
   if (std::fabs(state.self_body_deg) > 90.0) {
     turn_with_ball_.set_direction(0.0);
     add(turn_with_ball_);

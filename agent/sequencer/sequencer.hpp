@@ -111,7 +111,9 @@ class Sequencer {
   controller::Vote run_play(const controller::State& state);
 
   // The home position of `unum` in the current play's formation for
-  // `state`'s ball and offside line (the kickoff formation without a play).
+  // `state`'s ball and offside line (the kickoff formation without a play);
+  // in DRIVE and SCORING the forwards run up to 10 m ahead of the ball and
+  // the midfielders to 6 m behind it, never past offside_line − 1.
   [[nodiscard]] Eigen::Vector2d home(const controller::State& state, int unum) const;
   // Our goal kick or the goalie's free kick: the team-mate the taker kicks
   // long to (of the homes at least 15 m out on the ball's side, the

@@ -2,9 +2,9 @@
 
 namespace hamr::agent::controller::behaviors {
 
-std::optional<Eigen::Vector2d> DirectPass::receive_point(const State& /*state*/,
-                                                         const Eigen::Vector2d& mate) const {
-  return mate;
+std::vector<Eigen::Vector2d> DirectPass::receive_points(const State& /*state*/,
+                                                        const Eigen::Vector2d& mate) const {
+  return {mate};
 }
 
 }  // namespace hamr::agent::controller::behaviors

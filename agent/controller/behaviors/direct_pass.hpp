@@ -11,7 +11,7 @@ class DirectPass final : public Pass {
   DirectPass(std::string name, const BodyModel& model) : Pass(std::move(name), model, 0.3, 1.0) {}
 
  protected:
-  [[nodiscard]] std::optional<Eigen::Vector2d> receive_point(
+  [[nodiscard]] std::vector<Eigen::Vector2d> receive_points(
       const State& state, const Eigen::Vector2d& mate) const override;
 };
 

@@ -7,15 +7,15 @@
 
 namespace hamr::agent::controller::behaviors {
 
-std::optional<Eigen::Vector2d> ThroughPass::receive_point(const State& state,
-                                                          const Eigen::Vector2d& mate) const {
+std::vector<Eigen::Vector2d> ThroughPass::receive_points(const State& state,
+                                                         const Eigen::Vector2d& mate) const {
   const double line = offside_line(state);
   if (line - mate.x() > 10.0) {
-    return std::nullopt;
+    return {};
   }
   const double x =
       std::min(std::max(line + 5.0, mate.x() + 6.0), rcss::geometry::kPitchHalfLength - 3.0);
-  return Eigen::Vector2d(x, mate.y());
+  return {Eigen::Vector2d(x, mate.y())};
 }
 
 }  // namespace hamr::agent::controller::behaviors

@@ -14,7 +14,7 @@ class ThroughPass final : public Pass {
   ThroughPass(std::string name, const BodyModel& model) : Pass(std::move(name), model, 0.25, 0.5) {}
 
  protected:
-  [[nodiscard]] std::optional<Eigen::Vector2d> receive_point(
+  [[nodiscard]] std::vector<Eigen::Vector2d> receive_points(
       const State& state, const Eigen::Vector2d& mate) const override;
 };
 

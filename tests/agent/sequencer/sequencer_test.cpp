@@ -76,11 +76,36 @@ TEST(SequencerTest, WithTheBallTheKickingBehaviorsCompete) {
   EXPECT_EQ(sequencer.candidate_names(),
             with_always({"kick_to", "direct_pass", "leading_pass", "through_pass", "clear_ball",
                          "dribble", "outplay_opponent", "kick_ball_close_to_body",
-                         "freeze_ball"}));
+                         "freeze_ball", "hold_ball"}));
   // Drive favours carrying the ball: the open dribble (0.7 × 1.2) wins.
   const auto* winner = sequencer.root().last_arbitration().source(controller::Channel::Body);
   ASSERT_NE(winner, nullptr);
   EXPECT_EQ(winner->name(), "dribble");
+}
+
+TEST(SequencerTest, WithTheBallOursTheForwardsRunAheadOfItAndTheMidfieldFollows) {
+  Sequencer sequencer(default_model());
+  sequencer.set_play(make_play(PlayType::Drive, FormationKind::F433));
+  // The ball at x = 20, their second-deepest player (the offside line) at 35.
+  State state = open_state({0, 0}, {20, 0}, Possession::Us);
+  put_opponent(state, 1, {50, 0});
+  put_opponent(state, 2, {35, 5});
+  // 4-3-3's centre forward (7, 0) and winger (5, −20): 10 m ahead of the
+  // ball, where the formation's shift alone puts them at 17 and 15.
+  EXPECT_NEAR(sequencer.home(state, 10).x(), 30.0, 1e-12);
+  EXPECT_NEAR(sequencer.home(state, 9).x(), 30.0, 1e-12);
+  EXPECT_NEAR(sequencer.home(state, 9).y(), -20.0, 1e-12);
+  // The centre midfielder (−20, 0) 6 m behind the ball, not 30; the back
+  // line keeps the formation's place.
+  EXPECT_NEAR(sequencer.home(state, 7).x(), 14.0, 1e-12);
+  EXPECT_NEAR(sequencer.home(state, 3).x(), -28.0, 1e-12);
+  // Never past the offside line: with it at 25 the forwards stop at 24.
+  put_opponent(state, 2, {25, 5});
+  EXPECT_NEAR(sequencer.home(state, 10).x(), 24.0, 1e-12);
+  // Without the ball the formation's shift alone.
+  sequencer.set_play(make_play(PlayType::ReclaimBall, FormationKind::F433));
+  EXPECT_NEAR(sequencer.home(state, 10).x(), 17.0, 1e-12);
+  EXPECT_NEAR(sequencer.home(state, 7).x(), -10.0, 1e-12);
 }
 
 TEST(SequencerTest, DefendingWithoutBeingFastest) {

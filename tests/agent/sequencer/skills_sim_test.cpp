@@ -1,6 +1,9 @@
+#include "agent/controller/behaviors/direct_pass.hpp"
 #include "agent/controller/behaviors/dribble.hpp"
+#include "agent/controller/behaviors/hold_ball.hpp"
 #include "agent/controller/behaviors/intercept.hpp"
 #include "agent/controller/behaviors/kick_planner.hpp"
+#include "agent/controller/behaviors/kick_to.hpp"
 #include "agent/controller/behaviors/tackle.hpp"
 
 #include <gtest/gtest.h>
@@ -224,6 +227,109 @@ TEST(SkillsSimTest, ADribbleKickIsOursAgainWhenTheRacePredicted) {
     ASSERT_TRUE(back) << opponent.transpose();
     EXPECT_NEAR(*back, plan->cycles, 1) << opponent.transpose();
   }
+}
+
+// Who of a pass's receiver (left 9) and an opponent (right 5), both running
+// Intercept every cycle after the kick, has the ball kickable first, and
+// after how many cycles: {true = receiver, cycles}, a tie the opponent's;
+// nothing within 30.
+std::optional<std::pair<bool, int>> pass_race(sim::physics::Simulator& sim,
+                                              sim::world::World& world,
+                                              const beh::BodyModel& model) {
+  auto& mate = world.player(rcss::Side::Left, 9);
+  auto& them = world.player(rcss::Side::Right, 5);
+  beh::Intercept mate_intercept("intercept", model);
+  beh::Intercept their_intercept("intercept", model);
+  for (int cycle = 1; cycle <= 30; ++cycle) {
+    // Positions and bodies in the global frame: Intercept needs only a
+    // consistent one, so the right-side opponent's true state serves.
+    const auto mate_state = true_state(world, mate);
+    const auto their_state = true_state(world, them);
+    // Both at once is his (the race calls a tie contested).
+    if (model.kickable(their_state)) {
+      return std::pair{false, cycle};
+    }
+    if (model.kickable(mate_state)) {
+      return std::pair{true, cycle};
+    }
+    execute(sim, mate, mate_intercept.gen_action(mate_state));
+    execute(sim, them, their_intercept.gen_action(their_state));
+    sim.step();
+  }
+  return std::nullopt;
+}
+
+TEST(SkillsSimTest, AFasterPassBeatsTheOpponentASlowOneLosesTo) {
+  // We (7) pass 15 m to 9; an opponent 5 m off the middle of the lane runs
+  // for the ball. The pass the race chose (arriving at 1.6, first speed
+  // 2.5) is 9's by the cycle the race promised, before the opponent's; the
+  // slower pass of before (arriving at 1.0) is not 9's: the opponent has it
+  // kickable by then.
+  for (const bool chosen : {true, false}) {
+    auto world = make_test_world(noiseless_params());
+    RecordingListener listener;
+    sim::physics::Simulator sim(world, listener);
+    auto& me = place(world, rcss::Side::Left, 7, {0.0, 0.0}, 0.0);
+    place(world, rcss::Side::Left, 9, {15.5, 0.0}, geo::kPi);
+    // Facing where he would meet the slow ball (the race charges him no
+    // turn: his body is not in our estimate).
+    place(world, rcss::Side::Right, 5, {9.0, 5.0}, geo::deg_to_rad(-80.0));
+    // Their goalie and a defender far off, who set the offside line at 30.
+    place(world, rcss::Side::Right, 1, {50.0, 0.0}, geo::kPi);
+    place(world, rcss::Side::Right, 2, {30.0, -20.0}, geo::kPi);
+    world.play_mode = rcss::PlayMode::PlayOn;
+    world.ball.pos = {0.5, 0.0};
+    const auto model = model_for(world);
+    beh::DirectPass pass("direct_pass", model);
+    const auto state = true_state(world, me);
+    const auto choice = pass.choose(state);
+    ASSERT_TRUE(choice);
+    ASSERT_EQ(choice->receiver, 9);
+    EXPECT_NEAR(choice->end_speed, 1.6, 1e-12);
+    const auto vote = chosen ? pass.gen_action(state)
+                             : beh::kick_vote(model, state, choice->point, 1.0, 0.5);
+    execute(sim, me, vote);
+    sim.step();
+    const auto winner = pass_race(sim, world, model);
+    ASSERT_TRUE(winner) << chosen;
+    EXPECT_EQ(winner->first, chosen);
+    if (chosen) {
+      EXPECT_NEAR(winner->second, choice->received, 1);
+    }
+  }
+}
+
+TEST(SkillsSimTest, HoldBallKeepsTheBallOutOfAPressersReach) {
+  // An opponent 1.6 m ahead runs Intercept at our ball every cycle while we
+  // hold it: after each hold kick the ball is where HoldBall aimed it,
+  // within our kickable area and outside his, for as long as it finds a
+  // spot (the first two cycles; then he is too close for any).
+  auto world = make_test_world(noiseless_params());
+  RecordingListener listener;
+  sim::physics::Simulator sim(world, listener);
+  auto& me = place(world, rcss::Side::Left, 7, {0.0, 0.0}, 0.0);
+  auto& them = place(world, rcss::Side::Right, 5, {2.1, 0.0}, geo::kPi);
+  world.play_mode = rcss::PlayMode::PlayOn;
+  world.ball.pos = {0.5, 0.0};
+  const auto model = model_for(world);
+  beh::HoldBall hold("hold_ball", model);
+  beh::Intercept intercept("intercept", model);
+  int held = 0;
+  for (int cycle = 0; cycle < 10; ++cycle) {
+    const auto state = true_state(world, me);
+    const auto keep = hold.keep_spot(state);
+    if (!keep) {
+      break;
+    }
+    execute(sim, me, hold.gen_action(state));
+    execute(sim, them, intercept.gen_action(true_state(world, them)));
+    sim.step();
+    EXPECT_NEAR((world.ball.pos - keep->spot).norm(), 0.0, 1e-6) << cycle;
+    EXPECT_LE((world.ball.pos - me.pos).norm(), model.kickable_area()) << cycle;
+    EXPECT_GT((world.ball.pos - them.pos).norm(), model.kickable_area()) << cycle;
+    ++held;
+  }
+  EXPECT_GE(held, 2);
 }
 
 }  // namespace

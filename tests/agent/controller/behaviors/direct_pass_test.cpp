@@ -70,5 +70,28 @@ TEST(DirectPassTest, AnOpponentWhoGetsThereFirstCutsTheRating) {
   EXPECT_NEAR(choice->utility, 0.3 + 0.25 * 3.0 / 4.0 + 0.25 * 25.0 / 30.0, 1e-12);
 }
 
+TEST(DirectPassTest, PlaysFasterWhenTheSlowBallWouldBeIntercepted) {
+  const BodyModel model = default_model();
+  DirectPass pass("direct_pass", model);
+  State state = pass_state();
+  put_teammate(state, 9, {15.5, 0});
+  // 5 m off the middle of the lane: at first speed 1.9 (arriving at 1.0)
+  // the ball passes x = 9 in its 6th cycle, when he has run the 3.9 m to
+  // within his reach of it; at 2.5 (arriving at 1.6) it is past him first.
+  put_opponent(state, 5, {9, 5});
+  const auto choice = pass.choose(state);
+  ASSERT_TRUE(choice);
+  EXPECT_EQ(choice->receiver, 9);
+  EXPECT_NEAR(choice->end_speed, 1.6, 1e-12);
+  EXPECT_GT(choice->utility, 0.3 + 0.25 * 25.0 / 30.0);
+  EXPECT_NEAR(body_as<cmd::Kick>(pass.gen_action(state)).power, 2.5 / kRateAhead, 1e-9);
+  // Faster still (2.2 at the feet) needs more than the 3.0 a ball may have:
+  // right beside the lane nothing gets past him, the pass stays contested.
+  put_opponent(state, 5, {9, 1.5});
+  const auto cut = pass.choose(state);
+  ASSERT_TRUE(cut);
+  EXPECT_NEAR(cut->utility, 0.3 * (0.3 + 0.25 * 25.0 / 30.0), 1e-12);
+}
+
 }  // namespace
 }  // namespace hamr::agent::controller::behaviors

@@ -29,11 +29,14 @@ TEST(LeadingPassTest, PlaysAheadOfTheReceiver) {
   LeadingPass pass("leading_pass", model);
   State state = pass_state();
   put_teammate(state, 9, {15.5, 0});
+  // Of 3 m and 6 m ahead (their goal straight ahead: no third point), both
+  // safe, the 6 m lead gains more: 21 m forward, the full forward bonus.
   const auto choice = pass.choose(state);
   ASSERT_TRUE(choice);
-  EXPECT_NEAR(choice->point.x(), 18.5, 1e-12);
-  EXPECT_NEAR(choice->utility, 0.28 + 0.25 + 0.25 * 28.0 / 30.0, 1e-12);
-  EXPECT_NEAR(body_as<cmd::Kick>(pass.gen_action(state)).power, (18.0 * 0.06 + 0.8) / kRateAhead,
+  EXPECT_NEAR(choice->point.x(), 21.5, 1e-12);
+  EXPECT_NEAR(choice->end_speed, 0.8, 1e-12);
+  EXPECT_NEAR(choice->utility, 0.28 + 0.25 + 0.25, 1e-12);
+  EXPECT_NEAR(body_as<cmd::Kick>(pass.gen_action(state)).power, (21.0 * 0.06 + 0.8) / kRateAhead,
               1e-9);
 }
 
@@ -52,7 +55,9 @@ TEST(LeadingPassTest, RatedByWhoGetsToTheBallFirst) {
   put_opponent(state, 6, {10, 1});
   choice = pass.choose(state);
   ASSERT_TRUE(choice);
-  EXPECT_NEAR(choice->utility, 0.3 * (0.28 + 0.25 * 28.0 / 30.0), 1e-12);
+  // The opponent has every point first now: the one gaining most (6 m
+  // ahead, 21 m forward) keeps 0.3 of its rating.
+  EXPECT_NEAR(choice->utility, 0.3 * (0.28 + 0.25), 1e-12);
 }
 
 }  // namespace
