@@ -10,7 +10,8 @@
 // time) shows its progress, then for each arm the report's row (n, mean…),
 // the comparison between the arms, one SVG histogram per arm whose bars count
 // that arm's games, the robustness table of the arm that kills a robot, and
-// every game linked to its match page; report.csv downloads with its header
+// every game linked to its match page and each match (its page, history,
+// the matches list) back to its experiment; report.csv downloads with its header
 // and a row per game, report.html with its SVGs; a second, long experiment is
 // stopped from the page (the token dialog first) and the list shows both;
 // the list's start form shows the API's field errors next to its fields,
@@ -92,6 +93,10 @@ describe('console experiments pages', { concurrency: false }, () => {
     assert.equal(report.by_kills.length, 1);
     const kills = await page.locator('table.report-kills tr[data-architecture="hamr"][data-k="1"] td').allTextContents();
     assert.deepEqual(kills.slice(0, 3), ['1', 'arm-1', String(report.by_kills[0].n)]);
+    // ...with the studied team's messages a game, per k.
+    const said = report.by_kills[0].studied_messages_per_game;
+    assert.ok(said && said.sent > 0, JSON.stringify(report.by_kills[0]));
+    assert.equal(kills[7], ['sent', 'heard', 'blocked'].map((k) => said[k].toFixed(0)).join(' / '));
 
     const matches = done.games.map((g) => g.match).sort((a, b) => a - b);
     const linked = (await page.locator('table.games a[data-match]').evaluateAll((links) => links.map((a) => a.getAttribute('href'))))
@@ -111,6 +116,21 @@ describe('console experiments pages', { concurrency: false }, () => {
 
     await page.click(`table.games a[data-match="${matches[0]}"]`);
     await page.waitForFunction((id) => location.hash === `#/matches/${id}`, matches[0]);
+    // Each game's match links back to its experiment game: on its page, its
+    // history and the matches list.
+    const first = done.games.find((g) => g.match === matches[0]);
+    const back = await page.waitForSelector(`#match-experiment a[data-experiment="${small.id}"]`, { timeout: kWaitMs });
+    assert.equal(await back.getAttribute('href'), `#/experiments/${small.id}`);
+    assert.equal(await back.getAttribute('data-arm'), String(first.arm));
+    assert.equal(await back.getAttribute('data-game'), String(first.game));
+    await page.goto(`${base}#/matches/${matches[0]}/history`);
+    await page.waitForSelector(`p.final a[data-experiment="${small.id}"]`, { timeout: kWaitMs });
+    await page.goto(`${base}#/matches`);
+    for (const id of matches) {
+      await page.waitForSelector(`tr[data-match="${id}"] a[data-experiment="${small.id}"]`, { timeout: kWaitMs });
+    }
+    await page.click(`tr[data-match="${matches[0]}"] a[data-experiment="${small.id}"]`);
+    await page.waitForFunction((id) => location.hash === `#/experiments/${id}`, small.id);
   }));
 
   it('stops a running experiment from the page and lists both', step('stop', async () => {

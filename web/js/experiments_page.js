@@ -231,7 +231,7 @@ function comparisons_table(report) {
   }
   return table('Between arms (second vs first; z of eq. 5.3 with x = the second arm\'s mean, μ and σ the first\'s)',
     ['First', 'Second', 'z', 'x', 'μ', 'σ', 'z significant', 'Welch t', 'df', 'p', 'p (Holm)',
-      'Mann–Whitney U', 'p', 'p (Holm)', 'Cohen\'s d', 'Undefined because'],
+      'Mann–Whitney U', 'p (exact without ties)', 'p (Holm)', 'Cohen\'s d', 'Undefined because'],
     report.comparisons.map((c) => el('tr', { dataset: { first: c.first, second: c.second } },
       el('th', { scope: 'row' }, c.first),
       el('td', {}, c.second),
@@ -245,7 +245,7 @@ function comparisons_table(report) {
       el('td', { class: 'num' }, stats.p_value(c.welch?.p)),
       el('td', { class: 'num' }, stats.p_value(c.welch?.p_holm)),
       el('td', { class: 'num' }, stats.fixed(c.mann_whitney?.u, 1)),
-      el('td', { class: 'num' }, stats.p_value(c.mann_whitney?.p)),
+      el('td', { class: 'num' }, stats.p_value(c.mann_whitney?.p_exact ?? c.mann_whitney?.p)),
       el('td', { class: 'num' }, stats.p_value(c.mann_whitney?.p_holm)),
       el('td', { class: 'num' }, stats.fixed(c.cohens_d)),
       el('td', { class: 'why' }, undefined_note(c.errors)))),
@@ -261,7 +261,7 @@ function kills_table(report) {
   return table('Robustness: per k robots of the studied team killed (the arms pooled per architecture and k; ' +
     're-award delay from a holder\'s death to the re-award)',
   ['Architecture', 'k killed', 'Arms', 'n', 'Mean goal differential', 'Task completion',
-    'Median re-award delay (cycles)', 'Kills not re-awarded'],
+    'Median re-award delay (cycles)', 'Kills not re-awarded', 'Studied messages a game (sent / heard / blocked)'],
   rows.map((r) => el('tr', { dataset: { architecture: r.architecture, k: String(r.k) } },
     el('th', { scope: 'row' }, r.architecture),
     el('td', { class: 'num' }, String(r.k)),
@@ -271,7 +271,9 @@ function kills_table(report) {
     el('td', { class: 'num' }, stats.fixed(r.task_completion)),
     el('td', { class: 'num' }, stats.fixed(r.median_reaward_cycles, 1)),
     el('td', { class: 'num' }, r.kills_not_reawarded === null || r.kills_not_reawarded === undefined
-      ? '—' : String(r.kills_not_reawarded)))),
+      ? '—' : String(r.kills_not_reawarded)),
+    el('td', { class: 'num messages' }, r.studied_messages_per_game
+      ? ['sent', 'heard', 'blocked'].map((k) => stats.fixed(r.studied_messages_per_game[k], 0)).join(' / ') : '—'))),
   { class: 'report-kills' });
 }
 

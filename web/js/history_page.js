@@ -8,6 +8,7 @@ import { traffic_chart } from './charts.js';
 import * as plots from './history_plots.js';
 import { auction_timeline_chart, task_rows, timeline_csv } from './auction_timeline.js';
 import { el, replace, svg } from './dom.js';
+import { experiment_link } from './experiment_link.js';
 import { show_error } from './errors.js';
 import * as fmt from './format.js';
 import { kOkabeIto, kStatusClass, kTeamColor } from './palette.js';
@@ -175,7 +176,8 @@ export function mount(main, [id_text]) {
     const team = (side) => `${m[side]?.name ?? side} (${m[side]?.architecture ?? '?'})`;
     const head = el('p', { class: 'final', 'data-status': m.status },
       el('span', { class: `status ${kStatusClass[m.status] || ''}` }, m.status), ' ',
-      `${team('left')} ${s?.score?.left ?? m.left?.score ?? 0} – ${s?.score?.right ?? m.right?.score ?? 0} ${team('right')}`);
+      `${team('left')} ${s?.score?.left ?? m.left?.score ?? 0} – ${s?.score?.right ?? m.right?.score ?? 0} ${team('right')}`,
+      m.experiment ? [' · ', experiment_link(m)] : null);
     if (!s) {
       replace(summary_host, el('h3', { id: 'sum-title' }, 'Summary'), head, el('p', {}, 'Loading the summary…'));
       return;

@@ -10,6 +10,7 @@ import { line_chart, traffic_chart } from './charts.js';
 import { band_chart, series_band } from './history_plots.js';
 import { el, patch, replace } from './dom.js';
 import { show_error } from './errors.js';
+import { experiment_link } from './experiment_link.js';
 import * as fmt from './format.js';
 import { kStatusClass } from './palette.js';
 import { Pitch } from './pitch.js';
@@ -79,6 +80,8 @@ export function mount(main, [id_text]) {
     stream: el('span', { class: 'stream-state' }, 'stream: connecting'),
   };
   const stop_button = el('button', { type: 'button', on: { click: stop_match } }, 'Stop match');
+  // The experiment game this match was played for; shown once the match is read.
+  const experiment_host = el('span', { class: 'experiment-link', id: 'match-experiment' });
   const banner = el('p', { class: 'banner', hidden: true, 'aria-live': 'polite' });
   const replay_host = el('section', { class: 'replay', id: 'replay-controls', hidden: true,
     'aria-label': 'Replay of the stored game log' });
@@ -150,7 +153,7 @@ export function mount(main, [id_text]) {
 
   replace(main,
     el('div', { class: 'live-head' }, title, status_badge,
-      el('a', { href: `#/matches/${match_id}/history` }, 'History'), stop_button),
+      el('a', { href: `#/matches/${match_id}/history` }, 'History'), experiment_host, stop_button),
     el('div', { class: 'scoreboard' }, scoreboard.left, scoreboard.score, scoreboard.right,
       el('span', {}, 'Play mode: ', scoreboard.mode), el('span', {}, 'Cycle: ', scoreboard.cycle),
       scoreboard.stream),
@@ -232,6 +235,7 @@ export function mount(main, [id_text]) {
     match = m;
     set_text(title, `Match #${m.id}: ${team_name('left')} vs ${team_name('right')}`);
     set_text(status_badge, m.status);
+    patch(experiment_host, m.experiment ? experiment_link(m) : null);
     status_badge.className = `status ${kStatusClass[m.status] || ''}`;
     status_badge.dataset.status = m.status;
     set_text(scoreboard.left, `${team_name('left')} (${m.left?.architecture ?? '?'})`);

@@ -4,6 +4,7 @@
 import { scoped } from './api.js';
 import { kArchitectures } from './architectures.js';
 import { el, replace } from './dom.js';
+import { experiment_link } from './experiment_link.js';
 import { show_error } from './errors.js';
 import * as fmt from './format.js';
 import { kStatusClass } from './palette.js';
@@ -33,6 +34,7 @@ function row(match, on_stop) {
     el('td', { class: 'actions' },
       el('a', { href: `#/matches/${match.id}`, 'data-key': `live-${match.id}` }, 'Live'), ' ',
       el('a', { href: `#/matches/${match.id}/history`, 'data-key': `history-${match.id}` }, 'History'), ' ',
+      match.experiment ? [experiment_link(match), ' '] : null,
       live ? el('button', { type: 'button', 'data-key': `stop-${match.id}`,
         on: { click: () => on_stop(match) } }, 'Stop') : null));
 }
