@@ -74,7 +74,8 @@ std::optional<PassChoice> Pass::choose(const State& state) const {
       if (length > kMaxPass || length < kMinPass) {
         continue;
       }
-      // Of this point's speeds, the slowest with the best margin.
+      // Of this point's speeds, the slowest at which the receiver is first
+      // (a faster try costs decision time), else the best margin.
       std::optional<Race> point_race;
       double point_end_speed = end_speed_;
       for (const double extra : kFasterBy) {
@@ -89,9 +90,8 @@ std::optional<PassChoice> Pass::choose(const State& state) const {
           point_race = raced;
           point_end_speed = end_speed;
         }
-        // Safe already, or the kick cannot go faster: a faster try races
-        // for nothing.
-        if ((point_race && point_race->margin > kSafeCycles) || (raced && !raced->full_speed)) {
+        // The receiver is first already, or the kick cannot go faster.
+        if ((point_race && point_race->margin > 0) || (raced && !raced->full_speed)) {
           break;
         }
       }
