@@ -12,6 +12,7 @@ hamr_add_library(agent_behaviors
     direct_pass.cpp
     dribble.cpp
     freeze_ball.cpp
+    goalie_reach.cpp
     go_to.cpp
     hold_ball.cpp
     intercept.cpp

@@ -5,15 +5,24 @@
 namespace hamr::agent::controller::behaviors {
 
 // CatchBall (goalie only): during play on, with the ball inside our penalty
-// area and within the catchable length, catches towards it (direction
-// limited to [min_catch_angle, max_catch_angle]). Utility 1.0, above every
-// other behavior; declines otherwise.
+// area and within the catch reach (GoalieReach: the catchable rectangle
+// turned towards the ball reaches √(l² + (w/2)²), 1.3 m for the default
+// type, less a 0.05 m margin), catches in the direction that puts the ball
+// inside the rectangle (straight at it within the catchable length, else
+// turned so that it lies at the far end). Utility 1.0, above every other
+// behavior; declines otherwise, and for catch_ban_cycle cycles after it
+// proposed a catch: the server refuses every catch in that time (a catch
+// that missed bans the next ones), and each refused one would cost the
+// goalie the cycle's dash.
 class CatchBall : public SoccerBehavior {
  public:
   using SoccerBehavior::SoccerBehavior;
 
  protected:
   Vote do_gen_action(const State& state) override;
+
+ private:
+  int last_catch_cycle_ = -1000;
 };
 
 }  // namespace hamr::agent::controller::behaviors

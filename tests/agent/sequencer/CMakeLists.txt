@@ -8,6 +8,6 @@ hamr_add_test(agent_sequencer_test
   DEPS hamr::agent_sequencer)
 
 hamr_add_test(agent_sequencer_sim_test
-  SOURCES sequencer_sim_test.cpp skills_sim_test.cpp
+  SOURCES goalie_sim_test.cpp sequencer_sim_test.cpp skills_sim_test.cpp
   DEPS hamr::agent_deliberator hamr::agent_sequencer hamr::sim_physics
   LABELS integration)

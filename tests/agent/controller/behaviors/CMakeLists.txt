@@ -11,6 +11,7 @@ hamr_add_test(agent_behaviors_test
     dribble_test.cpp
     freeze_ball_test.cpp
     go_to_test.cpp
+    goalie_reach_test.cpp
     hold_ball_test.cpp
     intercept_close_test.cpp
     intercept_scoring_attempt_test.cpp
