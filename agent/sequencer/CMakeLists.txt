@@ -8,5 +8,6 @@ hamr_add_library(agent_sequencer
     play_type.cpp
     replan_reason.cpp
     sequencer.cpp
+    set_play_defence.cpp
   DEPS hamr::agent_behaviors hamr::agent_controller hamr::agent_coordinator hamr::agent_world
        hamr::rcss_geometry hamr::rcss_core Eigen3::Eigen)

@@ -5,6 +5,7 @@
 #include "rcss/geometry/field.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <set>
@@ -38,6 +39,10 @@ constexpr double kPlayBias = 1.2;
 constexpr double kLongKickMinWidth = 15.0;
 constexpr double kLongKickEndSpeed = 0.5;
 constexpr double kLongKickUtility = 0.85;
+// In their set plays in our half the wall and the markers go to their
+// spots (SetPlayDefence) above moving home and within this of the spot.
+constexpr double kSetPlayGuardUtility = 0.8;
+constexpr double kSetPlayGuardTolerance = 0.5;
 
 // With the ball ours the formation's forwards (base x ≥ kForwardBaseX) run
 // ahead of it, up to the offside line, and its midfielders (base x ≥
@@ -100,7 +105,9 @@ Sequencer::Sequencer(beh::BodyModel model)
       intercept_shot_(set_.emplace<beh::InterceptScoringAttempt>("intercept_scoring_attempt", model_)),
       catch_ball_(set_.emplace<beh::CatchBall>("catch_ball", model_)),
       tackle_(set_.emplace<beh::Tackle>("tackle", model_)),
-      block_(set_.emplace<beh::BlockBallHolder>("block_ball_holder", model_)) {
+      block_(set_.emplace<beh::BlockBallHolder>("block_ball_holder", model_)),
+      set_play_guard_(set_.emplace<beh::GoTo>("set_play_guard", model_, kSetPlayGuardUtility,
+                                              kSetPlayGuardTolerance)) {
   root_ = &set_.emplace<controller::Composite>(
       "sequencer", std::make_unique<controller::arbiters::UtilityFusion>());
   static_cast<void>(set_.set_root(*root_));
@@ -263,12 +270,34 @@ void Sequencer::add_set_play(const State& state, PlayType type) {
     }
     return;
   }
+  if (!ours && state.ball.known() && state.ball.position.x() < 0.0 &&
+      (type == PlayType::FreekickThem || type == PlayType::CornerKickThem)) {
+    add_set_play_defence(state);
+    return;
+  }
   const Eigen::Vector2d at = home(state, state.self_unum);
   move_to_pos_.set_home(ours ? at : clear_of_ball(state, at));
   add(move_to_pos_);
   if (!ours) {
     add(mark_);
   }
+}
+
+void Sequencer::add_set_play_defence(const State& state) {
+  std::array<Eigen::Vector2d, Formation::kPlayers> homes;
+  for (int unum = 1; unum <= Formation::kPlayers; ++unum) {
+    homes[static_cast<std::size_t>(unum - 1)] = clear_of_ball(state, home(state, unum));
+  }
+  const SetPlayDuty duty =
+      SetPlayDefence::assign(state, homes)[static_cast<std::size_t>(state.self_unum - 1)];
+  if (duty.kind == SetPlayDuty::Kind::Home) {
+    move_to_pos_.set_home(duty.spot);
+    add(move_to_pos_);
+    return;
+  }
+  // At the wall or marking spot the guard declines and the robot stays.
+  set_play_guard_.set_target(duty.spot);
+  add(set_play_guard_);
 }
 
 BehaviorSetKind Sequencer::open_play_set(const State& state) const {

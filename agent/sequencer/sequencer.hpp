@@ -33,6 +33,7 @@
 #include "agent/sequencer/behavior_set_kind.hpp"
 #include "agent/sequencer/play.hpp"
 #include "agent/sequencer/replan_reason.hpp"
+#include "agent/sequencer/set_play_defence.hpp"
 
 #include <deque>
 #include <optional>
@@ -103,7 +104,9 @@ class Sequencer {
   // goal teleport_to_pos; in stoppages (rcss::ignores_kicks) move_to_pos
   // clear of the ball; in set plays the taker's go_to_ball or kicks (no
   // dribbling), the others' move_to_pos (clear of the ball in theirs) and
-  // mark; in open play the awarded task's behavior (weight kTaskWeight),
+  // mark, or in their free kicks, kick-ins and corners in our half their
+  // SetPlayDefence duty (set_play_guard to the wall or a marking spot, else
+  // move_to_pos home); in open play the awarded task's behavior (weight kTaskWeight),
   // then for a goalie catching and keeping goal, with the ball the kicking
   // behaviors, without it intercepting (the fastest, or a presser in
   // RECLAIM_BALL), defending and move_to_pos. Records the body winner for
@@ -139,6 +142,9 @@ class Sequencer {
   void add_with_ball(const controller::State& state, bool set_play);
   void add_goalie(const controller::State& state);
   void add_set_play(const controller::State& state, PlayType type);
+  // Their free kick, kick-in or corner with the ball in our half: this
+  // robot's SetPlayDuty (wall, marking a likely receiver, or its home).
+  void add_set_play_defence(const controller::State& state);
   void add_open_play(const controller::State& state);
   void add_task(const controller::State& state);
   // The open-play set the situation calls for a field player.
@@ -188,6 +194,7 @@ class Sequencer {
   controller::behaviors::CatchBall& catch_ball_;
   controller::behaviors::Tackle& tackle_;
   controller::behaviors::BlockBallHolder& block_;
+  controller::behaviors::GoTo& set_play_guard_;
 
   std::optional<Play> play_;
   std::optional<coordinator::Task> task_;

@@ -5,6 +5,7 @@ hamr_add_test(agent_sequencer_test
     play_type_test.cpp
     replan_reason_test.cpp
     sequencer_test.cpp
+    set_play_defence_test.cpp
   DEPS hamr::agent_sequencer)
 
 hamr_add_test(agent_sequencer_sim_test

@@ -238,7 +238,8 @@ TEST(SequencerTest, TheirSetPlayKeepsTheKickOffDistance) {
   state.play_mode = rcss::PlayMode::FreeKickR;
   state.high_level.situation = PlaySituation::FreeKickThem;
   static_cast<void>(sequencer.run_play(state));
-  EXPECT_EQ(sequencer.candidate_names(), with_always({"move_to_pos", "mark"}));
+  // In our half with no receiver known 7 keeps its home (3 is the wall).
+  EXPECT_EQ(sequencer.candidate_names(), with_always({"move_to_pos"}));
   // Home (−17 − 12.5, −7 − 2.5: the ball is in our half) is 5.6 m from the
   // ball: pushed out to 10.15.
   EXPECT_EQ(sequencer.home(state, 7), Eigen::Vector2d(-29.5, -9.5));
@@ -247,6 +248,38 @@ TEST(SequencerTest, TheirSetPlayKeepsTheKickOffDistance) {
   ASSERT_NE(move, nullptr);
   ASSERT_TRUE(move->home());
   EXPECT_NEAR((*move->home() - state.ball.position).norm(), 9.15 + 1.0, 1e-12);
+}
+
+TEST(SequencerTest, TheirSetPlayInOurHalfGetsAWallAndMarkedReceivers) {
+  Sequencer sequencer(default_model());
+  sequencer.set_play(make_play(PlayType::FreekickThem, FormationKind::F442));
+  // Their free kick at (−25, −5): the taker beside the ball, a receiver 6 m
+  // from it near 7's home, and one in our box.
+  State state = open_state({-20, 0}, {-25, -5}, Possession::Them);
+  state.play_mode = rcss::PlayMode::FreeKickR;
+  state.high_level.situation = PlaySituation::FreeKickThem;
+  put_opponent(state, 9, {-25.5, -5});
+  put_opponent(state, 10, {-31, -12});
+  put_opponent(state, 11, {-44, 2});
+  static_cast<void>(sequencer.run_play(state));
+  EXPECT_EQ(sequencer.candidate_names(), with_always({"set_play_guard"}));
+  const auto* guard = dynamic_cast<const controller::behaviors::GoTo*>(
+      sequencer.root().candidates()[3].behavior);
+  ASSERT_NE(guard, nullptr);
+  ASSERT_TRUE(guard->target());
+  std::array<Eigen::Vector2d, 11> homes;
+  for (int unum = 1; unum <= 11; ++unum) {
+    homes[static_cast<std::size_t>(unum - 1)] =
+        SetPlayDefence::clear_of(state.ball.position, sequencer.home(state, unum));
+  }
+  const auto duties = SetPlayDefence::assign(state, homes);
+  EXPECT_EQ(duties[6].kind, SetPlayDuty::Kind::Mark);
+  EXPECT_EQ(duties[6].opponent, 10);
+  EXPECT_EQ(*guard->target(), duties[6].spot);
+  // In their half the formation and the Coordinator's marking, as before.
+  state.ball.position = {10, 0};
+  static_cast<void>(sequencer.run_play(state));
+  EXPECT_EQ(sequencer.candidate_names(), with_always({"move_to_pos", "mark"}));
 }
 
 TEST(SequencerTest, AnAwardedTaskRunsWithTheTaskWeight) {
