@@ -15,6 +15,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -24,6 +25,7 @@
 #include "agent/robot/architecture.hpp"
 #include "agent/robot/robot.hpp"
 #include "agent/robot/robot_loop.hpp"
+#include "agent/sequencer/formation.hpp"
 #include "agent/telemetry/control_reader.hpp"
 #include "agent/telemetry/telemetry.hpp"
 
@@ -44,6 +46,7 @@ int main(int argc, char** argv) {
   net::ConnectOptions connect;
   std::string arch = "hamr";
   std::optional<std::string> comm_layers;
+  std::optional<std::string> formation;
   unsigned seed = 1;
   int silence_ms = 10000;
   std::size_t telemetry_capacity = telemetry::Telemetry::kDefaultCapacity;
@@ -75,6 +78,13 @@ int main(int argc, char** argv) {
                  "Layers allowed to talk, comma-separated, or none (lma: any of "
                  "deliberator,sequencer,controller, default all; hamr: coordinator; reactive "
                  "never talks)");
+  app.add_option("--formation", formation,
+                 "The team's formation from the first decision on, as a set_goal control line "
+                 "would set it (4-2-4, 4-4-2, 4-3-3, 3-3-4, 2-4-4)")
+      ->check([](const std::string& name) {
+        return sequencer::formation_from_string(name) ? std::string()
+                                                      : "not a formation: " + name;
+      });
   app.add_option("--seed", seed, "Seed for anything random in the robot")->capture_default_str();
   app.add_option("--version", connect.version, "Player protocol version")->capture_default_str();
   app.add_option("--reconnect", reconnect, "Reconnect as this uniform number (1-11)")
@@ -167,6 +177,12 @@ int main(int argc, char** argv) {
   const auto type = types.contains(0) ? types.at(0) : hamr::rcss::params::PlayerType{};
   robot::Robot player(config, architecture.make_layers(params, type), architecture.make_arbiter(),
                       telemetry);
+  if (formation) {
+    // Before the first decision, whatever the timing: a set_goal line comes
+    // when the robot's loop next reads its control input (docs/telemetry.md).
+    player.control(
+        nlohmann::json{{"type", "set_goal"}, {"kind", "formation"}, {"name", *formation}}.dump());
+  }
   std::unique_ptr<telemetry::ControlReader> control;
   int control_fd = -1;
   if (!control_path.empty()) {

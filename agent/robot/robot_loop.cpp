@@ -1,8 +1,14 @@
 #include "agent/robot/robot_loop.hpp"
 
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
 #include <spdlog/spdlog.h>
 
 #include "agent/net/cycle_pacer.hpp"
+#include "agent/telemetry/control_message.hpp"
 
 namespace hamr::agent::robot {
 
@@ -37,13 +43,29 @@ ExitReason run_robot(net::ServerConnection& connection, Robot& robot,
     }
     return reason;
   };
+  // Control lines are applied just before a decision, so a line takes
+  // effect in the decision of the first cycle whose (think) came after it
+  // was written, and with that cycle's time (docs/telemetry.md); only a
+  // shutdown is obeyed as soon as it is read.
+  std::vector<std::string> control_lines;
+  const auto apply_control = [&] {
+    for (const auto& line : std::exchange(control_lines, {})) {
+      robot.control(line);
+    }
+  };
   while (true) {
     if (stop.load()) {
       return leave(ExitReason::Stopped);
     }
     if (control != nullptr) {
-      for (const auto& line : control->take_lines()) {
-        robot.control(line);
+      bool shutdown = false;
+      for (auto& line : control->take_lines()) {
+        const auto parsed = telemetry::parse_control(line);
+        shutdown = shutdown || (parsed && std::holds_alternative<telemetry::Shutdown>(*parsed));
+        control_lines.push_back(std::move(line));
+      }
+      if (shutdown) {
+        apply_control();
       }
       if (robot.shutdown_requested()) {
         return leave(ExitReason::Shutdown);
@@ -78,6 +100,15 @@ ExitReason run_robot(net::ServerConnection& connection, Robot& robot,
     }
     if (!pacer.on_message(message)) {
       continue;
+    }
+    if (control != nullptr) {
+      for (auto& line : control->take_lines_now()) {
+        control_lines.push_back(std::move(line));
+      }
+      apply_control();
+      if (robot.shutdown_requested()) {
+        return leave(ExitReason::Shutdown);
+      }
     }
     const CycleOutput output = robot.decide();
     // In synchronous mode `(done)` rides in the commands' datagram.

@@ -39,8 +39,9 @@ struct LoopOptions {
 // messages and then every datagram to `robot` (unparsable ones are logged
 // and skipped), decides when the CyclePacer says so, sends the commands
 // (in synchronous mode with `(done)` in the same datagram) and flushes the
-// cycle's telemetry; applies control lines from `control` (may
-// be null) before each decision. Says `(bye)` on shutdown and stop. Every
+// cycle's telemetry; applies control lines from `control` (may be null)
+// just before each decision, with what the descriptor holds then
+// (ControlReader::take_lines_now), a shutdown as soon as it is read. Says `(bye)` on shutdown and stop. Every
 // wait is a receive with a timeout; nothing spins.
 ExitReason run_robot(net::ServerConnection& connection, Robot& robot,
                      telemetry::ControlReader* control, const std::atomic<bool>& stop,

@@ -49,9 +49,62 @@ bool ControlReader::at_end() const {
   return at_end_;
 }
 
-void ControlReader::run() {
-  std::string partial;
+std::vector<std::string> ControlReader::take_lines_now() {
+  {
+    std::lock_guard reading(read_mutex_);
+    if (!at_end() && !read_available()) {
+      std::lock_guard lock(mutex_);
+      at_end_ = true;
+      ready_.notify_all();
+    }
+  }
+  return take_lines();
+}
+
+bool ControlReader::read_available() {
   char buffer[4096];
+  while (true) {
+    pollfd entry{fd_, POLLIN, 0};
+    const int ready = ::poll(&entry, 1, 0);
+    if (ready < 0 && errno == EINTR) {
+      continue;
+    }
+    if (ready <= 0) {
+      return ready == 0;
+    }
+    // Readable: a read returns at once (data, or 0 at end of file).
+    const auto got = ::read(fd_, buffer, sizeof(buffer));
+    if (got < 0 && (errno == EINTR || errno == EAGAIN)) {
+      continue;
+    }
+    if (got <= 0) {
+      std::lock_guard lock(mutex_);
+      if (!partial_.empty()) {
+        lines_.push_back(std::move(partial_));
+        partial_.clear();
+      }
+      return false;
+    }
+    std::vector<std::string> complete;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(got); ++i) {
+      if (buffer[i] == '\n') {
+        complete.push_back(std::move(partial_));
+        partial_.clear();
+      } else if (partial_.size() < kMaxLine) {
+        partial_.push_back(buffer[i]);
+      }
+    }
+    if (!complete.empty()) {
+      std::lock_guard lock(mutex_);
+      for (auto& line : complete) {
+        lines_.push_back(std::move(line));
+      }
+      ready_.notify_all();
+    }
+  }
+}
+
+void ControlReader::run() {
   while (true) {
     pollfd entries[2] = {{fd_, POLLIN, 0}, {wake_[0], POLLIN, 0}};
     const int ready = ::poll(entries, wake_[0] >= 0 ? 2 : 1, -1);
@@ -67,34 +120,14 @@ void ControlReader::run() {
     if (entries[0].revents == 0) {
       continue;
     }
-    const auto got = ::read(fd_, buffer, sizeof(buffer));
-    if (got < 0 && (errno == EINTR || errno == EAGAIN)) {
-      continue;
-    }
-    if (got <= 0) {
+    // take_lines_now() may have read it meanwhile: read_available() reads
+    // only what is there.
+    std::lock_guard reading(read_mutex_);
+    if (!read_available()) {
       break;
-    }
-    std::vector<std::string> complete;
-    for (std::size_t i = 0; i < static_cast<std::size_t>(got); ++i) {
-      if (buffer[i] == '\n') {
-        complete.push_back(std::move(partial));
-        partial.clear();
-      } else if (partial.size() < kMaxLine) {
-        partial.push_back(buffer[i]);
-      }
-    }
-    if (!complete.empty()) {
-      std::lock_guard lock(mutex_);
-      for (auto& line : complete) {
-        lines_.push_back(std::move(line));
-      }
-      ready_.notify_all();
     }
   }
   std::lock_guard lock(mutex_);
-  if (!partial.empty()) {
-    lines_.push_back(std::move(partial));
-  }
   at_end_ = true;
   ready_.notify_all();
 }

@@ -30,6 +30,12 @@ class ControlReader {
 
   // The complete lines (without '\n') read since the last call, in order.
   [[nodiscard]] std::vector<std::string> take_lines();
+  // The same, after reading what the descriptor holds right now on the
+  // caller's thread: every line written before this call is among them,
+  // whether or not the reader thread has come to it. The robot loop calls it
+  // just before a decision, so a line the manager wrote before the server
+  // sent the cycle is applied in that cycle's decision whatever the timing.
+  [[nodiscard]] std::vector<std::string> take_lines_now();
   // True once the descriptor reached end of file (or failed).
   [[nodiscard]] bool at_end() const;
   // Waits up to `timeout` until a line is ready or reading ended; true
@@ -38,9 +44,16 @@ class ControlReader {
 
  private:
   void run();
+  // Reads and splits what `fd_` holds now, without waiting (read_mutex_
+  // held); false at end of file or on an error.
+  bool read_available();
 
   int fd_;
   int wake_[2] = {-1, -1};
+  // Held while reading fd_, by the thread or take_lines_now(): one reader
+  // at a time, and `partial_` is theirs.
+  std::mutex read_mutex_;
+  std::string partial_;
   mutable std::mutex mutex_;
   std::condition_variable ready_;
   std::vector<std::string> lines_;

@@ -23,6 +23,13 @@ class FlushPolicy {
     return !woken_ || now - last_wake_ >= interval_;
   }
 
+  // When the next wake is due: the first at once, then `interval` after
+  // the last. The writer wakes by itself then for events a flush left
+  // (Telemetry), so none waits longer than the interval.
+  [[nodiscard]] Clock::time_point next_due() const {
+    return woken_ ? last_wake_ + interval_ : Clock::time_point{};
+  }
+
   // Records that the writer was woken at `now`.
   void woke(Clock::time_point now) {
     woken_ = true;

@@ -101,10 +101,16 @@ void Telemetry::flush() {
     }
     const auto now = FlushPolicy::Clock::now();
     if (!flush_policy_.due(now)) {
-      return;
+      // The writer is told once that it has lines to write when the
+      // interval is up, not at every flush.
+      if (flush_deferred_) {
+        return;
+      }
+      flush_deferred_ = true;
+    } else {
+      flush_policy_.woke(now);
+      flush_pending_ = true;
     }
-    flush_policy_.woke(now);
-    flush_pending_ = true;
   }
   wake_.notify_one();
 }
@@ -128,7 +134,22 @@ void Telemetry::run_writer() {
     std::size_t events = 0;
     {
       std::unique_lock lock(mutex_);
-      wake_.wait(lock, [this] { return writer_due(); });
+      while (!writer_due()) {
+        if (!flush_deferred_) {
+          wake_.wait(lock);
+          continue;
+        }
+        // Events a flush left for later go out when the interval is up
+        // even if no flush comes again: a robot that stops deciding (taken
+        // off the pitch by a kill, held) flushes no more, and its last
+        // cycle's lines must not wait for ever (docs/telemetry.md).
+        if (wake_.wait_until(lock, flush_policy_.next_due()) == std::cv_status::timeout &&
+            flush_deferred_ && !writer_due()) {
+          flush_policy_.woke(FlushPolicy::Clock::now());
+          break;
+        }
+      }
+      flush_deferred_ = false;
       if (queued_ == 0 && stopping_) {
         return;
       }

@@ -41,10 +41,10 @@ struct TelemetryCounts {
 // one go per flush instead, and only when `flush_interval` has passed since
 // the last wake (FlushPolicy); a half-full buffer wakes it anyway. The
 // default interval, 0, wakes it at every flush: a robot killed with SIGKILL
-// (a kill fault) then loses at most the cycle it died in, so the record of
-// its last bids and messages does not depend on timing. A longer interval
-// saves the wake-ups of synchronous pace and may lose that many
-// milliseconds of events of a killed robot.
+// (a kill fault) then loses at most the cycle it died in. A longer interval
+// saves the wake-ups of synchronous pace; the events a flush within it left
+// are written when it is up even if no flush follows (a robot taken off the
+// pitch decides no more), so none waits longer than the interval.
 //
 // Owns the writer thread; the stream must outlive the object. emit(),
 // set_robot() and counts() are thread-safe; finish() is called once, from
@@ -113,6 +113,10 @@ class Telemetry {
   bool flushed_by_caller_ = false;
   // A flush() the writer has not served yet.
   bool flush_pending_ = false;
+  // A flush() came within the interval with events queued: the writer
+  // writes them when the interval is up (FlushPolicy::next_due), flushed
+  // again or not.
+  bool flush_deferred_ = false;
   // Drops not yet reported in a telemetry_overflow event.
   std::uint64_t unreported_drops_ = 0;
   std::uint64_t dropped_ = 0;

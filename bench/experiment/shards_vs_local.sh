@@ -3,12 +3,16 @@
 # plan document or POST /experiments body that fixes its seed) once as N
 # shards (hamr-manager run-shard, one after the other, or all at once with
 # SHARDS_AT_ONCE=1) imported into a fresh manager, and once locally on
-# another manager, then compares the two reports without ids and timestamps.
-# Prints the wall times and "reports identical" or the diff (exit 1). A
-# by-hand check, not a test: whether two plays of a game agree depends on
-# the machine's load (docs/bundles.md, Determinism).
+# another manager, then compares the two reports without ids and timestamps
+# and each game's record (score, cycles, messages per layer, bids, awards,
+# tasks, kills). Prints the wall times and "reports identical" / "games
+# identical" or the diffs (exit 1). A by-hand check, not a test (it plays
+# the plan twice); the two must agree however loaded the machine is
+# (docs/bundles.md, Determinism).
 #   bench/experiment/shards_vs_local.sh [BUILD_DIR] PLAN_FILE [N]
-#   e.g. bench/experiment/shards_vs_local.sh build plan.json 2
+#   e.g. bench/experiment/shards_vs_local.sh build bench/experiment/determinism_plan.json 2
+# (two arms of two 3-v-3 games, 600 cycles, the second with a formation, a
+# task at cycle 200 and a kill at 300)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 build="${1:-$root/build}"
@@ -38,6 +42,15 @@ start_manager() {
 }
 post() { curl -sf -H "Authorization: Bearer $token" -H 'Content-Type: application/json' -d "$2" "$api$1"; }
 comparable() { jq -S 'del(.experiment.id, .experiment.created_at, .experiment.ended_at)'; }
+# Each game's record (score, cycles, messages per layer, bids, awards, tasks,
+# kills), in plan order, without what names a match or a moment. The
+# possession is left out: the recorder counts it from monitor frames, which
+# UDP may lose under load (docs/cluster.md).
+games_of() {
+  curl -sf "$api/experiments/$1" | jq -S '[.games | sort_by(.arm, .game)[]
+    | {arm, game, seed, studied_side, state, studied_score, opponent_score, cycles,
+       messages, auction, tasks, kills}]'
+}
 
 start="$(date +%s.%N)"
 bundles=()
@@ -58,15 +71,24 @@ while [ "$(curl -sf "$api/experiments/$id" | jq -r .status)" = running ]; do
 done
 local_end="$(date +%s.%N)"
 curl -sf "$api/experiments/$id/report" | comparable >"$dir/local.json"
+games_of "$id" >"$dir/local-games.json"
 
 start_manager merged 23500
 merged="$(IFS=,; post /experiments/import "{\"bundles\":[${bundles[*]}]}" | jq -r .experiment.id)"
 curl -sf "$api/experiments/$merged/report" | comparable >"$dir/sharded.json"
+games_of "$merged" >"$dir/sharded-games.json"
 
 awk -v s="$start" -v m="$sharded" -v e="$local_end" -v n="$shards" \
   'BEGIN { printf "%d shards: %.1f s wall, local run: %.1f s wall\n", n, m - s, e - m }'
+status=0
 if diff "$dir/local.json" "$dir/sharded.json"; then
   echo "reports identical"
 else
-  exit 1
+  status=1
 fi
+if diff "$dir/local-games.json" "$dir/sharded-games.json"; then
+  echo "games identical ($(jq length "$dir/local-games.json") records: score, cycles, messages per layer, bids, awards, tasks, kills)"
+else
+  status=1
+fi
+exit "$status"

@@ -26,6 +26,14 @@ constexpr const char* kReconnectRefused =
     "the server refused the reconnect (play resumed first): the robot restarts at the next "
     "stoppage";
 
+// How long a robot's telemetry waits in its pipe between two reads of it
+// (ProcessSpec::read_batching): a robot writes a decision's lines every
+// cycle, a few hundred times a second in synchronous play, and reading each
+// write as it came made the manager's I/O threads wake for every one. What
+// waits on a robot's lines (a kill's or a control's hold) waits this much
+// longer; a live view, a frame or two.
+constexpr std::chrono::milliseconds kTelemetryReadBatching{20};
+
 // The integer after `"key":` in a JSON line, without parsing the whole line
 // (telemetry keys are unique and written compactly).
 std::optional<int> json_int(std::string_view line, std::string_view key) {
@@ -45,11 +53,20 @@ std::optional<int> json_int(std::string_view line, std::string_view key) {
   return value;
 }
 
+// How long a killed robot may take to report its decision of the kill's
+// cycle before it gets its SIGKILL anyway (kill_robot): a robot decides a
+// cycle in milliseconds, so only a wedged one waits this long.
+constexpr std::chrono::seconds kKillDecisionWait{10};
+
 }  // namespace
 
 AgentTeam::AgentTeam(TeamHost& host, rcss::Side side, const TeamConfig& team,
                      std::filesystem::path agent_path)
-    : host_(host), side_(side), team_(team), agent_path_(std::move(agent_path)) {
+    : host_(host),
+      side_(side),
+      team_(team),
+      agent_path_(std::move(agent_path)),
+      kill_timer_(host_.strand()) {
   const auto goalie = goalie_unum(team_);
   for (int unum = 1; unum <= team_.players; ++unum) {
     Robot robot;
@@ -183,10 +200,15 @@ std::vector<std::string> AgentTeam::robot_argv(const Robot& robot, bool reconnec
       to_string(team_.architecture),
       "--seed",
       std::to_string(host_.config().seed + side_offset + robot.info.unum)};
+  if (team_.formation) {
+    // From the first decision on: a set_goal line took effect at whichever
+    // decision the robot's loop read it before, which timing decided.
+    argv.emplace_back("--formation");
+    argv.push_back(*team_.formation);
+  }
   if (team_.comm_layers) {
-    // Talking layers from the first decision on (the set_comm line comes
-    // after the robot's first telemetry line), so that a silent team says,
-    // and blocks, nothing at all.
+    // Talking layers from the first decision on, so that a silent team
+    // says, and blocks, nothing at all.
     std::string layers;
     for (const auto& layer : *team_.comm_layers) {
       layers += (layers.empty() ? "" : ",") + layer;
@@ -211,6 +233,7 @@ tl::expected<void, std::string> AgentTeam::spawn_robot(Robot& robot, bool reconn
   spec.argv = robot_argv(robot, reconnect);
   spec.cwd = host_.match_dir();
   spec.stderr_log = robot.info.log;
+  spec.read_batching = kTelemetryReadBatching;
   auto locked = host_.locked();
   auto process = Process::spawn(
       host_.strand(), std::move(spec),
@@ -225,6 +248,11 @@ tl::expected<void, std::string> AgentTeam::spawn_robot(Robot& robot, bool reconn
   }
   robot.process = *process;
   robot.kill_requested = false;
+  robot.kill_after_decision = false;
+  robot.decided_cycle = -1;
+  robot.deferred_control.clear();
+  robot.control_after = -1;
+  robot.writes_in_flight = 0;
   robot.seen_line = false;
   robot.info.state = RobotState::Starting;
   robot.info.pid = robot.process->pid();
@@ -239,7 +267,14 @@ void AgentTeam::on_robot_line(std::size_t index, int generation, std::string_vie
   if (generation != robot.generation) {
     return;
   }
-  if (const auto cycle = json_int(line, "cycle")) {
+  if (robot.kill_requested && robot.decided_cycle >= robot.kill_cycle) {
+    // Killed: its record ends with its decision of the kill's cycle. What
+    // it writes before the SIGKILL lands (an exit once the server dropped
+    // it and its socket failed) came by timing and is not the match's.
+    return;
+  }
+  const auto cycle = json_int(line, "cycle");
+  if (cycle) {
     robot.info.last_cycle = *cycle;
   }
   if (!robot.seen_line) {
@@ -254,21 +289,23 @@ void AgentTeam::on_robot_line(std::size_t index, int generation, std::string_vie
     }
     robot.info.state = RobotState::Running;
     host_.robot_changed(robot.info);
-    if (team_.formation) {
-      robot.process->write_line(
-          nlohmann::json{{"type", "set_goal"}, {"kind", "formation"}, {"name", *team_.formation}}
-              .dump());
-    }
-    if (team_.comm_layers) {
-      robot.process->write_line(
-          nlohmann::json{{"type", "set_comm"}, {"layers", *team_.comm_layers}}.dump());
-    }
     if (starting() && index == next_robot_) {
       ++next_robot_;
       start_next_robot();
     }
   }
   host_.telemetry(robot.info.id, line);
+  // cycle_stats is the last line of a decision (docs/telemetry.md).
+  if (cycle && line.find(R"("event":"cycle_stats")") != std::string_view::npos) {
+    robot.decided_cycle = *cycle;
+    if (!robot.deferred_control.empty() && robot.decided_cycle >= robot.control_after) {
+      deliver_control(index);
+    }
+    if (robot.kill_after_decision && robot.decided_cycle >= robot.kill_cycle) {
+      robot.kill_after_decision = false;
+      robot.process->kill();
+    }
+  }
 }
 
 void AgentTeam::on_robot_exit(std::size_t index, int generation, const ExitStatus& status) {
@@ -277,6 +314,14 @@ void AgentTeam::on_robot_exit(std::size_t index, int generation, const ExitStatu
     return;
   }
   const bool never_joined = !robot.seen_line;
+  // Its control lines go nowhere now: a held match need not wait for them.
+  const bool had_controls = controls_pending();
+  robot.deferred_control.clear();
+  robot.writes_in_flight = 0;
+  robot.kill_after_decision = false;
+  if (had_controls && !controls_pending()) {
+    host_.controls_delivered();
+  }
   robot.info.exit = RobotExit{status.code, status.signal,
                               robot.kill_requested ? robot.kill_cycle : host_.match().cycle};
   robot.info.pid.reset();
@@ -414,14 +459,54 @@ tl::expected<void, MatchError> AgentTeam::send_control(const std::string& robot_
 }
 
 tl::expected<int, MatchError> AgentTeam::send_control_side(const std::string& line) {
+  // A robot applies control lines just before a decision (docs/telemetry.md).
+  // Written only once it has decided the match's cycle, a line takes effect
+  // in the next cycle's decision of every robot of the side, whichever of
+  // them had decided this one when the line came; a held match is released
+  // once the lines are in the pipes (controls_pending), so none decides the
+  // next cycle without it.
+  const int cycle = host_.match().cycle;
   int reached = 0;
-  for (Robot& robot : robots_) {
-    if (robot.process && robot.process->running() && !robot.kill_requested) {
-      robot.process->write_line(line);
-      ++reached;
+  for (std::size_t index = 0; index < robots_.size(); ++index) {
+    Robot& robot = robots_[index];
+    if (!robot.process || !robot.process->running() || robot.kill_requested) {
+      continue;
+    }
+    ++reached;
+    robot.deferred_control.push_back(line);
+    robot.control_after = std::max(robot.control_after, cycle);
+    if (robot.decided_cycle >= robot.control_after) {
+      deliver_control(index);
     }
   }
   return reached;
+}
+
+void AgentTeam::deliver_control(std::size_t index) {
+  Robot& robot = robots_[index];
+  for (auto& line : std::exchange(robot.deferred_control, {})) {
+    robot.process->write_line(std::move(line));
+  }
+  ++robot.writes_in_flight;
+  robot.process->after_writes([this, locked = host_.locked(), index,
+                               generation = robot.generation] {
+    locked([&] {
+      Robot& written = robots_[index];
+      if (written.generation != generation || written.writes_in_flight == 0) {
+        return;
+      }
+      --written.writes_in_flight;
+      if (!controls_pending()) {
+        host_.controls_delivered();
+      }
+    });
+  });
+}
+
+bool AgentTeam::controls_pending() const {
+  return std::any_of(robots_.begin(), robots_.end(), [](const Robot& robot) {
+    return !robot.deferred_control.empty() || robot.writes_in_flight > 0;
+  });
 }
 
 tl::expected<RobotInfo, MatchError> AgentTeam::kill_robot(const std::string& robot_id) {
@@ -438,10 +523,39 @@ tl::expected<RobotInfo, MatchError> AgentTeam::kill_robot(const std::string& rob
     return tl::unexpected(live.error());
   }
   Robot* robot = *live;
+  if (robot->kill_requested) {
+    // Asked already; its SIGKILL waits for its decision (below).
+    return robot->info;
+  }
   robot->kill_requested = true;
   robot->kill_cycle = host_.match().cycle;
-  robot->process->kill();
+  // Off the pitch at once: the server drops its commands of this cycle
+  // whether or not they came yet, and sends it no further cycle.
   host_.disconnect_player(robot->info.team, robot->info.unum);
+  if (!robot->seen_line || robot->decided_cycle >= robot->kill_cycle) {
+    robot->process->kill();
+    return robot->info;
+  }
+  // The server sent it this cycle's (think) before the kill came, so it
+  // decides the cycle whatever the timing: the SIGKILL follows the
+  // decision's last telemetry line. Killed at once it lost the cycles'
+  // lines its telemetry writer had not written yet, as many as the timing
+  // made it (docs/bundles.md, Determinism).
+  robot->kill_after_decision = true;
+  kill_timer_.expires_after(kKillDecisionWait);
+  kill_timer_.async_wait([this, locked = host_.locked()](const boost::system::error_code& error) {
+    if (error) {
+      return;
+    }
+    locked([&] {
+      for (Robot& waiting : robots_) {
+        if (waiting.kill_after_decision && waiting.process->running()) {
+          waiting.kill_after_decision = false;
+          waiting.process->kill();
+        }
+      }
+    });
+  });
   return robot->info;
 }
 

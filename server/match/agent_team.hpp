@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <boost/asio/steady_timer.hpp>
+
 #include "server/match/team_launcher.hpp"
 #include "server/supervisor/process.hpp"
 
@@ -50,6 +52,7 @@ class AgentTeam : public TeamLauncher {
   void cancel_restarts() override;
   [[nodiscard]] std::vector<std::string> end_silent_robots(int cycle) override;
   [[nodiscard]] bool alive() const override;
+  [[nodiscard]] bool controls_pending() const override;
 
  private:
   struct Robot {
@@ -63,6 +66,17 @@ class AgentTeam : public TeamLauncher {
     // cycle (the exit itself is seen a few cycles later, or, while the
     // runner holds the match for the kill, after the hold).
     int kill_cycle = 0;
+    // Killed, its SIGKILL waiting for its decision of kill_cycle (its
+    // cycle_stats line of that cycle, or kill_timer_).
+    bool kill_after_decision = false;
+    // The cycle of its latest cycle_stats line: the last cycle it decided.
+    int decided_cycle = -1;
+    // Control lines for it that wait until it has decided cycle
+    // control_after (send_control_side), and deliveries whose lines are not
+    // all in its pipe yet.
+    std::vector<std::string> deferred_control;
+    int control_after = -1;
+    int writes_in_flight = 0;
     bool seen_line = false;
     // Where a restart_robot() stands until its process is spawned.
     enum class Restart {
@@ -90,6 +104,9 @@ class AgentTeam : public TeamLauncher {
   std::vector<std::string> robot_argv(const Robot& robot, bool reconnect) const;
   void on_robot_line(std::size_t index, int generation, std::string_view line);
   void on_robot_exit(std::size_t index, int generation, const supervisor::ExitStatus& status);
+  // Writes the robot's deferred control lines; controls_delivered() once
+  // no robot's lines are pending.
+  void deliver_control(std::size_t index);
   void respawn(std::size_t index);
   // Spawns the pending restarts that may start now: outside play_on, the old
   // process gone, none spawned yet in this stoppage.
@@ -113,6 +130,8 @@ class AgentTeam : public TeamLauncher {
   std::shared_ptr<supervisor::Process> coach_;
   bool coach_reported_ = false;
   bool coach_done_ = false;
+  // SIGKILLs the robots whose kill still waits for their decision.
+  boost::asio::steady_timer kill_timer_;
 };
 
 }  // namespace hamr::server::match

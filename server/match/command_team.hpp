@@ -56,6 +56,8 @@ class CommandTeam : public TeamLauncher {
   void cancel_restarts() override;
   [[nodiscard]] std::vector<std::string> end_silent_robots(int cycle) override;
   [[nodiscard]] bool alive() const override;
+  // An external team reads no control lines.
+  [[nodiscard]] bool controls_pending() const override { return false; }
 
   // The command's argv, cwd and environment with the match's values in.
   [[nodiscard]] supervisor::ProcessSpec process_spec() const;

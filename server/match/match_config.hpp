@@ -46,8 +46,9 @@ struct TeamConfig {
   std::string name;
   Architecture architecture = Architecture::Hamr;
   int players = 11;
+  // The team's formation and the LMA layers allowed to talk, both on each
+  // robot's command line (--formation, --comm-layers).
   std::optional<std::string> formation;
-  // LMA layers allowed to talk (sent as set_comm once the robot runs).
   std::optional<std::vector<std::string>> comm_layers;
   std::optional<TeamCommand> command;
   // hamr-agent robots: the team's online coach (`hamr-agent --coach`)

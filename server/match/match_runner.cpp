@@ -34,6 +34,10 @@ constexpr int kSilentClientCycles = 3;
 // server::kick_off_wait: the players' (move)s and an online coach's player
 // types (HELIOS base's coach substitutes after more than 10) need them.
 constexpr int kKickOffWait = 50;
+// How long hamr-agent robots may take to leave by themselves after the
+// server ended at time_over (they read its last messages first) before
+// they get SIGTERM: far beyond a robot's exit, even on a loaded machine.
+constexpr std::chrono::seconds kLeaveAfterTimeOver{10};
 
 // The RobotNotFound refusal of `robot_id`.
 MatchError robot_not_found(const std::string& robot_id) {
@@ -69,7 +73,8 @@ MatchRunner::MatchRunner(Token, asio::io_context& io, long long id, MatchConfig 
       ports_(ports),
       observer_(std::move(observer)),
       missed_cycles_(kSilentClientCycles),
-      ready_timer_(strand_) {
+      ready_timer_(strand_),
+      end_timer_(strand_) {
   info_.id = id_;
   if (server_takes_seed(config_.kind)) {
     info_.seed = config_.seed;
@@ -355,7 +360,19 @@ void MatchRunner::hold_at(std::vector<int> cycles) {
 void MatchRunner::release_hold(int cycle) {
   std::lock_guard lock(mutex_);
   released_through_ = std::max(released_through_, cycle);
+  // What the hold was for (a task's control lines) reaches every robot
+  // before the next cycle: the (done) waits for it (controls_delivered) —
+  // also when the release comes before the held cycle's (think) did (the
+  // fault follows the cycle's frame, which the server sends first).
+  deliver_before_done_ = true;
   if (awaiting_release_) {
+    awaiting_release_ = false;
+    answer_think();
+  }
+}
+
+void MatchRunner::controls_delivered() {
+  if (awaiting_release_ && deliver_before_done_) {
     awaiting_release_ = false;
     answer_think();
   }
@@ -391,6 +408,13 @@ void MatchRunner::answer_think() {
   if (pending != hold_cycles_.end() && trainer_cycle_ >= *pending) {
     awaiting_release_ = true;
     return;
+  }
+  if (deliver_before_done_) {
+    if (left_->controls_pending() || right_->controls_pending()) {
+      awaiting_release_ = true;
+      return;
+    }
+    deliver_before_done_ = false;
   }
   if (pending == hold_cycles_.end() && trainer_eye_ && all_in_) {
     // Executed on arrival, before the (done): the next cycles wait for the
@@ -555,10 +579,7 @@ void MatchRunner::on_server_exit(const ExitStatus& status) {
     terminate_robots();
   } else if (!over()) {
     if (time_over_seen_ && status.code == 0) {
-      // The robots leave by themselves at time_over; whoever is left gets
-      // SIGTERM (and SIGKILL after the grace).
-      terminate_robots();
-      finish(MatchStatus::Finished);
+      end_after_time_over();
     } else if (rcssserver_option_error_) {
       fail("rcssserver refused its command line: " + *rcssserver_option_error_ + " (" +
            describe_exit(status.code, status.signal) + "; server.log has the rest)");
@@ -624,6 +645,35 @@ void MatchRunner::on_rcssserver_line(std::string_view line) {
   }
 }
 
+void MatchRunner::end_after_time_over() {
+  // The match is finished once its robots are gone, so that every line of
+  // their telemetry (their last cycles' says and heards, each telemetry_end)
+  // is recorded before the status, the summary and an experiment's outcome
+  // are: finishing at the server's exit counted what the pipes happened to
+  // have delivered by then (docs/bundles.md, Determinism).
+  ending_ = true;
+  for (TeamLauncher* team : {left_.get(), right_.get()}) {
+    team->cancel_restarts();
+  }
+  if (config_.left.command || config_.right.command) {
+    // An external team may not notice the end: SIGTERM (SIGKILL after the
+    // grace) at once, as ever.
+    terminate_robots();
+    return;
+  }
+  // hamr-agent robots leave by themselves when they read time_over, which
+  // the server sent before it exited; a SIGTERM now would stop each at
+  // whatever message it had read. Whoever is still there after
+  // kLeaveAfterTimeOver gets it.
+  end_timer_.expires_after(kLeaveAfterTimeOver);
+  end_timer_.async_wait([weak = weak_from_this()](const boost::system::error_code& error) {
+    if (auto self = weak.lock(); self && !error) {
+      std::lock_guard lock(self->mutex_);
+      self->terminate_robots();
+    }
+  });
+}
+
 void MatchRunner::terminate_robots() {
   for (TeamLauncher* team : {left_.get(), right_.get()}) {
     team->cancel_restarts();
@@ -669,10 +719,12 @@ bool MatchRunner::final_status() const {
   return info_.status != MatchStatus::Starting && info_.status != MatchStatus::Running;
 }
 
-bool MatchRunner::over() const { return stop_requested_ || final_status(); }
+bool MatchRunner::over() const { return stop_requested_ || ending_ || final_status(); }
 
 MatchError MatchRunner::not_running() const {
-  const std::string state = final_status() ? to_string(info_.status) : "stopping";
+  const std::string state = final_status() ? to_string(info_.status)
+                            : ending_       ? "over (its robots are leaving)"
+                                            : "stopping";
   return MatchError{MatchError::Code::NotRunning,
                     "match " + std::to_string(id_) + " is " + state};
 }
@@ -684,8 +736,10 @@ void MatchRunner::check_done() {
     return;
   }
   if (!final_status()) {
-    // A stop is complete once its processes are gone.
-    finish(MatchStatus::Stopped);
+    // A match past time_over is finished, a stop complete, once its
+    // processes are gone.
+    end_timer_.cancel();
+    finish(ending_ ? MatchStatus::Finished : MatchStatus::Stopped);
   }
   lease_.reset();
   for (auto& handler : std::exchange(done_handlers_, {})) {
@@ -798,6 +852,11 @@ tl::expected<RobotInfo, MatchError> MatchRunner::restart_robot(const std::string
 
 void MatchRunner::stop() {
   std::lock_guard lock(mutex_);
+  if (ending_ && !final_status()) {
+    // Played to its end: it stays finished, its robots go now.
+    terminate_robots();
+    return;
+  }
   if (over()) {
     return;
   }

@@ -54,10 +54,11 @@ struct RunnerOptions {
 // off once everyone is in (a synchronous hamr-sim match: hamr-sim itself,
 // 50 stopped cycles after the last join, kick_off_hold();
 // else the trainer's `(start)` at once), and follows the
-// match to its end: finished (the server exited after time_over; score from
-// hamr-sim's result line or the last frame), failed (the server died
-// otherwise, or something could not start: every process is killed) or
-// stopped (stop()). Players that outlive the server are terminated.
+// match to its end: finished (the server exited after time_over and every
+// player is gone — hamr-agent robots leave by themselves once they read
+// time_over, an external team's are terminated; score from hamr-sim's
+// result line or the last frame), failed (the server died otherwise, or
+// something could not start: every process is killed) or stopped (stop()).
 // Commands go to the robot's side: control lines, kill (recorded as
 // requested), restart.
 //
@@ -175,6 +176,8 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   // before it is ready lands before the same step however long it takes.
   // The eye goes off after that unless a hold_at() cycle is still to come.
   bool kick_off_hold() const;
+  // After the server's exit at time_over: the robots' leave-taking.
+  void end_after_time_over();
   // The trainer's (think) is to wait for the sides (kick_off_hold).
   bool holding_for_sides() const;
   // (Re)starts the ready timeout: on_ready_timeout() after options_.ready_timeout.
@@ -229,6 +232,7 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   void disconnect_player(const std::string& team, int unum) override;
   bool server_disconnects_players() const override;
   void processes_changed() override;
+  void controls_delivered() override;
 
   // Observer calls, posted to the strand so they never run under mutex_.
   void notify_status();
@@ -277,11 +281,19 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   int released_through_ = -1;
   int trainer_cycle_ = -1;
   bool awaiting_release_ = false;
+  // A released hold's (done) waits until the teams' control lines are in
+  // the robots' pipes (TeamLauncher::controls_pending).
+  bool deliver_before_done_ = false;
   bool trainer_eye_ = false;
   // (think)s the trainer got so far; every side is ready (all_robots_in).
   int trainer_thinks_ = 0;
   bool all_in_ = false;
   boost::asio::steady_timer ready_timer_;
+  // The server ended at time_over: the match finishes once its robots are
+  // gone (end_after_time_over); end_timer_ sends SIGTERM to the ones that
+  // do not leave by themselves.
+  bool ending_ = false;
+  boost::asio::steady_timer end_timer_;
   std::vector<std::function<void()>> done_handlers_;
 };
 

@@ -96,6 +96,9 @@ class TeamHost {
   virtual bool server_disconnects_players() const = 0;
   // A process of the side ended: the runner checks whether the match ended.
   virtual void processes_changed() = 0;
+  // Every control line the side was given is in its robots' pipes
+  // (TeamLauncher::controls_pending turned false).
+  virtual void controls_delivered() = 0;
 };
 
 // One side of a match: how its players are started, followed, commanded and
@@ -153,6 +156,10 @@ class TeamLauncher {
   [[nodiscard]] virtual std::vector<std::string> end_silent_robots(int cycle) = 0;
   // Some process of the side still runs.
   [[nodiscard]] virtual bool alive() const = 0;
+  // Control lines of send_control_side() wait for a robot's decision of the
+  // match's cycle or are not in its pipe yet: a held match waits for them
+  // before it goes on (MatchRunner::release_hold).
+  [[nodiscard]] virtual bool controls_pending() const = 0;
 };
 
 // "exit code 3" / "killed by signal 9".

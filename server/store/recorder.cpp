@@ -413,13 +413,20 @@ Result<void> Recorder::robot_exited(std::int64_t match, const RobotId& robot,
               {"signal", exit.signal ? json(*exit.signal) : json(nullptr)}};
     if (exit.killed_by_request) {
       // The tasks the robot held when it died, for the summary's time to
-      // re-award: those the team's latest task_state gives it, those its own
-      // latest report of each task gave it (team-mates' views of an award
-      // can differ for a few cycles), and the task its last cycle_stats named.
+      // re-award: those the team's latest task_state at or before the kill's
+      // cycle gives it, those its own latest report of each task gave it
+      // (team-mates' views of an award can differ for a few cycles), and the
+      // task its last cycle_stats named. Not the tasks table's status: the
+      // exit is written when the process is gone, by when team-mates may
+      // have reported cycles after the kill — an award to the dead robot
+      // from its last bid, as many cycles of them as the timing gave.
       auto& held = db_.statement(
-          "SELECT id FROM tasks t WHERE match_id = :match AND side = :side "
-          "AND status IN ('awarded', 'underway') "
-          "AND EXISTS (SELECT 1 FROM json_each(t.assignees) WHERE value = :unum) "
+          "SELECT t.id FROM tasks t WHERE t.match_id = :match AND t.side = :side "
+          "AND EXISTS (SELECT 1 FROM task_events e WHERE e.id = "
+          "(SELECT l.id FROM task_events l WHERE l.match_id = :match AND l.task = t.id "
+          "AND l.side = :side AND l.cycle <= :cycle ORDER BY l.cycle DESC, l.id DESC LIMIT 1) "
+          "AND e.to_state IN ('awarded', 'underway') "
+          "AND EXISTS (SELECT 1 FROM json_each(e.assignees) WHERE value = :unum)) "
           "UNION SELECT e.task FROM task_events e WHERE e.match_id = :match "
           "AND e.side = :side AND e.unum = :unum AND e.to_state IN ('awarded', 'underway') "
           "AND e.id = (SELECT MAX(l.id) FROM task_events l WHERE l.match_id = :match "
@@ -430,6 +437,7 @@ Result<void> Recorder::robot_exited(std::int64_t match, const RobotId& robot,
       held.bind(":match", match);
       held.bind(":side", robot.side);
       held.bind(":unum", robot.unum);
+      held.bind(":cycle", exit.cycle);
       json tasks = json::array();
       while (held.executeStep()) tasks.push_back(held.getColumn(0).getInt());
       data["tasks"] = std::move(tasks);

@@ -414,10 +414,30 @@ void Process::write_line(std::string line) {
       return;
     }
     self->write_queue_.push_back(std::move(line));
+    ++self->lines_queued_;
     if (!self->writing_) {
       self->do_write();
     }
   });
+}
+
+void Process::after_writes(std::function<void()> then) {
+  asio::post(executor_, [self = shared_from_this(), then = std::move(then)]() mutable {
+    if (self->lines_done_ == self->lines_queued_) {
+      then();
+      return;
+    }
+    self->after_writes_.emplace_back(self->lines_queued_, std::move(then));
+  });
+}
+
+void Process::lines_taken(std::size_t count) {
+  lines_done_ += count;
+  while (!after_writes_.empty() && after_writes_.front().first <= lines_done_) {
+    auto then = std::move(after_writes_.front().second);
+    after_writes_.pop_front();
+    then();
+  }
 }
 
 void Process::close_stdin() {
@@ -441,13 +461,16 @@ void Process::on_write(const boost::system::error_code& error) {
   writing_ = false;
   if (error) {
     // EPIPE: the child stopped reading (or died). Later lines are dropped.
+    const std::size_t dropped = write_queue_.size();
     write_queue_.clear();
     stdin_closing_ = true;
     boost::system::error_code ignored;
     stdin_.close(ignored);
+    lines_taken(dropped);
     return;
   }
   write_queue_.pop_front();
+  lines_taken(1);
   if (!write_queue_.empty()) {
     do_write();
   } else if (stdin_closing_) {

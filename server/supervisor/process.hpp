@@ -106,6 +106,11 @@ class Process : public std::enable_shared_from_this<Process> {
   // Queues `line` plus a newline for stdin. Ignored once stdin is closed or
   // the reader is gone.
   void write_line(std::string line);
+  // Runs `then` on the executor once every line queued before this call is
+  // in the pipe (the write returned) or dropped (stdin closed, the child
+  // gone): a caller's next step may rely on the child being able to read
+  // them.
+  void after_writes(std::function<void()> then);
   // Closes stdin after the queued lines are written (end of file for the child).
   void close_stdin();
   // SIGKILL to the whole process group.
@@ -132,6 +137,8 @@ class Process : public std::enable_shared_from_this<Process> {
   void on_exit_ready(const boost::system::error_code& error);
   void do_write();
   void on_write(const boost::system::error_code& error);
+  // `count` more lines left write_queue_: runs the after_writes() due.
+  void lines_taken(std::size_t count);
   void take(std::string_view data);
   void copy_to_log(std::string_view data);
   void finish_if_done();
@@ -151,6 +158,11 @@ class Process : public std::enable_shared_from_this<Process> {
   bool skipping_ = false;
   std::deque<std::string> write_queue_;
   bool writing_ = false;
+  // after_writes() callers, each with how many queued lines it waits for.
+  std::deque<std::pair<std::size_t, std::function<void()>>> after_writes_;
+  // Lines taken off write_queue_ (written or dropped) so far, and queued.
+  std::size_t lines_done_ = 0;
+  std::size_t lines_queued_ = 0;
   bool stdin_closing_ = false;
   bool stdout_done_ = false;
   std::optional<ExitStatus> status_;

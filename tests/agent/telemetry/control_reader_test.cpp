@@ -51,6 +51,28 @@ TEST(ControlReaderTest, SplitsLinesAcrossReadsAndKeepsThemInOrder) {
   EXPECT_TRUE(reader.take_lines().empty());
 }
 
+TEST(ControlReaderTest, TakeLinesNowHasEveryLineWrittenBeforeItWhateverTheThreadDid) {
+  // The robot loop takes the lines just before a decision: a line the
+  // manager wrote before the server sent the cycle must be there, not left
+  // to the reader thread's timing (it applied in that cycle or the next).
+  Pipe pipe;
+  ControlReader reader(pipe.fds[0]);
+  for (int i = 0; i < 200; ++i) {
+    const std::string line = R"({"type":"cancel_task","id":)" + std::to_string(i % 100) + "}";
+    pipe.write(line + "\n");
+    const auto lines = reader.take_lines_now();
+    ASSERT_EQ(lines, std::vector<std::string>{line}) << "line " << i;
+  }
+  // A line cut in two is taken once whole.
+  pipe.write(R"({"type":"shut)");
+  EXPECT_TRUE(reader.take_lines_now().empty());
+  pipe.write("down\"}\n");
+  EXPECT_EQ(reader.take_lines_now(), std::vector<std::string>{R"({"type":"shutdown"})"});
+  pipe.close_write();
+  EXPECT_TRUE(reader.take_lines_now().empty());
+  EXPECT_TRUE(reader.at_end());
+}
+
 TEST(ControlReaderTest, StopsAtOnceWhenDestroyedWhileNothingArrives) {
   Pipe pipe;
   {

@@ -29,5 +29,15 @@ TEST(FlushPolicyTest, AZeroIntervalMakesEveryFlushDue) {
   EXPECT_TRUE(policy.due(start));
 }
 
+TEST(FlushPolicyTest, TheNextWakeIsDueAtOnceThenAnIntervalAfterTheLast) {
+  FlushPolicy policy(milliseconds(20));
+  const FlushPolicy::Clock::time_point start = FlushPolicy::Clock::time_point{} + milliseconds(500);
+  EXPECT_TRUE(policy.due(policy.next_due()));
+  EXPECT_LE(policy.next_due(), start);
+  policy.woke(start);
+  EXPECT_EQ(policy.next_due(), start + milliseconds(20));
+  EXPECT_TRUE(policy.due(policy.next_due()));
+}
+
 }  // namespace
 }  // namespace hamr::agent::telemetry

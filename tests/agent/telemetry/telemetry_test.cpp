@@ -4,6 +4,7 @@
 
 #include <condition_variable>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <streambuf>
 #include <string>
@@ -240,6 +241,64 @@ TEST(TelemetryTest, WithinTheFlushIntervalEventsWaitForALaterFlushOrFinish) {
     EXPECT_EQ(events[static_cast<std::size_t>(i)]["from"], i);
   }
   EXPECT_EQ(events.back()["sent"], 5);
+}
+
+// Hands each batch the writer wrote to the test thread (sync() ends one).
+class WatchedBuffer : public std::stringbuf {
+ public:
+  // The text written, once `batches` batches were; nullopt if they were
+  // not within a minute (the deadline is only a failure guard).
+  std::optional<std::string> wait_for_batches(int batches) {
+    std::unique_lock lock(mutex_);
+    if (!synced_.wait_for(lock, std::chrono::minutes(1), [&] { return syncs_ >= batches; })) {
+      return std::nullopt;
+    }
+    return str();
+  }
+
+ protected:
+  std::streamsize xsputn(const char* text, std::streamsize count) override {
+    std::lock_guard lock(mutex_);
+    return std::stringbuf::xsputn(text, count);
+  }
+  int sync() override {
+    std::lock_guard lock(mutex_);
+    ++syncs_;
+    synced_.notify_all();
+    return std::stringbuf::sync();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable synced_;
+  int syncs_ = 0;
+};
+
+TEST(TelemetryTest, EventsAFlushLeftGoOutWhenTheIntervalIsUpWithoutAnotherFlush) {
+  // A robot taken off the pitch by a kill decides no more, so it flushes no
+  // more: its last cycle's lines, left by a flush within the interval, went
+  // out only at a flush that never came, and the manager, which waits for
+  // that cycle's cycle_stats before the SIGKILL, waited in vain.
+  WatchedBuffer buffer;
+  std::ostream out(&buffer);
+  Telemetry telemetry(out, "HAMR", Telemetry::kDefaultCapacity, std::chrono::milliseconds(50));
+  // The caller flushes (from now on only flush() wakes the writer); the
+  // first flush with events is due and starts the interval.
+  telemetry.flush();
+  EXPECT_TRUE(telemetry.emit_fields("say", 7, {{"text", "first"}}));
+  telemetry.flush();
+  ASSERT_TRUE(buffer.wait_for_batches(1).has_value());
+  EXPECT_TRUE(telemetry.emit_fields("cycle_stats", 8, {{"dropped", 0U}}));
+  // Within the 50 ms of the first wake (or not, on a slow machine: then
+  // this flush writes it) — either way no flush comes after it.
+  telemetry.flush();
+  const auto written = buffer.wait_for_batches(2);
+  ASSERT_TRUE(written.has_value()) << "the cycle_stats line never left the buffer";
+  const auto events = parse_lines(*written);
+  ASSERT_EQ(events.size(), 2U);
+  EXPECT_EQ(events[1]["event"], "cycle_stats");
+  EXPECT_EQ(events[1]["cycle"], 8);
+  telemetry.finish(8);
 }
 
 TEST(TelemetryTest, NothingIsAcceptedAfterFinish) {

@@ -35,7 +35,15 @@ using namespace std::chrono_literals;
 // Records everything a runner reports. Used from the io thread only.
 class Recorder : public MatchObserver {
  public:
-  void on_status(const MatchInfo& match) override { statuses.push_back(match); }
+  void on_status(const MatchInfo& match) override {
+    statuses.push_back(match);
+    if (match.status != MatchStatus::Starting && match.status != MatchStatus::Running &&
+        lines_at_end.empty()) {
+      for (const auto& [robot, lines] : telemetry) {
+        lines_at_end[robot] = lines.size();
+      }
+    }
+  }
   void on_frame(long long, const Frame& frame) override {
     ++frames;
     if (last_frame.play_mode == rcss::PlayMode::PlayOn &&
@@ -77,6 +85,9 @@ class Recorder : public MatchObserver {
   Frame last_frame;
   std::size_t max_players = 0;
   std::map<std::string, std::vector<std::string>> telemetry;
+  // How many telemetry lines each robot had given when the match's final
+  // status came.
+  std::map<std::string, std::size_t> lines_at_end;
   std::vector<RobotInfo> processes;
   std::set<int> pids;
   int server_pid = 0;
@@ -125,7 +136,11 @@ class RunnerTest : public ::testing::Test {
       config.right = *right;
     }
     config.options["server::synch_timeout_ms"] = "500";
-    config.options.insert(options.begin(), options.end());
+    // The test's options win (insert() kept the 500 ms above, so a hold
+    // gave way after half a second).
+    for (const auto& [name, value] : options) {
+      config.options[name] = value;
+    }
     RunnerOptions runner_options{HAMR_SIM_PATH, agent_path_, dir_, 20s, 2s};
     runner_options.loopback_bind = HAMR_LOOPBACK_BIND_PATH;
     runner_ = MatchRunner::create(io_, 1, config, runner_options, pool_.get(), recorder_);
@@ -189,7 +204,7 @@ class RunnerTest : public ::testing::Test {
 
 // An LMA team with every layer muted (issue 10's "comm off") talks, and so
 // blocks, nothing from its very first cycle: the layers go on the command
-// line, not only in the set_comm line that follows the first telemetry.
+// line.
 TEST_F(RunnerTest, ASilentLmaTeamSaysAndBlocksNothingFromItsFirstCycle) {
   TeamConfig lma;
   lma.name = "LMA";
@@ -362,6 +377,113 @@ TEST_F(RunnerTest, TheSameSeedPlaysTheSameMatchHoweverSlowlyItsRobotsStart) {
   EXPECT_TRUE(kick_off->starts_with("0,")) << *kick_off;
   EXPECT_GE(std::stoi(kick_off->substr(2)), 50) << *kick_off;
   expect_no_process_left();
+}
+
+// A robot's telemetry without what wall time decides (cycle_stats'
+// decision_us), one line a line.
+std::vector<std::string> timeless(const std::vector<std::string>& lines) {
+  std::vector<std::string> out;
+  for (const auto& line : lines) {
+    auto event = nlohmann::json::parse(line);
+    event.erase("decision_us");
+    out.push_back(event.dump());
+  }
+  return out;
+}
+
+TEST_F(RunnerTest, ATaskAndAKillAtHeldCyclesGiveTheSameTelemetryHoweverTheRobotsAreTimed) {
+  // Issue 14: the same seeded game with a task and a kill (as an
+  // experiment's faults give them, at held cycles) must leave the same
+  // record whatever the robots' timing. It did not: the match finished at
+  // the server's exit with the robots' last lines still in their pipes
+  // (message counts short by a few), a kill's SIGKILL took the lines its
+  // robot had not written yet, a task took effect in the held cycle's
+  // decision or the next one's as the line happened to come, and so did a
+  // team's formation (a control line after the first telemetry line). The
+  // second play's robots start 0.3 s later each and write their telemetry
+  // every 30 ms instead of every cycle.
+  const std::map<std::string, std::string> options = {{"server::synch_timeout_ms", "10000"}};
+  constexpr int kTaskCycle = 20;
+  constexpr int kKillCycle = 40;
+  const std::string task =
+      R"({"type":"inject_task","id":1,"kind":"goto","params":{"x":-10,"y":5},"priority":0,)"
+      R"("deadline_cycles":0,"robots_needed":1})";
+  TeamConfig hamr;
+  hamr.name = "HAMR";
+  hamr.players = 3;
+  hamr.formation = "4-3-3";
+  std::vector<std::map<std::string, std::vector<std::string>>> plays;
+  std::vector<nlohmann::json> results;
+  const fs::path first_dir = dir_;
+  for (int play = 0; play < 2; ++play) {
+    if (play == 1) {
+      dir_ = first_dir.string() + "-again";
+      fs::remove_all(dir_);
+      fs::create_directories(dir_);
+      agent_path_ = dir_ / "slow-agent.sh";
+      std::ofstream(agent_path_) << "#!/bin/sh\nsleep 0.3\nexec '" HAMR_AGENT_PATH
+                                    "' \"$@\" --telemetry-flush-ms 30\n";
+      fs::permissions(agent_path_, fs::perms::owner_all);
+      recorder_ = std::make_shared<Recorder>();
+    }
+    start(5, 3, options, ServerKind::Embedded, hamr);
+    runner_->hold_at({kTaskCycle, kKillCycle});
+    ASSERT_TRUE(run_until(io_, [&] { return runner_->info().cycle >= kTaskCycle; }, 60s))
+        << describe("left-1");
+    EXPECT_EQ(runner_->send_control_side(rcss::Side::Left, task).value_or(-1), 3);
+    runner_->release_hold(kTaskCycle);
+    ASSERT_TRUE(run_until(io_, [&] { return runner_->info().cycle >= kKillCycle; }, 60s))
+        << describe("left-2");
+    ASSERT_TRUE(runner_->kill_robot("left-2"));
+    runner_->release_hold(kKillCycle);
+    ASSERT_TRUE(run_until_status(MatchStatus::Finished)) << runner_->info().error.value_or("");
+    ASSERT_TRUE(run_until_done());
+    const auto killed = runner_->robot("left-2");
+    ASSERT_TRUE(killed && killed->exit);
+    EXPECT_EQ(killed->exit->cycle, kKillCycle);
+    for (const RobotInfo& robot : runner_->robots()) {
+      const auto& lines = recorder_->telemetry[robot.id];
+      ASSERT_FALSE(lines.empty()) << robot.id;
+      // Every line was in when the match finished.
+      EXPECT_EQ(recorder_->lines_at_end[robot.id], lines.size()) << robot.id;
+      const auto last = nlohmann::json::parse(lines.back());
+      if (robot.id == "left-2") {
+        // Killed after its decision of the kill's cycle, all of it written.
+        EXPECT_EQ(last["event"], "cycle_stats") << robot.id;
+        EXPECT_EQ(last["cycle"], kKillCycle) << robot.id;
+        continue;
+      }
+      // The others left by themselves at time_over.
+      EXPECT_EQ(last["event"], "telemetry_end") << robot.id;
+      EXPECT_EQ(nlohmann::json::parse(lines[lines.size() - 2]).value("reason", ""), "time_over")
+          << robot.id;
+      if (robot.side != rcss::Side::Left) {
+        continue;
+      }
+      // Each robot of the side took the task in the decision after the
+      // held cycle.
+      const auto created = std::find_if(lines.begin(), lines.end(), [](const std::string& line) {
+        const auto event = nlohmann::json::parse(line);
+        return event["event"] == "task_state" && event["from"].is_null();
+      });
+      ASSERT_NE(created, lines.end()) << robot.id;
+      EXPECT_EQ(nlohmann::json::parse(*created)["cycle"], kTaskCycle + 1) << robot.id;
+    }
+    std::map<std::string, std::vector<std::string>> telemetry;
+    for (const auto& [robot, lines] : recorder_->telemetry) {
+      telemetry[robot] = timeless(lines);
+    }
+    plays.push_back(std::move(telemetry));
+    results.push_back(read_replayable(dir_).result);
+    expect_no_process_left();
+    runner_.reset();
+  }
+  fs::remove_all(first_dir);
+  EXPECT_EQ(results[0], results[1]);
+  ASSERT_EQ(plays[0].size(), 6U);
+  for (const auto& [robot, lines] : plays[0]) {
+    EXPECT_EQ(first_difference(lines, plays[1][robot]), "") << robot;
+  }
 }
 
 // What a finished match's RCG says about the player types: the types of

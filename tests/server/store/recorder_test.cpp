@@ -165,6 +165,10 @@ TEST_F(RecorderTest, KillRecordsEveryTaskTheRobotHeldInAnyView) {
   const int lost = inject();
   state(lost, "left-3", 20, "underway", {3});
   state(lost, "left-3", 30, "bidding", json::array());
+  // Awarded to it by a team-mate after the kill's cycle (its last bid), a
+  // line that may or may not be in when the exit is written (issue 14).
+  const int late = inject();
+  state(late, "left-1", 47, "awarded", {3});
   EXPECT_TRUE(writer_->flush());
   auto killed = writer_
                     ->call([&](Recorder& r) {

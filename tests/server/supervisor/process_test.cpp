@@ -100,6 +100,36 @@ TEST(ProcessTest, StdinLinesArriveInOrder) {
   EXPECT_EQ(run.exit->code, 0);
 }
 
+TEST(ProcessTest, AfterWritesWaitsUntilTheQueuedLinesAreInThePipe) {
+  // What a held match's release waits for (MatchRunner): the robots' control
+  // lines written, not just queued. 100 KiB do not fit a pipe (64 KiB)
+  // while the child reads nothing; it reads them all on SIGUSR1.
+  Child run;
+  run.sh("trap 'wc -l; exit 0' USR1; echo ready; while :; do sleep 0.05; done");
+  ASSERT_TRUE(run.wait_lines(1));
+  for (int i = 0; i < 100; ++i) {
+    run.process->write_line(std::string(1023, 'x'));
+  }
+  int written = 0;
+  run.process->after_writes([&] { ++written; });
+  // Cannot become true while the child does not read (the wait only bounds
+  // the look).
+  EXPECT_FALSE(run_until(run.io, [&] { return written > 0; }, 300ms));
+  ::kill(run.process->pid(), SIGUSR1);
+  ASSERT_TRUE(run_until(run.io, [&] { return written > 0; }));
+  EXPECT_EQ(written, 1);
+  // Nothing queued: at once.
+  run.process->after_writes([&] { ++written; });
+  ASSERT_TRUE(run_until(run.io, [&] { return written == 2; }));
+  run.process->close_stdin();
+  ASSERT_TRUE(run.wait_exit());
+  EXPECT_EQ(run.lines.back(), "100");
+  // The child gone, lines are dropped and the caller is not kept waiting.
+  run.process->write_line("nobody reads this");
+  run.process->after_writes([&] { ++written; });
+  ASSERT_TRUE(run_until(run.io, [&] { return written == 3; }));
+}
+
 TEST(ProcessTest, WritingToAClosedStdinIsNoCrash) {
   Child run;
   run.sh("exec 0<&-; echo closed; exec sleep 100");
