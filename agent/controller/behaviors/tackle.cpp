@@ -128,6 +128,41 @@ std::optional<Tackle::Choice> Tackle::best_direction(const State& state) const {
   return best;
 }
 
+bool Tackle::charges(const State& state) const {
+  const auto& server = model().server();
+  const auto type = rcss::params::PlayerType::from_defaults(server);
+  const Eigen::Vector2d self = state.self().position;
+  const Eigen::Vector2d to_ball = state.ball.position - self;
+  const double distance = to_ball.norm();
+  if (distance < 1e-9) {
+    return false;
+  }
+  const Eigen::Vector2d along = to_ball / distance;
+  for (const auto& opponent : state.opponents) {
+    if (!opponent.known() ||
+        (state.ball.position - opponent.position).norm() > type.kickable_area(server)) {
+      continue;
+    }
+    // The server's charge: the holder between us and the ball (nearer than
+    // it, within both bodies of our line to it), his back to us.
+    const Eigen::Vector2d rel = opponent.position - self;
+    const double ahead = rel.dot(along);
+    const double aside = std::fabs(rel.x() * along.y() - rel.y() * along.x());
+    if (rel.norm() > distance || ahead < 0.0 ||
+        aside > type.player_size + model().type().player_size) {
+      continue;
+    }
+    if (opponent.body_deg) {
+      const double facing = geo::rad_to_deg(geo::angle_of(along));
+      if (std::fabs(geo::normalize_deg(*opponent.body_deg - facing)) > 90.0) {
+        continue;
+      }
+    }
+    return true;
+  }
+  return false;
+}
+
 Vote Tackle::do_gen_action(const State& state) {
   if (!state.ball.known() || model().kickable(state)) {
     return {};
@@ -138,7 +173,7 @@ Vote Tackle::do_gen_action(const State& state) {
     return {};
   }
   const double p = success_probability(state);
-  if (p < kLeast) {
+  if (p < kLeast || charges(state)) {
     return {};
   }
   const auto choice = best_direction(state);

@@ -28,7 +28,8 @@ namespace hamr::agent::controller::behaviors {
 // Utility: a failed tackle freezes us tackle_cycles, so it is decisive
 // (0.97, above every interception: a ball the opponent controls is his to
 // kick first) only when p ≥ 0.8, or p ≥ 0.6 with the ball within 20 m of
-// our goal; else 0.6·p when p ≥ 0.5; declines below.
+// our goal; else 0.6·p when p ≥ 0.5; declines below, and when the tackle
+// would be a charge (`charges`).
 class Tackle : public SoccerBehavior {
  public:
   using SoccerBehavior::SoccerBehavior;
@@ -52,6 +53,16 @@ class Tackle : public SoccerBehavior {
   // The best of 36 directions (every 10° from −180°) by rating; nothing
   // when every one sends the ball into our goal.
   [[nodiscard]] std::optional<Choice> best_direction(const State& state) const;
+
+  // True when a tackle now would be the server's charge (foul_charge, a
+  // free kick to them at foul_detect_probability; HELIOS base scored from
+  // most of the ones our tackles gave it in our half): an opponent who has
+  // the ball in his kickable area stands between us and the ball — nearer
+  // than it, within both players' radii of our line to it — with his back
+  // to us (body within 90° of that line; assumed when his body is unknown).
+  // The server also asks that he dashed this or last cycle, which we
+  // cannot see: a holder is taken to be dribbling.
+  [[nodiscard]] bool charges(const State& state) const;
 
  protected:
   Vote do_gen_action(const State& state) override;

@@ -99,3 +99,31 @@ TEST(TackleTest, NeverIntoOurOwnGoal) {
 
 }  // namespace
 }  // namespace hamr::agent::controller::behaviors
+
+namespace hamr::agent::controller::behaviors {
+namespace {
+
+TEST(TackleTest, NoTackleThroughADribblersBack) {
+  const BodyModel model = testing::default_model();
+  Tackle tackle("tackle", model);
+  // We are at (0, 0) facing +x, the ball 1.2 m ahead, the dribbler 0.7 m
+  // ahead between us and it, running away from us (body 0°): a charge.
+  State state = testing::crafted_state({0, 0}, 0.0, {1.2, 0});
+  testing::put_opponent(state, 5, {0.7, 0.1});
+  state.opponents[4].body_deg = 0.0;
+  EXPECT_TRUE(tackle.charges(state));
+  EXPECT_EQ(tackle.gen_action(state).utility, 0.0);
+  // Facing us, or beside the line to the ball, he is no charge.
+  state.opponents[4].body_deg = 180.0;
+  EXPECT_FALSE(tackle.charges(state));
+  state.opponents[4].body_deg = 0.0;
+  state.opponents[4].position = {1.4, 0.9};
+  EXPECT_FALSE(tackle.charges(state));
+  // His body unknown: assumed his back.
+  state.opponents[4].position = {0.7, 0.1};
+  state.opponents[4].body_deg.reset();
+  EXPECT_TRUE(tackle.charges(state));
+}
+
+}  // namespace
+}  // namespace hamr::agent::controller::behaviors
