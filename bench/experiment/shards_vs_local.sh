@@ -11,7 +11,7 @@
 # (docs/bundles.md, Determinism).
 #   bench/experiment/shards_vs_local.sh [BUILD_DIR] PLAN_FILE [N]
 #   e.g. bench/experiment/shards_vs_local.sh build bench/experiment/determinism_plan.json 2
-# (two arms of two 3-v-3 games, 600 cycles, the second with a formation, a
+# (two arms of two 3-v-3 games, 600 cycles, the second with a
 # task at cycle 200 and a kill at 300)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
