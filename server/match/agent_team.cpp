@@ -26,6 +26,14 @@ constexpr const char* kReconnectRefused =
     "the server refused the reconnect (play resumed first): the robot restarts at the next "
     "stoppage";
 
+// How long a robot's telemetry waits in its pipe between two reads of it
+// (ProcessSpec::read_batching): a robot writes a decision's lines every
+// cycle, a few hundred times a second in synchronous play, and reading each
+// write as it came made the manager's I/O threads wake for every one. What
+// waits on a robot's lines (a kill's or a control's hold) waits this much
+// longer; a live view, a frame or two.
+constexpr std::chrono::milliseconds kTelemetryReadBatching{20};
+
 // The integer after `"key":` in a JSON line, without parsing the whole line
 // (telemetry keys are unique and written compactly).
 std::optional<int> json_int(std::string_view line, std::string_view key) {
@@ -225,6 +233,7 @@ tl::expected<void, std::string> AgentTeam::spawn_robot(Robot& robot, bool reconn
   spec.argv = robot_argv(robot, reconnect);
   spec.cwd = host_.match_dir();
   spec.stderr_log = robot.info.log;
+  spec.read_batching = kTelemetryReadBatching;
   auto locked = host_.locked();
   auto process = Process::spawn(
       host_.strand(), std::move(spec),

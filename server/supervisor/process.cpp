@@ -236,13 +236,15 @@ tl::expected<std::shared_ptr<Process>, SpawnError> Process::spawn(Executor execu
   auto process = std::make_shared<Process>(Token{}, executor, pid, pidfd.release(),
                                            stdin_write.release(), stdout_read.release(),
                                            stdout_copy_fd.release(), spec.max_line,
-                                           std::move(on_line), std::move(on_exit));
+                                           spec.read_batching, std::move(on_line),
+                                           std::move(on_exit));
   asio::post(process->executor_, [process] { process->start(); });
   return process;
 }
 
 Process::Process(Token, Executor executor, pid_t pid, int pidfd, int stdin_fd, int stdout_fd,
-                 int stdout_copy_fd, std::size_t max_line, LineHandler on_line,
+                 int stdout_copy_fd, std::size_t max_line,
+                 std::chrono::milliseconds read_batching, LineHandler on_line,
                  ExitHandler on_exit)
     : executor_(executor),
       pid_(pid),
@@ -252,6 +254,8 @@ Process::Process(Token, Executor executor, pid_t pid, int pidfd, int stdin_fd, i
       stdout_copy_fd_(stdout_copy_fd),
       kill_timer_(executor),
       drain_timer_(executor),
+      batch_timer_(executor),
+      read_batching_(read_batching),
       max_line_(max_line),
       on_line_(std::move(on_line)),
       on_exit_(std::move(on_exit)) {
@@ -263,6 +267,9 @@ Process::Process(Token, Executor executor, pid_t pid, int pidfd, int stdin_fd, i
 Process::~Process() {
   if (stdout_copy_fd_ >= 0) {
     ::close(stdout_copy_fd_);
+  }
+  if (batched_fd_ >= 0) {
+    ::close(batched_fd_);
   }
   if (!status_) {
     // Last reference gone while the child runs (the io_context was torn
@@ -290,18 +297,67 @@ void Process::on_read(const boost::system::error_code& error, std::size_t bytes)
   copy_to_log(std::string_view(chunk_.data(), bytes));
   take(std::string_view(chunk_.data(), bytes));
   if (error) {
-    // End of file, or the descriptor was closed after the drain: a last
-    // unterminated line still counts.
-    if (!line_.empty() && !skipping_ && on_line_) {
-      on_line_(line_);
-    }
-    line_.clear();
-    stdout_done_ = true;
-    drain_timer_.cancel();
-    finish_if_done();
+    // End of file, or the descriptor was closed after the drain.
+    end_of_stdout();
+    return;
+  }
+  if (read_batching_.count() > 0 && line_seen_ && !status_) {
+    start_batched_reads();
     return;
   }
   do_read();
+}
+
+void Process::start_batched_reads() {
+  batched_fd_ = stdout_.release();
+  schedule_batched_read();
+}
+
+void Process::schedule_batched_read() {
+  batch_timer_.expires_after(read_batching_);
+  // Cancelled too: by the exit, which wants the rest read now.
+  batch_timer_.async_wait(
+      [self = shared_from_this()](const boost::system::error_code&) { self->read_batched(); });
+}
+
+void Process::read_batched() {
+  if (batched_fd_ < 0) {
+    return;
+  }
+  for (;;) {
+    const ssize_t bytes = ::read(batched_fd_, chunk_.data(), chunk_.size());
+    if (bytes > 0) {
+      const std::string_view data(chunk_.data(), static_cast<std::size_t>(bytes));
+      copy_to_log(data);
+      take(data);
+      continue;
+    }
+    if (bytes < 0 && errno == EINTR) {
+      continue;
+    }
+    if (bytes < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
+      // Empty for now; after the exit, a grandchild may still hold the pipe
+      // open, and the drain timer bounds the wait for it.
+      schedule_batched_read();
+      return;
+    }
+    end_of_stdout();
+    return;
+  }
+}
+
+void Process::end_of_stdout() {
+  if (!line_.empty() && !skipping_ && on_line_) {
+    on_line_(line_);
+  }
+  line_.clear();
+  if (batched_fd_ >= 0) {
+    ::close(batched_fd_);
+    batched_fd_ = -1;
+  }
+  stdout_done_ = true;
+  drain_timer_.cancel();
+  finish_if_done();
 }
 
 void Process::copy_to_log(std::string_view data) {
@@ -336,6 +392,7 @@ void Process::take(std::string_view data) {
       return;
     }
     if (!skipping_ && on_line_) {
+      line_seen_ = true;
       on_line_(line_);
     }
     skipping_ = false;
@@ -376,10 +433,15 @@ void Process::on_exit_ready(const boost::system::error_code& error) {
   status_ = exit;
   boost::system::error_code ignored;
   pidfd_.close(ignored);
+  batch_timer_.cancel();
   if (!stdout_done_) {
     drain_timer_.expires_after(kDrainAfterExit);
     drain_timer_.async_wait([self = shared_from_this()](const boost::system::error_code& e) {
       if (!e && !self->stdout_done_) {
+        if (self->batched_fd_ >= 0) {
+          self->end_of_stdout();
+          return;
+        }
         boost::system::error_code ignore;
         // Cancels the pending read, whose handler then finishes up.
         self->stdout_.close(ignore);

@@ -51,6 +51,16 @@ struct ProcessSpec {
   bool stdout_to_log = false;
   // stdout lines longer than this are counted and skipped.
   std::size_t max_line = 64 * 1024;
+  // Once the first stdout line has been read, read the pipe only every this
+  // long instead of as bytes arrive: a process that writes a line at a time
+  // (a robot writes a decision's lines every cycle, hundreds of times a
+  // second) then costs a few wake-ups of the manager's I/O threads a second
+  // instead of one a write. The bytes wait in the pipe, whose writer blocks
+  // when it is full, and stay there when the writer dies, so nothing is
+  // lost: lines arrive up to this much later. The first line comes at once
+  // (it announces the process), and so does the rest at the exit. Zero
+  // reads every line as it comes.
+  std::chrono::milliseconds read_batching{0};
 };
 
 // How a process ended: exactly one of code (normal exit) and signal is set.
@@ -127,12 +137,22 @@ class Process : public std::enable_shared_from_this<Process> {
   // `stdout_copy_fd`: where stdout's bytes are copied (owned, closed by the
   // destructor), or -1.
   Process(Token, Executor executor, pid_t pid, int pidfd, int stdin_fd, int stdout_fd,
-          int stdout_copy_fd, std::size_t max_line, LineHandler on_line, ExitHandler on_exit);
+          int stdout_copy_fd, std::size_t max_line, std::chrono::milliseconds read_batching,
+          LineHandler on_line, ExitHandler on_exit);
 
  private:
   void start();
   void do_read();
   void on_read(const boost::system::error_code& error, std::size_t bytes);
+  // read_batching: the pipe, taken out of the reactor (whose edge-triggered
+  // registration would wake an I/O thread at every write), is drained on a
+  // timer.
+  void start_batched_reads();
+  void schedule_batched_read();
+  void read_batched();
+  // stdout is at its end (or abandoned after the exit's drain): the last
+  // unterminated line is delivered and the exit may be reported.
+  void end_of_stdout();
   void do_wait_exit();
   void on_exit_ready(const boost::system::error_code& error);
   void do_write();
@@ -152,7 +172,12 @@ class Process : public std::enable_shared_from_this<Process> {
   int stdout_copy_fd_;
   boost::asio::steady_timer kill_timer_;
   boost::asio::steady_timer drain_timer_;
-  std::array<char, 4096> chunk_{};
+  boost::asio::steady_timer batch_timer_;
+  std::chrono::milliseconds read_batching_;
+  // The stdout pipe once batched reads began (owned), else -1.
+  int batched_fd_ = -1;
+  bool line_seen_ = false;
+  std::array<char, 16 * 1024> chunk_{};
   std::string line_;
   std::size_t max_line_;
   bool skipping_ = false;

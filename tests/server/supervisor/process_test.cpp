@@ -343,5 +343,54 @@ TEST(ProcessTest, TheChildDiesWithItsSupervisor) {
   EXPECT_TRUE(gone);
 }
 
+TEST(ProcessTest, BatchedReadsDeliverEveryLineOfAWriterKilledMidStream) {
+  Child run;
+  ProcessSpec spec = sh_spec(
+      "echo line-0; read go; i=1; while [ $i -lt 300 ]; do echo line-$i; i=$((i+1)); done; "
+      "kill -KILL $$");
+  spec.read_batching = 50ms;
+  run.spawn(std::move(spec));
+  // The rest is written once batched reads began.
+  ASSERT_TRUE(run.wait_lines(1));
+  run.process->write_line("go");
+  ASSERT_TRUE(run.wait_exit());
+  ASSERT_EQ(run.lines.size(), 300u);
+  EXPECT_EQ(run.lines.front(), "line-0");
+  EXPECT_EQ(run.lines.back(), "line-299");
+  ASSERT_TRUE(run.exit->signal);
+  EXPECT_EQ(*run.exit->signal, SIGKILL);
+}
+
+TEST(ProcessTest, BatchedReadsPauseAfterTheFirstLine) {
+  Child run;
+  ProcessSpec spec = sh_spec("echo first; read go; echo second; read done");
+  spec.read_batching = 1s;
+  run.spawn(std::move(spec));
+  // The first line comes as it is written: it announces the process.
+  ASSERT_TRUE(run.wait_lines(1));
+  run.process->write_line("go");
+  // The second is written at once but read only after the pause that
+  // began with the read of the first.
+  EXPECT_FALSE(run_until(run.io, [&] { return run.lines.size() >= 2; }, 300ms));
+  ASSERT_TRUE(run.wait_lines(2));
+  EXPECT_EQ(run.lines[1], "second");
+  run.process->close_stdin();
+  ASSERT_TRUE(run.wait_exit());
+}
+
+TEST(ProcessTest, TheExitEndsABatchingPause) {
+  Child run;
+  ProcessSpec spec = sh_spec("echo first; read go; echo second; exit 4");
+  // Longer than run_until's guard: only the exit can end this pause in time.
+  spec.read_batching = 60s;
+  run.spawn(std::move(spec));
+  ASSERT_TRUE(run.wait_lines(1));
+  run.process->write_line("go");
+  ASSERT_TRUE(run.wait_exit());
+  EXPECT_EQ(run.lines, (std::vector<std::string>{"first", "second"}));
+  ASSERT_TRUE(run.exit->code);
+  EXPECT_EQ(*run.exit->code, 4);
+}
+
 }  // namespace
 }  // namespace hamr::server::supervisor
