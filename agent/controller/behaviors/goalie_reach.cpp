@@ -1,5 +1,6 @@
 #include "agent/controller/behaviors/goalie_reach.hpp"
 
+#include "agent/controller/behaviors/interception.hpp"
 #include "rcss/geometry/angles.hpp"
 
 #include <algorithm>
@@ -70,17 +71,7 @@ double GoalieReach::dash_direction(double direction_deg) const {
 }
 
 double GoalieReach::dash_distance(double rate, int dashes) const {
-  const auto& type = model_->type();
-  const double accel =
-      model_->server().max_dash_power * type.dash_power_rate * type.effort_max * rate;
-  double speed = 0.0;
-  double distance = 0.0;
-  for (int i = 0; i < dashes; ++i) {
-    speed = std::min(speed + accel, type.player_speed_max);
-    distance += speed;
-    speed *= type.player_decay;
-  }
-  return distance;
+  return behaviors::dash_distance(model_->server(), model_->type(), dashes, rate);
 }
 
 double GoalieReach::effort(const State& state) const {

@@ -54,9 +54,10 @@ const Eigen::Vector2d& BallPath::at(int cycle) const {
 }
 
 double dash_distance(const rcss::params::ServerParams& server, const rcss::params::PlayerType& type,
-                     int dashes) {
-  const double accel = std::min(server.max_dash_power * type.dash_power_rate * type.effort_max,
-                                server.player_accel_max);
+                     int dashes, double rate) {
+  const double accel =
+      std::min(server.max_dash_power * type.dash_power_rate * type.effort_max * rate,
+               server.player_accel_max);
   double speed = 0.0;
   double covered = 0.0;
   for (int n = 0; n < dashes; ++n) {

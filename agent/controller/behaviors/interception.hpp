@@ -75,9 +75,12 @@ struct Chaser {
                                                       int last_cycle, bool goalie_catches,
                                                       int extra_cycles = 0);
 
-// Distance covered by `dashes` full-power dashes from rest by `type`.
+// Distance covered by `dashes` full-power dashes from rest by `type`, each
+// keeping `rate` of its power (a dash off the body keeps less: the side and
+// back dash rates); the acceleration is capped at player_accel_max.
 [[nodiscard]] double dash_distance(const rcss::params::ServerParams& server,
-                                   const rcss::params::PlayerType& type, int dashes);
+                                   const rcss::params::PlayerType& type, int dashes,
+                                   double rate = 1.0);
 
 // Their goalie's unum: the estimate marked goalie, else the opponent
 // nearest their goal within 16 m; 0 when none.
