@@ -117,6 +117,7 @@ int run(const AppOptions& options) {
   int signal_number = 0;
   sigwait(&set, &signal_number);
   spdlog::info("signal {}: shutting down", signal_number);
+  (*manager)->stop_games();
   server.stop();
   (*manager)->shutdown();
   return 0;

@@ -198,8 +198,8 @@ Manager::Manager(ManagerOptions options, net::EventHub& hub,
 
 Manager::~Manager() { shutdown(); }
 
-void Manager::shutdown(std::chrono::milliseconds timeout) {
-  std::call_once(shutdown_once_, [this, timeout] {
+void Manager::stop_games(std::chrono::milliseconds timeout) {
+  std::call_once(stop_games_once_, [this, timeout] {
     // The experiments first: the games this shutdown stops stay to be
     // played again by the next manager.
     if (experiments_) {
@@ -210,6 +210,12 @@ void Manager::shutdown(std::chrono::milliseconds timeout) {
     auto stopped = std::make_shared<std::promise<void>>();
     registry_.stop_all([stopped] { stopped->set_value(); });
     stopped->get_future().wait_for(timeout);
+  });
+}
+
+void Manager::shutdown(std::chrono::milliseconds timeout) {
+  std::call_once(shutdown_once_, [this, timeout] {
+    stop_games(timeout);
     if (auto flushed = writer_->flush(); !flushed) {
       spdlog::error("store: records lost at shutdown: {}", flushed.error().message);
     }

@@ -80,8 +80,14 @@ class Manager : public api::MatchService, public experiment::GameHost {
   Manager& operator=(const Manager&) = delete;
   ~Manager() override;
 
-  // Stops every match and waits (at most `timeout`) until their processes
-  // are gone, then commits everything queued. Idempotent.
+  // The first step of shutdown(), while the HTTP server still answers: no
+  // experiment starts or records a game any more, and every match is
+  // stopped and waited for (at most `timeout`). A shutdown that let the HTTP
+  // sessions wind down first gave a running game the seconds to finish and
+  // the next one the time to start. Idempotent.
+  void stop_games(std::chrono::milliseconds timeout = std::chrono::seconds(15));
+  // stop_games(), then commits everything queued and stops the threads.
+  // Idempotent.
   void shutdown(std::chrono::milliseconds timeout = std::chrono::seconds(15));
 
   // How many matches a previous manager left running that open() aborted.
@@ -186,6 +192,7 @@ class Manager : public api::MatchService, public experiment::GameHost {
   std::mt19937 seed_rng_;
 
   std::vector<std::thread> threads_;
+  std::once_flag stop_games_once_;
   std::once_flag shutdown_once_;
   // Destroyed first: its runners use everything above.
   std::unique_ptr<experiment::Experiments> experiments_;
