@@ -69,8 +69,9 @@ std::array<SetPlayDuty, 11> SetPlayDefence::assign(const controller::State& stat
       duties[i] = SetPlayDuty{SetPlayDuty::Kind::Wall, 0, wall};
     }
   }
+  // The kicker, the opponent nearest the ball, is nobody's to mark.
   int taker = 0;
-  beh::nearest_opponent(state, ball, &taker);
+  (void)beh::nearest_opponent(state, ball, &taker);
   struct Threat {
     int unum;
     Eigen::Vector2d position;

@@ -31,7 +31,7 @@ TEST(ReactiveLayersTest, WithTheBallItKicksAtFullPowerStraightAtTheGoalFromAnywh
   rcss::params::ServerParams params;
   ReactiveLayers layers(params);
   coordinator::OutboundQueue outbound;
-  for (const Eigen::Vector2d at : {Eigen::Vector2d{-40.0, 20.0}, Eigen::Vector2d{40.0, -5.0}}) {
+  for (const Eigen::Vector2d& at : {Eigen::Vector2d{-40.0, 20.0}, Eigen::Vector2d{40.0, -5.0}}) {
     auto world = reactive_world(at, at + Eigen::Vector2d{0.5, 0.0});
     world.high_level.ball_kickable = true;
     LayerContext context;

@@ -197,7 +197,7 @@ TEST(SkillsSimTest, ADribbleKickIsOursAgainWhenTheRacePredicted) {
   // The dribble's kick, then Intercept every cycle: the robot has the ball
   // kickable again by the cycle the race promised (give or take one, as
   // for the interception), ahead of an opponent standing off the line.
-  for (const Eigen::Vector2d opponent : {Eigen::Vector2d(40.0, 30.0), Eigen::Vector2d(5.0, 0.5)}) {
+  for (const Eigen::Vector2d& opponent : {Eigen::Vector2d(40.0, 30.0), Eigen::Vector2d(5.0, 0.5)}) {
     auto world = make_test_world(noiseless_params());
     RecordingListener listener;
     sim::physics::Simulator sim(world, listener);
