@@ -98,8 +98,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--telemetry-flush-ms", telemetry_flush_ms,
-                 "Write telemetry at most this often (0: every cycle; more saves wake-ups, and a "
-                 "robot killed with SIGKILL loses up to this much of its last events)")
+                 "Write telemetry at most this often (0: every cycle, by the deciding thread; more "
+                 "saves writes, and a robot killed with SIGKILL loses up to this much of its "
+                 "last events)")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   app.add_flag("--no-control", no_control, "Do not read control messages from stdin");
@@ -164,8 +165,10 @@ int main(int argc, char** argv) {
                connection->welcome().side == hamr::rcss::Side::Left ? "left" : "right",
                connection->welcome().unum, connection->server_port());
 
-  telemetry::Telemetry telemetry(std::cout, connect.team, telemetry_capacity,
-                                 std::chrono::milliseconds(telemetry_flush_ms));
+  // Straight to descriptor 1: the loop's once-a-cycle flush writes the
+  // cycle's lines itself when stdout is a pipe or a file (docs/telemetry.md).
+  telemetry::Telemetry telemetry(std::make_unique<telemetry::FdSink>(STDOUT_FILENO), connect.team,
+                                 telemetry_capacity, std::chrono::milliseconds(telemetry_flush_ms));
   robot::RobotConfig config;
   config.team = connect.team;
   config.goalie = connect.goalie;

@@ -9,4 +9,5 @@ hamr_add_library(agent_telemetry
     control_reader.cpp
     event_fields.cpp
     telemetry.cpp
+    telemetry_sink.cpp
   DEPS hamr::agent_coordinator nlohmann_json::nlohmann_json Threads::Threads fmt::fmt)

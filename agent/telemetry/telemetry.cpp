@@ -6,14 +6,22 @@
 
 namespace hamr::agent::telemetry {
 
-Telemetry::Telemetry(std::ostream& out, std::string team, std::size_t capacity,
-                     std::chrono::milliseconds flush_interval)
-    : out_(out),
+Telemetry::Telemetry(std::unique_ptr<TelemetrySink> sink, std::string team, std::size_t capacity,
+                     std::chrono::milliseconds flush_interval,
+                     std::chrono::milliseconds unflushed_delay)
+    : sink_(std::move(sink)),
       team_(std::move(team)),
       capacity_(capacity == 0 ? 1 : capacity),
+      unflushed_delay_(unflushed_delay),
       flush_policy_(flush_interval) {
   writer_ = std::thread([this] { run_writer(); });
 }
+
+Telemetry::Telemetry(std::ostream& out, std::string team, std::size_t capacity,
+                     std::chrono::milliseconds flush_interval,
+                     std::chrono::milliseconds unflushed_delay)
+    : Telemetry(std::make_unique<StreamSink>(out), std::move(team), capacity, flush_interval,
+                unflushed_delay) {}
 
 Telemetry::~Telemetry() {
   if (writer_.joinable()) {
@@ -70,6 +78,11 @@ bool Telemetry::enqueue(const std::string& line, int cycle) {
       ++unreported_drops_;
       return false;
     }
+    if (queued_ == 0) {
+      // One clock read a cycle: the age the writer thread checks for lines
+      // no flush takes.
+      oldest_queued_ = Clock::now();
+    }
     if (unreported_drops_ > 0 && queued_ + 1 < capacity_) {
       // Report the drops ahead of the event that found room again, so the
       // overflow is visible while the match runs, not only at the end.
@@ -84,7 +97,12 @@ bool Telemetry::enqueue(const std::string& line, int cycle) {
     }
     queue_ += line;
     ++queued_;
-    if (!writer_due()) {
+    if (flushed_by_caller_ && queued_ < std::max<std::size_t>(1, capacity_ / 2)) {
+      return true;
+    }
+    write_requested_ = true;
+    if (writing_) {
+      // The holder of the stream passes the request on when it is done.
       return true;
     }
   }
@@ -93,13 +111,21 @@ bool Telemetry::enqueue(const std::string& line, int cycle) {
 }
 
 void Telemetry::flush() {
+  std::size_t events = 0;
   {
-    std::lock_guard lock(mutex_);
+    std::unique_lock lock(mutex_);
+    const bool first = !flushed_by_caller_;
     flushed_by_caller_ = true;
     if (queued_ == 0) {
+      if (first) {
+        // The writer waited for emit() to wake it; from now on it looks by
+        // the clock for lines no flush takes.
+        lock.unlock();
+        wake_.notify_one();
+      }
       return;
     }
-    const auto now = FlushPolicy::Clock::now();
+    const auto now = Clock::now();
     if (!flush_policy_.due(now)) {
       // The writer is told once that it has lines to write when the
       // interval is up, not at every flush.
@@ -107,62 +133,131 @@ void Telemetry::flush() {
         return;
       }
       flush_deferred_ = true;
+      if (writing_) {
+        return;
+      }
+    } else if (writing_) {
+      // The writer thread holds the stream (a slow reader): it takes the
+      // queue after what it is writing. Never wait for it here.
+      flush_policy_.woke(now);
+      write_requested_ = true;
+      return;
     } else {
       flush_policy_.woke(now);
-      flush_pending_ = true;
+      flush_deferred_ = false;
+      writing_ = true;
+      // Everything queued is ours to write: no request is left over.
+      write_requested_ = false;
+      flush_batch_.swap(queue_);
+      events = std::exchange(queued_, 0);
     }
   }
-  wake_.notify_one();
+  if (events == 0) {
+    // Deferred: the writer arms its timer for the interval's end.
+    wake_.notify_one();
+    return;
+  }
+  // We hold the stream; emit() appends to the queue meanwhile.
+  const std::optional<std::size_t> written = sink_->write_now(flush_batch_);
+  bool wake = false;
+  {
+    std::lock_guard lock(mutex_);
+    if (written && *written == flush_batch_.size()) {
+      sent_.fetch_add(events);
+      flush_batch_.clear();
+      writing_ = false;
+      // An emit() that wanted the writer while we wrote (a half-full buffer).
+      wake = write_requested_ && queued_ > 0;
+    } else {
+      // A full pipe took part or nothing, or the sink cannot write now: the
+      // writer thread finishes this batch first and holds the stream
+      // (writing_ stays set) until then, so nothing overtakes it.
+      handed_.swap(flush_batch_);
+      handed_offset_ = written.value_or(0);
+      handed_events_ = events;
+      wake = true;
+    }
+  }
+  if (wake) {
+    wake_.notify_one();
+  }
 }
 
-bool Telemetry::writer_due() const {
-  if (stopping_) {
-    return true;
-  }
+bool Telemetry::writer_due(Clock::time_point now) const {
   if (queued_ == 0) {
     return false;
   }
-  return !flushed_by_caller_ || flush_pending_ ||
-         queued_ >= std::max<std::size_t>(1, capacity_ / 2);
+  if (stopping_ || write_requested_) {
+    return true;
+  }
+  if (flush_deferred_) {
+    return now >= flush_policy_.next_due();
+  }
+  return flushed_by_caller_ && now - oldest_queued_ >= unflushed_delay_;
+}
+
+Telemetry::Clock::time_point Telemetry::writer_deadline(Clock::time_point now) const {
+  if (!flushed_by_caller_) {
+    // Every emit() wakes the writer until the first flush.
+    return Clock::time_point::max();
+  }
+  if (writing_ || queued_ == 0) {
+    // flush() is writing (it wakes us if it hands over or has a request),
+    // or nothing is queued: emit() does not wake us for lines no flush
+    // takes, so look again a delay from now.
+    return now + unflushed_delay_;
+  }
+  if (flush_deferred_) {
+    return flush_policy_.next_due();
+  }
+  return oldest_queued_ + unflushed_delay_;
 }
 
 void Telemetry::run_writer() {
-  // Swapped with the queue, so both keep their capacity: writing a batch
-  // allocates nothing once they have grown.
+  // Swapped with the queue or the handed batch, so both keep their
+  // capacity: writing a batch allocates nothing once they have grown.
   std::string batch;
+  std::unique_lock lock(mutex_);
   while (true) {
+    std::size_t offset = 0;
     std::size_t events = 0;
-    {
-      std::unique_lock lock(mutex_);
-      while (!writer_due()) {
-        if (!flush_deferred_) {
-          wake_.wait(lock);
-          continue;
-        }
-        // Events a flush left for later go out when the interval is up
-        // even if no flush comes again: a robot that stops deciding (taken
-        // off the pitch by a kill, held) flushes no more, and its last
-        // cycle's lines must not wait for ever (docs/telemetry.md).
-        if (wake_.wait_until(lock, flush_policy_.next_due()) == std::cv_status::timeout &&
-            flush_deferred_ && !writer_due()) {
-          flush_policy_.woke(FlushPolicy::Clock::now());
-          break;
-        }
+    const auto now = Clock::now();
+    if (!handed_.empty()) {
+      // A flush handed us the stream with the rest of its batch.
+      batch.swap(handed_);
+      offset = std::exchange(handed_offset_, 0);
+      events = std::exchange(handed_events_, 0);
+    } else if (!writing_ && writer_due(now)) {
+      if (flush_deferred_) {
+        // Lines a flush left within the interval: this write is the
+        // interval's.
+        flush_policy_.woke(now);
       }
       flush_deferred_ = false;
-      if (queued_ == 0 && stopping_) {
-        return;
-      }
-      flush_pending_ = false;
+      write_requested_ = false;
+      writing_ = true;
       // Take the whole queue at once so emit() finds room again while we
       // write (which may block on a slow reader of the pipe).
       batch.swap(queue_);
       events = std::exchange(queued_, 0);
+    } else if (!writing_ && stopping_) {
+      // Stopping and nothing queued (writer_due is true for any line).
+      return;
+    } else {
+      const auto deadline = writer_deadline(now);
+      if (deadline == Clock::time_point::max()) {
+        wake_.wait(lock);
+      } else {
+        wake_.wait_until(lock, deadline);
+      }
+      continue;
     }
-    out_.write(batch.data(), static_cast<std::streamsize>(batch.size()));
+    lock.unlock();
+    sink_->write_all(std::string_view(batch).substr(offset));
     sent_.fetch_add(events);
-    out_.flush();
     batch.clear();
+    lock.lock();
+    writing_ = false;
   }
 }
 
@@ -189,8 +284,7 @@ void Telemetry::finish(int cycle, nlohmann::json extra) {
   end["dropped"] = counts.dropped;
   std::string line;
   render(line, end);
-  out_.write(line.data(), static_cast<std::streamsize>(line.size()));
-  out_.flush();
+  sink_->write_all(line);
 }
 
 TelemetryCounts Telemetry::counts() const {

@@ -169,7 +169,9 @@ class CountingBuffer : public std::stringbuf {
 TEST(TelemetryTest, AfterAFlushEventsGoOutOneBatchPerFlush) {
   CountingBuffer buffer;
   std::ostream out(&buffer);
-  Telemetry telemetry(out, "HAMR");
+  // No delay-driven write of lines no flush took gets in between.
+  Telemetry telemetry(out, "HAMR", Telemetry::kDefaultCapacity, Telemetry::kDefaultFlushInterval,
+                      std::chrono::hours(1));
   // The caller flushes: from now on only flush() wakes the writer.
   telemetry.flush();
   for (int i = 0; i < 5; ++i) {
@@ -225,7 +227,8 @@ TEST(TelemetryTest, EmitFieldsWritesTheLineEmitWritesForTheSameObject) {
 TEST(TelemetryTest, WithinTheFlushIntervalEventsWaitForALaterFlushOrFinish) {
   CountingBuffer buffer;
   std::ostream out(&buffer);
-  Telemetry telemetry(out, "HAMR", Telemetry::kDefaultCapacity, std::chrono::hours(1));
+  Telemetry telemetry(out, "HAMR", Telemetry::kDefaultCapacity, std::chrono::hours(1),
+                      std::chrono::hours(1));
   telemetry.flush();
   for (int i = 0; i < 5; ++i) {
     EXPECT_TRUE(telemetry.emit_fields("heard", 7, {{"from", i}}));
