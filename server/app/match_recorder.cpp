@@ -284,16 +284,18 @@ void MatchRecorder::on_frame(long long, const match::Frame& frame) {
   }));
 }
 
-void MatchRecorder::on_telemetry(long long, const std::string& robot_id, std::string_view line) {
-  writer_.submit(match_, robot_id, std::string(line));
+void MatchRecorder::on_telemetry(long long, const std::string& robot_id, std::string text) {
   const bool watching = watched();
   // Unwatched, only a task_state line has work left here, and one holds
   // "task_state" as written, or escapes (a "\u" JSON may spell it with):
-  // any other line needs no parse.
-  if (!watching && line.find("task_state") == std::string_view::npos &&
-      line.find("\\u") == std::string_view::npos) {
+  // any other line needs no parse, and goes to the store as it is.
+  if (!watching && text.find("task_state") == std::string::npos &&
+      text.find("\\u") == std::string::npos) {
+    writer_.submit(match_, robot_id, std::move(text));
     return;
   }
+  writer_.submit(match_, robot_id, text);
+  const std::string_view line = text;
   if (line_fields_.parse(line) != store::TelemetryFields::Shape::Object) {
     return;
   }

@@ -78,7 +78,7 @@ class MatchRecorder : public match::MatchObserver,
   void on_status(const match::MatchInfo& match) override;
   void on_frame(long long match_id, const match::Frame& frame) override;
   void on_telemetry(long long match_id, const std::string& robot_id,
-                    std::string_view line) override;
+                    std::string line) override;
   void on_process(long long match_id, const match::RobotInfo& robot) override;
   void on_restart_pending(long long match_id, const match::RobotInfo& robot) override;
   void on_log(long long match_id, const std::string& kind, const std::string& text) override;

@@ -21,9 +21,10 @@ class MatchObserver {
   virtual void on_status(const MatchInfo& match) = 0;
   // One monitor frame (every cycle the server shows).
   virtual void on_frame(long long match_id, const Frame& frame) = 0;
-  // One stdout line of a robot: an agent telemetry JSON line, unparsed.
+  // One stdout line of a robot: an agent telemetry JSON line, unparsed
+  // (the observer's to keep: moved, not copied, into the store).
   virtual void on_telemetry(long long match_id, const std::string& robot_id,
-                            std::string_view line) = 0;
+                            std::string line) = 0;
   // A robot process started, was killed, exited or was restarted; `robot`
   // is its state after the change.
   virtual void on_process(long long match_id, const RobotInfo& robot) = 0;

@@ -555,6 +555,7 @@ void MatchRunner::on_frame(const Frame& frame) {
   }
   play_on_ = play_on;
   if (observer_) {
+    close_telemetry_batch();
     asio::post(strand_, [observer = observer_, match = id_, frame] {
       observer->on_frame(match, frame);
     });
@@ -886,12 +887,14 @@ void MatchRunner::stop() {
 
 void MatchRunner::notify_status() {
   if (observer_) {
+    close_telemetry_batch();
     asio::post(strand_, [observer = observer_, info = info_] { observer->on_status(info); });
   }
 }
 
 void MatchRunner::robot_changed(const RobotInfo& robot) {
   if (observer_) {
+    close_telemetry_batch();
     asio::post(strand_, [observer = observer_, match = id_, info = robot] {
       observer->on_process(match, info);
     });
@@ -900,6 +903,7 @@ void MatchRunner::robot_changed(const RobotInfo& robot) {
 
 void MatchRunner::restart_pending_changed(const RobotInfo& robot) {
   if (observer_) {
+    close_telemetry_batch();
     asio::post(strand_, [observer = observer_, match = id_, info = robot] {
       observer->on_restart_pending(match, info);
     });
@@ -907,16 +911,33 @@ void MatchRunner::restart_pending_changed(const RobotInfo& robot) {
 }
 
 void MatchRunner::telemetry(const std::string& robot_id, std::string_view line) {
-  if (observer_) {
-    asio::post(strand_, [observer = observer_, match = id_, robot_id,
-                         text = std::string(line)] {
-      observer->on_telemetry(match, robot_id, text);
+  if (!observer_) {
+    return;
+  }
+  if (!telemetry_batch_) {
+    telemetry_batch_ = std::make_shared<std::vector<TelemetryLine>>();
+    asio::post(strand_, [weak = weak_from_this(), observer = observer_, match = id_,
+                         batch = telemetry_batch_] {
+      if (auto self = weak.lock()) {
+        // Closed: lines from now on go into a batch posted after this one.
+        std::lock_guard lock(self->mutex_);
+        if (self->telemetry_batch_ == batch) {
+          self->telemetry_batch_.reset();
+        }
+      }
+      for (auto& [robot, text] : *batch) {
+        observer->on_telemetry(match, robot, std::move(text));
+      }
     });
   }
+  telemetry_batch_->emplace_back(robot_id, std::string(line));
 }
+
+void MatchRunner::close_telemetry_batch() { telemetry_batch_.reset(); }
 
 void MatchRunner::log(std::string kind, std::string text) {
   if (observer_) {
+    close_telemetry_batch();
     asio::post(strand_, [observer = observer_, match = id_, kind = std::move(kind),
                          text = std::move(text)] { observer->on_log(match, kind, text); });
   }

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <boost/asio/io_context.hpp>
@@ -236,6 +237,12 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
 
   // Observer calls, posted to the strand so they never run under mutex_.
   void notify_status();
+  // Telemetry lines reach the observer in batches, one post for the lines
+  // that came since the last observer call was posted (a pipe read brings
+  // dozens), not one post and copy per line. Every other observer post
+  // closes the open batch first, so the observer hears everything in the
+  // order it happened.
+  void close_telemetry_batch();
 
   Executor strand_;
   const long long id_;
@@ -243,6 +250,10 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   const RunnerOptions options_;
   supervisor::PortPool* ports_;
   std::shared_ptr<MatchObserver> observer_;
+  // (robot id, line) of a telemetry batch.
+  using TelemetryLine = std::pair<std::string, std::string>;
+  // The batch posted and not yet delivered, which new lines join (mutex_).
+  std::shared_ptr<std::vector<TelemetryLine>> telemetry_batch_;
 
   mutable std::mutex mutex_;
   MatchInfo info_;

@@ -310,11 +310,19 @@ void Process::on_read(const boost::system::error_code& error, std::size_t bytes)
 
 void Process::start_batched_reads() {
   batched_fd_ = stdout_.release();
-  schedule_batched_read();
+  // A whole period of waiting first, then the period's grid.
+  schedule_batched_read(std::chrono::steady_clock::now() + read_batching_);
 }
 
-void Process::schedule_batched_read() {
-  batch_timer_.expires_after(read_batching_);
+void Process::schedule_batched_read(std::chrono::steady_clock::time_point after) {
+  // The next multiple of the period on the steady clock: every process with
+  // this period is read at the same instants, whose timers expire together,
+  // so one wake-up of an I/O thread drains them all (a team's robots were
+  // 22 wake-ups a period, each a context switch and a timerfd update).
+  const auto since = after.time_since_epoch();
+  const auto periods = since / read_batching_ + 1;
+  batch_timer_.expires_at(std::chrono::steady_clock::time_point(
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(periods * read_batching_)));
   // Cancelled too: by the exit, which wants the rest read now.
   batch_timer_.async_wait(
       [self = shared_from_this()](const boost::system::error_code&) { self->read_batched(); });
@@ -330,6 +338,13 @@ void Process::read_batched() {
       const std::string_view data(chunk_.data(), static_cast<std::size_t>(bytes));
       copy_to_log(data);
       take(data);
+      if (static_cast<std::size_t>(bytes) < chunk_.size() && !status_) {
+        // A pipe read returns all it holds up to the size asked: it was
+        // empty, and the read that would say so is saved (one system call
+        // per robot per period). After the exit, the drain reads to the end.
+        schedule_batched_read(std::chrono::steady_clock::now());
+        return;
+      }
       continue;
     }
     if (bytes < 0 && errno == EINTR) {
@@ -338,7 +353,7 @@ void Process::read_batched() {
     if (bytes < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
       // Empty for now; after the exit, a grandchild may still hold the pipe
       // open, and the drain timer bounds the wait for it.
-      schedule_batched_read();
+      schedule_batched_read(std::chrono::steady_clock::now());
       return;
     }
     end_of_stdout();

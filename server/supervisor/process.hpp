@@ -58,8 +58,10 @@ struct ProcessSpec {
   // instead of one a write. The bytes wait in the pipe, whose writer blocks
   // when it is full, and stay there when the writer dies, so nothing is
   // lost: lines arrive up to this much later. The first line comes at once
-  // (it announces the process), and so does the rest at the exit. Zero
-  // reads every line as it comes.
+  // (it announces the process), the next after one to two periods, then at
+  // every multiple of the period on the steady clock (the same instants for
+  // every process, so their reads share a wake-up), and the rest at the
+  // exit. Zero reads every line as it comes.
   std::chrono::milliseconds read_batching{0};
 };
 
@@ -148,7 +150,8 @@ class Process : public std::enable_shared_from_this<Process> {
   // registration would wake an I/O thread at every write), is drained on a
   // timer.
   void start_batched_reads();
-  void schedule_batched_read();
+  // The next read at the first instant of the period's grid after `after`.
+  void schedule_batched_read(std::chrono::steady_clock::time_point after);
   void read_batched();
   // stdout is at its end (or abandoned after the exit's drain): the last
   // unterminated line is delivered and the exit may be reported.

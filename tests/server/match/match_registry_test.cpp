@@ -21,7 +21,7 @@ class StatusCounter : public MatchObserver {
     }
   }
   void on_frame(long long, const Frame&) override {}
-  void on_telemetry(long long, const std::string&, std::string_view) override {}
+  void on_telemetry(long long, const std::string&, std::string) override {}
   void on_process(long long, const RobotInfo&) override {}
   void on_restart_pending(long long, const RobotInfo&) override {}
   void on_log(long long, const std::string&, const std::string&) override {}

@@ -53,8 +53,8 @@ class Recorder : public MatchObserver {
     last_frame = frame;
     max_players = std::max(max_players, frame.players.size());
   }
-  void on_telemetry(long long, const std::string& robot_id, std::string_view line) override {
-    telemetry[robot_id].emplace_back(line);
+  void on_telemetry(long long, const std::string& robot_id, std::string line) override {
+    telemetry[robot_id].push_back(std::move(line));
   }
   void on_process(long long, const RobotInfo& robot) override {
     processes.push_back(robot);
