@@ -1,3 +1,4 @@
+#include "agent/controller/behaviors/block_ball_holder.hpp"
 #include "agent/controller/behaviors/direct_pass.hpp"
 #include "agent/controller/behaviors/dribble.hpp"
 #include "agent/controller/behaviors/hold_ball.hpp"
@@ -330,6 +331,53 @@ TEST(SkillsSimTest, HoldBallKeepsTheBallOutOfAPressersReach) {
     ++held;
   }
   EXPECT_GE(held, 2);
+}
+
+// A dribbler of theirs carries the ball straight at our goal from 32.5 m
+// out (he kicks it 1 m ahead, then dashes at full power to it again, about
+// 0.75 m a cycle); our defender starts beside him, level with the ball
+// and 2.5 m off his line, facing our goal. Running BlockBallHolder every
+// cycle, he is on the ball's line to our goal, between it and the goal,
+// before the ball is 16 m from it.
+std::optional<double> block_a_dribbler() {
+  auto world = make_test_world(noiseless_params());
+  RecordingListener listener;
+  sim::physics::Simulator sim(world, listener);
+  auto& me = place(world, rcss::Side::Left, 2, {-26.5, 3.0}, 0.0);
+  auto& them = place(world, rcss::Side::Right, 9, {-20.0, 0.0}, geo::kPi);
+  world.play_mode = rcss::PlayMode::PlayOn;
+  them.vel = {-0.4, 0.0};
+  world.ball.pos = {-20.5, 0.0};
+  world.ball.vel = {-0.6, 0.0};
+  const auto model = model_for(world);
+  beh::BlockBallHolder block("block_ball_holder", model);
+  const Eigen::Vector2d goal(-52.5, 0.0);
+  for (int cycle = 0; cycle < 60 && world.ball.pos.x() > goal.x() + 16.0; ++cycle) {
+    const Eigen::Vector2d to_goal = (goal - world.ball.pos).normalized();
+    const Eigen::Vector2d off = me.pos - world.ball.pos;
+    const double ahead = off.dot(to_goal);
+    const double aside = std::abs(off.x() * to_goal.y() - off.y() * to_goal.x());
+    if (ahead > 0.0 && aside < 1.0) {
+      return world.ball.pos.x();
+    }
+    execute(sim, me, block.gen_action(true_state(world, me)));
+    // The dribbler, facing our goal: a kick to 1 m ahead when the ball is
+    // his to kick and not ahead already, else a full dash.
+    const Eigen::Vector2d ball_off = world.ball.pos - them.pos;
+    if (ball_off.norm() <= model.kickable_area() && ball_off.x() > -0.6) {
+      sim.kick(them, 20.0, 0.0);
+    } else {
+      sim.dash(them, 100.0, 0.0);
+    }
+    sim.step();
+  }
+  return std::nullopt;
+}
+
+TEST(SkillsSimTest, ABlockerGetsGoalSideOfADribblerBeforeHeShoots) {
+  const auto ball_x = block_a_dribbler();
+  ASSERT_TRUE(ball_x.has_value()) << "the dribbler reached 16 m with the blocker not goal-side";
+  EXPECT_GT(*ball_x, -52.5 + 16.0);
 }
 
 }  // namespace

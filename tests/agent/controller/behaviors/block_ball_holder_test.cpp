@@ -42,26 +42,49 @@ TEST(BlockBallHolderTest, StandsGoalSideOfTheOpponentWithTheBall) {
   EXPECT_DOUBLE_EQ(block.gen_action(state).utility, 0.7);
 }
 
-TEST(BlockBallHolderTest, MeetsADribblerWhereHeWillBe) {
+TEST(BlockBallHolderTest, MeetsADribblerOnHisLineToOurGoal) {
   const BodyModel model = default_model();
   BlockBallHolder block("block", model);
-  // A dribbler carries the ball at 0.6 m/cycle straight at our goal; we
-  // are 6 m away on that line's goal side. The spot is taken where the
-  // ball will be after the cycles we need to get there (at most 5), not
-  // where it is now.
-  State state = crafted_state({-36, 0}, 0.0, {-30, 0});
-  put_opponent(state, 9, {-29.4, 0});
-  const Eigen::Vector2d run(-0.6, 0.0);
-  state.opponents[8].velocity = run;
-  const Eigen::Vector2d now = BlockBallHolder::spot(state.ball.position);
-  const Eigen::Vector2d target = block.target(state, run);
-  const int lead = std::min(5, model.cycles_to_reach(state, BlockBallHolder::spot(state.ball.position +
-                                                                                   run * 5),
-                                                     0.3));
-  EXPECT_NEAR((target - BlockBallHolder::spot(state.ball.position + run * lead)).norm(), 0.0, 1e-9);
-  EXPECT_LT(target.x(), now.x() - 1.0);
-  // A holder standing still: his spot as it is.
-  EXPECT_NEAR((block.target(state, Eigen::Vector2d::Zero()) - now).norm(), 0.0, 1e-12);
+  // A holder at (−25, 0) is taken to dribble at our goal at 0.8 m a cycle.
+  // We stand beside him, 3 m off his line: the target is his spot at the
+  // first cycle n we can be there in n cycles, not where he is now.
+  State state = crafted_state({-25, 3}, 180.0, {-25, 0});
+  put_opponent(state, 9, {-24.5, 0});
+  const Eigen::Vector2d target = block.target(state);
+  int lead = 0;
+  while (model.cycles_to_reach(state, BlockBallHolder::spot({-25.0 - 0.8 * lead, 0.0}), 0.3) > lead) {
+    ++lead;
+  }
+  EXPECT_GT(lead, 0);
+  EXPECT_NEAR((target - BlockBallHolder::spot({-25.0 - 0.8 * lead, 0.0})).norm(), 0.0, 1e-9);
+  // Already at his spot: it is the target as it is.
+  state.teammates[6].position = BlockBallHolder::spot(state.ball.position);
+  EXPECT_NEAR((block.target(state) - BlockBallHolder::spot(state.ball.position)).norm(), 0.0, 1e-12);
+  // Far behind him, with no spot in time: on his line, ahead of him, never
+  // nearer our goal than his spot 11 m from it.
+  state.teammates[6].position = {-5, 10};
+  const Eigen::Vector2d behind = block.target(state);
+  EXPECT_NEAR(behind.y(), 0.0, 1e-9);
+  EXPECT_LT(behind.x(), -26.0);
+  EXPECT_GE((behind - Eigen::Vector2d(-52.5, 0)).norm(), 11.0 - 0.8 - 1.0 - 1e-9);
+}
+
+TEST(BlockBallHolderTest, ADribbleIsControlledTheHeldBallLooseIsNot) {
+  const BodyModel model = default_model();
+  BlockBallHolder block("block", model);
+  // The ball 2 m ahead of an opponent, rolling away from him: his dribble.
+  State state = crafted_state({-40, 5}, 0.0, {-30, 0});
+  put_opponent(state, 9, {-28, 0});
+  state.ball.velocity = {-0.8, 0};
+  EXPECT_EQ(block.holder(state), 9);
+  EXPECT_DOUBLE_EQ(block.gen_action(state).utility, 0.8);
+  // Rolling towards him (a pass to him), or 4 m ahead: nobody's yet.
+  state.ball.velocity = {0.8, 0};
+  EXPECT_EQ(block.holder(state), 0);
+  state.ball.velocity = {-0.8, 0};
+  state.opponents[8].position = {-26, 0};
+  EXPECT_EQ(block.holder(state), 0);
+  EXPECT_EQ(block.gen_action(state).utility, 0.0);
 }
 
 }  // namespace
