@@ -29,6 +29,12 @@ constexpr double kTrapStepUp = 6.0;
 // In open play a robot marks its assigned opponent only while he is this
 // close to the robot's home: following him anywhere emptied our box.
 constexpr double kMarkZone = 15.0;
+// With an opponent on the ball within this of our goal, the second field
+// player nearest the ball blocks him too (BlockBallHolder: a spot further
+// down his line to our goal than the first's), and team-mates' estimates
+// older than kTeammateMaxAge cycles are not counted as nearer.
+constexpr double kSecondBlockerZone = 32.0;
+constexpr int kTeammateMaxAge = 20;
 // Weights that tilt the self-rated behaviors towards the play's purpose.
 constexpr double kPlayBias = 1.2;
 // Our goal kick and the goalie's free kick go long, to a wide team-mate's
@@ -329,6 +335,23 @@ bool Sequencer::marks_in_zone(const State& state) const {
   return (marked->position - home(state, state.self_unum)).norm() <= kMarkZone;
 }
 
+bool Sequencer::second_blocker(const State& state) const {
+  if (!state.ball.known() || (state.ball.position - beh::our_goal()).norm() > kSecondBlockerZone ||
+      block_.holder(state) == 0) {
+    return false;
+  }
+  const double mine = (state.self().position - state.ball.position).norm();
+  int nearer = 0;
+  for (int unum = 2; unum <= Formation::kPlayers; ++unum) {
+    const auto& mate = state.teammates[static_cast<std::size_t>(unum - 1)];
+    if (unum != state.self_unum && mate.known() && state.cycle - mate.seen_cycle <= kTeammateMaxAge &&
+        (mate.position - state.ball.position).norm() < mine) {
+      ++nearer;
+    }
+  }
+  return nearer <= 1;
+}
+
 void Sequencer::add_imposed(const State& state, BehaviorSetKind kind) {
   switch (kind) {
     case BehaviorSetKind::Attack:
@@ -399,6 +422,8 @@ void Sequencer::add_open_play(const State& state) {
   if (fastest || presser) {
     add(intercept_, type == PlayType::ReclaimBall ? kPlayBias : 1.0);
     add(block_, type == PlayType::ReclaimBall ? kPlayBias : 1.0);
+  } else if (second_blocker(state)) {
+    add(block_);
   }
   if (hl.possession != Possession::Us) {
     add(tackle_, type == PlayType::ReclaimBall ? kPlayBias : 1.0);

@@ -152,6 +152,10 @@ class Sequencer {
   // True unless our assigned opponent is known and more than 15 m from our
   // home (then open play leaves him to the team-mates of his zone).
   [[nodiscard]] bool marks_in_zone(const controller::State& state) const;
+  // Whether this field player is one of the two nearest the ball while an
+  // opponent controls it within 32 m of our goal (the first is the
+  // chaser): then it blocks too, further down the holder's line to goal.
+  [[nodiscard]] bool second_blocker(const controller::State& state) const;
   // The candidates of an imposed set.
   void add_imposed(const controller::State& state, BehaviorSetKind kind);
   [[nodiscard]] int taker(const controller::State& state) const;

@@ -136,6 +136,38 @@ TEST(SequencerTest, DefendersCoverTheGoalWhenTheBallIsInOurHalf) {
                          "move_to_pos_along_line", "move_to_pos"}));
 }
 
+TEST(SequencerTest, TheSecondNearestTheBallBlocksTooNearOurGoal) {
+  Sequencer sequencer(default_model());
+  sequencer.set_play(make_play(PlayType::ReclaimBall, FormationKind::F442));
+  const auto blocks = [&](const State& state) {
+    static_cast<void>(sequencer.run_play(state));
+    const auto names = sequencer.candidate_names();
+    return std::find(names.begin(), names.end(), "block_ball_holder") != names.end();
+  };
+  // An opponent has the ball 23 m from our goal; team-mate 2 is nearer
+  // it and chases, we (3, not the fastest) are the second nearest: we
+  // block too.
+  State state = open_state({-36, 5}, {-30, 0}, Possession::Them);
+  state.self_unum = 3;
+  state.teammates[6].seen_cycle = -1;
+  put_teammate(state, 3, {-36, 5});
+  put_teammate(state, 2, {-32, 1});
+  put_opponent(state, 9, {-29.5, 0});
+  EXPECT_TRUE(blocks(state));
+  // A third: not.
+  put_teammate(state, 4, {-33, -2});
+  EXPECT_FALSE(blocks(state));
+  // The second again, but the ball loose (nobody controls it), or held
+  // 35 m from our goal: not.
+  state.teammates[3].seen_cycle = -1;
+  EXPECT_TRUE(blocks(state));
+  put_opponent(state, 9, {-26, 0});
+  EXPECT_FALSE(blocks(state));
+  state.ball.position = {-18, 0};
+  put_opponent(state, 9, {-17.5, 0});
+  EXPECT_FALSE(blocks(state));
+}
+
 TEST(SequencerTest, OpenPlayMarksOnlyAnOpponentInTheRobotsZone) {
   Sequencer sequencer(default_model());
   sequencer.set_play(make_play(PlayType::ReclaimBall, FormationKind::F442));
