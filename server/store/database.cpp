@@ -83,6 +83,19 @@ Result<Database> Database::open(const std::string& path, Mode mode) {
     if (auto migrated = apply_migrations(*db); !migrated) {
       return tl::unexpected(migrated.error());
     }
+    try {
+      // The writer's statement journals in memory: each multi-row INSERT
+      // (BulkInsert) keeps the pages it changes as they were, to undo that
+      // statement alone, and past 64 KiB SQLite spilled them to a temporary
+      // file: about 1 GB of writes a game for a 33 MB record (the writer's
+      // largest system time). A failed statement is undone the same way
+      // from memory. Set after the migrations, whose index builds may sort
+      // more than memory should hold.
+      db->exec("PRAGMA temp_store = MEMORY");
+    } catch (const std::exception& e) {
+      return tl::unexpected(
+          StoreError{kOpenFailed, fmt::format("cannot open database {}: {}", uri, e.what())});
+    }
   } else {
     try {
       const int version = db->execAndGet("PRAGMA user_version").getInt();

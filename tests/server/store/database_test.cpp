@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <SQLiteCpp/Database.h>
 
@@ -44,6 +45,33 @@ TEST(DatabaseTest, MigratesAnEmptyFile) {
   EXPECT_EQ(db->sqlite().execAndGet("PRAGMA journal_mode").getString(), "wal");
   EXPECT_EQ(db->sqlite().execAndGet("PRAGMA foreign_keys").getInt(), 1);
   EXPECT_EQ(db->sqlite().execAndGet("PRAGMA synchronous").getInt(), 1);  // NORMAL
+  EXPECT_EQ(db->sqlite().execAndGet("PRAGMA temp_store").getInt(), 2);   // MEMORY
+}
+
+// The statement journal, kept in memory, still undoes a failed multi-row
+// INSERT alone: its earlier rows go, the transaction's earlier rows stay.
+TEST(DatabaseTest, AFailedMultiRowInsertIsUndoneAloneInItsTransaction) {
+  TempDir dir;
+  auto db = Database::open(dir.file("hamr.db"), Database::Mode::Write);
+  ASSERT_TRUE(db) << db.error().message;
+  auto& sql = db->sqlite();
+  sql.exec("BEGIN");
+  sql.exec(
+      "INSERT INTO matches (created_at, config, seed, left_name, left_architecture, right_name, "
+      "right_architecture) VALUES ('t', '{}', 1, 'A', 'hamr', 'B', 'reactive')");
+  const auto match = sql.getLastInsertRowid();
+  std::string rows;
+  for (int cycle = 0; cycle < 2000; ++cycle) {
+    rows += fmt::format("{}({}, 'left', 1, {}, 5)", rows.empty() ? "" : ", ", match, cycle);
+  }
+  sql.exec("INSERT INTO cycle_stats (match_id, side, unum, cycle, decision_us) VALUES " + rows);
+  // The same rows again, the last of another match, which does not exist.
+  EXPECT_THROW(sql.exec("INSERT INTO cycle_stats (match_id, side, unum, cycle, decision_us) "
+                        "VALUES " + rows + fmt::format(", ({}, 'left', 1, 0, 5)", match + 1)),
+               SQLite::Exception);
+  sql.exec("COMMIT");
+  EXPECT_EQ(sql.execAndGet("SELECT COUNT(*) FROM cycle_stats").getInt(), 2000);
+  EXPECT_EQ(sql.execAndGet("SELECT COUNT(*) FROM matches").getInt(), 1);
 }
 
 TEST(DatabaseTest, MigratesMemoryAndSharesItWithReaders) {
