@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "rcss/geometry/angles.hpp"
@@ -48,45 +49,60 @@ const rcss::params::PlayerType& HighLevelWorldModel::type(int id) const {
   return types_.empty() ? default_type_ : types_[0];
 }
 
+HighLevelWorldModel::DashModel HighLevelWorldModel::dash_model(
+    const rcss::params::PlayerType& type) const {
+  DashModel model;
+  model.kickable = type.kickable_area(server_);
+  const double accel = std::min(server_.max_dash_power * type.dash_power_rate * type.effort_max,
+                                server_.player_accel_max);
+  double speed = 0.0;
+  for (std::size_t n = 1; n < model.dash_reach.size(); ++n) {
+    speed = std::min(speed + accel, type.player_speed_max);
+    model.dash_reach[n] = model.dash_reach[n - 1] + speed;
+    model.reach_grows = model.reach_grows && model.dash_reach[n] >= model.dash_reach[n - 1];
+    speed *= type.player_decay;
+  }
+  return model;
+}
+
+HighLevelWorldModel::BallPath HighLevelWorldModel::ball_path(const BallEstimate& ball) const {
+  BallPath path;
+  path[0] = ball.position;
+  Eigen::Vector2d velocity = ball.velocity;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    path[k] = path[k - 1] + velocity;
+    velocity *= server_.ball_decay;
+  }
+  return path;
+}
+
 HighLevelWorldModel::Interception HighLevelWorldModel::intercept(
     const Eigen::Vector2d& position, const Eigen::Vector2d& velocity, std::optional<double> body,
     const rcss::params::PlayerType& type, const BallEstimate& ball) const {
-  const double kickable = type.kickable_area(server_);
+  return intercept(position, velocity, body, type, dash_model(type), ball_path(ball));
+}
+
+HighLevelWorldModel::Interception HighLevelWorldModel::intercept(
+    const Eigen::Vector2d& position, const Eigen::Vector2d& velocity, std::optional<double> body,
+    const rcss::params::PlayerType& type, const DashModel& dash, const BallPath& path) const {
+  const double kickable = dash.kickable;
   Interception result;
-  if ((ball.position - position).norm() <= kickable) {
+  if ((path[0] - position).norm() <= kickable) {
     result.cycles = 0;
-    result.point = ball.position;
+    result.point = path[0];
     return result;
   }
-  const double accel = std::min(server_.max_dash_power * type.dash_power_rate * type.effort_max,
-                                server_.player_accel_max);
   const double max_turn =
       rcss::geometry::kPi / (1.0 + type.inertia_moment * velocity.norm());
-  // dash_reach[n]: distance covered by n full-power dashes from rest.
-  std::array<double, HighLevelState::kUnreachable> dash_reach{};
-  double speed = 0.0;
-  // Whether more dashes never reach less (true unless the parameters make
-  // the speed negative): then a cycle the ball is out of reach without a
-  // turn is out of reach with one too, and the turn need not be worked out.
-  bool reach_grows = true;
-  for (std::size_t n = 1; n < dash_reach.size(); ++n) {
-    speed = std::min(speed + accel, type.player_speed_max);
-    dash_reach[n] = dash_reach[n - 1] + speed;
-    reach_grows = reach_grows && dash_reach[n] >= dash_reach[n - 1];
-    speed *= type.player_decay;
-  }
-  Eigen::Vector2d ball_position = ball.position;
-  Eigen::Vector2d ball_velocity = ball.velocity;
   Eigen::Vector2d drift = position;
   Eigen::Vector2d player_velocity = velocity;
   for (int k = 1; k < HighLevelState::kUnreachable; ++k) {
-    ball_position += ball_velocity;
-    ball_velocity *= server_.ball_decay;
+    const Eigen::Vector2d& ball_position = path[static_cast<std::size_t>(k)];
     drift += player_velocity;
     player_velocity *= type.player_decay;
     const Eigen::Vector2d to_ball = ball_position - drift;
     const double distance = to_ball.norm();
-    if (reach_grows && distance - kickable > dash_reach[static_cast<std::size_t>(k)]) {
+    if (dash.reach_grows && distance - kickable > dash.dash_reach[static_cast<std::size_t>(k)]) {
       continue;
     }
     int turns = 0;
@@ -98,7 +114,8 @@ HighLevelWorldModel::Interception HighLevelWorldModel::intercept(
       }
     }
     const int dashes = k - turns;
-    if (dashes >= 0 && distance - kickable <= dash_reach[static_cast<std::size_t>(dashes)]) {
+    if (dashes >= 0 &&
+        distance - kickable <= dash.dash_reach[static_cast<std::size_t>(dashes)]) {
       result.cycles = k;
       result.point = ball_position;
       return result;
@@ -247,9 +264,24 @@ HighLevelState HighLevelWorldModel::analyse(const WorldState& state) const {
   const PlayerEstimate& self = state.self();
   result.ball_kickable = (state.ball.position - self.position).norm() <= state.kickable_area;
 
-  const Interception own =
-      intercept(self.position, state.self_velocity,
-                rcss::geometry::deg_to_rad(state.self_body_deg), type(self.type), state.ball);
+  // Shared by every player asked about below: the ball's path, and one
+  // dash model per player type (players of a team mostly share a type).
+  const BallPath path = ball_path(state.ball);
+  std::vector<std::pair<const rcss::params::PlayerType*, DashModel>> models;
+  const auto reach = [&](const PlayerEstimate& player, const Eigen::Vector2d& velocity,
+                         std::optional<double> body) {
+    const rcss::params::PlayerType& player_type = type(player.type);
+    auto model = std::find_if(models.begin(), models.end(),
+                              [&](const auto& entry) { return entry.first == &player_type; });
+    if (model == models.end()) {
+      models.emplace_back(&player_type, dash_model(player_type));
+      model = models.end() - 1;
+    }
+    return intercept(player.position, velocity, body, player_type, model->second, path);
+  };
+
+  const Interception own = reach(self, state.self_velocity,
+                                 rcss::geometry::deg_to_rad(state.self_body_deg));
   result.self_cycles = own.cycles;
   result.self_intercept = own.point;
   result.fastest_teammate = state.self_unum;
@@ -262,8 +294,7 @@ HighLevelState HighLevelWorldModel::analyse(const WorldState& state) const {
     }
     const std::optional<double> body =
         mate.body_deg ? std::optional(rcss::geometry::deg_to_rad(*mate.body_deg)) : std::nullopt;
-    const Interception mine = intercept(mate.position, mate.velocity, body, type(mate.type),
-                                        state.ball);
+    const Interception mine = reach(mate, mate.velocity, body);
     if (mine.cycles < result.teammate_cycles) {
       result.teammate_cycles = mine.cycles;
       result.fastest_teammate = unum;
@@ -276,8 +307,7 @@ HighLevelState HighLevelWorldModel::analyse(const WorldState& state) const {
     }
     // The server does not tell opponents' types (type 0 unless a team-mate
     // knows better); their body is ignored, so no turn is charged.
-    const Interception theirs = intercept(opponent.position, opponent.velocity, std::nullopt,
-                                          type(opponent.type), state.ball);
+    const Interception theirs = reach(opponent, opponent.velocity, std::nullopt);
     if (theirs.cycles < result.opponent_cycles) {
       result.opponent_cycles = theirs.cycles;
       result.fastest_opponent = static_cast<int>(i) + 1;

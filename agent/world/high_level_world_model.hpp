@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <optional>
 #include <span>
 
@@ -53,6 +54,34 @@ class HighLevelWorldModel {
                                        std::optional<double> body,
                                        const rcss::params::PlayerType& type,
                                        const BallEstimate& ball) const;
+
+  // The part of intercept() that depends only on the player type: the
+  // kickable area, the full-power dash acceleration and dash_reach[n], the
+  // distance covered by n full-power dashes from rest. analyse() works it out
+  // once per type and shares it between the players of that type; the
+  // arithmetic is the same as intercept()'s, so the answers are bit-identical.
+  struct DashModel {
+    double kickable = 0.0;
+    std::array<double, HighLevelState::kUnreachable> dash_reach{};
+    // Whether more dashes never reach less (true unless the parameters make
+    // the speed negative): then a cycle the ball is out of reach without a
+    // turn is out of reach with one too, and the turn need not be worked out.
+    bool reach_grows = true;
+  };
+  // path[k]: the ball's predicted position after k cycles (path[0] is where
+  // it is now), decaying by ball_decay. The same for every player, so
+  // analyse() predicts it once.
+  using BallPath = std::array<Eigen::Vector2d, HighLevelState::kUnreachable>;
+
+  [[nodiscard]] DashModel dash_model(const rcss::params::PlayerType& type) const;
+  [[nodiscard]] BallPath ball_path(const BallEstimate& ball) const;
+  // intercept() with the type's dash model and the ball's path already
+  // worked out (by dash_model() and ball_path()).
+  [[nodiscard]] Interception intercept(const Eigen::Vector2d& position,
+                                       const Eigen::Vector2d& velocity,
+                                       std::optional<double> body,
+                                       const rcss::params::PlayerType& type,
+                                       const DashModel& dash, const BallPath& path) const;
 
   // The play mode as seen by the team playing on `side`.
   [[nodiscard]] static PlaySituation situation(rcss::PlayMode mode, rcss::Side side);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -41,13 +42,20 @@ struct Observation {
   double direction = 0.0;  // radians, relative to the head
 };
 
+// The landmark whose short or long name is `name`, by a hash look-up (a
+// see names ~20 flags, a linear scan compared each with ~110 names). Built
+// once from the table in its order, keeping the first landmark of a name.
 const rcss::geometry::Landmark* landmark_named(std::string_view name) {
-  for (const rcss::geometry::Landmark& landmark : rcss::geometry::landmarks()) {
-    if (landmark.name == name || landmark.long_name == name) {
-      return &landmark;
+  static const auto by_name = [] {
+    std::unordered_map<std::string_view, const rcss::geometry::Landmark*> names;
+    for (const rcss::geometry::Landmark& landmark : rcss::geometry::landmarks()) {
+      names.try_emplace(landmark.name, &landmark);
+      names.try_emplace(landmark.long_name, &landmark);
     }
-  }
-  return nullptr;
+    return names;
+  }();
+  const auto found = by_name.find(name);
+  return found == by_name.end() ? nullptr : found->second;
 }
 
 const rcss::geometry::Line* line_named(std::string_view name) {

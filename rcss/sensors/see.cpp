@@ -30,10 +30,13 @@ tl::expected<void, SensorError> read_name(sexpr::Node name, SeenObject& object) 
   if (!name.is_list() || name.size() == 0 || !name[0].is_symbol()) {
     return fail("object name is not a list starting with a symbol");
   }
+  // The words are distinct: the first match is the only one.
+  const std::string_view word = name[0].text();
   const NameKind* found = nullptr;
   for (const NameKind& candidate : kNameKinds) {
-    if (name[0].text() == candidate.word) {
+    if (word == candidate.word) {
       found = &candidate;
+      break;
     }
   }
   if (found == nullptr) {

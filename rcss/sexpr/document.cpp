@@ -21,35 +21,6 @@ std::string_view without_trailing_nuls(std::string_view text) {
 
 }  // namespace
 
-Node::Kind Node::kind() const { return document_->entries_[index_].kind; }
-
-bool Node::is_symbol(std::string_view name) const { return is_symbol() && text() == name; }
-
-std::string_view Node::text() const {
-  const Document::Entry& entry = document_->entries_[index_];
-  if (entry.kind == Kind::List) {
-    return {};
-  }
-  return document_->text_.substr(entry.begin, entry.length);
-}
-
-std::size_t Node::size() const {
-  const Document::Entry& entry = document_->entries_[index_];
-  return entry.kind == Kind::List ? entry.length : 0;
-}
-
-Node Node::operator[](std::size_t index) const {
-  return Node(document_, document_->children_[document_->entries_[index_].begin + index]);
-}
-
-std::string_view Node::head() const {
-  if (!is_list() || size() == 0) {
-    return {};
-  }
-  const Node first = (*this)[0];
-  return first.is_symbol() ? first.text() : std::string_view{};
-}
-
 std::optional<double> Node::as_double() const {
   return is_symbol() ? parse_real(text()) : std::nullopt;
 }

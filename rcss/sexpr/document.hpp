@@ -38,6 +38,8 @@ class Node {
  public:
   using Kind = Value::Kind;
 
+  // The accessors up to head() are defined inline below the Document: the
+  // sensor decoders call them for every atom.
   Kind kind() const;
   bool is_list() const { return kind() == Kind::List; }
   bool is_atom() const { return kind() != Kind::List; }
@@ -126,5 +128,36 @@ class Document {
   std::vector<std::uint32_t> open_;
   std::vector<std::uint32_t> roots_;
 };
+
+inline Node::Kind Node::kind() const { return document_->entries_[index_].kind; }
+
+inline std::string_view Node::text() const {
+  const Document::Entry& entry = document_->entries_[index_];
+  if (entry.kind == Kind::List) {
+    return {};
+  }
+  return document_->text_.substr(entry.begin, entry.length);
+}
+
+inline std::size_t Node::size() const {
+  const Document::Entry& entry = document_->entries_[index_];
+  return entry.kind == Kind::List ? entry.length : 0;
+}
+
+inline Node Node::operator[](std::size_t index) const {
+  return Node(document_, document_->children_[document_->entries_[index_].begin + index]);
+}
+
+inline bool Node::is_symbol(std::string_view name) const {
+  return is_symbol() && text() == name;
+}
+
+inline std::string_view Node::head() const {
+  if (!is_list() || size() == 0) {
+    return {};
+  }
+  const Node first = (*this)[0];
+  return first.is_symbol() ? first.text() : std::string_view{};
+}
 
 }  // namespace hamr::rcss::sexpr

@@ -1,5 +1,6 @@
 #include "agent/world/high_level_world_model.hpp"
 
+#include <optional>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -198,4 +199,58 @@ TEST_F(HighLevelWorldModelTest, PlaySituationFromEitherSide) {
 }
 
 }  // namespace
+// analyse() works out one dash model per player type and the ball's path
+// once, and shares them between the players it asks about: each answer must
+// still be the one intercept() gives that player alone, whatever its type,
+// and a new ball must give new answers.
+TEST(HighLevelWorldModelSharing, AnalyseAnswersAsInterceptDoesForEachTypeAndBall) {
+  const rcss::params::ServerParams server;
+  rcss::params::PlayerType slow = rcss::params::PlayerType::from_defaults(server);
+  rcss::params::PlayerType fast = slow;
+  fast.id = 1;
+  fast.player_speed_max = 1.2;
+  fast.dash_power_rate = 0.008;
+  fast.kickable_margin = 0.9;
+  const std::vector<rcss::params::PlayerType> types{slow, fast};
+  const HighLevelWorldModel hlwm(server, types);
+
+  // Team-mate 2 (fast) and opponent 4 (slow) from the same spot: only the
+  // type tells them apart. Self (slow) is far off; every other player is
+  // unknown.
+  WorldState s = centre();
+  s.teammates[5] = at(40.0, -30.0);
+  s.teammates[1] = at(-20.0, 5.0);
+  s.teammates[1].type = 1;
+  s.teammates[1].body_deg = 90.0;
+  s.opponents[3] = at(-20.0, 5.0);
+  ball_at(s, 10.0, 0.0);
+  s.ball.velocity = {-1.5, 0.2};
+
+  const auto alone = [&](const PlayerEstimate& p, const rcss::params::PlayerType& type,
+                         std::optional<double> body) {
+    return hlwm.intercept(p.position, p.velocity, body, type, s.ball).cycles;
+  };
+  for (const Eigen::Vector2d& velocity :
+       {Eigen::Vector2d(-1.5, 0.2), Eigen::Vector2d(0.3, 0.6)}) {
+    s.ball.velocity = velocity;
+    const HighLevelState h = hlwm.analyse(s);
+    const int mate = alone(s.teammates[1], fast, rcss::geometry::deg_to_rad(90.0));
+    const int opponent = alone(s.opponents[3], slow, std::nullopt);
+    EXPECT_EQ(h.self_cycles, alone(s.teammates[5], slow, 0.0));
+    EXPECT_LT(mate, h.self_cycles);
+    EXPECT_EQ(h.fastest_teammate, 2);
+    EXPECT_EQ(h.teammate_cycles, mate);
+    EXPECT_EQ(h.opponent_cycles, opponent);
+    // The fast type really is faster: a shared model of the wrong type
+    // would have made these equal.
+    EXPECT_LT(alone(s.opponents[3], fast, std::nullopt), opponent);
+  }
+  // A moving ball's answers differ from a still one's (the path is the
+  // ball's, not left over from the analysis before).
+  const int rolling = hlwm.analyse(s).opponent_cycles;
+  s.ball.velocity = {0.0, 0.0};
+  EXPECT_NE(hlwm.analyse(s).opponent_cycles, rolling);
+  EXPECT_EQ(hlwm.analyse(s).opponent_cycles, alone(s.opponents[3], slow, std::nullopt));
+}
+
 }  // namespace hamr::agent::world
