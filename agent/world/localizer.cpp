@@ -111,8 +111,12 @@ double distance_sigma(double distance, const rcss::params::ServerParams& params)
 std::optional<Localizer::Fix> Localizer::locate(const rcss::sensors::See& see, rcss::Side side,
                                                 const rcss::params::ServerParams& params,
                                                 const std::optional<Prior>& prior) {
+  // Sized once: a see names at most its objects (growing one by one cost
+  // several allocations a see).
   std::vector<Observation> flags;
+  flags.reserve(see.objects.size());
   std::vector<std::pair<const rcss::geometry::Line*, double>> seen_lines;
+  seen_lines.reserve(rcss::geometry::lines().size());
   for (const rcss::sensors::SeenObject& object : see.objects) {
     if (object.close || !object.direction) {
       continue;
@@ -164,6 +168,7 @@ std::optional<Localizer::Fix> Localizer::locate(const rcss::sensors::See& see, r
   // the two, the one nearer the reference (inside the pitch without one).
   const Eigen::Vector2d side_hint = prior ? prior->position : Eigen::Vector2d::Zero();
   std::vector<double> line_heads;
+  line_heads.reserve(seen_lines.size());
   for (const auto& [line, direction] : seen_lines) {
     double line_head = head_from_line(*line, side, direction, side_hint);
     if (reference && std::fabs(normalize_rad(line_head - *reference)) > kPi * 0.5) {

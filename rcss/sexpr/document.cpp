@@ -1,5 +1,6 @@
 #include "rcss/sexpr/document.hpp"
 
+#include <array>
 #include <utility>
 
 #include <fmt/format.h>
@@ -7,9 +8,27 @@
 namespace hamr::rcss::sexpr {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+// What each byte is to the grammar, looked up once per byte (the reader
+// spends most of its time classifying bytes): part of an atom, white space,
+// or another byte that ends an atom.
+enum class ByteClass : unsigned char { Atom, Space, Delimiter };
 
-bool ends_atom(char c) { return is_space(c) || c == '(' || c == ')' || c == '"' || c == '\0'; }
+constexpr std::array<ByteClass, 256> kByteClasses = [] {
+  std::array<ByteClass, 256> classes{};
+  for (const unsigned char space : {' ', '\t', '\n', '\r'}) {
+    classes[space] = ByteClass::Space;
+  }
+  for (const unsigned char delimiter : {'(', ')', '"', '\0'}) {
+    classes[delimiter] = ByteClass::Delimiter;
+  }
+  return classes;
+}();
+
+ByteClass byte_class(char c) { return kByteClasses[static_cast<unsigned char>(c)]; }
+
+bool is_space(char c) { return byte_class(c) == ByteClass::Space; }
+
+bool ends_atom(char c) { return byte_class(c) != ByteClass::Atom; }
 
 // Drops the NUL terminators rcssserver and well-behaved clients append.
 std::string_view without_trailing_nuls(std::string_view text) {
