@@ -15,3 +15,9 @@ if(TARGET hamr::test_agent_match)
     HAMR_TEST_TEAM_PATH="$<TARGET_FILE:hamr-test-team>")
   add_dependencies(agent_auction_agreement_bench hamr-sim hamr-agent hamr-test-team)
 endif()
+
+# A robot's senses per cycle: see and sense_body decoding, the world model's
+# update and export, the high-level analysis with every player known.
+hamr_add_benchmark(agent_world_bench
+  SOURCES world_bench.cpp
+  DEPS hamr::agent_world hamr::rcss_sensors)
