@@ -41,9 +41,11 @@ struct WriterOptions {
   // sends its lines steadily (about 20 000 a second on a quiet machine), so
   // at the rates of a game this window, not batch_records, sets how many
   // commits a match costs: 50 ms made about 300 a game (1 500 on a loaded
-  // machine), 250 ms a fifth of that. History trails a live match by as
-  // much; call() and flush() never wait for it.
-  std::chrono::milliseconds batch_window{250};
+  // machine), 250 ms a fifth of that, 1 s a quarter of that again (the
+  // writer's CPU for a full aa game at load 50: 2.42 s -> 2.01 s, its
+  // writes 810 -> 691 MB). History trails a live match by as much; call()
+  // and flush() never wait for it.
+  std::chrono::milliseconds batch_window{1000};
 };
 
 // Counters since the writer started (all records, every match).
