@@ -22,14 +22,25 @@ using api::ApiError;
 namespace {
 
 // A store write committed before the caller goes on, its failures (a
-// rolled-back batch, an exception of the work) as values.
+// rolled-back batch, an exception of the work) as values. The writer commits
+// many producers' work in one transaction, so a batch rolled back for
+// another's failure takes this write with it: a failed write is made again,
+// kWriteAttempts times in all, and only then reported.
 template <class F>
-auto store_call(store::TelemetryWriter& writer, F&& work)
-    -> std::invoke_result_t<F&, store::Recorder&> {
-  try {
-    return writer.call(std::forward<F>(work)).get();
-  } catch (const std::exception& e) {
-    return tl::make_unexpected(store::StoreError{store::kInternal, e.what()});
+auto store_call(store::TelemetryWriter& writer, const F& work)
+    -> std::invoke_result_t<const F&, store::Recorder&> {
+  for (int attempt = 1;; ++attempt) {
+    std::invoke_result_t<const F&, store::Recorder&> result;
+    try {
+      result = writer.call(work).get();
+    } catch (const std::exception& e) {
+      result = tl::make_unexpected(store::StoreError{store::kInternal, e.what()});
+    }
+    if (result || attempt == kWriteAttempts) {
+      return result;
+    }
+    spdlog::warn("experiment store write not stored ({}), writing it again",
+                 result.error().message);
   }
 }
 
@@ -136,10 +147,25 @@ void ExperimentRunner::schedule() {
           return writes::game_started(recorder.database(), id, game, m);
         });
         !stored) {
-      spdlog::error("experiment {}: game {} of arm {} not recorded as started: {}", id_,
-                    game.game, game.arm, stored.error().message);
+      // A game the record does not link to its match must not be played.
+      abandon(fmt::format("game {} of arm {} started as match {} but that was not recorded: {}",
+                          game.game, plan_.arms[game.arm].name, *started,
+                          stored.error().message));
+      return;
     }
     publish(game);
+  }
+  finish_if_done();
+}
+
+void ExperimentRunner::abandon(const std::string& error) {
+  spdlog::error("experiment {}: {}; stopping it", id_, error);
+  if (!failure_) {
+    failure_ = error;
+  }
+  stopping_ = true;
+  for (const auto& [match, game] : running_) {
+    context_.host.stop_game(match);
   }
   finish_if_done();
 }
@@ -234,13 +260,28 @@ void ExperimentRunner::on_game_end(const GameSpec& game, std::int64_t match, con
       outcome.state = "failed";
       break;
   }
-  if (auto stored = store_call(context_.writer, [id = id_, game, outcome](
-                                                    store::Recorder& recorder) {
-        return writes::game_ended(recorder.database(), id, game, outcome);
-      });
-      !stored) {
-    spdlog::error("experiment {}: the end of game {} of arm {} not recorded: {}", id_, game.game,
-                  game.arm, stored.error().message);
+  const auto record = [this, &game](const GameOutcome& outcome) {
+    return store_call(context_.writer, [id = id_, game, outcome](store::Recorder& recorder) {
+      return writes::game_ended(recorder.database(), id, game, outcome);
+    });
+  };
+  if (auto stored = record(outcome); !stored) {
+    // The outcome is lost: the game is recorded failed (a write without
+    // the outcome's data may still land) and the experiment ends failed
+    // with the reason, so no reader takes the game for unplayed or its
+    // arm's sample for whole. If even that is refused, the game stays
+    // running in the store and the next manager plays it again.
+    const std::string lost = fmt::format(
+        "the end of game {} of arm {} (match {}, {}) was not recorded: {}", game.game,
+        plan_.arms[game.arm].name, match, outcome.state, stored.error().message);
+    if (outcome.state != "failed") {
+      GameOutcome failed;
+      failed.state = "failed";
+      (void)record(failed);
+    }
+    publish(game);
+    abandon(lost);
+    return;
   }
   publish(game);
   schedule();
@@ -250,7 +291,11 @@ void ExperimentRunner::finish_if_done() {
   if (over_ || !running_.empty() || (!pending_.empty() && !stopping_)) {
     return;
   }
-  end_experiment(stopping_ ? "stopped" : "finished", std::nullopt);
+  if (failure_) {
+    end_experiment("failed", failure_);
+  } else {
+    end_experiment(stopping_ ? "stopped" : "finished", std::nullopt);
+  }
 }
 
 void ExperimentRunner::end_experiment(const std::string& status,

@@ -25,6 +25,11 @@
 
 namespace hamr::server::experiment {
 
+// How many times the experiments' store writes are made before a failure
+// counts (a batch rolled back for another producer's failure lands on the
+// next try).
+inline constexpr int kWriteAttempts = 3;
+
 // How a game's match ended, as the manager's recorder saw it.
 struct GameEnd {
   match::MatchStatus status = match::MatchStatus::Finished;
@@ -172,7 +177,9 @@ class Experiments : public api::ExperimentService {
 // Runs one experiment's games, `parallel` at a time, and the faults of their
 // arms (a task injected, robots killed, at the arm's cycles). Every method
 // runs on the Context's worker thread (post to it); store writes are
-// committed before the runner goes on (the worker may wait for them).
+// committed before the runner goes on (the worker may wait for them), a
+// failed one is written again up to kWriteAttempts times, and a write that
+// never landed ends the experiment failed (abandon()).
 class ExperimentRunner : public std::enable_shared_from_this<ExperimentRunner> {
  public:
   ExperimentRunner(std::int64_t id, Plan plan, std::vector<GameSpec> pending,
@@ -189,6 +196,10 @@ class ExperimentRunner : public std::enable_shared_from_this<ExperimentRunner> {
   // reached posts on_fault to the worker.
   [[nodiscard]] CycleWatch fault_watch(const GameSpec& game, std::shared_ptr<std::int64_t> match);
   void on_fault(const GameSpec& game, std::int64_t match, bool kill);
+  // A write the record needs was not stored (after kWriteAttempts): stops
+  // the running games and ends the experiment failed with `error` (the
+  // first such error) once they ended; the pending games stay pending.
+  void abandon(const std::string& error);
   // Ends the experiment (store, then stream) when nothing runs any more.
   void finish_if_done();
   void end_experiment(const std::string& status, const std::optional<std::string>& error);
@@ -201,6 +212,7 @@ class ExperimentRunner : public std::enable_shared_from_this<ExperimentRunner> {
   std::map<std::int64_t, GameSpec> running_;  // by match id
   bool stopping_ = false;
   bool over_ = false;
+  std::optional<std::string> failure_;  // why abandon() stopped it
 };
 
 }  // namespace hamr::server::experiment

@@ -359,6 +359,62 @@ TEST(ExperimentTest, StopStopsTheRunningGamesAndKeepsTheRest) {
   EXPECT_EQ(manager->call("GET", "/api/v1/experiments/999").first, 404);
 }
 
+// A game's end the store keeps refusing (a trigger stands in for a full disk
+// or a failing statement): after its attempts the runner records the game
+// failed, plays nothing more, and ends the experiment failed with the
+// reason, so the record never shows a game running in an experiment that
+// is over, nor an outcome it does not hold. The next manager does not play
+// the failed experiment again.
+TEST(ExperimentTest, AGameEndTheStoreRefusesEndsTheExperimentFailedWithTheReason) {
+  Scratch scratch;
+  json experiment;
+  {
+    auto manager = ManagerProcess::start(scratch);
+    ASSERT_TRUE(manager);
+    {
+      SQLite::Database db((scratch.path() / "hamr.db").string(), SQLite::OPEN_READWRITE);
+      db.exec(
+          "CREATE TRIGGER refuse_finished_games BEFORE UPDATE OF state ON experiment_games "
+          "WHEN NEW.state = 'finished' BEGIN SELECT RAISE(ABORT, 'refused by the test'); END");
+    }
+    auto created = manager->call("POST", "/api/v1/experiments", small_plan({2}, 5, 1).dump());
+    ASSERT_EQ(created.first, 201) << created.second.dump();
+    experiment = created.second;
+    const auto done = manager->wait_for(experiment_target(experiment), over);
+    EXPECT_EQ(done.value("status", ""), "failed") << done.dump();
+    const std::string error = done.value("error", "");
+    EXPECT_NE(error.find("the end of game 0 of arm arm-0"), std::string::npos) << error;
+    EXPECT_NE(error.find("refused by the test"), std::string::npos) << error;
+    const auto& lost = game_of(done, 0, 0);
+    EXPECT_EQ(lost.value("state", ""), "failed") << done.dump();
+    EXPECT_TRUE(lost["goal_diff"].is_null()) << lost.dump();
+    ASSERT_TRUE(lost["match"].is_number()) << lost.dump();
+    // The match itself is recorded whole; only the experiment's row of it
+    // was refused.
+    EXPECT_EQ(manager->call("GET", "/api/v1/matches/" + std::to_string(lost.value("match", 0)))
+                  .second.value("status", ""),
+              "finished");
+    const auto& unplayed = game_of(done, 0, 1);
+    EXPECT_EQ(unplayed.value("state", ""), "pending") << done.dump();
+    EXPECT_EQ(unplayed.value("attempts", -1), 0) << done.dump();
+    EXPECT_EQ(manager->call("GET", "/api/v1/matches?status=running").second.value("total", -1),
+              0);
+    const auto report = manager->call("GET", experiment_target(experiment, "/report")).second;
+    EXPECT_EQ(report["arms"][0].value("n", -1), 0) << report.dump();
+  }
+  {
+    SQLite::Database db((scratch.path() / "hamr.db").string(), SQLite::OPEN_READWRITE);
+    db.exec("DROP TRIGGER refuse_finished_games");
+  }
+  auto manager = ManagerProcess::start(scratch);
+  ASSERT_TRUE(manager);
+  const auto again = manager->call("GET", experiment_target(experiment)).second;
+  EXPECT_EQ(again.value("status", ""), "failed") << again.dump();
+  EXPECT_EQ(game_of(again, 0, 0).value("state", ""), "failed") << again.dump();
+  EXPECT_EQ(game_of(again, 0, 1).value("state", ""), "pending") << again.dump();
+  EXPECT_EQ(manager->call("GET", "/api/v1/matches?status=running").second.value("total", -1), 0);
+}
+
 TEST(ExperimentTest, BadPlansAreRefusedWithEveryFieldError) {
   Scratch scratch;
   auto manager = ManagerProcess::start(scratch);
