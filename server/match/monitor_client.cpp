@@ -5,12 +5,12 @@
 
 #include <boost/asio/post.hpp>
 
-#include "rcss/sexpr/reader.hpp"
+#include "rcss/sexpr/document.hpp"
 
 namespace hamr::server::match {
 
 namespace asio = boost::asio;
-using rcss::sexpr::Value;
+using rcss::sexpr::Node;
 
 namespace {
 
@@ -18,7 +18,7 @@ tl::unexpected<MonitorParseError> bad(std::string message) {
   return tl::unexpected(MonitorParseError{std::move(message)});
 }
 
-std::optional<double> number(const Value& value) { return value.as_double(); }
+std::optional<double> number(const Node& value) { return value.as_double(); }
 
 // Bytes of monitor datagrams the kernel may queue (capped by rmem_max).
 constexpr int kReceiveBuffer = 4 * 1024 * 1024;
@@ -29,14 +29,15 @@ constexpr std::size_t kMaxDrainedOnClose = kReceiveBuffer / 1024;
 
 // A show player's state word: "0", or hexadecimal "0x9" as hamr-sim and
 // rcssserver write it.
-std::optional<unsigned long> state_word(const Value& value) {
+std::optional<unsigned long> state_word(const Node& value) {
   if (!value.is_symbol() || value.text().empty()) {
     return std::nullopt;
   }
   try {
+    const std::string text(value.text());
     std::size_t used = 0;
-    const unsigned long word = std::stoul(value.text(), &used, 0);
-    if (used != value.text().size()) {
+    const unsigned long word = std::stoul(text, &used, 0);
+    if (used != text.size()) {
       return std::nullopt;
     }
     return word;
@@ -45,8 +46,8 @@ std::optional<unsigned long> state_word(const Value& value) {
   }
 }
 
-std::string team_name(const Value& value) {
-  return value.text() == "null" ? std::string() : value.text();
+std::string team_name(const Node& value) {
+  return value.text() == "null" ? std::string() : std::string(value.text());
 }
 
 // Monitor state bits (rcssserver's PlayerState): enabled, goalie.
@@ -54,8 +55,8 @@ constexpr unsigned long kStateEnabled = 0x1;
 constexpr unsigned long kStateGoalie = 0x8;
 
 // `((l 7) TYPE STATE X Y VX VY BODY NECK [AX AY] (v ..) (s STAMINA ..) ...)`.
-tl::expected<std::optional<FramePlayer>, MonitorParseError> parse_player(const Value& item) {
-  const Value& id = item[0];
+tl::expected<std::optional<FramePlayer>, MonitorParseError> parse_player(const Node& item) {
+  const Node id = item[0];
   if (id.size() != 2 || !id[0].is_symbol() || (id[0].text() != "l" && id[0].text() != "r")) {
     return bad("bad player id");
   }
@@ -97,11 +98,13 @@ tl::expected<std::optional<Frame>, MonitorParseError> MonitorParser::parse(
   while (!datagram.empty() && datagram.back() == '\0') {
     datagram.remove_suffix(1);
   }
-  auto read = rcss::sexpr::read_one(datagram);
+  // Read in place (no owning copy of the message's ~1000 atoms): a frame
+  // comes every cycle, and owning Values were most of a game's parse cost.
+  auto read = document_.read_one(datagram);
   if (!read) {
     return bad("not an S-expression: " + read.error().message);
   }
-  const Value& message = *read;
+  const Node message = *read;
   const std::string_view head = message.head();
   if (head == "server_param" || head == "player_param" || head == "player_type" ||
       head == "msg" || head == "change_player_type" || head == "ok") {
@@ -113,7 +116,7 @@ tl::expected<std::optional<Frame>, MonitorParseError> MonitorParser::parse(
     }
     const auto mode = rcss::play_mode_from_string(message[2].text());
     if (!mode) {
-      return bad("unknown play mode " + message[2].text());
+      return bad("unknown play mode " + std::string(message[2].text()));
     }
     play_mode_ = *mode;
     return std::optional<Frame>();
@@ -138,7 +141,7 @@ tl::expected<std::optional<Frame>, MonitorParseError> MonitorParser::parse(
   frame.cycle = static_cast<int>(*message[1].as_int());
   bool ball = false;
   for (std::size_t i = 2; i < message.size(); ++i) {
-    const Value& item = message[i];
+    const Node item = message[i];
     if (!item.is_list() || item.size() == 0) {
       return bad("bad show item");
     }

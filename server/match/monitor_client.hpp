@@ -10,6 +10,7 @@
 
 #include <tl/expected.hpp>
 
+#include "rcss/sexpr/document.hpp"
 #include "server/match/frame.hpp"
 #include "server/match/udp_handshake_client.hpp"
 
@@ -22,7 +23,9 @@ struct MonitorParseError {
 
 // Parses monitor traffic into frames. Keeps what earlier messages said
 // (team names and score from `(team …)`/`(show … (tm …))`, play mode from
-// `(playmode …)`/`(pm …)`) so each frame is complete. Not synchronized.
+// `(playmode …)`/`(pm …)`) so each frame is complete. Reads each datagram
+// in place into a Document whose buffers it reuses, so a frame allocates
+// only what the Frame holds. Not synchronized.
 class MonitorParser {
  public:
   // Reads one datagram. A `(show …)` yields a frame; server_param,
@@ -36,6 +39,7 @@ class MonitorParser {
   int left_score_ = 0;
   int right_score_ = 0;
   rcss::PlayMode play_mode_ = rcss::PlayMode::BeforeKickOff;
+  rcss::sexpr::Document document_;
 };
 
 // A UDP monitor client of a running RCSS server (hamr-sim or rcssserver):
