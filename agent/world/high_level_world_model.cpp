@@ -42,6 +42,26 @@ HighLevelWorldModel::HighLevelWorldModel(const rcss::params::ServerParams& serve
     : server_(server), types_(types),
       default_type_(rcss::params::PlayerType::from_defaults(server)) {}
 
+HighLevelWorldModel::HighLevelWorldModel(const rcss::params::ServerParams& server,
+                                         std::span<const rcss::params::PlayerType> types,
+                                         std::span<const DashModel> dash_models)
+    : HighLevelWorldModel(server, types) {
+  if (dash_models.size() == types.size()) {
+    dash_models_ = dash_models;
+  }
+}
+
+std::vector<HighLevelWorldModel::DashModel> HighLevelWorldModel::dash_models(
+    const rcss::params::ServerParams& server, std::span<const rcss::params::PlayerType> types) {
+  const HighLevelWorldModel model(server, types);
+  std::vector<DashModel> models;
+  models.reserve(types.size());
+  for (const auto& type : types) {
+    models.push_back(model.dash_model(type));
+  }
+  return models;
+}
+
 const rcss::params::PlayerType& HighLevelWorldModel::type(int id) const {
   if (id >= 0 && static_cast<std::size_t>(id) < types_.size()) {
     return types_[static_cast<std::size_t>(id)];
@@ -265,12 +285,18 @@ HighLevelState HighLevelWorldModel::analyse(const WorldState& state) const {
   result.ball_kickable = (state.ball.position - self.position).norm() <= state.kickable_area;
 
   // Shared by every player asked about below: the ball's path, and one
-  // dash model per player type (players of a team mostly share a type).
+  // dash model per player type (the constructor's table, or worked out here
+  // once per type met).
   const BallPath path = ball_path(state.ball);
   std::vector<std::pair<const rcss::params::PlayerType*, DashModel>> models;
   const auto reach = [&](const PlayerEstimate& player, const Eigen::Vector2d& velocity,
                          std::optional<double> body) {
     const rcss::params::PlayerType& player_type = type(player.type);
+    if (!dash_models_.empty()) {
+      // type() took types_[id], or types_[0] for an unknown id.
+      const auto slot = static_cast<std::size_t>(&player_type - types_.data());
+      return intercept(player.position, velocity, body, player_type, dash_models_[slot], path);
+    }
     auto model = std::find_if(models.begin(), models.end(),
                               [&](const auto& entry) { return entry.first == &player_type; });
     if (model == models.end()) {

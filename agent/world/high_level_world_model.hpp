@@ -3,6 +3,7 @@
 #include <array>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -74,6 +75,17 @@ class HighLevelWorldModel {
   using BallPath = std::array<Eigen::Vector2d, HighLevelState::kUnreachable>;
 
   [[nodiscard]] DashModel dash_model(const rcss::params::PlayerType& type) const;
+  // dash_model() of each of `types`, in order, for the constructor's table.
+  [[nodiscard]] static std::vector<DashModel> dash_models(
+      const rcss::params::ServerParams& server, std::span<const rcss::params::PlayerType> types);
+  // As the first constructor, with `dash_models[i]` = dash_model(types[i])
+  // worked out by the caller (dash_models()), who keeps them as long as the
+  // types: a robot's types change only with the parameter messages, so
+  // analyse() need not redo them every cycle. A table of another size than
+  // `types` is ignored.
+  HighLevelWorldModel(const rcss::params::ServerParams& server,
+                      std::span<const rcss::params::PlayerType> types,
+                      std::span<const DashModel> dash_models);
   [[nodiscard]] BallPath ball_path(const BallEstimate& ball) const;
   // intercept() with the type's dash model and the ball's path already
   // worked out (by dash_model() and ball_path()).
@@ -99,6 +111,8 @@ class HighLevelWorldModel {
 
   const rcss::params::ServerParams& server_;
   std::span<const rcss::params::PlayerType> types_;
+  // Empty, or one per entry of types_.
+  std::span<const DashModel> dash_models_;
   rcss::params::PlayerType default_type_;
 };
 

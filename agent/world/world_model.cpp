@@ -61,7 +61,8 @@ Eigen::Vector2d velocity_from_changes(const Eigen::Vector2d& relative, double di
 
 WorldModel::WorldModel(std::string team_name, bool goalie, WorldModelConfig config)
     : team_name_(std::move(team_name)), goalie_(goalie), config_(config),
-      types_{rcss::params::PlayerType::from_defaults(server_)} {}
+      types_{rcss::params::PlayerType::from_defaults(server_)},
+      dash_models_(HighLevelWorldModel::dash_models(server_, types_)) {}
 
 const rcss::params::PlayerType& WorldModel::type(int id) const {
   if (id >= 0 && static_cast<std::size_t>(id) < types_.size()) {
@@ -98,6 +99,7 @@ void WorldModel::update(const rcss::sensors::ServerMessage& message) {
           if (auto params = rcss::params::ServerParams::from_message(m.value)) {
             server_ = *params;
             types_[0] = rcss::params::PlayerType::from_defaults(server_);
+            dash_models_ = HighLevelWorldModel::dash_models(server_, types_);
           }
         } else if constexpr (std::is_same_v<M, s::PlayerParamMessage>) {
           if (auto params = rcss::params::PlayerParams::from_message(m.value)) {
@@ -111,6 +113,7 @@ void WorldModel::update(const rcss::sensors::ServerMessage& message) {
               types_.resize(id + 1, types_[0]);
             }
             types_[id] = *player_type;
+            dash_models_ = HighLevelWorldModel::dash_models(server_, types_);
           }
         }
       },
@@ -632,7 +635,7 @@ WorldState WorldModel::state() const {
   for (const Track& track : unknown_opponents_) {
     s.unknown_opponents.push_back(export_track(track));
   }
-  s.high_level = HighLevelWorldModel(server_, types_).analyse(s);
+  s.high_level = HighLevelWorldModel(server_, types_, dash_models_).analyse(s);
   return s;
 }
 

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "agent/world/high_level_world_model.hpp"
 #include "agent/world/localizer.hpp"
 #include "agent/world/world_state.hpp"
 #include "rcss/commands/player_command.hpp"
@@ -140,6 +141,9 @@ class WorldModel {
   rcss::params::ServerParams server_;
   rcss::params::PlayerParams player_params_;
   std::vector<rcss::params::PlayerType> types_;
+  // HighLevelWorldModel::dash_models(server_, types_), redone whenever either
+  // changes, so that state()'s analysis does not redo them every cycle.
+  std::vector<HighLevelWorldModel::DashModel> dash_models_;
 
   rcss::Side side_ = rcss::Side::Left;
   int unum_ = 1;

@@ -73,11 +73,16 @@ void BM_WorldModelUpdateAndState(benchmark::State& state) {
 }
 BENCHMARK(BM_WorldModelUpdateAndState)->Unit(benchmark::kMicrosecond);
 
+// Argument 0: the dash models are worked out in each analysis; 1: from the
+// table a WorldModel keeps (HighLevelWorldModel::dash_models()).
 void BM_AnalyseWithEveryPlayerKnown(benchmark::State& state) {
   const hamr::rcss::params::ServerParams server;
   const std::vector<hamr::rcss::params::PlayerType> types{
       hamr::rcss::params::PlayerType::from_defaults(server)};
-  const HighLevelWorldModel hlwm(server, types);
+  const auto dash_models = HighLevelWorldModel::dash_models(server, types);
+  const HighLevelWorldModel hlwm =
+      state.range(0) == 0 ? HighLevelWorldModel(server, types)
+                          : HighLevelWorldModel(server, types, dash_models);
   WorldState world;
   world.cycle = 100;
   world.self_unum = 4;
@@ -104,7 +109,7 @@ void BM_AnalyseWithEveryPlayerKnown(benchmark::State& state) {
     benchmark::DoNotOptimize(analysed);
   }
 }
-BENCHMARK(BM_AnalyseWithEveryPlayerKnown)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AnalyseWithEveryPlayerKnown)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
