@@ -108,7 +108,7 @@ ServerConnection::handshake(UdpSocket& socket, const ConnectOptions& options) {
       }
       if (std::holds_alternative<sensors::Error>(*message) ||
           std::holds_alternative<sensors::Warning>(*message)) {
-        return tl::make_unexpected(NetError{NetErrorKind::Rejected, *reply});
+        return tl::make_unexpected(NetError{NetErrorKind::Rejected, std::string(*reply)});
       }
     }
   }
@@ -135,7 +135,7 @@ tl::expected<void, NetError> ServerConnection::gather_init_sequence(
       }
       return tl::make_unexpected(socket_error(text.error()));
     }
-    Incoming incoming{*text, sensors::parse_server_message(*text)};
+    Pending incoming{std::string(*text), sensors::parse_server_message(*text)};
     if (incoming.message) {
       auto taken = info_.absorb(*incoming.message);
       if (!taken) {
@@ -153,9 +153,10 @@ tl::expected<void, NetError> ServerConnection::gather_init_sequence(
 
 tl::expected<Incoming, NetError> ServerConnection::receive(std::chrono::milliseconds silence) {
   if (!pending_.empty()) {
-    Incoming next = std::move(pending_.front());
+    Pending next = std::move(pending_.front());
     pending_.pop_front();
-    return next;
+    pending_text_ = std::move(next.text);
+    return Incoming{pending_text_, std::move(next.message)};
   }
   auto text = socket_.receive(silence);
   if (!text) {

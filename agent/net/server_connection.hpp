@@ -70,9 +70,10 @@ struct Welcome {
 
 // One datagram from the server after the handshake: its text and, when it
 // parsed, the typed message. Unparsable texts are kept so they can be
-// logged and skipped.
+// logged and skipped. `text` is the connection's buffer, valid until its
+// next receive() (the message owns its data).
 struct Incoming {
-  std::string text;
+  std::string_view text;
   tl::expected<rcss::sensors::ServerMessage, rcss::sensors::SensorError> message;
 };
 
@@ -100,7 +101,8 @@ class ServerConnection {
     return init_messages_;
   }
 
-  // The next datagram, waiting up to `silence`. Parameter messages that
+  // The next datagram, waiting up to `silence` (its text valid until the
+  // next call). Parameter messages that
   // come later (a server may resend them) update info(). Errors: Silent,
   // Interrupted, Socket.
   [[nodiscard]] tl::expected<Incoming, NetError> receive(std::chrono::milliseconds silence);
@@ -134,7 +136,14 @@ class ServerConnection {
   Welcome welcome_;
   ServerInfo info_;
   std::vector<rcss::sensors::ServerMessage> init_messages_;
-  std::deque<Incoming> pending_;
+  // Sensor messages that came during the init sequence, with their texts,
+  // for receive(); the text of the one it returned last is pending_text_.
+  struct Pending {
+    std::string text;
+    tl::expected<rcss::sensors::ServerMessage, rcss::sensors::SensorError> message;
+  };
+  std::deque<Pending> pending_;
+  std::string pending_text_;
 };
 
 }  // namespace hamr::agent::net

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <optional>
 #include <utility>
 
 namespace hamr::agent::net {
@@ -153,8 +154,10 @@ int UdpSocket::take_queued(std::chrono::milliseconds wait) {
   return got;
 }
 
-tl::expected<std::string, SocketError> UdpSocket::receive(std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
+tl::expected<std::string_view, SocketError> UdpSocket::receive(
+    std::chrono::milliseconds timeout) {
+  // Set at the first wait: a datagram already taken needs no clock.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
   while (true) {
     while (next_ < taken_) {
       const std::size_t slot = next_++;
@@ -166,13 +169,16 @@ tl::expected<std::string, SocketError> UdpSocket::receive(std::chrono::milliseco
       while (!text.empty() && text.back() == '\0') {
         text.remove_suffix(1);
       }
-      return std::string(text);
+      return text;
     }
     next_ = taken_ = 0;
+    const auto now = std::chrono::steady_clock::now();
+    if (!deadline) {
+      deadline = now + timeout;
+    }
     // Rounded up, so that a first wait is `timeout` itself.
     const auto left = std::max(std::chrono::milliseconds(0),
-                               std::chrono::ceil<std::chrono::milliseconds>(
-                                   deadline - std::chrono::steady_clock::now()));
+                               std::chrono::ceil<std::chrono::milliseconds>(*deadline - now));
     // Blocks in the kernel until a datagram or the deadline: no busy polling.
     // The option is set only when the wait changes (the robot loop always
     // waits as long).

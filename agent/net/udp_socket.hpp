@@ -60,7 +60,11 @@ class UdpSocket {
   // trailing NULs, in arrival order (datagrams taken by an earlier call
   // come first, without waiting). The sender becomes the server endpoint.
   // Timeout when nothing arrived; datagrams from other hosts are dropped.
-  [[nodiscard]] tl::expected<std::string, SocketError> receive(std::chrono::milliseconds timeout);
+  // The text is the socket's own buffer, valid until the next receive():
+  // a robot parses each datagram once, so it is not copied (a see is a few
+  // KiB, and one allocation and copy each were ~2% of a robot's CPU).
+  [[nodiscard]] tl::expected<std::string_view, SocketError> receive(
+      std::chrono::milliseconds timeout);
 
   // The port replies currently go to (the well-known port until a reply).
   [[nodiscard]] std::uint16_t server_port() const;
