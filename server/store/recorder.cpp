@@ -209,7 +209,8 @@ Recorder::Recorder(Database& db)
       bid_rows_("bids", {"match_id", "cycle", "side", "unum", "task", "bidder", "utility", "own"}),
       award_rows_("awards", {"match_id", "cycle", "side", "unum", "task", "assignees",
                              "reassigned", "self"}),
-      cycle_stats_rows_("cycle_stats", {"match_id", "side", "unum", "cycle", "decision_us"}) {}
+      cycle_stats_rows_("cycle_stats", {"match_id", "side", "unum", "cycle", "decision_us"}),
+      event_rows_("events", {"match_id", "cycle", "side", "unum", "kind", "data"}) {}
 
 bool Recorder::match_exists(std::int64_t match) {
   auto& query = db_.statement("SELECT 1 FROM matches WHERE id = ?");
@@ -547,6 +548,11 @@ void Recorder::store_event(std::int64_t match, const RobotId& robot, std::string
           match, cycle, robot.side, robot.unum, std::string(kind), data.dump());
 }
 
+void Recorder::add_telemetry_event(std::int64_t match, const RobotId& robot,
+                                   std::string_view kind, int cycle, std::string_view line) {
+  event_rows_.add(match, cycle, robot.side, robot.unum, kind, payload(line).dump());
+}
+
 Result<void> Recorder::add_event(std::int64_t match, const NewEvent& event) {
   try {
     write_rows();
@@ -660,17 +666,11 @@ void Recorder::store_bad_line(std::int64_t match, const RobotId& robot, std::str
   ++counters.lines;
   ++counters.bad;
   const json data{{"line", std::string(line.substr(0, kBadLineKeep))}, {"reason", reason}};
-  auto& insert = db_.statement(
-      "INSERT INTO events (match_id, cycle, side, unum, kind, data) "
-      "VALUES (?, ?, ?, ?, 'bad_telemetry', ?)");
-  insert.bind(1, match);
-  insert.bind(2, counters.last_cycle);
-  insert.bind(3, robot.side);
-  insert.bind(4, robot.unum);
   // The line may hold invalid UTF-8 (or be cut inside a character): replace
   // it rather than let dump() throw.
-  insert.bind(5, data.dump(-1, ' ', false, json::error_handler_t::replace));
-  insert.exec();
+  event_rows_.add(match, counters.last_cycle, robot.side, robot.unum,
+                  std::string_view("bad_telemetry"),
+                  data.dump(-1, ' ', false, json::error_handler_t::replace));
 }
 
 void Recorder::update_run_dropped(std::int64_t match, const RobotId& robot, std::int64_t dropped) {
@@ -788,12 +788,12 @@ void Recorder::store_telemetry(std::int64_t match, const RobotId& robot, std::st
             "UPDATE robot_runs SET agent_sent = ?, agent_dropped = ? WHERE id = "
             "(SELECT MAX(id) FROM robot_runs WHERE match_id = ? AND side = ? AND unum = ?)",
             sent, dropped, match, robot.side, robot.unum);
-    store_event(match, robot, kind, cycle, payload(line));
+    add_telemetry_event(match, robot, kind, cycle, line);
   } else if (kind == "telemetry_overflow") {
     update_run_dropped(match, robot, number_field<std::int64_t>(fields_, "dropped_total"));
-    store_event(match, robot, kind, cycle, payload(line));
+    add_telemetry_event(match, robot, kind, cycle, line);
   } else {
-    store_event(match, robot, kind, cycle, payload(line));
+    add_telemetry_event(match, robot, kind, cycle, line);
   }
 }
 
@@ -867,7 +867,7 @@ void Recorder::store_task_state(std::int64_t match, const RobotId& robot, int cy
 
 void Recorder::discard_rows() {
   for (auto* rows : {&message_rows_, &utility_rows_, &bid_rows_, &award_rows_,
-                     &cycle_stats_rows_}) {
+                     &cycle_stats_rows_, &event_rows_}) {
     rows->clear();
   }
   held_tasks_.clear();
@@ -894,7 +894,7 @@ void Recorder::forget_uncommitted() {
 void Recorder::write_rows() {
   try {
     for (auto* rows : {&message_rows_, &utility_rows_, &bid_rows_, &award_rows_,
-                       &cycle_stats_rows_}) {
+                       &cycle_stats_rows_, &event_rows_}) {
       if (!rows->empty()) rows->write(db_);
     }
   } catch (...) {

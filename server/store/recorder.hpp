@@ -177,8 +177,14 @@ class Recorder {
   void store_task_state(std::int64_t match, const RobotId& robot, int cycle);
   void store_bad_line(std::int64_t match, const RobotId& robot, std::string_view line,
                       std::string_view reason);
+  // Inserts an event at once: the manager's own (write_rows() first).
   void store_event(std::int64_t match, const RobotId& robot, std::string_view kind, int cycle,
                    const nlohmann::json& data);
+  // Gathers an event a robot's line reports (data: the line without its
+  // stamps) with the batch's other rows: tens of thousands a game, each a
+  // statement of its own before.
+  void add_telemetry_event(std::int64_t match, const RobotId& robot, std::string_view kind,
+                           int cycle, std::string_view line);
   void update_run_dropped(std::int64_t match, const RobotId& robot, std::int64_t dropped);
   // Writes the gathered telemetry rows and held tasks. Every public method
   // but ingest() calls it first, so writes keep their submission order.
@@ -198,6 +204,7 @@ class Recorder {
   BulkInsert bid_rows_;
   BulkInsert award_rows_;
   BulkInsert cycle_stats_rows_;
+  BulkInsert event_rows_;  // robots' events (replan, play, exit, …) and bad lines
   std::map<RobotKey, std::optional<int>> held_tasks_;  // latest cycle_stats task per robot
   std::optional<StoreError> storage_failure_;  // first since take_storage_failure()
 };
