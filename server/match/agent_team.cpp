@@ -238,7 +238,10 @@ tl::expected<void, std::string> AgentTeam::spawn_robot(Robot& robot, bool reconn
   auto process = Process::spawn(
       host_.strand(), std::move(spec),
       [this, locked, index, generation](std::string_view line) {
-        locked([&] { on_robot_line(index, generation, line); });
+        // The job handed to `locked` captures one reference, which
+        // std::function keeps inline: no allocation per telemetry line.
+        const auto deliver = [&] { on_robot_line(index, generation, line); };
+        locked([&deliver] { deliver(); });
       },
       [this, locked, index, generation](const ExitStatus& status) {
         locked([&] { on_robot_exit(index, generation, status); });
