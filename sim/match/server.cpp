@@ -694,6 +694,9 @@ Client* Server::add_client(Client::Kind kind, const net::Endpoint& from, int ver
     network_.send(reply_socket, from, "(error connection_failed)");
     return nullptr;
   }
+  // The socket serves this client only, as rcssserver's connected one does
+  // (client_at ignores anyone else anyway).
+  network_.connect(*socket, from);
   Client client;
   client.id = next_client_id_++;
   client.kind = kind;

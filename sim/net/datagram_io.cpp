@@ -38,7 +38,10 @@ std::size_t DatagramIo::receive(int fd, SocketId socket, std::deque<Datagram>& i
     }
     const int count = ::recvmmsg(fd, headers_.data(), kBatch, MSG_DONTWAIT, nullptr);
     if (count < 0) {
-      if (errno == EINTR) {
+      if (errno == EINTR || errno == ECONNREFUSED) {
+        // ECONNREFUSED is a connected socket's ICMP error, reported once and
+        // cleared by this call; the datagrams queued behind it are still
+        // there.
         continue;
       }
       // EAGAIN: drained. Anything else concerns this read, not the socket.
@@ -60,9 +63,10 @@ std::size_t DatagramIo::receive(int fd, SocketId socket, std::deque<Datagram>& i
       inbox.push_back(std::move(datagram));
       ++received;
     }
-    // recvmmsg with MSG_DONTWAIT stops short of a full batch only at EAGAIN:
-    // these sockets are unconnected and never set IP_RECVERR, so Linux
-    // queues no ICMP errors on them that could end a batch early. A
+    // recvmmsg with MSG_DONTWAIT stops short of a full batch at EAGAIN, or
+    // on a connected socket at an ICMP error that arrived mid-batch; that
+    // error stays pending and makes the socket readable again (Asio re-arms
+    // the wait, which reports it at once), and the next drain skips it. A
     // datagram arriving after this call raises a new readiness edge.
     if (static_cast<std::size_t>(count) < kBatch) {
       return received;
@@ -70,7 +74,7 @@ std::size_t DatagramIo::receive(int fd, SocketId socket, std::deque<Datagram>& i
   }
 }
 
-void DatagramIo::send(int fd, Outbox& outbox) {
+void DatagramIo::send(int fd, Outbox& outbox, const Endpoint* peer) {
   const std::size_t total = outbox.entries_.size();
   std::size_t next = 0;
   while (next < total) {
@@ -79,8 +83,10 @@ void DatagramIo::send(int fd, Outbox& outbox) {
       auto& entry = outbox.entries_[next + i];
       vectors_[i] = iovec{outbox.bytes_.data() + entry.offset, entry.length};
       headers_[i] = mmsghdr{};
-      headers_[i].msg_hdr.msg_name = entry.to.data();
-      headers_[i].msg_hdr.msg_namelen = static_cast<socklen_t>(entry.to.size());
+      if (peer == nullptr || entry.to != *peer) {
+        headers_[i].msg_hdr.msg_name = entry.to.data();
+        headers_[i].msg_hdr.msg_namelen = static_cast<socklen_t>(entry.to.size());
+      }
       headers_[i].msg_hdr.msg_iov = &vectors_[i];
       headers_[i].msg_hdr.msg_iovlen = 1;
     }
@@ -89,7 +95,9 @@ void DatagramIo::send(int fd, Outbox& outbox) {
       // A short count: the next datagram failed or the buffer filled; the
       // next call reports which.
       next += static_cast<std::size_t>(sent);
-    } else if (sent < 0 && errno == EINTR) {
+    } else if (sent < 0 && (errno == EINTR || errno == ECONNREFUSED)) {
+      // ECONNREFUSED is the ICMP error of an earlier datagram, reported (and
+      // cleared) on this one, which was not sent: try it again.
       continue;
     } else if (sent < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
       pollfd writable{fd, POLLOUT, 0};

@@ -54,16 +54,23 @@ class DatagramIo {
   // the kernel answers EAGAIN, and appends them to `inbox` oldest first,
   // tagged with `socket`. A payload longer than kMaxDatagram is truncated
   // to kMaxDatagram bytes (the rest is lost, as with rcssserver's buffer);
-  // empty datagrams are dropped. Other receive errors end the drain (the
-  // next readiness tries again). Returns the number appended.
+  // empty datagrams are dropped. A connected socket's pending ICMP error
+  // (ECONNREFUSED: an earlier datagram to its peer found no one) is skipped;
+  // other receive errors end the drain (the next readiness tries again).
+  // Returns the number appended.
   std::size_t receive(int fd, SocketId socket, std::deque<Datagram>& inbox);
 
   // Sends every datagram of `outbox` from the non-blocking socket `fd`, in
   // order, and empties it. A datagram the kernel refuses (EMSGSIZE for one
   // over 65507 bytes, an unreachable address) is dropped and the rest are
   // still sent, as a lone sendto would have dropped it; a full send buffer
-  // is waited out, as a blocking sendto would.
-  void send(int fd, Outbox& outbox);
+  // is waited out, as a blocking sendto would. If `peer` is given, `fd` is
+  // connected to it and datagrams for `peer` go without an address, so the
+  // kernel uses the socket's cached route instead of looking one up per
+  // datagram; a refusal reported by an earlier datagram's ICMP error
+  // (ECONNREFUSED, which only a connected socket gets) does not drop the
+  // datagram it surfaces on.
+  void send(int fd, Outbox& outbox, const Endpoint* peer = nullptr);
 
  private:
   std::vector<mmsghdr> headers_;

@@ -35,6 +35,12 @@ std::uint16_t Network::local_port(SocketId socket) const {
   return it == sockets_.end() ? 0 : it->second->local_port();
 }
 
+void Network::connect(SocketId socket, const Endpoint& peer) {
+  if (const auto it = sockets_.find(socket); it != sockets_.end()) {
+    it->second->connect(peer);
+  }
+}
+
 void Network::send(SocketId socket, const Endpoint& to, std::string_view text) {
   if (auto* queue = queue_on(socket, to)) {
     queue->send(to, text);

@@ -43,6 +43,11 @@ class Network {
   // The local port of `socket` (0 if unknown).
   [[nodiscard]] std::uint16_t local_port(SocketId socket) const;
 
+  // Connects `socket` to `peer` (UdpSocket::connect): it receives only
+  // `peer`'s datagrams from then on and sends to it more cheaply. No-op for
+  // a closed socket.
+  void connect(SocketId socket, const Endpoint& peer);
+
   // Queues `text` plus a NUL byte to be sent from `socket` to `to` at the
   // next flush(); no-op for a closed socket.
   void send(SocketId socket, const Endpoint& to, std::string_view text);

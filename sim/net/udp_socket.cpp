@@ -46,6 +46,14 @@ std::uint16_t UdpSocket::local_port() const {
   return error ? 0 : local.port();
 }
 
+void UdpSocket::connect(const Endpoint& peer) {
+  boost::system::error_code error;
+  socket_.connect(peer, error);
+  if (!error) {
+    peer_ = peer;
+  }
+}
+
 void UdpSocket::send(const Endpoint& to, std::string_view text) {
   outbox_.push(to, text, true);
 }
@@ -60,7 +68,7 @@ void UdpSocket::flush() {
     return;
   }
   if (!outbox_.empty()) {
-    datagram_io_.send(socket_.native_handle(), outbox_);
+    datagram_io_.send(socket_.native_handle(), outbox_, peer_ ? &*peer_ : nullptr);
   }
 }
 

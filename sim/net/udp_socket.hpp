@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -41,6 +42,13 @@ class UdpSocket : public std::enable_shared_from_this<UdpSocket> {
   // The bound local port.
   [[nodiscard]] std::uint16_t local_port() const;
 
+  // Connects the socket to `peer` (as rcssserver connects a client's
+  // socket): from then on the kernel delivers only `peer`'s datagrams to it,
+  // and datagrams queued for `peer` leave without an address, on the route
+  // the connection cached, which spares a route lookup per datagram. If the
+  // kernel refuses, the socket stays unconnected and works as before.
+  void connect(const Endpoint& peer);
+
   // Queues `text` followed by one NUL byte (rcssserver sends strlen+1
   // bytes) until flush().
   void send(const Endpoint& to, std::string_view text);
@@ -69,6 +77,8 @@ class UdpSocket : public std::enable_shared_from_this<UdpSocket> {
   SocketId id_;
   std::deque<Datagram>& inbox_;
   Outbox outbox_;
+  // Set once connect() succeeded.
+  std::optional<Endpoint> peer_;
 };
 
 }  // namespace hamr::sim::net

@@ -1,11 +1,15 @@
 #include "sim/net/datagram_io.hpp"
 
 #include <poll.h>
+#include <sys/ioctl.h>
 
 #include <chrono>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <thread>
 #include <vector>
 
 #include <boost/asio/io_context.hpp>
@@ -181,6 +185,67 @@ TEST(DatagramIoTest, SendingToAVanishedPeerDoesNotStopReceiving) {
   ASSERT_EQ(inbox.size(), 2U);
   EXPECT_EQ(inbox[0].text, "1");
   EXPECT_EQ(inbox[1].text, "2");
+}
+
+// A socket connected to a port nobody listens on, with the refusal of one
+// datagram sent there pending (the kernel's port-unreachable error becomes
+// the connected socket's ECONNREFUSED), and the peer then back on its port.
+struct RefusedThenBack {
+  RefusedThenBack() {
+    {
+      LoopbackSocket gone;
+      peer_address = gone.socket.local_endpoint();
+    }
+    server.socket.connect(peer_address);
+    Outbox outbox;
+    outbox.push(peer_address, "anyone?", true);
+    io.send(server.fd(), outbox, &peer_address);
+    peer = std::make_unique<boost::asio::ip::udp::socket>(context, peer_address);
+    peer->non_blocking(true);
+  }
+  // What the peer received within two seconds, or nothing.
+  std::optional<std::string> peer_receive() {
+    pollfd readable{peer->native_handle(), POLLIN, 0};
+    if (::poll(&readable, 1, 2000) <= 0) {
+      return std::nullopt;
+    }
+    char buffer[64];
+    Endpoint from;
+    const auto length = peer->receive_from(boost::asio::buffer(buffer), from);
+    return std::string(buffer, length);
+  }
+
+  DatagramIo io;
+  LoopbackSocket server;
+  Endpoint peer_address;
+  boost::asio::io_context context;
+  std::unique_ptr<boost::asio::ip::udp::socket> peer;
+};
+
+TEST(DatagramIoTest, AConnectedSocketSendsPastAPendingRefusal) {
+  RefusedThenBack socket;
+  Outbox outbox;
+  outbox.push(socket.peer_address, "hello", true);
+  socket.io.send(socket.server.fd(), outbox, &socket.peer_address);
+  EXPECT_EQ(socket.peer_receive(), std::string("hello\0", 6));
+}
+
+TEST(DatagramIoTest, AConnectedSocketReceivesPastAPendingRefusal) {
+  RefusedThenBack socket;
+  socket.peer->send_to(boost::asio::buffer(std::string_view("(done)")),
+                       socket.server.socket.local_endpoint());
+  // Once the datagram is queued (FIONREAD leaves the pending error alone),
+  // one drain must return it, not stop at the error.
+  int queued = 0;
+  const auto deadline = std::chrono::steady_clock::now() + milliseconds(2000);
+  while (::ioctl(socket.server.fd(), FIONREAD, &queued) == 0 && queued == 0 &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::yield();
+  }
+  std::deque<Datagram> inbox;
+  EXPECT_EQ(socket.io.receive(socket.server.fd(), 7, inbox), 1U);
+  ASSERT_EQ(inbox.size(), 1U);
+  EXPECT_EQ(inbox[0].text, "(done)");
 }
 
 }  // namespace

@@ -119,6 +119,28 @@ TEST(NetworkTest, OneDestinationKeepsItsOrderAcrossSockets) {
   EXPECT_EQ(client.receive(milliseconds(2000)), "3");
 }
 
+TEST(NetworkTest, AConnectedSocketServesItsPeerOnly) {
+  Network network;
+  const auto socket = network.open(0);
+  ASSERT_TRUE(socket.has_value());
+  test_support::UdpClient peer(network.local_port(*socket));
+  test_support::UdpClient stranger(network.local_port(*socket));
+  peer.send("(init A)");
+  const auto got = wait_for_traffic(network);
+  ASSERT_EQ(got.size(), 1U);
+  network.connect(*socket, got[0].from);
+
+  network.send(*socket, got[0].from, "(see 1)");
+  network.flush();
+  EXPECT_EQ(peer.receive(milliseconds(2000)), "(see 1)");
+  stranger.send("(dash 100)");
+  peer.send("(turn 30)");
+  const auto after = wait_for_traffic(network);
+  ASSERT_EQ(after.size(), 1U);
+  EXPECT_EQ(after[0].from, got[0].from);
+  EXPECT_EQ(after[0].text, std::string("(turn 30)\0", 10));
+}
+
 TEST(NetworkTest, ClosingASocketSendsWhatIsQueuedFirst) {
   Network network;
   const auto socket = network.open(0);
