@@ -1,5 +1,7 @@
 #include "agent/sequencer/formation.hpp"
 
+#include "rcss/geometry/field.hpp"
+
 #include <algorithm>
 #include <utility>
 
@@ -13,13 +15,23 @@ constexpr double kShiftX = 0.5;
 constexpr double kShiftY = 0.25;
 // With the ball in our half the block closes up on the ball's side.
 constexpr double kDefendShiftY = 0.5;
-// With the ball within this x of our goal line's side (x < −20) the back
-// line (home x ≤ −30) stays at most this far behind the ball, so it stands
-// between the ball and the goal instead of on the goal area's edge.
-constexpr double kDeepBall = -20.0;
+// The back line: the players whose base x is at most this.
 constexpr double kBackLineX = -30.0;
-constexpr double kBehindBall = 6.0;
 constexpr double kMinX = -48.0;
+// The back line with the ball in our half (back_line_spot): one flat line this far
+// behind the ball, from kLineBehindDeep with the ball at kLineDeepBall or
+// deeper to kLineBehindHalfway with it on the halfway line, never behind
+// kLineLowest (the goal area's edge); the line's players spaced from
+// kLineSpacingDeep to kLineSpacingWide apart, centred on kDefendShiftY·ball.y
+// but never so far aside that the line's far end is more than kLineGoalCover
+// inside the goal's far post.
+constexpr double kLineDeepBall = -36.0;
+constexpr double kLineBehindDeep = 6.0;
+constexpr double kLineBehindHalfway = 30.0;
+constexpr double kLineLowest = -47.0;
+constexpr double kLineSpacingDeep = 8.0;
+constexpr double kLineSpacingWide = 12.0;
+constexpr double kLineGoalCover = 3.0;
 constexpr double kMaxY = 32.0;
 constexpr double kGoalieX = -50.0;
 
@@ -104,14 +116,41 @@ Eigen::Vector2d Formation::home(int unum, const Eigen::Vector2d& ball, double of
   if (unum == 1) {
     return {kGoalieX, ball.y() / 10.0};
   }
-  double lowest = kMinX;
-  if (ball.x() < kDeepBall && at.x() <= kBackLineX) {
-    lowest = std::max(kMinX, ball.x() - kBehindBall);
+  if (ball.x() < 0.0 && at.x() <= kBackLineX) {
+    return back_line_spot(unum, ball, offside_line);
   }
   const double x =
-      std::clamp(at.x() + kShiftX * ball.x(), lowest, std::max(lowest, offside_line - 1.0));
+      std::clamp(at.x() + kShiftX * ball.x(), kMinX, std::max(kMinX, offside_line - 1.0));
   const double shift_y = ball.x() < 0.0 ? kDefendShiftY : kShiftY;
   const double y = std::clamp(at.y() + shift_y * ball.y(), -kMaxY, kMaxY);
+  return {x, y};
+}
+
+Eigen::Vector2d Formation::back_line_spot(int unum, const Eigen::Vector2d& ball,
+                                          double offside_line) const {
+  int members = 0;
+  int index = 0;
+  const Eigen::Vector2d own = base(unum);
+  for (int other = 2; other <= kPlayers; ++other) {
+    const Eigen::Vector2d at = base(other);
+    if (at.x() <= kBackLineX) {
+      ++members;
+      if (at.y() < own.y() || (at.y() == own.y() && other < unum)) {
+        ++index;
+      }
+    }
+  }
+  // 0 with the ball at kLineDeepBall or deeper, 1 on the halfway line.
+  const double depth = std::clamp((ball.x() - kLineDeepBall) / -kLineDeepBall, 0.0, 1.0);
+  const double behind = kLineBehindDeep + depth * (kLineBehindHalfway - kLineBehindDeep);
+  const double x =
+      std::clamp(ball.x() - behind, kLineLowest, std::max(kLineLowest, offside_line - 1.0));
+  const double spacing = kLineSpacingDeep + depth * (kLineSpacingWide - kLineSpacingDeep);
+  const double half_width = 0.5 * spacing * (members - 1);
+  const double most_aside =
+      std::max(0.0, half_width - rcss::geometry::kGoalWidth / 2.0 + kLineGoalCover);
+  const double centre = std::clamp(kDefendShiftY * ball.y(), -most_aside, most_aside);
+  const double y = std::clamp(centre - half_width + spacing * index, -kMaxY, kMaxY);
   return {x, y};
 }
 

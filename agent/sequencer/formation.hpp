@@ -20,9 +20,9 @@ std::optional<FormationKind> formation_from_string(std::string_view text);
 // in the team frame (we attack +x), and the ball-dependent shift that moves
 // the block with the ball: x += 0.5·ball.x, y += 0.25·ball.y (0.5·ball.y
 // with the ball in our half: the block closes up on the ball's side), then
-// x is kept within [−48, offside_line − 1] and y within ±32; with the ball
-// at x < −20 the back line (base x ≤ −30) stays no more than 6 m behind
-// the ball, between it and the goal. The goalie stays
+// x is kept within [−48, offside_line − 1] and y within ±32. With the ball
+// in our half (x < 0) the back line (base x ≤ −30) stands as one flat line
+// instead (back_line_spot). The goalie stays
 // 2.5 m off the goal line, y = ball.y/10. The kickoff formation does not
 // shift and keeps everyone in our half outside the centre circle. A plain
 // value.
@@ -41,6 +41,17 @@ class Formation {
                                      double offside_line) const;
 
  private:
+  // The back line with the ball in our half: its players (base x ≤ −30,
+  // ordered by base y) in one flat line between 6 m (ball at x ≤ −36) and
+  // 30 m (ball on the halfway line) behind the ball, never deeper than
+  // x = −47 nor beyond offside_line − 1; spaced 8 m (deep) to 12 m apart,
+  // centred on 0.5·ball.y as far as keeps the line's far end within 3 m of
+  // the goal's far post. Against HELIOS base the back four, each on its own
+  // 0.5·ball.x shift and the cover point 6.5 m from goal, met in one spot
+  // and left the 8–16 m in front of goal to the shooters (issue 15).
+  [[nodiscard]] Eigen::Vector2d back_line_spot(int unum, const Eigen::Vector2d& ball,
+                                               double offside_line) const;
+
   Formation(FormationKind kind, std::array<Eigen::Vector2d, kPlayers> table)
       : kind_(kind), table_(table) {}
 

@@ -430,14 +430,10 @@ void Sequencer::add_open_play(const State& state) {
     if (marks_in_zone(state)) {
       add(mark_);
     }
+    // The back four hold their line (the formation's back_line_spot as
+    // home): each one's cover point on the ball's line to our goal put all
+    // four on one spot 6.5 m out (issue 15).
     add(intercept_shot_);
-    const bool defending_goal = task_ && task_->kind == coordinator::TaskKind::DefendGoal;
-    if (!defending_goal && state.self_unum >= 2 && state.self_unum <= 5 && state.ball.known() &&
-        state.ball.position.x() < 0.0) {
-      along_line_.set_line(beh::our_goal(), state.ball.position,
-                           std::max(5.0, home(state, state.self_unum).x() - beh::our_goal().x()));
-      add(along_line_);
-    }
   }
   move_to_pos_.set_home(home(state, state.self_unum));
   add(move_to_pos_);

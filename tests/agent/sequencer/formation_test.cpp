@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 namespace hamr::agent::sequencer {
 namespace {
 
@@ -47,15 +49,60 @@ TEST(FormationTest, HomeShiftsWithTheBall) {
 
 TEST(FormationTest, DefendingCloseToOurGoalTheBlockStaysBetweenBallAndGoal) {
   const Formation& f442 = Formation::of(FormationKind::F442);
-  // Ball at (−40, −10): the back line would drop to the −48 floor, 8 m
-  // behind the ball; it stays 6 m behind it instead, and the whole block
-  // shifts half the ball's y towards it.
-  EXPECT_EQ(f442.home(3, {-40, -10}, 0.0), Eigen::Vector2d(-46, -12));
-  EXPECT_EQ(f442.home(4, {-40, -10}, 0.0), Eigen::Vector2d(-46, 2));
-  // Midfielders keep the ordinary shift in x.
+  // Ball at (−40, −10): the back line stands 6 m behind it, its players
+  // 8 m apart around 0.5·ball.y = −5.
+  EXPECT_EQ(f442.home(2, {-40, -10}, 0.0), Eigen::Vector2d(-46, -17));
+  EXPECT_EQ(f442.home(3, {-40, -10}, 0.0), Eigen::Vector2d(-46, -9));
+  EXPECT_EQ(f442.home(4, {-40, -10}, 0.0), Eigen::Vector2d(-46, -1));
+  EXPECT_EQ(f442.home(5, {-40, -10}, 0.0), Eigen::Vector2d(-46, 7));
+  // Midfielders keep the ordinary shift.
   EXPECT_EQ(f442.home(7, {-40, -10}, 0.0), Eigen::Vector2d(-37, -12));
-  // Ball at −10 (our half, not deep): only the y shift differs.
-  EXPECT_EQ(f442.home(3, {-10, 8}, 0.0), Eigen::Vector2d(-43, -3));
+  // In their half the back line keeps the ordinary shift too.
+  EXPECT_EQ(f442.home(3, {10, 8}, 30.0), Eigen::Vector2d(-33, -5));
+}
+
+// The back line with the ball anywhere in our half: one flat line, goal side
+// of the ball, stepping up as the ball goes up and never on the goal area,
+// its players evenly spaced and none further than 3 m inside the goal's far
+// post from the line's far end.
+TEST(FormationTest, InOurHalfTheBackLineIsOneFlatLineThatStepsWithTheBall) {
+  for (const auto kind : {FormationKind::F442, FormationKind::F433, FormationKind::F334,
+                          FormationKind::F244, FormationKind::F424}) {
+    const Formation& formation = Formation::of(kind);
+    std::vector<int> line;
+    for (int unum = 2; unum <= Formation::kPlayers; ++unum) {
+      if (formation.base(unum).x() <= -30.0) {
+        line.push_back(unum);
+      }
+    }
+    ASSERT_GE(line.size(), 2U) << to_string(kind);
+    double previous_x = -1e9;
+    for (double bx = -50.0; bx < 0.0; bx += 2.5) {
+      for (double by = -30.0; by <= 30.0; by += 5.0) {
+        const Eigen::Vector2d ball(bx, by);
+        std::vector<Eigen::Vector2d> spots;
+        for (const int unum : line) {
+          spots.push_back(formation.home(unum, ball, 0.0));
+        }
+        const double x = spots.front().x();
+        for (std::size_t i = 0; i < spots.size(); ++i) {
+          EXPECT_DOUBLE_EQ(spots[i].x(), x);
+          if (i > 0) {
+            EXPECT_NEAR(spots[i].y() - spots[i - 1].y(), spots[1].y() - spots[0].y(), 1e-9);
+            EXPECT_GE(spots[i].y() - spots[i - 1].y(), 8.0 - 1e-9);
+          }
+        }
+        EXPECT_GE(x, -47.0);
+        EXPECT_LE(x, std::max(-47.0, bx - 6.0));
+        EXPECT_LE(spots.front().y(), std::max(-4.0, 0.5 * by) + 1e-9);
+        EXPECT_GE(spots.back().y(), std::min(4.0, 0.5 * by) - 1e-9);
+        if (by == 0.0) {
+          EXPECT_GE(x, previous_x);
+          previous_x = x;
+        }
+      }
+    }
+  }
 }
 
 TEST(FormationTest, KickoffStaysInOurHalfOutsideTheCircle) {

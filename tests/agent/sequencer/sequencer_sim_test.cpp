@@ -254,5 +254,77 @@ TEST(SequencerSimTest, ElevenRobotsOutscoreElevenChasersOverAHalf) {
   }
 }
 
+
+// Issue 15: with an opponent on the ball in our half the back line stands as
+// one flat line between the ball and our goal and steps with the ball. Five
+// robots (a midfielder nearest the ball, the back four) play on hamr-sim's
+// model against one opponent who dribbles the ball from x = −5 to x = −19;
+// before the back line, the back four each ran to a cover point on the
+// ball's line to our goal and met on one spot.
+TEST(SequencerSimTest, TheBackLineHoldsItsShapeAndStepsWithTheBall) {
+  auto world = make_test_world(noiseless_params());
+  RecordingListener listener;
+  sim::physics::Simulator sim(world, listener);
+  const std::array<int, 5> unums = {2, 3, 4, 5, 7};
+  std::vector<std::unique_ptr<deliberator::Deliberator>> robots;
+  for (const int unum : unums) {
+    place(world, rcss::Side::Left, unum, {-40.0, -24.0 + 8.0 * unum}, 0.0);
+    robots.push_back(std::make_unique<deliberator::Deliberator>(model_for(world)));
+  }
+  world.player(rcss::Side::Left, 7).pos = {-2.0, 6.0};
+  auto& holder = place(world, rcss::Side::Right, 9, {-4.5, 8.0}, geo::kPi);
+  world.ball.pos = {-5.0, 8.0};
+  world.play_mode = rcss::PlayMode::PlayOn;
+  const auto line_of = [&](std::size_t robot) {
+    const auto& play = robots[robot]->sequencer().play();
+    return play && Formation::of(play->formation).base(unums[robot]).x() <= -30.0;
+  };
+  for (int step = 0; step < 200; ++step) {
+    // The opponent carries the ball 0.07 m a cycle towards our goal, to
+    // x = −19 (beyond it a second defender would go to block him).
+    world.ball.pos = {-5.0 - 0.07 * step, 8.0};
+    world.ball.vel = Eigen::Vector2d::Zero();
+    holder.pos = world.ball.pos + Eigen::Vector2d(0.5, 0.0);
+    for (std::size_t robot = 0; robot < unums.size(); ++robot) {
+      auto& me = world.player(rcss::Side::Left, unums[robot]);
+      State state = true_state(world, me);
+      fill_high_level(world, me, state);
+      // The midfielder is the one going to the ball.
+      state.high_level.fastest_teammate = 7;
+      state.high_level.possession = world::Possession::Them;
+      execute(sim, me, robots[robot]->step(state).vote);
+    }
+    sim.step();
+    if (step != 120 && step != 199) {
+      continue;
+    }
+    // Every 80 cycles after they had time to get there: the back line's
+    // players stand in one line (x within 2.5 m), at least 6 m apart, goal
+    // side of the ball and within 4 m of their spot for this ball.
+    double lowest = 1e9;
+    double highest = -1e9;
+    std::vector<double> ys;
+    for (std::size_t robot = 0; robot < unums.size(); ++robot) {
+      if (!line_of(robot)) {
+        continue;
+      }
+      const auto& me = world.player(rcss::Side::Left, unums[robot]);
+      const Eigen::Vector2d spot = Formation::of(robots[robot]->sequencer().play()->formation)
+                                       .home(unums[robot], world.ball.pos, 0.0);
+      EXPECT_LT((me.pos - spot).norm(), 4.0) << unums[robot] << " at step " << step;
+      EXPECT_LT(me.pos.x(), world.ball.pos.x() - 4.0) << unums[robot];
+      lowest = std::min(lowest, me.pos.x());
+      highest = std::max(highest, me.pos.x());
+      ys.push_back(me.pos.y());
+    }
+    ASSERT_GE(ys.size(), 2U);
+    EXPECT_LT(highest - lowest, 2.5) << step;
+    std::sort(ys.begin(), ys.end());
+    for (std::size_t i = 1; i < ys.size(); ++i) {
+      EXPECT_GT(ys[i] - ys[i - 1], 6.0) << step;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hamr::agent::sequencer

@@ -124,16 +124,22 @@ TEST(SequencerTest, DefendingWithoutBeingFastest) {
                          "intercept_scoring_attempt", "move_to_pos"}));
 }
 
-TEST(SequencerTest, DefendersCoverTheGoalWhenTheBallIsInOurHalf) {
+TEST(SequencerTest, DefendersHoldTheBackLineWhenTheBallIsInOurHalf) {
   Sequencer sequencer(default_model());
   sequencer.set_play(make_play(PlayType::ReclaimBall, FormationKind::F442));
   State state = open_state({-30, 0}, {-20, 10}, Possession::Them);
   state.self_unum = 3;
   put_teammate(state, 3, {-30, 0});
   static_cast<void>(sequencer.run_play(state));
+  // No cover point on the ball's line to our goal (the back four met on
+  // it): home is the back line's spot.
   EXPECT_EQ(sequencer.candidate_names(),
             with_always({"intercept_close", "tackle", "mark", "intercept_scoring_attempt",
-                         "move_to_pos_along_line", "move_to_pos"}));
+                         "move_to_pos"}));
+  for (int unum = 2; unum <= 4; ++unum) {
+    EXPECT_DOUBLE_EQ(sequencer.home(state, unum + 1).x(), sequencer.home(state, unum).x());
+    EXPECT_GE(sequencer.home(state, unum + 1).y() - sequencer.home(state, unum).y(), 8.0);
+  }
 }
 
 TEST(SequencerTest, TheSecondNearestTheBallBlocksTooNearOurGoal) {
