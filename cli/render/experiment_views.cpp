@@ -123,11 +123,20 @@ std::string progress_line(const nlohmann::json& progress, std::optional<long> et
 }
 
 std::string experiment_created(const nlohmann::json& experiment) {
-  return fmt::format("experiment {} {} {}: {} games in {}, {} at a time, seed {}\n",
-                     field(experiment, "id"), field(experiment, "name"),
-                     field(experiment, "status"), count_of(member(experiment, "progress"), "games"),
-                     arm_count(experiment), field(experiment, "parallel"),
-                     field(experiment, "seed"));
+  std::string text = fmt::format(
+      "experiment {} {} {}: {} games in {}, {} at a time, seed {}\n", field(experiment, "id"),
+      field(experiment, "name"), field(experiment, "status"),
+      count_of(member(experiment, "progress"), "games"), arm_count(experiment),
+      field(experiment, "parallel"), field(experiment, "seed"));
+  const auto& warnings = member(experiment, "warnings");
+  if (warnings.is_array()) {
+    for (const auto& warning : warnings) {
+      if (warning.is_string()) {
+        text += fmt::format("warning: {}\n", warning.get<std::string>());
+      }
+    }
+  }
+  return text;
 }
 
 std::string experiment_imported(const nlohmann::json& result) {

@@ -11,7 +11,7 @@ namespace hamr::cli::render {
 // functions of the API's JSON; fields the API leaves out print as "-".
 
 // After `experiment run`: "experiment 3 aa running: 30 games in 1 arm, 2 at
-// a time, seed 7".
+// a time, seed 7", then a "warning: …" line for each of its `warnings`.
 [[nodiscard]] std::string experiment_created(const nlohmann::json& experiment);
 // After `experiment stop`: "experiment 3: stopped (4 of 30 games done, …)".
 [[nodiscard]] std::string experiment_stopping(const nlohmann::json& experiment);

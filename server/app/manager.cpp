@@ -165,6 +165,9 @@ tl::expected<std::unique_ptr<Manager>, std::string> Manager::open(ManagerOptions
   experiment_options.default_parallel =
       experiment::default_parallel(std::thread::hardware_concurrency());
   experiment_options.matches_dir = matches_dir;
+  if (manager->options_.db_path != ":memory:") {
+    experiment_options.database = manager->options_.db_path;
+  }
   experiment_options.teams = &manager->options_.teams;
   manager->experiments_ = std::make_unique<experiment::Experiments>(
       *manager, *manager->writer_, hub, std::move(*experiment_queries), experiment_options);

@@ -34,6 +34,7 @@ hamr_add_library(server_experiment
   SOURCES
     bundle_import.cpp
     bundle_manifest.cpp
+    disk_need.cpp
     experiment_store.cpp
     experiments.cpp
     plan.cpp

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "server/api/match_request.hpp"
+#include "server/experiment/disk_need.hpp"
 #include "server/experiment/kill_summary.hpp"
 #include "server/experiment/stats/experiment_statistics.hpp"
 #include "server/store/csv.hpp"
@@ -260,9 +261,9 @@ void ExperimentRunner::on_game_end(const GameSpec& game, std::int64_t match, con
       outcome.state = "failed";
       break;
   }
-  const auto record = [this, &game](const GameOutcome& outcome) {
-    return store_call(context_.writer, [id = id_, game, outcome](store::Recorder& recorder) {
-      return writes::game_ended(recorder.database(), id, game, outcome);
+  const auto record = [this, &game](const GameOutcome& written) {
+    return store_call(context_.writer, [id = id_, game, written](store::Recorder& recorder) {
+      return writes::game_ended(recorder.database(), id, game, written);
     });
   };
   if (auto stored = record(outcome); !stored) {
@@ -420,7 +421,15 @@ tl::expected<json, ApiError> Experiments::create_experiment(const json& body) {
     return tl::make_unexpected(from_store(id.error()));
   }
   start_runner(*id, *plan, plan_games(*plan));
-  return experiment(*id);
+  auto object = experiment(*id);
+  if (object) {
+    (*object)["warnings"] = disk_warnings(estimate_disk_need(*plan), options_.database,
+                                          options_.matches_dir);
+    for (const auto& warning : (*object)["warnings"]) {
+      spdlog::warn("experiment {}: {}", *id, warning.get<std::string>());
+    }
+  }
+  return object;
 }
 
 tl::expected<std::int64_t, ApiError> Experiments::run_games(const Plan& plan,

@@ -105,6 +105,9 @@ class Experiments : public api::ExperimentService {
     // The manager's match folders, where imported games' files go (empty:
     // not copied).
     std::filesystem::path matches_dir;
+    // The database file, whose filesystem's room a new plan is weighed
+    // against (disk_warnings); empty for an in-memory store.
+    std::filesystem::path database;
   };
 
   Experiments(GameHost& host, store::TelemetryWriter& writer, net::EventHub& hub,

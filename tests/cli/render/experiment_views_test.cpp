@@ -259,6 +259,11 @@ TEST(ExperimentViews, ListCreatedStoppingAndDetails) {
   experiment["progress"] = {{"games", 60}, {"pending", 56}, {"running", 2}, {"finished", 2}};
   EXPECT_EQ(experiment_created(experiment),
             "experiment 3 thesis-ch5 running: 60 games in 2 arms, 2 at a time, seed 7\n");
+  experiment["warnings"] = {"the plan writes about 6.7 TB (…) where /data is, which has 9.0 GB free"};
+  EXPECT_EQ(experiment_created(experiment),
+            "experiment 3 thesis-ch5 running: 60 games in 2 arms, 2 at a time, seed 7\n"
+            "warning: the plan writes about 6.7 TB (…) where /data is, which has 9.0 GB free\n");
+  experiment.erase("warnings");
   experiment["status"] = "stopped";
   EXPECT_EQ(experiment_stopping(experiment),
             "experiment 3: stopped (2 of 60 games done, 2 running, 56 pending)\n");

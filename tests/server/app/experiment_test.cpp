@@ -88,6 +88,7 @@ TEST(ExperimentTest, RunsTwoGamesAtATimeWithProgressAndReportsThem) {
   EXPECT_EQ(experiment.value("status", ""), "running");
   EXPECT_EQ(experiment["progress"].value("games", 0), 4);
   EXPECT_EQ(experiment["games"].size(), 4U);
+  EXPECT_EQ(experiment["warnings"], json::array()) << experiment.dump();
 
   // Progress on the stream: two games run at once, then all four finish.
   int most_running = 0;
@@ -413,6 +414,30 @@ TEST(ExperimentTest, AGameEndTheStoreRefusesEndsTheExperimentFailedWithTheReason
   EXPECT_EQ(game_of(again, 0, 0).value("state", ""), "failed") << again.dump();
   EXPECT_EQ(game_of(again, 0, 1).value("state", ""), "pending") << again.dump();
   EXPECT_EQ(manager->call("GET", "/api/v1/matches?status=running").second.value("total", -1), 0);
+}
+
+// A plan bigger than any disk a test runs on (8 arms of 1000 games of
+// 11 v 11 and two 3600 s halves: about 6.7 TB) is accepted, with a warning
+// that says how much it writes and how much room there is.
+TEST(ExperimentTest, APlanThatWouldFillTheDiskIsAcceptedWithAWarning) {
+  Scratch scratch;
+  auto manager = ManagerProcess::start(scratch);
+  ASSERT_TRUE(manager);
+  json plan = small_plan(std::vector<int>(8, 1000), 3600, 1);
+  for (auto& arm : plan["plan"]["arms"]) {
+    arm["left"]["players"] = 11;
+    arm["right"]["players"] = 11;
+  }
+  auto [status, experiment] = manager->call("POST", "/api/v1/experiments", plan.dump());
+  ASSERT_EQ(status, 201) << experiment.dump();
+  ASSERT_EQ(experiment["warnings"].size(), 1U) << experiment.dump();
+  const std::string warning = experiment["warnings"][0];
+  EXPECT_NE(warning.find("the plan writes about 6.7 TB (database 3.9 TB, game logs 2.8 TB)"), std::string::npos) << warning;
+  EXPECT_NE(warning.find(scratch.path().string()), std::string::npos) << warning;
+  EXPECT_NE(warning.find("free: it may fill before the plan ends"), std::string::npos) << warning;
+  EXPECT_EQ(manager->call("POST", experiment_target(experiment, "/stop")).first, 202);
+  // The warning belongs to the answer of the create, not to the record.
+  EXPECT_FALSE(manager->call("GET", experiment_target(experiment)).second.contains("warnings"));
 }
 
 TEST(ExperimentTest, BadPlansAreRefusedWithEveryFieldError) {

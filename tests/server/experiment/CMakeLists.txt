@@ -18,7 +18,7 @@ hamr_add_test(server_experiment_stats_test
 # record's repair at a manager's start and a schema-0003 experiment upgraded.
 find_package(SQLiteCpp REQUIRED)
 hamr_add_test(server_experiment_plan_test
-  SOURCES experiment_store_test.cpp plan_test.cpp possession_test.cpp
+  SOURCES disk_need_test.cpp experiment_store_test.cpp plan_test.cpp possession_test.cpp
   DEPS hamr::server_experiment SQLiteCpp)
 
 # The report as an HTML page (one histogram per arm, escaped plan texts, no
