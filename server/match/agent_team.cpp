@@ -234,6 +234,7 @@ tl::expected<void, std::string> AgentTeam::spawn_robot(Robot& robot, bool reconn
   spec.cwd = host_.match_dir();
   spec.stderr_log = robot.info.log;
   spec.read_batching = kTelemetryReadBatching;
+  spec.batch_scheduling = host_.config().synch_mode;
   auto locked = host_.locked();
   auto process = Process::spawn(
       host_.strand(), std::move(spec),

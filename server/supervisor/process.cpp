@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <linux/close_range.h>
 #include <signal.h>
+#include <sched.h>
 #include <sys/prctl.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
@@ -116,9 +117,15 @@ ExecImage build_image(ProcessSpec& spec) {
 // The child between fork and exec: only async-signal-safe calls. Reports an
 // errno through `error_fd` and exits 127 when it cannot exec.
 [[noreturn]] void run_child(pid_t parent, int stdin_fd, int stdout_fd, int stderr_fd,
-                            int error_fd, const char* cwd, char* const* argv, char* const* envp) {
+                            int error_fd, const char* cwd, bool batch_scheduling,
+                            char* const* argv, char* const* envp) {
   // Own process group, so one kill() reaches everything the child starts.
   ::setpgid(0, 0);
+  if (batch_scheduling) {
+    // The policy survives exec; a refusal only costs speed.
+    const sched_param normal{};
+    ::sched_setscheduler(0, SCHED_BATCH, &normal);
+  }
   // Die with the manager; if it already died before prctl, the parent is no
   // longer `parent` and the signal would never come.
   if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) {
@@ -205,7 +212,8 @@ tl::expected<std::shared_ptr<Process>, SpawnError> Process::spawn(Executor execu
     // read end sees the end of file at once.
     const int child_stdout = spec.stdout_to_log ? stderr_fd.get() : stdout_write.get();
     run_child(parent, stdin_read.get(), child_stdout, stderr_fd.get(), error_write.get(),
-              cwd.empty() ? nullptr : cwd.c_str(), image.argv.data(), image.envp.data());
+              cwd.empty() ? nullptr : cwd.c_str(), spec.batch_scheduling, image.argv.data(),
+              image.envp.data());
   }
   // Also from this side, so a kill() right after spawn() reaches the group
   // even if the child has not run setpgid yet.

@@ -63,6 +63,15 @@ struct ProcessSpec {
   // every process, so their reads share a wake-up), and the rest at the
   // exit. Zero reads every line as it comes.
   std::chrono::milliseconds read_batching{0};
+  // Run the process under Linux's SCHED_BATCH policy: when it is woken (a
+  // datagram, a pipe) it does not preempt the task on the core but waits for
+  // that task's slice. Meant for a synchronous match's robots: each is woken
+  // by its own datagram while the simulator sends a cycle's hundred, and
+  // without it they take the core from the simulator after each one. Their
+  // timing does not change a synchronous game; a real-time match's would
+  // (a wait of up to a slice, a few ms). If the kernel refuses the policy
+  // the process runs as usual.
+  bool batch_scheduling = false;
 };
 
 // How a process ended: exactly one of code (normal exit) and signal is set.

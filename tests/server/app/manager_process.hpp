@@ -174,6 +174,19 @@ inline std::vector<pid_t> children_named(pid_t parent, const std::string& comm) 
   return found;
 }
 
+// The scheduling policy of a process (/proc/PID/stat field 41: 0
+// SCHED_OTHER, 3 SCHED_BATCH), or -1 when it is gone. Its comm is a
+// program's name without spaces here.
+inline int scheduling_policy(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string field;
+  for (int i = 1; i < 41 && stat >> field; ++i) {
+  }
+  int policy = -1;
+  stat >> policy;
+  return stat ? policy : -1;
+}
+
 inline bool alive(pid_t pid) {
   std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
   std::string id, comm, state;

@@ -2,6 +2,7 @@
 // real small synchronous matches (hamr-sim + hamr-agent robots) through the
 // REST API and the WebSocket stream, and its fault handling.
 #include <gtest/gtest.h>
+#include <sched.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <unistd.h>
@@ -493,6 +494,31 @@ TEST(ManagerTest, TaskOfAKilledHolderIsReawarded) {
   });
   EXPECT_EQ(summary["kills"][0].value("robot", ""), "left-" + std::to_string(holder));
   EXPECT_EQ(summary["kills"][0]["tasks"], json::array({task.value("id", 0)}));
+  EXPECT_EQ(manager->call("POST", match_target(match, "/stop")).first, 202);
+  manager->wait_for(match_target(match),
+                    [](const json& m) { return m.value("status", "") == "stopped"; });
+}
+
+// A synchronous match's robots run under SCHED_BATCH, so that each one
+// woken by its datagram leaves the core to the simulator sending the rest
+// of the cycle's; the simulator runs as the manager does.
+TEST(ManagerTest, ASynchronousMatchsRobotsRunUnderBatchScheduling) {
+  Scratch scratch;
+  auto manager = ManagerProcess::start(scratch);
+  ASSERT_TRUE(manager);
+  auto [status, match] = manager->call("POST", "/api/v1/matches", small_match(300));
+  ASSERT_EQ(status, 201) << match.dump();
+  manager->wait_for(match_target(match), [](const json& m) {
+    return m.value("status", "") == "running" && m.value("cycle", 0) > 10;
+  });
+  const auto agents = children_named(manager->pid(), "hamr-agent");
+  EXPECT_EQ(agents.size(), 6U);
+  for (const pid_t pid : agents) {
+    EXPECT_EQ(scheduling_policy(pid), SCHED_BATCH) << pid;
+  }
+  const auto sims = children_named(manager->pid(), "hamr-sim");
+  ASSERT_EQ(sims.size(), 1U);
+  EXPECT_EQ(scheduling_policy(sims[0]), SCHED_OTHER);
   EXPECT_EQ(manager->call("POST", match_target(match, "/stop")).first, 202);
   manager->wait_for(match_target(match),
                     [](const json& m) { return m.value("status", "") == "stopped"; });

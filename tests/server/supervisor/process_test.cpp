@@ -1,6 +1,7 @@
 #include "server/supervisor/process.hpp"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -305,6 +306,20 @@ TEST(ProcessTest, OnlyTheStandardDescriptorsAreInherited) {
   ASSERT_EQ(run.lines.size(), 1U);
   // 0, 1, 2 and the descriptor ls opens to list the directory.
   EXPECT_EQ(std::stoi(run.lines[0]), 4);
+}
+
+// The scheduling policy of the process reading its own stat (field 41):
+// SCHED_BATCH (3) when asked for, else the manager's own (SCHED_OTHER, 0).
+TEST(ProcessTest, BatchSchedulingAppliesToTheProcessAndWhatItStarts) {
+  for (const bool batch : {true, false}) {
+    Child run;
+    ProcessSpec spec = sh_spec("cut -d' ' -f41 /proc/self/stat");
+    spec.batch_scheduling = batch;
+    run.spawn(std::move(spec));
+    ASSERT_TRUE(run.wait_exit());
+    ASSERT_EQ(run.lines.size(), 1U);
+    EXPECT_EQ(std::stoi(run.lines[0]), batch ? SCHED_BATCH : SCHED_OTHER) << batch;
+  }
 }
 
 TEST(ProcessTest, ExecFailureIsAnError) {
