@@ -47,6 +47,17 @@ std::string match_target(const json& match, const std::string& tail = "") {
   return "/api/v1/matches/" + std::to_string(match.value("id", 0)) + tail;
 }
 
+// Starts small_match(300) on `manager` and waits until it plays past cycle
+// 10; the created match object.
+json start_running_small_match(ManagerProcess& manager) {
+  auto [status, match] = manager.call("POST", "/api/v1/matches", small_match(300));
+  EXPECT_EQ(status, 201) << match.dump();
+  manager.wait_for(match_target(match), [](const json& m) {
+    return m.value("status", "") == "running" && m.value("cycle", 0) > 10;
+  });
+  return match;
+}
+
 TEST(ManagerTest, SmallMatchPlaysToTheEndThroughApiAndStream) {
   Scratch scratch;
   auto manager = ManagerProcess::start(scratch);
@@ -506,11 +517,7 @@ TEST(ManagerTest, ASynchronousMatchsRobotsRunUnderBatchScheduling) {
   Scratch scratch;
   auto manager = ManagerProcess::start(scratch);
   ASSERT_TRUE(manager);
-  auto [status, match] = manager->call("POST", "/api/v1/matches", small_match(300));
-  ASSERT_EQ(status, 201) << match.dump();
-  manager->wait_for(match_target(match), [](const json& m) {
-    return m.value("status", "") == "running" && m.value("cycle", 0) > 10;
-  });
+  const json match = start_running_small_match(*manager);
   const auto agents = children_named(manager->pid(), "hamr-agent");
   EXPECT_EQ(agents.size(), 6U);
   for (const pid_t pid : agents) {
@@ -528,11 +535,7 @@ TEST(ManagerTest, KilledSimulatorFailsTheMatchAndTakesTheRobots) {
   Scratch scratch;
   auto manager = ManagerProcess::start(scratch);
   ASSERT_TRUE(manager);
-  auto [status, match] = manager->call("POST", "/api/v1/matches", small_match(300));
-  ASSERT_EQ(status, 201) << match.dump();
-  manager->wait_for(match_target(match), [](const json& m) {
-    return m.value("status", "") == "running" && m.value("cycle", 0) > 10;
-  });
+  const json match = start_running_small_match(*manager);
   const auto sims = children_named(manager->pid(), "hamr-sim");
   ASSERT_EQ(sims.size(), 1U);
   const auto agents = children_named(manager->pid(), "hamr-agent");
