@@ -56,7 +56,17 @@ int main(int argc, char** argv) {
   std::string log_level = "info";
   int reconnect = 0;
   bool coach = false;
-  app.add_option("--host", connect.host, "Server host")->capture_default_str();
+  std::string transport = std::string(net::to_string(connect.transport));
+  app.add_option("--transport", transport,
+                 "How to reach the server: udp (host:port, any RCSS server) or local (hamr-sim's "
+                 "AF_UNIX datagram socket named hamr-rcss:PORT in the abstract namespace; --host "
+                 "is ignored)")
+      ->check([](const std::string& name) {
+        const auto parsed = net::parse_transport(name);
+        return parsed ? std::string() : parsed.error();
+      })
+      ->capture_default_str();
+  app.add_option("--host", connect.host, "Server host (udp only)")->capture_default_str();
   app.add_option("--port", connect.port, "Server player port")->capture_default_str();
   app.add_option("--team", connect.team, "Team name (1-15 of [A-Za-z0-9+_-])")
       ->capture_default_str();
@@ -109,9 +119,11 @@ int main(int argc, char** argv) {
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  connect.transport = *net::parse_transport(transport);
 
   if (coach) {
     coach::CoachOptions options;
+    options.transport = connect.transport;
     options.host = connect.host;
     options.port = connect.port;
     options.team = connect.team;
@@ -157,13 +169,14 @@ int main(int argc, char** argv) {
 
   auto connection = net::ServerConnection::connect(connect);
   if (!connection) {
-    spdlog::error("cannot join {}:{}: {} ({})", connect.host, connect.port,
+    spdlog::error("cannot join {}: {} ({})",
+                  net::welcome_address(connect.transport, connect.host, connect.port),
                   net::to_string(connection.error().kind), connection.error().detail);
     return kExitNoConnection;
   }
-  spdlog::info("joined as {} {} on server port {}",
+  spdlog::info("joined as {} {} on server address {}",
                connection->welcome().side == hamr::rcss::Side::Left ? "left" : "right",
-               connection->welcome().unum, connection->server_port());
+               connection->welcome().unum, connection->server_address());
 
   // Straight to descriptor 1: the loop's once-a-cycle flush writes the
   // cycle's lines itself when stdout is a pipe or a file (docs/telemetry.md).

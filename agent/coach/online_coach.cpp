@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agent/net/server_info.hpp"
-#include "agent/net/udp_socket.hpp"
+#include "agent/net/datagram_socket.hpp"
 #include "rcss/sensors/server_message.hpp"
 
 namespace hamr::agent::coach {
@@ -22,7 +22,7 @@ using Clock = std::chrono::steady_clock;
 // Unparsable datagrams (the v8+ `(clang (ver …))` notices, for one) are
 // skipped.
 tl::expected<std::optional<sensors::ServerMessage>, std::string> next_message(
-    net::UdpSocket& socket, Clock::time_point deadline) {
+    net::DatagramSocket& socket, Clock::time_point deadline) {
   while (true) {
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
@@ -50,7 +50,7 @@ struct Reply {
   std::vector<rcss::sexpr::Value> args;
 };
 
-tl::expected<std::optional<Reply>, std::string> reply_to(net::UdpSocket& socket,
+tl::expected<std::optional<Reply>, std::string> reply_to(net::DatagramSocket& socket,
                                                          std::string_view ok_token,
                                                          std::chrono::milliseconds timeout) {
   const auto deadline = Clock::now() + timeout;
@@ -108,18 +108,21 @@ Seen our_players(const std::vector<rcss::sexpr::Value>& look_args, const std::st
 }  // namespace
 
 tl::expected<TypeReport, std::string> choose_player_types(const CoachOptions& options) {
-  auto socket = net::UdpSocket::open(options.host, options.port);
+  const std::string server = net::welcome_address(options.transport, options.host, options.port);
+  auto socket = net::DatagramSocket::open(options.transport, options.host, options.port);
   if (!socket) {
-    return tl::unexpected(fmt::format("cannot open a socket to {}:{}: {}", options.host,
-                                      options.port, net::to_string(socket.error())));
+    return tl::unexpected(
+        fmt::format("cannot open a socket to {}: {}", server, net::to_string(socket.error())));
   }
   TypeReport report;
-  // The init, retried: UDP may lose it, or the server may still be binding.
+  // The init, retried: UDP may lose it, or the server may still be binding
+  // (a local server not bound yet refuses it).
   const std::string init = fmt::format("(init {} (version {}))", options.team, options.version);
   bool joined = false;
   for (int attempt = 0; attempt < options.attempts && !joined; ++attempt) {
     socket->reset_server_endpoint();
-    if (auto sent = socket->send_to_init_port(init); !sent) {
+    if (auto sent = socket->send_to_init_port(init);
+        !sent && sent.error() != net::SocketError::Refused) {
       return tl::unexpected(fmt::format("cannot send the init: {}", net::to_string(sent.error())));
     }
     const auto deadline = Clock::now() + options.reply_timeout;
@@ -140,8 +143,8 @@ tl::expected<TypeReport, std::string> choose_player_types(const CoachOptions& op
     }
   }
   if (!joined) {
-    return tl::unexpected(fmt::format("no reply from {}:{} to {} init attempts", options.host,
-                                      options.port, options.attempts));
+    return tl::unexpected(
+        fmt::format("no reply from {} to {} init attempts", server, options.attempts));
   }
 
   net::ServerInfo info;

@@ -8,12 +8,15 @@
 #include <tl/expected.hpp>
 
 #include "agent/coach/type_assignment.hpp"
+#include "agent/net/datagram_socket.hpp"
 #include "rcss/side.hpp"
 
 namespace hamr::agent::coach {
 
 // How the coach reaches the server and whose coach it is.
 struct CoachOptions {
+  // As a robot's (net::ConnectOptions::transport): locally, host is unused.
+  net::Transport transport = net::Transport::Udp;
   std::string host = "127.0.0.1";
   // The server's online-coach port (server::olcoach_port).
   std::uint16_t port = 6002;

@@ -17,6 +17,7 @@ NetError socket_error(SocketError error) {
       return {NetErrorKind::Interrupted, "interrupted by a signal"};
     case SocketError::Resolve:
     case SocketError::System:
+    case SocketError::Refused:
       break;
   }
   return {NetErrorKind::Socket, std::string(to_string(error))};
@@ -50,14 +51,14 @@ std::string_view to_string(NetErrorKind kind) {
   return "unknown";
 }
 
-ServerConnection::ServerConnection(UdpSocket socket, Welcome welcome,
+ServerConnection::ServerConnection(DatagramSocket socket, Welcome welcome,
                                    rcss::sensors::ServerMessage reply)
     : socket_(std::move(socket)), welcome_(welcome) {
   init_messages_.push_back(std::move(reply));
 }
 
 tl::expected<ServerConnection, NetError> ServerConnection::connect(const ConnectOptions& options) {
-  auto socket = UdpSocket::open(options.host, options.port);
+  auto socket = DatagramSocket::open(options.transport, options.host, options.port);
   if (!socket) {
     return tl::make_unexpected(socket_error(socket.error()));
   }
@@ -73,11 +74,13 @@ tl::expected<ServerConnection, NetError> ServerConnection::connect(const Connect
 }
 
 tl::expected<std::pair<Welcome, rcss::sensors::ServerMessage>, NetError>
-ServerConnection::handshake(UdpSocket& socket, const ConnectOptions& options) {
+ServerConnection::handshake(DatagramSocket& socket, const ConnectOptions& options) {
   const std::string text = init_text(options);
   for (int attempt = 0; attempt < options.attempts; ++attempt) {
     socket.reset_server_endpoint();
-    if (auto sent = socket.send_to_init_port(text); !sent) {
+    // A local server not up yet refuses the init (UDP loses it silently):
+    // either way the attempt waits out its timeout and the next one tries.
+    if (auto sent = socket.send_to_init_port(text); !sent && sent.error() != SocketError::Refused) {
       return tl::make_unexpected(socket_error(sent.error()));
     }
     // A reply can be preceded by nothing else: the server answers the init
@@ -114,7 +117,8 @@ ServerConnection::handshake(UdpSocket& socket, const ConnectOptions& options) {
   }
   return tl::make_unexpected(NetError{
       NetErrorKind::NoReply,
-      fmt::format("no reply from {}:{} after {} attempts", options.host, options.port,
+      fmt::format("no reply from {} after {} attempts",
+                  welcome_address(options.transport, options.host, options.port),
                   options.attempts)});
 }
 

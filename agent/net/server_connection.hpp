@@ -12,7 +12,7 @@
 #include <tl/expected.hpp>
 
 #include "agent/net/server_info.hpp"
-#include "agent/net/udp_socket.hpp"
+#include "agent/net/datagram_socket.hpp"
 #include "rcss/play_mode.hpp"
 #include "rcss/sensors/server_message.hpp"
 #include "rcss/side.hpp"
@@ -21,6 +21,9 @@ namespace hamr::agent::net {
 
 // How to reach the server and who we are.
 struct ConnectOptions {
+  // Udp: host:port. Local: the abstract name local_welcome_name(port),
+  // host unused (hamr-sim only; docs/agent.md).
+  Transport transport = Transport::Udp;
   std::string host = "127.0.0.1";
   std::uint16_t port = 6000;
   std::string team = "HAMR";
@@ -38,7 +41,8 @@ struct ConnectOptions {
 
 // Why connecting or receiving failed.
 enum class NetErrorKind {
-  // The host did not resolve, or a socket call failed.
+  // The host did not resolve, or a socket call failed (a send to a local
+  // server that is gone, too).
   Socket,
   // No reply to any init attempt.
   NoReply,
@@ -121,18 +125,21 @@ class ServerConnection {
   // `(bye)`: leaves the match.
   [[nodiscard]] tl::expected<void, NetError> bye();
 
-  // The server's per-client port (where commands go).
+  // The server's per-client port (where commands go) over UDP; the welcome
+  // port locally (DatagramSocket::server_port()).
   [[nodiscard]] std::uint16_t server_port() const { return socket_.server_port(); }
+  // Where commands go, for logs (DatagramSocket::server_address()).
+  [[nodiscard]] std::string server_address() const { return socket_.server_address(); }
 
  private:
-  ServerConnection(UdpSocket socket, Welcome welcome, rcss::sensors::ServerMessage reply);
+  ServerConnection(DatagramSocket socket, Welcome welcome, rcss::sensors::ServerMessage reply);
 
   [[nodiscard]] static tl::expected<std::pair<Welcome, rcss::sensors::ServerMessage>, NetError>
-  handshake(UdpSocket& socket,
+  handshake(DatagramSocket& socket,
                                                                  const ConnectOptions& options);
   [[nodiscard]] tl::expected<void, NetError> gather_init_sequence(std::chrono::milliseconds timeout);
 
-  UdpSocket socket_;
+  DatagramSocket socket_;
   Welcome welcome_;
   ServerInfo info_;
   std::vector<rcss::sensors::ServerMessage> init_messages_;

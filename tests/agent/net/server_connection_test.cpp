@@ -65,6 +65,7 @@ TEST(ServerConnectionTest, SendsInitLearnsThePortAndGathersTheInitSequence) {
   EXPECT_EQ(connection->welcome().play_mode, rcss::PlayMode::BeforeKickOff);
   EXPECT_FALSE(connection->welcome().reconnected);
   EXPECT_EQ(connection->server_port(), server.client_port());
+  EXPECT_EQ(connection->server_address(), "127.0.0.1:" + std::to_string(server.client_port()));
   ASSERT_TRUE(connection->info().complete());
   EXPECT_TRUE(connection->info().server()->synch_mode);
   EXPECT_EQ(connection->info().server()->say_msg_size, 12);
@@ -242,6 +243,50 @@ TEST(ServerConnectionTest, ReportsASilentServerAndKeepsGarbledTextsForTheLog) {
   auto silent = connection->receive(milliseconds(30));
   ASSERT_FALSE(silent);
   EXPECT_EQ(silent.error().kind, NetErrorKind::Silent);
+}
+
+TEST(ServerConnectionTest, JoinsOverTheLocalTransport) {
+  FakeServer server(Transport::Local);
+  auto options = options_for(server);
+  options.transport = Transport::Local;
+  options.host = "no-such-host.invalid";
+  auto client = std::async(std::launch::async, [&] { return ServerConnection::connect(options); });
+
+  EXPECT_EQ(server.receive_init(kWait), "(init HAMR (version 19))");
+  server.send("(init l 3 before_kick_off)");
+  send_init_sequence(server, 2);
+  auto connection = client.get();
+  ASSERT_TRUE(connection) << connection.error().detail;
+  EXPECT_EQ(connection->welcome().unum, 3);
+  EXPECT_EQ(connection->info().types().size(), 2U);
+  EXPECT_EQ(connection->server_address(), server.client_address());
+  EXPECT_EQ(connection->server_port(), server.port());
+
+  server.send("(think)");
+  auto think = connection->receive(kWait);
+  ASSERT_TRUE(think && think->message);
+  EXPECT_TRUE(std::holds_alternative<rcss::sensors::Think>(*think->message));
+  ASSERT_TRUE(connection->send_with_done("(turn 30)"));
+  EXPECT_EQ(server.receive(kWait), "(turn 30)(done)");
+}
+
+TEST(ServerConnectionTest, RetriesALocalInitThatNobodyTookYet) {
+  std::uint16_t port = 0;
+  {
+    FakeServer gone(Transport::Local);
+    port = gone.port();
+  }
+  ConnectOptions options;
+  options.transport = Transport::Local;
+  options.port = port;
+  options.reply_timeout = milliseconds(20);
+  options.attempts = 2;
+  // Each refused init counts as an unanswered attempt, as a lost UDP one.
+  auto connection = ServerConnection::connect(options);
+  ASSERT_FALSE(connection);
+  EXPECT_EQ(connection.error().kind, NetErrorKind::NoReply);
+  EXPECT_EQ(connection.error().detail,
+            "no reply from @hamr-rcss:" + std::to_string(port) + " after 2 attempts");
 }
 
 }  // namespace
