@@ -179,7 +179,11 @@ tl::expected<void, NetError> ServerConnection::send(std::string_view commands) {
   if (commands.empty()) {
     return {};
   }
-  if (auto sent = socket_.send(commands); !sent) {
+  // Locally a server socket that is gone (our player disconnected, or the
+  // server left) refuses the datagram, where UDP loses it silently: lost
+  // alike, so that a robot lives on the same on both transports until the
+  // silence timeout or its manager's kill (the manager counts on that).
+  if (auto sent = socket_.send(commands); !sent && sent.error() != SocketError::Refused) {
     return tl::make_unexpected(socket_error(sent.error()));
   }
   return {};

@@ -112,7 +112,9 @@ class ServerConnection {
   [[nodiscard]] tl::expected<Incoming, NetError> receive(std::chrono::milliseconds silence);
 
   // Sends one datagram of commands (canonical text, e.g. "(dash 80)(say
-  // \"x\")"); empty texts are not sent.
+  // \"x\")"); empty texts are not sent. A datagram the server's socket
+  // refuses (local transport, that socket closed) is lost without an error,
+  // as over UDP.
   [[nodiscard]] tl::expected<void, NetError> send(std::string_view commands);
   // `(done)`: ends our part of a synchronous-mode cycle.
   [[nodiscard]] tl::expected<void, NetError> done();

@@ -49,7 +49,9 @@ class FakeServer {
   FakeServer& operator=(const FakeServer&) = delete;
   ~FakeServer() {
     ::close(init_);
-    ::close(client_socket_);
+    if (client_socket_ >= 0) {
+      ::close(client_socket_);
+    }
   }
 
   // The UDP welcome port, or the P of the local welcome name.
@@ -83,6 +85,11 @@ class FakeServer {
   }
   // Sends `text` + NUL to the client from the per-client socket.
   void send(std::string_view text) { send_from(client_socket_, text); }
+  // Closes the per-client socket, as a server drops a player.
+  void drop_client() {
+    ::close(client_socket_);
+    client_socket_ = -1;
+  }
   // Local only: sends `text` + NUL to the client from a socket that was
   // never bound (no address to answer).
   void send_from_unnamed(std::string_view text) {

@@ -270,6 +270,25 @@ TEST(ServerConnectionTest, JoinsOverTheLocalTransport) {
   EXPECT_EQ(server.receive(kWait), "(turn 30)(done)");
 }
 
+TEST(ServerConnectionTest, ALocalSendTheDroppedPlayersSocketRefusesIsLostAsOverUdp) {
+  FakeServer server(Transport::Local);
+  auto options = options_for(server);
+  options.transport = Transport::Local;
+  auto client = std::async(std::launch::async, [&] { return ServerConnection::connect(options); });
+  ASSERT_TRUE(server.receive_init(kWait));
+  server.send("(init l 3 before_kick_off)");
+  send_init_sequence(server, 1);
+  auto connection = client.get();
+  ASSERT_TRUE(connection) << connection.error().detail;
+
+  // The server closed our player's socket: the kernel refuses what we send
+  // there, and the connection takes it as UDP's silent loss (the manager
+  // kills a dropped robot; it must not have left already).
+  server.drop_client();
+  EXPECT_TRUE(connection->send_with_done("(dash 80)"));
+  EXPECT_TRUE(connection->bye());
+}
+
 TEST(ServerConnectionTest, RetriesALocalInitThatNobodyTookYet) {
   std::uint16_t port = 0;
   {
