@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "rcss/format/number.hpp"
+#include "rcss/params/param_value.hpp"
 #include "rcss/params/player_param_list.hpp"
 #include "rcss/params/server_param_list.hpp"
 
@@ -33,6 +34,7 @@ bool is_boolean_option(std::string_view key) {
   }
     HAMR_PLAYER_PARAMS(HAMR_COLLECT_BOOL)
 #undef HAMR_COLLECT_BOOL
+    names.insert(std::string(kHamrPrefix) + "local_sockets");
     return names;
   }();
   return booleans.contains(key);
@@ -78,6 +80,9 @@ tl::expected<void, std::string> apply(Options& options, std::string_view key,
   if (name == "bind_address") {
     options.bind_address = std::string(value);
     return {};
+  }
+  if (name == "local_sockets") {
+    return rcss::params::assign_value(options.local_sockets, key, value);
   }
   if (name == "seed") {
     auto seed = parse_long(key, value);
@@ -159,6 +164,8 @@ std::string options_help() {
       "\n"
       "hamr-sim's own options:\n"
       "  hamr::bind_address=ADDR      address of every socket (default 127.0.0.1)\n"
+      "  hamr::local_sockets=BOOL     also serve each port P by AF_UNIX datagrams at the\n"
+      "                               abstract name hamr-rcss:P (default false)\n"
       "  hamr::seed=N                 random seed of the match (default: random)\n"
       "  hamr::result_file=PATH       result JSON file (default: next to the game log)\n"
       "  hamr::expected_players=N     players of both teams the kick-off waits for; synch\n"

@@ -21,6 +21,10 @@ struct Options {
   // hamr::bind_address — the address every socket binds (loopback unless
   // told otherwise).
   std::string bind_address = "127.0.0.1";
+  // hamr::local_sockets — also serve each welcome port P by the local
+  // transport: an AF_UNIX datagram socket at the abstract name
+  // "hamr-rcss:P" (docs/simulator.md, Local transport).
+  bool local_sockets = false;
   // hamr::seed — seeds the match's random generator (and the player types
   // unless player::random_seed is set). Empty: drawn from std::random_device.
   std::optional<std::uint32_t> seed;

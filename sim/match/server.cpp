@@ -175,6 +175,9 @@ tl::expected<void, std::string> Server::open_ports() {
     }
     socket = *opened;
     bound = network_.local_port(socket);
+    if (options_.local_sockets) {
+      return network_.add_local_name(socket);
+    }
     return {};
   };
   const auto& params = options_.server;
@@ -689,7 +692,7 @@ void Server::receive_on_olcoach_port(const net::Datagram& datagram) {
 
 Client* Server::add_client(Client::Kind kind, const net::Endpoint& from, int version,
                            net::SocketId reply_socket) {
-  auto socket = network_.open(0);
+  auto socket = network_.open_for(from);
   if (!socket) {
     network_.send(reply_socket, from, "(error connection_failed)");
     return nullptr;

@@ -1,9 +1,10 @@
-# hamr::sim_net — the simulator's UDP sockets (Boost.Asio), one per client,
+# hamr::sim_net — the simulator's sockets (Boost.Asio; UDP, and AF_UNIX for the local transport), one per client,
 # with batched receives and sends (recvmmsg/sendmmsg).
 hamr_add_library(sim_net
   SOURCES
     compression.cpp
+    datagram.cpp
     datagram_io.cpp
+    datagram_socket.cpp
     network.cpp
-    udp_socket.cpp
   DEPS hamr::sim_clock Boost::boost Threads::Threads ZLIB::ZLIB fmt::fmt)

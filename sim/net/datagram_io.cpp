@@ -22,6 +22,19 @@ void Outbox::clear() {
   entries_.clear();
 }
 
+void Outbox::drop_front(std::size_t count) {
+  if (count >= entries_.size()) {
+    clear();
+    return;
+  }
+  const std::size_t kept_from = entries_[count].offset;
+  bytes_.erase(0, kept_from);
+  entries_.erase(entries_.begin(), entries_.begin() + static_cast<std::ptrdiff_t>(count));
+  for (auto& entry : entries_) {
+    entry.offset -= kept_from;
+  }
+}
+
 DatagramIo::DatagramIo()
     : headers_(kBatch), vectors_(kBatch), addresses_(kBatch), buffers_(kBatch * kMaxDatagram) {}
 
@@ -74,7 +87,7 @@ std::size_t DatagramIo::receive(int fd, SocketId socket, std::deque<Datagram>& i
   }
 }
 
-void DatagramIo::send(int fd, Outbox& outbox, const Endpoint* peer) {
+bool DatagramIo::send(int fd, Outbox& outbox, const Endpoint* peer, bool local) {
   const std::size_t total = outbox.entries_.size();
   std::size_t next = 0;
   while (next < total) {
@@ -95,11 +108,15 @@ void DatagramIo::send(int fd, Outbox& outbox, const Endpoint* peer) {
       // A short count: the next datagram failed or the buffer filled; the
       // next call reports which.
       next += static_cast<std::size_t>(sent);
-    } else if (sent < 0 && (errno == EINTR || errno == ECONNREFUSED)) {
+    } else if (sent < 0 && (errno == EINTR || (errno == ECONNREFUSED && !local))) {
       // ECONNREFUSED is the ICMP error of an earlier datagram, reported (and
       // cleared) on this one, which was not sent: try it again.
       continue;
     } else if (sent < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
+      if (local) {
+        outbox.drop_front(next);
+        return false;
+      }
       pollfd writable{fd, POLLOUT, 0};
       ::poll(&writable, 1, -1);
     } else {
@@ -108,6 +125,7 @@ void DatagramIo::send(int fd, Outbox& outbox, const Endpoint* peer) {
     }
   }
   outbox.clear();
+  return true;
 }
 
 }  // namespace hamr::sim::net

@@ -23,6 +23,9 @@ class Outbox {
   [[nodiscard]] bool empty() const { return entries_.empty(); }
   [[nodiscard]] std::size_t size() const { return entries_.size(); }
   void clear();
+  // Forgets the first `count` datagrams (those sent), keeping the rest in
+  // order.
+  void drop_front(std::size_t count);
 
  private:
   friend class DatagramIo;
@@ -70,7 +73,12 @@ class DatagramIo {
   // datagram; a refusal reported by an earlier datagram's ICMP error
   // (ECONNREFUSED, which only a connected socket gets) does not drop the
   // datagram it surfaces on.
-  void send(int fd, Outbox& outbox, const Endpoint* peer = nullptr);
+  // A `local` (AF_UNIX) socket differs in two ways: a full buffer (EAGAIN:
+  // the peer's queue is full until it reads) stops the send instead of
+  // being waited out, leaving the unsent datagrams in `outbox` in order;
+  // and ECONNREFUSED means the peer's socket is gone, so that datagram is
+  // dropped. Returns whether `outbox` was emptied.
+  bool send(int fd, Outbox& outbox, const Endpoint* peer = nullptr, bool local = false);
 
  private:
   std::vector<mmsghdr> headers_;

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include <fmt/format.h>
+
 namespace hamr::sim::net {
 
 Network::Network(std::string bind_address)
@@ -9,8 +11,12 @@ Network::Network(std::string bind_address)
 
 Network::~Network() {
   flush();
-  for (auto& [id, socket] : sockets_) {
-    socket->close();
+  for (auto& [id, port] : sockets_) {
+    for (const auto& socket : {port.udp, port.local}) {
+      if (socket) {
+        socket->close();
+      }
+    }
   }
   sockets_.clear();
   work_.reset();
@@ -21,23 +27,55 @@ Network::~Network() {
 
 tl::expected<SocketId, std::string> Network::open(std::uint16_t port) {
   const SocketId id = next_id_;
-  auto socket = UdpSocket::open(io_, datagram_io_, bind_address_, port, id, inbox_);
+  auto socket = DatagramSocket::open_udp(io_, datagram_io_, bind_address_, port, id, inbox_);
   if (!socket) {
     return tl::make_unexpected(socket.error());
   }
   ++next_id_;
-  sockets_.emplace(id, std::move(*socket));
+  sockets_.emplace(id, Port{std::move(*socket), nullptr});
   return id;
+}
+
+tl::expected<SocketId, std::string> Network::open_for(const Endpoint& peer) {
+  if (!is_local(peer)) {
+    return open(0);
+  }
+  const SocketId id = next_id_;
+  auto socket = DatagramSocket::open_local(io_, datagram_io_, local_autobind_address(), id, inbox_);
+  if (!socket) {
+    return tl::make_unexpected("cannot open a local socket: " + socket.error());
+  }
+  ++next_id_;
+  sockets_.emplace(id, Port{nullptr, std::move(*socket)});
+  return id;
+}
+
+tl::expected<void, std::string> Network::add_local_name(SocketId socket) {
+  const auto it = sockets_.find(socket);
+  if (it == sockets_.end() || !it->second.udp || it->second.local) {
+    return tl::make_unexpected(fmt::format("socket {} is no UDP port without a local name", socket));
+  }
+  const std::uint16_t port = it->second.udp->local_port();
+  auto local =
+      DatagramSocket::open_local(io_, datagram_io_, local_welcome_name(port), socket, inbox_);
+  if (!local) {
+    return tl::make_unexpected(
+        fmt::format("cannot bind the local socket hamr-rcss:{}: {}", port, local.error()));
+  }
+  it->second.local = std::move(*local);
+  return {};
 }
 
 std::uint16_t Network::local_port(SocketId socket) const {
   const auto it = sockets_.find(socket);
-  return it == sockets_.end() ? 0 : it->second->local_port();
+  return it == sockets_.end() || !it->second.udp ? 0 : it->second.udp->local_port();
 }
 
 void Network::connect(SocketId socket, const Endpoint& peer) {
   if (const auto it = sockets_.find(socket); it != sockets_.end()) {
-    it->second->connect(peer);
+    if (const auto& serving = it->second.serving(peer)) {
+      serving->connect(peer);
+    }
   }
 }
 
@@ -53,30 +91,30 @@ void Network::send_raw(SocketId socket, const Endpoint& to, std::string_view byt
   }
 }
 
-UdpSocket* Network::queue_on(SocketId socket, const Endpoint& to) {
+DatagramSocket* Network::queue_on(SocketId socket, const Endpoint& to) {
   const auto it = sockets_.find(socket);
   if (it == sockets_.end()) {
     return nullptr;
   }
-  const auto [route, fresh] = queued_routes_.try_emplace(to, socket);
-  if (!fresh && route->second != socket) {
+  const std::shared_ptr<DatagramSocket>& serving = it->second.serving(to);
+  if (!serving) {
+    return nullptr;
+  }
+  const auto [route, fresh] = queued_routes_.try_emplace(to, serving.get());
+  if (!fresh && route->second != serving.get()) {
     // `to` still has datagrams queued on another socket: they go first.
-    if (const auto other = sockets_.find(route->second); other != sockets_.end()) {
-      other->second->flush();
-    }
-    route->second = socket;
+    route->second->flush();
+    route->second = serving.get();
   }
-  if (!it->second->has_queued()) {
-    queued_sockets_.push_back(socket);
+  if (!serving->has_queued()) {
+    queued_sockets_.push_back(serving);
   }
-  return it->second.get();
+  return serving.get();
 }
 
 void Network::flush() {
-  for (const SocketId id : queued_sockets_) {
-    if (const auto it = sockets_.find(id); it != sockets_.end()) {
-      it->second->flush();
-    }
+  for (const auto& socket : queued_sockets_) {
+    socket->flush();
   }
   queued_sockets_.clear();
   queued_routes_.clear();
@@ -85,7 +123,11 @@ void Network::flush() {
 void Network::close(SocketId socket) {
   const auto it = sockets_.find(socket);
   if (it != sockets_.end()) {
-    it->second->close();
+    for (const auto& serving : {it->second.udp, it->second.local}) {
+      if (serving) {
+        serving->close();
+      }
+    }
     sockets_.erase(it);
   }
 }

@@ -15,12 +15,16 @@
 #include "sim/clock/time_source.hpp"
 #include "sim/net/datagram.hpp"
 #include "sim/net/datagram_io.hpp"
-#include "sim/net/udp_socket.hpp"
+#include "sim/net/datagram_socket.hpp"
 
 namespace hamr::sim::net {
 
-// All UDP sockets of one simulator: the well-known ports and one socket per
-// accepted client, bound to one address (127.0.0.1 unless told otherwise).
+// All sockets of one simulator: the well-known ports and one socket per
+// accepted client, UDP bound to one address (127.0.0.1 unless told
+// otherwise). A well-known port may also be reachable by the local
+// transport (add_local_name): its SocketId then names two sockets, and a
+// datagram to an AF_UNIX endpoint leaves from the local one; a client's
+// socket is of its client's family.
 // Received datagrams are queued and handed out by wait()/poll(), so no
 // server code runs inside an Asio handler. Sent datagrams are queued too
 // and leave in batches (sendmmsg) at flush(), which wait() and poll() call
@@ -36,14 +40,24 @@ class Network {
   Network(const Network&) = delete;
   Network& operator=(const Network&) = delete;
 
-  // Opens a socket on `port` (0: an ephemeral port). Error: why the bind
-  // failed.
+  // Opens a UDP socket on `port` (0: an ephemeral port). Error: why the
+  // bind failed.
   [[nodiscard]] tl::expected<SocketId, std::string> open(std::uint16_t port);
 
-  // The local port of `socket` (0 if unknown).
+  // Opens a socket of `peer`'s family, to serve that one peer: UDP on an
+  // ephemeral port, or a local socket with a name the kernel chooses.
+  [[nodiscard]] tl::expected<SocketId, std::string> open_for(const Endpoint& peer);
+
+  // Makes the UDP socket `socket` reachable by the local transport too: binds
+  // an AF_UNIX socket at local_welcome_name(its port), whose datagrams are
+  // handed out as `socket`'s. Error: why the bind failed (the name is taken:
+  // another simulator serves this port).
+  [[nodiscard]] tl::expected<void, std::string> add_local_name(SocketId socket);
+
+  // The local UDP port of `socket` (0 if unknown or local).
   [[nodiscard]] std::uint16_t local_port(SocketId socket) const;
 
-  // Connects `socket` to `peer` (UdpSocket::connect): it receives only
+  // Connects `socket` to `peer` (DatagramSocket::connect): it receives only
   // `peer`'s datagrams from then on and sends to it more cheaply. No-op for
   // a closed socket.
   void connect(SocketId socket, const Endpoint& peer);
@@ -82,8 +96,20 @@ class Network {
   const std::string& bind_address() const { return bind_address_; }
 
  private:
+  // The sockets one SocketId names: UDP, local, or a UDP well-known port
+  // with its local name.
+  struct Port {
+    std::shared_ptr<DatagramSocket> udp;
+    std::shared_ptr<DatagramSocket> local;
+    // The socket that sends to and receives from `peer`'s family (null if
+    // this port has none).
+    [[nodiscard]] const std::shared_ptr<DatagramSocket>& serving(const Endpoint& peer) const {
+      return is_local(peer) ? local : udp;
+    }
+  };
+
   std::vector<Datagram> take();
-  UdpSocket* queue_on(SocketId socket, const Endpoint& to);
+  DatagramSocket* queue_on(SocketId socket, const Endpoint& to);
 
   std::string bind_address_;
   boost::asio::io_context io_;
@@ -91,11 +117,12 @@ class Network {
   boost::asio::executor_work_guard<boost::asio::io_context::executor_type> work_;
   DatagramIo datagram_io_;
   std::deque<Datagram> inbox_;
-  std::map<SocketId, std::shared_ptr<UdpSocket>> sockets_;
-  // Sockets with datagrams queued, in the order they got their first one.
-  std::vector<SocketId> queued_sockets_;
+  std::map<SocketId, Port> sockets_;
+  // Sockets with datagrams queued, in the order they got their first one
+  // (held, so a socket closed meanwhile is still safe to flush: it drops).
+  std::vector<std::shared_ptr<DatagramSocket>> queued_sockets_;
   // Since the last flush: the socket each destination was last sent from.
-  std::map<Endpoint, SocketId> queued_routes_;
+  std::map<Endpoint, DatagramSocket*> queued_routes_;
   SocketId next_id_ = 1;
 };
 

@@ -4,6 +4,7 @@ hamr_add_library(test_support
   SOURCES
     child_process.cpp
     free_ports.cpp
+    local_client.cpp
     scripted_player.cpp
     test_team.cpp
     udp_client.cpp

@@ -14,6 +14,7 @@ TEST(OptionsTest, DefaultsAreRcssserversAndLoopback) {
   EXPECT_EQ(options->server.port, 6000);
   EXPECT_FALSE(options->server.synch_mode);
   EXPECT_EQ(options->bind_address, "127.0.0.1");
+  EXPECT_FALSE(options->local_sockets);
   EXPECT_EQ(options->synch_timeout_ms, 200);
   EXPECT_FALSE(options->seed.has_value());
   EXPECT_FALSE(options->help);
@@ -48,6 +49,18 @@ TEST(OptionsTest, OwnOptions) {
   EXPECT_EQ(options->synch_timeout_ms, 50);
   EXPECT_EQ(options->result_file, "/tmp/r.json");
   EXPECT_TRUE(options->help);
+}
+
+TEST(OptionsTest, LocalSocketsIsABoolean) {
+  const auto given = parse_options({"hamr::local_sockets=true"});
+  ASSERT_TRUE(given.has_value()) << given.error();
+  EXPECT_TRUE(given->local_sockets);
+  const auto bare = parse_options({"hamr::local_sockets", "server::synch_mode"});
+  ASSERT_TRUE(bare.has_value()) << bare.error();
+  EXPECT_TRUE(bare->local_sockets);
+  const auto bad = parse_options({"hamr::local_sockets=maybe"});
+  ASSERT_FALSE(bad.has_value());
+  EXPECT_NE(bad.error().find("hamr::local_sockets"), std::string::npos) << bad.error();
 }
 
 TEST(OptionsTest, ErrorsNameTheArgument) {

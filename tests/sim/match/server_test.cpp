@@ -13,12 +13,14 @@
 #include "rcss/params/server_params.hpp"
 #include "sim/clock/time_source.hpp"
 #include "sim/net/compression.hpp"
+#include "tests/support/local_client.hpp"
 #include "tests/support/udp_client.hpp"
 
 namespace hamr::sim::match {
 namespace {
 
 using std::chrono::milliseconds;
+using test_support::LocalClient;
 using test_support::UdpClient;
 
 constexpr milliseconds kWait{2000};
@@ -71,8 +73,9 @@ class RunningServer {
 };
 
 // The next message that starts with `prefix`, skipping the per-cycle
-// stream (sense_body, see, think, hear).
-std::optional<std::string> receive_starting(UdpClient& client, std::string_view prefix) {
+// stream (sense_body, see, think, hear); of a UdpClient or a LocalClient.
+template <typename AnyClient>
+std::optional<std::string> receive_starting(AnyClient& client, std::string_view prefix) {
   const auto deadline = std::chrono::steady_clock::now() + kWait;
   while (std::chrono::steady_clock::now() < deadline) {
     auto text = client.receive(kWait);
@@ -363,6 +366,63 @@ TEST(ServerTest, SynchModeStepsAsSoonAsEveryPlayerIsDone) {
   }
   EXPECT_GE(last_time, 28);
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+}
+
+TEST(ServerTest, ALocalTransportPlayerPlaysBesideAUdpPlayerWithTheSameTexts) {
+  auto options = test_options();
+  options.server.coach_w_referee = true;
+  options.synch_timeout_ms = 10000;  // a (done) lost on either transport would take 10 s
+  options.local_sockets = true;
+  RunningServer running(options);
+  UdpClient trainer(running.server().coach_port());
+  trainer.send("(init (version 19))");
+  ASSERT_EQ(receive_starting(trainer, "(init"), "(init ok)");
+  UdpClient udp(running.server().player_port());
+  udp.send("(init TeamA (version 19))");
+  EXPECT_EQ(udp.receive(kWait), "(init l 1 before_kick_off)");
+  LocalClient local(running.server().player_port());
+  ASSERT_TRUE(local.send("(init TeamA (version 19))"));
+  EXPECT_EQ(local.receive(kWait), "(init l 2 before_kick_off)");
+  // Answered from a socket of its own, as a UDP client is from a port.
+  EXPECT_TRUE(local.has_dedicated_server());
+  // The parameter messages are the same bytes on both transports.
+  for (int i = 0; i < 3; ++i) {
+    const auto over_udp = udp.receive(kWait);
+    ASSERT_TRUE(over_udp.has_value());
+    EXPECT_EQ(local.receive(kWait), over_udp);
+  }
+
+  // The think round under way waits for both players' (done) before the
+  // trainer's (start) is read.
+  trainer.send("(start)");
+  ASSERT_TRUE(receive_starting(udp, "(think)").has_value());
+  ASSERT_TRUE(receive_starting(local, "(think)").has_value());
+  udp.send("(done)");
+  local.send("(done)");
+  ASSERT_EQ(receive_starting(trainer, "(ok start"), "(ok start)");
+  // Each cycle steps once both players sent (done), whichever transport.
+  for (int i = 0; i < 10; ++i) {
+    const auto udp_body = receive_starting(udp, "(sense_body ");
+    const auto local_body = receive_starting(local, "(sense_body ");
+    ASSERT_TRUE(udp_body.has_value() && local_body.has_value());
+    EXPECT_EQ(udp_body->substr(0, udp_body->find(' ', 12)),
+              local_body->substr(0, local_body->find(' ', 12)));
+    ASSERT_TRUE(receive_starting(udp, "(think)").has_value());
+    ASSERT_TRUE(receive_starting(local, "(think)").has_value());
+    udp.send("(turn 10)(done)");
+    local.send("(dash 50)(done)");
+  }
+  // The local player's dashes moved it: its commands arrived and ran.
+  const auto later = receive_starting(local, "(sense_body ");
+  ASSERT_TRUE(later.has_value());
+  EXPECT_EQ(later->find("(speed 0 0)"), std::string::npos) << *later;
+}
+
+TEST(ServerTest, LocalSocketsOffLeavesTheLocalNameUnbound) {
+  RunningServer running(test_options());
+  LocalClient local(running.server().player_port());
+  // Nobody is bound at hamr-rcss:<port>: the kernel refuses at once.
+  EXPECT_FALSE(local.send("(init TeamA (version 19))"));
 }
 
 TEST(ServerTest, SilentPlayerCostsOneTimeoutNotOnePerCycle) {

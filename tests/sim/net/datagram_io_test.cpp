@@ -28,7 +28,7 @@ using test_support::UdpClient;
 // A non-blocking UDP socket on 127.0.0.1, as UdpSocket opens them.
 struct LoopbackSocket {
   LoopbackSocket()
-      : socket(io, Endpoint(boost::asio::ip::make_address("127.0.0.1"), 0)) {
+      : socket(io, boost::asio::ip::udp::endpoint(boost::asio::ip::make_address("127.0.0.1"), 0)) {
     socket.non_blocking(true);
   }
   int fd() { return socket.native_handle(); }
@@ -64,7 +64,7 @@ TEST(DatagramIoTest, DrainsMoreThanABatchInOrderWithSenderAndSocket) {
   ASSERT_EQ(inbox.size(), count);
   for (std::size_t i = 0; i < count; ++i) {
     EXPECT_EQ(inbox[i].socket, 7);
-    EXPECT_EQ(inbox[i].from.port(), client.local_port());
+    EXPECT_EQ(udp_port(inbox[i].from), client.local_port());
     EXPECT_EQ(inbox[i].text, "(dash " + std::to_string(i) + ")" + std::string(1, '\0'));
   }
 }
@@ -97,7 +97,7 @@ TEST(DatagramIoTest, ManySendersEachKeepTheirOrder) {
   for (auto& client : clients) {
     int expected = 0;
     for (const auto& datagram : inbox) {
-      if (datagram.from.port() == client->local_port()) {
+      if (udp_port(datagram.from) == client->local_port()) {
         EXPECT_EQ(datagram.text, std::to_string(expected));
         ++expected;
       }
@@ -173,7 +173,7 @@ TEST(DatagramIoTest, SendingToAVanishedPeerDoesNotStopReceiving) {
   Endpoint vanished;
   {
     LoopbackSocket gone;
-    vanished = gone.socket.local_endpoint();
+    vanished = Endpoint(gone.socket.local_endpoint());
   }
   Outbox outbox;
   outbox.push(vanished, "anyone?", true);
@@ -194,13 +194,14 @@ struct RefusedThenBack {
   RefusedThenBack() {
     {
       LoopbackSocket gone;
-      peer_address = gone.socket.local_endpoint();
+      udp_peer = gone.socket.local_endpoint();
     }
-    server.socket.connect(peer_address);
+    peer_address = Endpoint(udp_peer);
+    server.socket.connect(udp_peer);
     Outbox outbox;
     outbox.push(peer_address, "anyone?", true);
     io.send(server.fd(), outbox, &peer_address);
-    peer = std::make_unique<boost::asio::ip::udp::socket>(context, peer_address);
+    peer = std::make_unique<boost::asio::ip::udp::socket>(context, udp_peer);
     peer->non_blocking(true);
   }
   // What the peer received within two seconds, or nothing.
@@ -210,13 +211,14 @@ struct RefusedThenBack {
       return std::nullopt;
     }
     char buffer[64];
-    Endpoint from;
+    boost::asio::ip::udp::endpoint from;
     const auto length = peer->receive_from(boost::asio::buffer(buffer), from);
     return std::string(buffer, length);
   }
 
   DatagramIo io;
   LoopbackSocket server;
+  boost::asio::ip::udp::endpoint udp_peer;
   Endpoint peer_address;
   boost::asio::io_context context;
   std::unique_ptr<boost::asio::ip::udp::socket> peer;
