@@ -122,8 +122,13 @@ void AgentTeam::start_next_robot() {
 }
 
 std::vector<std::string> AgentTeam::coach_argv() const {
-  return {agent_path_.string(), "--coach", "--host", host_.host(), "--port",
-          std::to_string(host_.match().coach_port), "--team", team_.name};
+  std::vector<std::string> argv = {agent_path_.string(), "--coach", "--host", host_.host(),
+                                   "--port", std::to_string(host_.match().coach_port),
+                                   "--team", team_.name};
+  if (host_.local_transport()) {
+    argv.insert(argv.end(), {"--transport", "local"});
+  }
+  return argv;
 }
 
 void AgentTeam::start_coach() {
@@ -200,6 +205,9 @@ std::vector<std::string> AgentTeam::robot_argv(const Robot& robot, bool reconnec
       to_string(team_.architecture),
       "--seed",
       std::to_string(host_.config().seed + side_offset + robot.info.unum)};
+  if (host_.local_transport()) {
+    argv.insert(argv.end(), {"--transport", "local"});
+  }
   if (team_.formation) {
     // From the first decision on: a set_goal line took effect at whichever
     // decision the robot's loop read it before, which timing decided.

@@ -204,6 +204,9 @@ std::vector<std::string> MatchRunner::server_argv() const {
   }
   if (embedded) {
     options["hamr::result_file"] = (options_.match_dir / "result.json").string();
+    // Our robots' datagrams skip the IP stack (a third of a synchronous
+    // game's CPU was the kernel's loopback UDP path); others still use UDP.
+    options["hamr::local_sockets"] = "true";
   }
   if (kick_off_hold()) {
     // Each robot joins before the same step whatever its start-up takes
@@ -224,6 +227,8 @@ std::vector<std::string> MatchRunner::server_argv() const {
   }
   return argv;
 }
+
+bool MatchRunner::local_transport() const { return config_.kind == ServerKind::Embedded; }
 
 tl::expected<void, std::string> MatchRunner::spawn_server() {
   ProcessSpec spec;

@@ -216,6 +216,7 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   Locked locked() override;
   const MatchInfo& match() const override { return info_; }
   const std::string& host() const override { return host_; }
+  bool local_transport() const override;
   const std::filesystem::path& match_dir() const override { return options_.match_dir; }
   std::chrono::milliseconds grace() const override { return options_.grace; }
   // final_status() or a stop is under way: no new processes, no commands.

@@ -16,6 +16,8 @@
 #include <functional>
 #include <memory>
 #include <regex>
+#include <set>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <utility>
@@ -185,6 +187,42 @@ inline int scheduling_policy(pid_t pid) {
   int policy = -1;
   stat >> policy;
   return stat ? policy : -1;
+}
+
+// The inode numbers of the sockets of one family, from /proc/net/udp (the
+// 10th field of a row: "sl local rem st tx:rx tr:when retrnsmt uid timeout
+// inode …") or /proc/net/unix (the 7th: "Num RefCount Protocol Flags Type St
+// Inode [Path]").
+inline std::set<std::string> socket_inodes(const std::string& table) {
+  const std::size_t column = table == "unix" ? 6 : 9;
+  std::ifstream listing("/proc/net/" + table);
+  std::string line;
+  std::getline(listing, line);
+  std::set<std::string> inodes;
+  while (std::getline(listing, line)) {
+    std::istringstream row(line);
+    std::string field;
+    for (std::size_t i = 0; i <= column && row >> field; ++i) {
+    }
+    if (row) {
+      inodes.insert(field);
+    }
+  }
+  return inodes;
+}
+
+// The inode numbers of the sockets process `pid` holds open.
+inline std::set<std::string> open_sockets(pid_t pid) {
+  std::set<std::string> inodes;
+  std::error_code error;
+  for (const auto& fd :
+       std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/fd", error)) {
+    const auto target = std::filesystem::read_symlink(fd.path(), error).string();
+    if (!error && target.starts_with("socket:[")) {
+      inodes.insert(target.substr(8, target.size() - 9));
+    }
+  }
+  return inodes;
 }
 
 inline bool alive(pid_t pid) {

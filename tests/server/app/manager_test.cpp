@@ -531,6 +531,52 @@ TEST(ManagerTest, ASynchronousMatchsRobotsRunUnderBatchScheduling) {
                     [](const json& m) { return m.value("status", "") == "stopped"; });
 }
 
+// The command line of process `pid`, one argument an element.
+std::vector<std::string> command_line(pid_t pid) {
+  std::ifstream file("/proc/" + std::to_string(pid) + "/cmdline");
+  std::vector<std::string> args;
+  for (std::string arg; std::getline(file, arg, '\0');) {
+    args.push_back(arg);
+  }
+  return args;
+}
+
+bool has_argument(const std::vector<std::string>& args, const std::string& wanted) {
+  return std::find(args.begin(), args.end(), wanted) != args.end();
+}
+
+TEST(ManagerTest, AHamrSimMatchsRobotsTalkOverTheLocalTransport) {
+  Scratch scratch;
+  auto manager = ManagerProcess::start(scratch);
+  ASSERT_TRUE(manager);
+  const json match = start_running_small_match(*manager);
+  const auto sims = children_named(manager->pid(), "hamr-sim");
+  ASSERT_EQ(sims.size(), 1U);
+  EXPECT_TRUE(has_argument(command_line(sims[0]), "hamr::local_sockets=true"));
+  const auto agents = children_named(manager->pid(), "hamr-agent");
+  EXPECT_EQ(agents.size(), 6U);
+  const auto unix_sockets = socket_inodes("unix");
+  const auto udp_sockets = socket_inodes("udp");
+  for (const pid_t pid : agents) {
+    const auto args = command_line(pid);
+    const auto transport = std::find(args.begin(), args.end(), "--transport");
+    ASSERT_NE(transport, args.end()) << pid;
+    ASSERT_NE(std::next(transport), args.end());
+    EXPECT_EQ(*std::next(transport), "local");
+    // Its one socket to the server is AF_UNIX; it holds no UDP socket.
+    const auto sockets = open_sockets(pid);
+    EXPECT_TRUE(std::any_of(sockets.begin(), sockets.end(),
+                            [&](const std::string& inode) { return unix_sockets.contains(inode); }))
+        << pid;
+    EXPECT_FALSE(std::any_of(sockets.begin(), sockets.end(),
+                             [&](const std::string& inode) { return udp_sockets.contains(inode); }))
+        << pid;
+  }
+  EXPECT_EQ(manager->call("POST", match_target(match, "/stop")).first, 202);
+  manager->wait_for(match_target(match),
+                    [](const json& m) { return m.value("status", "") == "stopped"; });
+}
+
 TEST(ManagerTest, KilledSimulatorFailsTheMatchAndTakesTheRobots) {
   Scratch scratch;
   auto manager = ManagerProcess::start(scratch);
