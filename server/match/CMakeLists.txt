@@ -1,5 +1,5 @@
 # hamr::server_match — one match's life: MatchConfig, the monitor and
-# trainer clients of the soccer server (both over a UdpHandshakeClient),
+# trainer clients of the soccer server (both over a DatagramHandshakeClient),
 # the MatchRunner that starts and follows the server, with one TeamLauncher
 # per side (AgentTeam: hamr-agent robots; CommandTeam: an external team),
 # the MatchRegistry, and the check of a match's options by hamr-sim.
@@ -19,5 +19,5 @@ hamr_add_library(server_match
     server_option_check.cpp
     team_launcher.cpp
     trainer_client.cpp
-    udp_handshake_client.cpp
+    datagram_handshake_client.cpp
   DEPS hamr::server_supervisor hamr::server_rcssserver hamr::rcss_core nlohmann_json::nlohmann_json Boost::boost)

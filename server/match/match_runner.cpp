@@ -311,7 +311,8 @@ void MatchRunner::server_ready() {
   const int attempts = static_cast<int>(
       std::max<long>(1, options_.ready_timeout.count() / kClientRetry.count()));
   monitor_ = MonitorClient::create(
-      strand_, MonitorClient::Options{host_, info_.player_port, kClientRetry, attempts},
+      strand_,
+      MonitorClient::Options{host_, info_.player_port, kClientRetry, attempts, local_transport()},
       [weak](const Frame& frame) {
         if (auto self = weak.lock()) {
           std::lock_guard lock(self->mutex_);
@@ -326,7 +327,8 @@ void MatchRunner::server_ready() {
       });
   monitor_->start();
   trainer_ = TrainerClient::create(
-      strand_, TrainerClient::Options{host_, info_.trainer_port, kClientRetry, attempts},
+      strand_,
+      TrainerClient::Options{host_, info_.trainer_port, kClientRetry, attempts, local_transport()},
       [weak](const std::string& reply) {
         if (auto self = weak.lock()) {
           std::lock_guard lock(self->mutex_);

@@ -213,7 +213,7 @@ MonitorClient::MonitorClient(Token, Executor executor, Options options, FrameHan
       // parameters. A synchronous match shows frames as fast as the robots
       // think; a deep receive queue rides out moments when the strand is busy.
       link_(executor, std::move(options),
-            UdpHandshakeClient::Protocol{"(dispinit version 4)", "", kReceiveBuffer}),
+            DatagramHandshakeClient::Protocol{"(dispinit version 4)", "", kReceiveBuffer}),
       on_frame_(std::move(on_frame)),
       on_connect_(std::move(on_connect)) {}
 
@@ -221,13 +221,13 @@ void MonitorClient::start() {
   asio::post(executor_, [self = shared_from_this()] { self->link_.start(self); });
 }
 
-void MonitorClient::on_answer(const tl::expected<void, UdpHandshakeError>& answer) {
+void MonitorClient::on_answer(const tl::expected<void, DatagramHandshakeError>& answer) {
   if (!on_connect_) {
     return;
   }
   if (answer) {
     std::exchange(on_connect_, nullptr)(std::string());
-  } else if (answer.error().kind == UdpHandshakeError::Kind::CannotOpen) {
+  } else if (answer.error().kind == DatagramHandshakeError::Kind::CannotOpen) {
     std::exchange(on_connect_, nullptr)("cannot open a monitor socket to " + host_ + ": " +
                                         answer.error().cause.message());
   } else {

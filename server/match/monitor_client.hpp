@@ -12,7 +12,7 @@
 
 #include "rcss/sexpr/document.hpp"
 #include "server/match/frame.hpp"
-#include "server/match/udp_handshake_client.hpp"
+#include "server/match/datagram_handshake_client.hpp"
 
 namespace hamr::server::match {
 
@@ -44,26 +44,26 @@ class MonitorParser {
 
 // A UDP monitor client of a running RCSS server (hamr-sim or rcssserver):
 // says `(dispinit version 4)` to the player port through a
-// UdpHandshakeClient, which follows the server to the port it answers
+// DatagramHandshakeClient, which follows the server to the port it answers
 // from, and hands every show frame to the frame callback. Until the server
 // answers, the dispinit is repeated every `retry`; after `attempts`
 // unanswered tries the connect callback gets an error. Bad datagrams are
 // counted and skipped.
 //
-// Ownership: shared_ptr; it listens to its own UdpHandshakeClient, whose
+// Ownership: shared_ptr; it listens to its own DatagramHandshakeClient, whose
 // pending operations keep it alive until close().
 // Thread-safety: handlers and callbacks run on the given strand; public
 // methods post to it and may be called from any thread.
 class MonitorClient : public std::enable_shared_from_this<MonitorClient>,
-                      public UdpHandshakeClient::Listener {
+                      public DatagramHandshakeClient::Listener {
  public:
-  using Executor = UdpHandshakeClient::Executor;
+  using Executor = DatagramHandshakeClient::Executor;
   using FrameHandler = std::function<void(const Frame& frame)>;
   // Called once: with an empty string when the server answered, with the
   // reason when it never did.
   using ConnectHandler = std::function<void(const std::string& error)>;
   // The server's player port (`port`) and the dispinit's patience.
-  using Options = UdpHandshakeClient::Target;
+  using Options = DatagramHandshakeClient::Target;
 
   static std::shared_ptr<MonitorClient> create(Executor executor, Options options,
                                                FrameHandler on_frame, ConnectHandler on_connect);
@@ -83,12 +83,12 @@ class MonitorClient : public std::enable_shared_from_this<MonitorClient>,
                 ConnectHandler on_connect);
 
  private:
-  void on_answer(const tl::expected<void, UdpHandshakeError>& answer) override;
+  void on_answer(const tl::expected<void, DatagramHandshakeError>& answer) override;
   void on_datagram(std::string_view datagram) override;
 
   Executor executor_;
   std::string host_;
-  UdpHandshakeClient link_;
+  DatagramHandshakeClient link_;
   MonitorParser parser_;
   FrameHandler on_frame_;
   ConnectHandler on_connect_;

@@ -61,9 +61,9 @@ class TeamHost {
   virtual const MatchInfo& match() const = 0;
   // Where players connect (127.0.0.1, or an external server's host).
   virtual const std::string& host() const = 0;
-  // Whether hamr-agent processes reach the server by the local transport
-  // (AF_UNIX datagrams, docs/simulator.md) instead of UDP: an embedded
-  // hamr-sim serves it.
+  // Whether hamr-agent processes (and the runner's monitor and trainer)
+  // reach the server by the local transport (AF_UNIX datagrams,
+  // docs/simulator.md) instead of UDP: an embedded hamr-sim serves it.
   virtual bool local_transport() const = 0;
   // The match folder: logs and the teams' working directory.
   virtual const std::filesystem::path& match_dir() const = 0;

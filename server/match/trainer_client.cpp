@@ -20,7 +20,7 @@ TrainerClient::TrainerClient(Token, Executor executor, Options options, ReplyHan
                              ConnectHandler on_connect)
     : executor_(executor),
       link_(executor, std::move(options),
-            UdpHandshakeClient::Protocol{"(init (version 19))", "(init ok)", 0}),
+            DatagramHandshakeClient::Protocol{"(init (version 19))", "(init ok)", 0}),
       on_reply_(std::move(on_reply)),
       on_connect_(std::move(on_connect)) {}
 
@@ -28,7 +28,7 @@ void TrainerClient::start() {
   asio::post(executor_, [self = shared_from_this()] { self->link_.start(self); });
 }
 
-void TrainerClient::on_answer(const tl::expected<void, UdpHandshakeError>& answer) {
+void TrainerClient::on_answer(const tl::expected<void, DatagramHandshakeError>& answer) {
   if (answer) {
     // The link now sends to the trainer's dedicated port.
     connected_ = true;
@@ -40,7 +40,7 @@ void TrainerClient::on_answer(const tl::expected<void, UdpHandshakeError>& answe
     return;
   }
   pending_.clear();
-  report_connect(answer.error().kind == UdpHandshakeError::Kind::CannotOpen
+  report_connect(answer.error().kind == DatagramHandshakeError::Kind::CannotOpen
                      ? "(error cannot_open_socket)"
                      : "(error no_answer_from_trainer_port)");
 }

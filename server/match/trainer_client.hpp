@@ -9,12 +9,12 @@
 
 #include <tl/expected.hpp>
 
-#include "server/match/udp_handshake_client.hpp"
+#include "server/match/datagram_handshake_client.hpp"
 
 namespace hamr::server::match {
 
 // The manager's trainer (offline coach) on a server's trainer port: `(init
-// (version 19))` through a UdpHandshakeClient until `(init ok)`, then
+// (version 19))` through a DatagramHandshakeClient until `(init ok)`, then
 // commands such as `(start)` and `(disconnect_player TEAM UNUM)`. hamr-sim
 // answers on the trainer port only with server::coach_w_referee (or
 // server::coach); rcssserver likewise. Commands given before the init
@@ -26,18 +26,18 @@ namespace hamr::server::match {
 // connected_offline_coach_without_coach_mode)`), after which no hello is
 // repeated and queued commands are dropped.
 //
-// Ownership: shared_ptr; it listens to its own UdpHandshakeClient, whose
+// Ownership: shared_ptr; it listens to its own DatagramHandshakeClient, whose
 // pending operations keep it alive until close().
 // Thread-safety: handlers and callbacks run on the given strand; public
 // methods post to it and may be called from any thread.
 class TrainerClient : public std::enable_shared_from_this<TrainerClient>,
-                      public UdpHandshakeClient::Listener {
+                      public DatagramHandshakeClient::Listener {
  public:
-  using Executor = UdpHandshakeClient::Executor;
+  using Executor = DatagramHandshakeClient::Executor;
   using ReplyHandler = std::function<void(const std::string& reply)>;
   using ConnectHandler = std::function<void(const std::string& error)>;
   // The server's trainer port (`port`) and the init's patience.
-  using Options = UdpHandshakeClient::Target;
+  using Options = DatagramHandshakeClient::Target;
 
   static std::shared_ptr<TrainerClient> create(Executor executor, Options options,
                                                ReplyHandler on_reply,
@@ -60,13 +60,13 @@ class TrainerClient : public std::enable_shared_from_this<TrainerClient>,
                 ConnectHandler on_connect);
 
  private:
-  void on_answer(const tl::expected<void, UdpHandshakeError>& answer) override;
+  void on_answer(const tl::expected<void, DatagramHandshakeError>& answer) override;
   void on_datagram(std::string_view datagram) override;
   // Reports the end of the init once; `error` empty for success.
   void report_connect(const std::string& error);
 
   Executor executor_;
-  UdpHandshakeClient link_;
+  DatagramHandshakeClient link_;
   std::deque<std::string> pending_;
   ReplyHandler on_reply_;
   ConnectHandler on_connect_;

@@ -545,7 +545,7 @@ bool has_argument(const std::vector<std::string>& args, const std::string& wante
   return std::find(args.begin(), args.end(), wanted) != args.end();
 }
 
-TEST(ManagerTest, AHamrSimMatchsRobotsTalkOverTheLocalTransport) {
+TEST(ManagerTest, AHamrSimMatchIsPlayedAndWatchedOverTheLocalTransport) {
   Scratch scratch;
   auto manager = ManagerProcess::start(scratch);
   ASSERT_TRUE(manager);
@@ -572,6 +572,11 @@ TEST(ManagerTest, AHamrSimMatchsRobotsTalkOverTheLocalTransport) {
                              [&](const std::string& inode) { return udp_sockets.contains(inode); }))
         << pid;
   }
+  // The manager's own monitor and trainer are local too: it holds no UDP
+  // socket at all.
+  const auto manager_sockets = open_sockets(manager->pid());
+  EXPECT_FALSE(std::any_of(manager_sockets.begin(), manager_sockets.end(),
+                           [&](const std::string& inode) { return udp_sockets.contains(inode); }));
   EXPECT_EQ(manager->call("POST", match_target(match, "/stop")).first, 202);
   manager->wait_for(match_target(match),
                     [](const json& m) { return m.value("status", "") == "stopped"; });

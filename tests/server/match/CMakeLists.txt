@@ -12,7 +12,7 @@ hamr_add_test(server_match_test
   SOURCES
     frame_test.cpp
     monitor_parser_test.cpp
-    udp_handshake_client_test.cpp
+    datagram_handshake_client_test.cpp
   DEPS hamr::server_match hamr::test_server_match hamr::test_support)
 
 # The replay reader over a game log our simulator's writer wrote.

@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include <boost/asio/io_context.hpp>
-#include <boost/asio/ip/udp.hpp>
+#include <boost/asio/generic/datagram_protocol.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <boost/asio/strand.hpp>
 #include <boost/system/error_code.hpp>
@@ -17,8 +17,8 @@
 
 namespace hamr::server::match {
 
-// Why a UdpHandshakeClient's hello got no answer.
-struct UdpHandshakeError {
+// Why a DatagramHandshakeClient's hello got no answer.
+struct DatagramHandshakeError {
   enum class Kind {
     // The host is not an IP address, or the socket did not open.
     CannotOpen,
@@ -30,11 +30,15 @@ struct UdpHandshakeError {
   boost::system::error_code cause;
 };
 
-// A UDP client of one port of an RCSS server (hamr-sim or rcssserver). It
-// says its hello to the server's well-known port every `retry` until a
-// datagram answers (or `attempts` hellos went unanswered), then talks to
-// the port the answer came from: rcssserver answers each client from a
-// socket of its own. What the hello, the answer and the farewell are, and
+// A datagram client of one port of an RCSS server (hamr-sim or rcssserver),
+// over UDP or hamr-sim's local transport (AF_UNIX datagrams at the
+// abstract name hamr-rcss:PORT, docs/simulator.md). It says its hello to
+// the server's well-known port every `retry` until a datagram answers (or
+// `attempts` hellos went unanswered), then talks to the socket the answer
+// came from: rcssserver answers each client from a socket of its own.
+// Locally it then connects its socket to that one, so the server's sends
+// are not held to the 11 datagrams an unconnected AF_UNIX socket queues:
+// a monitor gets every frame however late its thread reads them. What the hello, the answer and the farewell are, and
 // what the datagrams mean, belongs to its listener (MonitorClient,
 // TrainerClient).
 //
@@ -46,9 +50,10 @@ struct UdpHandshakeError {
 // Thread-safety: none of its own. Every method must be called on the
 // strand given to the constructor (a single-threaded test may call them
 // while no handler runs); the listener is called on that strand.
-class UdpHandshakeClient {
+class DatagramHandshakeClient {
  public:
   using Executor = boost::asio::strand<boost::asio::io_context::executor_type>;
+  using Endpoint = boost::asio::generic::datagram_protocol::endpoint;
 
   // What the client reports.
   class Listener {
@@ -57,7 +62,7 @@ class UdpHandshakeClient {
     // Once: a value when a datagram answered the hello; the error when the
     // socket did not open or no hello was answered (the client is then
     // closed).
-    virtual void on_answer(const tl::expected<void, UdpHandshakeError>& answer) = 0;
+    virtual void on_answer(const tl::expected<void, DatagramHandshakeError>& answer) = 0;
     // Every datagram from the server without its trailing NULs, those before
     // the answer too; the answer comes right after on_answer().
     virtual void on_datagram(std::string_view datagram) = 0;
@@ -70,6 +75,9 @@ class UdpHandshakeClient {
     std::uint16_t port = 6000;
     std::chrono::milliseconds retry{200};
     int attempts = 50;
+    // Reach hamr-sim's local transport at hamr-rcss:`port` instead of UDP
+    // (`host` is then not used).
+    bool local = false;
   };
 
   // What the client says and what it takes for an answer.
@@ -83,9 +91,9 @@ class UdpHandshakeClient {
     int receive_buffer_bytes = 0;
   };
 
-  UdpHandshakeClient(Executor executor, Target target, Protocol protocol);
-  UdpHandshakeClient(const UdpHandshakeClient&) = delete;
-  UdpHandshakeClient& operator=(const UdpHandshakeClient&) = delete;
+  DatagramHandshakeClient(Executor executor, Target target, Protocol protocol);
+  DatagramHandshakeClient(const DatagramHandshakeClient&) = delete;
+  DatagramHandshakeClient& operator=(const DatagramHandshakeClient&) = delete;
 
   // Opens the socket and says the hello; `listener` hears what follows.
   // Does nothing after close() or a second time.
@@ -112,15 +120,18 @@ class UdpHandshakeClient {
   void on_receive(const boost::system::error_code& error, std::size_t bytes);
   // Takes one datagram that came from `from`: as the answer if it is one,
   // then to the listener.
-  void take(std::string_view datagram, const boost::asio::ip::udp::endpoint& from);
-  void give_up(UdpHandshakeError error);
+  void take(std::string_view datagram, const Endpoint& from);
+  void give_up(DatagramHandshakeError error);
+
+  // Opens the socket for target_ and sets server_ to its well-known port.
+  [[nodiscard]] boost::system::error_code open();
 
   Target target_;
   Protocol protocol_;
-  boost::asio::ip::udp::socket socket_;
+  boost::asio::generic::datagram_protocol::socket socket_;
   boost::asio::steady_timer retry_timer_;
-  boost::asio::ip::udp::endpoint server_;
-  boost::asio::ip::udp::endpoint from_;
+  Endpoint server_;
+  Endpoint from_;
   // The largest RCSS datagram: rcssserver sends from an 8192-byte buffer.
   static constexpr std::size_t kDatagramBytes = 8192;
   std::array<char, kDatagramBytes> buffer_{};

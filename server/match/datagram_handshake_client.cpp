@@ -1,31 +1,33 @@
-#include "server/match/udp_handshake_client.hpp"
+#include "server/match/datagram_handshake_client.hpp"
 
+#include <sys/socket.h>
+#include <sys/un.h>
+
+#include <cstddef>
+#include <cstring>
+#include <string>
 #include <utility>
 
 #include <boost/asio/ip/address.hpp>
+#include <boost/asio/ip/udp.hpp>
 
 namespace hamr::server::match {
 
 namespace asio = boost::asio;
 
-UdpHandshakeClient::UdpHandshakeClient(Executor executor, Target target, Protocol protocol)
+DatagramHandshakeClient::DatagramHandshakeClient(Executor executor, Target target, Protocol protocol)
     : target_(std::move(target)),
       protocol_(std::move(protocol)),
       socket_(executor),
       retry_timer_(executor) {}
 
-void UdpHandshakeClient::start(const std::shared_ptr<Listener>& listener) {
+void DatagramHandshakeClient::start(const std::shared_ptr<Listener>& listener) {
   if (started_ || closed_) {
     return;
   }
   started_ = true;
   listener_ = listener;
-  boost::system::error_code error;
-  const auto address = asio::ip::make_address(target_.host, error);
-  if (!error) {
-    server_ = asio::ip::udp::endpoint(address, target_.port);
-    socket_.open(server_.protocol(), error);
-  }
+  boost::system::error_code error = open();
   if (!error && protocol_.receive_buffer_bytes > 0) {
     // A smaller queue than asked for still works: the kernel's cap is no
     // reason to fail.
@@ -34,19 +36,45 @@ void UdpHandshakeClient::start(const std::shared_ptr<Listener>& listener) {
                        ignored);
   }
   if (error) {
-    give_up(UdpHandshakeError{UdpHandshakeError::Kind::CannotOpen, error});
+    give_up(DatagramHandshakeError{DatagramHandshakeError::Kind::CannotOpen, error});
     return;
   }
   do_receive();
   do_say_hello();
 }
 
-void UdpHandshakeClient::do_say_hello() {
+boost::system::error_code DatagramHandshakeClient::open() {
+  boost::system::error_code error;
+  if (!target_.local) {
+    const auto address = asio::ip::make_address(target_.host, error);
+    if (!error) {
+      server_ = Endpoint(asio::ip::udp::endpoint(address, target_.port));
+      socket_.open(server_.protocol(), error);
+    }
+    return error;
+  }
+  sockaddr_un name{};
+  name.sun_family = AF_UNIX;
+  // "\0hamr-rcss:PORT": the abstract namespace, no trailing NUL counted.
+  const std::string text = "hamr-rcss:" + std::to_string(target_.port);
+  std::memcpy(name.sun_path + 1, text.data(), text.size());
+  server_ = Endpoint(&name, offsetof(sockaddr_un, sun_path) + 1 + text.size());
+  socket_.open(server_.protocol(), error);
+  if (!error) {
+    // Autobind: the kernel names the socket, so the server can answer it.
+    sockaddr_un unnamed{};
+    unnamed.sun_family = AF_UNIX;
+    socket_.bind(Endpoint(&unnamed, sizeof(sa_family_t)), error);
+  }
+  return error;
+}
+
+void DatagramHandshakeClient::do_say_hello() {
   if (closed_ || answered_) {
     return;
   }
   if (hellos_++ >= target_.attempts) {
-    give_up(UdpHandshakeError{UdpHandshakeError::Kind::NoAnswer, {}});
+    give_up(DatagramHandshakeError{DatagramHandshakeError::Kind::NoAnswer, {}});
     return;
   }
   send(protocol_.hello);
@@ -55,34 +83,35 @@ void UdpHandshakeClient::do_say_hello() {
                               const boost::system::error_code& error) { on_retry(error); });
 }
 
-void UdpHandshakeClient::on_retry(const boost::system::error_code& error) {
+void DatagramHandshakeClient::on_retry(const boost::system::error_code& error) {
   if (error == asio::error::operation_aborted) {
     return;
   }
   do_say_hello();
 }
 
-void UdpHandshakeClient::send(std::string_view text) {
+void DatagramHandshakeClient::send(std::string_view text) {
   if (closed_) {
     return;
   }
   static constexpr char kNul = '\0';
   const std::array<asio::const_buffer, 2> datagram = {asio::buffer(text.data(), text.size()),
                                                       asio::buffer(&kNul, 1)};
-  // UDP to a port nobody binds yet fails or is lost; the hello is repeated,
-  // and the server's answers tell whether later commands arrived.
+  // A datagram to a port (or local name) nobody binds yet fails or is lost;
+  // the hello is repeated, and the server's answers tell whether later
+  // commands arrived.
   boost::system::error_code ignored;
   socket_.send_to(datagram, server_, 0, ignored);
 }
 
-void UdpHandshakeClient::do_receive() {
+void DatagramHandshakeClient::do_receive() {
   socket_.async_receive_from(
       asio::buffer(buffer_), from_,
       [this, listener = listener_.lock()](const boost::system::error_code& error,
                                           std::size_t bytes) { on_receive(error, bytes); });
 }
 
-void UdpHandshakeClient::on_receive(const boost::system::error_code& error, std::size_t bytes) {
+void DatagramHandshakeClient::on_receive(const boost::system::error_code& error, std::size_t bytes) {
   if (closed_ || error == asio::error::operation_aborted) {
     return;
   }
@@ -96,8 +125,7 @@ void UdpHandshakeClient::on_receive(const boost::system::error_code& error, std:
   }
 }
 
-void UdpHandshakeClient::take(std::string_view datagram,
-                              const boost::asio::ip::udp::endpoint& from) {
+void DatagramHandshakeClient::take(std::string_view datagram, const Endpoint& from) {
   while (!datagram.empty() && datagram.back() == '\0') {
     datagram.remove_suffix(1);
   }
@@ -105,6 +133,12 @@ void UdpHandshakeClient::take(std::string_view datagram,
     // Every later datagram to the server goes to the port it answered from.
     answered_ = true;
     server_ = from;
+    if (target_.local) {
+      // Connected, the server's socket may queue to ours past
+      // max_dgram_qlen; a refusal leaves it unconnected, which still works.
+      boost::system::error_code ignored;
+      socket_.connect(server_, ignored);
+    }
     retry_timer_.cancel();
     if (auto listener = listener_.lock()) {
       listener->on_answer({});
@@ -116,11 +150,11 @@ void UdpHandshakeClient::take(std::string_view datagram,
   }
 }
 
-std::size_t UdpHandshakeClient::drain(std::size_t most) {
+std::size_t DatagramHandshakeClient::drain(std::size_t most) {
   // Not buffer_: the pending receive may fill that one from another thread
   // of the io_context.
   std::array<char, kDatagramBytes> buffer{};
-  asio::ip::udp::endpoint from;
+  Endpoint from;
   std::size_t drained = 0;
   boost::system::error_code error;
   while (drained < most && answered_ && !closed_ && socket_.available(error) > 0 && !error) {
@@ -134,7 +168,7 @@ std::size_t UdpHandshakeClient::drain(std::size_t most) {
   return drained;
 }
 
-void UdpHandshakeClient::close(std::string_view farewell) {
+void DatagramHandshakeClient::close(std::string_view farewell) {
   if (closed_) {
     return;
   }
@@ -148,7 +182,7 @@ void UdpHandshakeClient::close(std::string_view farewell) {
   listener_.reset();
 }
 
-void UdpHandshakeClient::give_up(UdpHandshakeError error) {
+void DatagramHandshakeClient::give_up(DatagramHandshakeError error) {
   const auto listener = listener_.lock();
   close("");
   if (listener) {

@@ -1,5 +1,12 @@
-#include "server/match/udp_handshake_client.hpp"
+#include "server/match/datagram_handshake_client.hpp"
 
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstddef>
+#include <cstring>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,21 +24,21 @@ namespace {
 
 using test_support::run_until;
 using namespace std::chrono_literals;
-using Answer = tl::expected<void, UdpHandshakeError>;
+using Answer = tl::expected<void, DatagramHandshakeError>;
 
 // Owns a client saying "(init)" and records what it hears, as
 // MonitorClient and TrainerClient do.
-class Recorder : public UdpHandshakeClient::Listener {
+class Recorder : public DatagramHandshakeClient::Listener {
  public:
-  Recorder(boost::asio::io_context& io, UdpHandshakeClient::Target target,
+  Recorder(boost::asio::io_context& io, DatagramHandshakeClient::Target target,
            std::string answer_prefix)
       : client(boost::asio::make_strand(io), std::move(target),
-               UdpHandshakeClient::Protocol{"(init)", std::move(answer_prefix), 0}) {}
+               DatagramHandshakeClient::Protocol{"(init)", std::move(answer_prefix), 0}) {}
 
   void on_answer(const Answer& result) override { answer = result; }
   void on_datagram(std::string_view datagram) override { datagrams.emplace_back(datagram); }
 
-  UdpHandshakeClient client;
+  DatagramHandshakeClient client;
   std::optional<Answer> answer;
   std::vector<std::string> datagrams;
 };
@@ -39,12 +46,12 @@ class Recorder : public UdpHandshakeClient::Listener {
 // A client of a FakeRcssPort. The test thread runs the io_context, so
 // calling the client between runs is calling it on its strand; what a test
 // leaves open ends with the io_context.
-class UdpHandshakeClientTest : public ::testing::Test {
+class DatagramHandshakeClientTest : public ::testing::Test {
  protected:
   std::shared_ptr<Recorder> start(std::string answer_prefix = "(init ok)",
                                   std::chrono::milliseconds retry = 100ms, int attempts = 50) {
     auto recorder = std::make_shared<Recorder>(
-        io, UdpHandshakeClient::Target{"127.0.0.1", server.port(), retry, attempts},
+        io, DatagramHandshakeClient::Target{"127.0.0.1", server.port(), retry, attempts},
         std::move(answer_prefix));
     recorder->client.start(recorder);
     return recorder;
@@ -68,7 +75,7 @@ class UdpHandshakeClientTest : public ::testing::Test {
   testing::FakeRcssPort server{io};
 };
 
-TEST_F(UdpHandshakeClientTest, AnsweredHelloIsReportedAndDelivered) {
+TEST_F(DatagramHandshakeClientTest, AnsweredHelloIsReportedAndDelivered) {
   auto recorder = start_answered();
   ASSERT_TRUE(recorder);
   EXPECT_TRUE(recorder->answer->has_value());
@@ -77,14 +84,14 @@ TEST_F(UdpHandshakeClientTest, AnsweredHelloIsReportedAndDelivered) {
   EXPECT_EQ(recorder->datagrams, std::vector<std::string>{"(init ok)"});
 }
 
-TEST_F(UdpHandshakeClientTest, AnyDatagramAnswersWithoutAPrefix) {
+TEST_F(DatagramHandshakeClientTest, AnyDatagramAnswersWithoutAPrefix) {
   auto recorder = start_answered("", "(server_param (goal_width 14.02))");
   ASSERT_TRUE(recorder);
   EXPECT_TRUE(recorder->answer->has_value());
   EXPECT_EQ(recorder->datagrams, std::vector<std::string>{"(server_param (goal_width 14.02))"});
 }
 
-TEST_F(UdpHandshakeClientTest, OtherDatagramsAreDeliveredButDoNotAnswer) {
+TEST_F(DatagramHandshakeClientTest, OtherDatagramsAreDeliveredButDoNotAnswer) {
   auto recorder = start("(init ok)", 10ms);
   ASSERT_TRUE(run_until(io, [&] { return !server.heard().empty(); }));
   server.answer("(error illegal_command_form)");
@@ -100,7 +107,7 @@ TEST_F(UdpHandshakeClientTest, OtherDatagramsAreDeliveredButDoNotAnswer) {
             (std::vector<std::string>{"(error illegal_command_form)", "(init ok)"}));
 }
 
-TEST_F(UdpHandshakeClientTest, TalksToThePortThatAnswered) {
+TEST_F(DatagramHandshakeClientTest, TalksToThePortThatAnswered) {
   auto recorder = start_answered();
   ASSERT_TRUE(recorder);
   recorder->client.send("(start)");
@@ -111,28 +118,28 @@ TEST_F(UdpHandshakeClientTest, TalksToThePortThatAnswered) {
   }
 }
 
-TEST_F(UdpHandshakeClientTest, RetriesThenGivesUp) {
+TEST_F(DatagramHandshakeClientTest, RetriesThenGivesUp) {
   auto recorder = start("(init ok)", 10ms, 3);
   ASSERT_TRUE(run_until(io, [&] { return recorder->answer.has_value(); }, 5s));
   ASSERT_FALSE(recorder->answer->has_value());
-  EXPECT_EQ(recorder->answer->error().kind, UdpHandshakeError::Kind::NoAnswer);
+  EXPECT_EQ(recorder->answer->error().kind, DatagramHandshakeError::Kind::NoAnswer);
   EXPECT_TRUE(recorder->client.closed());
   ASSERT_TRUE(run_until(io, [&] { return server.heard().size() == 3; }, 5s));
   EXPECT_EQ(server.heard(), std::vector<std::string>(3, "(init)"));
 }
 
-TEST_F(UdpHandshakeClientTest, AHostThatIsNoAddressCannotOpen) {
+TEST_F(DatagramHandshakeClientTest, AHostThatIsNoAddressCannotOpen) {
   auto recorder =
-      std::make_shared<Recorder>(io, UdpHandshakeClient::Target{"no host", 6000, 10ms, 3}, "");
+      std::make_shared<Recorder>(io, DatagramHandshakeClient::Target{"no host", 6000, 10ms, 3}, "");
   recorder->client.start(recorder);
   ASSERT_TRUE(recorder->answer);
   ASSERT_FALSE(recorder->answer->has_value());
-  EXPECT_EQ(recorder->answer->error().kind, UdpHandshakeError::Kind::CannotOpen);
+  EXPECT_EQ(recorder->answer->error().kind, DatagramHandshakeError::Kind::CannotOpen);
   EXPECT_TRUE(recorder->answer->error().cause);
   EXPECT_TRUE(recorder->client.closed());
 }
 
-TEST_F(UdpHandshakeClientTest, CloseSaysTheFarewellOnceAndEndsCallbacks) {
+TEST_F(DatagramHandshakeClientTest, CloseSaysTheFarewellOnceAndEndsCallbacks) {
   auto recorder = start_answered();
   ASSERT_TRUE(recorder);
   recorder->client.close("(bye)");
@@ -147,7 +154,7 @@ TEST_F(UdpHandshakeClientTest, CloseSaysTheFarewellOnceAndEndsCallbacks) {
   EXPECT_EQ(recorder->datagrams, std::vector<std::string>{"(init ok)"});
 }
 
-TEST_F(UdpHandshakeClientTest, CloseBeforeTheAnswerSaysNoFarewell) {
+TEST_F(DatagramHandshakeClientTest, CloseBeforeTheAnswerSaysNoFarewell) {
   auto recorder = start();
   ASSERT_TRUE(run_until(io, [&] { return !server.heard().empty(); }));
   recorder->client.close("(bye)");
@@ -163,7 +170,7 @@ TEST_F(UdpHandshakeClientTest, CloseBeforeTheAnswerSaysNoFarewell) {
   EXPECT_FALSE(recorder->answer);
 }
 
-TEST_F(UdpHandshakeClientTest, DrainHandsOverWhatIsQueued) {
+TEST_F(DatagramHandshakeClientTest, DrainHandsOverWhatIsQueued) {
   auto recorder = start_answered();
   ASSERT_TRUE(recorder);
   // The io_context is not running: these wait in the socket's queue.
@@ -175,6 +182,103 @@ TEST_F(UdpHandshakeClientTest, DrainHandsOverWhatIsQueued) {
   EXPECT_EQ(recorder->client.drain(5), 1U);
   EXPECT_EQ(recorder->datagrams.back(), "(c)");
   EXPECT_EQ(recorder->client.drain(5), 0U);
+}
+
+// hamr-sim's local transport seen from a client: a welcome socket at
+// hamr-rcss:PORT and a second, autobound socket that answers, as hamr-sim
+// answers each client from a socket of its own.
+class FakeLocalPort {
+ public:
+  FakeLocalPort() : port_(static_cast<std::uint16_t>(30000 + ::getpid() % 20000)) {
+    sockaddr_un name{};
+    name.sun_family = AF_UNIX;
+    const std::string text = "hamr-rcss:" + std::to_string(port_);
+    std::memcpy(name.sun_path + 1, text.data(), text.size());
+    EXPECT_EQ(::bind(welcome_, reinterpret_cast<const sockaddr*>(&name),
+                     static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + text.size())),
+              0);
+    sockaddr_un unnamed{};
+    unnamed.sun_family = AF_UNIX;
+    EXPECT_EQ(::bind(answering_, reinterpret_cast<const sockaddr*>(&unnamed),
+                     sizeof(sa_family_t)),
+              0);
+  }
+  ~FakeLocalPort() {
+    ::close(welcome_);
+    ::close(answering_);
+  }
+  FakeLocalPort(const FakeLocalPort&) = delete;
+  FakeLocalPort& operator=(const FakeLocalPort&) = delete;
+
+  std::uint16_t port() const { return port_; }
+  // A datagram waiting on the welcome socket (its sender becomes the
+  // client), without waiting.
+  std::optional<std::string> hello() { return take(welcome_, true); }
+  // A datagram waiting on the answering socket, without waiting.
+  std::optional<std::string> command() { return take(answering_, false); }
+  // Sends `text` from the answering socket to the client without waiting:
+  // false when the client's queue was full (EAGAIN) or the send failed.
+  bool answer(std::string_view text) {
+    return ::sendto(answering_, text.data(), text.size(), MSG_DONTWAIT,
+                    reinterpret_cast<const sockaddr*>(&client_), client_length_) ==
+           static_cast<ssize_t>(text.size());
+  }
+
+ private:
+  std::optional<std::string> take(int fd, bool remember_sender) {
+    char buffer[8192];
+    sockaddr_un from{};
+    socklen_t length = sizeof(from);
+    const auto got = ::recvfrom(fd, buffer, sizeof(buffer), MSG_DONTWAIT,
+                                reinterpret_cast<sockaddr*>(&from), &length);
+    if (got < 0) {
+      return std::nullopt;
+    }
+    if (remember_sender) {
+      client_ = from;
+      client_length_ = length;
+    }
+    std::string text(buffer, static_cast<std::size_t>(got));
+    while (!text.empty() && text.back() == '\0') {
+      text.pop_back();
+    }
+    return text;
+  }
+
+  std::uint16_t port_;
+  int welcome_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  int answering_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  sockaddr_un client_{};
+  socklen_t client_length_ = 0;
+};
+
+TEST(DatagramHandshakeClientLocalTest, TalksToTheAnsweringSocketAndTakesABurstWhole) {
+  boost::asio::io_context io;
+  FakeLocalPort server;
+  auto recorder = std::make_shared<Recorder>(
+      io, DatagramHandshakeClient::Target{"unused", server.port(), 100ms, 50, true}, "(init ok)");
+  recorder->client.start(recorder);
+  std::optional<std::string> hello;
+  ASSERT_TRUE(run_until(io, [&] { return (hello = server.hello()).has_value(); }));
+  EXPECT_EQ(hello, "(init)");
+  ASSERT_TRUE(server.answer(std::string("(init ok)\0", 10)));
+  ASSERT_TRUE(run_until(io, [&] { return recorder->answer.has_value(); }));
+  EXPECT_TRUE(recorder->answer->has_value());
+
+  // Connected to the answering socket, the client's queue takes more than
+  // an unconnected AF_UNIX socket's 11 datagrams before it reads.
+  constexpr int kBurst = 40;
+  for (int i = 0; i < kBurst; ++i) {
+    ASSERT_TRUE(server.answer("(show " + std::to_string(i) + ")")) << i << ": " << errno;
+  }
+  ASSERT_TRUE(run_until(io, [&] { return recorder->datagrams.size() == 1 + kBurst; }));
+  EXPECT_EQ(recorder->datagrams.back(), "(show " + std::to_string(kBurst - 1) + ")");
+
+  recorder->client.send("(look)");
+  std::optional<std::string> command;
+  ASSERT_TRUE(run_until(io, [&] { return (command = server.command()).has_value(); }));
+  EXPECT_EQ(command, "(look)");
+  recorder->client.close("(bye)");
 }
 
 }  // namespace
