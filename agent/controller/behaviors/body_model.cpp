@@ -1,10 +1,12 @@
 #include "agent/controller/behaviors/body_model.hpp"
 
+#include "agent/controller/behaviors/goalie_reach.hpp"
 #include "agent/controller/behaviors/interception.hpp"
 
 #include "rcss/geometry/angles.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 
@@ -23,6 +25,14 @@ constexpr double kMinTurnDeg = 5.0;
 constexpr double kStaminaReserve = 0.1;
 // Cycles beyond which a reach estimate stops counting.
 constexpr int kReachLimit = 200;
+// The chase aims this far inside the kickable area, but never inside this
+// share of it.
+constexpr double kControlBuffer = 0.1;
+constexpr double kMinControlShare = 0.7;
+// Turns a chase may make before its dashes.
+constexpr int kMaxChaseTurns = 3;
+// A dash direction this close to straight ahead is a forward dash.
+constexpr double kForwardDashDeg = 0.5;
 
 }  // namespace
 
@@ -161,22 +171,166 @@ int BodyModel::cycles_to_reach(const State& state, const Eigen::Vector2d& target
   return reach_cycles(server_, type_, state.self_velocity.norm(), turn, distance);
 }
 
+double BodyModel::control_radius() const {
+  return std::max(kMinControlShare * kickable_area(), kickable_area() - kControlBuffer);
+}
+
+namespace {
+
+// Distance from `point` to the segment from `a` to `b`, and where along it
+// (0 at a … |b − a| at b) its nearest point lies.
+std::pair<double, double> segment_distance(const Eigen::Vector2d& point, const Eigen::Vector2d& a,
+                                           const Eigen::Vector2d& b) {
+  const Eigen::Vector2d along = b - a;
+  const double length = along.norm();
+  if (length < 1e-9) {
+    return {(point - a).norm(), 0.0};
+  }
+  const double at = std::clamp((point - a).dot(along) / length, 0.0, length);
+  return {(point - (a + along * (at / length))).norm(), at};
+}
+
+// One way of chasing: `turns` turns towards `facing_rad` (each as far as
+// maxmoment allows at the speed of that cycle), then full dashes
+// `dash_dir_deg` off the body until `cycle`, as the server moves the
+// player (acceleration capped at player_accel_max, speed at
+// player_speed_max, decay player_decay). Where the player ends up.
+Eigen::Vector2d run_chase(const rcss::params::ServerParams& server,
+                          const rcss::params::PlayerType& type, const State& state,
+                          double dash_accel, double dash_dir_deg, int turns, double facing_rad,
+                          int cycle) {
+  Eigen::Vector2d position = state.self().position;
+  Eigen::Vector2d velocity = state.self_velocity;
+  double body = geo::deg_to_rad(state.self_body_deg);
+  const int turned = std::min(turns, cycle);
+  for (int n = 0; n < turned; ++n) {
+    const double max_turn =
+        geo::deg_to_rad(server.maxmoment) / (1.0 + type.inertia_moment * velocity.norm());
+    body = geo::normalize_rad(body + std::clamp(geo::normalize_rad(facing_rad - body), -max_turn,
+                                                max_turn));
+    position += velocity;
+    velocity *= type.player_decay;
+  }
+  const Eigen::Vector2d accel = geo::polar(dash_accel, body + geo::deg_to_rad(dash_dir_deg));
+  for (int n = turned; n < cycle; ++n) {
+    velocity += accel;
+    if (const double speed = velocity.norm(); speed > type.player_speed_max) {
+      velocity *= type.player_speed_max / speed;
+    }
+    position += velocity;
+    velocity *= type.player_decay;
+  }
+  return position;
+}
+
+// Turns (at most `limit`) that face `off_rad` away at `speed`, each as far as
+// maxmoment allows at that cycle's speed.
+int turns_to_face(const rcss::params::ServerParams& server, const rcss::params::PlayerType& type,
+                  double off_rad, double speed, int limit) {
+  int turns = 0;
+  double remaining = std::fabs(off_rad);
+  while (remaining > 1e-9 && turns < limit) {
+    remaining -= geo::deg_to_rad(server.maxmoment) / (1.0 + type.inertia_moment * speed);
+    speed *= type.player_decay;
+    ++turns;
+  }
+  return turns;
+}
+
+}  // namespace
+
 std::optional<InterceptPlan> BodyModel::intercept(const State& state, int horizon) const {
   if (!state.ball.known()) {
     return std::nullopt;
   }
   const BallPath path(server_, state.ball.position, state.ball.velocity, horizon);
-  Chaser self;
-  self.position = state.self().position;
-  self.velocity = state.self_velocity;
-  self.body_deg = state.self_body_deg;
-  self.type = type_;
-  self.reach = kickable_area();
-  const auto cycles = first_reach_cycle(server_, self, path);
-  if (!cycles) {
-    return std::nullopt;
+  const double control = control_radius();
+  const double effort = state.self_effort > 0.0 ? state.self_effort : type_.effort_max;
+  const GoalieReach dashes(*this);
+  const auto accel_at = [&](double dir_deg) {
+    return std::min(server_.max_dash_power * type_.dash_power_rate * effort * dashes.dash_rate(dir_deg),
+                    server_.player_accel_max);
+  };
+  // Our dashes move us at most this far from our drift in k cycles: the
+  // speed is capped, and the drift they may cancel decays.
+  const auto dash_bound = [&](int k) {
+    return k * type_.player_speed_max + state.self_velocity.norm() / (1.0 - type_.player_decay);
+  };
+  const double body = geo::deg_to_rad(state.self_body_deg);
+  Eigen::Vector2d inertia = state.self().position;
+  Eigen::Vector2d drift = state.self_velocity;
+  for (int k = 0; k <= path.horizon(); ++k) {
+    if (k > 0) {
+      inertia += drift;
+      drift *= type_.player_decay;
+    }
+    const Eigen::Vector2d& ball = path.at(k);
+    const Eigen::Vector2d to_ball = ball - inertia;
+    const double facing = geo::angle_of(to_ball);
+    InterceptPlan plan;
+    plan.cycles = k;
+    plan.point = ball;
+    if (to_ball.norm() <= control) {
+      // The ball comes to us: face where it will be.
+      plan.command = rcss::commands::Turn{
+          turn_moment(state, geo::rad_to_deg(geo::normalize_rad(facing - body)))};
+      return plan;
+    }
+    if (k == 0 || to_ball.norm() - control > dash_bound(k)) {
+      continue;
+    }
+    // Forward along the body as it is, an omni-dash straight at the point,
+    // then turns first: the first of these that reaches the ball by k.
+    struct Way {
+      int turns = 0;
+      double dash_dir_deg = 0.0;
+    };
+    std::array<Way, kMaxChaseTurns + 2> ways{};
+    std::size_t count = 1;
+    const double omni = dashes.dash_direction(geo::rad_to_deg(geo::normalize_rad(facing - body)));
+    if (std::fabs(omni) > kForwardDashDeg) {
+      ways[count++] = {0, omni};
+    }
+    const int facing_turns = turns_to_face(server_, type_, geo::normalize_rad(facing - body),
+                                           state.self_velocity.norm(), kMaxChaseTurns);
+    for (int turns = 1; turns <= facing_turns && turns < k; ++turns) {
+      ways[count++] = {turns, 0.0};
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+      const Way& way = ways[i];
+      const double accel = accel_at(way.dash_dir_deg);
+      const Eigen::Vector2d end =
+          run_chase(server_, type_, state, accel, way.dash_dir_deg, way.turns, facing, k);
+      const auto [gap, along] = segment_distance(ball, inertia, end);
+      if (gap > control) {
+        continue;
+      }
+      plan.turns = way.turns;
+      plan.dash_direction = way.dash_dir_deg;
+      if (way.turns > 0) {
+        plan.command = rcss::commands::Turn{
+            turn_moment(state, geo::rad_to_deg(geo::normalize_rad(facing - body)))};
+        return plan;
+      }
+      // Full power, unless the first dash alone (it keeps carrying us,
+      // decaying, until k) would take us past the point: then the power
+      // whose dash carries us just there by k.
+      const double carry = (1.0 - std::pow(type_.player_decay, k)) / (1.0 - type_.player_decay);
+      const double power =
+          accel * carry > along
+              ? along / carry /
+                    (type_.dash_power_rate * effort * dashes.dash_rate(way.dash_dir_deg))
+              : server_.max_dash_power;
+      rcss::commands::Dash dash{std::clamp(power, server_.min_dash_power, server_.max_dash_power),
+                                std::nullopt};
+      if (way.dash_dir_deg != 0.0) {
+        dash.direction = way.dash_dir_deg;
+      }
+      plan.command = dash;
+      return plan;
+    }
   }
-  return InterceptPlan{*cycles, path.at(*cycles)};
+  return std::nullopt;
 }
 
 int BodyModel::opponent_cycles_to_ball(const State& state, const Eigen::Vector2d& from,

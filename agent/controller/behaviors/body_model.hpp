@@ -20,10 +20,23 @@ struct KickPlan {
   bool reaches = false;
 };
 
-// Where and when the robot can first get the ball under control.
+// Where and when the robot can first get the ball under control, and the
+// body command that starts the chase this cycle.
 struct InterceptPlan {
   int cycles = 0;
   Eigen::Vector2d point{0.0, 0.0};
+  // Turns the chase makes before its dashes (0: it dashes at once, or the
+  // ball comes to it).
+  int turns = 0;
+  // The dashes' direction off the body after the turns, degrees: 0 forward,
+  // otherwise a v13+ omni-dash (side or back, at side_dash_rate to
+  // back_dash_rate of the power) that needs no turn.
+  double dash_direction = 0.0;
+  // This cycle's command: the first turn, the first dash (full power, less
+  // when a full one would carry the robot past the meeting point by
+  // `cycles`), or, when the ball comes within reach with no dash at all, a
+  // turn to face where it will be.
+  BodyCommand command = rcss::commands::Turn{0.0};
 };
 
 // The RCSS physics of one robot and the ball, from the parameters the agent
@@ -89,10 +102,21 @@ class BodyModel {
   // player_speed_max, decaying by player_decay). 0 when already there.
   [[nodiscard]] int cycles_to_reach(const State& state, const Eigen::Vector2d& target,
                                     double radius) const;
-  // The first cycle (up to `horizon`) at which we can have the ball within
-  // our kickable area, and where; nothing if not within the horizon or the
-  // ball is unknown.
+  // Our own chase of the ball, simulated cycle by cycle with the server's
+  // model (rcssserver's dash, turn, speed cap and decay, our effort): the
+  // first cycle k (up to `horizon`) at which the ball, rolling untouched,
+  // can be within `control_radius()` of us, trying for each k, in this
+  // order, dashes along the body as it is (the ball within the control
+  // radius of the body line), an omni-dash straight at the ball's point
+  // without turning, and one to three turns to face the point, then
+  // forward dashes. The point is aimed at from our
+  // inertia point (where we drift to by k): every dash adds to that drift.
+  // Nothing if the ball is unknown or out of reach within the horizon.
   [[nodiscard]] std::optional<InterceptPlan> intercept(const State& state, int horizon) const;
+  // The distance from the ball our chase aims for: the kickable area less
+  // a 0.1 m buffer (at least 70% of it), so the ball's and our own noise do
+  // not leave it just out of reach.
+  [[nodiscard]] double control_radius() const;
   // The same for an opponent (by estimate, default-type physics).
   [[nodiscard]] int opponent_cycles_to_ball(const State& state, const Eigen::Vector2d& from,
                                             int horizon) const;

@@ -17,12 +17,7 @@ Vote Intercept::do_gen_action(const State& state) {
   if (!plan) {
     return {};
   }
-  const auto command = model().go_to(state, plan->point, 0.5 * model().kickable_area(),
-                                     model().server().max_dash_power);
-  if (!command) {
-    return {};
-  }
-  return body_vote(*command, 0.9 - 0.5 * ramp(plan->cycles, 0.0, 30.0));
+  return body_vote(plan->command, 0.9 - 0.5 * ramp(plan->cycles, 0.0, 30.0));
 }
 
 }  // namespace hamr::agent::controller::behaviors

@@ -10,12 +10,7 @@ Vote InterceptClose::do_gen_action(const State& state) {
   if (!plan) {
     return {};
   }
-  const auto command = model().go_to(state, plan->point, 0.5 * model().kickable_area(),
-                                     model().server().max_dash_power);
-  if (!command) {
-    return {};
-  }
-  return body_vote(*command, 0.95);
+  return body_vote(plan->command, 0.95);
 }
 
 }  // namespace hamr::agent::controller::behaviors

@@ -4,8 +4,9 @@
 
 namespace hamr::agent::controller::behaviors {
 
-// InterceptClose: the ball can be under control within two cycles: one
-// turn or dash to the reachable ball position, utility 0.95 (above the
+// InterceptClose: the ball can be under control within two cycles: the
+// first command of BodyModel::intercept's chase (a turn or a dash, or a
+// turn to face a ball that comes to us), utility 0.95 (above the
 // positional behaviors, below catching). Declines otherwise, and when the
 // ball is already kickable.
 class InterceptClose : public SoccerBehavior {

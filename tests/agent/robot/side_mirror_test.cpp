@@ -274,7 +274,8 @@ sim::world::World ball_in_our_half() {
 // body with its neck at a whole angle sees exactly that angle, which the
 // mirror's last-bit rounding (angles + 180°) truncates either way; from
 // there the two sides part by a degree (seen in the free kick after 7
-// cycles, in open play after 6, at the kick-off after 14).
+// cycles, in open play after 5 since the chase's omni-dashes, at the
+// kick-off after 14).
 int play_mirrored(const sim::world::World& world, rcss::PlayMode mode, int mode_at, int cycles) {
   MirroredTeams teams(world);
   int body_commands = 0;
@@ -316,7 +317,7 @@ TEST(SideMirrorTest, BothSidesDefendAFreeKickInTheirHalfAlike) {
 }
 
 TEST(SideMirrorTest, BothSidesPlayOnAlike) {
-  EXPECT_GT(play_mirrored(ball_in_our_half(), rcss::PlayMode::PlayOn, 0, 6), 5);
+  EXPECT_GT(play_mirrored(ball_in_our_half(), rcss::PlayMode::PlayOn, 0, 5), 4);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "tests/agent/sequencer/sim_loop.hpp"
 #include "tests/sim/physics/sim_fixture.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -88,6 +89,105 @@ TEST(SkillsSimTest, TheInterceptionCycleIsTheCycleASimulatedChaseGetsTheBall) {
     // The model's cycle, give or take one (the chase's last dashes are cut
     // so as not to overshoot; the model counts full ones).
     EXPECT_NEAR(*actual, predicted, 1) << "ball at " << setup.ball.transpose();
+  }
+}
+
+// The first cycle (at most `limit`) at which the robot, sending
+// `policy(state)`'s body command every cycle, has the ball kickable.
+template <class Policy>
+std::optional<int> first_kickable(const Chase& setup, Policy policy, int limit) {
+  auto world = make_test_world(noiseless_params());
+  RecordingListener listener;
+  sim::physics::Simulator sim(world, listener);
+  auto& me = place(world, rcss::Side::Left, 7, setup.self, geo::deg_to_rad(setup.body_deg));
+  world.play_mode = rcss::PlayMode::PlayOn;
+  world.ball.pos = setup.ball;
+  world.ball.vel = setup.ball_velocity;
+  const auto model = model_for(world);
+  for (int cycle = 0; cycle <= limit; ++cycle) {
+    const auto state = true_state(world, me);
+    if (model.kickable(state)) {
+      return cycle;
+    }
+    controller::Vote vote;
+    vote.action.body = policy(state);
+    execute(sim, me, vote);
+    sim.step();
+  }
+  return std::nullopt;
+}
+
+// The fastest of the simple chases the simulator allows, found by trying
+// them all on it: turning (as many full turns as it takes) to a fixed
+// direction, every 2°, then dashing forward at full power; dashing at full
+// power in a fixed direction off the body, every 5°, without turning; and
+// standing still. The first cycle any of them has the ball kickable.
+std::optional<int> fastest_simple_chase(const Chase& setup, int limit) {
+  const double inertia =
+      rcss::params::PlayerType::from_defaults(noiseless_params()).inertia_moment;
+  std::optional<int> best;
+  const auto keep = [&](std::optional<int> cycle) {
+    if (cycle && (!best || *cycle < *best)) {
+      best = cycle;
+    }
+  };
+  for (int aim = 0; aim < 360; aim += 2) {
+    keep(first_kickable(
+        setup,
+        [aim, inertia](const controller::State& state) -> controller::BodyCommand {
+          const double off = geo::normalize_deg(aim - state.self_body_deg);
+          if (std::fabs(off) > 0.5) {
+            return rcss::commands::Turn{std::clamp(
+                off * (1.0 + inertia * state.self_velocity.norm()), -180.0, 180.0)};
+          }
+          return rcss::commands::Dash{100.0, std::nullopt};
+        },
+        limit));
+  }
+  for (int direction = -180; direction < 180; direction += 5) {
+    keep(first_kickable(
+        setup,
+        [direction](const controller::State&) -> controller::BodyCommand {
+          return rcss::commands::Dash{100.0, static_cast<double>(direction)};
+        },
+        limit));
+  }
+  keep(first_kickable(
+      setup, [](const controller::State&) -> controller::BodyCommand { return rcss::commands::Turn{0.0}; },
+      limit));
+  return best;
+}
+
+TEST(SkillsSimTest, TheChaseIsAsFastAsTheFastestSimpleChaseOnTheSimulator) {
+  // Robots running Intercept get the ball no later than the fastest of the
+  // simple chases tried on the simulator itself (the server's dash, turn,
+  // omni-dash and decay, no noise) — before, Intercept turned whenever the
+  // ball's point was 5° off its body and only ever dashed forward: a ball
+  // 6 m ahead and 0.6 m aside took 7 cycles where dashing on gets it in 6,
+  // a ball 1.6 m behind 3 where a back dash gets it in 2.
+  const std::vector<Chase> setups = {
+      {{0, 0}, 0.0, {6, 0.6}, {0, 0}},
+      {{0, 0}, 0.0, {-1.6, 0}, {0, 0}},
+      {{0, 0}, 0.0, {0, 1.6}, {0, 0}},
+      {{0, 0}, 30.0, {-1.2, -1.0}, {0, 0}},
+      {{0, 0}, 90.0, {10, -10}, {0, 1.5}},
+      {{0, 0}, -90.0, {10, -10}, {0, 1.5}},
+      {{0, 0}, 0.0, {20, 0}, {-2.0, 0}},
+      {{0, 0}, 0.0, {-3, 2}, {2.2, 0}},
+      {{0, 0}, 0.0, {8, -3}, {0, 0.6}},
+      {{0, 0}, 0.0, {3, 0}, {-1.2, 0}},
+  };
+  for (const auto& setup : setups) {
+    const auto fastest = fastest_simple_chase(setup, 40);
+    ASSERT_TRUE(fastest) << "ball at " << setup.ball.transpose();
+    int predicted = -1;
+    const auto actual = chase(setup, &predicted);
+    ASSERT_TRUE(actual) << "ball at " << setup.ball.transpose();
+    EXPECT_LE(*actual, *fastest) << "ball at " << setup.ball.transpose();
+    // The plan aims 0.1 m inside the kickable area, so it may promise a
+    // cycle more than the chase takes, never one less.
+    EXPECT_GE(predicted, *actual) << "ball at " << setup.ball.transpose();
+    EXPECT_LE(predicted, *actual + 1) << "ball at " << setup.ball.transpose();
   }
 }
 

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <variant>
+
 #include "tests/agent/controller/behaviors/crafted_state.hpp"
 
 namespace hamr::agent::controller::behaviors {
@@ -94,6 +97,64 @@ TEST(BodyModelTest, InterceptOfAStillBallFiveMetresAhead) {
   EXPECT_NEAR(plan->point.x(), 5.0, 1e-12);
   // Facing away costs the turns first: 180° at rest is one turn.
   EXPECT_EQ(model.cycles_to_reach(crafted_state({0, 0}, 180.0, {5, 0}), {5, 0}, 1.085), 6);
+}
+
+TEST(BodyModelTest, TheChaseDashesOnWhenTheBallIsWithinReachOfTheBodyLine) {
+  const BodyModel model = default_model();
+  // Ball at rest 6 m ahead, 0.6 m aside (5.7° off the body): within the
+  // control radius (1.085 − 0.1) of the body line, so no turn: six full
+  // dashes cover 5.336 m, and the ball is then √(0.664² + 0.6²) = 0.895 m
+  // away. Turning first would take 7 (5 dashes cover 4.34 of the 5.045).
+  EXPECT_DOUBLE_EQ(model.control_radius(), 1.085 - 0.1);
+  const auto plan = model.intercept(crafted_state({0, 0}, 0.0, {6, 0.6}), 50);
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(plan->cycles, 6);
+  EXPECT_EQ(plan->turns, 0);
+  ASSERT_TRUE(std::holds_alternative<rcss::commands::Dash>(plan->command));
+  EXPECT_EQ(std::get<rcss::commands::Dash>(plan->command).power, 100.0);
+  EXPECT_FALSE(std::get<rcss::commands::Dash>(plan->command).direction);
+}
+
+TEST(BodyModelTest, TheChaseDashesBackForABallJustBehind) {
+  const BodyModel model = default_model();
+  // Ball at rest 1.6 m behind: two back dashes (back_dash_rate 0.7:
+  // 0.42, then 0.588) carry us 1.008 m, within 0.985 of it; turning (one
+  // turn at rest) and dashing once covers 0.6 m: not enough, 3 cycles.
+  const auto plan = model.intercept(crafted_state({0, 0}, 0.0, {-1.6, 0}), 50);
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(plan->cycles, 2);
+  EXPECT_EQ(plan->turns, 0);
+  EXPECT_DOUBLE_EQ(std::fabs(plan->dash_direction), 180.0);
+  ASSERT_TRUE(std::holds_alternative<rcss::commands::Dash>(plan->command));
+  const auto dash = std::get<rcss::commands::Dash>(plan->command);
+  EXPECT_EQ(dash.power, 100.0);
+  ASSERT_TRUE(dash.direction);
+  EXPECT_DOUBLE_EQ(std::fabs(*dash.direction), 180.0);
+}
+
+TEST(BodyModelTest, TheChaseTurnsWhenThatIsFaster) {
+  const BodyModel model = default_model();
+  // Ball at rest 6 m to the left: one turn, then six dashes (5.336 m of
+  // the 5.015): 7 cycles; the turn is this cycle's command.
+  const auto plan = model.intercept(crafted_state({0, 0}, 0.0, {0, 6}), 50);
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(plan->cycles, 7);
+  EXPECT_EQ(plan->turns, 1);
+  ASSERT_TRUE(std::holds_alternative<rcss::commands::Turn>(plan->command));
+  EXPECT_DOUBLE_EQ(std::get<rcss::commands::Turn>(plan->command).moment, 90.0);
+}
+
+TEST(BodyModelTest, TheChaseWaitsForABallThatComesToUs) {
+  const BodyModel model = default_model();
+  // Ball 3 m ahead rolling at us at 1.2: one dash cannot meet it (1.8 m
+  // away then), after two cycles it is 0.672 m away with no dash at all:
+  // the plan faces it.
+  const auto plan = model.intercept(crafted_state({0, 0}, 10.0, {3, 0}, {-1.2, 0}), 50);
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(plan->cycles, 2);
+  EXPECT_NEAR(plan->point.x(), 3.0 - 1.2 - 1.2 * 0.94, 1e-12);
+  ASSERT_TRUE(std::holds_alternative<rcss::commands::Turn>(plan->command));
+  EXPECT_NEAR(std::get<rcss::commands::Turn>(plan->command).moment, -10.0, 1e-9);
 }
 
 TEST(BodyModelTest, GoToTurnsThenDashes) {
