@@ -74,8 +74,10 @@ std::optional<PassChoice> Pass::choose(const State& state) const {
       if (length > kMaxPass || length < kMinPass) {
         continue;
       }
-      // Of this point's speeds, the slowest at which the receiver is first
-      // (a faster try costs decision time), else the best margin.
+      // Of this point's speeds, the slowest at which the receiver is safely
+      // first (kSafeCycles ahead: a faster try costs decision time), else
+      // the slowest with the best margin: a pass won by a cycle on our
+      // estimates is lost to a real opponent as often as not.
       std::optional<Race> point_race;
       double point_end_speed = end_speed_;
       for (const double extra : kFasterBy) {
@@ -90,8 +92,8 @@ std::optional<PassChoice> Pass::choose(const State& state) const {
           point_race = raced;
           point_end_speed = end_speed;
         }
-        // The receiver is first already, or the kick cannot go faster.
-        if ((point_race && point_race->margin > 0) || (raced && !raced->full_speed)) {
+        // The receiver is safely first already, or the kick cannot go faster.
+        if ((point_race && point_race->margin >= kSafeCycles) || (raced && !raced->full_speed)) {
           break;
         }
       }

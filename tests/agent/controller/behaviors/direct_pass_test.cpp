@@ -93,5 +93,26 @@ TEST(DirectPassTest, PlaysFasterWhenTheSlowBallWouldBeIntercepted) {
   EXPECT_NEAR(cut->utility, 0.3 * (0.3 + 0.25 * 25.0 / 30.0), 1e-12);
 }
 
+
+TEST(DirectPassTest, PlaysFasterWhenTheSlowBallWinsByTooLittle) {
+  const BodyModel model = default_model();
+  DirectPass pass("direct_pass", model);
+  State state = pass_state();
+  put_teammate(state, 9, {15.5, 0});
+  // 6.5 m off the middle of the lane: the slow ball (arriving at 1.0) is
+  // the receiver's by a single cycle on our estimates, which a real
+  // opponent turns into a loss; arriving at 1.6 it is his 4 or more
+  // cycles ahead: the whole safety bonus.
+  put_opponent(state, 5, {9, 6.5});
+  const auto choice = pass.choose(state);
+  ASSERT_TRUE(choice);
+  EXPECT_EQ(choice->receiver, 9);
+  EXPECT_NEAR(choice->end_speed, 1.6, 1e-12);
+  EXPECT_NEAR(choice->utility, 0.3 + 0.25 + 0.25 * 25.0 / 30.0, 1e-12);
+  // Far enough off, the slow ball is safe already and stays the choice.
+  put_opponent(state, 5, {9, 8});
+  EXPECT_NEAR(pass.choose(state)->end_speed, 1.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace hamr::agent::controller::behaviors
