@@ -44,9 +44,10 @@ struct Chase {
   Eigen::Vector2d ball_velocity;
 };
 
-// The first cycle at which the robot, running the Intercept behavior every
-// cycle, has the ball kickable; nothing within 60 cycles.
-std::optional<int> chase(const Chase& setup, int* predicted) {
+// The first cycle (at most `limit`) at which the robot, executing
+// `policy(model, state)`'s vote every cycle, has the ball kickable.
+template <class Policy>
+std::optional<int> first_kickable(const Chase& setup, Policy policy, int limit) {
   auto world = make_test_world(noiseless_params());
   RecordingListener listener;
   sim::physics::Simulator sim(world, listener);
@@ -55,18 +56,44 @@ std::optional<int> chase(const Chase& setup, int* predicted) {
   world.ball.pos = setup.ball;
   world.ball.vel = setup.ball_velocity;
   const auto model = model_for(world);
-  beh::Intercept intercept("intercept", model);
-  const auto plan = model.intercept(true_state(world, me), 60);
-  *predicted = plan ? plan->cycles : -1;
-  for (int cycle = 0; cycle <= 60; ++cycle) {
+  for (int cycle = 0; cycle <= limit; ++cycle) {
     const auto state = true_state(world, me);
     if (model.kickable(state)) {
       return cycle;
     }
-    execute(sim, me, intercept.gen_action(state));
+    execute(sim, me, policy(model, state));
     sim.step();
   }
   return std::nullopt;
+}
+
+// A policy that sends `command(state)` as its body command.
+template <class Command>
+auto sending(Command command) {
+  return [command](const beh::BodyModel&, const controller::State& state) {
+    controller::Vote vote;
+    vote.action.body = command(state);
+    return vote;
+  };
+}
+
+// The first cycle at which the robot, running the Intercept behavior every
+// cycle, has the ball kickable; nothing within 60 cycles. `predicted` gets
+// the cycle BodyModel::intercept promised at the start.
+std::optional<int> chase(const Chase& setup, int* predicted) {
+  *predicted = 0;
+  std::optional<beh::Intercept> intercept;
+  return first_kickable(
+      setup,
+      [&](const beh::BodyModel& model, const controller::State& state) {
+        if (!intercept) {
+          intercept.emplace("intercept", model);
+          const auto plan = model.intercept(state, 60);
+          *predicted = plan ? plan->cycles : -1;
+        }
+        return intercept->gen_action(state);
+      },
+      60);
 }
 
 TEST(SkillsSimTest, TheInterceptionCycleIsTheCycleASimulatedChaseGetsTheBall) {
@@ -92,31 +119,6 @@ TEST(SkillsSimTest, TheInterceptionCycleIsTheCycleASimulatedChaseGetsTheBall) {
   }
 }
 
-// The first cycle (at most `limit`) at which the robot, sending
-// `policy(state)`'s body command every cycle, has the ball kickable.
-template <class Policy>
-std::optional<int> first_kickable(const Chase& setup, Policy policy, int limit) {
-  auto world = make_test_world(noiseless_params());
-  RecordingListener listener;
-  sim::physics::Simulator sim(world, listener);
-  auto& me = place(world, rcss::Side::Left, 7, setup.self, geo::deg_to_rad(setup.body_deg));
-  world.play_mode = rcss::PlayMode::PlayOn;
-  world.ball.pos = setup.ball;
-  world.ball.vel = setup.ball_velocity;
-  const auto model = model_for(world);
-  for (int cycle = 0; cycle <= limit; ++cycle) {
-    const auto state = true_state(world, me);
-    if (model.kickable(state)) {
-      return cycle;
-    }
-    controller::Vote vote;
-    vote.action.body = policy(state);
-    execute(sim, me, vote);
-    sim.step();
-  }
-  return std::nullopt;
-}
-
 // The fastest of the simple chases the simulator allows, found by trying
 // them all on it: turning (as many full turns as it takes) to a fixed
 // direction, every 2°, then dashing forward at full power; dashing at full
@@ -134,26 +136,29 @@ std::optional<int> fastest_simple_chase(const Chase& setup, int limit) {
   for (int aim = 0; aim < 360; aim += 2) {
     keep(first_kickable(
         setup,
-        [aim, inertia](const controller::State& state) -> controller::BodyCommand {
+        sending([aim, inertia](const controller::State& state) -> controller::BodyCommand {
           const double off = geo::normalize_deg(aim - state.self_body_deg);
           if (std::fabs(off) > 0.5) {
             return rcss::commands::Turn{std::clamp(
                 off * (1.0 + inertia * state.self_velocity.norm()), -180.0, 180.0)};
           }
           return rcss::commands::Dash{100.0, std::nullopt};
-        },
+        }),
         limit));
   }
   for (int direction = -180; direction < 180; direction += 5) {
     keep(first_kickable(
         setup,
-        [direction](const controller::State&) -> controller::BodyCommand {
+        sending([direction](const controller::State&) -> controller::BodyCommand {
           return rcss::commands::Dash{100.0, static_cast<double>(direction)};
-        },
+        }),
         limit));
   }
   keep(first_kickable(
-      setup, [](const controller::State&) -> controller::BodyCommand { return rcss::commands::Turn{0.0}; },
+      setup,
+      sending([](const controller::State&) -> controller::BodyCommand {
+        return rcss::commands::Turn{0.0};
+      }),
       limit));
   return best;
 }
