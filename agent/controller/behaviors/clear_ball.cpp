@@ -1,10 +1,12 @@
 #include "agent/controller/behaviors/clear_ball.hpp"
 
-#include "agent/controller/behaviors/kick_to.hpp"
+#include "agent/controller/behaviors/interception.hpp"
 #include "agent/controller/behaviors/situation.hpp"
+#include "rcss/geometry/angles.hpp"
 #include "rcss/geometry/field.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hamr::agent::controller::behaviors {
 
@@ -14,6 +16,15 @@ namespace {
 
 constexpr double kOurThird = -geo::kPitchLength / 6.0;
 constexpr double kPressure = 4.0;
+// The aim is turned by up to this much, in these steps, degrees.
+constexpr int kMaxTurnDeg = 60;
+constexpr int kTurnStepDeg = 10;
+// A clearance never goes further than this off straight upfield, degrees.
+constexpr double kMaxOffUpfieldDeg = 85.0;
+// Cycles of the ball's path raced; an opponent who needs more than
+// kSafeCycles is as good as none.
+constexpr int kHorizon = 30;
+constexpr int kSafeCycles = 12;
 
 }  // namespace
 
@@ -23,8 +34,46 @@ Eigen::Vector2d ClearBall::target(const Eigen::Vector2d& from) {
   return {x, y};
 }
 
-Vote ClearBall::do_gen_action(const State& state) {
+std::optional<ClearBall::Choice> ClearBall::choose(const State& state) const {
   if (!model().kickable(state)) {
+    return std::nullopt;
+  }
+  const auto& server = model().server();
+  const KickPlanner planner(model());
+  const Eigen::Vector2d from = state.ball.position;
+  const double aim = geo::angle_of(target(from) - from);
+  std::optional<Choice> best;
+  int best_score = -1;
+  // From the aim outwards (0, −10, +10, −20, …): equal races keep the
+  // direction nearest it.
+  for (int step = 0; step <= 2 * (kMaxTurnDeg / kTurnStepDeg); ++step) {
+    const int turn = (step % 2 == 1 ? -1 : 1) * ((step + 1) / 2) * kTurnStepDeg;
+    const double direction = geo::normalize_rad(aim + geo::deg_to_rad(turn));
+    if (std::fabs(geo::rad_to_deg(direction)) > kMaxOffUpfieldDeg) {
+      continue;
+    }
+    const auto sequence = planner.plan(state, geo::polar(server.ball_speed_max, direction));
+    if (!sequence) {
+      continue;
+    }
+    const BallPath path(server, from, sequence->final_velocity, kHorizon);
+    if (rolls_into_our_goal_area(path)) {
+      continue;
+    }
+    const auto opponent = first_opponent_cycle(server, state, path, kHorizon, false,
+                                               sequence->steps - 1);
+    const int score = std::min(opponent.value_or(kSafeCycles), kSafeCycles);
+    if (score > best_score) {
+      best_score = score;
+      best = Choice{*sequence, opponent};
+    }
+  }
+  return best;
+}
+
+Vote ClearBall::do_gen_action(const State& state) {
+  const auto choice = choose(state);
+  if (!choice) {
     return {};
   }
   const Eigen::Vector2d from = state.ball.position;
@@ -35,7 +84,7 @@ Vote ClearBall::do_gen_action(const State& state) {
   } else if (from.x() < 0.0) {
     utility = 0.15 + 0.4 * ramp(kPressure - pressure, 0.0, 3.0);
   }
-  return kick_vote(model(), state, target(from), model().server().ball_speed_max, utility);
+  return body_vote(choice->sequence.kick, utility);
 }
 
 }  // namespace hamr::agent::controller::behaviors

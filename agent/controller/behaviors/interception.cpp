@@ -171,6 +171,17 @@ std::optional<int> first_opponent_cycle(const rcss::params::ServerParams& server
   return first;
 }
 
+bool rolls_into_our_goal_area(const BallPath& path) {
+  for (int k = 0; k <= path.horizon(); ++k) {
+    const Eigen::Vector2d& at = path.at(k);
+    if (at.x() < -geo::kPitchHalfLength + geo::kGoalAreaLength &&
+        std::fabs(at.y()) < geo::kGoalAreaWidth / 2.0) {
+      return true;
+    }
+  }
+  return false;
+}
+
 int their_goalie(const State& state) {
   int nearest = 0;
   double best = kGoalieArea;

@@ -82,6 +82,10 @@ struct Chaser {
                                    const rcss::params::PlayerType& type, int dashes,
                                    double rate = 1.0);
 
+// True when the ball on `path` rolls into our goal area: a miss there is
+// a goal or a corner.
+[[nodiscard]] bool rolls_into_our_goal_area(const BallPath& path);
+
 // Their goalie's unum: the estimate marked goalie, else the opponent
 // nearest their goal within 16 m; 0 when none.
 [[nodiscard]] int their_goalie(const State& state);

@@ -32,20 +32,6 @@ constexpr std::array<double, 3> kFasterBy = {0.0, 0.6, 1.2};
 // (3.0 after three cycles' decay, as HELIOS base's direct passes).
 constexpr double kMaxReceiveSpeed = 2.5;
 
-// True when the ball on `path` rolls into our goal area: a miss there is
-// a goal or a corner.
-bool rolls_into_our_goal_area(const BallPath& path) {
-  namespace geo = rcss::geometry;
-  for (int k = 0; k <= path.horizon(); ++k) {
-    const Eigen::Vector2d& at = path.at(k);
-    if (at.x() < -geo::kPitchHalfLength + geo::kGoalAreaLength &&
-        std::fabs(at.y()) < geo::kGoalAreaWidth / 2.0) {
-      return true;
-    }
-  }
-  return false;
-}
-
 }  // namespace
 
 Pass::Pass(std::string name, const BodyModel& model, double base_utility, double end_speed)

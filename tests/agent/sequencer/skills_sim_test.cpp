@@ -1,4 +1,5 @@
 #include "agent/controller/behaviors/block_ball_holder.hpp"
+#include "agent/controller/behaviors/clear_ball.hpp"
 #include "agent/controller/behaviors/direct_pass.hpp"
 #include "agent/controller/behaviors/dribble.hpp"
 #include "agent/controller/behaviors/hold_ball.hpp"
@@ -402,6 +403,48 @@ TEST(SkillsSimTest, AFasterPassBeatsTheOpponentASlowOneLosesTo) {
     if (chosen) {
       EXPECT_NEAR(winner->second, choice->received, 1);
     }
+  }
+}
+
+TEST(SkillsSimTest, AClearanceGoesBesideTheOpponentOnItsLine) {
+  // We (7) clear from our third; an opponent 5 m out on the clearance's
+  // usual line (30 m upfield towards the near touch line) runs Intercept
+  // from the kick on. Kicked along that line the ball is his within 12
+  // cycles; ClearBall's raced direction keeps it from him that long.
+  for (const bool raced : {true, false}) {
+    auto world = make_test_world(noiseless_params());
+    RecordingListener listener;
+    sim::physics::Simulator sim(world, listener);
+    auto& me = place(world, rcss::Side::Left, 7, {-40.5, 5.0}, geo::deg_to_rad(35.0));
+    const Eigen::Vector2d from{-40.0, 5.0};
+    const double aim = geo::angle_of(beh::ClearBall::target(from) - from);
+    auto& them = place(world, rcss::Side::Right, 9, from + geo::polar(5.0, aim), aim + geo::kPi);
+    world.play_mode = rcss::PlayMode::PlayOn;
+    world.ball.pos = from;
+    const auto model = model_for(world);
+    beh::ClearBall clear("clear", model);
+    int kicks = 0;
+    while (model.kickable(true_state(world, me)) && kicks < 3) {
+      const auto state = true_state(world, me);
+      execute(sim, me,
+              raced ? clear.gen_action(state)
+                    : beh::kick_vote(model, state, beh::ClearBall::target(from),
+                                     model.server().ball_speed_max, 0.8));
+      sim.step();
+      ++kicks;
+    }
+    ASSERT_FALSE(model.kickable(true_state(world, me))) << raced;
+    beh::Intercept intercept("intercept", model);
+    std::optional<int> his;
+    for (int cycle = 1; cycle <= 12 && !his; ++cycle) {
+      const auto state = true_state(world, them);
+      if (model.kickable(state)) {
+        his = cycle;
+      }
+      execute(sim, them, intercept.gen_action(state));
+      sim.step();
+    }
+    EXPECT_EQ(his.has_value(), !raced) << (raced ? "raced" : "along the line");
   }
 }
 
