@@ -4,6 +4,7 @@
 hamr_add_library(rcss_core
   SOURCES
     format/number.cpp
+    local_address.cpp
     play_mode.cpp
     sexpr/document.cpp
     sexpr/reader.cpp

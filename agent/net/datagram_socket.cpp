@@ -16,6 +16,8 @@
 
 #include <fmt/format.h>
 
+#include "rcss/local_address.hpp"
+
 namespace hamr::agent::net {
 namespace {
 
@@ -71,11 +73,9 @@ tl::expected<Transport, std::string> parse_transport(std::string_view name) {
   return tl::make_unexpected(fmt::format("unknown transport '{}' (udp or local)", name));
 }
 
-std::string local_welcome_name(std::uint16_t port) { return fmt::format("hamr-rcss:{}", port); }
-
 std::string welcome_address(Transport transport, const std::string& host, std::uint16_t port) {
   if (transport == Transport::Local) {
-    return fmt::format("@{}", local_welcome_name(port));
+    return fmt::format("@{}", rcss::local_welcome_name(port));
   }
   return fmt::format("{}:{}", host, port);
 }
@@ -99,13 +99,9 @@ tl::expected<DatagramSocket, SocketError> DatagramSocket::open(Transport transpo
     std::memcpy(&init.storage, &address, sizeof(address));
     init.length = sizeof(address);
   } else {
-    // "\0hamr-rcss:P": the abstract namespace, no trailing NUL counted.
-    const std::string name = local_welcome_name(port);
-    sockaddr_un address{};
-    address.sun_family = AF_UNIX;
-    std::memcpy(address.sun_path + 1, name.data(), name.size());
-    std::memcpy(&init.storage, &address, sizeof(address));
-    init.length = static_cast<socklen_t>(kUnnamedLength + 1 + name.size());
+    const auto welcome = rcss::local_welcome_address(port);
+    std::memcpy(&init.storage, &welcome.address, sizeof(welcome.address));
+    init.length = welcome.length;
   }
 
   const int family = transport == Transport::Udp ? AF_INET : AF_UNIX;
@@ -123,9 +119,8 @@ tl::expected<DatagramSocket, SocketError> DatagramSocket::open(Transport transpo
   } else {
     // Autobind: the kernel names the socket (five hex digits in the
     // abstract namespace), so the server can answer us.
-    sockaddr_un local{};
-    local.sun_family = AF_UNIX;
-    bound = ::bind(fd, reinterpret_cast<const sockaddr*>(&local), kUnnamedLength);
+    const auto autobind = rcss::local_autobind_address();
+    bound = ::bind(fd, autobind.data(), autobind.length);
   }
   if (bound != 0) {
     ::close(fd);

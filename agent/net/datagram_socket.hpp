@@ -45,9 +45,6 @@ std::string_view to_string(Transport transport);
 // with a sentence naming the choices.
 [[nodiscard]] tl::expected<Transport, std::string> parse_transport(std::string_view name);
 
-// The abstract name a local server's welcome socket beside UDP port `port`
-// binds, without the leading NUL: "hamr-rcss:6000" (decimal, no padding).
-[[nodiscard]] std::string local_welcome_name(std::uint16_t port);
 // The welcome address as a log shows it: "HOST:PORT" over UDP,
 // "@hamr-rcss:PORT" locally.
 [[nodiscard]] std::string welcome_address(Transport transport, const std::string& host,

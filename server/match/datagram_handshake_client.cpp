@@ -1,15 +1,12 @@
 #include "server/match/datagram_handshake_client.hpp"
 
-#include <sys/socket.h>
-#include <sys/un.h>
-
-#include <cstddef>
-#include <cstring>
 #include <string>
 #include <utility>
 
 #include <boost/asio/ip/address.hpp>
 #include <boost/asio/ip/udp.hpp>
+
+#include "rcss/local_address.hpp"
 
 namespace hamr::server::match {
 
@@ -53,18 +50,12 @@ boost::system::error_code DatagramHandshakeClient::open() {
     }
     return error;
   }
-  sockaddr_un name{};
-  name.sun_family = AF_UNIX;
-  // "\0hamr-rcss:PORT": the abstract namespace, no trailing NUL counted.
-  const std::string text = "hamr-rcss:" + std::to_string(target_.port);
-  std::memcpy(name.sun_path + 1, text.data(), text.size());
-  server_ = Endpoint(&name, offsetof(sockaddr_un, sun_path) + 1 + text.size());
+  const auto welcome = rcss::local_welcome_address(target_.port);
+  server_ = Endpoint(welcome.data(), welcome.length);
   socket_.open(server_.protocol(), error);
   if (!error) {
-    // Autobind: the kernel names the socket, so the server can answer it.
-    sockaddr_un unnamed{};
-    unnamed.sun_family = AF_UNIX;
-    socket_.bind(Endpoint(&unnamed, sizeof(sa_family_t)), error);
+    const auto autobind = rcss::local_autobind_address();
+    socket_.bind(Endpoint(autobind.data(), autobind.length), error);
   }
   return error;
 }

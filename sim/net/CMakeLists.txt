@@ -7,4 +7,4 @@ hamr_add_library(sim_net
     datagram_io.cpp
     datagram_socket.cpp
     network.cpp
-  DEPS hamr::sim_clock Boost::boost Threads::Threads ZLIB::ZLIB fmt::fmt)
+  DEPS hamr::sim_clock hamr::rcss_core Boost::boost Threads::Threads ZLIB::ZLIB fmt::fmt)

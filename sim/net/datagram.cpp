@@ -7,23 +7,18 @@
 #include <cstddef>
 #include <cstring>
 
-#include <fmt/format.h>
+#include "rcss/local_address.hpp"
 
 namespace hamr::sim::net {
 
 Endpoint local_welcome_name(std::uint16_t port) {
-  sockaddr_un address{};
-  address.sun_family = AF_UNIX;
-  // sun_path[0] stays NUL: an abstract name, gone with its socket.
-  const auto name = fmt::format("hamr-rcss:{}", port);
-  std::memcpy(address.sun_path + 1, name.data(), name.size());
-  return Endpoint(&address, offsetof(sockaddr_un, sun_path) + 1 + name.size());
+  const auto local = rcss::local_welcome_address(port);
+  return Endpoint(local.data(), local.length);
 }
 
 Endpoint local_autobind_address() {
-  sockaddr_un address{};
-  address.sun_family = AF_UNIX;
-  return Endpoint(&address, sizeof(sa_family_t));
+  const auto local = rcss::local_autobind_address();
+  return Endpoint(local.data(), local.length);
 }
 
 bool is_local(const Endpoint& endpoint) { return endpoint.data()->sa_family == AF_UNIX; }

@@ -1,4 +1,5 @@
 #include "tests/support/local_client.hpp"
+#include "rcss/local_address.hpp"
 
 #include <poll.h>
 #include <sys/un.h>
@@ -13,18 +14,13 @@ namespace hamr::test_support {
 
 LocalClient::LocalClient(std::uint16_t server_port)
     : fd_(::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0)) {
-  sockaddr_un autobind{};
-  autobind.sun_family = AF_UNIX;
-  if (fd_ < 0 ||
-      ::bind(fd_, reinterpret_cast<const sockaddr*>(&autobind), sizeof(sa_family_t)) != 0) {
+  const auto autobind = rcss::local_autobind_address();
+  if (fd_ < 0 || ::bind(fd_, autobind.data(), autobind.length) != 0) {
     throw std::runtime_error("cannot open a local datagram socket");
   }
-  sockaddr_un name{};
-  name.sun_family = AF_UNIX;
-  const std::string text = "hamr-rcss:" + std::to_string(server_port);
-  std::memcpy(name.sun_path + 1, text.data(), text.size());
-  std::memcpy(&init_.bytes, &name, sizeof(name));
-  init_.length = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + text.size());
+  const auto welcome = rcss::local_welcome_address(server_port);
+  std::memcpy(&init_.bytes, &welcome.address, sizeof(welcome.address));
+  init_.length = welcome.length;
   server_ = init_;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tests/agent/net/fake_server.hpp"
+#include "rcss/local_address.hpp"
 
 namespace hamr::agent::net {
 namespace {
@@ -30,8 +31,8 @@ TEST(DatagramSocketTest, NamesTheTransportsAndRefusesOthers) {
 }
 
 TEST(DatagramSocketTest, LocalWelcomeNameIsThePortInDecimal) {
-  EXPECT_EQ(local_welcome_name(6000), "hamr-rcss:6000");
-  EXPECT_EQ(local_welcome_name(7), "hamr-rcss:7");
+  EXPECT_EQ(rcss::local_welcome_name(6000), "hamr-rcss:6000");
+  EXPECT_EQ(rcss::local_welcome_name(7), "hamr-rcss:7");
   EXPECT_EQ(welcome_address(Transport::Local, "ignored", 6002), "@hamr-rcss:6002");
   EXPECT_EQ(welcome_address(Transport::Udp, "127.0.0.1", 6002), "127.0.0.1:6002");
 }

@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 
+#include "rcss/local_address.hpp"
 #include "agent/net/datagram_socket.hpp"
 
 namespace hamr::agent::net::testing {
@@ -122,12 +123,8 @@ class FakeServer {
     const auto first = static_cast<unsigned>(::getpid()) % 40000U;
     for (unsigned tried = 0; tried < 40000U; ++tried) {
       port_ = static_cast<std::uint16_t>(20000U + (first + tried) % 40000U);
-      const std::string name = local_welcome_name(port_);
-      sockaddr_un address{};
-      address.sun_family = AF_UNIX;
-      std::memcpy(address.sun_path + 1, name.data(), name.size());
-      const auto size = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + name.size());
-      if (::bind(init_, reinterpret_cast<const sockaddr*>(&address), size) == 0) {
+      const auto welcome = rcss::local_welcome_address(port_);
+      if (::bind(init_, welcome.data(), welcome.length) == 0) {
         return;
       }
       if (errno != EADDRINUSE) {

@@ -18,6 +18,7 @@
 
 #include "tests/server/match/fake_rcss_port.hpp"
 #include "tests/support/wait.hpp"
+#include "rcss/local_address.hpp"
 
 namespace hamr::server::match {
 namespace {
@@ -190,18 +191,10 @@ TEST_F(DatagramHandshakeClientTest, DrainHandsOverWhatIsQueued) {
 class FakeLocalPort {
  public:
   FakeLocalPort() : port_(static_cast<std::uint16_t>(30000 + ::getpid() % 20000)) {
-    sockaddr_un name{};
-    name.sun_family = AF_UNIX;
-    const std::string text = "hamr-rcss:" + std::to_string(port_);
-    std::memcpy(name.sun_path + 1, text.data(), text.size());
-    EXPECT_EQ(::bind(welcome_, reinterpret_cast<const sockaddr*>(&name),
-                     static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + text.size())),
-              0);
-    sockaddr_un unnamed{};
-    unnamed.sun_family = AF_UNIX;
-    EXPECT_EQ(::bind(answering_, reinterpret_cast<const sockaddr*>(&unnamed),
-                     sizeof(sa_family_t)),
-              0);
+    const auto welcome = rcss::local_welcome_address(port_);
+    EXPECT_EQ(::bind(welcome_, welcome.data(), welcome.length), 0);
+    const auto autobind = rcss::local_autobind_address();
+    EXPECT_EQ(::bind(answering_, autobind.data(), autobind.length), 0);
   }
   ~FakeLocalPort() {
     ::close(welcome_);
