@@ -144,7 +144,8 @@ ExitCode App::wait_for_end(const Invocation& invocation, net::Transport& transpo
                                                 : json::object();
   // Two halves of half_time seconds at 10 cycles a second.
   const int total = 2 * 10 * server.value("half_time", 300);
-  auto stream = transport.open_stream(fmt::format("/api/v1/stream?match={}", id));
+  // Only frames and status messages are read: no telemetry asked for.
+  auto stream = transport.open_stream(fmt::format("/api/v1/stream?match={}&telemetry=", id));
   if (!stream) {
     err_ << format_transport_error(stream.error());
     return exit_code_for(stream.error());

@@ -315,8 +315,12 @@ void MatchRecorder::on_telemetry(long long, const std::string& robot_id, std::st
   }
   const json event = json::parse(line, nullptr, false);
   if (watching) {
-    publish({{"type", "telemetry"}, {"match", match_}, {"robot", robot_id}, {"event", event}},
-            false);
+    hub_.publish(topic_, net::HubMessage::make(json{{"type", "telemetry"},
+                                                    {"match", match_},
+                                                    {"robot", robot_id},
+                                                    {"event", event}}
+                                                   .dump(),
+                                               false, std::string(kind)));
   }
   if (!is_task_state) {
     return;

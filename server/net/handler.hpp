@@ -1,6 +1,8 @@
 #pragma once
 
 #include <functional>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -36,9 +38,12 @@ using HttpHandler = std::function<Response(const Request&)>;
 
 // What an accepted WebSocket upgrade subscribes to: the EventHub topics and
 // the messages sent first (e.g. a snapshot), before any published message.
+// `telemetry_kinds`, when set, are the only telemetry event kinds the
+// client takes: the session never queues the others (they are not drops).
 struct Subscription {
   std::vector<std::string> topics;
   std::vector<HubMessage> initial;
+  std::optional<std::set<std::string, std::less<>>> telemetry_kinds;
 };
 
 // Decides a WebSocket upgrade request (`websocket::is_upgrade` was true):

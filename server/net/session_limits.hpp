@@ -23,7 +23,8 @@ struct SessionLimits {
   std::size_t websocket_read_limit = 64 * 1024;
   // WebSocket queue: at most one droppable message (a frame) waits, a newer
   // one replaces it; beyond `websocket_queue_limit` waiting messages the
-  // oldest goes. Both drops are counted.
+  // oldest goes, and a gap notice (one more message) tells the client how
+  // many. Both drops are counted.
   std::size_t websocket_queue_limit = 1024;
 };
 

@@ -5,6 +5,7 @@
 #include <boost/beast/core/buffers_to_string.hpp>
 #include <boost/beast/version.hpp>
 #include <boost/beast/websocket/error.hpp>
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 namespace hamr::server::net {
@@ -28,6 +29,7 @@ WebSocketSession::~WebSocketSession() {
 void WebSocketSession::run(beast::http::request<beast::http::string_body> request,
                            Subscription subscription) {
   topics_ = std::move(subscription.topics);
+  telemetry_kinds_ = std::move(subscription.telemetry_kinds);
   {
     const std::lock_guard lock(mutex_);
     for (const auto& message : subscription.initial) {
@@ -52,8 +54,7 @@ void WebSocketSession::on_accept(beast::error_code ec) {
     spdlog::debug("WebSocket accept: {}", ec.message());
     const std::lock_guard lock(mutex_);
     closing_ = true;
-    queue_.clear();
-    waiting_droppable_.reset();
+    clear_queue_locked();
     return;
   }
   // Subscribing after the initial messages were queued keeps them first.
@@ -93,30 +94,67 @@ void WebSocketSession::enqueue_locked(const HubMessage& message) {
   if (message.droppable) {
     waiting_droppable_ = queue_.size() - 1;
   }
-  while (queue_.size() > limits_.websocket_queue_limit) {
-    // The oldest waiting event goes; the snapshot stays.
-    std::size_t victim = first_free;
-    if (waiting_droppable_ && *waiting_droppable_ == victim) {
-      ++victim;
-    }
-    if (victim >= queue_.size()) {
+  // Dropping events queues a gap notice unless one waits already: room is
+  // made for it too, so the queue never exceeds the limit.
+  const bool notice_waiting = waiting_gap_ && *waiting_gap_ >= first_free;
+  std::uint64_t lost = 0;
+  const auto over_limit = [&] {
+    const std::size_t notice = lost > 0 && !notice_waiting ? 1 : 0;
+    return queue_.size() + notice > limits_.websocket_queue_limit;
+  };
+  while (over_limit()) {
+    const auto victim = oldest_event_locked(first_free);
+    if (!victim) {
       break;
     }
-    queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(victim));
+    queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(*victim));
     ++dropped_;
-    on_erased_locked(victim);
+    ++lost;
+    on_erased_locked(*victim);
+  }
+  if (lost > 0) {
+    note_gap_locked(lost, first_free);
   }
 }
 
-void WebSocketSession::on_erased_locked(std::size_t position) {
-  if (!waiting_droppable_) {
+std::optional<std::size_t> WebSocketSession::oldest_event_locked(std::size_t first_free) const {
+  for (std::size_t index = first_free; index < queue_.size(); ++index) {
+    if (index != waiting_droppable_ && index != waiting_gap_) {
+      return index;
+    }
+  }
+  return std::nullopt;
+}
+
+void WebSocketSession::note_gap_locked(std::uint64_t lost, std::size_t first_free) {
+  const bool waiting = waiting_gap_ && *waiting_gap_ >= first_free;
+  waiting_gap_count_ = waiting ? waiting_gap_count_ + lost : lost;
+  auto notice = HubMessage::make(fmt::format(R"({{"dropped":{},"type":"gap"}})", waiting_gap_count_));
+  if (waiting) {
+    queue_[*waiting_gap_] = std::move(notice);
     return;
   }
-  if (*waiting_droppable_ == position) {
-    waiting_droppable_.reset();
-  } else if (*waiting_droppable_ > position) {
-    --*waiting_droppable_;
+  queue_.push_back(std::move(notice));
+  waiting_gap_ = queue_.size() - 1;
+}
+
+void WebSocketSession::on_erased_locked(std::size_t position) {
+  for (auto* waiting : {&waiting_droppable_, &waiting_gap_}) {
+    if (!*waiting) {
+      continue;
+    }
+    if (**waiting == position) {
+      waiting->reset();
+    } else if (**waiting > position) {
+      --**waiting;
+    }
   }
+}
+
+void WebSocketSession::clear_queue_locked() {
+  queue_.clear();
+  waiting_droppable_.reset();
+  waiting_gap_.reset();
 }
 
 void WebSocketSession::deliver(const HubMessage& message) {
@@ -124,6 +162,10 @@ void WebSocketSession::deliver(const HubMessage& message) {
   {
     const std::lock_guard lock(mutex_);
     if (closing_ || close_wanted_) {
+      return;
+    }
+    if (!message.telemetry_kind.empty() && telemetry_kinds_ &&
+        !telemetry_kinds_->contains(message.telemetry_kind)) {
       return;
     }
     enqueue_locked(message);
@@ -214,8 +256,7 @@ void WebSocketSession::on_write(beast::error_code ec, std::size_t /*bytes*/) {
       writing_ = false;
       closing_ = true;
       open_ = false;
-      queue_.clear();
-      waiting_droppable_.reset();
+      clear_queue_locked();
       return;
     }
     if (close_wanted_) {
@@ -242,8 +283,7 @@ void WebSocketSession::do_close() {
     }
     closing_ = true;
     open_ = false;
-    queue_.clear();
-    waiting_droppable_.reset();
+    clear_queue_locked();
   }
   hub_.unsubscribe(this);
   ws_.async_close(websocket::close_code::going_away,

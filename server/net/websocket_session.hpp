@@ -5,6 +5,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,11 @@ namespace hamr::server::net {
 // Beyond limits.websocket_queue_limit waiting messages the oldest event
 // (not the one being written, never the waiting frame) goes. Every drop is
 // counted; memory stays bounded whatever the client does, and enqueueing is
-// constant time.
+// constant time. A client that lost events is told so: a gap notice,
+// `{"type":"gap","dropped":N}`, waits behind the messages kept, N the events
+// lost since the previous notice (while it waits, later losses add to it),
+// so the client knows to read the stored history again. Telemetry kinds the
+// subscription left out are never queued.
 // Ownership: shared; kept alive by its pending read/write; the hub holds it
 // by weak pointer.
 // Thread-safety: network steps run on the socket's strand; deliver(),
@@ -67,9 +72,15 @@ class WebSocketSession : public Subscriber,
   void do_close();
   void on_close(boost::beast::error_code ec);
   void enqueue_locked(const HubMessage& message);
-  // Keeps waiting_droppable_ on its message after the one at `position`
-  // left the queue.
+  // The index of the oldest message that may be dropped: at or after
+  // `first_free`, neither the waiting frame nor the waiting gap notice.
+  [[nodiscard]] std::optional<std::size_t> oldest_event_locked(std::size_t first_free) const;
+  // Adds `lost` events to the waiting gap notice, or queues a new one.
+  void note_gap_locked(std::uint64_t lost, std::size_t first_free);
+  // Keeps waiting_droppable_ and waiting_gap_ on their messages after the
+  // one at `position` left the queue.
   void on_erased_locked(std::size_t position);
+  void clear_queue_locked();
 
   boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;
   boost::beast::flat_buffer buffer_;
@@ -78,10 +89,13 @@ class WebSocketSession : public Subscriber,
   SessionLimits limits_;
   SessionRegistry::Id registry_id_ = 0;
   std::vector<std::string> topics_;
+  std::optional<std::set<std::string, std::less<>>> telemetry_kinds_;
 
   mutable std::mutex mutex_;
   std::deque<HubMessage> queue_;
   std::optional<std::size_t> waiting_droppable_;  // its index in queue_
+  std::optional<std::size_t> waiting_gap_;        // its index in queue_
+  std::uint64_t waiting_gap_count_ = 0;           // the events it reports
   std::uint64_t dropped_ = 0;
   bool open_ = false;       // handshake done, not yet closing: writes may start
   bool writing_ = false;    // queue_.front() is being written

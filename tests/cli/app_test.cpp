@@ -258,7 +258,7 @@ TEST_F(AppTest, MatchStartWaitShowsProgressThenTheSummary) {
                              framed(20, 0), framed(40, 0), framed(100, 1), framed(101, 1),
                              R"({"type":"status","match":5,"status":"finished","cycle":200,"score":{"left":2,"right":1}})"};
   EXPECT_EQ(run({"match", "start", "--half-time", "10", "--wait"}), ExitCode::Ok);
-  EXPECT_EQ(script_.stream_targets, std::vector<std::string>{"/api/v1/stream?match=5"});
+  EXPECT_EQ(script_.stream_targets, std::vector<std::string>{"/api/v1/stream?match=5&telemetry="});
   ASSERT_EQ(script_.requests.size(), 2U);
   EXPECT_EQ(script_.requests[1].target, "/api/v1/matches/5/summary");
   const auto text = out_.str();

@@ -90,7 +90,7 @@ describe('web console', { concurrency: false }, () => {
       + `drawn ${d('frames_drawn')}, superseded ${d('frames_superseded')}; animation frames ${d('animation_frames')}, `
       + `dropped ${d('animation_frames_dropped')}; draw ${after_stats.draw_ms_mean.toFixed(2)} ms mean, ${after_stats.draw_ms_max.toFixed(2)} ms max; `
       + `stream messages ${after_stats.stream.messages - before_stats.stream.messages} `
-      + `(${after_stats.stream.skipped - before_stats.stream.skipped} telemetry skipped unparsed), handled in `
+      + `(${after_stats.stream.gaps - before_stats.stream.gaps} gap notices, ${after_stats.stream.dropped - before_stats.stream.dropped} events dropped), handled in `
       + `${(after_stats.stream.handle_ms - before_stats.stream.handle_ms).toFixed(0)} ms of the 3000; load average ${os.loadavg()[0].toFixed(1)}`);
     assert.ok(d('frames_received') > 0, 'stream frames arrive');
     assert.ok(d('frames_drawn') > 0, 'frames are drawn');
@@ -181,6 +181,45 @@ describe('web console', { concurrency: false }, () => {
       `task ${id} was awarded to a robot: ${JSON.stringify(task.events)}`);
     assert.notEqual(task.awarded_cycle, null);
     await shot('task-awarded');
+  }));
+
+  it('reads the Coordinator history again after a gap in the stream', step('gap', async () => {
+    // Between the manager and the page, the auction's telemetry is withheld
+    // (as when the manager drops events for a slow reader) and, once a new
+    // task is awarded, a gap notice counts it: the page shows the task's bids
+    // from the stored history.
+    let task_id = null;
+    let withheld = 0;
+    let noticed = false;
+    await page.routeWebSocket(/\/api\/v1\/stream/, (ws) => {
+      const server = ws.connectToServer();
+      server.onMessage((text) => {
+        const message = JSON.parse(text);
+        if (message.type === 'telemetry' && ['bid', 'award'].includes(message.event.event)) {
+          withheld += 1;
+          return;
+        }
+        ws.send(text);
+        if (!noticed && message.type === 'task' && message.task.id === task_id && message.task.awarded_cycle !== null) {
+          noticed = true;
+          ws.send(JSON.stringify({ type: 'gap', dropped: withheld }));
+        }
+      });
+    });
+    await page.reload();
+    await page.waitForFunction(() => window.hamr_console?.frame()?.robots === 22, null, { timeout: kWaitMs });
+    const created = await api('POST', `/matches/${match.id}/tasks`, { side: 'left', kind: 'goto', params: { x: -20, y: 15 } });
+    task_id = created.id;
+    await page.waitForSelector(`.process-log li.stream_gap`, { timeout: kWaitMs });
+    const bid = await page.waitForSelector(`.auction-log li.bid:has-text("on task ${task_id}:")`, { timeout: kWaitMs });
+    assert.match(await bid.textContent(), /heard by/);
+    assert.ok(withheld > 0, 'the route withheld the auction telemetry');
+    const counts = await page.evaluate(() => window.hamr_console.stats().stream);
+    assert.equal(counts.gaps, 1);
+    console.log(`# gap in the stream: ${withheld} bid and award events withheld; task ${task_id}'s bids shown from the history`);
+    await page.unrouteAll();
+    await page.reload();
+    await page.waitForFunction(() => window.hamr_console?.frame()?.robots === 22, null, { timeout: kWaitMs });
   }));
 
   it('shows the API field errors next to the start form fields', step('form', async () => {

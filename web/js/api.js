@@ -110,11 +110,13 @@ export function scoped() {
   };
 }
 
-// stream_url(match) is the WebSocket address of a match's stream, with the
-// token as query parameter (browsers cannot set headers on WebSockets).
-export function stream_url(match) {
+// stream_url(match, telemetry_kinds) is the WebSocket address of a match's
+// stream, with the token as query parameter (browsers cannot set headers on
+// WebSockets) and, given a set of telemetry kinds, only those asked for.
+export function stream_url(match, telemetry_kinds = null) {
   const scheme = location.protocol === 'https:' ? 'wss:' : 'ws:';
   const query = { match };
+  if (telemetry_kinds) query.telemetry = [...telemetry_kinds].join(',');
   const bearer = token();
   if (bearer) query.token = bearer;
   return `${scheme}//${location.host}${url('/stream', query)}`;

@@ -748,12 +748,7 @@ export function mount(main, [id_text]) {
       const to = { to: cycle };
       const [utilities, bids, awards, messages] = await Promise.all([latest('utilities', to), latest('bids', to),
         latest('awards', to), replay.counts.until(cycle)]);
-      const fresh = new CoordinatorLog();
-      for (const row of utilities) fresh.add_utility(row);
-      const auction = [...bids.map((r) => ({ ...r, type: 'bid' })), ...awards.map((r) => ({ ...r, type: 'award' }))]
-        .sort((a, b) => a.cycle - b.cycle);
-      for (const row of auction) (row.type === 'bid' ? fresh.add_bid(row) : fresh.add_award(row));
-      log = fresh;
+      log = history_log(utilities, bids, awards);
       traffic = messages;
       traffic_cycle = cycle;
       replay.history_at = cycle;
@@ -779,6 +774,7 @@ export function mount(main, [id_text]) {
     },
     telemetry: (message) => {
       if (log.from_telemetry(message.robot, message.event)) panels_dirty = true;
+      if (resync_rows) resync_rows.push([message.robot, message.event]);
       const e = message.event || {};
       if (e.event === 'control_error') add_process_event('control_error', `c${e.cycle} ${message.robot} refused a control line: ${e.code} ${e.message}`);
       if (e.event === 'telemetry_overflow') add_process_event('telemetry_overflow', `c${e.cycle} ${message.robot} dropped ${e.dropped} telemetry events (${e.dropped_total} in all)`);
@@ -799,6 +795,12 @@ export function mount(main, [id_text]) {
         left: { ...(match?.left || {}), score: message.score?.left }, right: { ...(match?.right || {}), score: message.score?.right } });
     },
     task: (message) => upsert_task(message.task),
+    gap: (message) => {
+      if (replay) return;
+      add_process_event('stream_gap', `${new Date().toLocaleTimeString()} the stream dropped ${message.dropped} events `
+        + 'this page read too slowly; the Coordinator panels are read again from the history');
+      resync_coordinator_log();
+    },
   }, (state) => { stream_state = state; show_stream_state(); },
   (error) => show_error('Live stream', error), kTelemetryKinds);
 
@@ -852,6 +854,47 @@ export function mount(main, [id_text]) {
     }
   }
 
+  // fill_log(target, utilities, bids, awards) files history rows into a
+  // CoordinatorLog, the auction rows in cycle order.
+  function fill_log(target, utilities, bids, awards) {
+    for (const row of utilities) target.add_utility(row);
+    const auction = [...bids.map((r) => ({ ...r, type: 'bid' })), ...awards.map((r) => ({ ...r, type: 'award' }))]
+      .sort((a, b) => a.cycle - b.cycle);
+    for (const row of auction) (row.type === 'bid' ? target.add_bid(row) : target.add_award(row));
+    return target;
+  }
+
+  const history_log = (utilities, bids, awards) => fill_log(new CoordinatorLog(), utilities, bids, awards);
+
+  // After a gap in the stream (the manager dropped events this page read
+  // too slowly) the Coordinator panels are built again from the stored
+  // history, the telemetry that arrives meanwhile filed on top (a report
+  // in both is one entry). A gap during the reading reads once more.
+  let resync_rows = null;
+  let resync_again = false;
+  async function resync_coordinator_log() {
+    if (resync_rows) {
+      resync_again = true;
+      return;
+    }
+    resync_rows = [];
+    try {
+      const [utilities, bids, awards] = await Promise.all([latest('utilities'), latest('bids'), latest('awards')]);
+      const fresh = history_log(utilities, bids, awards);
+      for (const [robot, event] of resync_rows) fresh.from_telemetry(robot, event);
+      log = fresh;
+      panels_dirty = true;
+    } catch (error) {
+      show_error('Reading the Coordinator history again after a gap in the stream', error);
+    } finally {
+      resync_rows = null;
+    }
+    if (resync_again && !closed) {
+      resync_again = false;
+      resync_coordinator_log();
+    }
+  }
+
   // latest(kind) reads the newest page (up to 1000 rows) of a history kind.
   async function latest(kind, query = {}) {
     const head = await api.get(`/matches/${match_id}/${kind}`, { ...query, limit: 1 });
@@ -863,12 +906,7 @@ export function mount(main, [id_text]) {
     try {
       const [utilities, bids, awards] = await Promise.all([latest('utilities'), latest('bids'), latest('awards')]);
       // A replay shows the history up to its own cycle instead (load_history_until).
-      if (!replay) {
-        for (const row of utilities) log.add_utility(row);
-        const auction = [...bids.map((r) => ({ ...r, type: 'bid' })), ...awards.map((r) => ({ ...r, type: 'award' }))]
-          .sort((a, b) => a.cycle - b.cycle);
-        for (const row of auction) (row.type === 'bid' ? log.add_bid(row) : log.add_award(row));
-      }
+      if (!replay) fill_log(log, utilities, bids, awards);
       const events = (await Promise.all(kProcessKinds.map((kind) => latest('events', { kind })))).flat()
         .sort((a, b) => a.cycle - b.cycle);
       for (const e of events) {

@@ -9,11 +9,13 @@ import { stream_url } from './api.js';
 const kMaxRetries = 5;
 
 export class MatchStream {
-  // handlers: {frame, telemetry, process, status, task} each (message) → void;
-  // on_state(text) is told "connecting", "open", "closed"; on_error(error).
-  // telemetry_kinds: the telemetry events the page uses; others are skipped
-  // before parsing (a busy match streams thousands of say/blocked/play
-  // events per second that the page would only throw away).
+  // handlers: {frame, telemetry, process, status, task, gap} each
+  // (message) → void; on_state(text) is told "connecting", "open", "closed";
+  // on_error(error). telemetry_kinds: the telemetry events the page uses;
+  // the manager sends no others (a busy match streams thousands of
+  // say/blocked/play events per second that the page would only throw
+  // away). A `gap` message says the manager dropped that many events for
+  // this slow reader: the handler reads the stored history again.
   constructor(match, handlers, on_state, on_error, telemetry_kinds = null) {
     this.kinds_ = telemetry_kinds;
     this.match_ = match;
@@ -25,11 +27,12 @@ export class MatchStream {
     this.retries_ = 0;
     this.timer_ = 0;
     this.live_ = true;
-    this.counts_ = { messages: 0, bytes: 0, skipped: 0, handle_ms: 0 };
+    this.counts_ = { messages: 0, bytes: 0, gaps: 0, dropped: 0, handle_ms: 0 };
   }
 
-  // counts() → {messages, bytes, skipped, handle_ms}: what arrived so far,
-  // how much of it was telemetry skipped unparsed, and the time spent.
+  // counts() → {messages, bytes, gaps, dropped, handle_ms}: what arrived so
+  // far, the gap notices among it and the events they say were dropped, and
+  // the time spent.
   counts() {
     return { ...this.counts_ };
   }
@@ -42,7 +45,7 @@ export class MatchStream {
 
   open() {
     this.on_state_('connecting');
-    const socket = new WebSocket(stream_url(this.match_));
+    const socket = new WebSocket(stream_url(this.match_, this.kinds_));
     this.socket_ = socket;
     socket.onopen = () => {
       this.retries_ = 0;
@@ -82,29 +85,17 @@ export class MatchStream {
     this.counts_.handle_ms += performance.now() - start;
   }
 
-  // unwanted_(data): true for a telemetry message whose event kind the page
-  // does not use. The manager writes object keys sorted, so a telemetry
-  // message starts with {"event":{ and its kind is the first "event":"…"
-  // inside; text of any other shape is never skipped, only parsed.
-  unwanted_(data) {
-    if (!this.kinds_ || !data.startsWith('{"event":{')) return false;
-    const at = data.indexOf('"event":"', 10);
-    if (at < 0) return false;
-    const start = at + 9;
-    return !this.kinds_.has(data.slice(start, data.indexOf('"', start)));
-  }
-
   handle_(data) {
-    if (this.unwanted_(data)) {
-      this.counts_.skipped += 1;
-      return;
-    }
     let message;
     try {
       message = JSON.parse(data);
     } catch (error) {
       this.on_error_(new Error(`stream sent a frame that is not JSON: ${error.message}`));
       return;
+    }
+    if (message.type === 'gap') {
+      this.counts_.gaps += 1;
+      this.counts_.dropped += message.dropped;
     }
     const handler = this.handlers_[message.type];
     if (handler) handler(message);

@@ -721,6 +721,19 @@ TEST_F(ApiTest, StreamUpgradeSubscribesToTheMatch) {
   EXPECT_EQ(upgrade("/api/v1/stream?match=999").error().result(), http::status::not_found);
   EXPECT_EQ(upgrade("/api/v1/stream?match=x").error().result(), http::status::bad_request);
   EXPECT_EQ(upgrade("/api/v1/elsewhere").error().result(), http::status::not_found);
+  EXPECT_FALSE(subscribed->telemetry_kinds) << "every telemetry kind unless asked otherwise";
+  using Kinds = std::set<std::string, std::less<>>;
+  EXPECT_EQ(upgrade("/api/v1/stream?match=1&telemetry=bid,award,bid").value().telemetry_kinds,
+            (Kinds{"award", "bid"}));
+  EXPECT_EQ(upgrade("/api/v1/stream?match=1&telemetry=bid%2Ctelemetry_overflow").value().telemetry_kinds,
+            (Kinds{"bid", "telemetry_overflow"}));
+  EXPECT_EQ(upgrade("/api/v1/stream?match=1&telemetry=").value().telemetry_kinds, Kinds{});
+  for (const std::string& bad : std::vector<std::string>{"bid,,award", "Bid", "bid,", "b%22d", std::string(33, 'a')}) {
+    const auto refused = upgrade("/api/v1/stream?match=1&telemetry=" + bad);
+    ASSERT_FALSE(refused) << bad;
+    EXPECT_EQ(refused.error().result(), http::status::bad_request) << bad;
+    EXPECT_EQ(body_of(refused.error())["error"]["details"][0].value("field", ""), "telemetry") << bad;
+  }
   make_api(true);
   EXPECT_EQ(upgrade("/api/v1/stream?match=1").error().result(), http::status::unauthorized);
   EXPECT_TRUE(upgrade(std::string("/api/v1/stream?match=1&token=") + kToken));

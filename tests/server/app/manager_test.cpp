@@ -69,12 +69,21 @@ TEST(ManagerTest, SmallMatchPlaysToTheEndThroughApiAndStream) {
 
   test_http::WebSocketClient stream("127.0.0.1", manager->port());
   ASSERT_TRUE(stream.connect("/api/v1/stream?match=" + std::to_string(match.value("id", 0))));
+  // A client that takes only two telemetry kinds gets those and nothing
+  // else of the telemetry, and no gap (a kind left out is not lost).
+  test_http::WebSocketClient narrow("127.0.0.1", manager->port());
+  ASSERT_TRUE(narrow.connect("/api/v1/stream?match=" + std::to_string(match.value("id", 0)) +
+                             "&telemetry=say,utility"));
   int frames = 0;
   std::set<std::string> types;
+  std::set<std::string> telemetry_kinds;
   json final_status;
   while (auto text = stream.read_text(60s)) {
     const auto message = json::parse(*text);
     types.insert(message.value("type", ""));
+    if (message.value("type", "") == "telemetry") {
+      telemetry_kinds.insert(message["event"].value("event", ""));
+    }
     if (message.value("type", "") == "frame") {
       ++frames;
       EXPECT_LE(message["players"].size(), 6U);
@@ -87,6 +96,23 @@ TEST(ManagerTest, SmallMatchPlaysToTheEndThroughApiAndStream) {
   EXPECT_GT(frames, 0);
   EXPECT_TRUE(types.count("telemetry"));
   EXPECT_TRUE(types.count("process"));
+  EXPECT_GT(telemetry_kinds.size(), 2U) << "the whole stream carries more kinds than the narrow one";
+  std::set<std::string> narrow_kinds;
+  std::set<std::string> narrow_types;
+  while (auto text = narrow.read_text(60s)) {
+    const auto message = json::parse(*text);
+    narrow_types.insert(message.value("type", ""));
+    if (message.value("type", "") == "telemetry") {
+      narrow_kinds.insert(message["event"].value("event", ""));
+    }
+    if (message.value("type", "") == "status" && message.value("status", "") == "finished") {
+      break;
+    }
+  }
+  EXPECT_EQ(narrow_kinds, (std::set<std::string>{"say", "utility"}));
+  EXPECT_FALSE(narrow_types.count("gap"));
+  EXPECT_TRUE(narrow_types.count("frame"));
+  narrow.close();
   // A client reacting to the final status reads it everywhere at once.
   const auto at_once = manager->call("GET", match_target(match)).second;
   EXPECT_EQ(at_once.value("status", ""), "finished");

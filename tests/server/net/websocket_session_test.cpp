@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "server/net/responses.hpp"
 #include "server/net/server.hpp"
@@ -34,8 +35,18 @@ tl::expected<Subscription, Response> decide(const Request& request) {
     return tl::make_unexpected(
         error_response(http::status::unauthorized, "auth.required", "token needed"));
   }
-  return Subscription{{std::string(target->query_value("topic").value_or("all"))},
-                      {HubMessage::make("hello")}};
+  Subscription subscription{{std::string(target->query_value("topic").value_or("all"))},
+                            {HubMessage::make("hello")}};
+  // kinds=a,b: the telemetry kinds taken (the manager's `telemetry`).
+  if (const auto kinds = target->query_value("kinds")) {
+    subscription.telemetry_kinds.emplace();
+    for (std::size_t start = 0; start <= kinds->size();) {
+      const auto comma = std::min(kinds->find(',', start), kinds->size());
+      subscription.telemetry_kinds->emplace(kinds->substr(start, comma - start));
+      start = comma + 1;
+    }
+  }
+  return subscription;
 }
 
 class WebSocketSessionTest : public ::testing::Test {
@@ -232,6 +243,60 @@ TEST_F(WebSocketSessionTest, KeptMessagesAreBoundedByTheCap) {
   }
   EXPECT_EQ(deepest, 64U);
   EXPECT_GT(hub_.stats().dropped, 0U);
+}
+
+// The record is the stored history; a stream that lost events says how
+// many, in order, so a client knows to read the history again.
+TEST_F(WebSocketSessionTest, LostEventsAreAnnouncedByGapNotices) {
+  auto client = slow_client_behind_cap(64);
+  const std::string padding(1024, 'e');
+  constexpr int kEvents = 30000;
+  for (int i = 0; i < kEvents; ++i) {
+    hub_.publish("match/1", HubMessage::make(std::to_string(i) + " " + padding));
+  }
+  hub_.publish("match/1", HubMessage::make("end"));
+  int received = 0;
+  int last = -1;
+  std::uint64_t announced = 0;
+  int notices = 0;
+  for (const auto& text : read_until_end(*client)) {
+    if (text.starts_with("{")) {
+      const auto notice = nlohmann::json::parse(text);
+      ASSERT_EQ(notice.value("type", ""), "gap") << text;
+      ASSERT_GT(notice.value("dropped", 0U), 0U) << text;
+      announced += notice.value("dropped", 0U);
+      ++notices;
+      continue;
+    }
+    const int n = std::stoi(text);
+    ASSERT_GT(n, last);
+    last = n;
+    ++received;
+  }
+  EXPECT_EQ(last, kEvents - 1);
+  EXPECT_GE(notices, 1);
+  // Every event either arrived or was announced lost, and those are the drops.
+  EXPECT_EQ(static_cast<std::uint64_t>(received) + announced, static_cast<std::uint64_t>(kEvents));
+  EXPECT_EQ(hub_.stats().dropped, announced);
+}
+
+TEST_F(WebSocketSessionTest, OnlyTheSubscribedTelemetryKindsAreQueued) {
+  start();
+  auto client = std::make_unique<WebSocketClient>("127.0.0.1", port_);
+  ASSERT_TRUE(client->connect("/stream?token=t&topic=match/1&kinds=bid,award").has_value());
+  EXPECT_EQ(client->read_text().value_or("error"), "hello");
+  auto everything = subscribed("match/1");
+  const std::vector<std::pair<std::string, std::string>> published = {
+      {"say 1", "say"}, {"bid 1", "bid"}, {"status 1", ""}, {"utility 1", "utility"},
+      {"award 1", "award"}, {"frame 1", ""}};
+  for (const auto& [text, kind] : published) {
+    hub_.publish("match/1", HubMessage::make(text, text.starts_with("frame"), kind));
+  }
+  hub_.publish("match/1", HubMessage::make("end"));
+  EXPECT_EQ(read_until_end(*client),
+            (std::vector<std::string>{"bid 1", "status 1", "award 1", "frame 1"}));
+  EXPECT_EQ(read_until_end(*everything).size(), published.size());
+  EXPECT_EQ(hub_.stats().dropped, 0U) << "a kind left out is not a drop";
 }
 
 TEST_F(WebSocketSessionTest, StopClosesWithGoingAway) {
