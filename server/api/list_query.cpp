@@ -219,6 +219,38 @@ tl::expected<CycleWindow, ApiError> parse_cycle_window(const QueryParams& params
   return reader.finish(window);
 }
 
+tl::expected<SeriesQuery, ApiError> parse_series_query(const QueryParams& params,
+                                                       store::HistoryKind kind) {
+  QueryReader reader(params);
+  const bool messages = kind == store::HistoryKind::Messages;
+  if (messages) {
+    reader.reject_unknown({"width", "direction"});
+  } else {
+    reader.reject_unknown({"width"});
+  }
+  SeriesQuery query;
+  query.width = reader.integer("width", 1, std::numeric_limits<int>::max());
+  if (messages) {
+    query.direction =
+        reader.one_of("direction", {"sent", "heard", "blocked"}).value_or(query.direction);
+  }
+  return reader.finish(std::move(query));
+}
+
+tl::expected<int, ApiError> series_width(const SeriesQuery& query, int cycle) {
+  if (!query.width) {
+    return cycle / kDefaultSeriesBins + 1;
+  }
+  // Cycles 0..cycle make cycle / width + 1 bins.
+  const int narrowest = cycle / kMaxSeriesBins + 1;
+  if (*query.width < narrowest) {
+    return tl::make_unexpected(ApiError::invalid(
+        {{"width", fmt::format("must be at least {}: at most {} bins of cycles 0..{}", narrowest,
+                               kMaxSeriesBins, cycle)}}));
+  }
+  return *query.width;
+}
+
 tl::expected<int, ApiError> parse_log_tail(const QueryParams& params) {
   QueryReader reader(params);
   reader.reject_unknown({"tail"});

@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -76,6 +77,26 @@ struct CycleWindow {
   int to = kMaxCountCycles - 1;
 };
 [[nodiscard]] tl::expected<CycleWindow, ApiError> parse_cycle_window(const QueryParams& params);
+// GET /matches/{id}/message-series and /utility-series: bins of `width`
+// cycles (a row at cycle c is in bin c / width), of messages of one
+// `direction` (sent, heard or blocked, default sent; message-series only,
+// kind Messages) or of utilities (kind Utilities). width is 1.. and
+// optional here: series_width() gives its default and its bound, which
+// depend on the match's cycle.
+inline constexpr int kMaxSeriesBins = 1000;
+inline constexpr int kDefaultSeriesBins = 120;
+struct SeriesQuery {
+  std::optional<int> width;
+  std::string direction = "sent";
+};
+[[nodiscard]] tl::expected<SeriesQuery, ApiError> parse_series_query(const QueryParams& params,
+                                                                     store::HistoryKind kind);
+// The width of `query`'s bins for a match at cycle `cycle`: the one asked,
+// else the width that puts cycles 0..cycle in kDefaultSeriesBins bins (the
+// console's); 400 request.invalid (field width) when the asked width makes
+// more than kMaxSeriesBins bins of cycles 0..cycle, so an answer stays
+// bounded.
+[[nodiscard]] tl::expected<int, ApiError> series_width(const SeriesQuery& query, int cycle);
 // GET .../log: tail 1..10000 lines (default 200).
 [[nodiscard]] tl::expected<int, ApiError> parse_log_tail(const QueryParams& params);
 // A query with no parameters but the token.

@@ -90,6 +90,14 @@ class MatchService {
   // Messages per side and layer in cycles from..to (store::Queries::message_counts).
   [[nodiscard]] virtual tl::expected<nlohmann::json, ApiError> message_counts(std::int64_t match,
                                                                               int from, int to) = 0;
+  // The match's messages of `direction` per bin of `width` cycles, side
+  // and layer (store::Queries::message_series).
+  [[nodiscard]] virtual tl::expected<nlohmann::json, ApiError> message_series(
+      std::int64_t match, int width, const std::string& direction) = 0;
+  // Each robot's best utility per bin of `width` cycles
+  // (store::Queries::utility_series).
+  [[nodiscard]] virtual tl::expected<nlohmann::json, ApiError> utility_series(std::int64_t match,
+                                                                              int width) = 0;
   // The match's game log of `kind` in its folder: match.not_found, or
   // log.not_found when the folder holds none (logging off, an external
   // server, a match that failed before its server started).

@@ -650,6 +650,15 @@ tl::expected<json, ApiError> Manager::message_counts(std::int64_t id, int from, 
   return from_store(queries_->message_counts(id, from, to));
 }
 
+tl::expected<json, ApiError> Manager::message_series(std::int64_t id, int width,
+                                                     const std::string& direction) {
+  return from_store(queries_->message_series(id, width, direction));
+}
+
+tl::expected<json, ApiError> Manager::utility_series(std::int64_t id, int width) {
+  return from_store(queries_->utility_series(id, width));
+}
+
 tl::expected<json, ApiError> Manager::summary(std::int64_t id) {
   auto object = from_store(queries_->summary(id));
   if (object) {

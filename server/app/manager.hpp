@@ -129,6 +129,10 @@ class Manager : public api::MatchService, public experiment::GameHost {
   [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> message_counts(std::int64_t match,
                                                                            int from,
                                                                            int to) override;
+  [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> message_series(
+      std::int64_t match, int width, const std::string& direction) override;
+  [[nodiscard]] tl::expected<nlohmann::json, api::ApiError> utility_series(std::int64_t match,
+                                                                           int width) override;
   [[nodiscard]] tl::expected<api::GameLogFile, api::ApiError> game_log(
       std::int64_t match, api::GameLogKind kind) override;
   [[nodiscard]] tl::expected<net::Subscription, api::ApiError> subscribe(

@@ -637,6 +637,57 @@ Result<nlohmann::json> Queries::message_counts(std::int64_t match, int from, int
   });
 }
 
+namespace {
+
+// The fields of a series item that name its bin: the bin and its first
+// and last cycle.
+json series_bin(std::int64_t bin, int width) {
+  return json{{"bin", bin}, {"cycle_from", bin * width}, {"cycle_to", (bin + 1) * width - 1}};
+}
+
+}  // namespace
+
+Result<nlohmann::json> Queries::message_series(std::int64_t match, int width,
+                                               const std::string& direction) {
+  return with_match<nlohmann::json>(match, [&](Database& db) -> Result<nlohmann::json> {
+    auto& rows = db.statement(
+        "SELECT cycle / :width AS bin, side, COALESCE(layer, 'none') AS layer_name, COUNT(*) "
+        "FROM messages WHERE match_id = :match AND direction = :direction "
+        "GROUP BY bin, side, layer_name ORDER BY bin, side, layer_name");
+    rows.bind(":width", width);
+    rows.bind(":match", match);
+    rows.bind(":direction", direction);
+    json items = json::array();
+    while (rows.executeStep()) {
+      json item = series_bin(rows.getColumn(0).getInt64(), width);
+      item["side"] = rows.getColumn(1).getString();
+      item["layer"] = rows.getColumn(2).getString();
+      item["count"] = rows.getColumn(3).getInt64();
+      items.push_back(std::move(item));
+    }
+    return json{{"match", match}, {"width", width}, {"direction", direction},
+                {"items", std::move(items)}};
+  });
+}
+
+Result<nlohmann::json> Queries::utility_series(std::int64_t match, int width) {
+  return with_match<nlohmann::json>(match, [&](Database& db) -> Result<nlohmann::json> {
+    auto& rows = db.statement(
+        "SELECT cycle / :width AS bin, side, unum, MAX(utility) FROM utilities "
+        "WHERE match_id = :match GROUP BY bin, side, unum ORDER BY bin, side, unum");
+    rows.bind(":width", width);
+    rows.bind(":match", match);
+    json items = json::array();
+    while (rows.executeStep()) {
+      json item = series_bin(rows.getColumn(0).getInt64(), width);
+      item["robot"] = robot_name(rows.getColumn(1), rows.getColumn(2));
+      item["best"] = rows.getColumn(3).getDouble();
+      items.push_back(std::move(item));
+    }
+    return json{{"match", match}, {"width", width}, {"items", std::move(items)}};
+  });
+}
+
 Result<nlohmann::json> Queries::summary(std::int64_t match) {
   return with_connection<nlohmann::json>([&](Database& db) -> Result<nlohmann::json> {
     ReadSnapshot snapshot(db);

@@ -149,6 +149,26 @@ class Queries {
   // window's rows on the messages_by_cycle index. kMatchNotFound.
   [[nodiscard]] Result<nlohmann::json> message_counts(std::int64_t match, int from, int to);
 
+  // {"match":M,"width":W,"direction":D,"items":[{"bin","cycle_from","cycle_to",
+  // "side","layer","count"}…]}: the stored messages of `direction` ("sent",
+  // "heard", "blocked") counted per bin of `width` (>= 1) cycles (a message
+  // of cycle c is in bin c / width; cycle_from..cycle_to are the bin's
+  // cycles), side and layer as stored ("none" for a heard message, which is
+  // stored without one; message_counts resolves it, this does not). Only
+  // bins with a message are listed, ordered by bin, side, layer; every row
+  // is counted once, however long the match. Costs one GROUP BY over the
+  // match's rows on the messages_by_cycle index. kMatchNotFound.
+  [[nodiscard]] Result<nlohmann::json> message_series(std::int64_t match, int width,
+                                                      const std::string& direction);
+
+  // {"match":M,"width":W,"items":[{"bin","cycle_from","cycle_to","robot","best"}…]}:
+  // per bin of `width` (>= 1) cycles and robot, the highest utility the
+  // robot reported in the bin over every `what` and target. Only robots
+  // that reported in the bin are listed, ordered by bin then robot (left
+  // 1..11, right 1..11). Costs one GROUP BY over the match's rows on the
+  // utilities_by_cycle index. kMatchNotFound.
+  [[nodiscard]] Result<nlohmann::json> utility_series(std::int64_t match, int width);
+
   // The column names of a history kind, in item and CSV order.
   [[nodiscard]] static std::vector<std::string> history_columns(HistoryKind kind);
 

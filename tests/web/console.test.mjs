@@ -457,6 +457,32 @@ describe('web console', { concurrency: false }, () => {
     const sent = rows.slice(1).reduce((total, row) => total + Number(row.split(',')[4]), 0);
     const messages = await api('GET', `/matches/${match.id}/messages?direction=sent&limit=1`);
     assert.equal(sent, messages.total, 'every sent message counted once');
+    // The series the two plots read equal the rows they bin (the whole lists, as CSV): each robot's best utility
+    // and the sent messages per side and layer, per bin of the page's width; and what each call costs (a measure).
+    const width = Math.ceil(((await api('GET', `/matches/${match.id}`)).cycle + 1) / 120);
+    const timed = async (route) => {
+      const asked = Date.now();
+      const answer = await api('GET', route);
+      return [answer, Date.now() - asked];
+    };
+    const [best, best_ms] = await timed(`/matches/${match.id}/utility-series?width=${width}`);
+    const [counts, counts_ms] = await timed(`/matches/${match.id}/message-series?width=${width}&direction=sent`);
+    const records = async (route) => (await api('GET', route)).split('\r\n').slice(1).filter((line) => line !== '')
+      .map((line) => line.split(','));
+    const highest = new Map();
+    for (const [cycle, robot, , , utility] of await records(`/matches/${match.id}/utilities?format=csv`)) {
+      const key = `${Math.floor(cycle / width)} ${robot}`;
+      highest.set(key, Math.max(highest.get(key) ?? -Infinity, Number(utility)));
+    }
+    assert.deepEqual(new Map(best.items.map((item) => [`${item.bin} ${item.robot}`, item.best])), highest);
+    const per_layer = new Map();
+    for (const [cycle, robot, , layer] of await records(`/matches/${match.id}/messages?direction=sent&format=csv`)) {
+      const key = `${Math.floor(cycle / width)} ${robot.split('-')[0]} ${layer}`;
+      per_layer.set(key, (per_layer.get(key) ?? 0) + 1);
+    }
+    assert.deepEqual(new Map(counts.items.map((item) => [`${item.bin} ${item.side} ${item.layer}`, item.count])), per_layer);
+    console.log(`# plot series of ${messages.total} sent messages in bins of ${width} cycles: utility-series ${best_ms} ms `
+      + `(${best.items.length} items), message-series ${counts_ms} ms (${counts.items.length} items)`);
     // Issue 13: stamina of the picked robot against its team's band, from a sampled replay page.
     await page.waitForSelector('#stamina-plot svg.stamina-band path.band', { timeout: kWaitMs });
     await page.waitForSelector('#stamina-plot figcaption:has-text("left-9")', { timeout: kWaitMs });

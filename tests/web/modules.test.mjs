@@ -363,29 +363,39 @@ const plots = await import('../../web/js/history_plots.js');
 
 describe('history plots', () => {
   it('the utility band is the team robots\' best per bin and the robot\'s own line', () => {
-    const rows = [
-      { cycle: 0, robot: 'left-1', utility: 10 }, { cycle: 1, robot: 'left-1', utility: 30 },
-      { cycle: 2, robot: 'left-2', utility: 5 }, { cycle: 3, robot: 'right-1', utility: 99 },
-      { cycle: 12, robot: 'left-2', utility: 7 },
+    // GET …/utility-series?width=10 items: each robot's best per bin.
+    const bin = (n) => ({ bin: n, cycle_from: n * 10, cycle_to: n * 10 + 9 });
+    const items = [
+      { ...bin(0), robot: 'left-1', best: 30 }, { ...bin(0), robot: 'left-2', best: 5 },
+      { ...bin(0), robot: 'right-1', best: 99 }, { ...bin(1), robot: 'left-2', best: 7 },
+      { ...bin(3), robot: 'right-1', best: 1 },
     ];
-    const band = plots.utility_band(rows, 'left-1', 19, 2);
+    const band = plots.utility_band(items, 'left-1');
     assert.deepEqual(band, [
       { cycle_from: 0, cycle_to: 9, robot_best: 30, team_min: 5, team_max: 30, team_robots: 2 },
       { cycle_from: 10, cycle_to: 19, robot_best: null, team_min: 7, team_max: 7, team_robots: 1 },
     ]);
     assert.equal(plots.utility_csv(band), 'cycle_from,cycle_to,robot_best,team_min,team_max,team_robots\r\n'
       + '0,9,30,5,30,2\r\n10,19,,7,7,1\r\n');
+    assert.deepEqual(plots.utility_band(items, 'right-1').map((b) => [b.cycle_from, b.robot_best]), [[0, 99], [30, 1]]);
   });
 
-  it('messages are counted per bin, side and layer', () => {
-    const rows = [
-      { cycle: 0, robot: 'left-1', layer: 'coordinator' }, { cycle: 9, robot: 'left-2', layer: 'coordinator' },
-      { cycle: 10, robot: 'right-3', layer: 'deliberator' }, { cycle: 19, robot: 'left-1', layer: 'coordinator' },
-    ];
-    const series = plots.message_bins(rows, 19, 2);
-    assert.deepEqual(series.map((s) => [s.side, s.layer, s.counts]), [
-      ['left', 'coordinator', [2, 1]], ['right', 'deliberator', [0, 1]]]);
-    assert.equal(plots.messages_csv(series).split('\r\n')[1], '0,9,left,coordinator,2');
+  it('messages are counted per bin, side and layer, every bin of the match listed', () => {
+    // GET …/message-series?width=10 of a match at cycle 19: bins 0 and 1.
+    const series = plots.message_bins({ width: 10, items: [
+      { bin: 0, side: 'left', layer: 'coordinator', count: 2 },
+      { bin: 1, side: 'left', layer: 'coordinator', count: 1 },
+      { bin: 1, side: 'right', layer: 'deliberator', count: 1 },
+    ] }, 19);
+    assert.deepEqual(series.map((s) => [s.side, s.layer, s.width, s.counts]), [
+      ['left', 'coordinator', 10, [2, 1]], ['right', 'deliberator', 10, [0, 1]]]);
+    assert.equal(plots.messages_csv(series), 'cycle_from,cycle_to,side,layer,sent\r\n'
+      + '0,9,left,coordinator,2\r\n10,19,left,coordinator,1\r\n0,9,right,deliberator,0\r\n10,19,right,deliberator,1\r\n');
+    // A heard message has no layer ("none"); a bin past the match's cycle (a
+    // running match's rows ahead of it) is kept, not folded into the last.
+    const later = plots.message_bins({ width: 10, items: [{ bin: 3, side: 'left', layer: 'none', count: 4 }] }, 19);
+    assert.deepEqual(later.map((s) => [s.layer, s.counts]), [['none', [0, 0, 0, 4]]]);
+    assert.deepEqual(plots.message_bins({ width: 5, items: [] }, 19), []);
     assert.equal(plots.csv(['a'], [['x,"y"']]), 'a\r\n"x,""y"""\r\n');
   });
 

@@ -108,7 +108,7 @@ async function download_csv(api, match, kind, status) {
 }
 
 // all_rows(api, match, kind, query) reads every page of a history list
-// (1000 rows each, at most kPlotPages pages) for the plots.
+// (1000 rows each, at most kPlotPages pages) for the auction timeline.
 const kPlotPages = 200;
 // The auction timeline draws at most this many tasks (a detail call each).
 const kTimelineTasks = 100;
@@ -257,15 +257,15 @@ export function mount(main, [id_text]) {
     }
   }
 
-  // ---- plots: built when their rows arrive, the utility and stamina plots
+  // ---- plots: built when their data arrive, the utility and stamina plots
   // again when another robot is picked.
-  let utility_rows = null;
+  let utility_items = null;
   let stamina_frames = null;
   function render_robot_plots() {
     const robot = plot_robot.value;
     const side = robot.split('-')[0];
-    if (utility_rows) {
-      const band = plots.utility_band(utility_rows, robot, match?.cycle ?? 0);
+    if (utility_items) {
+      const band = plots.utility_band(utility_items, robot);
       const figure = plots.band_chart({ title: `Best utility of ${robot} against the band of ${names()[side]}'s robots`,
         points: plots.band_points(band), robot, y_label: 'utility', band_label: 'team: lowest to highest best utility',
         kind: 'utility-band' });
@@ -286,8 +286,13 @@ export function mount(main, [id_text]) {
     const cycles = match?.cycle ?? 0;
     replace(plot_robot, ['left', 'right'].flatMap((side) => Array.from({ length: players(side) }, (_, i) =>
       el('option', { value: `${side}-${i + 1}` }, `${names()[side]} #${i + 1} (${side}-${i + 1})`))));
+    // The utility and messages plots: the match's series, one call each, in
+    // the manager's default bins (the plots' 120, of the cycles the match
+    // has when it answers: a running match never outgrows a width asked
+    // here). The stamina plot samples the log at the same width.
+    const width = plots.bin_width(cycles);
     try {
-      utility_rows = await all_rows(api, match_id, 'utilities');
+      utility_items = (await api.get(`/matches/${match_id}/utility-series`)).items;
       render_robot_plots();
     } catch (error) {
       show_error('Loading the utilities for the plot', error);
@@ -295,14 +300,15 @@ export function mount(main, [id_text]) {
     try {
       // One frame per bin of the stored game log (one page: `step`).
       stamina_frames = (await api.get(`/matches/${match_id}/frames`,
-        { from: 0, to: cycles, step: plots.bin_width(cycles) })).frames;
+        { from: 0, to: cycles, step: width })).frames;
       render_robot_plots();
     } catch (error) {
       replace(stamina_plot_host, el('p', { class: 'empty' }, `No stamina plot: ${error.message}`));
       if (error.code !== 'log.not_found') show_error('Loading the stamina for the plot', error);
     }
     try {
-      const series = plots.message_bins(await all_rows(api, match_id, 'messages', { direction: 'sent' }), cycles);
+      const series = plots.message_bins(
+        await api.get(`/matches/${match_id}/message-series`, { direction: 'sent' }), cycles);
       const figure = plots.messages_chart(series, names());
       replace(messages_plot_host, figure, plots.save_links(figure, `match-${match_id}-messages`, plots.messages_csv(series)));
     } catch (error) {

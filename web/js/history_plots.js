@@ -1,8 +1,10 @@
 // The history page's plots over the match, drawn as SVG from the stored
 // history: the utility and the stamina of one robot against its team's
 // band, and the messages each team's layers sent (the auction timeline is
-// auction_timeline.js). Each plot comes with its data as CSV
-// and can be saved as SVG. The binning functions are pure (module tests);
+// auction_timeline.js). The manager bins the utilities and messages of the
+// whole match (GET …/utility-series, …/message-series); the functions here
+// shape those bins and the sampled frames for the figures, pure (module
+// tests). Each plot comes with its data as CSV and can be saved as SVG;
 // the figures are built once per call.
 
 import { el, svg } from './dom.js';
@@ -16,45 +18,42 @@ export function bin_width(cycles, bins = kPlotBins) {
   return Math.max(1, Math.ceil((cycles + 1) / bins));
 }
 
-// utility_band(rows, robot, cycles): per bin of cycles, the best utility
-// (over every target) that `robot` reported, and the lowest and highest of
-// the best utilities of its team's robots that reported in the bin. Rows
-// are /utilities items {cycle, robot, utility}. Bins without any report of
-// the team are left out; robot_best is null where the robot said nothing.
-export function utility_band(rows, robot, cycles, bins = kPlotBins) {
-  const width = bin_width(cycles, bins);
+// utility_band(items, robot): per bin of cycles, the best utility (over
+// every target) that `robot` reported, and the lowest and highest of the
+// best utilities of its team's robots that reported in the bin. Items are
+// GET …/utility-series items {bin, cycle_from, cycle_to, robot, best}, one
+// per robot and bin. Bins without any report of the team are left out;
+// robot_best is null where the robot said nothing.
+export function utility_band(items, robot) {
   const side = robot.split('-')[0];
-  const best = new Map();  // bin -> Map(robot -> best utility)
-  for (const row of rows) {
-    if (!row.robot?.startsWith(`${side}-`) || typeof row.utility !== 'number') continue;
-    const bin = Math.floor(row.cycle / width);
-    let robots = best.get(bin);
-    if (!robots) best.set(bin, (robots = new Map()));
-    robots.set(row.robot, Math.max(robots.get(row.robot) ?? -Infinity, row.utility));
+  const bins = new Map();  // bin -> {cycle_from, cycle_to, best: Map(robot -> best utility)}
+  for (const item of items) {
+    if (!item.robot.startsWith(`${side}-`) || typeof item.best !== 'number') continue;
+    let bin = bins.get(item.bin);
+    if (!bin) bins.set(item.bin, (bin = { cycle_from: item.cycle_from, cycle_to: item.cycle_to, best: new Map() }));
+    bin.best.set(item.robot, item.best);
   }
-  return [...best.keys()].sort((a, b) => a - b).map((bin) => {
-    const robots = best.get(bin);
-    const values = [...robots.values()];
-    return { cycle_from: bin * width, cycle_to: bin * width + width - 1,
-      robot_best: robots.has(robot) ? robots.get(robot) : null,
+  return [...bins.keys()].sort((a, b) => a - b).map((key) => {
+    const { cycle_from, cycle_to, best } = bins.get(key);
+    const values = [...best.values()];
+    return { cycle_from, cycle_to, robot_best: best.has(robot) ? best.get(robot) : null,
       team_min: Math.min(...values), team_max: Math.max(...values), team_robots: values.length };
   });
 }
 
-// message_bins(rows, cycles): messages per bin, side and layer, from
-// /messages items {cycle, robot, layer}; [{side, layer, counts: [per bin]}]
-// ordered by side then layer.
-export function message_bins(rows, cycles, bins = kPlotBins) {
-  const width = bin_width(cycles, bins);
-  const count = Math.floor(cycles / width) + 1;
+// message_bins(series, cycles): messages per bin, side and layer from a
+// GET …/message-series answer {width, items: [{bin, side, layer, count}]}
+// (bins without a message left out), over every bin of cycles 0..cycles
+// and any later bin the answer has: [{side, layer, width, counts: [per
+// bin, zeros included]}] ordered by side then layer.
+export function message_bins({ width, items }, cycles) {
+  const count = Math.max(Math.floor(cycles / width), ...items.map((item) => item.bin)) + 1;
   const series = new Map();
-  for (const row of rows) {
-    const side = row.robot?.split('-')[0] ?? '?';
-    const key = `${side} ${row.layer ?? 'none'}`;
+  for (const item of items) {
+    const key = `${item.side} ${item.layer}`;
     let counts = series.get(key);
     if (!counts) series.set(key, (counts = new Array(count).fill(0)));
-    const bin = Math.min(count - 1, Math.floor(row.cycle / width));
-    counts[bin] += 1;
+    counts[item.bin] += item.count;
   }
   return [...series.keys()].sort().map((key) => {
     const [side, layer] = key.split(' ');

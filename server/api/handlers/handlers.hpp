@@ -19,7 +19,8 @@ namespace hamr::server::api::handlers {
 [[nodiscard]] std::vector<Route> robot_routes(MatchService& service);
 // POST/GET /matches/{id}/tasks, GET/DELETE /matches/{id}/tasks/{task}.
 [[nodiscard]] std::vector<Route> task_routes(MatchService& service);
-// GET /matches/{id}/{events,utilities,bids,awards,messages,summary}.
+// GET /matches/{id}/{events,utilities,bids,awards,messages,summary},
+// .../message-counts, .../message-series, .../utility-series.
 [[nodiscard]] std::vector<Route> history_routes(MatchService& service);
 // GET /matches/{id}/log.rcg, GET /matches/{id}/log.rcl, GET /matches/{id}/frames.
 [[nodiscard]] std::vector<Route> game_log_routes(MatchService& service);

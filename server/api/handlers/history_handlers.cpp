@@ -38,6 +38,28 @@ net::RouteHandler history_handler(MatchService& service, store::HistoryKind kind
   });
 }
 
+// A binned series of a match (message-series, utility-series): its query
+// checked, its width resolved against the match's cycle as GET
+// /matches/{id} reports it, then read(id, width, series) answered.
+template <typename Read>
+net::RouteHandler series_handler(MatchService& service, store::HistoryKind kind, Read read) {
+  return on_match([&service, kind, read](std::int64_t id, const net::RouteContext& context) {
+    auto series = parse_series_query(query(context), kind);
+    if (!series) {
+      return error_response(series.error());
+    }
+    auto match = service.match(id);
+    if (!match) {
+      return error_response(match.error());
+    }
+    auto width = series_width(*series, match->value("cycle", 0));
+    if (!width) {
+      return error_response(width.error());
+    }
+    return render(read(id, *width, *series), http::status::ok);
+  });
+}
+
 }  // namespace
 
 std::vector<Route> history_routes(MatchService& service) {
@@ -62,6 +84,18 @@ std::vector<Route> history_routes(MatchService& service) {
          }
          return render(service.message_counts(id, window->from, window->to), http::status::ok);
        })});
+  routes.push_back(
+      {http::verb::get, "/api/v1/matches/{id}/message-series", Access::Read,
+       series_handler(service, store::HistoryKind::Messages,
+                      [&service](std::int64_t id, int width, const SeriesQuery& series) {
+                        return service.message_series(id, width, series.direction);
+                      })});
+  routes.push_back(
+      {http::verb::get, "/api/v1/matches/{id}/utility-series", Access::Read,
+       series_handler(service, store::HistoryKind::Utilities,
+                      [&service](std::int64_t id, int width, const SeriesQuery&) {
+                        return service.utility_series(id, width);
+                      })});
   return routes;
 }
 

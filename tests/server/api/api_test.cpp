@@ -9,9 +9,11 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include "server/api/history_csv_source.hpp"
 #include "server/api/openapi_document.hpp"
@@ -58,6 +60,29 @@ class ApiTest : public ::testing::Test {
     api_.reset();
     manager_.reset();
     std::filesystem::remove_all(dir_);
+  }
+
+  // Stops the manager, runs `seed` on the database and opens a new manager
+  // over it, as SetUp does.
+  void reseed(const std::function<store::Result<void>(store::Recorder&)>& seed) {
+    api_.reset();
+    manager_.reset();
+    {
+      auto writer = store::TelemetryWriter::open(db_);
+      ASSERT_TRUE(writer) << writer.error().message;
+      auto seeded = (*writer)->call(seed).get();
+      ASSERT_TRUE(seeded) << seeded.error().message;
+    }
+    app::ManagerOptions options;
+    options.db_path = db_;
+    options.data_dir = dir_ / "data";
+    options.sim_path = dir_ / "no-sim";
+    options.agent_path = dir_ / "no-agent";
+    options.threads = 1;
+    auto manager = app::Manager::open(options, hub_);
+    ASSERT_TRUE(manager) << manager.error();
+    manager_ = std::move(*manager);
+    make_api(false);
   }
 
   void make_api(bool token_for_reads) {
@@ -444,6 +469,98 @@ TEST_F(ApiTest, HistoryWithFiltersAndCsv) {
     EXPECT_EQ(code_of(call(http::verb::get, std::string("/api/v1/matches/1/message-counts?") + bad)),
               "request.invalid")
         << bad;
+  }
+}
+
+// The history page's plots read these (a 68836-cycle match's plot counted
+// only the first 200000 of its 344108 sent messages when it paged the
+// lists): every row in the bin of its cycle, one call however long the match.
+TEST_F(ApiTest, SeriesCountEveryMessageAndTakeEachRobotsBestPerBin) {
+  reseed([](store::Recorder& recorder) -> store::Result<void> {
+    store::NewMatch match;
+    match.config = json::object();
+    match.left_name = "HAMR";
+    match.left_architecture = "hamr";
+    match.right_name = "Reactive";
+    match.right_architecture = "reactive";
+    auto id = recorder.create_match(match);  // 2
+    if (!id) return tl::make_unexpected(id.error());
+    for (const auto& [robot, team] : {std::pair{store::RobotId{"left", 4}, "HAMR"},
+                                      std::pair{store::RobotId{"right", 2}, "Reactive"}}) {
+      if (auto added = recorder.add_robot(*id, {robot, team, false}); !added) return added;
+    }
+    const auto say = [](const char* event, const char* layer) {
+      return json{{"event", event}, {"kind", "bid"}, {"layer", layer}, {"text", "t"}};
+    };
+    const auto utility = [](int target, double value) {
+      return json{{"event", "utility"}, {"what", "task"}, {"target", target}, {"utility", value},
+                  {"wire", 0}};
+    };
+    const json heard{{"event", "heard"}, {"kind", "bid"}, {"from", 6}, {"text", "t"},
+                     {"decoded", true}};
+    const std::tuple<const char*, int, json> lines[] = {
+        {"left-4", 0, say("say", "coordinator")},    {"left-4", 2, say("say", "coordinator")},
+        {"left-4", 3, say("say", "coordinator")},    {"left-4", 3, say("blocked", "coordinator")},
+        {"left-4", 3, heard},                        {"right-2", 5, say("say", "deliberator")},
+        {"left-4", 2499, say("say", "coordinator")}, {"left-4", 2, utility(1, 10.0)},
+        {"left-4", 2, utility(2, 40.0)},             {"left-4", 3, utility(2, 20.0)},
+        {"right-2", 5, utility(9, -1.5)},            {"left-4", 2499, utility(1, 7.0)},
+    };
+    for (auto [robot, cycle, line] : lines) {
+      line.update({{"cycle", cycle}, {"robot", robot[0] == 'l' ? 4 : 2}, {"team", "HAMR"}});
+      auto ingested = recorder.ingest(*id, robot, line.dump());
+      if (!ingested) return tl::make_unexpected(ingested.error());
+      if (!*ingested) return tl::make_unexpected(store::StoreError{"bad line", line.dump()});
+    }
+    return recorder.update_match(*id, {.status = "finished", .cycle = 2500});
+  });
+  // Width 3 is the narrowest for 2501 cycles (bins 0..833).
+  EXPECT_EQ(body_of(call(http::verb::get, "/api/v1/matches/2/message-series?width=3")),
+            json::parse(R"({"match":2,"width":3,"direction":"sent","items":[
+    {"bin":0,"cycle_from":0,"cycle_to":2,"side":"left","layer":"coordinator","count":2},
+    {"bin":1,"cycle_from":3,"cycle_to":5,"side":"left","layer":"coordinator","count":1},
+    {"bin":1,"cycle_from":3,"cycle_to":5,"side":"right","layer":"deliberator","count":1},
+    {"bin":833,"cycle_from":2499,"cycle_to":2501,"side":"left","layer":"coordinator","count":1}
+  ]})"));
+  EXPECT_EQ(body_of(call(http::verb::get,
+                         "/api/v1/matches/2/message-series?width=3&direction=blocked"))["items"],
+            json::parse(R"([
+    {"bin":1,"cycle_from":3,"cycle_to":5,"side":"left","layer":"coordinator","count":1}])"));
+  EXPECT_EQ(body_of(call(http::verb::get,
+                         "/api/v1/matches/2/message-series?width=3&direction=heard"))["items"],
+            json::parse(R"([
+    {"bin":1,"cycle_from":3,"cycle_to":5,"side":"left","layer":"none","count":1}])"));
+  EXPECT_EQ(body_of(call(http::verb::get, "/api/v1/matches/2/utility-series?width=3")),
+            json::parse(R"({"match":2,"width":3,"items":[
+    {"bin":0,"cycle_from":0,"cycle_to":2,"robot":"left-4","best":40.0},
+    {"bin":1,"cycle_from":3,"cycle_to":5,"robot":"left-4","best":20.0},
+    {"bin":1,"cycle_from":3,"cycle_to":5,"robot":"right-2","best":-1.5},
+    {"bin":833,"cycle_from":2499,"cycle_to":2501,"robot":"left-4","best":7.0}]})"));
+  // By default the console's 120 bins: 21 cycles each for cycles 0..2500.
+  const auto whole = body_of(call(http::verb::get, "/api/v1/matches/2/message-series"));
+  EXPECT_EQ(whole["width"], 21);
+  std::int64_t sent = 0;
+  for (const auto& item : whole["items"]) sent += item["count"].get<std::int64_t>();
+  EXPECT_EQ(sent, body_of(call(http::verb::get,
+                               "/api/v1/matches/2/messages?direction=sent&limit=1"))["total"]);
+  EXPECT_EQ(whole["items"].back()["bin"], 119);
+  EXPECT_EQ(body_of(call(http::verb::get, "/api/v1/matches/2/utility-series"))["width"], 21);
+
+  const auto narrow = body_of(call(http::verb::get, "/api/v1/matches/2/message-series?width=2"));
+  EXPECT_EQ(narrow["error"]["details"], json::parse(R"([{"field":"width",
+    "message":"must be at least 3: at most 1000 bins of cycles 0..2500"}])"));
+  for (const char* bad :
+       {"message-series?width=0", "message-series?width=x", "message-series?width=",
+        "message-series?direction=said", "message-series?from=0", "utility-series?width=2",
+        "utility-series?width=-3", "utility-series?direction=sent"}) {
+    const auto refused = call(http::verb::get, std::string("/api/v1/matches/2/") + bad);
+    EXPECT_EQ(refused.result(), http::status::bad_request) << bad;
+    EXPECT_EQ(code_of(refused), "request.invalid") << bad;
+  }
+  for (const char* unknown : {"message-series?width=3", "utility-series?width=3"}) {
+    EXPECT_EQ(code_of(call(http::verb::get, std::string("/api/v1/matches/9/") + unknown)),
+              "match.not_found")
+        << unknown;
   }
 }
 

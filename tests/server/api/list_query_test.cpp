@@ -64,6 +64,34 @@ TEST(ListQueryTest, DirectionOnlyForMessages) {
   EXPECT_FALSE(parse_history_query({{"direction", "sent"}}, store::HistoryKind::Events));
 }
 
+TEST(ListQueryTest, SeriesWidthDirectionAndTheirBounds) {
+  auto messages = parse_series_query({{"width", "7"}, {"direction", "heard"}},
+                                     store::HistoryKind::Messages);
+  ASSERT_TRUE(messages);
+  EXPECT_EQ(messages->width, 7);
+  EXPECT_EQ(messages->direction, "heard");
+  EXPECT_EQ(parse_series_query({}, store::HistoryKind::Messages)->direction, "sent");
+  auto bad = parse_series_query({{"width", "0"}, {"direction", "loud"}, {"from", "3"}},
+                                store::HistoryKind::Messages);
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(fields(bad.error()), (std::vector<std::string>{"from", "width", "direction"}));
+  EXPECT_FALSE(parse_series_query({{"width", "2.5"}}, store::HistoryKind::Utilities));
+  EXPECT_FALSE(parse_series_query({{"direction", "sent"}}, store::HistoryKind::Utilities));
+
+  // Cycles 0..cycle in at most 1000 bins; by default in the console's 120.
+  EXPECT_EQ(series_width({}, 0).value(), 1);
+  EXPECT_EQ(series_width({}, 119).value(), 1);
+  EXPECT_EQ(series_width({}, 120).value(), 2);
+  EXPECT_EQ(series_width({}, 68836).value(), 574);
+  EXPECT_EQ(series_width({.width = 1}, 999).value(), 1);
+  auto narrow = series_width({.width = 1}, 1000);
+  ASSERT_FALSE(narrow);
+  EXPECT_EQ(message_of(narrow.error(), "width"),
+            "must be at least 2: at most 1000 bins of cycles 0..1000");
+  EXPECT_EQ(series_width({.width = 69}, 68836).value(), 69);
+  EXPECT_FALSE(series_width({.width = 68}, 68836));
+}
+
 TEST(ListQueryTest, LogTail) {
   EXPECT_EQ(parse_log_tail({}).value(), 200);
   EXPECT_EQ(parse_log_tail({{"tail", "5"}}).value(), 5);

@@ -390,6 +390,65 @@ TEST_F(QueriesTest, MessageCountsOfACycleWindowAddUpToTheSummary) {
   EXPECT_EQ(queries_->message_counts(5, 0, 10).error().code, kMatchNotFound);
 }
 
+// The history page's plots: every message of the direction in the bin of
+// its cycle (cycle / width), per side and layer; each robot's best utility
+// per bin over every target.
+TEST_F(QueriesTest, SeriesPutEveryRowInTheBinOfItsCycle) {
+  const auto say = [&](const std::string& robot, int cycle, const char* layer) {
+    emit(robot, cycle, {{"event", "say"}, {"kind", "bid"}, {"layer", layer}, {"text", "b"}});
+  };
+  for (const int cycle : {0, 9, 10, 19, 20}) say("left-1", cycle, "coordinator");
+  say("right-2", 10, "deliberator");
+  say("left-2", 9, "sequencer");
+  emit("left-2", 10, {{"event", "heard"}, {"kind", "bid"}, {"from", 1}, {"text", "b"},
+                      {"decoded", true}});
+  emit("left-3", 19, {{"event", "blocked"}, {"kind", "ball_status"}, {"layer", "coordinator"},
+                      {"text", "z"}});
+  const auto utility = [&](const std::string& robot, int cycle, int target, double value) {
+    emit(robot, cycle, {{"event", "utility"}, {"what", "task"}, {"target", target},
+                        {"utility", value}, {"wire", 0}});
+  };
+  utility("left-1", 9, 1, 10.0);
+  utility("left-1", 9, 2, 30.0);
+  utility("left-1", 10, 1, 5.0);
+  utility("left-2", 0, 1, -3.5);
+  utility("right-1", 19, 4, 99.0);
+  EXPECT_TRUE(writer_->flush());
+
+  const auto sent = queries_->message_series(match_, 10, "sent");
+  ASSERT_TRUE(sent) << sent.error().message;
+  EXPECT_EQ(*sent, json::parse(R"({"match":1,"width":10,"direction":"sent","items":[
+    {"bin":0,"cycle_from":0,"cycle_to":9,"side":"left","layer":"coordinator","count":2},
+    {"bin":0,"cycle_from":0,"cycle_to":9,"side":"left","layer":"sequencer","count":1},
+    {"bin":1,"cycle_from":10,"cycle_to":19,"side":"left","layer":"coordinator","count":2},
+    {"bin":1,"cycle_from":10,"cycle_to":19,"side":"right","layer":"deliberator","count":1},
+    {"bin":2,"cycle_from":20,"cycle_to":29,"side":"left","layer":"coordinator","count":1}]})"));
+  EXPECT_EQ((*queries_->message_series(match_, 10, "heard"))["items"], json::parse(R"([
+    {"bin":1,"cycle_from":10,"cycle_to":19,"side":"left","layer":"none","count":1}])"));
+  EXPECT_EQ((*queries_->message_series(match_, 10, "blocked"))["items"], json::parse(R"([
+    {"bin":1,"cycle_from":10,"cycle_to":19,"side":"left","layer":"coordinator","count":1}])"));
+  // One bin holds the match; a bin per cycle holds each message at its own.
+  EXPECT_EQ((*queries_->message_series(match_, 21, "sent"))["items"].size(), 3U);
+  const auto by_cycle = queries_->message_series(match_, 1, "sent");
+  ASSERT_TRUE(by_cycle);
+  std::int64_t counted = 0;
+  for (const auto& item : (*by_cycle)["items"]) {
+    EXPECT_EQ(item["cycle_from"], item["cycle_to"]);
+    counted += item["count"].get<std::int64_t>();
+  }
+  EXPECT_EQ(counted, 7);
+
+  const auto best = queries_->utility_series(match_, 10);
+  ASSERT_TRUE(best) << best.error().message;
+  EXPECT_EQ(*best, json::parse(R"({"match":1,"width":10,"items":[
+    {"bin":0,"cycle_from":0,"cycle_to":9,"robot":"left-1","best":30.0},
+    {"bin":0,"cycle_from":0,"cycle_to":9,"robot":"left-2","best":-3.5},
+    {"bin":1,"cycle_from":10,"cycle_to":19,"robot":"left-1","best":5.0},
+    {"bin":1,"cycle_from":10,"cycle_to":19,"robot":"right-1","best":99.0}]})"));
+  EXPECT_EQ(queries_->message_series(5, 10, "sent").error().code, kMatchNotFound);
+  EXPECT_EQ(queries_->utility_series(5, 10).error().code, kMatchNotFound);
+}
+
 TEST_F(QueriesTest, SummaryOnCraftedData) {
   writer_->call([&](Recorder& r) {
     return r.update_match(match_, {.status = "finished", .left_score = 2, .cycle = 6000});
