@@ -240,8 +240,11 @@ void Sequencer::add_goalie(const State& state) {
   add(defend_goal_line_);
   if (state.ball.known() && rcss::geometry::in_penalty_area(rcss::Side::Left, state.ball.position)) {
     add(intercept_close_);
-    if (state.high_level.fastest_teammate == state.self_unum ||
-        state.high_level.fastest_teammate == 0) {
+    // Out of its goal only for a ball it gets first: a goalie that runs at
+    // a ball an opponent plays sooner leaves the goal to his shot.
+    const bool fastest = state.high_level.fastest_teammate == state.self_unum ||
+                         state.high_level.fastest_teammate == 0;
+    if (fastest && state.high_level.self_cycles < state.high_level.opponent_cycles) {
       add(intercept_);
     }
   }

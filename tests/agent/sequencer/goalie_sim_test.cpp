@@ -195,5 +195,54 @@ TEST(GoalieSimTest, FromItsSpotTheGoalieCatchesTheShotsTheModelSaysItReaches) {
   }
 }
 
+// A ball dribbled across the box 15 m out, as HELIOS base's forwards do
+// before they shoot (from one of their goals on hamr-sim: 11 m across in 10
+// cycles): the goalie's spot moves along the goal with it, and the goalie
+// must keep up. It used to run at the ball (intercepting in the box as the
+// fastest team-mate, though the dribbler played it first) and was 2.8 m
+// off its spot when the shot came (the shot passed 1.8 m from it); here
+// 2.3 m.
+TEST(GoalieSimTest, KeepsUpWithABallDribbledAcrossTheBox) {
+  auto world = make_test_world(noiseless_params());
+  RecordingListener listener;
+  sim::physics::Simulator sim(world, listener);
+  const auto model = model_for(world);
+  beh::DefendGoalLine defend("defend_goal_line", model);
+  const Eigen::Vector2d start(-34.0, -16.0);
+  const Eigen::Vector2d end(-38.0, -5.0);
+  constexpr int kCycles = 10;
+  controller::State at_start;
+  at_start.self_unum = 1;
+  at_start.self_goalie = true;
+  at_start.teammates[0].seen_cycle = 0;
+  at_start.ball.position = start;
+  at_start.ball.seen_cycle = 0;
+  const Eigen::Vector2d first_spot = defend.spot(at_start);
+  at_start.teammates[0].position = first_spot;
+  auto& keeper = place(world, rcss::Side::Left, 1, first_spot, geo::deg_to_rad(defend.stance_deg(at_start)), true);
+  auto& dribbler = place(world, rcss::Side::Right, 9, start + Eigen::Vector2d(0.5, 0.0), geo::kPi, false);
+  world.play_mode = rcss::PlayMode::PlayOn;
+  deliberator::Deliberator deliberator(model);
+  double worst = 0.0;
+  double last = 0.0;
+  for (int cycle = 1; cycle <= kCycles; ++cycle) {
+    // The dribbler's touch: the ball where it is this cycle, at rest.
+    world.ball.pos = start + (end - start) * cycle / kCycles;
+    world.ball.vel = Eigen::Vector2d::Zero();
+    dribbler.pos = world.ball.pos + Eigen::Vector2d(0.5, 0.0);
+    dribbler.vel = Eigen::Vector2d::Zero();
+    const controller::State state = true_state(world, keeper);
+    execute(sim, keeper, deliberator.step(state).vote);
+    sim.step();
+    const controller::State after = true_state(world, keeper);
+    last = (defend.spot(after) - keeper.pos).norm();
+    worst = std::max(worst, last);
+  }
+  std::cout << "spot from (" << first_spot.transpose() << ") to ("
+            << defend.spot(true_state(world, keeper)).transpose() << "): the goalie " << last
+            << " m off it at the end, at worst " << worst << " m\n";
+  EXPECT_LE(last, 1.0);
+}
+
 }  // namespace
 }  // namespace hamr::agent::sequencer
