@@ -373,7 +373,11 @@ TEST_F(HamrctlTest, LiveMatchRobotsTasksAndStop) {
   }
   EXPECT_TRUE(killed_by_request) << after.dump();
 
-  const auto injected = hamrctl({"task", "inject", match, "--side", "right", "--kind", "mark",
+  // To the goalie alone: a goalie bids on no task but defend_goal, so the
+  // task stays open (bidding) until the cancel below, however fast the
+  // match runs meanwhile (a field player completed it first on a loaded
+  // machine).
+  const auto injected = hamrctl({"task", "inject", match, "--robot", "right-1", "--kind", "mark",
                                  "--unum", "1", "--priority", "2"});
   EXPECT_EQ(injected.status, 0) << injected.err;
   EXPECT_EQ(injected.out.rfind("task ", 0), 0U) << injected.out;
