@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <utility>
 #include <vector>
 
 // The goalie against shots from 12 m on hamr-sim's simulation core without
@@ -122,6 +123,21 @@ bool caught(const Shot& shot, const Eigen::Vector2d& goalie, double body_deg) {
   return world.ball_holder.has_value();
 }
 
+// Where DefendGoalLine puts the goalie against a ball at `ball` (no one
+// else known), and its stance there (degrees).
+std::pair<Eigen::Vector2d, double> spot_and_stance(const beh::DefendGoalLine& defend,
+                                                   const Eigen::Vector2d& ball) {
+  controller::State state;
+  state.self_unum = 1;
+  state.self_goalie = true;
+  state.teammates[0].seen_cycle = 0;
+  state.ball.position = ball;
+  state.ball.seen_cycle = 0;
+  const Eigen::Vector2d spot = defend.spot(state);
+  state.teammates[0].position = spot;
+  return {spot, defend.stance_deg(state)};
+}
+
 // Nine shots at each of two speeds across the goal mouth (0.6 m inside the
 // posts) from `from`.
 std::vector<Shot> shots_from(const Eigen::Vector2d& from) {
@@ -144,15 +160,7 @@ TEST(GoalieSimTest, FromItsSpotTheGoalieCatchesTheShotsTheModelSaysItReaches) {
   const std::vector<Eigen::Vector2d> origins = {
       {-40.5, 0.0}, {-52.5 + 12.0 * std::cos(geo::deg_to_rad(40.0)), 12.0 * std::sin(geo::deg_to_rad(40.0))}};
   for (const Eigen::Vector2d& from : origins) {
-    controller::State state;
-    state.self_unum = 1;
-    state.self_goalie = true;
-    state.teammates[0].seen_cycle = 0;
-    state.ball.position = from;
-    state.ball.seen_cycle = 0;
-    const Eigen::Vector2d spot = defend.spot(state);
-    state.teammates[0].position = spot;
-    const double body = defend.stance_deg(state);
+    const auto [spot, body] = spot_and_stance(defend, from);
     // The old rule's spot, on the line to the goal centre, 25% of 12 m out.
     const Eigen::Vector2d centre_line = Eigen::Vector2d(-52.5, 0) + 3.0 * (from - Eigen::Vector2d(-52.5, 0)).normalized();
     double worst_spot = 1e9;
@@ -211,15 +219,8 @@ TEST(GoalieSimTest, KeepsUpWithABallDribbledAcrossTheBox) {
   const Eigen::Vector2d start(-34.0, -16.0);
   const Eigen::Vector2d end(-38.0, -5.0);
   constexpr int kCycles = 10;
-  controller::State at_start;
-  at_start.self_unum = 1;
-  at_start.self_goalie = true;
-  at_start.teammates[0].seen_cycle = 0;
-  at_start.ball.position = start;
-  at_start.ball.seen_cycle = 0;
-  const Eigen::Vector2d first_spot = defend.spot(at_start);
-  at_start.teammates[0].position = first_spot;
-  auto& keeper = place(world, rcss::Side::Left, 1, first_spot, geo::deg_to_rad(defend.stance_deg(at_start)), true);
+  const auto [first_spot, stance] = spot_and_stance(defend, start);
+  auto& keeper = place(world, rcss::Side::Left, 1, first_spot, geo::deg_to_rad(stance), true);
   auto& dribbler = place(world, rcss::Side::Right, 9, start + Eigen::Vector2d(0.5, 0.0), geo::kPi, false);
   world.play_mode = rcss::PlayMode::PlayOn;
   deliberator::Deliberator deliberator(model);

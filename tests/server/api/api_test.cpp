@@ -44,16 +44,7 @@ class ApiTest : public ::testing::Test {
     dir_ = pattern;
     db_ = (dir_ / "hamr.db").string();
     seed_database();
-    app::ManagerOptions options;
-    options.db_path = db_;
-    options.data_dir = dir_ / "data";
-    options.sim_path = dir_ / "no-sim";
-    options.agent_path = dir_ / "no-agent";
-    options.threads = 1;
-    auto manager = app::Manager::open(options, hub_);
-    ASSERT_TRUE(manager) << manager.error();
-    manager_ = std::move(*manager);
-    make_api(false);
+    open_manager();
   }
 
   void TearDown() override {
@@ -73,6 +64,12 @@ class ApiTest : public ::testing::Test {
       auto seeded = (*writer)->call(seed).get();
       ASSERT_TRUE(seeded) << seeded.error().message;
     }
+    open_manager();
+  }
+
+  // A manager over the test's database (no simulator or agent to run) and
+  // its API, reads needing no token.
+  void open_manager() {
     app::ManagerOptions options;
     options.db_path = db_;
     options.data_dir = dir_ / "data";
