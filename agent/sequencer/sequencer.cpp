@@ -507,8 +507,27 @@ Vote Sequencer::run_play(const State& state) {
     add_open_play(state);
   }
   Vote vote = set_.gen_action(state);
+  aim_head_after_turn(state, vote);
   record(state);
   return vote;
+}
+
+void Sequencer::aim_head_after_turn(const State& state, Vote& vote) const {
+  const auto* turn =
+      vote.action.body ? std::get_if<rcss::commands::Turn>(&*vote.action.body) : nullptr;
+  if (turn == nullptr) {
+    return;
+  }
+  const auto& arbitration = root_->last_arbitration();
+  if (arbitration.source(controller::Channel::Body) == &search_ball_) {
+    vote.action.neck.reset();
+    return;
+  }
+  const controller::Behavior* neck = arbitration.source(controller::Channel::Neck);
+  if (neck != nullptr && neck != &turn_neck_) {
+    return;
+  }
+  vote.action.neck = turn_neck_.neck_command(state, model_.turn_angle(state, turn->moment));
 }
 
 std::vector<std::string> Sequencer::candidate_names() const {

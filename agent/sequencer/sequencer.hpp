@@ -163,6 +163,15 @@ class Sequencer {
   // set plays.
   [[nodiscard]] Eigen::Vector2d clear_of_ball(const controller::State& state,
                                               const Eigen::Vector2d& home) const;
+  // The head after this cycle's body turn: turn_neck_to_object's neck
+  // aimed against the body as it will be (the head turns with the body,
+  // so the neck it chose against the body as it is would look the turn's
+  // angle beside the ball: a goalie turning to its stance lost the ball and
+  // then searched for it); while search_ball turns the body no neck
+  // command, so the view sweeps with it (a neck kept on the stale ball
+  // held the view on one direction while the body spun, for up to 86
+  // cycles). Another neck behavior's choice stays.
+  void aim_head_after_turn(const controller::State& state, controller::Vote& vote) const;
   void record(const controller::State& state);
   [[nodiscard]] bool stuck() const;
   [[nodiscard]] bool looping() const;

@@ -111,6 +111,11 @@ double BodyModel::turn_moment(const State& state, double degrees) const {
   return std::clamp(moment, server_.minmoment, server_.maxmoment);
 }
 
+double BodyModel::turn_angle(const State& state, double moment) const {
+  return std::clamp(moment, server_.minmoment, server_.maxmoment) /
+         (1.0 + type_.inertia_moment * state.self_velocity.norm());
+}
+
 double BodyModel::dash_power_for_speed(const State& state, double speed) const {
   const Eigen::Vector2d heading = geo::polar(1.0, geo::deg_to_rad(state.self_body_deg));
   const double forward = state.self_velocity.dot(heading);

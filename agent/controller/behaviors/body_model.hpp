@@ -87,6 +87,10 @@ class BodyModel {
   // The turn moment that rotates the body by `degrees` at our speed:
   // degrees·(1 + inertia_moment·speed), clamped to [minmoment, maxmoment].
   [[nodiscard]] double turn_moment(const State& state, double degrees) const;
+  // The degrees a turn of `moment` turns the body, at our speed (rcssserver:
+  // moment / (1 + inertia_moment·|v|)); the inverse of turn_moment within
+  // the moment limits.
+  [[nodiscard]] double turn_angle(const State& state, double moment) const;
   // The forward dash power that makes our speed along the body `speed` next
   // cycle (accel = power·dash_power_rate·effort, our effort from
   // sense_body), clamped to [min_dash_power, max_dash_power].

@@ -16,6 +16,13 @@ class TurnNeckToObject : public SoccerBehavior {
   void set_point(const Eigen::Vector2d& point) { point_ = point; }
   void track_ball() { point_.reset(); }
 
+  // The turn_neck that looks at the object once the body has turned by
+  // `body_turn_deg` this cycle (the head turns with the body, so a neck
+  // aimed against the body as it is would look that far beside it);
+  // nothing when the object is unknown or the head will be within 1° of it.
+  [[nodiscard]] std::optional<rcss::commands::TurnNeck> neck_command(const State& state,
+                                                                     double body_turn_deg) const;
+
  protected:
   Vote do_gen_action(const State& state) override;
 

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <iostream>
 #include <utility>
+#include <variant>
 #include <vector>
 
 // The goalie against shots from 12 m on hamr-sim's simulation core without
@@ -232,7 +233,11 @@ TEST(GoalieSimTest, KeepsUpWithABallDribbledAcrossTheBox) {
     world.ball.vel = Eigen::Vector2d::Zero();
     dribbler.pos = world.ball.pos + Eigen::Vector2d(0.5, 0.0);
     dribbler.vel = Eigen::Vector2d::Zero();
-    const controller::State state = true_state(world, keeper);
+    controller::State state = true_state(world, keeper);
+    // What the high-level model says: the dribbler has it, the goalie is
+    // its team's fastest and would need its run to get there.
+    state.high_level.opponent_cycles = 0;
+    state.high_level.self_cycles = model.cycles_to_reach(state, world.ball.pos, model.control_radius());
     execute(sim, keeper, deliberator.step(state).vote);
     sim.step();
     const controller::State after = true_state(world, keeper);
@@ -243,6 +248,62 @@ TEST(GoalieSimTest, KeepsUpWithABallDribbledAcrossTheBox) {
             << defend.spot(true_state(world, keeper)).transpose() << "): the goalie " << last
             << " m off it at the end, at worst " << worst << " m\n";
   EXPECT_LE(last, 1.0);
+}
+
+// The goalie turns to its side-on stance (here 90° round) with the ball
+// 14 m out: the head turns with the body, so a neck aimed against the body
+// as it was would look 90° beside the ball; it stays on the ball.
+TEST(GoalieSimTest, TheHeadStaysOnTheBallWhileTheBodyTurns) {
+  auto world = make_test_world(noiseless_params());
+  RecordingListener listener;
+  sim::physics::Simulator sim(world, listener);
+  const auto model = model_for(world);
+  beh::DefendGoalLine defend("defend_goal_line", model);
+  const Eigen::Vector2d ball(-40.0, 6.0);
+  const auto [spot, stance] = spot_and_stance(defend, ball);
+  auto& keeper = place(world, rcss::Side::Left, 1, spot, geo::deg_to_rad(stance + 90.0), true);
+  world.ball.pos = ball;
+  world.play_mode = rcss::PlayMode::PlayOn;
+  deliberator::Deliberator deliberator(model);
+  const auto step = deliberator.step(true_state(world, keeper));
+  ASSERT_TRUE(step.vote.action.body && std::holds_alternative<rcss::commands::Turn>(*step.vote.action.body))
+      << "the goalie turns to its stance";
+  execute(sim, keeper, step.vote);
+  sim.step();
+  const double to_ball = geo::rad_to_deg(geo::angle_of(ball - keeper.pos));
+  const double gaze = geo::rad_to_deg(keeper.body + keeper.neck);
+  EXPECT_LE(std::fabs(geo::normalize_deg(gaze - to_ball)), 2.0)
+      << "body " << geo::rad_to_deg(keeper.body) << ", neck " << geo::rad_to_deg(keeper.neck);
+}
+
+// A goalie that lost the ball turns to find it: the view must sweep with
+// the body. A neck kept on where the ball was last seen held the view on
+// one direction while the body spun, for as long as the neck's limits
+// allowed (two cycles of four here; against HELIOS base on hamr-sim the
+// goalie spun about 450 cycles a game, in 50 spells of 4 to 86 turns).
+TEST(GoalieSimTest, TheViewSweepsWhileSearchingForTheBall) {
+  auto world = make_test_world(noiseless_params());
+  RecordingListener listener;
+  sim::physics::Simulator sim(world, listener);
+  const auto model = model_for(world);
+  auto& keeper = place(world, rcss::Side::Left, 1, {-47.0, 0.0}, 0.0, true);
+  world.time = 100;
+  world.ball.pos = {-35.0, 10.0};
+  world.play_mode = rcss::PlayMode::PlayOn;
+  deliberator::Deliberator deliberator(model);
+  std::vector<double> gazes;
+  for (int cycle = 0; cycle < 4; ++cycle) {
+    controller::State state = true_state(world, keeper);
+    // Last seen 10 cycles ago, where it is now: stale.
+    state.ball.seen_cycle = state.cycle - 10;
+    execute(sim, keeper, deliberator.step(state).vote);
+    sim.step();
+    gazes.push_back(geo::rad_to_deg(keeper.body + keeper.neck));
+  }
+  for (std::size_t i = 1; i < gazes.size(); ++i) {
+    EXPECT_GE(std::fabs(geo::normalize_deg(gazes[i] - gazes[i - 1])), 45.0)
+        << "the view moves on each cycle of the search (cycle " << i << ")";
+  }
 }
 
 }  // namespace

@@ -54,8 +54,11 @@ inline State true_state(const sim::world::World& world, const sim::world::Player
   return state;
 }
 
-// Executes the body command of `vote` for `player`.
+// Executes the body and neck commands of `vote` for `player`.
 inline void execute(sim::physics::Simulator& sim, sim::world::Player& player, const controller::Vote& vote) {
+  if (vote.action.neck) {
+    sim.turn_neck(player, vote.action.neck->moment);
+  }
   if (!vote.action.body) {
     return;
   }
