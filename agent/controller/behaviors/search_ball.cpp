@@ -7,8 +7,20 @@
 
 namespace hamr::agent::controller::behaviors {
 
+namespace {
+
+// Consecutive sees of the sweep overlap by this share of the cone, so a
+// ball on the edge between two is in one of them.
+constexpr double kSweepOverlap = 0.1;
+
+}  // namespace
+
 SearchBall::SearchBall(std::string name, const BodyModel& model, int stale_cycles)
     : SoccerBehavior(std::move(name), model), stale_cycles_(stale_cycles) {}
+
+double SearchBall::sweep_step_deg() const {
+  return model().server().visible_angle * 0.5 * (1.0 - kSweepOverlap);
+}
 
 Vote SearchBall::do_gen_action(const State& state) {
   double utility = 1.0;
@@ -19,8 +31,7 @@ Vote SearchBall::do_gen_action(const State& state) {
     }
     utility = std::max(0.3, 0.9 * ramp(age, stale_cycles_, 3.0 * stale_cycles_));
   }
-  return body_vote(rcss::commands::Turn{model().turn_moment(state, model().server().visible_angle)},
-                   utility);
+  return body_vote(rcss::commands::Turn{model().turn_moment(state, sweep_step_deg())}, utility);
 }
 
 }  // namespace hamr::agent::controller::behaviors

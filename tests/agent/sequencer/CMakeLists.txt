@@ -10,5 +10,5 @@ hamr_add_test(agent_sequencer_test
 
 hamr_add_test(agent_sequencer_sim_test
   SOURCES goalie_sim_test.cpp sequencer_sim_test.cpp skills_sim_test.cpp
-  DEPS hamr::agent_deliberator hamr::agent_sequencer hamr::sim_physics
+  DEPS hamr::agent_deliberator hamr::agent_sequencer hamr::sim_physics hamr::sim_sensors
   LABELS integration)

@@ -1,4 +1,5 @@
 #include "agent/controller/behaviors/defend_goal_line.hpp"
+#include "agent/controller/behaviors/search_ball.hpp"
 #include "agent/deliberator/deliberator.hpp"
 
 #include <gtest/gtest.h>
@@ -291,6 +292,7 @@ TEST(GoalieSimTest, TheViewSweepsWhileSearchingForTheBall) {
   world.ball.pos = {-35.0, 10.0};
   world.play_mode = rcss::PlayMode::PlayOn;
   deliberator::Deliberator deliberator(model);
+  const double sweep = beh::SearchBall("search_ball", model).sweep_step_deg();
   std::vector<double> gazes;
   for (int cycle = 0; cycle < 4; ++cycle) {
     controller::State state = true_state(world, keeper);
@@ -301,8 +303,8 @@ TEST(GoalieSimTest, TheViewSweepsWhileSearchingForTheBall) {
     gazes.push_back(geo::rad_to_deg(keeper.body + keeper.neck));
   }
   for (std::size_t i = 1; i < gazes.size(); ++i) {
-    EXPECT_GE(std::fabs(geo::normalize_deg(gazes[i] - gazes[i - 1])), 45.0)
-        << "the view moves on each cycle of the search (cycle " << i << ")";
+    EXPECT_NEAR(std::fabs(geo::normalize_deg(gazes[i] - gazes[i - 1])), sweep, 0.01)
+        << "the view moves with the body on each cycle of the search (cycle " << i << ")";
   }
 }
 

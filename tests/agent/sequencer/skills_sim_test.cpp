@@ -6,12 +6,14 @@
 #include "agent/controller/behaviors/intercept.hpp"
 #include "agent/controller/behaviors/kick_planner.hpp"
 #include "agent/controller/behaviors/kick_to.hpp"
+#include "agent/controller/behaviors/search_ball.hpp"
 #include "agent/controller/behaviors/tackle.hpp"
 
 #include <gtest/gtest.h>
 
 #include "rcss/geometry/angles.hpp"
 #include "sim/physics/simulator.hpp"
+#include "sim/sensors/see_schedule.hpp"
 #include "tests/agent/sequencer/sim_loop.hpp"
 #include "tests/sim/physics/sim_fixture.hpp"
 
@@ -526,6 +528,52 @@ TEST(SkillsSimTest, ABlockerGetsGoalSideOfADribblerBeforeHeShoots) {
   const auto ball_x = block_a_dribbler();
   ASSERT_TRUE(ball_x.has_value()) << "the dribbler reached 16 m with the blocker not goal-side";
   EXPECT_GT(*ball_x, -52.5 + 16.0);
+}
+
+// A robot that lost the ball turns to find it: with the simulator's see
+// timing and view cone for each view mode (synch see, as in synchronous
+// games, and async), a ball in any direction (every 5°) is in the cone at
+// one of the sees of the first revolution of the search.
+TEST(SkillsSimTest, TheSearchFindsABallInAnyDirectionInEveryViewMode) {
+  using sim::world::ViewWidth;
+  for (const bool synch : {true, false}) {
+    for (const ViewWidth width : {ViewWidth::Narrow, ViewWidth::Normal, ViewWidth::Wide}) {
+      auto world = make_test_world(noiseless_params());
+      RecordingListener listener;
+      sim::physics::Simulator sim(world, listener);
+      const auto model = model_for(world);
+      beh::SearchBall search("search_ball", model);
+      auto& seeker = place(world, rcss::Side::Left, 5, {0.0, 0.0}, 0.0, false);
+      seeker.synch_see = synch;
+      seeker.view_width = width;
+      const double cone = geo::rad_to_deg(sim::sensors::visible_angle(world.params, seeker));
+      // Milliseconds between two sees: synch see counts cycles, async
+      // visual ticks of send_step / 4.
+      const double interval_ms = synch ? 100.0 * sim::sensors::see_interval(seeker)
+                                       : 37.5 * sim::sensors::see_interval(seeker);
+      // The body direction after each cycle of the search.
+      std::vector<double> bodies = {0.0};
+      const int cycles = static_cast<int>(std::ceil(360.0 / search.sweep_step_deg())) + 3;
+      for (int cycle = 0; cycle < cycles; ++cycle) {
+        controller::State state = true_state(world, seeker);
+        state.ball.seen_cycle = -1;
+        execute(sim, seeker, search.gen_action(state));
+        sim.step();
+        bodies.push_back(geo::rad_to_deg(seeker.body));
+      }
+      int never_seen = 0;
+      for (int direction = -180; direction < 180; direction += 5) {
+        bool seen = false;
+        for (double at = interval_ms; at <= 100.0 * cycles && !seen; at += interval_ms) {
+          const double body = bodies[static_cast<std::size_t>(std::floor(at / 100.0))];
+          seen = std::fabs(geo::normalize_deg(direction - body)) < cone / 2.0;
+        }
+        never_seen += seen ? 0 : 1;
+      }
+      EXPECT_EQ(never_seen, 0) << (synch ? "synch" : "async") << " view " << static_cast<int>(width)
+                               << ": " << never_seen << " of 72 directions never in view";
+    }
+  }
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ using testing::put_opponent;
 using testing::put_teammate;
 namespace cmd = rcss::commands;
 
-TEST(SearchBallTest, TurnsOneViewWidthWhenTheBallIsLost) {
+TEST(SearchBallTest, TurnsHalfTheViewAngleWhenTheBallIsLost) {
   const BodyModel model = default_model();
   SearchBall search("search_ball", model);
   State state = crafted_state({0, 0}, 0.0, {5, 0});
@@ -22,7 +22,7 @@ TEST(SearchBallTest, TurnsOneViewWidthWhenTheBallIsLost) {
   state.ball.seen_cycle = -1;
   const Vote lost = search.gen_action(state);
   EXPECT_DOUBLE_EQ(lost.utility, 1.0);
-  EXPECT_DOUBLE_EQ(body_as<cmd::Turn>(lost).moment, 90.0);
+  EXPECT_DOUBLE_EQ(body_as<cmd::Turn>(lost).moment, 40.5);
   // Seen 6 cycles ago: 0.9·(6 − 3)/(9 − 3).
   state.ball.seen_cycle = 94;
   EXPECT_NEAR(search.gen_action(state).utility, 0.45, 1e-12);
