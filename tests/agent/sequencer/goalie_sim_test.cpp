@@ -152,12 +152,20 @@ std::vector<Shot> shots_from(const Eigen::Vector2d& from) {
   return shots;
 }
 
-TEST(GoalieSimTest, FromItsSpotTheGoalieCatchesTheShotsTheModelSaysItReaches) {
-  const auto params = noiseless_params();
-  const auto world = make_test_world(params);
-  const auto model = model_for(world);
+// A noiseless hamr-sim world with its simulator, and the goalie's model
+// and DefendGoalLine, for the tests that play a few cycles.
+class GoalieSimTest : public ::testing::Test {
+ protected:
+  sim::world::World world = make_test_world(noiseless_params());
+  RecordingListener listener;
+  sim::physics::Simulator sim{world, listener};
+  beh::BodyModel model = model_for(world);
+  beh::DefendGoalLine defend{"defend_goal_line", model};
+};
+
+TEST_F(GoalieSimTest, FromItsSpotTheGoalieCatchesTheShotsTheModelSaysItReaches) {
+  const auto& params = world.params;
   const auto& type = world.player_types.front();
-  beh::DefendGoalLine defend("defend_goal_line", model);
   // 12 m out, straight in front and 40° off the centre line.
   const std::vector<Eigen::Vector2d> origins = {
       {-40.5, 0.0}, {-52.5 + 12.0 * std::cos(geo::deg_to_rad(40.0)), 12.0 * std::sin(geo::deg_to_rad(40.0))}};
@@ -212,12 +220,7 @@ TEST(GoalieSimTest, FromItsSpotTheGoalieCatchesTheShotsTheModelSaysItReaches) {
 // fastest team-mate, though the dribbler played it first) and was 2.8 m
 // off its spot when the shot came (the shot passed 1.8 m from it); here
 // 2.3 m.
-TEST(GoalieSimTest, KeepsUpWithABallDribbledAcrossTheBox) {
-  auto world = make_test_world(noiseless_params());
-  RecordingListener listener;
-  sim::physics::Simulator sim(world, listener);
-  const auto model = model_for(world);
-  beh::DefendGoalLine defend("defend_goal_line", model);
+TEST_F(GoalieSimTest, KeepsUpWithABallDribbledAcrossTheBox) {
   const Eigen::Vector2d start(-34.0, -16.0);
   const Eigen::Vector2d end(-38.0, -5.0);
   constexpr int kCycles = 10;
@@ -254,12 +257,7 @@ TEST(GoalieSimTest, KeepsUpWithABallDribbledAcrossTheBox) {
 // The goalie turns to its side-on stance (here 90° round) with the ball
 // 14 m out: the head turns with the body, so a neck aimed against the body
 // as it was would look 90° beside the ball; it stays on the ball.
-TEST(GoalieSimTest, TheHeadStaysOnTheBallWhileTheBodyTurns) {
-  auto world = make_test_world(noiseless_params());
-  RecordingListener listener;
-  sim::physics::Simulator sim(world, listener);
-  const auto model = model_for(world);
-  beh::DefendGoalLine defend("defend_goal_line", model);
+TEST_F(GoalieSimTest, TheHeadStaysOnTheBallWhileTheBodyTurns) {
   const Eigen::Vector2d ball(-40.0, 6.0);
   const auto [spot, stance] = spot_and_stance(defend, ball);
   auto& keeper = place(world, rcss::Side::Left, 1, spot, geo::deg_to_rad(stance + 90.0), true);
@@ -282,11 +280,7 @@ TEST(GoalieSimTest, TheHeadStaysOnTheBallWhileTheBodyTurns) {
 // one direction while the body spun, for as long as the neck's limits
 // allowed (two cycles of four here; against HELIOS base on hamr-sim the
 // goalie spun about 450 cycles a game, in 50 spells of 4 to 86 turns).
-TEST(GoalieSimTest, TheViewSweepsWhileSearchingForTheBall) {
-  auto world = make_test_world(noiseless_params());
-  RecordingListener listener;
-  sim::physics::Simulator sim(world, listener);
-  const auto model = model_for(world);
+TEST_F(GoalieSimTest, TheViewSweepsWhileSearchingForTheBall) {
   auto& keeper = place(world, rcss::Side::Left, 1, {-47.0, 0.0}, 0.0, true);
   world.time = 100;
   world.ball.pos = {-35.0, 10.0};
