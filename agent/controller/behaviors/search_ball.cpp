@@ -10,8 +10,10 @@ namespace hamr::agent::controller::behaviors {
 namespace {
 
 // Consecutive sees of the sweep overlap by this share of the cone, so a
-// ball on the edge between two is in one of them.
-constexpr double kSweepOverlap = 0.1;
+// ball on the edge between two is in one of them (39.6° a cycle; 0.1 made
+// it 40.5°, whose half degrees put the mirrored world's directions on
+// rounding ties: SideMirrorTest saw the two sides localise apart).
+constexpr double kSweepOverlap = 0.12;
 
 }  // namespace
 

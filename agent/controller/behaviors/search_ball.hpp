@@ -5,9 +5,10 @@
 namespace hamr::agent::controller::behaviors {
 
 // SearchBall: when the ball has not been seen for `stale_cycles` cycles (or
-// never), turns the body by ½·visible_angle (less a tenth, so that sees
-// overlap) per cycle until it is seen again: in every view mode of the server the cone's width is at least
-// that much per cycle between two sees (synch see narrow/normal/wide:
+// never), turns the body by ½·visible_angle (less 12%, so that sees
+// overlap: 39.6°) per cycle until it is seen again: in every view mode of
+// the server the cone's width is at least that much per cycle between two
+// sees (synch see narrow/normal/wide:
 // ⅔/4⁄3/2·visible_angle every 1/2/3 cycles; async ½/1/2·visible_angle
 // every 75/150/300 ms, which with turns at cycle boundaries may leave up to
 // 1/2/3 cycles between sees), so consecutive sees leave no gap. One view

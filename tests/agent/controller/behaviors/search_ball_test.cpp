@@ -22,7 +22,7 @@ TEST(SearchBallTest, TurnsHalfTheViewAngleWhenTheBallIsLost) {
   state.ball.seen_cycle = -1;
   const Vote lost = search.gen_action(state);
   EXPECT_DOUBLE_EQ(lost.utility, 1.0);
-  EXPECT_DOUBLE_EQ(body_as<cmd::Turn>(lost).moment, 40.5);
+  EXPECT_DOUBLE_EQ(body_as<cmd::Turn>(lost).moment, 39.6);
   // Seen 6 cycles ago: 0.9·(6 − 3)/(9 − 3).
   state.ball.seen_cycle = 94;
   EXPECT_NEAR(search.gen_action(state).utility, 0.45, 1e-12);
