@@ -108,6 +108,19 @@ describe('CoordinatorLog', () => {
     assert.equal(log.last_utility('left-9'), null);
   });
 
+  it('files the history in cycle order, and a stream report of a bid it holds joins that bid (the gap resync)', () => {
+    const bids = [{ cycle: 12, robot: 'left-2', task: 3, bidder: 6, utility: 80 },
+      { cycle: 12, robot: 'left-6', task: 3, bidder: 6, utility: 80 }];
+    const awards = [{ cycle: 11, robot: 'left-2', task: 2, assignees: [4], reassigned: false }];
+    const utilities = [{ cycle: 12, robot: 'left-6', what: 'task', target: 3, utility: 80 }];
+    const log = new CoordinatorLog().add_history(utilities, bids, awards);
+    log.from_telemetry('left-9', { event: 'bid', cycle: 13, task: 3, unum: 6, utility: 80, own: false });
+    const auction = log.auction();
+    assert.deepEqual(auction.map((e) => [e.type, e.cycle, e.task]), [['bid', 12, 3], ['award', 11, 2]]);
+    assert.deepEqual(auction[0].heard_by, [2, 9], 'the bidder\'s own report is no hearing; left-9\'s joins');
+    assert.equal(log.last_utility('left-6').utility, 80);
+  });
+
   it('thins a long series to 300 evenly spaced points', () => {
     const log = new CoordinatorLog();
     for (let c = 0; c < 1200; c += 1) log.add_utility({ cycle: c, robot: 'left-1', what: 'mark', target: 9, utility: c });

@@ -93,6 +93,17 @@ export class CoordinatorLog {
       reassigned: !!row.reassigned, reported_by: [reporter] });
   }
 
+  // add_history(utilities, bids, awards) files rows of the history
+  // endpoints (/utilities, /bids, /awards), the auction rows in cycle
+  // order; returns this log.
+  add_history(utilities, bids, awards) {
+    for (const row of utilities) this.add_utility(row);
+    const auction = [...bids.map((r) => ({ ...r, type: 'bid' })), ...awards.map((r) => ({ ...r, type: 'award' }))]
+      .sort((a, b) => a.cycle - b.cycle);
+    for (const row of auction) (row.type === 'bid' ? this.add_bid(row) : this.add_award(row));
+    return this;
+  }
+
   // find_recent_(cycle, same) is the newest of the last kLookBack entries
   // that `same` accepts and began within kHeardWithin cycles of `cycle`.
   find_recent_(cycle, same) {

@@ -748,7 +748,7 @@ export function mount(main, [id_text]) {
       const to = { to: cycle };
       const [utilities, bids, awards, messages] = await Promise.all([latest('utilities', to), latest('bids', to),
         latest('awards', to), replay.counts.until(cycle)]);
-      log = history_log(utilities, bids, awards);
+      log = new CoordinatorLog().add_history(utilities, bids, awards);
       traffic = messages;
       traffic_cycle = cycle;
       replay.history_at = cycle;
@@ -854,18 +854,6 @@ export function mount(main, [id_text]) {
     }
   }
 
-  // fill_log(target, utilities, bids, awards) files history rows into a
-  // CoordinatorLog, the auction rows in cycle order.
-  function fill_log(target, utilities, bids, awards) {
-    for (const row of utilities) target.add_utility(row);
-    const auction = [...bids.map((r) => ({ ...r, type: 'bid' })), ...awards.map((r) => ({ ...r, type: 'award' }))]
-      .sort((a, b) => a.cycle - b.cycle);
-    for (const row of auction) (row.type === 'bid' ? target.add_bid(row) : target.add_award(row));
-    return target;
-  }
-
-  const history_log = (utilities, bids, awards) => fill_log(new CoordinatorLog(), utilities, bids, awards);
-
   // After a gap in the stream (the manager dropped events this page read
   // too slowly) the Coordinator panels are built again from the stored
   // history, the telemetry that arrives meanwhile filed on top (a report
@@ -880,7 +868,7 @@ export function mount(main, [id_text]) {
     resync_rows = [];
     try {
       const [utilities, bids, awards] = await Promise.all([latest('utilities'), latest('bids'), latest('awards')]);
-      const fresh = history_log(utilities, bids, awards);
+      const fresh = new CoordinatorLog().add_history(utilities, bids, awards);
       for (const [robot, event] of resync_rows) fresh.from_telemetry(robot, event);
       log = fresh;
       panels_dirty = true;
@@ -906,7 +894,7 @@ export function mount(main, [id_text]) {
     try {
       const [utilities, bids, awards] = await Promise.all([latest('utilities'), latest('bids'), latest('awards')]);
       // A replay shows the history up to its own cycle instead (load_history_until).
-      if (!replay) fill_log(log, utilities, bids, awards);
+      if (!replay) log.add_history(utilities, bids, awards);
       const events = (await Promise.all(kProcessKinds.map((kind) => latest('events', { kind })))).flat()
         .sort((a, b) => a.cycle - b.cycle);
       for (const e of events) {
