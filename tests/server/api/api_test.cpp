@@ -23,6 +23,7 @@
 #include "server/net/router.hpp"
 #include "server/store/recorder.hpp"
 #include "server/store/telemetry_writer.hpp"
+#include "tests/server/store/two_teams.hpp"
 
 namespace hamr::server::api {
 namespace {
@@ -92,12 +93,8 @@ class ApiTest : public ::testing::Test {
     auto writer = store::TelemetryWriter::open(db_);
     ASSERT_TRUE(writer) << writer.error().message;
     auto seeded = (*writer)->call([](store::Recorder& recorder) -> store::Result<void> {
-      store::NewMatch match;
+      auto match = store::testing::two_teams("HAMR", "hamr", "Reactive", "reactive");
       match.config = {{"left", {{"name", "HAMR"}}}};
-      match.left_name = "HAMR";
-      match.left_architecture = "hamr";
-      match.right_name = "Reactive";
-      match.right_architecture = "reactive";
       auto id = recorder.create_match(match);
       if (!id) {
         return tl::make_unexpected(id.error());
@@ -474,13 +471,7 @@ TEST_F(ApiTest, HistoryWithFiltersAndCsv) {
 // lists): every row in the bin of its cycle, one call however long the match.
 TEST_F(ApiTest, SeriesCountEveryMessageAndTakeEachRobotsBestPerBin) {
   reseed([](store::Recorder& recorder) -> store::Result<void> {
-    store::NewMatch match;
-    match.config = json::object();
-    match.left_name = "HAMR";
-    match.left_architecture = "hamr";
-    match.right_name = "Reactive";
-    match.right_architecture = "reactive";
-    auto id = recorder.create_match(match);  // 2
+    auto id = recorder.create_match(store::testing::two_teams("HAMR", "hamr", "Reactive", "reactive"));  // 2
     if (!id) return tl::make_unexpected(id.error());
     for (const auto& [robot, team] : {std::pair{store::RobotId{"left", 4}, "HAMR"},
                                       std::pair{store::RobotId{"right", 2}, "Reactive"}}) {
@@ -689,13 +680,7 @@ TEST_F(ApiTest, RetentionDeletesMatchesThatEndedBeforeTheWindow) {
     ASSERT_TRUE(writer) << writer.error().message;
     for (const char* ended : {"2026-01-01T00:00:00Z", "2026-01-09T00:00:00Z"}) {
       auto created = (*writer)->call([ended](store::Recorder& recorder) -> store::Result<void> {
-        store::NewMatch match;
-        match.config = json::object();
-        match.left_name = "A";
-        match.left_architecture = "hamr";
-        match.right_name = "B";
-        match.right_architecture = "hamr";
-        auto id = recorder.create_match(match);
+        auto id = recorder.create_match(store::testing::two_teams("A", "hamr", "B", "hamr"));
         if (!id) return tl::make_unexpected(id.error());
         return recorder.update_match(*id, {.status = "finished", .ended_at = std::string(ended)});
       }).get();

@@ -15,6 +15,7 @@
 #include "server/store/queries.hpp"
 #include "server/store/recorder.hpp"
 #include "server/store/telemetry_writer.hpp"
+#include "tests/server/store/two_teams.hpp"
 
 namespace hamr::server::app {
 namespace {
@@ -69,13 +70,7 @@ class MatchRecorderTest : public ::testing::Test {
     ASSERT_TRUE(queries) << queries.error().message;
     queries_ = std::move(*queries);
     auto id = writer_->call([](store::Recorder& r) -> store::Result<std::int64_t> {
-      store::NewMatch row;
-      row.config = json::object();
-      row.left_name = "HAMR";
-      row.left_architecture = "hamr";
-      row.right_name = "Reactive";
-      row.right_architecture = "reactive";
-      auto created = r.create_match(row);
+      auto created = r.create_match(store::testing::two_teams("HAMR", "hamr", "Reactive", "reactive"));
       for (int unum = 1; unum <= 2 && created; ++unum) {
         EXPECT_TRUE(r.add_robot(*created, {store::RobotId{"left", unum}, "HAMR", unum == 1}));
         EXPECT_TRUE(
