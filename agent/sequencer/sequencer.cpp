@@ -238,7 +238,8 @@ void Sequencer::add_goalie(const State& state) {
   add(catch_ball_);
   add(intercept_shot_);
   add(defend_goal_line_);
-  if (state.ball.known() && rcss::geometry::in_penalty_area(rcss::Side::Left, state.ball.position)) {
+  if (state.ball.known() && rcss::geometry::in_penalty_area(rcss::Side::Left, state.ball.position) &&
+      !took_set_play_kick(state)) {
     add(intercept_close_);
     // Out of its goal only for a ball it gets first: a goalie that runs at
     // a ball an opponent plays sooner leaves the goal to his shot.
@@ -255,7 +256,7 @@ void Sequencer::add_set_play(const State& state, PlayType type) {
                     type == PlayType::PenaltyUs || type == PlayType::GoalKickUs ||
                     type == PlayType::FreekickUs;
   if (ours && taker(state) == state.self_unum) {
-    if (model_.kickable(state)) {
+    if (may_kick(state)) {
       if (state.self_goalie) {
         add(hold_ball_);
       }
@@ -265,9 +266,12 @@ void Sequencer::add_set_play(const State& state, PlayType type) {
         shoot_.set_target(home(state, receiver), kLongKickEndSpeed, kLongKickUtility);
       }
       add_with_ball(state, true);
-    } else if (state.ball.known()) {
+    } else if (state.ball.known() && !took_set_play_kick(state)) {
       go_to_ball_.set_target(state.ball.position);
       add(go_to_ball_);
+    } else {
+      move_to_pos_.set_home(home(state, state.self_unum));
+      add(move_to_pos_);
     }
     return;
   }
@@ -311,23 +315,38 @@ void Sequencer::add_set_play_defence(const State& state) {
 
 BehaviorSetKind Sequencer::open_play_set(const State& state) const {
   const PlayType type = play_ ? play_->type : PlayType::ReclaimBall;
-  const auto& hl = state.high_level;
-  if (model_.kickable(state)) {
+  if (may_kick(state)) {
     return BehaviorSetKind::Attack;
   }
-  const bool fastest = hl.fastest_teammate == 0 || hl.fastest_teammate == state.self_unum ||
-                       hl.self_cycles <= hl.teammate_cycles;
-  const bool presser = type == PlayType::ReclaimBall && hl.self_cycles <= hl.teammate_cycles + 3;
-  if (fastest || presser) {
+  if (chases(state, type)) {
     return BehaviorSetKind::Chase;
   }
-  return hl.possession != Possession::Us ? BehaviorSetKind::Mark : BehaviorSetKind::Support;
+  return state.high_level.possession != Possession::Us ? BehaviorSetKind::Mark : BehaviorSetKind::Support;
 }
 
 void Sequencer::impose_set(BehaviorSetKind kind, int until_cycle) {
   imposed_ = kind;
   imposed_until_ = until_cycle;
   imposed_over_.reset();
+}
+
+bool Sequencer::may_kick(const State& state) const {
+  return model_.kickable(state) && state.self_may_touch_ball;
+}
+
+bool Sequencer::took_set_play_kick(const State& state) {
+  return state.set_play_taker == state.self_unum;
+}
+
+bool Sequencer::chases(const State& state, PlayType type) {
+  const auto& hl = state.high_level;
+  if (took_set_play_kick(state)) {
+    return false;
+  }
+  const bool fastest = hl.fastest_teammate == 0 || hl.fastest_teammate == state.self_unum ||
+                       hl.self_cycles <= hl.teammate_cycles;
+  const bool presser = type == PlayType::ReclaimBall && hl.self_cycles <= hl.teammate_cycles + 3;
+  return fastest || presser;
 }
 
 bool Sequencer::marks_in_zone(const State& state) const {
@@ -358,7 +377,7 @@ bool Sequencer::second_blocker(const State& state) const {
 void Sequencer::add_imposed(const State& state, BehaviorSetKind kind) {
   switch (kind) {
     case BehaviorSetKind::Attack:
-      if (model_.kickable(state)) {
+      if (may_kick(state)) {
         add_with_ball(state, false);
       }
       break;
@@ -397,7 +416,7 @@ void Sequencer::add_open_play(const State& state) {
   if (state.self_goalie) {
     active_set_ = BehaviorSetKind::Goalie;
     // A goalie catches what it can and never dribbles in front of its goal.
-    if (model_.kickable(state)) {
+    if (may_kick(state)) {
       add(catch_ball_);
       add_with_ball(state, true);
     } else {
@@ -414,15 +433,14 @@ void Sequencer::add_open_play(const State& state) {
   }
   imposed_.reset();
   active_set_ = natural;
-  if (model_.kickable(state)) {
+  if (may_kick(state)) {
     add_with_ball(state, false);
     return;
   }
-  add(intercept_close_);
-  const bool fastest = hl.fastest_teammate == 0 || hl.fastest_teammate == state.self_unum ||
-                       hl.self_cycles <= hl.teammate_cycles;
-  const bool presser = type == PlayType::ReclaimBall && hl.self_cycles <= hl.teammate_cycles + 3;
-  if (fastest || presser) {
+  if (!took_set_play_kick(state)) {
+    add(intercept_close_);
+  }
+  if (chases(state, type)) {
     add(intercept_, type == PlayType::ReclaimBall ? kPlayBias : 1.0);
     add(block_, type == PlayType::ReclaimBall ? kPlayBias : 1.0);
   } else if (second_blocker(state)) {
@@ -438,7 +456,9 @@ void Sequencer::add_open_play(const State& state) {
     // four on one spot 6.5 m out (issue 15).
     add(intercept_shot_);
   }
-  move_to_pos_.set_home(home(state, state.self_unum));
+  // A taker who ran into the ball it kicked would touch it too.
+  const Eigen::Vector2d at = home(state, state.self_unum);
+  move_to_pos_.set_home(took_set_play_kick(state) ? clear_of_ball(state, at) : at);
   add(move_to_pos_);
 }
 

@@ -149,6 +149,16 @@ class Sequencer {
   void add_task(const controller::State& state);
   // The open-play set the situation calls for a field player.
   [[nodiscard]] BehaviorSetKind open_play_set(const controller::State& state) const;
+  // The ball is in our kickable area and the set-play rules let us touch
+  // it (WorldState::self_may_touch_ball).
+  [[nodiscard]] bool may_kick(const controller::State& state) const;
+  // We took our set play's kick and no other player has touched the ball
+  // since: we do not go after it (a touch after a dash is a free-kick fault).
+  [[nodiscard]] static bool took_set_play_kick(const controller::State& state);
+  // Whether this field player goes for the ball: the team's fastest to it,
+  // or within 3 cycles of the fastest while reclaiming it; never a set
+  // play's taker who may not touch it yet.
+  [[nodiscard]] static bool chases(const controller::State& state, PlayType type);
   // True unless our assigned opponent is known and more than 15 m from our
   // home (then open play leaves him to the team-mates of his zone).
   [[nodiscard]] bool marks_in_zone(const controller::State& state) const;

@@ -57,7 +57,9 @@ struct HighLevelState {
   // goalie; 0 when no opponent is known.
   int deepest_attacker = 0;
   // Team-mate (ourselves included) and opponent who reach the ball first,
-  // with the cycles they need; 0 / kUnreachable when none is known.
+  // with the cycles they need; 0 / kUnreachable when none is known. A set
+  // play's taker who may not touch the ball again yet
+  // (WorldState::set_play_taker) is never the fastest team-mate.
   int fastest_teammate = 0;
   int teammate_cycles = kUnreachable;
   int fastest_opponent = 0;

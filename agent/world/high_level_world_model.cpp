@@ -310,12 +310,16 @@ HighLevelState HighLevelWorldModel::analyse(const WorldState& state) const {
                                  rcss::geometry::deg_to_rad(state.self_body_deg));
   result.self_cycles = own.cycles;
   result.self_intercept = own.point;
-  result.fastest_teammate = state.self_unum;
-  result.teammate_cycles = own.cycles;
+  // A set play's taker may not play the ball again before another player
+  // has (WorldState::set_play_taker): the team's fastest is someone else.
+  if (state.set_play_taker != state.self_unum) {
+    result.fastest_teammate = state.self_unum;
+    result.teammate_cycles = own.cycles;
+  }
   for (std::size_t i = 0; i < state.teammates.size(); ++i) {
     const int unum = static_cast<int>(i) + 1;
     const PlayerEstimate& mate = state.teammates[i];
-    if (unum == state.self_unum || !usable(mate)) {
+    if (unum == state.self_unum || unum == state.set_play_taker || !usable(mate)) {
       continue;
     }
     const std::optional<double> body =

@@ -31,6 +31,27 @@ constexpr double kCollisionVelocityFactor = -0.1;
 
 bool valid_unum(int unum) { return unum >= 1 && unum <= WorldState::kTeamSize; }
 
+// A set play's taker is let off its ban this many steps (30 s) after its
+// kick even if no touch by another player was seen (one may have gone
+// unseen; the referee itself never lets it off).
+constexpr long kSetPlayTakerSteps = 300;
+
+// Modes in which our team takes a set play's kick (FreeKickRef's kick
+// taker): kick-offs, kick-ins, corners, goal kicks, free kicks.
+bool our_set_play(rcss::PlayMode mode, rcss::Side side) {
+  using S = PlaySituation;
+  switch (HighLevelWorldModel::situation(mode, side)) {
+    case S::KickOffUs:
+    case S::KickInUs:
+    case S::CornerKickUs:
+    case S::GoalKickUs:
+    case S::FreeKickUs:
+      return true;
+    default:
+      return false;
+  }
+}
+
 // No object a player sees is farther than this.
 constexpr double kMaxSeenDistance = 200.0;
 
@@ -155,6 +176,7 @@ void WorldModel::on_command_sent(const rcss::commands::PlayerCommand& command) {
   } else if (const auto* kick = std::get_if<c::Kick>(&command)) {
     if (std::isfinite(kick->power) && std::isfinite(kick->direction)) {
       pending_kick_ = *kick;
+      kick_sent_in_set_play_ = our_set_play(play_mode_, side_);
     }
   } else if (const auto* view = std::get_if<c::ChangeView>(&command)) {
     view_width_ = view->width;
@@ -179,6 +201,7 @@ bool WorldModel::move_allowed() const {
 }
 
 void WorldModel::on_sense_body(const rcss::sensors::SenseBody& body) {
+  note_touches(body);
   ++steps_;
   time_ = body.time;
   view_width_ = body.view_width;
@@ -231,6 +254,63 @@ void WorldModel::on_sense_body(const rcss::sensors::SenseBody& body) {
   pending_kick_.reset();
   sensed_body_ = true;
   last_body_ = body;
+}
+
+void WorldModel::note_kicker(Kicker kicker) {
+  if (!kicker.ours) {
+    last_kicker_ = kicker;
+    before_last_kicker_.reset();
+    return;
+  }
+  if (!last_kicker_ || last_kicker_->ours != kicker.ours || last_kicker_->unum != kicker.unum) {
+    before_last_kicker_ = last_kicker_;
+    last_kicker_ = kicker;
+  }
+}
+
+void WorldModel::note_touches(const rcss::sensors::SenseBody& body) {
+  const bool kicked = last_body_ && body.kick_count > last_body_->kick_count;
+  if (kicked) {
+    note_kicker({true, unum_});
+    if (kick_sent_in_set_play_) {
+      set_play_taker_ = unum_;
+      taker_dashes_ = body.dash_count;
+      taker_since_step_ = steps_;
+    }
+  }
+  kick_sent_in_set_play_ = false;
+  if (ball_.seen_step == steps_) {
+    const auto touching = [&](const Track& track) {
+      return track.seen_step == steps_ &&
+             (track.position - ball_.position).norm() <= type(track.type).kickable_area(server_);
+    };
+    bool opponent_touched = false;
+    for (std::size_t i = 0; i < opponents_.size(); ++i) {
+      if (touching(opponents_[i])) {
+        opponent_touched = true;
+        note_kicker({false, static_cast<int>(i) + 1});
+      }
+    }
+    for (std::size_t i = 0; i < teammates_.size() && !opponent_touched; ++i) {
+      const int unum = static_cast<int>(i) + 1;
+      if (unum != unum_ && touching(teammates_[i])) {
+        note_kicker({true, unum});
+      }
+    }
+    for (std::size_t i = 0; i < teammates_.size() && set_play_taker_ != 0; ++i) {
+      const int unum = static_cast<int>(i) + 1;
+      if ((opponent_touched || unum != set_play_taker_) && unum != unum_ &&
+          touching(teammates_[i])) {
+        set_play_taker_ = 0;
+      }
+    }
+    if (opponent_touched) {
+      set_play_taker_ = 0;
+    }
+  }
+  if (set_play_taker_ != 0 && steps_ - taker_since_step_ > kSetPlayTakerSteps) {
+    set_play_taker_ = 0;
+  }
 }
 
 void WorldModel::predict_self(const rcss::sensors::SenseBody& body) {
@@ -483,9 +563,28 @@ void WorldModel::on_referee(const std::string& message) {
     }
   }
   if (const std::optional<rcss::PlayMode> mode = rcss::play_mode_from_string(text)) {
+    if (*mode == rcss::PlayMode::PlayOn && our_set_play(play_mode_, side_) &&
+        set_play_taker_ != unum_) {
+      // A team-mate took the kick: the one nearest the ball, unless we are
+      // (then our own kick counter names us, note_touches()).
+      double nearest = (position_ - ball_.position).norm();
+      for (std::size_t i = 0; i < teammates_.size(); ++i) {
+        const int unum = static_cast<int>(i) + 1;
+        const double distance = (teammates_[i].position - ball_.position).norm();
+        if (unum != unum_ && teammates_[i].seen_time >= 0 && distance < nearest) {
+          nearest = distance;
+          set_play_taker_ = unum;
+          taker_since_step_ = steps_;
+        }
+      }
+    } else if (*mode != rcss::PlayMode::PlayOn && *mode != play_mode_) {
+      set_play_taker_ = 0;
+    }
     play_mode_ = *mode;
     if (*mode == rcss::PlayMode::KickOffL || *mode == rcss::PlayMode::KickOffR) {
       place_ball_for_kick_off();
+      last_kicker_.reset();
+      before_last_kicker_.reset();
     }
   }
 }
@@ -616,6 +715,12 @@ WorldState WorldModel::state() const {
   s.kickable_area = self_type().kickable_area(server_);
   s.our_score = our_score_;
   s.their_score = their_score_;
+  s.set_play_taker = set_play_taker_;
+  s.self_may_touch_ball = set_play_taker_ != unum_ || !last_body_ ||
+                          last_body_->dash_count <= taker_dashes_;
+  s.catch_is_back_pass = last_kicker_ && last_kicker_->ours &&
+                         !(last_kicker_->unum == unum_ && before_last_kicker_ &&
+                           !before_last_kicker_->ours);
   if (last_body_) {
     const rcss::sensors::SenseBody& b = *last_body_;
     s.counters = {b.kick_count,

@@ -122,6 +122,11 @@ class WorldModel {
   void on_hear(const rcss::sensors::Hear& hear);
   void on_type_change(const rcss::sensors::ChangePlayerType& change);
   void on_referee(const std::string& message);
+  // At the start of a step (its sense_body `body`), the ball touches of the
+  // step that ended: our own kick (the server's kick counter), and every
+  // other player that step's see put within its kickable area of the ball
+  // it saw. They keep set_play_taker_ and the last kickers.
+  void note_touches(const rcss::sensors::SenseBody& body);
   // The ball at rest on the centre spot, as of now.
   void place_ball_for_kick_off();
 
@@ -189,6 +194,24 @@ class WorldModel {
   bool ball_lost_ = false;
   std::array<Track, 11> teammates_{};
   std::array<Track, 11> opponents_{};
+
+  // Who touched the ball, for the set-play rules (WorldState's
+  // set_play_taker, self_may_touch_ball, catch_is_back_pass).
+  struct Kicker {
+    bool ours = false;
+    int unum = 0;
+  };
+  void note_kicker(Kicker kicker);
+  // Our kick sent this cycle was sent in one of our set plays.
+  bool kick_sent_in_set_play_ = false;
+  int set_play_taker_ = 0;
+  // Our dash counter when we took the set play's kick.
+  int taker_dashes_ = 0;
+  long taker_since_step_ = -1;
+  // The last two different kickers (CatchRef's back passers); an opponent's
+  // touch forgets the one before.
+  std::optional<Kicker> last_kicker_;
+  std::optional<Kicker> before_last_kicker_;
   std::vector<Track> unknown_teammates_;
   std::vector<Track> unknown_opponents_;
 };

@@ -108,6 +108,17 @@ struct WorldState {
   int tackle_expires = 0;
   // We collided with the ball, a player or a post in the last step.
   bool collided = false;
+  // The set-play rules that hang on who touched the ball (rcssserver's
+  // FreeKickRef and CatchRef), as this robot's world model tells them
+  // (WorldModel): the team-mate (ourselves included) who took our set
+  // play's kick while no other player has touched the ball since, 0 when
+  // none; whether we may touch the ball, false when we are that taker and
+  // have dashed since the kick (the touch would be a free-kick fault; more
+  // kicks without a dash are one compound kick); and whether a catch by our
+  // goalie now would be a back pass (a team-mate kicked the ball last).
+  int set_play_taker = 0;
+  bool self_may_touch_ball = true;
+  bool catch_is_back_pass = false;
   // Players seen without a number and not matched to a numbered estimate.
   std::vector<PlayerEstimate> unknown_teammates;
   std::vector<PlayerEstimate> unknown_opponents;

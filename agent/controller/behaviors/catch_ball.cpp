@@ -1,6 +1,7 @@
 #include "agent/controller/behaviors/catch_ball.hpp"
 
 #include "agent/controller/behaviors/goalie_reach.hpp"
+#include "agent/controller/behaviors/intercept_scoring_attempt.hpp"
 #include "rcss/geometry/angles.hpp"
 #include "rcss/geometry/field.hpp"
 
@@ -18,6 +19,11 @@ constexpr double kCatchInsideMargin = 0.01;
 Vote CatchBall::do_gen_action(const State& state) {
   if (state.play_mode != rcss::PlayMode::PlayOn || !state.self_goalie || !state.ball.known() ||
       !rcss::geometry::in_penalty_area(rcss::Side::Left, state.ball.position)) {
+    return {};
+  }
+  // A team-mate's ball is not for the hands (a back pass gives them an
+  // indirect free kick in our box), unless it would go in.
+  if (state.catch_is_back_pass && !goal_crossing(model(), state)) {
     return {};
   }
   const GoalieReach reach(model());

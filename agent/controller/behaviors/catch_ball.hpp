@@ -13,7 +13,9 @@ namespace hamr::agent::controller::behaviors {
 // behavior; declines otherwise, and for catch_ban_cycle cycles after it
 // proposed a catch: the server refuses every catch in that time (a catch
 // that missed bans the next ones), and each refused one would cost the
-// goalie the cycle's dash.
+// goalie the cycle's dash. It declines a back pass too
+// (WorldState::catch_is_back_pass: a team-mate kicked the ball last), unless
+// the ball is on its way into our goal (goal_crossing).
 class CatchBall : public SoccerBehavior {
  public:
   using SoccerBehavior::SoccerBehavior;

@@ -19,7 +19,7 @@ constexpr int kSaveHorizon = 30;
 
 }  // namespace
 
-std::optional<Eigen::Vector2d> InterceptScoringAttempt::goal_crossing(const State& state) const {
+std::optional<Eigen::Vector2d> goal_crossing(const BodyModel& model, const State& state) {
   const Eigen::Vector2d velocity = state.ball.velocity;
   if (!state.ball.known() || velocity.x() >= 0.0) {
     return std::nullopt;
@@ -27,10 +27,10 @@ std::optional<Eigen::Vector2d> InterceptScoringAttempt::goal_crossing(const Stat
   const Eigen::Vector2d ball = state.ball.position;
   const double t = (our_goal().x() - ball.x()) / velocity.x();
   const Eigen::Vector2d crossing = ball + t * velocity;
-  if (std::fabs(crossing.y()) > model().server().goal_width / 2.0 + 1.0) {
+  if (std::fabs(crossing.y()) > model.server().goal_width / 2.0 + 1.0) {
     return std::nullopt;
   }
-  const double reach = velocity.norm() / (1.0 - model().server().ball_decay);
+  const double reach = velocity.norm() / (1.0 - model.server().ball_decay);
   if (reach < (crossing - ball).norm()) {
     return std::nullopt;
   }
@@ -38,7 +38,7 @@ std::optional<Eigen::Vector2d> InterceptScoringAttempt::goal_crossing(const Stat
 }
 
 std::optional<SavePoint> InterceptScoringAttempt::save_point(const State& state) const {
-  if (!goal_crossing(state)) {
+  if (!goal_crossing(model(), state)) {
     return std::nullopt;
   }
   const GoalieReach reach(model());
@@ -72,7 +72,7 @@ Vote InterceptScoringAttempt::do_gen_action(const State& state) {
     // direction off the body: a shot leaves no cycle to turn.
     return body_vote(GoalieReach(model()).dash_at(state, save->ball), 0.92);
   }
-  const auto crossing = goal_crossing(state);
+  const auto crossing = goal_crossing(model(), state);
   if (!crossing) {
     return {};
   }

@@ -16,6 +16,12 @@ struct SavePoint {
   bool reachable = false;
 };
 
+// Where the ball, rolling on untouched, crosses our goal line between the
+// posts (plus 1 m), or nothing when it is not heading into the goal or stops
+// short of it: a shot on our goal.
+[[nodiscard]] std::optional<Eigen::Vector2d> goal_crossing(const BodyModel& model,
+                                                           const State& state);
+
 // InterceptScoringAttempt: the ball is on its way into our goal (its decaying
 // path crosses our goal line between the posts, plus 1 m). A field player
 // runs to the point of that path nearest to it (utility 0.75). The goalie
@@ -28,9 +34,6 @@ class InterceptScoringAttempt : public SoccerBehavior {
  public:
   using SoccerBehavior::SoccerBehavior;
 
-  // Where a shot now would cross our goal line, or nothing when the ball is
-  // not heading into the goal or stops short of it.
-  [[nodiscard]] std::optional<Eigen::Vector2d> goal_crossing(const State& state) const;
   // The goalie's point on the shot's path (above); nothing when no shot is on.
   [[nodiscard]] std::optional<SavePoint> save_point(const State& state) const;
 

@@ -11,18 +11,16 @@
 #include <memory>
 #include <sstream>
 #include <string>
-#include <type_traits>
-#include <variant>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "agent/robot/hamr_layers.hpp"
 #include "agent/robot/robot.hpp"
-#include "rcss/commands/player_command.hpp"
 #include "rcss/geometry/angles.hpp"
 #include "rcss/play_mode.hpp"
 #include "sim/physics/simulator.hpp"
+#include "tests/agent/robot/sim_robots.hpp"
 #include "tests/agent/world/sim_messages.hpp"
 #include "tests/sim/physics/sim_fixture.hpp"
 #include "tests/sim/world/mirrored_world.hpp"
@@ -156,13 +154,17 @@ class MirroredTeams {
     Commands sent;
     const std::vector<std::string> heard = std::move(listener_.messages);
     listener_.messages.clear();
+    std::vector<std::string> mirrored_heard;
+    for (const std::string& message : heard) {
+      mirrored_heard.push_back(mirrored_announcement(message));
+    }
     for (std::size_t i = 0; i < std::size(kRobots); ++i) {
       sim::world::World mirror = sim::testing::mirrored(world_);
-      const std::string right =
-          decide(*right_[i], mirror, mirror.player(rcss::Side::Right, kRobots[i]), heard, true);
+      const std::string right = testing::decide(
+          *right_[i], mirror, mirror.player(rcss::Side::Right, kRobots[i]), mirrored_heard);
       sim::world::Player& me = world_.player(rcss::Side::Left, kRobots[i]);
-      const std::string left = decide(*left_[i], world_, me, heard, false);
-      execute(me, left);
+      const std::string left = testing::decide(*left_[i], world_, me, heard);
+      testing::execute(sim_, me, left);
       sent.left.push_back(std::to_string(kRobots[i]) + ": " + left);
       sent.right.push_back(std::to_string(kRobots[i]) + ": " + right);
     }
@@ -173,49 +175,6 @@ class MirroredTeams {
   const sim::world::World& world() const { return world_; }
 
  private:
-  static std::string decide(Robot& robot, sim::world::World& world, const sim::world::Player& me,
-                            const std::vector<std::string>& heard, bool mirror) {
-    robot.absorb(world::testing::sense_body_of(world, me));
-    for (const std::string& message : heard) {
-      robot.absorb(world::testing::parse("(hear " + std::to_string(world.time) + " referee " +
-                                         (mirror ? mirrored_announcement(message) : message) +
-                                         ")"));
-    }
-    robot.absorb(world::testing::see_of(world, me));
-    return robot.decide().commands;
-  }
-
-  void execute(sim::world::Player& me, const std::string& text) {
-    if (text.empty()) {
-      return;
-    }
-    const rcss::commands::PlayerCommandParse parsed = rcss::commands::parse_player_commands(text);
-    ASSERT_FALSE(parsed.error) << text;
-    for (const rcss::commands::PlayerCommand& command : parsed.commands) {
-      std::visit(
-          [&](const auto& c) {
-            using T = std::decay_t<decltype(c)>;
-            namespace cmd = rcss::commands;
-            if constexpr (std::is_same_v<T, cmd::Dash>) {
-              sim_.dash(me, c.power, c.direction.value_or(0.0));
-            } else if constexpr (std::is_same_v<T, cmd::Turn>) {
-              sim_.turn(me, c.moment);
-            } else if constexpr (std::is_same_v<T, cmd::TurnNeck>) {
-              sim_.turn_neck(me, c.moment);
-            } else if constexpr (std::is_same_v<T, cmd::Kick>) {
-              sim_.kick(me, c.power, c.direction);
-            } else if constexpr (std::is_same_v<T, cmd::Catch>) {
-              sim_.catch_ball(me, c.direction);
-            } else if constexpr (std::is_same_v<T, cmd::Move>) {
-              sim_.move(me, c.x, c.y);
-            } else if constexpr (std::is_same_v<T, cmd::Tackle>) {
-              sim_.tackle(me, c.direction, c.foul.value_or(false));
-            }
-          },
-          command);
-    }
-  }
-
   sim::world::World world_;
   sim::testing::RecordingListener listener_;
   sim::physics::Simulator sim_;

@@ -115,6 +115,27 @@ TEST_F(HighLevelWorldModelTest, FastestTeammateAndKickableBall) {
   EXPECT_EQ(hlwm_.analyse(s).possession, Possession::Us);
 }
 
+// The taker of our set play may not touch the ball again before another
+// player has: whoever else reaches it first is the team's fastest.
+TEST_F(HighLevelWorldModelTest, ASetPlaysTakerIsNeverTheFastestTeamMate) {
+  WorldState s = centre();
+  ball_at(s, 3.0, 0.0);
+  s.teammates[1] = at(10.0, 0.0);
+  s.teammates[2] = at(-6.0, 0.0);
+  EXPECT_EQ(hlwm_.analyse(s).fastest_teammate, 6);
+  s.set_play_taker = 6;
+  HighLevelState h = hlwm_.analyse(s);
+  EXPECT_EQ(h.fastest_teammate, 2);
+  // It still knows it is nearer.
+  EXPECT_LT(h.self_cycles, h.teammate_cycles);
+  s.set_play_taker = 2;
+  EXPECT_EQ(hlwm_.analyse(s).fastest_teammate, 6);
+  // Seen from the taker.
+  s.self_unum = 2;
+  s.teammates[5] = at(0.0, 0.0);
+  EXPECT_EQ(hlwm_.analyse(s).fastest_teammate, 6);
+}
+
 TEST_F(HighLevelWorldModelTest, OffsideLineIsTheSecondLastOpponentOrTheBall) {
   WorldState s = centre();
   EXPECT_DOUBLE_EQ(HighLevelWorldModel::offside_line(s), 0.0);

@@ -462,6 +462,83 @@ TEST(WorldModelTest, RefereeMessagesSetPlayModeAndScore) {
   EXPECT_EQ(model.state().their_score, 3);
 }
 
+// sense_body at `time` with the kick and dash counters, nothing else moving.
+rcss::sensors::ServerMessage counters_body(int time, int kicks, int dashes) {
+  return parse("(sense_body " + std::to_string(time) +
+               " (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) "
+               "(kick " + std::to_string(kicks) + ") (dash " + std::to_string(dashes) +
+               ") (turn 0) (say 0))");
+}
+
+// rcssserver's FreeKickRef: the taker of a set play may kick again without
+// dashing (a compound kick); once it has dashed, touching the ball before
+// another player has is a free-kick fault.
+TEST(WorldModelTest, OurSetPlaysTakerMayTouchTheBallAgainOnlyUntilItDashes) {
+  WorldModel model = robot("TeamA", rcss::Side::Left, 6);
+  model.update(parse("(hear 0 referee free_kick_l)"));
+  model.update(counters_body(0, 0, 0));
+  // At (−10, 0) facing 0, the ball 0.6 m ahead.
+  model.update(parse("(see 0 ((f c) 10 0) ((l r) 62.5 90) ((b) 0.6 0 0 0))"));
+  EXPECT_EQ(model.state().set_play_taker, 0);
+  model.on_command_sent(rcss::commands::Kick{30.0, 0.0});
+  model.update(parse("(hear 0 referee play_on)"));
+  model.update(counters_body(1, 1, 0));
+  WorldState s = model.state();
+  EXPECT_EQ(s.set_play_taker, 6);
+  EXPECT_TRUE(s.self_may_touch_ball);
+  EXPECT_EQ(s.high_level.fastest_teammate, 0);
+  model.update(counters_body(2, 1, 1));
+  EXPECT_FALSE(model.state().self_may_touch_ball);
+  // Team-mate 9 on the ball, 5 m ahead: the taker is free again.
+  model.update(parse("(see 2 ((f c) 10 0) ((l r) 62.5 90) ((b) 5 0 0 0) ((p \"TeamA\" 9) 5.3 0))"));
+  model.update(counters_body(3, 1, 2));
+  s = model.state();
+  EXPECT_EQ(s.set_play_taker, 0);
+  EXPECT_TRUE(s.self_may_touch_ball);
+}
+
+// The team-mates name the taker too (the one nearest the ball when the set
+// play turns into play on), so that another of them goes for the ball.
+TEST(WorldModelTest, TeamMatesKnowWhoTookOurSetPlay) {
+  WorldModel model = robot("TeamA", rcss::Side::Left, 9);
+  model.update(parse("(hear 0 referee kick_in_l)"));
+  model.update(counters_body(0, 0, 0));
+  model.update(parse("(see 0 ((f c) 10 0) ((l r) 62.5 90) ((b) 8 20) ((p \"TeamA\" 6) 8.5 20) "
+                     "((p \"TeamA\" 7) 20 -30))"));
+  model.update(parse("(hear 0 referee play_on)"));
+  EXPECT_EQ(model.state().set_play_taker, 6);
+  EXPECT_TRUE(model.state().self_may_touch_ball);
+  // A new stoppage ends it.
+  model.update(parse("(hear 0 referee offside_r)"));
+  EXPECT_EQ(model.state().set_play_taker, 0);
+}
+
+// rcssserver's CatchRef: a goalie catching a ball a team-mate kicked last,
+// with no opponent's touch since, commits a back pass.
+TEST(WorldModelTest, ATeamMatesKickMakesTheGoaliesCatchABackPass) {
+  WorldModel model = robot("TeamA", rcss::Side::Left, 1, true);
+  model.update(parse("(hear 0 referee play_on)"));
+  model.update(counters_body(0, 0, 0));
+  model.update(parse("(see 0 ((f c) 10 0) ((l r) 62.5 90) ((b) 8 10) ((p \"TeamA\" 4) 8.6 10))"));
+  EXPECT_FALSE(model.state().catch_is_back_pass);
+  model.update(counters_body(1, 0, 0));
+  EXPECT_TRUE(model.state().catch_is_back_pass);
+  // An opponent on the ball since: no back pass.
+  model.update(parse("(see 1 ((f c) 10 0) ((l r) 62.5 90) ((b) 6 10) ((p \"TeamB\" 7) 6.5 10))"));
+  model.update(counters_body(2, 0, 0));
+  EXPECT_FALSE(model.state().catch_is_back_pass);
+  // Our goalie's own kick after a team-mate's is one too; after an
+  // opponent's it is not.
+  model.on_command_sent(rcss::commands::Kick{30.0, 0.0});
+  model.update(counters_body(3, 1, 0));
+  EXPECT_FALSE(model.state().catch_is_back_pass);
+  model.update(parse("(see 3 ((f c) 10 0) ((l r) 62.5 90) ((b) 3 0) ((p \"TeamA\" 4) 3.4 0))"));
+  model.update(counters_body(4, 1, 0));
+  model.on_command_sent(rcss::commands::Kick{30.0, 0.0});
+  model.update(counters_body(5, 2, 0));
+  EXPECT_TRUE(model.state().catch_is_back_pass);
+}
+
 TEST(WorldModelTest, PlayerTypesFromTheServerSetKickableAreaAndTeammateTypes) {
   WorldModel model = robot("TeamA", rcss::Side::Left, 2);
   rcss::params::PlayerType wide = rcss::params::PlayerType::from_defaults({});

@@ -73,7 +73,7 @@ TEST(ManagerTest, SmallMatchPlaysToTheEndThroughApiAndStream) {
   // else of the telemetry, and no gap (a kind left out is not lost).
   test_http::WebSocketClient narrow("127.0.0.1", manager->port());
   ASSERT_TRUE(narrow.connect("/api/v1/stream?match=" + std::to_string(match.value("id", 0)) +
-                             "&telemetry=say,utility"));
+                             "&telemetry=say,play"));
   int frames = 0;
   std::set<std::string> types;
   std::set<std::string> telemetry_kinds;
@@ -109,7 +109,7 @@ TEST(ManagerTest, SmallMatchPlaysToTheEndThroughApiAndStream) {
       break;
     }
   }
-  EXPECT_EQ(narrow_kinds, (std::set<std::string>{"say", "utility"}));
+  EXPECT_EQ(narrow_kinds, (std::set<std::string>{"say", "play"}));
   EXPECT_FALSE(narrow_types.count("gap"));
   EXPECT_TRUE(narrow_types.count("frame"));
   narrow.close();

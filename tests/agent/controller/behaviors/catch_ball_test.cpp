@@ -61,5 +61,19 @@ TEST(CatchBallTest, BeyondTheCatchableLengthTheGoalieCatchesWithTheRectangleTurn
   EXPECT_DOUBLE_EQ(catcher.gen_action(state).utility, 1.0);
 }
 
+// A ball a team-mate kicked last is not caught (a back pass), unless it
+// would roll into our goal: a free kick in the box is better than a goal.
+TEST(CatchBallTest, ABackPassIsNotCaughtUnlessItIsGoingIn) {
+  const BodyModel model = default_model();
+  State state = crafted_state({-50, 3}, 0.0, {-49, 3.5}, {0.3, 0.4});
+  state.self_goalie = true;
+  state.catch_is_back_pass = true;
+  CatchBall catcher("catch", model);
+  EXPECT_EQ(catcher.gen_action(state).utility, 0.0);
+  // At 1.5 m/cycle towards the goal's middle it would cross the line.
+  state.ball.velocity = {-1.5, -1.2};
+  EXPECT_DOUBLE_EQ(catcher.gen_action(state).utility, 1.0);
+}
+
 }  // namespace
 }  // namespace hamr::agent::controller::behaviors

@@ -19,7 +19,7 @@ TEST(InterceptScoringAttemptTest, FindsWhereAShotCrossesTheLine) {
   const BodyModel model = default_model();
   InterceptScoringAttempt save("save", model);
   State state = crafted_state({-51, 3}, 90.0, {-40, 0}, {-2.0, 0.2});
-  const auto crossing = save.goal_crossing(state);
+  const auto crossing = goal_crossing(model, state);
   ASSERT_TRUE(crossing);
   EXPECT_NEAR(crossing->y(), 6.25 * 0.2, 1e-12);
   EXPECT_DOUBLE_EQ(save.gen_action(state).utility, 0.75);
@@ -27,9 +27,9 @@ TEST(InterceptScoringAttemptTest, FindsWhereAShotCrossesTheLine) {
   EXPECT_DOUBLE_EQ(save.gen_action(state).utility, 0.92);
   // Too slow to arrive (reach 0.5/0.06 = 8.3 m) and wide of the post.
   state.ball.velocity = {-0.5, 0.0};
-  EXPECT_FALSE(save.goal_crossing(state));
+  EXPECT_FALSE(goal_crossing(model, state));
   state.ball.velocity = {-2.0, 2.0};
-  EXPECT_FALSE(save.goal_crossing(state));
+  EXPECT_FALSE(goal_crossing(model, state));
 }
 
 TEST(InterceptScoringAttemptTest, TheGoalieDashesStraightAtTheFirstPointItCanCatch) {
