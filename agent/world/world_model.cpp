@@ -269,42 +269,58 @@ void WorldModel::note_kicker(Kicker kicker) {
 }
 
 void WorldModel::note_touches(const rcss::sensors::SenseBody& body) {
-  const bool kicked = last_body_ && body.kick_count > last_body_->kick_count;
+  const bool tackled = last_body_ && body.tackle && last_body_->tackle &&
+                       body.tackle->count > last_body_->tackle->count;
+  const bool kicked = (last_body_ && body.kick_count > last_body_->kick_count) || tackled;
   if (kicked) {
     note_kicker({true, unum_});
     if (kick_sent_in_set_play_) {
       set_play_taker_ = unum_;
       taker_dashes_ = body.dash_count;
       taker_since_step_ = steps_;
+    } else if (set_play_taker_ != unum_) {
+      set_play_taker_ = 0;
     }
   }
   kick_sent_in_set_play_ = false;
   if (ball_.seen_step == steps_) {
-    const auto touching = [&](const Track& track) {
-      return track.seen_step == steps_ &&
-             (track.position - ball_.position).norm() <= type(track.type).kickable_area(server_);
+    // A kick or tackle the see shows was made a cycle ago, from where the
+    // ball was before it moved.
+    const double moved = ball_.velocity.norm() / server_.ball_decay + 0.5;
+    const auto seen_now = [&](const Track& track) { return track.seen_step == steps_; };
+    const auto distance = [&](const Track& track) {
+      return (track.position - ball_.position).norm();
     };
-    bool opponent_touched = false;
+    const auto played = [&](const Track& track) {
+      const double reach = track.tackling ? server_.tackle_dist
+                                          : type(track.type).kickable_area(server_);
+      return seen_now(track) && track.kicked && distance(track) <= reach + moved;
+    };
+    const auto controls = [&](const Track& track) {
+      return seen_now(track) && distance(track) <= type(track.type).kickable_area(server_);
+    };
+    bool opponent_played = false;
+    bool opponent_controls = false;
     for (std::size_t i = 0; i < opponents_.size(); ++i) {
-      if (touching(opponents_[i])) {
-        opponent_touched = true;
+      if (played(opponents_[i])) {
+        opponent_played = true;
         note_kicker({false, static_cast<int>(i) + 1});
       }
+      opponent_controls = opponent_controls || controls(opponents_[i]);
     }
-    for (std::size_t i = 0; i < teammates_.size() && !opponent_touched; ++i) {
+    for (std::size_t i = 0; i < teammates_.size(); ++i) {
       const int unum = static_cast<int>(i) + 1;
-      if (unum != unum_ && touching(teammates_[i])) {
+      if (unum == unum_) {
+        continue;
+      }
+      if (!opponent_played && played(teammates_[i])) {
         note_kicker({true, unum});
       }
-    }
-    for (std::size_t i = 0; i < teammates_.size() && set_play_taker_ != 0; ++i) {
-      const int unum = static_cast<int>(i) + 1;
-      if ((opponent_touched || unum != set_play_taker_) && unum != unum_ &&
-          touching(teammates_[i])) {
+      if (unum != set_play_taker_ && (played(teammates_[i]) || controls(teammates_[i]))) {
         set_play_taker_ = 0;
       }
     }
-    if (opponent_touched) {
+    if (opponent_played || opponent_controls) {
       set_play_taker_ = 0;
     }
   }
@@ -532,6 +548,8 @@ void WorldModel::see_player(const rcss::sensors::SeenObject& seen, double head) 
   if (seen.goalie) {
     track->goalie = true;
   }
+  track->kicked = seen.kicking || (seen.tackling && !track->tackling);
+  track->tackling = seen.tackling;
   track->position = position;
   track->seen_time = time_;
   track->seen_step = steps_;

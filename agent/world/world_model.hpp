@@ -114,6 +114,10 @@ class WorldModel {
     bool goalie = false;
     int type = 0;
     double stamina = 0.0;
+    // The newest see showed it kicking in the cycle before (`k`) or
+    // starting a tackle (`t`, not shown the see before).
+    bool kicked = false;
+    bool tackling = false;
   };
 
   void on_init(rcss::Side side, int unum, std::optional<rcss::PlayMode> mode);
@@ -123,9 +127,10 @@ class WorldModel {
   void on_type_change(const rcss::sensors::ChangePlayerType& change);
   void on_referee(const std::string& message);
   // At the start of a step (its sense_body `body`), the ball touches of the
-  // step that ended: our own kick (the server's kick counter), and every
-  // other player that step's see put within its kickable area of the ball
-  // it saw. They keep set_play_taker_ and the last kickers.
+  // step that ended: our own kick or tackle (the server's counters), the
+  // kicks and tackles that step's see showed near the ball it saw, and for
+  // the set play's taker also any other player it put within his kickable
+  // area of the ball. They keep set_play_taker_ and the last kickers.
   void note_touches(const rcss::sensors::SenseBody& body);
   // The ball at rest on the centre spot, as of now.
   void place_ball_for_kick_off();

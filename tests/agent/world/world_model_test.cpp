@@ -514,28 +514,37 @@ TEST(WorldModelTest, TeamMatesKnowWhoTookOurSetPlay) {
 }
 
 // rcssserver's CatchRef: a goalie catching a ball a team-mate kicked last,
-// with no opponent's touch since, commits a back pass.
+// with no opponent's kick since, commits a back pass. Other players' kicks
+// and tackles are the see's `k` and new `t` flags near the ball.
 TEST(WorldModelTest, ATeamMatesKickMakesTheGoaliesCatchABackPass) {
   WorldModel model = robot("TeamA", rcss::Side::Left, 1, true);
   model.update(parse("(hear 0 referee play_on)"));
-  model.update(counters_body(0, 0, 0));
-  model.update(parse("(see 0 ((f c) 10 0) ((l r) 62.5 90) ((b) 8 10) ((p \"TeamA\" 4) 8.6 10))"));
+  const auto step = [&](int time, int kicks, const std::string& seen) {
+    model.update(counters_body(time, kicks, 0));
+    model.update(parse("(see " + std::to_string(time) + " ((f c) 10 0) ((l r) 62.5 90) " + seen +
+                       ")"));
+  };
+  // Team-mate 4 beside the ball without kicking it: nothing.
+  step(0, 0, "((b) 8 10 0 0) ((p \"TeamA\" 4) 8.6 10 0 0 0 0)");
+  step(1, 0, "((b) 8 10 0 0) ((p \"TeamA\" 4) 8.6 10 0 0 0 0)");
   EXPECT_FALSE(model.state().catch_is_back_pass);
-  model.update(counters_body(1, 0, 0));
+  // He kicked it: a back pass from the next step on.
+  step(2, 0, "((b) 7 10 -1 0) ((p \"TeamA\" 4) 8.6 10 0 0 0 0 k)");
+  step(3, 0, "((b) 6 10 -1 0)");
   EXPECT_TRUE(model.state().catch_is_back_pass);
-  // An opponent on the ball since: no back pass.
-  model.update(parse("(see 1 ((f c) 10 0) ((l r) 62.5 90) ((b) 6 10) ((p \"TeamB\" 7) 6.5 10))"));
-  model.update(counters_body(2, 0, 0));
+  // An opponent's tackle since (a new `t`): no back pass.
+  step(4, 0, "((b) 5 10 -1 0) ((p \"TeamB\" 7) 6.5 10 0 0 0 0 t)");
+  step(5, 0, "((b) 5 12 0 0) ((p \"TeamB\" 7) 6.5 10 0 0 0 0 t)");
   EXPECT_FALSE(model.state().catch_is_back_pass);
-  // Our goalie's own kick after a team-mate's is one too; after an
-  // opponent's it is not.
+  // Our goalie's own kick after an opponent's is not one; after a
+  // team-mate's it is.
   model.on_command_sent(rcss::commands::Kick{30.0, 0.0});
-  model.update(counters_body(3, 1, 0));
+  step(6, 1, "((b) 3 0 0 0) ((p \"TeamA\" 4) 3.4 0 0 0 0 0 k)");
   EXPECT_FALSE(model.state().catch_is_back_pass);
-  model.update(parse("(see 3 ((f c) 10 0) ((l r) 62.5 90) ((b) 3 0) ((p \"TeamA\" 4) 3.4 0))"));
-  model.update(counters_body(4, 1, 0));
+  step(7, 1, "((b) 3 0 0 0)");
+  EXPECT_TRUE(model.state().catch_is_back_pass);
   model.on_command_sent(rcss::commands::Kick{30.0, 0.0});
-  model.update(counters_body(5, 2, 0));
+  model.update(counters_body(8, 2, 0));
   EXPECT_TRUE(model.state().catch_is_back_pass);
 }
 
