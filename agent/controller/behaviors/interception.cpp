@@ -168,6 +168,16 @@ std::optional<int> first_opponent_cycle(const rcss::params::ServerParams& server
       first = cycle;
     }
   }
+  for (const auto& opponent : state.unknown_opponents) {
+    if (state.cycle - opponent.seen_cycle > kMaxAge) {
+      continue;
+    }
+    const Chaser chaser = chaser_for(server, opponent, state.cycle, type, 0.0, extra_cycles);
+    const int limit = first ? std::min(last_cycle, *first - 1) : last_cycle;
+    if (const auto cycle = first_reach_cycle(server, chaser, path, limit)) {
+      first = cycle;
+    }
+  }
   return first;
 }
 

@@ -66,7 +66,8 @@ struct Chaser {
 
 // The first cycle any known opponent reaches the ball on `path` (by
 // `last_cycle`), their goalie with its catchable reach when `goalie_catches`:
-// nothing when none can. Opponents are raced as the default type with their
+// nothing when none can. The opponents seen without a number and matched to
+// none of the numbered estimates race too. Opponents are raced as the default type with their
 // estimate's age as head start, their catching goalie with a cycle less (it
 // sees a shot a cycle late); `extra_cycles` is added to every head start (a
 // kick that leaves only after a first, positioning kick).

@@ -70,6 +70,26 @@ TEST(DirectPassTest, AnOpponentWhoGetsThereFirstCutsTheRating) {
   EXPECT_NEAR(choice->utility, 0.3 + 0.25 * 3.0 / 4.0 + 0.25 * 25.0 / 30.0, 1e-12);
 }
 
+// An opponent seen too far off to read his number, matched to none of the
+// numbered estimates, still races for the pass.
+TEST(DirectPassTest, AnOpponentSeenWithoutANumberCutsTheRatingToo) {
+  const BodyModel model = default_model();
+  DirectPass pass("direct_pass", model);
+  State state = pass_state();
+  put_teammate(state, 9, {15.5, 0});
+  world::PlayerEstimate unnamed;
+  unnamed.position = {8, 0.5};
+  unnamed.seen_cycle = state.cycle;
+  unnamed.confidence = 1.0;
+  state.unknown_opponents.push_back(unnamed);
+  const auto choice = pass.choose(state);
+  ASSERT_TRUE(choice);
+  EXPECT_NEAR(choice->utility, 0.3 * (0.3 + 0.25 * 25.0 / 30.0), 1e-12);
+  // Seen too long ago, he no longer counts.
+  state.unknown_opponents.front().seen_cycle = state.cycle - 16;
+  EXPECT_NEAR(pass.choose(state)->utility, 0.3 + 0.25 + 0.25 * 25.0 / 30.0, 1e-12);
+}
+
 TEST(DirectPassTest, PlaysFasterWhenTheSlowBallWouldBeIntercepted) {
   const BodyModel model = default_model();
   DirectPass pass("direct_pass", model);
