@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace hamr::agent::controller::behaviors {
 
@@ -25,6 +26,36 @@ constexpr double kMaxOffUpfieldDeg = 85.0;
 // kSafeCycles is as good as none.
 constexpr int kHorizon = 30;
 constexpr int kSafeCycles = 12;
+// A clearance is ours when a team-mate has it this many cycles before every
+// opponent; margins beyond kOursCycles compare equal.
+constexpr int kClaimCycles = 2;
+constexpr int kOursCycles = 6;
+// Team-mates are credited with a slightly smaller reach than the server's
+// (their estimates and the kick carry noise), and seen this recently.
+constexpr double kMateReachMargin = -0.2;
+constexpr int kMateMaxAge = 20;
+
+// The first cycle a team-mate of ours (not the kicker) can have the ball of
+// `path`, running from where we last saw him once the ball leaves after
+// `delay` positioning kicks.
+std::optional<int> first_teammate_cycle(const rcss::params::ServerParams& server,
+                                        const State& state, const BallPath& path, int delay) {
+  const auto type = rcss::params::PlayerType::from_defaults(server);
+  std::optional<int> first;
+  for (int unum = 1; unum <= State::kTeamSize; ++unum) {
+    const auto& mate = state.teammates[static_cast<std::size_t>(unum - 1)];
+    if (unum == state.self_unum || !mate.known() || state.cycle - mate.seen_cycle > kMateMaxAge) {
+      continue;
+    }
+    Chaser chaser = chaser_for(server, mate, state.cycle, type, kMateReachMargin, 0);
+    chaser.head_start = delay;
+    const int limit = first ? *first - 1 : path.horizon();
+    if (const auto cycle = first_reach_cycle(server, chaser, path, limit)) {
+      first = cycle;
+    }
+  }
+  return first;
+}
 
 }  // namespace
 
@@ -43,7 +74,7 @@ std::optional<ClearBall::Choice> ClearBall::choose(const State& state) const {
   const Eigen::Vector2d from = state.ball.position;
   const double aim = geo::angle_of(target(from) - from);
   std::optional<Choice> best;
-  int best_score = -1;
+  std::pair<int, int> best_score{-1, -1};
   // From the aim outwards (0, −10, +10, −20, …): equal races keep the
   // direction nearest it.
   for (int step = 0; step <= 2 * (kMaxTurnDeg / kTurnStepDeg); ++step) {
@@ -60,12 +91,19 @@ std::optional<ClearBall::Choice> ClearBall::choose(const State& state) const {
     if (rolls_into_our_goal_area(path)) {
       continue;
     }
-    const auto opponent = first_opponent_cycle(server, state, path, kHorizon, false,
-                                               sequence->steps - 1);
-    const int score = std::min(opponent.value_or(kSafeCycles), kSafeCycles);
+    const int delay = sequence->steps - 1;
+    const auto opponent = first_opponent_cycle(server, state, path, kHorizon, false, delay);
+    const auto mate = first_teammate_cycle(server, state, path, delay);
+    const int margin = mate ? opponent.value_or(kHorizon + 1) - *mate : 0;
+    // Ours first (the wider the margin the better), else the latest
+    // opponent.
+    const std::pair<int, int> score =
+        mate && margin >= kClaimCycles
+            ? std::pair{1, std::min(margin, kOursCycles)}
+            : std::pair{0, std::min(opponent.value_or(kSafeCycles), kSafeCycles)};
     if (score > best_score) {
       best_score = score;
-      best = Choice{*sequence, opponent};
+      best = Choice{*sequence, opponent, score.first == 1 ? mate : std::nullopt};
     }
   }
   return best;

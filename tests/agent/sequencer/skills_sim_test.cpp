@@ -450,6 +450,46 @@ TEST(SkillsSimTest, AClearanceGoesBesideTheOpponentOnItsLine) {
   }
 }
 
+TEST(SkillsSimTest, AClearanceGoesWhereATeamMateHasItFirst) {
+  // We (7) clear from our third: an opponent (right 6) stands 8 m out on the
+  // clearance's usual line, another (right 5) 34 m out 25° upfield of it, our
+  // 9 is 18 m out 45° the other side. Raced against the opponents alone the
+  // clearance went beside the first, where the second, running Intercept,
+  // had it long before 9; ClearBall now kicks it 9's way, and with 9 and
+  // right 5 both running Intercept after the kick, 9 has it first, within
+  // the turns the race does not charge him of when it promised.
+  auto world = make_test_world(noiseless_params());
+  RecordingListener listener;
+  sim::physics::Simulator sim(world, listener);
+  const Eigen::Vector2d from{-40.0, 5.0};
+  const double aim = geo::angle_of(beh::ClearBall::target(from) - from);
+  auto& me = place(world, rcss::Side::Left, 7, from - Eigen::Vector2d(0.5, 0.0), aim);
+  place(world, rcss::Side::Left, 9, from + geo::polar(18.0, aim + geo::deg_to_rad(45.0)), aim);
+  place(world, rcss::Side::Right, 6, from + geo::polar(8.0, aim), aim + geo::kPi);
+  place(world, rcss::Side::Right, 5, from + geo::polar(34.0, aim - geo::deg_to_rad(25.0)),
+        aim + geo::kPi);
+  world.play_mode = rcss::PlayMode::PlayOn;
+  world.ball.pos = from;
+  const auto model = model_for(world);
+  beh::ClearBall clear("clear", model);
+  const auto choice = clear.choose(true_state(world, me));
+  ASSERT_TRUE(choice);
+  ASSERT_TRUE(choice->teammate_cycle) << "no clearance is ours";
+  int kicks = 0;
+  while (model.kickable(true_state(world, me)) && kicks < 3) {
+    execute(sim, me, clear.gen_action(true_state(world, me)));
+    sim.step();
+    ++kicks;
+  }
+  ASSERT_FALSE(model.kickable(true_state(world, me)));
+  const auto winner = pass_race(sim, world, model);
+  ASSERT_TRUE(winner);
+  EXPECT_TRUE(winner->first) << "right 5 has it after " << winner->second << " cycles";
+  // The race charges him no turn (true_state leaves team-mates' bodies
+  // unknown); he turns to the ball's side first.
+  EXPECT_NEAR(winner->second + kicks - 1, *choice->teammate_cycle, 3);
+}
+
 TEST(SkillsSimTest, HoldBallKeepsTheBallOutOfAPressersReach) {
   // An opponent 1.6 m ahead runs Intercept at our ball every cycle while we
   // hold it: after each hold kick the ball is where HoldBall aimed it,
