@@ -91,6 +91,7 @@ Sequencer::Sequencer(beh::BodyModel model)
       teleport_(set_.emplace<beh::TeleportToPos>("teleport_to_pos", model_)),
       search_ball_(set_.emplace<beh::SearchBall>("search_ball", model_)),
       turn_neck_(set_.emplace<beh::TurnNeckToObject>("turn_neck_to_object", model_)),
+      choose_view_(set_.emplace<beh::ChooseViewWidth>("choose_view_width", model_)),
       align_neck_(set_.emplace<beh::AlignNeckWithBody>("align_neck_with_body", model_)),
       intercept_(set_.emplace<beh::Intercept>("intercept", model_)),
       intercept_close_(set_.emplace<beh::InterceptClose>("intercept_close", model_)),
@@ -507,6 +508,7 @@ Vote Sequencer::run_play(const State& state) {
     return {};
   }
   add(turn_neck_);
+  add(choose_view_);
   add(align_neck_);
   add(search_ball_);
   if (beh::TeleportToPos::move_allowed(state.play_mode)) {

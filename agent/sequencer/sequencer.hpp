@@ -5,6 +5,7 @@
 #include "agent/controller/behaviors/block_ball_holder.hpp"
 #include "agent/controller/behaviors/body_model.hpp"
 #include "agent/controller/behaviors/catch_ball.hpp"
+#include "agent/controller/behaviors/choose_view_width.hpp"
 #include "agent/controller/behaviors/clear_ball.hpp"
 #include "agent/controller/behaviors/defend_goal_line.hpp"
 #include "agent/controller/behaviors/direct_pass.hpp"
@@ -196,6 +197,7 @@ class Sequencer {
   controller::behaviors::TeleportToPos& teleport_;
   controller::behaviors::SearchBall& search_ball_;
   controller::behaviors::TurnNeckToObject& turn_neck_;
+  controller::behaviors::ChooseViewWidth& choose_view_;
   controller::behaviors::AlignNeckWithBody& align_neck_;
   controller::behaviors::Intercept& intercept_;
   controller::behaviors::InterceptClose& intercept_close_;

@@ -7,6 +7,7 @@ hamr_add_library(agent_behaviors
     block_ball_holder.cpp
     body_model.cpp
     catch_ball.cpp
+    choose_view_width.cpp
     clear_ball.cpp
     defend_goal_line.cpp
     direct_pass.cpp

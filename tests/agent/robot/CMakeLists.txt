@@ -7,6 +7,7 @@ hamr_add_test(agent_robot_test
     robot_test.cpp
     set_play_rules_test.cpp
     side_mirror_test.cpp
+    view_width_test.cpp
   DEPS hamr::agent_robot hamr::sim_physics hamr::sim_sensors hamr::sim_world hamr::rcss_sensors
        Threads::Threads)
 target_compile_definitions(agent_robot_test PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -39,7 +39,8 @@ State open_state(const Eigen::Vector2d& self, const Eigen::Vector2d& ball, Posse
   return state;
 }
 
-const Names kAlways = {"turn_neck_to_object", "align_neck_with_body", "search_ball"};
+const Names kAlways = {"turn_neck_to_object", "choose_view_width", "align_neck_with_body",
+                        "search_ball"};
 
 Names with_always(const Names& rest) {
   Names names = kAlways;
@@ -282,7 +283,7 @@ TEST(SequencerTest, TheirSetPlayKeepsTheKickOffDistance) {
   // ball: pushed out to 10.15.
   EXPECT_EQ(sequencer.home(state, 7), Eigen::Vector2d(-29.5, -9.5));
   const auto* move = dynamic_cast<const controller::behaviors::MoveToPos*>(
-      sequencer.root().candidates()[3].behavior);
+      sequencer.root().candidates()[kAlways.size()].behavior);
   ASSERT_NE(move, nullptr);
   ASSERT_TRUE(move->home());
   EXPECT_NEAR((*move->home() - state.ball.position).norm(), 9.15 + 1.0, 1e-12);
@@ -302,7 +303,7 @@ TEST(SequencerTest, TheirSetPlayInOurHalfGetsAWallAndMarkedReceivers) {
   static_cast<void>(sequencer.run_play(state));
   EXPECT_EQ(sequencer.candidate_names(), with_always({"set_play_guard"}));
   const auto* guard = dynamic_cast<const controller::behaviors::GoTo*>(
-      sequencer.root().candidates()[3].behavior);
+      sequencer.root().candidates()[kAlways.size()].behavior);
   ASSERT_NE(guard, nullptr);
   ASSERT_TRUE(guard->target());
   std::array<Eigen::Vector2d, 11> homes;
@@ -332,9 +333,9 @@ TEST(SequencerTest, AnAwardedTaskRunsWithTheTaskWeight) {
   put_opponent(state, 9, {-25, 10});
   const auto vote = sequencer.run_play(state);
   const auto& candidates = sequencer.root().candidates();
-  ASSERT_GE(candidates.size(), 4U);
-  EXPECT_EQ(candidates[3].behavior->name(), "task_mark");
-  EXPECT_DOUBLE_EQ(candidates[3].weight, Sequencer::kTaskWeight);
+  ASSERT_GT(candidates.size(), kAlways.size());
+  EXPECT_EQ(candidates[kAlways.size()].behavior->name(), "task_mark");
+  EXPECT_DOUBLE_EQ(candidates[kAlways.size()].weight, Sequencer::kTaskWeight);
   EXPECT_DOUBLE_EQ(vote.utility, 0.6 * Sequencer::kTaskWeight);
 }
 

@@ -5,6 +5,7 @@ hamr_add_test(agent_behaviors_test
     block_ball_holder_test.cpp
     body_model_test.cpp
     catch_ball_test.cpp
+    choose_view_width_test.cpp
     clear_ball_test.cpp
     defend_goal_line_test.cpp
     direct_pass_test.cpp
