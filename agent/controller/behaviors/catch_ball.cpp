@@ -22,8 +22,9 @@ Vote CatchBall::do_gen_action(const State& state) {
     return {};
   }
   // A team-mate's ball is not for the hands (a back pass gives them an
-  // indirect free kick in our box), unless it would go in.
-  if (state.catch_is_back_pass && !goal_crossing(model(), state)) {
+  // indirect free kick in our box), unless it would go in and cannot be
+  // kicked away.
+  if (state.catch_is_back_pass && (!goal_crossing(model(), state) || model().kickable(state))) {
     return {};
   }
   const GoalieReach reach(model());

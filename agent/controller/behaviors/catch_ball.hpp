@@ -15,7 +15,8 @@ namespace hamr::agent::controller::behaviors {
 // that missed bans the next ones), and each refused one would cost the
 // goalie the cycle's dash. It declines a back pass too
 // (WorldState::catch_is_back_pass: a team-mate kicked the ball last), unless
-// the ball is on its way into our goal (goal_crossing).
+// the ball is on its way into our goal (goal_crossing) out of our kickable
+// area (within it the ball is kicked away).
 class CatchBall : public SoccerBehavior {
  public:
   using SoccerBehavior::SoccerBehavior;

@@ -62,7 +62,8 @@ TEST(CatchBallTest, BeyondTheCatchableLengthTheGoalieCatchesWithTheRectangleTurn
 }
 
 // A ball a team-mate kicked last is not caught (a back pass), unless it
-// would roll into our goal: a free kick in the box is better than a goal.
+// would roll into our goal out of the goalie's kickable area: a free kick
+// in the box is better than a goal.
 TEST(CatchBallTest, ABackPassIsNotCaughtUnlessItIsGoingIn) {
   const BodyModel model = default_model();
   State state = crafted_state({-50, 3}, 0.0, {-49, 3.5}, {0.3, 0.4});
@@ -73,6 +74,10 @@ TEST(CatchBallTest, ABackPassIsNotCaughtUnlessItIsGoingIn) {
   // At 1.5 m/cycle towards the goal's middle it would cross the line.
   state.ball.velocity = {-1.5, -1.2};
   EXPECT_DOUBLE_EQ(catcher.gen_action(state).utility, 1.0);
+  // ... but one the goalie can kick it kicks away.
+  CatchBall fresh("catch", model);
+  state.ball.position = {-49.3, 3.3};
+  EXPECT_EQ(fresh.gen_action(state).utility, 0.0);
 }
 
 }  // namespace
