@@ -15,7 +15,6 @@
 
 #include <gtest/gtest.h>
 
-#include "agent/robot/hamr_layers.hpp"
 #include "agent/robot/robot.hpp"
 #include "rcss/geometry/angles.hpp"
 #include "rcss/play_mode.hpp"
@@ -128,16 +127,8 @@ class MirroredTeams {
       : world_(std::move(world)), sim_(world_, listener_) {
     for (const rcss::Side side : {rcss::Side::Left, rcss::Side::Right}) {
       for (const int unum : kRobots) {
-        RobotConfig config;
-        config.team = world_.team(rcss::Side::Left).name;
-        config.goalie = unum == 1;
-        auto robot = std::make_unique<Robot>(
-            config, std::make_unique<HamrLayers>(world_.params, world_.player_types.front()),
-            telemetry_);
-        robot->absorb(world::testing::parse(
-            std::string("(init ") + rcss::side_char(side) + " " + std::to_string(unum) + " " +
-            std::string(rcss::to_string(world_.play_mode)) + ")"));
-        (side == rcss::Side::Left ? left_ : right_).push_back(std::move(robot));
+        (side == rcss::Side::Left ? left_ : right_)
+            .push_back(testing::hamr_robot(world_, side, unum, telemetry_));
       }
     }
   }

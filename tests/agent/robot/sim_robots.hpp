@@ -82,6 +82,21 @@ inline void execute(sim::physics::Simulator& sim, sim::world::Player& me, const 
   }
 }
 
+// A HAMR robot of `world`'s left team's name (its goalie when `unum` is 1)
+// that connected as `side`/`unum` in the world's play mode.
+inline std::unique_ptr<Robot> hamr_robot(const sim::world::World& world, rcss::Side side, int unum,
+                                         telemetry::Telemetry& telemetry) {
+  RobotConfig config;
+  config.team = world.team(rcss::Side::Left).name;
+  config.goalie = unum == 1;
+  auto robot = std::make_unique<Robot>(
+      config, std::make_unique<HamrLayers>(world.params, world.player_types.front()), telemetry);
+  robot->absorb(world::testing::parse(std::string("(init ") + rcss::side_char(side) + " " +
+                                      std::to_string(unum) + " " +
+                                      std::string(rcss::to_string(world.play_mode)) + ")"));
+  return robot;
+}
+
 // Left-team HAMR robots on a Simulator: each cycle every robot senses,
 // hears the referee and, when the server's see schedule says so (synch see:
 // every 1, 2 or 3 cycles by its view width), sees; its commands are
@@ -93,15 +108,7 @@ class RobotsOnSim {
     for (const int unum : unums_) {
       // A v18+ client: the server puts it in synch-see mode.
       world_.player(rcss::Side::Left, unum).synch_see = true;
-      RobotConfig config;
-      config.team = world_.team(rcss::Side::Left).name;
-      config.goalie = unum == 1;
-      auto robot = std::make_unique<Robot>(
-          config, std::make_unique<HamrLayers>(world_.params, world_.player_types.front()),
-          telemetry_);
-      robot->absorb(world::testing::parse("(init l " + std::to_string(unum) + " " +
-                                          std::string(rcss::to_string(world_.play_mode)) + ")"));
-      robots_.push_back(std::move(robot));
+      robots_.push_back(hamr_robot(world_, rcss::Side::Left, unum, telemetry_));
     }
   }
 
