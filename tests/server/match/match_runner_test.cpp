@@ -704,7 +704,10 @@ TEST_F(RunnerTest, AServerThatRefusesTheTrainerFailsTheMatchOnce) {
 }
 
 TEST_F(RunnerTest, AKilledRobotIsRecordedAndTheMatchGoesOn) {
-  start(4);
+  // Long enough to be still running when the kill has been seen: a 4 s
+  // half ended first in 3 of 20 runs, and the commands after the kill were
+  // refused as match.not_running.
+  start(20);
   ASSERT_TRUE(run_until(io_, [&] { return runner_->info().cycle > 10; }, 60s));
   auto killed = runner_->kill_robot("left-2");
   ASSERT_TRUE(killed) << killed.error().message << "; " << describe("left-2");
