@@ -92,6 +92,7 @@ Sequencer::Sequencer(beh::BodyModel model)
       search_ball_(set_.emplace<beh::SearchBall>("search_ball", model_)),
       turn_neck_(set_.emplace<beh::TurnNeckToObject>("turn_neck_to_object", model_)),
       choose_view_(set_.emplace<beh::ChooseViewWidth>("choose_view_width", model_)),
+      scan_field_(set_.emplace<beh::ScanField>("scan_field", model_)),
       align_neck_(set_.emplace<beh::AlignNeckWithBody>("align_neck_with_body", model_)),
       intercept_(set_.emplace<beh::Intercept>("intercept", model_)),
       intercept_close_(set_.emplace<beh::InterceptClose>("intercept_close", model_)),
@@ -508,6 +509,7 @@ Vote Sequencer::run_play(const State& state) {
     return {};
   }
   add(turn_neck_);
+  add(scan_field_);
   add(choose_view_);
   add(align_neck_);
   add(search_ball_);

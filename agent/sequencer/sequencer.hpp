@@ -6,6 +6,7 @@
 #include "agent/controller/behaviors/body_model.hpp"
 #include "agent/controller/behaviors/catch_ball.hpp"
 #include "agent/controller/behaviors/choose_view_width.hpp"
+#include "agent/controller/behaviors/scan_field.hpp"
 #include "agent/controller/behaviors/clear_ball.hpp"
 #include "agent/controller/behaviors/defend_goal_line.hpp"
 #include "agent/controller/behaviors/direct_pass.hpp"
@@ -198,6 +199,7 @@ class Sequencer {
   controller::behaviors::SearchBall& search_ball_;
   controller::behaviors::TurnNeckToObject& turn_neck_;
   controller::behaviors::ChooseViewWidth& choose_view_;
+  controller::behaviors::ScanField& scan_field_;
   controller::behaviors::AlignNeckWithBody& align_neck_;
   controller::behaviors::Intercept& intercept_;
   controller::behaviors::InterceptClose& intercept_close_;

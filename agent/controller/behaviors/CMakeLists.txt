@@ -29,6 +29,7 @@ hamr_add_library(agent_behaviors
     move_to_pos_along_line.cpp
     outplay_opponent.cpp
     pass.cpp
+    scan_field.cpp
     search_ball.cpp
     situation.cpp
     tackle.cpp

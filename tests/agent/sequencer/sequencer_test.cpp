@@ -39,8 +39,8 @@ State open_state(const Eigen::Vector2d& self, const Eigen::Vector2d& ball, Posse
   return state;
 }
 
-const Names kAlways = {"turn_neck_to_object", "choose_view_width", "align_neck_with_body",
-                        "search_ball"};
+const Names kAlways = {"turn_neck_to_object", "scan_field", "choose_view_width",
+                        "align_neck_with_body", "search_ball"};
 
 Names with_always(const Names& rest) {
   Names names = kAlways;

@@ -24,6 +24,7 @@ hamr_add_test(agent_behaviors_test
     move_to_pos_along_line_test.cpp
     move_to_pos_test.cpp
     outplay_opponent_test.cpp
+    scan_field_test.cpp
     search_ball_test.cpp
     situation_test.cpp
     tackle_test.cpp
