@@ -35,11 +35,15 @@ constexpr int kOursCycles = 6;
 constexpr double kMateReachMargin = -0.2;
 constexpr int kMateMaxAge = 20;
 
-// The first cycle a team-mate of ours (not the kicker) can have the ball of
-// `path`, running from where we last saw him once the ball leaves after
-// `delay` positioning kicks.
+// The first cycle, by `last_cycle`, a team-mate of ours (not the kicker) can
+// have the ball of `path`, running from where we last saw him once the ball
+// leaves after `delay` positioning kicks.
 std::optional<int> first_teammate_cycle(const rcss::params::ServerParams& server,
-                                        const State& state, const BallPath& path, int delay) {
+                                        const State& state, const BallPath& path, int delay,
+                                        int last_cycle) {
+  if (last_cycle < 0) {
+    return std::nullopt;
+  }
   const auto type = rcss::params::PlayerType::from_defaults(server);
   std::optional<int> first;
   for (int unum = 1; unum <= State::kTeamSize; ++unum) {
@@ -49,7 +53,7 @@ std::optional<int> first_teammate_cycle(const rcss::params::ServerParams& server
     }
     Chaser chaser = chaser_for(server, mate, state.cycle, type, kMateReachMargin, 0);
     chaser.head_start = delay;
-    const int limit = first ? *first - 1 : path.horizon();
+    const int limit = first ? *first - 1 : last_cycle;
     if (const auto cycle = first_reach_cycle(server, chaser, path, limit)) {
       first = cycle;
     }
@@ -93,7 +97,10 @@ std::optional<ClearBall::Choice> ClearBall::choose(const State& state) const {
     }
     const int delay = sequence->steps - 1;
     const auto opponent = first_opponent_cycle(server, state, path, kHorizon, false, delay);
-    const auto mate = first_teammate_cycle(server, state, path, delay);
+    // A team-mate later than this does not make the clearance ours.
+    const auto mate = first_teammate_cycle(
+        server, state, path, delay,
+        opponent ? *opponent - kClaimCycles : path.horizon());
     const int margin = mate ? opponent.value_or(kHorizon + 1) - *mate : 0;
     // Ours first (the wider the margin the better), else the latest
     // opponent.
