@@ -430,12 +430,8 @@ void WorldModel::on_see(const rcss::sensors::See& see) {
     // The server shows the ball whenever it is in the view cone or within
     // visible_distance: if we expected it there, it is not where we think.
     const Eigen::Vector2d to_ball = ball_.position - position_;
-    double cone = deg_to_rad(server_.visible_angle) * 0.5;
-    if (view_width_ == rcss::commands::ViewWidth::Narrow) {
-      cone *= 0.5;
-    } else if (view_width_ == rcss::commands::ViewWidth::Wide) {
-      cone *= 2.0;
-    }
+    const double cone =
+        deg_to_rad(rcss::commands::synch_see_view_angle(server_.visible_angle, view_width_)) * 0.5;
     const double off = std::fabs(normalize_rad(angle_of(to_ball) - head));
     if (to_ball.norm() < server_.visible_distance * 0.8 || off < cone - deg_to_rad(5.0)) {
       ball_lost_ = true;

@@ -2,6 +2,18 @@
 
 namespace hamr::rcss::commands {
 
+double synch_see_view_angle(double visible_angle, ViewWidth width) {
+  switch (width) {
+    case ViewWidth::Narrow:
+      return visible_angle * 2.0 / 3.0;
+    case ViewWidth::Normal:
+      return visible_angle * 4.0 / 3.0;
+    case ViewWidth::Wide:
+      return visible_angle * 2.0;
+  }
+  return visible_angle;
+}
+
 std::string_view to_string(ViewWidth width) {
   switch (width) {
     case ViewWidth::Narrow:

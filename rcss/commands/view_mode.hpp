@@ -12,6 +12,11 @@ enum class ViewWidth { Narrow, Normal, Wide };
 // directions).
 enum class ViewQuality { High, Low };
 
+// The full width of the view cone, degrees, for a player in synch-see mode
+// (every v18+ client): ⅔, 4⁄3 and 2 times the server's `visible_angle` for
+// narrow, normal and wide.
+double synch_see_view_angle(double visible_angle, ViewWidth width);
+
 // Wire names: "narrow", "normal", "wide"; "high", "low".
 std::string_view to_string(ViewWidth width);
 std::string_view to_string(ViewQuality quality);

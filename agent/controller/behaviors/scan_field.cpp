@@ -1,5 +1,6 @@
 #include "agent/controller/behaviors/scan_field.hpp"
 
+#include "rcss/commands/view_mode.hpp"
 #include "rcss/geometry/angles.hpp"
 
 #include <algorithm>
@@ -20,19 +21,6 @@ constexpr double kConsidered = 40.0;
 constexpr double kDeadBandDeg = 5.0;
 constexpr double kUtility = 0.55;
 
-// The full width of the view cone in synch-see mode, degrees.
-double cone_deg(const rcss::params::ServerParams& server, rcss::commands::ViewWidth width) {
-  switch (width) {
-    case rcss::commands::ViewWidth::Narrow:
-      return server.visible_angle * 2.0 / 3.0;
-    case rcss::commands::ViewWidth::Normal:
-      return server.visible_angle * 4.0 / 3.0;
-    case rcss::commands::ViewWidth::Wide:
-      return server.visible_angle * 2.0;
-  }
-  return server.visible_angle;
-}
-
 }  // namespace
 
 std::optional<double> ScanField::wanted_neck(const State& state) const {
@@ -42,7 +30,8 @@ std::optional<double> ScanField::wanted_neck(const State& state) const {
       (state.ball.position - self).norm() > server.visible_distance - kFeltMargin) {
     return std::nullopt;
   }
-  const double half_cone = cone_deg(server, state.view_width) / 2.0;
+  const double half_cone =
+      rcss::commands::synch_see_view_angle(server.visible_angle, state.view_width) / 2.0;
   std::optional<double> best;
   int best_score = 0;
   for (double neck = server.minneckang; neck <= server.maxneckang + 1e-9; neck += kNeckStepDeg) {

@@ -5,4 +5,5 @@ hamr_add_test(rcss_commands_test
     online_coach_command_test.cpp
     player_command_test.cpp
     trainer_command_test.cpp
+    view_mode_test.cpp
   DEPS hamr::rcss_commands)
