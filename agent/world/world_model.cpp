@@ -54,6 +54,11 @@ bool our_set_play(rcss::PlayMode mode, rcss::Side side) {
 
 // No object a player sees is farther than this.
 constexpr double kMaxSeenDistance = 200.0;
+// A ball we expected this far inside the view cone's edge but did not see
+// is lost. Our estimate of an unseen ball drifts by metres (10 degrees at
+// 20 m), and a lost ball costs a search, so near the edge it is kept: an
+// unseen ball there is more likely just outside.
+constexpr double kLostBallConeMarginDeg = 15.0;
 
 // A see entry with a usable distance and direction (finite, in range).
 bool placeable(const rcss::sensors::SeenObject& seen) {
@@ -433,7 +438,8 @@ void WorldModel::on_see(const rcss::sensors::See& see) {
     const double cone =
         deg_to_rad(rcss::commands::synch_see_view_angle(server_.visible_angle, view_width_)) * 0.5;
     const double off = std::fabs(normalize_rad(angle_of(to_ball) - head));
-    if (to_ball.norm() < server_.visible_distance * 0.8 || off < cone - deg_to_rad(5.0)) {
+    if (to_ball.norm() < server_.visible_distance * 0.8 ||
+        off < cone - deg_to_rad(kLostBallConeMarginDeg)) {
       ball_lost_ = true;
     }
   }

@@ -215,6 +215,20 @@ TEST(WorldModelTest, ABallMissingFromTheViewConeIsLost) {
   EXPECT_DOUBLE_EQ(model.state().ball.confidence, 1.0);
 }
 
+// The normal synch-see cone is 120 degrees wide: a ball expected 50 degrees
+// off the head is inside it but within the 15 degree margin of its edge,
+// where an unseen ball is more likely just outside; 40 degrees off, it is
+// lost.
+TEST(WorldModelTest, ABallMissingNearTheViewConesEdgeIsKept) {
+  WorldModel model = robot("TeamA", rcss::Side::Left, 1);
+  model.update(parse("(see 0 ((f c) 10 0) ((l r) 62.5 90) ((b) 5 50))"));
+  model.update(parse("(see 0 ((f c) 10 0) ((l r) 62.5 90))"));
+  EXPECT_DOUBLE_EQ(model.state().ball.confidence, 1.0);
+  model.update(parse("(see 0 ((f c) 10 0) ((l r) 62.5 90) ((b) 5 40))"));
+  model.update(parse("(see 0 ((f c) 10 0) ((l r) 62.5 90))"));
+  EXPECT_DOUBLE_EQ(model.state().ball.confidence, 0.0);
+}
+
 TEST(WorldModelTest, MatchesPlayersSeenWithoutNumbersToTheNearestTrack) {
   WorldModel model = robot("Us", rcss::Side::Left, 2);
   // At (−10, 0) facing 0 (centre flag 10 m ahead, right line straight on).
