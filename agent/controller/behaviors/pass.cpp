@@ -23,8 +23,11 @@ constexpr double kOwnReachMargin = -0.2;
 // Cycles the receiver should be ahead of every opponent for a pass to be
 // fully safe.
 constexpr int kSafeCycles = 4;
-// A pass an opponent gets to first keeps this share of its rating.
+// A pass an opponent gets to first, with the receiver or a single cycle
+// after him keeps this share of its rating: a cycle on our estimates is
+// lost to a real opponent as often as not.
 constexpr double kContested = 0.3;
+constexpr int kContestedMargin = 1;
 // A pass may arrive this much faster than the behavior's end speed (HELIOS
 // base plays its passes about this fast: a slow ball is intercepted).
 constexpr std::array<double, 3> kFasterBy = {0.0, 0.6, 1.2};
@@ -88,7 +91,7 @@ std::optional<PassChoice> Pass::choose(const State& state) const {
       }
       double utility = base_utility_ + 0.25 * ramp(point_race->margin, 0.0, kSafeCycles) +
                        0.25 * ramp(point.x() - from.x(), -10.0, 20.0);
-      if (point_race->margin <= 0) {
+      if (point_race->margin <= kContestedMargin) {
         utility *= kContested;
       }
       if (unum == preferred_) {

@@ -30,11 +30,12 @@ struct PassChoice {
 // head start). A ball faster than 2.5 m/cycle when the receiver gets to it
 // is no pass (he could not control it). The margin is the cycles the
 // receiver gets there before the first opponent (4 or more = safe); a
-// faster speed is tried only while an opponent gets there first or with him
+// faster speed is tried only while the receiver is not safely first
 // (of a point's speeds the slowest where the receiver is first, else the
 // best margin). The pass is rated
 // base + 0.25·ramp(margin, 0, 4) + 0.25·ramp(gain in x of the point, −10 m,
-// 20 m), ×0.3 when an opponent gets there first or with him, +0.1 for the
+// 20 m), ×0.3 when an opponent gets there first, with him or a single
+// cycle after him, +0.1 for the
 // Play's preferred ball handler. Passes whose ball would roll into our own
 // goal area are never made. Declines when the ball is not kickable.
 class Pass : public SoccerBehavior {

@@ -90,6 +90,23 @@ TEST(DirectPassTest, AnOpponentSeenWithoutANumberCutsTheRatingToo) {
   EXPECT_NEAR(pass.choose(state)->utility, 0.3 + 0.25 + 0.25 * 25.0 / 30.0, 1e-12);
 }
 
+// An opponent a single cycle behind the receiver (2.5 m past him, 2 m
+// aside) makes the pass contested: on our estimates a cycle is lost to a
+// real opponent as often as not. Half a metre further back he is two
+// cycles behind: half the safety bonus, uncut.
+TEST(DirectPassTest, AReceiverFirstByASingleCycleIsContested) {
+  const BodyModel model = default_model();
+  DirectPass pass("direct_pass", model);
+  State state = pass_state();
+  put_teammate(state, 9, {15.5, 0});
+  put_opponent(state, 6, {18, 2});
+  const auto contested = pass.choose(state);
+  ASSERT_TRUE(contested);
+  EXPECT_NEAR(contested->utility, 0.3 * (0.3 + 0.25 / 4.0 + 0.25 * 25.0 / 30.0), 1e-12);
+  put_opponent(state, 6, {19, 2});
+  EXPECT_NEAR(pass.choose(state)->utility, 0.3 + 0.25 * 2.0 / 4.0 + 0.25 * 25.0 / 30.0, 1e-12);
+}
+
 TEST(DirectPassTest, PlaysFasterWhenTheSlowBallWouldBeIntercepted) {
   const BodyModel model = default_model();
   DirectPass pass("direct_pass", model);
