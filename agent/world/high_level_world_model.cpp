@@ -104,7 +104,8 @@ HighLevelWorldModel::Interception HighLevelWorldModel::intercept(
 
 HighLevelWorldModel::Interception HighLevelWorldModel::intercept(
     const Eigen::Vector2d& position, const Eigen::Vector2d& velocity, std::optional<double> body,
-    const rcss::params::PlayerType& type, const DashModel& dash, const BallPath& path) const {
+    const rcss::params::PlayerType& type, const DashModel& dash, const BallPath& path,
+    int give_up) const {
   const double kickable = dash.kickable;
   Interception result;
   if ((path[0] - position).norm() <= kickable) {
@@ -116,7 +117,8 @@ HighLevelWorldModel::Interception HighLevelWorldModel::intercept(
       rcss::geometry::kPi / (1.0 + type.inertia_moment * velocity.norm());
   Eigen::Vector2d drift = position;
   Eigen::Vector2d player_velocity = velocity;
-  for (int k = 1; k < HighLevelState::kUnreachable; ++k) {
+  const int last = std::min(give_up, HighLevelState::kUnreachable);
+  for (int k = 1; k < last; ++k) {
     const Eigen::Vector2d& ball_position = path[static_cast<std::size_t>(k)];
     drift += player_velocity;
     player_velocity *= type.player_decay;
@@ -290,12 +292,13 @@ HighLevelState HighLevelWorldModel::analyse(const WorldState& state) const {
   const BallPath path = ball_path(state.ball);
   std::vector<std::pair<const rcss::params::PlayerType*, DashModel>> models;
   const auto reach = [&](const PlayerEstimate& player, const Eigen::Vector2d& velocity,
-                         std::optional<double> body) {
+                         std::optional<double> body, int give_up) {
     const rcss::params::PlayerType& player_type = type(player.type);
     if (!dash_models_.empty()) {
       // type() took types_[id], or types_[0] for an unknown id.
       const auto slot = static_cast<std::size_t>(&player_type - types_.data());
-      return intercept(player.position, velocity, body, player_type, dash_models_[slot], path);
+      return intercept(player.position, velocity, body, player_type, dash_models_[slot], path,
+                       give_up);
     }
     auto model = std::find_if(models.begin(), models.end(),
                               [&](const auto& entry) { return entry.first == &player_type; });
@@ -303,11 +306,12 @@ HighLevelState HighLevelWorldModel::analyse(const WorldState& state) const {
       models.emplace_back(&player_type, dash_model(player_type));
       model = models.end() - 1;
     }
-    return intercept(player.position, velocity, body, player_type, model->second, path);
+    return intercept(player.position, velocity, body, player_type, model->second, path, give_up);
   };
 
   const Interception own = reach(self, state.self_velocity,
-                                 rcss::geometry::deg_to_rad(state.self_body_deg));
+                                 rcss::geometry::deg_to_rad(state.self_body_deg),
+                                 HighLevelState::kUnreachable);
   result.self_cycles = own.cycles;
   result.self_intercept = own.point;
   // A set play's taker may not play the ball again before another player
@@ -324,7 +328,8 @@ HighLevelState HighLevelWorldModel::analyse(const WorldState& state) const {
     }
     const std::optional<double> body =
         mate.body_deg ? std::optional(rcss::geometry::deg_to_rad(*mate.body_deg)) : std::nullopt;
-    const Interception mine = reach(mate, mate.velocity, body);
+    // Only a team-mate faster than the best so far changes the answer.
+    const Interception mine = reach(mate, mate.velocity, body, result.teammate_cycles);
     if (mine.cycles < result.teammate_cycles) {
       result.teammate_cycles = mine.cycles;
       result.fastest_teammate = unum;
@@ -337,7 +342,8 @@ HighLevelState HighLevelWorldModel::analyse(const WorldState& state) const {
     }
     // The server does not tell opponents' types (type 0 unless a team-mate
     // knows better); their body is ignored, so no turn is charged.
-    const Interception theirs = reach(opponent, opponent.velocity, std::nullopt);
+    const Interception theirs =
+        reach(opponent, opponent.velocity, std::nullopt, result.opponent_cycles);
     if (theirs.cycles < result.opponent_cycles) {
       result.opponent_cycles = theirs.cycles;
       result.fastest_opponent = static_cast<int>(i) + 1;

@@ -88,12 +88,16 @@ class HighLevelWorldModel {
                       std::span<const DashModel> dash_models);
   [[nodiscard]] BallPath ball_path(const BallEstimate& ball) const;
   // intercept() with the type's dash model and the ball's path already
-  // worked out (by dash_model() and ball_path()).
+  // worked out (by dash_model() and ball_path()), looking only at the
+  // cycles before `give_up`: a player who needs `give_up` or more is
+  // kUnreachable (analyse() asks each player only to beat the team's best
+  // so far).
   [[nodiscard]] Interception intercept(const Eigen::Vector2d& position,
                                        const Eigen::Vector2d& velocity,
                                        std::optional<double> body,
                                        const rcss::params::PlayerType& type,
-                                       const DashModel& dash, const BallPath& path) const;
+                                       const DashModel& dash, const BallPath& path,
+                                       int give_up = HighLevelState::kUnreachable) const;
 
   // The play mode as seen by the team playing on `side`.
   [[nodiscard]] static PlaySituation situation(rcss::PlayMode mode, rcss::Side side);

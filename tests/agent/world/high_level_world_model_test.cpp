@@ -1,5 +1,7 @@
 #include "agent/world/high_level_world_model.hpp"
 
+#include <algorithm>
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -274,4 +276,59 @@ TEST(HighLevelWorldModelSharing, AnalyseAnswersAsInterceptDoesForEachTypeAndBall
   EXPECT_EQ(hlwm.analyse(s).opponent_cycles, alone(s.opponents[3], slow, std::nullopt));
 }
 
+}  // namespace hamr::agent::world
+
+namespace hamr::agent::world {
+namespace {
+
+// analyse() asks each team-mate and opponent only whether he beats the
+// team's best so far (intercept's give_up): the answers are the minimum
+// over the players asked alone, whatever order the faster ones come in.
+TEST(HighLevelWorldModelSharing, AGivenUpSearchChangesNoAnswer) {
+  const rcss::params::ServerParams server;
+  const auto type = rcss::params::PlayerType::from_defaults(server);
+  const std::vector<rcss::params::PlayerType> types{type};
+  const HighLevelWorldModel hlwm(server, types);
+  WorldState s = centre();
+  ball_at(s, 0.0, 0.0);
+  s.ball.velocity = {0.8, 0.4};
+  s.teammates[5] = at(-30.0, 0.0);
+  const std::array<Eigen::Vector2d, 4> spots = {
+      Eigen::Vector2d(25.0, 10.0), Eigen::Vector2d(8.0, 2.0), Eigen::Vector2d(-12.0, 6.0),
+      Eigen::Vector2d(3.0, 1.0)};
+  const auto alone = [&](const Eigen::Vector2d& from) {
+    return hlwm.intercept(from, Eigen::Vector2d::Zero(), std::nullopt, type, s.ball).cycles;
+  };
+  int fastest_opponent = HighLevelState::kUnreachable;
+  int fastest_mate = HighLevelState::kUnreachable;
+  for (std::size_t i = 0; i < spots.size(); ++i) {
+    const Eigen::Vector2d mirrored(-spots[i].x(), spots[i].y());
+    s.opponents[i + 1] = at(spots[i].x(), spots[i].y());
+    s.teammates[i + 1] = at(mirrored.x(), mirrored.y());
+    fastest_opponent = std::min(fastest_opponent, alone(spots[i]));
+    fastest_mate = std::min(fastest_mate, alone(mirrored));
+  }
+  const HighLevelState h = hlwm.analyse(s);
+  EXPECT_EQ(h.opponent_cycles, fastest_opponent);
+  EXPECT_EQ(h.fastest_opponent, 5);
+  EXPECT_EQ(h.teammate_cycles, fastest_mate);
+  // Team-mate 4's mirrored spot, (12, 6), is ahead of the ball.
+  EXPECT_EQ(h.fastest_teammate, 4);
+
+  // give_up: a player who needs c cycles is unreachable when the search
+  // stops at c, and found when it stops one later.
+  const auto dash = hlwm.dash_model(type);
+  const auto path = hlwm.ball_path(s.ball);
+  const auto needs = [&](int give_up) {
+    return hlwm.intercept(spots[1], Eigen::Vector2d::Zero(), std::nullopt, type, dash, path,
+                          give_up)
+        .cycles;
+  };
+  const int c = needs(HighLevelState::kUnreachable);
+  ASSERT_GT(c, 1);
+  EXPECT_EQ(needs(c), HighLevelState::kUnreachable);
+  EXPECT_EQ(needs(c + 1), c);
+}
+
+}  // namespace
 }  // namespace hamr::agent::world
