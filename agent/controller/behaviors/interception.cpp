@@ -21,8 +21,11 @@ constexpr int kMaxHeadStart = 3;
 // A goalie learns of a shot from the next see at the earliest: it is
 // raced with this many cycles less.
 constexpr int kShotReaction = 1;
-// Estimates older than this (cycles) are not raced against.
-constexpr int kMaxAge = 15;
+// Estimates older than this (cycles) are not raced against. A player out
+// of sight has not left the pitch: with 15, passes and clearances went
+// where opponents had been seen 16-40 cycles before, and HELIOS base won
+// 4263 loose balls in 12 games against 3712 with 40.
+constexpr int kMaxAge = 40;
 // Without a goalie marker, the opponent nearest their goal within this
 // distance is taken for their goalie.
 constexpr double kGoalieArea = 16.0;

@@ -85,8 +85,11 @@ TEST(DirectPassTest, AnOpponentSeenWithoutANumberCutsTheRatingToo) {
   const auto choice = pass.choose(state);
   ASSERT_TRUE(choice);
   EXPECT_NEAR(choice->utility, 0.3 * (0.3 + 0.25 * 25.0 / 30.0), 1e-12);
-  // Seen too long ago, he no longer counts.
-  state.unknown_opponents.front().seen_cycle = state.cycle - 16;
+  // Seen 30 cycles ago he is still raced (a player out of sight has not
+  // left the pitch); 41 cycles ago he no longer counts.
+  state.unknown_opponents.front().seen_cycle = state.cycle - 30;
+  EXPECT_NEAR(pass.choose(state)->utility, 0.3 * (0.3 + 0.25 * 25.0 / 30.0), 1e-12);
+  state.unknown_opponents.front().seen_cycle = state.cycle - 41;
   EXPECT_NEAR(pass.choose(state)->utility, 0.3 + 0.25 + 0.25 * 25.0 / 30.0, 1e-12);
 }
 
