@@ -13,8 +13,10 @@ using V = Eigen::Vector2d;
 
 constexpr double kShiftX = 0.5;
 constexpr double kShiftY = 0.25;
-// With the ball in our half the block closes up on the ball's side.
+// With the ball in our half the block closes up on the ball's side, and
+// its width narrows to this share.
 constexpr double kDefendShiftY = 0.5;
+constexpr double kDefendWidth = 0.75;
 // The back line: the players whose base x is at most this.
 constexpr double kBackLineX = -30.0;
 constexpr double kMinX = -48.0;
@@ -121,8 +123,10 @@ Eigen::Vector2d Formation::home(int unum, const Eigen::Vector2d& ball, double of
   }
   const double x =
       std::clamp(at.x() + kShiftX * ball.x(), kMinX, std::max(kMinX, offside_line - 1.0));
-  const double shift_y = ball.x() < 0.0 ? kDefendShiftY : kShiftY;
-  const double y = std::clamp(at.y() + shift_y * ball.y(), -kMaxY, kMaxY);
+  const bool defending = ball.x() < 0.0;
+  const double y = std::clamp((defending ? kDefendWidth : 1.0) * at.y() +
+                                  (defending ? kDefendShiftY : kShiftY) * ball.y(),
+                              -kMaxY, kMaxY);
   return {x, y};
 }
 

@@ -55,8 +55,9 @@ TEST(FormationTest, DefendingCloseToOurGoalTheBlockStaysBetweenBallAndGoal) {
   EXPECT_EQ(f442.home(3, {-40, -10}, 0.0), Eigen::Vector2d(-46, -9));
   EXPECT_EQ(f442.home(4, {-40, -10}, 0.0), Eigen::Vector2d(-46, -1));
   EXPECT_EQ(f442.home(5, {-40, -10}, 0.0), Eigen::Vector2d(-46, 7));
-  // Midfielders keep the ordinary shift.
-  EXPECT_EQ(f442.home(7, {-40, -10}, 0.0), Eigen::Vector2d(-37, -12));
+  // Midfielders keep the ordinary x shift and close in: 0.75 of their base
+  // width (−7) plus 0.5·ball.y.
+  EXPECT_EQ(f442.home(7, {-40, -10}, 0.0), Eigen::Vector2d(-37, -10.25));
   // In their half the back line keeps the ordinary shift too.
   EXPECT_EQ(f442.home(3, {10, 8}, 30.0), Eigen::Vector2d(-33, -5));
 }

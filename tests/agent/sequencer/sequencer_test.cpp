@@ -243,9 +243,10 @@ TEST(SequencerTest, OurGoalKickGoesLongToTheWingerOnTheBallsSide) {
   state.high_level.situation = PlaySituation::GoalKickUs;
   // A free team-mate 12 m away: a safe short pass.
   put_teammate(state, 2, {-38.0, 17.0});
-  // 4-3-3's number 11 at (5, 20) shifted with the ball: (5 − 23.5, 20 + 4.58).
+  // 4-3-3's number 11 at (5, 20) shifted with the ball in our half:
+  // (5 − 23.5, 0.75·20 + 4.58).
   EXPECT_EQ(sequencer.long_kick_receiver(state), 11);
-  EXPECT_TRUE(sequencer.home(state, 11).isApprox(Eigen::Vector2d(-18.5, 24.58)));
+  EXPECT_TRUE(sequencer.home(state, 11).isApprox(Eigen::Vector2d(-18.5, 19.58)));
   static_cast<void>(sequencer.run_play(state));
   EXPECT_EQ(sequencer.candidate_names(),
             with_always({"hold_ball", "kick_to", "direct_pass", "leading_pass", "through_pass",
@@ -279,9 +280,9 @@ TEST(SequencerTest, TheirSetPlayKeepsTheKickOffDistance) {
   static_cast<void>(sequencer.run_play(state));
   // In our half with no receiver known 7 keeps its home (3 is the wall).
   EXPECT_EQ(sequencer.candidate_names(), with_always({"move_to_pos"}));
-  // Home (−17 − 12.5, −7 − 2.5: the ball is in our half) is 5.6 m from the
-  // ball: pushed out to 10.15.
-  EXPECT_EQ(sequencer.home(state, 7), Eigen::Vector2d(-29.5, -9.5));
+  // Home (−17 − 12.5, 0.75·−7 − 2.5: the ball is in our half) is 5.3 m
+  // from the ball: pushed out to 10.15.
+  EXPECT_EQ(sequencer.home(state, 7), Eigen::Vector2d(-29.5, -7.75));
   const auto* move = dynamic_cast<const controller::behaviors::MoveToPos*>(
       sequencer.root().candidates()[kAlways.size()].behavior);
   ASSERT_NE(move, nullptr);
