@@ -34,7 +34,8 @@ class HighLevelWorldModel {
   };
 
   // `types[id]` is player type `id`; unknown ids use types[0] (or the
-  // defaults of `server` when `types` is empty).
+  // defaults of `server` when `types` is empty). The model keeps a view of
+  // `types`: the caller keeps them alive as long as the model.
   HighLevelWorldModel(const rcss::params::ServerParams& server,
                       std::span<const rcss::params::PlayerType> types);
 

@@ -34,10 +34,10 @@ struct PassChoice {
 // (of a point's speeds the slowest where the receiver is first, else the
 // best margin). The pass is rated
 // base + 0.25·ramp(margin, 0, 4) + 0.25·ramp(gain in x of the point, −10 m,
-// 20 m), ×0.3 when an opponent gets there first, with him or a single
-// cycle after him, +0.1 for the
-// Play's preferred ball handler. Passes whose ball would roll into our own
-// goal area are never made. Declines when the ball is not kickable.
+// 20 m), ×0.3 when an opponent gets there first, with him or a single cycle
+// after him, +0.1 for the Play's preferred ball handler. Passes whose ball
+// would roll into our own goal area are never made. Declines when the ball
+// is not kickable.
 class Pass : public SoccerBehavior {
  public:
   Pass(std::string name, const BodyModel& model, double base_utility, double end_speed);
