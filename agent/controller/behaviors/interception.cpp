@@ -3,6 +3,8 @@
 #include "rcss/geometry/angles.hpp"
 #include "rcss/geometry/field.hpp"
 
+#include <boost/container/small_vector.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -90,8 +92,9 @@ int turns_needed(const rcss::params::ServerParams& server, const rcss::params::P
 
 std::optional<int> first_reach_cycle(const rcss::params::ServerParams& server,
                                      const Chaser& chaser, const BallPath& path, int last_cycle) {
-  // dash_reach[n]: distance covered by n dashes from rest (grown lazily).
-  std::vector<double> dash_reach{0.0};
+  // dash_reach[n]: distance covered by n dashes from rest (grown lazily; a
+  // race's horizon fits in place).
+  boost::container::small_vector<double, 64> dash_reach{0.0};
   const double accel =
       std::min(server.max_dash_power * chaser.type.dash_power_rate * chaser.type.effort_max,
                server.player_accel_max);
@@ -110,6 +113,15 @@ std::optional<int> first_reach_cycle(const rcss::params::ServerParams& server,
       return k;
     }
     const int budget = k + chaser.head_start;
+    while (static_cast<int>(dash_reach.size()) <= budget) {
+      dash_speed = std::min(dash_speed + accel, chaser.type.player_speed_max);
+      dash_reach.push_back(dash_reach.back() + dash_speed);
+      dash_speed *= chaser.type.player_decay;
+    }
+    // Out of reach even without a turn: the facing need not be looked at.
+    if (distance - chaser.reach > dash_reach[static_cast<std::size_t>(budget)]) {
+      continue;
+    }
     int turns = 0;
     if (chaser.body_deg) {
       const double off = std::fabs(
@@ -122,11 +134,6 @@ std::optional<int> first_reach_cycle(const rcss::params::ServerParams& server,
     const int dashes = budget - turns;
     if (dashes <= 0) {
       continue;
-    }
-    while (static_cast<int>(dash_reach.size()) <= dashes) {
-      dash_speed = std::min(dash_speed + accel, chaser.type.player_speed_max);
-      dash_reach.push_back(dash_reach.back() + dash_speed);
-      dash_speed *= chaser.type.player_decay;
     }
     if (distance - chaser.reach <= dash_reach[static_cast<std::size_t>(dashes)]) {
       return k;
