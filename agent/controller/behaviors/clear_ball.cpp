@@ -74,7 +74,7 @@ std::optional<ClearBall::Choice> ClearBall::choose(const State& state) const {
     return std::nullopt;
   }
   const auto& server = model().server();
-  const KickPlanner planner(model());
+  const KickPlanner planner(model(), state);
   const Eigen::Vector2d from = state.ball.position;
   const double aim = geo::angle_of(target(from) - from);
   std::optional<Choice> best;
@@ -87,7 +87,7 @@ std::optional<ClearBall::Choice> ClearBall::choose(const State& state) const {
     if (std::fabs(geo::rad_to_deg(direction)) > kMaxOffUpfieldDeg) {
       continue;
     }
-    const auto sequence = planner.plan(state, geo::polar(server.ball_speed_max, direction));
+    const auto sequence = planner.plan(geo::polar(server.ball_speed_max, direction));
     if (!sequence) {
       continue;
     }

@@ -49,9 +49,57 @@ rcss::commands::Kick kick_command(const Eigen::Vector2d& velocity, const Eigen::
 
 }  // namespace
 
-std::optional<KickSequence> KickPlanner::plan(const State& state, const Eigen::Vector2d& velocity,
+const std::vector<KickPlanner::Spot>& KickPlanner::spots() const {
+  if (spots_) {
+    return *spots_;
+  }
+  const BodyModel& model = *model_;
+  const State& state = *state_;
+  const auto& server = model.server();
+  const auto& type = model.type();
+  const double rate = model.kick_rate(state);
+  const double max_accel_now = std::min(server.maxpower * rate, server.ball_accel_max);
+  const Eigen::Vector2d ball = state.ball.position;
+  const Eigen::Vector2d ball_velocity = state.ball.velocity;
+  const Eigen::Vector2d self_next = state.self().position + state.self_velocity;
+  const double body = state.self_body_deg;
+  const double touching = type.player_size + server.ball_size;
+  const auto other = rcss::params::PlayerType::from_defaults(server);
+  const double danger = other.kickable_area(server) + other.player_speed_max;
+  spots_.emplace();
+  spots_->reserve(kRingShares.size() * kDirections);
+  for (const double share : kRingShares) {
+    const double radius = touching + share * type.kickable_margin;
+    const double dist_rate = 0.25 * share;
+    for (int i = 0; i < kDirections; ++i) {
+      const double relative = -180.0 + 360.0 * i / kDirections;
+      const double spot_rate =
+          type.kick_power_rate * (1.0 - 0.25 * std::fabs(relative) / 180.0 - dist_rate);
+      const Eigen::Vector2d spot =
+          self_next + geo::polar(radius, geo::deg_to_rad(body + relative));
+      const Eigen::Vector2d first = spot - ball;
+      if (first.norm() > server.ball_speed_max ||
+          (first - ball_velocity).norm() > max_accel_now) {
+        continue;
+      }
+      const bool contested =
+          std::any_of(state.opponents.begin(), state.opponents.end(), [&](const auto& opponent) {
+            return opponent.known() && (opponent.position - spot).norm() < danger;
+          });
+      if (contested) {
+        continue;
+      }
+      spots_->push_back(Spot{spot, first, first * server.ball_decay,
+                             std::min(server.maxpower * spot_rate, server.ball_accel_max)});
+    }
+  }
+  return *spots_;
+}
+
+std::optional<KickSequence> KickPlanner::plan(const Eigen::Vector2d& velocity,
                                               int max_steps) const {
   const BodyModel& model = *model_;
+  const State& state = *state_;
   const double rate = model.kick_rate(state);
   if (rate <= 0.0) {
     return std::nullopt;
@@ -66,8 +114,7 @@ std::optional<KickSequence> KickPlanner::plan(const State& state, const Eigen::V
   const double max_accel_now = std::min(server.maxpower * rate, server.ball_accel_max);
   const Eigen::Vector2d ball = state.ball.position;
   const Eigen::Vector2d ball_velocity = state.ball.velocity;
-  const Eigen::Vector2d self = state.self().position;
-  const Eigen::Vector2d self_next = self + state.self_velocity;
+  const Eigen::Vector2d self_next = state.self().position + state.self_velocity;
   const Eigen::Vector2d self_after = self_next + state.self_velocity * type.player_decay;
   const double body = state.self_body_deg;
   const double touching = type.player_size + server.ball_size;
@@ -100,73 +147,46 @@ std::optional<KickSequence> KickPlanner::plan(const State& state, const Eigen::V
   }
 
   // Two kicks: first to a spot around our next position, then away.
-  const auto other = rcss::params::PlayerType::from_defaults(server);
-  const double danger = other.kickable_area(server) + other.player_speed_max;
-  std::optional<KickSequence> two;
+  const Spot* chosen = nullptr;
   double two_speed = -1.0;
   double two_reserve = -1.0;
-  for (const double share : kRingShares) {
-    const double radius = touching + share * type.kickable_margin;
-    const double dist_rate = 0.25 * share;
-    for (int i = 0; i < kDirections; ++i) {
-      const double relative = -180.0 + 360.0 * i / kDirections;
-      const double spot_rate =
-          type.kick_power_rate * (1.0 - 0.25 * std::fabs(relative) / 180.0 - dist_rate);
-      const Eigen::Vector2d spot =
-          self_next + geo::polar(radius, geo::deg_to_rad(body + relative));
-      const Eigen::Vector2d first = spot - ball;
-      if (first.norm() > speed_max || (first - ball_velocity).norm() > max_accel_now) {
-        continue;
-      }
-      bool contested = false;
-      for (const auto& opponent : state.opponents) {
-        if (opponent.known() && (opponent.position - spot).norm() < danger) {
-          contested = true;
-          break;
-        }
-      }
-      if (contested) {
-        continue;
-      }
-      const Eigen::Vector2d rolling = first * server.ball_decay;
-      const double spot_accel = std::min(server.maxpower * spot_rate, server.ball_accel_max);
-      double speed = 0.0;
-      double reserve = -1.0;
-      if ((wanted - rolling).norm() <= spot_accel) {
-        speed = wanted_speed;
-        reserve = spot_accel - (wanted - rolling).norm();
-      } else if (const auto along = max_along(rolling, spot_accel, direction, speed_max)) {
-        speed = *along;
-      } else {
-        continue;
-      }
-      if ((spot + direction * speed - self_after).norm() <= touching) {
-        continue;
-      }
-      const bool better = speed > two_speed + 1e-9 ||
-                          (std::fabs(speed - two_speed) <= 1e-9 && reserve > two_reserve);
-      if (better) {
-        two_speed = speed;
-        two_reserve = reserve;
-        KickSequence candidate;
-        candidate.steps = 2;
-        candidate.kick = kick_command(ball_velocity, first, rate, body);
-        candidate.final_velocity = direction * speed;
-        candidate.reaches = std::fabs(speed - wanted_speed) <= kReachTolerance;
-        two = candidate;
-      }
+  for (const Spot& spot : spots()) {
+    double speed = 0.0;
+    double reserve = -1.0;
+    if ((wanted - spot.rolling).norm() <= spot.accel) {
+      speed = wanted_speed;
+      reserve = spot.accel - (wanted - spot.rolling).norm();
+    } else if (const auto along = max_along(spot.rolling, spot.accel, direction, speed_max)) {
+      speed = *along;
+    } else {
+      continue;
+    }
+    if ((spot.position + direction * speed - self_after).norm() <= touching) {
+      continue;
+    }
+    const bool better = speed > two_speed + 1e-9 ||
+                        (std::fabs(speed - two_speed) <= 1e-9 && reserve > two_reserve);
+    if (better) {
+      two_speed = speed;
+      two_reserve = reserve;
+      chosen = &spot;
     }
   }
-  if (two && (two->reaches || two_speed >= best_speed + kWorthASecondKick)) {
+  const bool two_reaches = std::fabs(two_speed - wanted_speed) <= kReachTolerance;
+  if (chosen && (two_reaches || two_speed >= best_speed + kWorthASecondKick)) {
+    KickSequence two;
+    two.steps = 2;
+    two.kick = kick_command(ball_velocity, chosen->first, rate, body);
+    two.final_velocity = direction * two_speed;
+    two.reaches = two_reaches;
     return two;
   }
   best.reaches = std::fabs(best_speed - wanted_speed) <= kReachTolerance;
   return best;
 }
 
-double KickPlanner::max_speed(const State& state, double direction_rad, int max_steps) const {
-  const auto sequence =
-      plan(state, geo::polar(model_->server().ball_speed_max, direction_rad), max_steps);
+double KickPlanner::max_speed(double direction_rad, int max_steps) const {
+  const auto sequence = plan(geo::polar(model_->server().ball_speed_max, direction_rad), max_steps);
   return sequence ? sequence->final_velocity.norm() : 0.0;
 }
 

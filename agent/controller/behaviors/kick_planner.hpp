@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include <optional>
+#include <vector>
 
 namespace hamr::agent::controller::behaviors {
 
@@ -33,24 +34,35 @@ struct KickSequence {
 // run) or that leave the ball overlapping the robot are skipped.
 class KickPlanner {
  public:
-  explicit KickPlanner(const BodyModel& model) : model_(&model) {}
-
+  // Plans kicks from `state`, which must outlive the planner: the spots of
+  // the two-kick search are worked out once, for every velocity asked of
+  // this planner.
+  KickPlanner(const BodyModel& model, const State& state) : model_(&model), state_(&state) {}
   // The best sequence of at most `max_steps` (1 or 2) kicks that gives the
   // ball `velocity`: the fewest kicks that reach it; when none does, the
   // sequence with the highest final speed along its direction (two kicks
   // only if they add at least 0.2 m/cycle). Nothing when the ball is not
   // kickable.
-  [[nodiscard]] std::optional<KickSequence> plan(const State& state,
-                                                 const Eigen::Vector2d& velocity,
+  [[nodiscard]] std::optional<KickSequence> plan(const Eigen::Vector2d& velocity,
                                                  int max_steps = 2) const;
-
   // The highest speed the ball can leave with in `direction_rad` (team
   // frame) within `max_steps` kicks; 0 when the ball is not kickable.
-  [[nodiscard]] double max_speed(const State& state, double direction_rad,
-                                 int max_steps = 2) const;
+  [[nodiscard]] double max_speed(double direction_rad, int max_steps = 2) const;
 
  private:
+  // A spot the first of two kicks can put the ball on: the ball's velocity
+  // there once it has decayed, and the most the second kick can add.
+  struct Spot {
+    Eigen::Vector2d position;
+    Eigen::Vector2d first;
+    Eigen::Vector2d rolling;
+    double accel = 0.0;
+  };
+  const std::vector<Spot>& spots() const;
+
   const BodyModel* model_;
+  const State* state_;
+  mutable std::optional<std::vector<Spot>> spots_;
 };
 
 }  // namespace hamr::agent::controller::behaviors

@@ -36,7 +36,7 @@ Vote kick_vote(const BodyModel& model, const State& state, const Eigen::Vector2d
   const Eigen::Vector2d velocity =
       distance > 0.0 ? Eigen::Vector2d(line / distance * model.first_speed(distance, end_speed))
                      : Eigen::Vector2d::Zero();
-  const auto plan = KickPlanner(model).plan(state, velocity);
+  const auto plan = KickPlanner(model, state).plan(velocity);
   if (!plan) {
     return {};
   }
@@ -62,7 +62,7 @@ std::optional<ShotChoice> KickTo::best_shot(const BodyModel& model, const State&
     return std::nullopt;
   }
   const auto& server = model.server();
-  const KickPlanner planner(model);
+  const KickPlanner planner(model, state);
   const Eigen::Vector2d from = state.ball.position;
   const double half = server.goal_width / 2.0 - kPostMargin;
   std::optional<ShotChoice> best;
@@ -74,7 +74,7 @@ std::optional<ShotChoice> KickTo::best_shot(const BodyModel& model, const State&
     const Eigen::Vector2d point(their_goal().x(), half * step / side_points);
     const Eigen::Vector2d line = point - from;
     const double direction = geo::angle_of(line);
-    const auto sequence = planner.plan(state, geo::polar(server.ball_speed_max, direction));
+    const auto sequence = planner.plan(geo::polar(server.ball_speed_max, direction));
     if (!sequence || sequence->final_velocity.norm() < kSlowestShot) {
       continue;
     }

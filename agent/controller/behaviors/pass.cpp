@@ -46,7 +46,7 @@ std::optional<PassChoice> Pass::choose(const State& state) const {
   }
   const auto& server = model().server();
   const auto mate_type = rcss::params::PlayerType::from_defaults(server);
-  const KickPlanner planner(model());
+  const KickPlanner planner(model(), state);
   const Eigen::Vector2d from = state.ball.position;
   const double offside = offside_line(state);
   std::optional<PassChoice> best;
@@ -111,7 +111,7 @@ std::optional<Pass::Race> Pass::race(const State& state, const KickPlanner& plan
                                      const Eigen::Vector2d& from,
                                      const Eigen::Vector2d& velocity) const {
   const auto& server = model().server();
-  const auto sequence = planner.plan(state, velocity);
+  const auto sequence = planner.plan(velocity);
   if (!sequence) {
     return std::nullopt;
   }

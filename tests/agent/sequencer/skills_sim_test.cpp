@@ -211,13 +211,12 @@ std::pair<double, int> kick_sequence(const Eigen::Vector2d& ball, const Eigen::V
   world.play_mode = rcss::PlayMode::PlayOn;
   world.ball.pos = ball;
   const auto model = model_for(world);
-  const beh::KickPlanner planner(model);
-  *promised = planner.plan(true_state(world, me), wanted)->final_velocity.norm();
+  *promised = beh::KickPlanner(model, true_state(world, me)).plan(wanted)->final_velocity.norm();
   int kicks = 0;
   double speed = 0.0;
   while (kicks < 3) {
     const auto state = true_state(world, me);
-    const auto plan = planner.plan(state, wanted);
+    const auto plan = beh::KickPlanner(model, state).plan(wanted);
     if (!plan) {
       break;
     }
@@ -252,7 +251,7 @@ TEST(SkillsSimTest, AKickSequenceGivesTheBallThePlannedSpeed) {
   auto& me = place(world_one, rcss::Side::Left, 7, {0.0, 0.0}, 0.0);
   world_one.ball.pos = {0.0, 0.8};
   const double one_kick =
-      beh::KickPlanner(model).plan(true_state(world_one, me), {3.0, 0.0}, 1)->final_velocity.norm();
+      beh::KickPlanner(model, true_state(world_one, me)).plan({3.0, 0.0}, 1)->final_velocity.norm();
   EXPECT_GT(speed, one_kick + 0.2);
   // Ball in front, an easy pass: one kick, at exactly that speed.
   std::tie(speed, kicks) = kick_sequence({0.5, 0.0}, {1.5, 0.5}, &promised);

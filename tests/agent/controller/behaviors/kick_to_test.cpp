@@ -52,7 +52,7 @@ TEST(KickToTest, ABallBehindIsFirstKickedToWhereTheSecondKickIsFast) {
   const State state = crafted_state({0, 0}, 0.0, {-0.9, 0});
   const Vote vote = kick.gen_action(state);
   EXPECT_DOUBLE_EQ(vote.utility, 0.6);
-  const auto plan = KickPlanner(model).plan(state, {40.0 * 0.06 + 1.0, 0.0});
+  const auto plan = KickPlanner(model, state).plan({40.0 * 0.06 + 1.0, 0.0});
   ASSERT_TRUE(plan);
   EXPECT_EQ(plan->steps, 2);
   EXPECT_TRUE(plan->reaches);
