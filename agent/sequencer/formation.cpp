@@ -17,6 +17,11 @@ constexpr double kShiftY = 0.25;
 // its width narrows to this share.
 constexpr double kDefendShiftY = 0.5;
 constexpr double kDefendWidth = 0.75;
+// With the ball in our half the forwards (base x > 0) drop back with this
+// share of the ball's x, the others with kShiftX: they stand just upfield
+// of the block, where our clearances and their passes out of it land,
+// instead of waiting near the halfway line (issue 15).
+constexpr double kDefendShiftXForwards = 0.8;
 // The back line: the players whose base x is at most this.
 constexpr double kBackLineX = -30.0;
 constexpr double kMinX = -48.0;
@@ -121,9 +126,10 @@ Eigen::Vector2d Formation::home(int unum, const Eigen::Vector2d& ball, double of
   if (ball.x() < 0.0 && at.x() <= kBackLineX) {
     return back_line_spot(unum, ball, offside_line);
   }
-  const double x =
-      std::clamp(at.x() + kShiftX * ball.x(), kMinX, std::max(kMinX, offside_line - 1.0));
   const bool defending = ball.x() < 0.0;
+  const double shift_x = defending && at.x() > 0.0 ? kDefendShiftXForwards : kShiftX;
+  const double x =
+      std::clamp(at.x() + shift_x * ball.x(), kMinX, std::max(kMinX, offside_line - 1.0));
   const double y = std::clamp((defending ? kDefendWidth : 1.0) * at.y() +
                                   (defending ? kDefendShiftY : kShiftY) * ball.y(),
                               -kMaxY, kMaxY);

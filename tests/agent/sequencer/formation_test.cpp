@@ -60,6 +60,10 @@ TEST(FormationTest, DefendingCloseToOurGoalTheBlockStaysBetweenBallAndGoal) {
   EXPECT_EQ(f442.home(7, {-40, -10}, 0.0), Eigen::Vector2d(-37, -10.25));
   // In their half the back line keeps the ordinary shift too.
   EXPECT_EQ(f442.home(3, {10, 8}, 30.0), Eigen::Vector2d(-33, -5));
+  // The forwards drop back with 0.8 of the ball's x: 5 − 32 = −27, just
+  // upfield of the block; in their half with the ordinary 0.5.
+  EXPECT_EQ(f442.home(10, {-40, -10}, 0.0), Eigen::Vector2d(-27, -11));
+  EXPECT_EQ(f442.home(10, {10, 8}, 30.0), Eigen::Vector2d(10, -6));
 }
 
 // The back line with the ball anywhere in our half: one flat line, goal side

@@ -243,10 +243,10 @@ TEST(SequencerTest, OurGoalKickGoesLongToTheWingerOnTheBallsSide) {
   state.high_level.situation = PlaySituation::GoalKickUs;
   // A free team-mate 12 m away: a safe short pass.
   put_teammate(state, 2, {-38.0, 17.0});
-  // 4-3-3's number 11 at (5, 20) shifted with the ball in our half:
-  // (5 − 23.5, 0.75·20 + 4.58).
+  // 4-3-3's number 11 at (5, 20) shifted with the ball in our half, a
+  // forward dropping back with 0.8 of the ball's x: (5 − 37.6, 0.75·20 + 4.58).
   EXPECT_EQ(sequencer.long_kick_receiver(state), 11);
-  EXPECT_TRUE(sequencer.home(state, 11).isApprox(Eigen::Vector2d(-18.5, 19.58)));
+  EXPECT_TRUE(sequencer.home(state, 11).isApprox(Eigen::Vector2d(-32.6, 19.58)));
   static_cast<void>(sequencer.run_play(state));
   EXPECT_EQ(sequencer.candidate_names(),
             with_always({"hold_ball", "kick_to", "direct_pass", "leading_pass", "through_pass",
