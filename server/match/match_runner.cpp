@@ -527,9 +527,15 @@ void MatchRunner::all_robots_in() {
     answer_think();
   }
   // With the kick-off hold hamr-sim kicks off by itself kick_off_wait
-  // steps after the players it expects are in; otherwise the trainer's
-  // `(start)` kicks off now.
-  if (!kick_off_hold()) {
+  // steps after the players it expects are in. rcssserver (or an external
+  // server) gets the trainer's `(start)` as many of its frames later: a
+  // side that joined last moves its players to their places and its coach
+  // picks their types in those stopped cycles (HELIOS base's players stood
+  // off the pitch at an immediate kick-off). Our simulator in real time
+  // gets the `(start)` now.
+  if (config_.kind != ServerKind::Embedded && kick_off_wait() > 0) {
+    start_after_frames_ = kick_off_wait();
+  } else if (!kick_off_hold()) {
     send_start();
   }
   info_.started_at = std::chrono::system_clock::now();
@@ -542,7 +548,26 @@ void MatchRunner::send_start() {
   }
 }
 
+int MatchRunner::kick_off_wait() const {
+  const auto set = config_.options.find("server::kick_off_wait");
+  if (set == config_.options.end()) {
+    return kKickOffWait;
+  }
+  int cycles = 0;
+  const auto& text = set->second;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), cycles);
+  return error == std::errc{} && end == text.data() + text.size() ? std::max(0, cycles)
+                                                                   : kKickOffWait;
+}
+
 void MatchRunner::on_frame(const Frame& frame) {
+  if (start_after_frames_ > 0) {
+    if (frame.play_mode != rcss::PlayMode::BeforeKickOff) {
+      start_after_frames_ = 0;  // the server kicked off by itself
+    } else if (--start_after_frames_ == 0) {
+      send_start();
+    }
+  }
   const bool score_changed =
       frame.left_score != info_.left_score || frame.right_score != info_.right_score;
   // Frames trail the server under load: one that arrives after the result

@@ -189,6 +189,9 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   void all_robots_in();
   // The trainer's `(start)`: the kick-off without the kick-off hold.
   void send_start();
+  // The stopped cycles between every player's join and the kick-off: the
+  // match's server::kick_off_wait if it sets one, else kKickOffWait.
+  [[nodiscard]] int kick_off_wait() const;
   // The left side starts once the monitor and the trainer are connected,
   // so that no step of the server passes before (the trainer's eye, holds).
   void start_left_when_clients_in();
@@ -300,6 +303,10 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   // (think)s the trainer got so far; every side is ready (all_robots_in).
   int trainer_thinks_ = 0;
   bool all_in_ = false;
+  // The server's frames (one a step, stopped steps too) still to come
+  // before the trainer's `(start)` on rcssserver or an external server; 0
+  // when none is pending.
+  int start_after_frames_ = 0;
   boost::asio::steady_timer ready_timer_;
   // The server ended at time_over: the match finishes once its robots are
   // gone (end_after_time_over); end_timer_ sends SIGTERM to the ones that

@@ -610,6 +610,40 @@ TEST_F(RunnerTest, AnRcssserverBinaryPlaysWithoutASeedAndLogsItsStdout) {
   expect_no_process_left();
 }
 
+TEST_F(RunnerTest, OnRcssserverTheTrainersStartComesFiftyStoppedCyclesAfterTheLastJoin) {
+  // HELIOS base, joining second, stood off the pitch at y = -37 when the
+  // (start) came at once (4 stopped cycles after its join): it moves its
+  // players only after its first cycles.
+  start(3, 2, {}, ServerKind::Rcssserver);
+  ASSERT_TRUE(run_until_status(MatchStatus::Finished)) << runner_->info().error.value_or("");
+  ASSERT_TRUE(run_until_done());
+  std::vector<std::string> text_log;
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    if (entry.path().extension() == ".rcl") {
+      text_log = lines_of(entry.path(), false);
+    }
+  }
+  int last_join = -1;
+  std::optional<int> kick_off;
+  for (const std::string& line : text_log) {
+    if (!line.starts_with("0,")) {
+      continue;
+    }
+    const int stopped = std::stoi(line.substr(2));
+    if (line.find("(init ") != std::string::npos) {
+      last_join = stopped;
+    }
+    if (!kick_off && line.find("(referee kick_off_") != std::string::npos) {
+      kick_off = stopped;
+    }
+  }
+  ASSERT_GE(last_join, 0);
+  ASSERT_TRUE(kick_off);
+  EXPECT_GE(*kick_off - last_join, 50) << "joined at 0," << last_join << ", kick-off at 0,"
+                                       << *kick_off;
+  expect_no_process_left();
+}
+
 TEST_F(RunnerTest, AnRcssserverGetsItsOwnConfigurationFolderAndTheLoopbackLibrary) {
   // It would write ~/.rcssserver (or "~/" in its working directory when
   // USER is unset), and it binds 0.0.0.0 (docs/rcssserver.md).
