@@ -50,8 +50,9 @@ class KickPlanner {
   [[nodiscard]] double max_speed(double direction_rad, int max_steps = 2) const;
 
  private:
-  // A spot the first of two kicks can put the ball on: the ball's velocity
-  // there once it has decayed, and the most the second kick can add.
+  // A spot the first of two kicks can put the ball on: the velocity that
+  // kick gives the ball (`first`), the same decayed as the ball reaches
+  // the spot (`rolling`), and the most the second kick can add there.
   struct Spot {
     Eigen::Vector2d position;
     Eigen::Vector2d first;
