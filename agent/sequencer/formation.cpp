@@ -123,10 +123,10 @@ Eigen::Vector2d Formation::home(int unum, const Eigen::Vector2d& ball, double of
   if (unum == 1) {
     return {kGoalieX, ball.y() / 10.0};
   }
-  if (ball.x() < 0.0 && at.x() <= kBackLineX) {
+  const bool defending = ball.x() < 0.0;
+  if (defending && at.x() <= kBackLineX) {
     return back_line_spot(unum, ball, offside_line);
   }
-  const bool defending = ball.x() < 0.0;
   const double shift_x = defending && at.x() > 0.0 ? kDefendShiftXForwards : kShiftX;
   const double x =
       std::clamp(at.x() + shift_x * ball.x(), kMinX, std::max(kMinX, offside_line - 1.0));

@@ -533,8 +533,8 @@ void MatchRunner::all_robots_in() {
   // picks their types in those stopped cycles (HELIOS base's players stood
   // off the pitch at an immediate kick-off). Our simulator in real time
   // gets the `(start)` now.
-  if (config_.kind != ServerKind::Embedded && kick_off_wait() > 0) {
-    start_after_frames_ = kick_off_wait();
+  if (const int wait = kick_off_wait(); config_.kind != ServerKind::Embedded && wait > 0) {
+    start_after_frames_ = wait;
   } else if (!kick_off_hold()) {
     send_start();
   }

@@ -49,37 +49,40 @@ rcss::commands::Kick kick_command(const Eigen::Vector2d& velocity, const Eigen::
 
 }  // namespace
 
+KickPlanner::KickPlanner(const BodyModel& model, const State& state)
+    : model_(&model),
+      state_(&state),
+      rate_(model.kick_rate(state)),
+      max_accel_now_(std::min(model.server().maxpower * rate_, model.server().ball_accel_max)),
+      self_next_(state.self().position + state.self_velocity),
+      self_after_(self_next_ + state.self_velocity * model.type().player_decay),
+      touching_(model.type().player_size + model.server().ball_size) {}
+
 const std::vector<KickPlanner::Spot>& KickPlanner::spots() const {
   if (spots_) {
     return *spots_;
   }
-  const BodyModel& model = *model_;
   const State& state = *state_;
-  const auto& server = model.server();
-  const auto& type = model.type();
-  const double rate = model.kick_rate(state);
-  const double max_accel_now = std::min(server.maxpower * rate, server.ball_accel_max);
+  const auto& server = model_->server();
+  const auto& type = model_->type();
   const Eigen::Vector2d ball = state.ball.position;
-  const Eigen::Vector2d ball_velocity = state.ball.velocity;
-  const Eigen::Vector2d self_next = state.self().position + state.self_velocity;
   const double body = state.self_body_deg;
-  const double touching = type.player_size + server.ball_size;
   const auto other = rcss::params::PlayerType::from_defaults(server);
   const double danger = other.kickable_area(server) + other.player_speed_max;
   spots_.emplace();
   spots_->reserve(kRingShares.size() * kDirections);
   for (const double share : kRingShares) {
-    const double radius = touching + share * type.kickable_margin;
+    const double radius = touching_ + share * type.kickable_margin;
     const double dist_rate = 0.25 * share;
     for (int i = 0; i < kDirections; ++i) {
       const double relative = -180.0 + 360.0 * i / kDirections;
       const double spot_rate =
           type.kick_power_rate * (1.0 - 0.25 * std::fabs(relative) / 180.0 - dist_rate);
       const Eigen::Vector2d spot =
-          self_next + geo::polar(radius, geo::deg_to_rad(body + relative));
+          self_next_ + geo::polar(radius, geo::deg_to_rad(body + relative));
       const Eigen::Vector2d first = spot - ball;
       if (first.norm() > server.ball_speed_max ||
-          (first - ball_velocity).norm() > max_accel_now) {
+          (first - state.ball.velocity).norm() > max_accel_now_) {
         continue;
       }
       const bool contested =
@@ -98,46 +101,38 @@ const std::vector<KickPlanner::Spot>& KickPlanner::spots() const {
 
 std::optional<KickSequence> KickPlanner::plan(const Eigen::Vector2d& velocity,
                                               int max_steps) const {
-  const BodyModel& model = *model_;
-  const State& state = *state_;
-  const double rate = model.kick_rate(state);
-  if (rate <= 0.0) {
+  if (rate_ <= 0.0) {
     return std::nullopt;
   }
-  const auto& server = model.server();
-  const auto& type = model.type();
-  const double speed_max = server.ball_speed_max;
+  const State& state = *state_;
+  const double speed_max = model_->server().ball_speed_max;
   const double wanted_speed = std::min(velocity.norm(), speed_max);
   const Eigen::Vector2d direction =
       velocity.norm() > 1e-9 ? Eigen::Vector2d(velocity.normalized()) : Eigen::Vector2d(1.0, 0.0);
   const Eigen::Vector2d wanted = direction * wanted_speed;
-  const double max_accel_now = std::min(server.maxpower * rate, server.ball_accel_max);
   const Eigen::Vector2d ball = state.ball.position;
   const Eigen::Vector2d ball_velocity = state.ball.velocity;
-  const Eigen::Vector2d self_next = state.self().position + state.self_velocity;
-  const Eigen::Vector2d self_after = self_next + state.self_velocity * type.player_decay;
   const double body = state.self_body_deg;
-  const double touching = type.player_size + server.ball_size;
 
   // One kick.
   KickSequence best;
   best.steps = 1;
   double best_speed = -1.0;
-  if ((wanted - ball_velocity).norm() <= max_accel_now &&
-      (ball + wanted - self_next).norm() > touching) {
-    best.kick = kick_command(ball_velocity, wanted, rate, body);
+  if ((wanted - ball_velocity).norm() <= max_accel_now_ &&
+      (ball + wanted - self_next_).norm() > touching_) {
+    best.kick = kick_command(ball_velocity, wanted, rate_, body);
     best.final_velocity = wanted;
     best.reaches = true;
     return best;
   }
-  if (const auto speed = max_along(ball_velocity, max_accel_now, direction, speed_max)) {
+  if (const auto speed = max_along(ball_velocity, max_accel_now_, direction, speed_max)) {
     best_speed = *speed;
-    best.kick = kick_command(ball_velocity, direction * *speed, rate, body);
+    best.kick = kick_command(ball_velocity, direction * *speed, rate_, body);
     best.final_velocity = direction * *speed;
   } else {
     // The ball's own motion is too strong to put on the line: the nearest
     // one kick gets (kick_for_velocity cuts the acceleration).
-    const auto cut = model.kick_for_velocity(state, wanted);
+    const auto cut = model_->kick_for_velocity(state, wanted);
     best.kick = cut->kick;
     best.final_velocity = cut->ball_velocity;
     best_speed = std::max(0.0, cut->ball_velocity.dot(direction));
@@ -161,7 +156,7 @@ std::optional<KickSequence> KickPlanner::plan(const Eigen::Vector2d& velocity,
     } else {
       continue;
     }
-    if ((spot.position + direction * speed - self_after).norm() <= touching) {
+    if ((spot.position + direction * speed - self_after_).norm() <= touching_) {
       continue;
     }
     const bool better = speed > two_speed + 1e-9 ||
@@ -176,18 +171,13 @@ std::optional<KickSequence> KickPlanner::plan(const Eigen::Vector2d& velocity,
   if (chosen && (two_reaches || two_speed >= best_speed + kWorthASecondKick)) {
     KickSequence two;
     two.steps = 2;
-    two.kick = kick_command(ball_velocity, chosen->first, rate, body);
+    two.kick = kick_command(ball_velocity, chosen->first, rate_, body);
     two.final_velocity = direction * two_speed;
     two.reaches = two_reaches;
     return two;
   }
   best.reaches = std::fabs(best_speed - wanted_speed) <= kReachTolerance;
   return best;
-}
-
-double KickPlanner::max_speed(double direction_rad, int max_steps) const {
-  const auto sequence = plan(geo::polar(model_->server().ball_speed_max, direction_rad), max_steps);
-  return sequence ? sequence->final_velocity.norm() : 0.0;
 }
 
 }  // namespace hamr::agent::controller::behaviors

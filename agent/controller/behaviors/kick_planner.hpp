@@ -34,10 +34,12 @@ struct KickSequence {
 // run) or that leave the ball overlapping the robot are skipped.
 class KickPlanner {
  public:
-  // Plans kicks from `state`, which must outlive the planner: the spots of
-  // the two-kick search are worked out once, for every velocity asked of
-  // this planner.
-  KickPlanner(const BodyModel& model, const State& state) : model_(&model), state_(&state) {}
+  // Plans kicks from `state`, which must outlive the planner: what depends
+  // on the state alone (the kick rate, our next positions, the two-kick
+  // spots) is worked out once, for every velocity asked of this planner.
+  KickPlanner(const BodyModel& model, const State& state);
+  // A temporary state would dangle.
+  KickPlanner(const BodyModel& model, State&& state) = delete;
   // The best sequence of at most `max_steps` (1 or 2) kicks that gives the
   // ball `velocity`: the fewest kicks that reach it; when none does, the
   // sequence with the highest final speed along its direction (two kicks
@@ -45,9 +47,6 @@ class KickPlanner {
   // kickable.
   [[nodiscard]] std::optional<KickSequence> plan(const Eigen::Vector2d& velocity,
                                                  int max_steps = 2) const;
-  // The highest speed the ball can leave with in `direction_rad` (team
-  // frame) within `max_steps` kicks; 0 when the ball is not kickable.
-  [[nodiscard]] double max_speed(double direction_rad, int max_steps = 2) const;
 
  private:
   // A spot the first of two kicks can put the ball on: the velocity that
@@ -63,6 +62,15 @@ class KickPlanner {
 
   const BodyModel* model_;
   const State* state_;
+  // The kick rate now (0: the ball is not kickable) and the acceleration
+  // one kick can give.
+  double rate_;
+  double max_accel_now_;
+  // Where we are after this cycle's step and the next one's, and the
+  // distance at which the ball touches us.
+  Eigen::Vector2d self_next_;
+  Eigen::Vector2d self_after_;
+  double touching_;
   mutable std::optional<std::vector<Spot>> spots_;
 };
 

@@ -211,7 +211,8 @@ std::pair<double, int> kick_sequence(const Eigen::Vector2d& ball, const Eigen::V
   world.play_mode = rcss::PlayMode::PlayOn;
   world.ball.pos = ball;
   const auto model = model_for(world);
-  *promised = beh::KickPlanner(model, true_state(world, me)).plan(wanted)->final_velocity.norm();
+  const auto start = true_state(world, me);
+  *promised = beh::KickPlanner(model, start).plan(wanted)->final_velocity.norm();
   int kicks = 0;
   double speed = 0.0;
   while (kicks < 3) {
@@ -250,8 +251,9 @@ TEST(SkillsSimTest, AKickSequenceGivesTheBallThePlannedSpeed) {
   auto world_one = make_test_world(noiseless_params());
   auto& me = place(world_one, rcss::Side::Left, 7, {0.0, 0.0}, 0.0);
   world_one.ball.pos = {0.0, 0.8};
+  const auto one_state = true_state(world_one, me);
   const double one_kick =
-      beh::KickPlanner(model, true_state(world_one, me)).plan({3.0, 0.0}, 1)->final_velocity.norm();
+      beh::KickPlanner(model, one_state).plan({3.0, 0.0}, 1)->final_velocity.norm();
   EXPECT_GT(speed, one_kick + 0.2);
   // Ball in front, an easy pass: one kick, at exactly that speed.
   std::tie(speed, kicks) = kick_sequence({0.5, 0.0}, {1.5, 0.5}, &promised);
