@@ -184,8 +184,8 @@ std::vector<std::string> MatchRunner::server_argv() const {
       {"server::nr_extra_halfs", "0"},
       {"server::penalty_shoot_outs", "false"},
       // The match ends by itself at time_over. The kick-off comes once
-      // every player is in: kick_off_wait stopped cycles later from hamr-sim
-      // itself with the kick-off hold, else at once by the trainer's
+      // every player is in: kick_off_wait stopped cycles later, from
+      // hamr-sim itself with the kick-off hold, else by the trainer's
       // `(start)` (connect_wait is only the fallback, far beyond any
       // start-up).
       {"server::auto_mode", "true"},
@@ -527,16 +527,19 @@ void MatchRunner::all_robots_in() {
     answer_think();
   }
   // With the kick-off hold hamr-sim kicks off by itself kick_off_wait
-  // steps after the players it expects are in. rcssserver (or an external
-  // server) gets the trainer's `(start)` as many of its frames later: a
-  // side that joined last moves its players to their places and its coach
-  // picks their types in those stopped cycles (HELIOS base's players stood
-  // off the pitch at an immediate kick-off). Our simulator in real time
-  // gets the `(start)` now.
-  if (const int wait = kick_off_wait(); config_.kind != ServerKind::Embedded && wait > 0) {
-    start_after_frames_ = wait;
-  } else if (!kick_off_hold()) {
-    send_start();
+  // steps after the players it expects are in. Any other server (rcssserver,
+  // an external one, hamr-sim in real time) gets the trainer's `(start)` as
+  // many of its frames later: a side that joined last moves its players to
+  // their places and its coach picks their types in those stopped cycles
+  // (at an immediate kick-off HELIOS base's players stood off the pitch on
+  // rcssserver, and the last two of our robots to join on hamr-sim in real
+  // time).
+  if (!kick_off_hold()) {
+    if (const int wait = kick_off_wait(); wait > 0) {
+      start_after_frames_ = wait;
+    } else {
+      send_start();
+    }
   }
   info_.started_at = std::chrono::system_clock::now();
   set_status(MatchStatus::Running);

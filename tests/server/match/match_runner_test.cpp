@@ -127,6 +127,7 @@ class RunnerTest : public ::testing::Test {
     config.binary = rcssserver_binary_;
     config.half_time = half_time;
     config.seed = 11;
+    config.synch_mode = synch_mode_;
     config.left.players = players;
     config.right.players = players;
     if (left) {
@@ -188,6 +189,8 @@ class RunnerTest : public ::testing::Test {
   fs::path agent_path_ = HAMR_AGENT_PATH;
   // The cycles the next start()'s runner holds at (MatchRunner::hold_at).
   std::vector<int> holds_;
+  // Whether the next start()'s server runs synchronously.
+  bool synch_mode_ = true;
 
   // Makes the rcssserver of the next start() a shell script in the match
   // folder that runs `body` (rcssserver's behaviour, scripted).
@@ -303,6 +306,36 @@ std::vector<std::string> lines_of(const fs::path& file, bool game_log_body) {
   }
   return lines;
 }
+
+// The text log in `dir` has the referee's first kick-off at least 50
+// stopped cycles after the last player's (init).
+void expect_kick_off_fifty_stopped_cycles_after_the_last_join(const fs::path& dir) {
+  std::vector<std::string> text_log;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() == ".rcl") {
+      text_log = lines_of(entry.path(), false);
+    }
+  }
+  int last_join = -1;
+  std::optional<int> kick_off;
+  for (const std::string& line : text_log) {
+    if (!line.starts_with("0,")) {
+      continue;
+    }
+    const int stopped = std::stoi(line.substr(2));
+    if (line.find("(init ") != std::string::npos) {
+      last_join = stopped;
+    }
+    if (!kick_off && line.find("(referee kick_off_") != std::string::npos) {
+      kick_off = stopped;
+    }
+  }
+  ASSERT_GE(last_join, 0);
+  ASSERT_TRUE(kick_off);
+  EXPECT_GE(*kick_off - last_join, 50) << "joined at 0," << last_join << ", kick-off at 0,"
+                                       << *kick_off;
+}
+
 
 Replayable read_replayable(const fs::path& dir) {
   Replayable played;
@@ -617,30 +650,18 @@ TEST_F(RunnerTest, OnRcssserverTheTrainersStartComesFiftyStoppedCyclesAfterTheLa
   start(3, 2, {}, ServerKind::Rcssserver);
   ASSERT_TRUE(run_until_status(MatchStatus::Finished)) << runner_->info().error.value_or("");
   ASSERT_TRUE(run_until_done());
-  std::vector<std::string> text_log;
-  for (const auto& entry : fs::directory_iterator(dir_)) {
-    if (entry.path().extension() == ".rcl") {
-      text_log = lines_of(entry.path(), false);
-    }
-  }
-  int last_join = -1;
-  std::optional<int> kick_off;
-  for (const std::string& line : text_log) {
-    if (!line.starts_with("0,")) {
-      continue;
-    }
-    const int stopped = std::stoi(line.substr(2));
-    if (line.find("(init ") != std::string::npos) {
-      last_join = stopped;
-    }
-    if (!kick_off && line.find("(referee kick_off_") != std::string::npos) {
-      kick_off = stopped;
-    }
-  }
-  ASSERT_GE(last_join, 0);
-  ASSERT_TRUE(kick_off);
-  EXPECT_GE(*kick_off - last_join, 50) << "joined at 0," << last_join << ", kick-off at 0,"
-                                       << *kick_off;
+  expect_kick_off_fifty_stopped_cycles_after_the_last_join(dir_);
+  expect_no_process_left();
+}
+
+TEST_F(RunnerTest, InRealTimeHamrSimGetsTheStartFiftyStoppedCyclesAfterTheLastJoin) {
+  // The last two of our robots to join stood off the pitch at an immediate
+  // kick-off. Ten-millisecond steps (a monitor frame each) keep it short.
+  synch_mode_ = false;
+  start(1, 2, {{"server::simulator_step", "10"}});
+  ASSERT_TRUE(run_until_status(MatchStatus::Finished)) << runner_->info().error.value_or("");
+  ASSERT_TRUE(run_until_done());
+  expect_kick_off_fifty_stopped_cycles_after_the_last_join(dir_);
   expect_no_process_left();
 }
 
