@@ -37,6 +37,16 @@ constexpr double kSecondBlockerZone = 32.0;
 constexpr int kTeammateMaxAge = 20;
 // Weights that tilt the self-rated behaviors towards the play's purpose.
 constexpr double kPlayBias = 1.2;
+// Who goes for the ball besides the fastest team-mate: in RECLAIM_BALL a
+// presser within kPresserCycles of him; in any play a contender within
+// kContenderCycles of him who gets there before every opponent. Each robot
+// names the fastest from its own estimates, and they disagree: the receiver
+// of a pass the passer had raced as safe (4 or more cycles before every
+// opponent) often named the passer or another team-mate and went on
+// marking or to his home, and a third of such passes were intercepted
+// (issue 15).
+constexpr int kPresserCycles = 3;
+constexpr int kContenderCycles = 2;
 // Our goal kick and the goalie's free kick go long, to a wide team-mate's
 // home at least this wide, arriving at this speed, with this utility: above
 // any pass to a team-mate who is not the preferred handler (at most 0.8), so
@@ -347,8 +357,11 @@ bool Sequencer::chases(const State& state, PlayType type) {
   }
   const bool fastest = hl.fastest_teammate == 0 || hl.fastest_teammate == state.self_unum ||
                        hl.self_cycles <= hl.teammate_cycles;
-  const bool presser = type == PlayType::ReclaimBall && hl.self_cycles <= hl.teammate_cycles + 3;
-  return fastest || presser;
+  const bool presser =
+      type == PlayType::ReclaimBall && hl.self_cycles <= hl.teammate_cycles + kPresserCycles;
+  const bool contender = hl.self_cycles <= hl.teammate_cycles + kContenderCycles &&
+                         hl.self_cycles < hl.opponent_cycles;
+  return fastest || presser || contender;
 }
 
 bool Sequencer::marks_in_zone(const State& state) const {

@@ -110,7 +110,7 @@ class Sequencer {
   // SetPlayDefence duty (set_play_guard to the wall or a marking spot, else
   // move_to_pos home); in open play the awarded task's behavior (weight kTaskWeight),
   // then for a goalie catching and keeping goal, with the ball the kicking
-  // behaviors, without it intercepting (the fastest, or a presser in
+  // behaviors, without it intercepting (the fastest, a contender, or a presser in
   // RECLAIM_BALL), defending and move_to_pos. Records the body winner for
   // stuck and loop detection.
   controller::Vote run_play(const controller::State& state);
@@ -158,8 +158,9 @@ class Sequencer {
   // since: we do not go after it (a touch after a dash is a free-kick fault).
   [[nodiscard]] static bool took_set_play_kick(const controller::State& state);
   // Whether this field player goes for the ball: the team's fastest to it,
-  // or within 3 cycles of the fastest while reclaiming it; never a set
-  // play's taker who may not touch it yet.
+  // within 3 cycles of the fastest while reclaiming it, or within 2 of him
+  // and before every opponent; never a set play's taker who may not touch
+  // it yet.
   [[nodiscard]] static bool chases(const controller::State& state, PlayType type);
   // True unless our assigned opponent is known and more than 15 m from our
   // home (then open play leaves him to the team-mates of his zone).

@@ -125,6 +125,28 @@ TEST(SequencerTest, DefendingWithoutBeingFastest) {
                          "intercept_scoring_attempt", "move_to_pos"}));
 }
 
+TEST(SequencerTest, AContenderWithinTwoCyclesOfTheFastestAndBeforeTheOpponentsChasesToo) {
+  // The receiver of a pass may name another team-mate fastest: within 2
+  // cycles of him he goes for the ball all the same, unless an opponent
+  // gets there first.
+  Sequencer sequencer(default_model());
+  sequencer.set_play(make_play(PlayType::Drive, FormationKind::F433));
+  State state = open_state({-10, 0}, {0, 0}, Possession::Us);
+  state.high_level.opponent_cycles = 8;
+  const Names chasing = with_always({"intercept_close", "intercept", "block_ball_holder",
+                                     "move_to_pos"});
+  state.high_level.self_cycles = 5;
+  static_cast<void>(sequencer.run_play(state));
+  EXPECT_EQ(sequencer.candidate_names(), chasing);
+  state.high_level.self_cycles = 6;
+  static_cast<void>(sequencer.run_play(state));
+  EXPECT_EQ(sequencer.candidate_names(), with_always({"intercept_close", "move_to_pos"}));
+  state.high_level.self_cycles = 5;
+  state.high_level.opponent_cycles = 5;
+  static_cast<void>(sequencer.run_play(state));
+  EXPECT_EQ(sequencer.candidate_names(), with_always({"intercept_close", "move_to_pos"}));
+}
+
 TEST(SequencerTest, DefendersHoldTheBackLineWhenTheBallIsInOurHalf) {
   Sequencer sequencer(default_model());
   sequencer.set_play(make_play(PlayType::ReclaimBall, FormationKind::F442));
