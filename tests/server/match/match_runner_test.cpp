@@ -336,7 +336,6 @@ void expect_kick_off_fifty_stopped_cycles_after_the_last_join(const fs::path& di
                                        << *kick_off;
 }
 
-
 Replayable read_replayable(const fs::path& dir) {
   Replayable played;
   for (const auto& entry : fs::directory_iterator(dir)) {
