@@ -46,6 +46,15 @@ std::string server_line(const nlohmann::json& config) {
   return out;
 }
 
+// "3/0/5": the experiment, arm and game a match is the latest attempt of;
+// "-" for a match of no experiment.
+std::string experiment_cell(const nlohmann::json& link) {
+  if (!link.is_object()) {
+    return "-";
+  }
+  return fmt::format("{}/{}/{}", field(link, "id"), field(link, "arm"), field(link, "game"));
+}
+
 std::string ports_line(const nlohmann::json& ports) {
   if (!ports.is_object()) {
     return "-";
@@ -94,14 +103,14 @@ std::string match_list(const nlohmann::json& list) {
     }
     return "no matches\n";
   }
-  Table table({"ID", "STATUS", "LEFT", "SCORE", "RIGHT", "CYCLE", "CREATED"});
+  Table table({"ID", "STATUS", "LEFT", "SCORE", "RIGHT", "CYCLE", "EXP/ARM/GAME", "CREATED"});
   table.align_right(0);
   table.align_right(3);
   table.align_right(5);
   for (const auto& match : items) {
     table.add_row({field(match, "id"), field(match, "status"), team(at(match, "left")),
                    score(match), team(at(match, "right")), field(match, "cycle"),
-                   timestamp(at(match, "created_at"))});
+                   experiment_cell(at(match, "experiment")), timestamp(at(match, "created_at"))});
   }
   return table.render() + page_footer(list);
 }
@@ -116,10 +125,16 @@ std::string match_details(const nlohmann::json& match) {
       {"cycle", fmt::format("{}  {}", cycle_clock(at(match, "cycle")), field(match, "play_mode"))},
       {"server", server_line(at(match, "config"))},
       {"ports", ports_line(at(match, "ports"))},
+  };
+  if (const auto& link = at(match, "experiment"); link.is_object()) {
+    rows.emplace_back("experiment", fmt::format("{}, arm {}, game {}", field(link, "id"),
+                                                field(link, "arm"), field(link, "game")));
+  }
+  rows.insert(rows.end(), {
       {"created", timestamp(at(match, "created_at"))},
       {"started", timestamp(at(match, "started_at"))},
       {"ended", timestamp(at(match, "ended_at"))},
-  };
+  });
   if (const auto ran = seconds_between(at(match, "started_at"), at(match, "ended_at"))) {
     rows.emplace_back("ran for", duration(*ran));
   }

@@ -44,14 +44,19 @@ TEST(MatchViewsTest, CreatedAndStopping) {
 }
 
 TEST(MatchViewsTest, ListIsATableWithAPagingFooter) {
+  // A match of an experiment names it, its arm and its game.
+  json game = running_match();
+  game["experiment"] = {{"id", 3}, {"arm", 0}, {"game", 5}};
   EXPECT_EQ(
-      match_list(json{{"items", {finished_match(), running_match()}},
+      match_list(json{{"items", {finished_match(), game}},
                       {"total", 5},
                       {"limit", 2},
                       {"offset", 0}}),
-      "ID  STATUS    LEFT         SCORE  RIGHT                CYCLE  CREATED\n"
-      " 1  finished  HAMR (hamr)    2:0  Reactive (reactive)   6000  2026-12-15 02:00:00 UTC\n"
-      "12  running   HAMR (hamr)    0:0  Reactive (reactive)   1234  2026-12-15 02:00:00 UTC\n"
+      "ID  STATUS    LEFT         SCORE  RIGHT                CYCLE  EXP/ARM/GAME  CREATED\n"
+      " 1  finished  HAMR (hamr)    2:0  Reactive (reactive)   6000  -             "
+      "2026-12-15 02:00:00 UTC\n"
+      "12  running   HAMR (hamr)    0:0  Reactive (reactive)   1234  3/0/5         "
+      "2026-12-15 02:00:00 UTC\n"
       "rows 1-2 of 5 (--offset 2 for more)\n");
 }
 
@@ -74,6 +79,18 @@ TEST(MatchViewsTest, DetailsOfAFinishedMatch) {
             "started  2026-12-15 02:00:01 UTC\n"
             "ended    2026-12-15 02:05:04 UTC\n"
             "ran for  5m 03s\n");
+}
+
+TEST(MatchViewsTest, DetailsNameTheExperimentGame) {
+  json match = finished_match();
+  match["experiment"] = {{"id", 3}, {"arm", 1}, {"game", 5}};
+  EXPECT_NE(match_details(match).find("ports       player 6000, trainer 6001, coach 6002\n"
+                                      "experiment  3, arm 1, game 5\n"
+                                      "created     2026-12-15 02:00:00 UTC\n"),
+            std::string::npos)
+      << match_details(match);
+  match["experiment"] = nullptr;
+  EXPECT_EQ(match_details(match), match_details(finished_match()));
 }
 
 TEST(MatchViewsTest, DetailsShowWhyAMatchFailed) {
