@@ -20,4 +20,4 @@ hamr_add_library(server_match
     team_launcher.cpp
     trainer_client.cpp
     datagram_handshake_client.cpp
-  DEPS hamr::server_supervisor hamr::server_rcssserver hamr::rcss_core nlohmann_json::nlohmann_json Boost::boost)
+  DEPS hamr::server_supervisor hamr::server_rcssserver hamr::rcss_core hamr::rcss_params nlohmann_json::nlohmann_json Boost::boost)

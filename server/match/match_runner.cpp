@@ -12,6 +12,7 @@
 #include <boost/asio/post.hpp>
 #include <nlohmann/json.hpp>
 
+#include "rcss/params/param_value.hpp"
 #include "server/rcssserver/rcssserver_launch.hpp"
 
 namespace hamr::server::match {
@@ -552,15 +553,15 @@ void MatchRunner::send_start() {
 }
 
 int MatchRunner::kick_off_wait() const {
-  const auto set = config_.options.find("server::kick_off_wait");
-  if (set == config_.options.end()) {
-    return kKickOffWait;
+  int cycles = kKickOffWait;
+  if (const auto set = config_.options.find("server::kick_off_wait");
+      set != config_.options.end()) {
+    // Read as hamr-sim reads its options (it refuses a bad one before the
+    // match, Manager::start_match); another server's value this cannot
+    // read leaves kKickOffWait.
+    static_cast<void>(rcss::params::assign_value(cycles, set->first, set->second));
   }
-  int cycles = 0;
-  const auto& text = set->second;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), cycles);
-  return error == std::errc{} && end == text.data() + text.size() ? std::max(0, cycles)
-                                                                   : kKickOffWait;
+  return std::max(0, cycles);
 }
 
 void MatchRunner::on_frame(const Frame& frame) {

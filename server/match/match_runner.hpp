@@ -304,8 +304,8 @@ class MatchRunner : public std::enable_shared_from_this<MatchRunner>, private Te
   int trainer_thinks_ = 0;
   bool all_in_ = false;
   // The server's frames (one a step, stopped steps too) still to come
-  // before the trainer's `(start)` on rcssserver or an external server; 0
-  // when none is pending.
+  // before the trainer's `(start)` (every server but hamr-sim under the
+  // kick-off hold); 0 when none is pending.
   int start_after_frames_ = 0;
   boost::asio::steady_timer ready_timer_;
   // The server ended at time_over: the match finishes once its robots are
